@@ -1,0 +1,25 @@
+# c3to_api: the implementation behind include/c3to/ that plugins link (parameters, worlds).
+add_library(c3to_api SHARED
+  api/params.cpp
+  api/yaml_read.cpp
+  api/world.cpp
+  api/distance_field.cpp)
+target_include_directories(c3to_api PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(c3to_api PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+set_target_properties(c3to_api PROPERTIES OUTPUT_NAME c3to_api VERSION ${PROJECT_VERSION} SOVERSION 0)
+add_library(c3to::api ALIAS c3to_api)
+install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# c3to_framework: the host (plugin loader, pipeline, planner, io, simulation). Knows no plugin.
+add_library(c3to_framework SHARED
+  plugin_registry.cpp
+  pipeline.cpp)
+target_include_directories(c3to_framework PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
+target_compile_definitions(c3to_framework PRIVATE
+  C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
+install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,156 @@
+#include "yaml_read.hpp"
+
+#include "c3to/error.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace c3to::yaml {
+
+std::string where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+namespace {
+std::string key_text(const std::string& context) { return context.empty() ? "the document" : "'" + context + "'"; }
+
+[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& message) {
+  throw Error(where(file, node) + ": " + message);
+}
+}  // namespace
+
+YAML::Node load_text(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": malformed YAML: " + e.msg);
+  }
+}
+
+YAML::Node load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_text(buffer.str(), path);
+}
+
+void require_map(const YAML::Node& node, const std::string& file, const std::string& context) {
+  if (!node.IsMap()) fail(file, node, key_text(context) + " must be a map of key: value");
+}
+
+void reject_unknown_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
+                         const std::string& file, const std::string& context) {
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string message = "unknown key '" + key + "' in " + key_text(context);
+    const std::string suggestion = closest_name(key, allowed);
+    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+    std::string known;
+    for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
+    message += " (known: " + known + ")";
+    fail(file, entry.first, message);
+  }
+}
+
+YAML::Node child(const YAML::Node& map, const std::string& key, const std::string& file,
+                 const std::string& context, bool required) {
+  YAML::Node value = map[key];
+  if (!value && required) fail(file, map, "missing key '" + key + "' in " + key_text(context));
+  return value;
+}
+
+double read_double(const YAML::Node& node, const std::string& file, const std::string& context) {
+  double value = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+    fail(file, node, "'" + context + "' must be a finite number");
+  }
+  return value;
+}
+
+std::string read_string(const YAML::Node& node, const std::string& file, const std::string& context) {
+  if (!node.IsScalar()) fail(file, node, "'" + context + "' must be a string");
+  return node.Scalar();
+}
+
+Vec3 read_vec3(const YAML::Node& node, const std::string& file, const std::string& context) {
+  if (!node.IsSequence() || node.size() != 3) fail(file, node, "'" + context + "' must be three numbers [x, y, z]");
+  return Vec3(read_double(node[0], file, context + "[0]"), read_double(node[1], file, context + "[1]"),
+              read_double(node[2], file, context + "[2]"));
+}
+
+ParamValue read_param(const YAML::Node& node, const ParamSpec& spec, const std::string& file,
+                      const std::string& context) {
+  ParamValue value;
+  bool parsed = false;
+  switch (spec.type) {
+    case ParamType::kBool: {
+      bool b = false;
+      parsed = node.IsScalar() && YAML::convert<bool>::decode(node, b);
+      value = b;
+      break;
+    }
+    case ParamType::kInt: {
+      long long i = 0;
+      parsed = node.IsScalar() && YAML::convert<long long>::decode(node, i);
+      value = static_cast<std::int64_t>(i);
+      break;
+    }
+    case ParamType::kDouble: {
+      double d = 0.0;
+      parsed = node.IsScalar() && YAML::convert<double>::decode(node, d);
+      value = d;
+      break;
+    }
+    case ParamType::kString:
+      parsed = node.IsScalar();
+      if (parsed) value = node.Scalar();
+      break;
+    case ParamType::kVec3:
+    case ParamType::kDoubleList: {
+      std::vector<double> list;
+      parsed = node.IsSequence();
+      for (std::size_t i = 0; parsed && i < node.size(); ++i) {
+        double d = 0.0;
+        parsed = node[i].IsScalar() && YAML::convert<double>::decode(node[i], d);
+        list.push_back(d);
+      }
+      value = list;
+      break;
+    }
+  }
+  const std::string problem = parsed ? spec.check(value) : spec.expectation();
+  if (!problem.empty()) {
+    std::string got = node.IsScalar() ? "'" + node.Scalar() + "'" : (node.IsSequence() ? "a list" : "a map");
+    fail(file, node, "parameter '" + spec.name + "' in " + key_text(context) + " must be " + problem + ", got " + got);
+  }
+  return value;
+}
+
+Params read_params(const YAML::Node& map, const ParamSchema& schema, const std::string& file,
+                   const std::string& context, const std::vector<std::string>& skip) {
+  Params params = Params::defaults(schema, where(file, map) + " (" + context + ")");
+  if (!map || map.IsNull()) return params;
+  require_map(map, file, context);
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
+    const ParamSpec* spec = schema.find(key);
+    if (spec == nullptr) {
+      std::string message = "unknown parameter '" + key + "' in " + key_text(context);
+      const std::string suggestion = schema.closest(key);
+      if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+      if (schema.specs().empty()) message += " (this class takes no parameters)";
+      fail(file, entry.first, message);
+    }
+    params.set(key, read_param(entry.second, *spec, file, context));
+  }
+  return params;
+}
+
+}  // namespace c3to::yaml

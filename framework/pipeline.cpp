@@ -1,0 +1,161 @@
+#include "c3to/pipeline.hpp"
+
+#include "api/yaml_read.hpp"
+#include "c3to/error.hpp"
+
+#include <filesystem>
+
+namespace c3to {
+
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",  "trajectory",
+                                                "goal_selector", "local_window", "stages"};
+
+ComponentConfig read_component(const YAML::Node& root, const std::string& key, const std::string& kind,
+                               const std::string& file, const std::string& context,
+                               const PluginRegistry& registry,
+                               const std::vector<std::string>& allowed_keys = {"plugin", "params"}) {
+  const YAML::Node node = yaml::child(root, key, file, context, true);
+  const std::string here = context.empty() ? key : context + "." + key;
+  yaml::require_map(node, file, here);
+  yaml::reject_unknown_keys(node, allowed_keys, file, here);
+  ComponentConfig config;
+  const YAML::Node plugin = yaml::child(node, "plugin", file, here, true);
+  config.plugin = yaml::read_string(plugin, file, here + ".plugin");
+  config.where = yaml::where(file, node);
+  const ClassEntry* entry = registry.find(config.plugin);
+  if (entry == nullptr || kind != entry->info.kind) {
+    std::string message = entry == nullptr ? registry.unknown_class_message(kind, config.plugin)
+                                           : "'" + config.plugin + "' is a " + entry->info.kind + ", not a " + kind;
+    throw Error(yaml::where(file, plugin) + ": " + here + ".plugin: " + message);
+  }
+  config.params = yaml::read_params(node["params"], entry->schema, file, here + ".params");
+  return config;
+}
+
+CostConfig read_cost(const YAML::Node& node, const std::string& file, const std::string& context,
+                     const PluginRegistry& registry) {
+  yaml::require_map(node, file, context);
+  CostConfig cost;
+  const YAML::Node term = yaml::child(node, "term", file, context, true);
+  cost.term = yaml::read_string(term, file, context + ".term");
+  cost.where = yaml::where(file, node);
+  const ClassEntry* entry = registry.find(cost.term);
+  if (entry == nullptr || std::string(entry->info.kind) != "cost_term") {
+    std::string message = entry == nullptr ? registry.unknown_class_message("cost_term", cost.term)
+                                           : "'" + cost.term + "' is a " + entry->info.kind + ", not a cost_term";
+    throw Error(yaml::where(file, term) + ": " + context + ".term: " + message);
+  }
+  if (const YAML::Node w = node["weight"]) {
+    cost.weight = yaml::read_double(w, file, context + ".weight");
+    if (cost.weight <= 0.0) throw Error(yaml::where(file, w) + ": '" + context + ".weight' must be > 0, got " + w.Scalar());
+  }
+  if (const YAML::Node c = node["constraint"]) {
+    if (!c.IsScalar() || !YAML::convert<bool>::decode(c, cost.constraint)) {
+      throw Error(yaml::where(file, c) + ": '" + context + ".constraint' must be true or false");
+    }
+  }
+  cost.params = yaml::read_params(node, entry->schema, file, context, {"term", "weight", "constraint"});
+  return cost;
+}
+
+StageConfig read_stage(const YAML::Node& node, const std::string& file, const std::string& context,
+                       const PluginRegistry& registry) {
+  yaml::require_map(node, file, context);
+  yaml::reject_unknown_keys(node, {"name", "solver", "costs"}, file, context);
+  StageConfig stage;
+  stage.name = yaml::read_string(yaml::child(node, "name", file, context, true), file, context + ".name");
+  stage.solver = read_component(node, "solver", "solver", file, context, registry);
+  const YAML::Node costs = yaml::child(node, "costs", file, context, true);
+  if (!costs.IsSequence() || costs.size() == 0) {
+    throw Error(yaml::where(file, costs) + ": '" + context + ".costs' must be a non-empty list of cost terms");
+  }
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    stage.costs.push_back(read_cost(costs[i], file, context + ".costs[" + std::to_string(i) + "]", registry));
+  }
+  return stage;
+}
+
+PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, const std::filesystem::path& base,
+                             PluginRegistry& registry) {
+  yaml::require_map(root, file, "");
+  yaml::reject_unknown_keys(root, kTopLevelKeys, file, "");
+  PipelineConfig config;
+  config.source = file;
+  if (const YAML::Node paths = root["plugin_paths"]) {
+    if (!paths.IsSequence()) throw Error(yaml::where(file, paths) + ": 'plugin_paths' must be a list of directories");
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const std::filesystem::path p = yaml::read_string(paths[i], file, "plugin_paths[" + std::to_string(i) + "]");
+      config.plugin_paths.push_back((p.is_absolute() ? p : base / p).lexically_normal().string());
+    }
+  }
+  registry.load_search_path(config.plugin_paths);
+
+  config.field = read_component(root, "field", "field", file, "", registry, {"plugin", "params", "teacher"});
+  if (root["field"]["teacher"]) {
+    config.field_teacher = read_component(root["field"], "teacher", "field", file, "field", registry);
+  }
+  config.trajectory = read_component(root, "trajectory", "trajectory", file, "", registry);
+  config.goal_selector = read_component(root, "goal_selector", "goal_selector", file, "", registry);
+  if (const YAML::Node window = root["local_window"]) {
+    yaml::require_map(window, file, "local_window");
+    yaml::reject_unknown_keys(window, {"size"}, file, "local_window");
+    config.local_window_size = yaml::read_vec3(yaml::child(window, "size", file, "local_window", true), file, "local_window.size");
+    if ((config.local_window_size.array() <= 0.0).any()) {
+      throw Error(yaml::where(file, window["size"]) + ": 'local_window.size' must be three lengths > 0");
+    }
+  }
+  const YAML::Node stages = yaml::child(root, "stages", file, "", true);
+  if (!stages.IsSequence() || stages.size() == 0) {
+    throw Error(yaml::where(file, stages) + ": 'stages' must be a non-empty list of stages");
+  }
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    config.stages.push_back(read_stage(stages[i], file, "stages[" + std::to_string(i) + "]", registry));
+  }
+  return config;
+}
+
+void substitute_params(Params& params, const std::string& pattern, const std::string& value) {
+  for (const auto& [name, v] : params.values()) {
+    if (const auto* text = std::get_if<std::string>(&v)) {
+      std::string replaced = *text;
+      for (std::size_t at = replaced.find(pattern); at != std::string::npos; at = replaced.find(pattern, at + value.size())) {
+        replaced.replace(at, pattern.size(), value);
+      }
+      if (replaced != *text) params.set(name, replaced);
+    }
+  }
+}
+
+}  // namespace
+
+PipelineConfig load_pipeline(const std::string& path, PluginRegistry& registry) {
+  return read_pipeline(yaml::load_file(path), path, std::filesystem::absolute(path).parent_path(), registry);
+}
+
+PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& origin, PluginRegistry& registry) {
+  return read_pipeline(yaml::load_text(yaml_text, origin), origin, std::filesystem::current_path(), registry);
+}
+
+std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry) {
+  std::shared_ptr<FieldSource> field = registry.create<FieldSource>(config.field.plugin, config.field.params);
+  if (config.field_teacher) {
+    field->set_teacher(registry.create<FieldSource>(config.field_teacher->plugin, config.field_teacher->params));
+  }
+  return field;
+}
+
+void substitute(PipelineConfig& config, const std::string& name, const std::string& value) {
+  const std::string pattern = "${" + name + "}";
+  for (ComponentConfig* c : {&config.field, &config.trajectory, &config.goal_selector}) {
+    substitute_params(c->params, pattern, value);
+  }
+  if (config.field_teacher) substitute_params(config.field_teacher->params, pattern, value);
+  for (auto& stage : config.stages) {
+    substitute_params(stage.solver.params, pattern, value);
+    for (auto& cost : stage.costs) substitute_params(cost.params, pattern, value);
+  }
+}
+
+}  // namespace c3to

@@ -1,0 +1,113 @@
+#pragma once
+// The distance field interface: a Euclidean signed distance (metres, negative inside obstacles)
+// that the planner queries in batches.
+
+#include "c3to/error.hpp"
+#include "c3to/types.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace c3to {
+
+/// What a field knows about one queried point.
+enum class PointStatus : std::uint8_t {
+  kObserved = 0,  ///< the distance comes from observed data (or exact geometry)
+  kUnknown = 1,   ///< inside the bounds but never observed; the distance follows the field's
+                  ///< unknown-space policy (documented per plugin), never a silent 0 m
+  kOutside = 2,   ///< outside bounds(); the distance follows the same policy
+};
+
+const char* to_string(PointStatus status);
+
+/// Output of one batched query. `evaluate` sizes every member; gradients are left empty when
+/// they were not asked for.
+struct FieldSamples {
+  Eigen::VectorXd distance;          ///< N signed distances in metres
+  Eigen::Matrix3Xd gradient;         ///< 3 x N, d(distance)/d(point); empty when not requested
+  std::vector<PointStatus> status;   ///< N statuses
+
+  std::size_t size() const { return static_cast<std::size_t>(distance.size()); }
+};
+
+/// A distance field snapshot. Immutable once published: every method is const and safe to call
+/// from several threads at once. Online backends publish a new snapshot instead of mutating one.
+class DistanceField {
+ public:
+  virtual ~DistanceField() = default;
+
+  /// Evaluates every column of `points`. Writes N distances and statuses and, when
+  /// `with_gradients`, N gradients (unit length where the field is Euclidean, zero where it is
+  /// undefined). Never leaves an entry unwritten; non-finite points get status kOutside.
+  void evaluate(const Points& points, FieldSamples& out, bool with_gradients) const {
+    const auto n = points.cols();
+    out.distance.resize(n);
+    out.status.resize(static_cast<std::size_t>(n));
+    if (with_gradients) {
+      out.gradient.resize(3, n);
+    } else {
+      out.gradient.resize(3, 0);
+    }
+    evaluate_batch(points, out, with_gradients);
+  }
+
+  /// Convenience for one point (slow path: prefer batches).
+  double distance(const Vec3& p) const {
+    FieldSamples s;
+    evaluate(Points(p), s, false);
+    return s.distance[0];
+  }
+
+  /// Region the field describes; queries outside get status kOutside.
+  virtual Aabb bounds() const = 0;
+  /// Increases whenever the content changes (a new snapshot has a larger revision).
+  virtual std::uint64_t revision() const = 0;
+  /// One line for logs and `c3to info`: backend, resolution, size.
+  virtual std::string describe() const = 0;
+
+ protected:
+  /// Implementations fill the already-sized `out`.
+  virtual void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const = 0;
+};
+
+using FieldPtr = std::shared_ptr<const DistanceField>;
+
+/// What one `integrate` call did with its input, for counters and logs.
+struct IntegrationReport {
+  std::size_t points_used = 0;
+  std::size_t points_rejected_non_finite = 0;
+  std::size_t points_rejected_range = 0;
+  double time_ms = 0.0;
+};
+
+/// The optional mapping facet of a field backend: takes sensor data and publishes snapshots.
+class MapUpdater {
+ public:
+  virtual ~MapUpdater() = default;
+  /// Integrates a cloud in the world frame, observed from `sensor`. Throws c3to::Error for a
+  /// pose with a non-unit quaternion; skips and counts non-finite or out-of-range points.
+  virtual IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) = 0;
+  /// Blocks until every integrated cloud is reflected in snapshot() (lock-step simulation).
+  /// Backends that update synchronously return at once.
+  virtual void wait_until_current() {}
+};
+
+/// What a `field` plugin class creates: the source of the newest field snapshot.
+class FieldSource {
+ public:
+  virtual ~FieldSource() = default;
+  /// The newest published snapshot, without blocking; null only before the first one exists.
+  virtual FieldPtr snapshot() const = 0;
+  /// The mapping facet, or null for a static field (analytic, mesh, loaded file).
+  virtual MapUpdater* map_updater() { return nullptr; }
+  /// Hands over a second field source that this one learns from (the pipeline's
+  /// `field.teacher`): the neural field forwards every cloud to its teacher and draws training
+  /// samples from the teacher's snapshots. Sources that take no teacher throw c3to::Error.
+  virtual void set_teacher(std::shared_ptr<FieldSource> /*teacher*/) {
+    throw Error("this field takes no teacher");
+  }
+};
+
+}  // namespace c3to

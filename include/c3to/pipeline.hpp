@@ -1,0 +1,77 @@
+#pragma once
+// The pipeline: one YAML file that names every component of the planner and its parameters.
+//
+//   plugin_paths: [dir, ...]            # optional, searched before $C3TO_PLUGIN_PATH
+//   field:         {plugin: NAME, params: {...},
+//                   teacher: {plugin: NAME, params: {...}}}   # optional, see FieldSource::set_teacher
+//   trajectory:    {plugin: NAME, params: {...}}
+//   goal_selector: {plugin: NAME, params: {...}}
+//   local_window:  {size: [6.0, 6.0, 3.2]}   # metres, centred on the vehicle (the default)
+//   stages:                              # run in order, each starting from the previous result
+//     - name: initial
+//       solver: {plugin: NAME, params: {...}}
+//       costs:
+//         - {term: NAME, weight: W, constraint: false, <term parameters>...}
+//
+// `weight` (default 1, > 0) multiplies the term's squared residuals; `constraint: true` makes the
+// term an equality constraint h(x) = 0 for solvers that support them. String parameters may
+// contain ${scenario}, replaced by the scenario file's path when a scenario is planned.
+// Every name is checked against the loaded plugins and every parameter against its class's
+// schema; errors give file:line:column, the key, what was expected and the closest known name.
+
+#include "c3to/params.hpp"
+#include "c3to/plugin_registry.hpp"
+#include "c3to/types.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace c3to {
+
+struct ComponentConfig {
+  std::string plugin;  ///< class name
+  Params params;       ///< validated against the class's schema
+  std::string where;   ///< "file:line:column" of the entry
+};
+
+struct CostConfig {
+  std::string term;    ///< class name of kind cost_term
+  double weight = 1.0;
+  bool constraint = false;
+  Params params;
+  std::string where;
+};
+
+struct StageConfig {
+  std::string name;
+  ComponentConfig solver;
+  std::vector<CostConfig> costs;
+};
+
+struct PipelineConfig {
+  std::string source;                     ///< file name or "<embedded ...>"
+  std::vector<std::string> plugin_paths;  ///< resolved relative to the file's directory
+  ComponentConfig field;
+  std::optional<ComponentConfig> field_teacher;
+  ComponentConfig trajectory;
+  ComponentConfig goal_selector;
+  Vec3 local_window_size = Vec3(6.0, 6.0, 3.2);
+  std::vector<StageConfig> stages;
+};
+
+/// Reads and validates a pipeline file. Loads the file's plugin_paths into `registry` first, so
+/// that its classes are known. Throws c3to::Error with the location of the first problem.
+PipelineConfig load_pipeline(const std::string& path, PluginRegistry& registry);
+/// The same from text; `origin` names it in messages and relative plugin_paths resolve against
+/// the current directory.
+PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& origin, PluginRegistry& registry);
+
+/// Creates the pipeline's field source (and its teacher, handed over with set_teacher).
+std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry);
+
+/// Replaces ${name} in every string parameter of the pipeline.
+void substitute(PipelineConfig& config, const std::string& name, const std::string& value);
+
+}  // namespace c3to

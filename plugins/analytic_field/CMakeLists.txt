@@ -1,0 +1,1 @@
+c3to_add_plugin(analytic_field SOURCES analytic_field.cpp)

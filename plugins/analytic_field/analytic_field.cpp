@@ -1,0 +1,92 @@
+// analytic_field: exact signed distance to spheres, boxes, cylinders and planes (c3to/world.hpp).
+// The ground truth of tests and scenarios.
+
+#include <c3to/error.hpp>
+#include <c3to/plugin.hpp>
+#include <c3to/world.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+using c3to::Aabb;
+using c3to::FieldSamples;
+using c3to::Points;
+using c3to::PointStatus;
+
+class AnalyticField final : public c3to::DistanceField {
+ public:
+  AnalyticField(c3to::World world, Aabb bounds) : world_(std::move(world)), bounds_(bounds) {}
+
+  Aabb bounds() const override { return bounds_; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override {
+    std::ostringstream s;
+    s << "analytic_field: " << world_.primitives().size() << " primitives, bounds [" << bounds_.min.transpose()
+      << "] .. [" << bounds_.max.transpose() << "]";
+    return s.str();
+  }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const c3to::Vec3 p = points.col(i);
+      if (!p.allFinite()) {
+        out.distance[i] = 0.0;
+        out.status[i] = PointStatus::kOutside;
+        if (with_gradients) out.gradient.col(i).setZero();
+        continue;
+      }
+      c3to::Vec3 g;
+      out.distance[i] = world_.distance(p, with_gradients ? &g : nullptr);
+      if (with_gradients) out.gradient.col(i) = g;
+      // Exact geometry is known everywhere; outside the bounds the value is still exact.
+      out.status[i] = bounds_.contains(p) ? PointStatus::kObserved : PointStatus::kOutside;
+    }
+  }
+
+ private:
+  c3to::World world_;
+  Aabb bounds_;
+};
+
+class AnalyticFieldSource final : public c3to::FieldSource {
+ public:
+  static void declare(c3to::ParamSchema& s) {
+    s.text("world_file", "",
+           "YAML file with a 'world:' list of primitives (a scenario file works); use ${scenario} for the planned scenario");
+    s.text("world", "", "the same list as inline YAML text, used when world_file is empty");
+    s.vec3("bounds_min", c3to::Vec3::Zero(), "lower corner of the field's bounds; with bounds_max = bounds_min, the primitives' bounds");
+    s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the field's bounds");
+  }
+
+  explicit AnalyticFieldSource(const c3to::Params& p) {
+    c3to::World world;
+    if (!p.text("world_file").empty()) {
+      world = c3to::load_world_file(p.text("world_file"));
+    } else if (!p.text("world").empty()) {
+      world = c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
+    } else {
+      throw c3to::Error(p.origin() + ": analytic_field needs 'world_file' or 'world'");
+    }
+    Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
+    if (bounds.min == bounds.max) {
+      bounds = world.bounds();
+    } else if (bounds.empty()) {
+      throw c3to::Error(p.origin() + ": bounds_min must be <= bounds_max on every axis");
+    }
+    field_ = std::make_shared<AnalyticField>(std::move(world), bounds);
+  }
+
+  c3to::FieldPtr snapshot() const override { return field_; }
+
+ private:
+  std::shared_ptr<const AnalyticField> field_;
+};
+
+}  // namespace
+
+C3TO_PLUGIN("analytic_field",
+            c3to::make_class<c3to::FieldSource, AnalyticFieldSource>(
+                "analytic_field", "Exact signed distance to spheres, boxes, cylinders and planes (ground truth)"))

@@ -1,0 +1,1 @@
+c3to_add_plugin(quintic_polynomial SOURCES quintic_polynomial.cpp)
