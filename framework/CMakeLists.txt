@@ -14,9 +14,10 @@ add_library(c3to::api ALIAS c3to_api)
 install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # c3to_framework: the host (plugin loader, pipeline, planner, io, simulation). Knows no plugin.
-add_library(c3to_framework SHARED
-  plugin_registry.cpp
-  pipeline.cpp)
+# Sources: every .cpp below framework/ except api/ (each area in its own folder: io/, planner/ ...).
+file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER framework_sources EXCLUDE REGEX "/framework/api/")
+add_library(c3to_framework SHARED ${framework_sources})
 target_include_directories(c3to_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})

@@ -108,6 +108,11 @@ class FieldSource {
   virtual void set_teacher(std::shared_ptr<FieldSource> /*teacher*/) {
     throw Error("this field takes no teacher");
   }
+  /// Writes the current map to `path` in the backend's own format (e.g. .bt for OctoMap).
+  /// Throws c3to::Error naming the file when it cannot, or when the backend has no file format.
+  virtual void save(const std::string& path) const { throw Error(path + ": this field cannot be saved"); }
+  /// Memory the backend holds for its map, in bytes (0 when negligible).
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 }  // namespace c3to
