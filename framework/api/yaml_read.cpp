@@ -9,6 +9,7 @@
 namespace c3to::yaml {
 
 std::string where(const std::string& file, const YAML::Node& node) {
+  if (!node.IsDefined()) return file;
   const YAML::Mark mark = node.Mark();
   if (mark.is_null()) return file;
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
@@ -134,8 +135,8 @@ ParamValue read_param(const YAML::Node& node, const ParamSpec& spec, const std::
 
 Params read_params(const YAML::Node& map, const ParamSchema& schema, const std::string& file,
                    const std::string& context, const std::vector<std::string>& skip) {
+  if (!map || map.IsNull()) return Params::defaults(schema, file + " (" + context + ")");
   Params params = Params::defaults(schema, where(file, map) + " (" + context + ")");
-  if (!map || map.IsNull()) return params;
   require_map(map, file, context);
   for (const auto& entry : map) {
     const std::string key = entry.first.as<std::string>();

@@ -1,0 +1,180 @@
+#include "c3to/error.hpp"
+#include "c3to/pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace c3to {
+namespace {
+
+const std::string kValid = R"(plugin_paths: [)" C3TO_PIPELINE_PLUGIN_DIR R"(]
+field: {plugin: analytic_field, params: {world: "world: [{type: sphere, centre: [0, 0, 0], radius: 1}]"}}
+trajectory: {plugin: quintic_polynomial}
+goal_selector: {plugin: test_selector, params: {min_clearance: 0.5}}
+local_window: {size: [6.0, 6.0, 3.2]}
+stages:
+  - name: initial
+    solver: {plugin: test_solver, params: {max_iterations: 50}}
+    costs: [{term: test_term, weight: 10}]
+  - name: main
+    solver: {plugin: test_solver}
+    costs:
+      - {term: test_term, weight: 3, alpha: 4, sigma: 1.5, samples: 5}
+      - {term: test_term, weight: 10000, constraint: true}
+)";
+
+// Replaces the first occurrence of `from` in the valid pipeline.
+std::string variant(const std::string& from, const std::string& to) {
+  std::string text = kValid;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  PluginRegistry registry;
+  try {
+    parse_pipeline(text, "p.yaml", registry);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected c3to::Error for:\n" << text;
+  return "";
+}
+
+TEST(Pipeline, ReadsAValidPipeline) {
+  PluginRegistry registry;
+  const PipelineConfig config = parse_pipeline(kValid, "p.yaml", registry);
+  EXPECT_EQ(config.field.plugin, "analytic_field");
+  EXPECT_EQ(config.trajectory.params.integer("degree"), 5);  // defaulted
+  ASSERT_EQ(config.stages.size(), 2u);
+  EXPECT_EQ(config.stages[0].name, "initial");
+  EXPECT_EQ(config.stages[0].solver.params.integer("max_iterations"), 50);
+  EXPECT_EQ(config.stages[1].solver.params.text("strategy"), "dogleg");
+  ASSERT_EQ(config.stages[1].costs.size(), 2u);
+  EXPECT_DOUBLE_EQ(config.stages[1].costs[0].weight, 3.0);
+  EXPECT_DOUBLE_EQ(config.stages[1].costs[0].params.real("sigma"), 1.5);
+  EXPECT_FALSE(config.stages[1].costs[0].constraint);
+  EXPECT_TRUE(config.stages[1].costs[1].constraint);
+  EXPECT_EQ(config.local_window_size, Vec3(6.0, 6.0, 3.2));
+  EXPECT_NE(create_field(config, registry)->snapshot(), nullptr);
+}
+
+TEST(Pipeline, LoadsFromAFileAndResolvesPluginPathsAgainstIt) {
+  const std::string path = testing::TempDir() + "/pipeline.yaml";
+  std::ofstream(path) << kValid;
+  PluginRegistry registry;
+  const PipelineConfig config = load_pipeline(path, registry);
+  EXPECT_EQ(config.source, path);
+  EXPECT_EQ(config.plugin_paths.at(0), C3TO_PIPELINE_PLUGIN_DIR);
+}
+
+TEST(Pipeline, MalformedYamlGivesLineAndColumn) {
+  const std::string message = error_of("field: {plugin: analytic_field\nstages: [");
+  EXPECT_NE(message.find("p.yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("malformed YAML"), std::string::npos) << message;
+}
+
+TEST(Pipeline, UnknownParameterSuggestsTheClosest) {
+  const std::string message = error_of(variant("sigma: 1.5", "sigmaa: 1.5"));
+  EXPECT_NE(message.find("p.yaml:13:48"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown parameter 'sigmaa' in 'stages[1].costs[0]'"), std::string::npos) << message;
+  EXPECT_NE(message.find("did you mean 'sigma'?"), std::string::npos) << message;
+}
+
+TEST(Pipeline, UnknownTopLevelKeyIsRejected) {
+  const std::string message = error_of(kValid + "local_windw: {size: [1, 1, 1]}\n");
+  EXPECT_NE(message.find("p.yaml:15:1"), std::string::npos) << message;
+  EXPECT_NE(message.find("did you mean 'local_window'?"), std::string::npos) << message;
+}
+
+TEST(Pipeline, WrongTypeNamesTheParameterAndExpectation) {
+  const std::string message = error_of(variant("max_iterations: 50", "max_iterations: many"));
+  EXPECT_NE(message.find("p.yaml:8:"), std::string::npos) << message;
+  EXPECT_NE(message.find("parameter 'max_iterations'"), std::string::npos) << message;
+  EXPECT_NE(message.find("must be an int in [1, 1000], got 'many'"), std::string::npos) << message;
+}
+
+TEST(Pipeline, OutOfRangeValueIsRejected) {
+  const std::string message = error_of(variant("samples: 5", "samples: 1"));
+  EXPECT_NE(message.find("parameter 'samples'"), std::string::npos) << message;
+  EXPECT_NE(message.find("in [2, 1000], got '1'"), std::string::npos) << message;
+}
+
+TEST(Pipeline, StringChoicesAreChecked) {
+  const std::string message = error_of(variant("{max_iterations: 50}", "{strategy: newton}"));
+  EXPECT_NE(message.find("one of: dogleg, levenberg_marquardt"), std::string::npos) << message;
+}
+
+TEST(Pipeline, UnknownPluginSuggestsTheClosest) {
+  const std::string message = error_of(variant("plugin: quintic_polynomial", "plugin: quintic_polynomal"));
+  EXPECT_NE(message.find("p.yaml:3:"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown trajectory 'quintic_polynomal'; did you mean 'quintic_polynomial'?"),
+            std::string::npos)
+      << message;
+}
+
+TEST(Pipeline, PluginOfTheWrongKindIsRejected) {
+  const std::string message = error_of(variant("plugin: test_selector", "plugin: test_solver"));
+  EXPECT_NE(message.find("'test_solver' is a solver, not a goal_selector"), std::string::npos) << message;
+}
+
+TEST(Pipeline, MissingKeysAreNamed) {
+  const std::string message = error_of(variant("trajectory: {plugin: quintic_polynomial}\n", ""));
+  EXPECT_NE(message.find("missing key 'trajectory'"), std::string::npos) << message;
+}
+
+TEST(Pipeline, NonPositiveWeightIsRejected) {
+  const std::string message = error_of(variant("weight: 10}", "weight: -1}"));
+  EXPECT_NE(message.find("'stages[0].costs[0].weight' must be > 0"), std::string::npos) << message;
+}
+
+TEST(Pipeline, BadWindowSizeIsRejected) {
+  const std::string message = error_of(variant("size: [6.0, 6.0, 3.2]", "size: [6.0, 0, 3.2]"));
+  EXPECT_NE(message.find("local_window.size"), std::string::npos) << message;
+}
+
+TEST(Pipeline, EmptyStagesAreRejected) {
+  const std::string message = error_of(variant("costs: [{term: test_term, weight: 10}]", "costs: []"));
+  EXPECT_NE(message.find("'stages[0].costs' must be a non-empty list"), std::string::npos) << message;
+}
+
+TEST(Pipeline, ADocumentThatIsNotAMapIsRejected) {
+  EXPECT_NE(error_of("- just\n- a list\n").find("must be a map"), std::string::npos);
+  EXPECT_NE(error_of("").find("must be a map"), std::string::npos);
+}
+
+TEST(Pipeline, MissingFileIsNamed) {
+  PluginRegistry registry;
+  try {
+    load_pipeline("/nonexistent/p.yaml", registry);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/p.yaml: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Pipeline, SubstitutesScenarioPlaceholders) {
+  PluginRegistry registry;
+  PipelineConfig config =
+      parse_pipeline(variant("params: {world: \"world: [{type: sphere, centre: [0, 0, 0], radius: 1}]\"}",
+                             "params: {world_file: \"${scenario}\"}"),
+                     "p.yaml", registry);
+  substitute(config, "scenario", "/tmp/s1.yaml");
+  EXPECT_EQ(config.field.params.text("world_file"), "/tmp/s1.yaml");
+}
+
+TEST(Pipeline, AFieldTeacherIsReadAndAFieldWithoutTeacherSupportRefusesIt) {
+  PluginRegistry registry;
+  const std::string sphere = "{world: \"world: [{type: sphere, centre: [0, 0, 0], radius: 1}]\"}";
+  const PipelineConfig config = parse_pipeline(
+      variant("params: " + sphere + "}", "params: " + sphere + ", teacher: {plugin: analytic_field, params: " + sphere + "}}"),
+      "p.yaml", registry);
+  ASSERT_TRUE(config.field_teacher.has_value());
+  EXPECT_EQ(config.field_teacher->plugin, "analytic_field");
+  EXPECT_THROW(create_field(config, registry), Error);
+}
+
+}  // namespace
+}  // namespace c3to
