@@ -1,0 +1,2 @@
+c3to_add_test(core_plugins_test SOURCES quintic_test.cpp analytic_field_test.cpp LIBRARIES c3to_framework)
+add_dependencies(core_plugins_test c3to_plugin_analytic_field c3to_plugin_quintic_polynomial)
