@@ -66,7 +66,8 @@ install(DIRECTORY include/c3to DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES cmake/C3toPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 install(EXPORT c3toTargets NAMESPACE c3to:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 configure_package_config_file(cmake/c3toConfig.cmake.in ${CMAKE_BINARY_DIR}/c3toConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to
+                              PATH_VARS C3TO_INSTALL_PLUGIN_DIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/c3toConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/c3toConfig.cmake ${CMAKE_BINARY_DIR}/c3toConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)

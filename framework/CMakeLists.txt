@@ -9,7 +9,7 @@ target_include_directories(c3to_api PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_api PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
-set_target_properties(c3to_api PROPERTIES OUTPUT_NAME c3to_api VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(c3to_api PROPERTIES OUTPUT_NAME c3to_api EXPORT_NAME api VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(c3to::api ALIAS c3to_api)
 install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

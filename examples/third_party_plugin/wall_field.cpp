@@ -1,0 +1,44 @@
+// A complete third-party field plugin: an infinite vertical wall x = position, solid for x > position.
+#include <c3to/plugin.hpp>
+
+#include <sstream>
+
+namespace {
+
+class Wall final : public c3to::DistanceField {
+ public:
+  explicit Wall(double position) : position_(position) {}
+  c3to::Aabb bounds() const override { return {c3to::Vec3::Constant(-1e3), c3to::Vec3::Constant(1e3)}; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override {
+    std::ostringstream s;
+    s << "wall_field at x = " << position_;
+    return s.str();
+  }
+
+ protected:
+  void evaluate_batch(const c3to::Points& points, c3to::FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      out.distance[i] = position_ - points(0, i);
+      out.status[i] = c3to::PointStatus::kObserved;
+      if (with_gradients) out.gradient.col(i) = c3to::Vec3(-1.0, 0.0, 0.0);
+    }
+  }
+
+ private:
+  double position_;
+};
+
+class WallSource final : public c3to::FieldSource {
+ public:
+  static void declare(c3to::ParamSchema& s) { s.real("position", 5.0, "x of the wall's face, metres"); }
+  explicit WallSource(const c3to::Params& p) : wall_(std::make_shared<Wall>(p.real("position"))) {}
+  c3to::FieldPtr snapshot() const override { return wall_; }
+
+ private:
+  std::shared_ptr<const Wall> wall_;
+};
+
+}  // namespace
+
+C3TO_PLUGIN("wall_field", c3to::make_class<c3to::FieldSource, WallSource>("wall_field", "A vertical wall (example plugin)"))
