@@ -1,0 +1,80 @@
+// The c3to tool as a user runs it: exit codes and messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string command = std::string(C3TO_EXE) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, VersionAndHelp) {
+  const Outcome version = run("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.output.find("c3to 0."), std::string::npos) << version.output;
+  const Outcome help = run("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("plugins"), std::string::npos);
+  EXPECT_NE(help.output.find("validate"), std::string::npos);
+  EXPECT_EQ(run("validate --help").exit_code, 0);
+}
+
+TEST(Cli, PluginsListsTheCorePluginsWithParameters) {
+  const Outcome text = run("plugins");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("analytic_field"), std::string::npos);
+  EXPECT_NE(text.output.find("quintic_polynomial"), std::string::npos);
+  EXPECT_NE(text.output.find("- degree: int = 5"), std::string::npos) << text.output;
+  const Outcome json = run("plugins --json");
+  ASSERT_EQ(json.exit_code, 0);
+  EXPECT_NE(json.output.find("\"name\": \"world_file\""), std::string::npos);
+}
+
+TEST(Cli, ValidateExitsTwoWithTheLocationOfTheProblem) {
+  const std::string path = write("bad.yaml", "field: {plugin: analytic_feld}\n");
+  const Outcome bad = run("validate " + path);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find(path + ":1:"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("did you mean 'analytic_field'?"), std::string::npos) << bad.output;
+  EXPECT_EQ(run("validate /nonexistent.yaml").exit_code, 2);
+}
+
+TEST(Cli, UnknownSubcommandsAndOptionsAreBadInput) {
+  EXPECT_EQ(run("fly-to-the-moon").exit_code, 2);
+  EXPECT_EQ(run("plugins --no-such-flag").exit_code, 2);
+  EXPECT_EQ(run("--log-level loud plugins").exit_code, 2);
+}
+
+TEST(Cli, ABrokenPluginOnThePluginPathIsReportedByName) {
+  const std::string dir = testing::TempDir() + "/broken_plugins";
+  std::system(("mkdir -p " + dir).c_str());
+  write("broken_plugins/c3to_broken.so", "not an ELF file");
+  const Outcome result = run("--plugin-path " + dir + " plugins");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("c3to_broken.so"), std::string::npos) << result.output;
+}
+
+}  // namespace
