@@ -1,6 +1,7 @@
 #include "c3to/pipeline.hpp"
 
 #include "api/yaml_read.hpp"
+#include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 
 #include <filesystem>
@@ -91,6 +92,7 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
     }
   }
   registry.load_search_path(config.plugin_paths);
+  register_builtin_classes(registry);
 
   config.field = read_component(root, "field", "field", file, "", registry, {"plugin", "params", "teacher"});
   if (root["field"]["teacher"]) {

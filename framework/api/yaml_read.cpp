@@ -9,6 +9,7 @@
 namespace c3to::yaml {
 
 std::string where(const std::string& file, const YAML::Node& node) {
+  if (!node.IsDefined()) return file;  // a missing key (Mark() would throw on it)
   const YAML::Mark mark = node.Mark();
   if (mark.is_null()) return file;
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);

@@ -1,0 +1,28 @@
+# The paper's C-3TO planner with Ceres Solver: 6 x 6 x 3.2 m window, stage 1 fits the in-window
+# waypoints (50 iterations), stage 2 optimises length, clearance, smoothness and the goal
+# (50 iterations, n_ESDF = 5). Plan with:  c3to plan --pipeline ceres.yaml --scenario S.yaml
+field:
+  plugin: analytic_field
+  params: {world_file: "${scenario}"}
+trajectory: {plugin: quintic_polynomial}
+goal_selector:
+  plugin: furthest_safe_waypoint
+  params: {min_clearance: 0.5}
+local_window: {size: [6.0, 6.0, 3.2]}
+stages:
+  - name: initial
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50}
+    costs:
+      - {term: waypoint_fit, weight: 10}
+      - {term: coefficient_smoothness, weight: 1}
+  - name: main
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50}
+    costs:
+      - {term: path_length, weight: 1, samples: 5}
+      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 5}
+      - {term: coefficient_smoothness, weight: 0.1}
+      - {term: goal, weight: 10000}

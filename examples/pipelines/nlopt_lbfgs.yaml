@@ -1,0 +1,26 @@
+# The paper's planner with NLopt's L-BFGS on the same weighted costs as the Ceres pipeline.
+field:
+  plugin: analytic_field
+  params: {world_file: "${scenario}"}
+trajectory: {plugin: quintic_polynomial}
+goal_selector:
+  plugin: furthest_safe_waypoint
+  params: {min_clearance: 0.5}
+local_window: {size: [6.0, 6.0, 3.2]}
+stages:
+  - name: initial
+    solver:
+      plugin: nlopt
+      params: {algorithm: LD_LBFGS, max_iterations: 50}
+    costs:
+      - {term: waypoint_fit, weight: 10}
+      - {term: coefficient_smoothness, weight: 1}
+  - name: main
+    solver:
+      plugin: nlopt
+      params: {algorithm: LD_LBFGS, max_iterations: 50}
+    costs:
+      - {term: path_length, weight: 1, samples: 5}
+      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 5}
+      - {term: coefficient_smoothness, weight: 0.1}
+      - {term: goal, weight: 10000}

@@ -1,0 +1,70 @@
+// PlanResult::report(): the human summary of one plan, in the manner of Ceres's FullReport.
+
+#include "c3to/planner.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+
+namespace c3to {
+
+namespace {
+
+std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* pattern, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, pattern);
+  std::vsnprintf(buffer, sizeof(buffer), pattern, args);
+  va_end(args);
+  return buffer;
+}
+
+std::string vec(const Vec3& v) { return format("[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+std::string PlanResult::report() const {
+  std::ostringstream s;
+  s << "\nc3to plan report\n----------------\n";
+  s << format("%-28s%s (%s)\n", "Status", to_string(status), success ? "success" : "FAILED");
+  s << format("%-28s%s\n", "Message", message.c_str());
+  s << format("%-28s%s\n", "Start", vec(start).c_str());
+  if (goal.found) {
+    s << format("%-28s%s  %s, waypoint %d, clearance %.3f m\n", "Local goal", vec(goal.goal).c_str(),
+                goal.status.c_str(), goal.waypoint_index, goal.clearance);
+  } else {
+    s << format("%-28s none (%s)\n", "Local goal", goal.status.empty() ? "not selected" : goal.status.c_str());
+  }
+  s << format("%-28s%d\n", "Waypoints fitted", num_waypoints);
+  s << format("%-28s%.3f s\n", "Duration (time scale)", duration_s);
+
+  if (!stages.empty()) {
+    s << format("\n%-10s %-30s %5s %6s %13s %13s %-22s %9s %8s\n", "Stage", "Solver", "Iter", "Evals", "Initial cost",
+                "Final cost", "Termination", "Time (ms)", "Queries");
+    for (const StageResult& stage : stages) {
+      const SolveSummary& m = stage.summary;
+      s << format("%-10s %-30s %5d %6d %13.6e %13.6e %-22s %9.3f %8ld\n", stage.name.c_str(), m.solver.c_str(),
+                  m.iterations, m.evaluations, m.cost_initial, m.cost_final, m.termination.c_str(), m.time_ms,
+                  stage.field.calls);
+      if (m.constraint_violation != 0.0) s << format("%-10s constraint violation %.3e\n", "", m.constraint_violation);
+    }
+  }
+  s << "\n";
+  if (min_clearance_planned == min_clearance_planned) {
+    s << format("%-28s%.3f m at tau %.3f\n", "Min clearance (planning)", min_clearance_planned, min_clearance_tau);
+    s << format("%-28s%.4f m\n", "Goal error", goal_error_m);
+  }
+  const double share = loop_time_ms > 0.0 ? 100.0 * field.time_ms / loop_time_ms : 0.0;
+  s << format("%-28s%ld calls, %ld points, %.3f ms (%.1f%% of the loop)\n", "Field queries", field.calls, field.points,
+              field.time_ms, share);
+  s << format("%-28s%.3f ms\n", "Goal selection", goal_selection_ms);
+  double stage_ms = 0.0;
+  for (const StageResult& stage : stages) stage_ms += stage.summary.time_ms;
+  s << format("%-28s%.3f ms\n", "Stages", stage_ms);
+  s << format("%-28s%.3f ms\n", "Validation", validation_ms);
+  s << format("%-28s%.3f ms\n", "Loop time", loop_time_ms);
+  return s.str();
+}
+
+}  // namespace c3to

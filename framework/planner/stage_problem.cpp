@@ -1,0 +1,138 @@
+#include "c3to/stage_problem.hpp"
+
+#include "c3to/error.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace c3to {
+
+StageProblem::StageProblem(std::vector<WeightedTerm> terms) : terms_(std::move(terms)) {
+  for (int i = 0; i < static_cast<int>(terms_.size()); ++i) {
+    const WeightedTerm& t = terms_[i];
+    if (!t.term) throw Error("stage problem: term '" + t.name + "' is null");
+    if (!(t.weight > 0.0) || !std::isfinite(t.weight)) {
+      throw Error("stage problem: term '" + t.name + "' needs a finite weight > 0");
+    }
+    (t.constraint ? constraints_ : objective_).push_back(i);
+    root_weights_.push_back(t.constraint ? 1.0 : std::sqrt(t.weight));
+  }
+  sizes_.assign(terms_.size(), 0);
+  point_offsets_.assign(terms_.size(), 0);
+  views_.assign(terms_.size(), FieldView{});
+}
+
+void StageProblem::setup(const PlanningContext& context, const DistanceField& field) {
+  if (context.trajectory == nullptr) throw Error("stage problem: the planning context has no trajectory");
+  field_ = &field;
+  origin_ = context.origin_world;
+  num_parameters_ = context.trajectory->num_parameters();
+  num_residuals_ = num_constraints_ = num_points_ = 0;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    CostTerm& term = *terms_[i].term;
+    term.setup(context);
+    sizes_[i] = term.num_residuals();
+    point_offsets_[i] = num_points_;
+    num_points_ += term.num_field_points();
+    (terms_[i].constraint ? num_constraints_ : num_residuals_) += sizes_[i];
+  }
+  points_.resize(3, num_points_);
+  residuals_.resize(num_residuals_);
+  jacobian_.resize(num_residuals_, num_parameters_);
+  prepared_ = false;
+  stats_ = FieldQueryStats{};
+}
+
+bool StageProblem::prepare(const Eigen::VectorXd& x, bool with_jacobians) {
+  if (field_ == nullptr) throw Error("stage problem: prepare() called before setup()");
+  if (x.size() != num_parameters_) {
+    throw Error("stage problem: expected " + std::to_string(num_parameters_) + " parameters, got " +
+                std::to_string(x.size()));
+  }
+  prepared_x_ = x;
+  prepared_ = true;
+  prepared_with_jacobians_ = with_jacobians;
+  prepared_ok_ = true;
+  if (num_points_ == 0) return true;
+
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const int n = terms_[i].term->num_field_points();
+    if (n > 0) terms_[i].term->field_points(x, points_.middleCols(point_offsets_[i], n));
+  }
+  points_.colwise() += origin_;
+  const auto begin = std::chrono::steady_clock::now();
+  field_->evaluate(points_, samples_, with_jacobians);
+  stats_.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  ++stats_.calls;
+  stats_.points += num_points_;
+
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const int offset = point_offsets_[i];
+    views_[i].count = terms_[i].term->num_field_points();
+    views_[i].distance = samples_.distance.data() + offset;
+    views_[i].status = samples_.status.data() + offset;
+    views_[i].gradient = with_jacobians ? samples_.gradient.data() + 3 * offset : nullptr;
+  }
+  prepared_ok_ = samples_.distance.allFinite() && (!with_jacobians || samples_.gradient.allFinite());
+  return prepared_ok_;
+}
+
+bool StageProblem::ensure_prepared(const Eigen::VectorXd& x, bool with_jacobians) {
+  const bool current = prepared_ && (prepared_with_jacobians_ || !with_jacobians) && prepared_x_.size() == x.size() &&
+                       prepared_x_ == x;
+  return current ? prepared_ok_ : prepare(x, with_jacobians);
+}
+
+void StageProblem::evaluate_term(int index, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> residuals,
+                                 Eigen::MatrixXd* jacobian) {
+  if (jacobian) jacobian->resize(sizes_[index], num_parameters_);
+  terms_[index].term->evaluate(x, views_[index], residuals, jacobian);
+  const double w = root_weights_[index];
+  if (w != 1.0) {
+    residuals *= w;
+    if (jacobian) *jacobian *= w;
+  }
+}
+
+void StageProblem::evaluate_block(int block, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> residuals,
+                                  Eigen::MatrixXd* jacobian) {
+  ensure_prepared(x, jacobian != nullptr);
+  evaluate_term(objective_[block], x, residuals, jacobian);
+}
+
+bool StageProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) {
+  if (!ensure_prepared(x, jacobian != nullptr)) return false;
+  Eigen::VectorXd& r = residuals ? *residuals : residuals_;
+  r.resize(num_residuals_);
+  if (jacobian) jacobian->resize(num_residuals_, num_parameters_);
+  int row = 0;
+  for (int index : objective_) {
+    evaluate_term(index, x, r.segment(row, sizes_[index]), jacobian ? &block_jacobian_ : nullptr);
+    if (jacobian) jacobian->middleRows(row, sizes_[index]) = block_jacobian_;
+    row += sizes_[index];
+  }
+  return r.allFinite() && (!jacobian || jacobian->allFinite());
+}
+
+bool StageProblem::evaluate_constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values, Eigen::MatrixXd* jacobian) {
+  if (!ensure_prepared(x, jacobian != nullptr)) return false;
+  if (jacobian) jacobian->resize(num_constraints_, num_parameters_);
+  Eigen::VectorXd& h = values ? *values : constraint_values_;
+  h.resize(num_constraints_);
+  int row = 0;
+  for (int index : constraints_) {
+    evaluate_term(index, x, h.segment(row, sizes_[index]), jacobian ? &block_jacobian_ : nullptr);
+    if (jacobian) jacobian->middleRows(row, sizes_[index]) = block_jacobian_;
+    row += sizes_[index];
+  }
+  return h.allFinite() && (!jacobian || jacobian->allFinite());
+}
+
+double StageProblem::cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {
+  if (!evaluate(x, &residuals_, gradient ? &jacobian_ : nullptr)) return std::numeric_limits<double>::quiet_NaN();
+  if (gradient) *gradient = 2.0 * jacobian_.transpose() * residuals_;
+  return residuals_.squaredNorm();
+}
+
+}  // namespace c3to

@@ -1,0 +1,23 @@
+#pragma once
+// The classes compiled into the framework itself: the built-in cost terms.
+//
+//   waypoint_fit            f01: p(tau_i) - w_i for every in-window waypoint (3 residuals each)
+//   coefficient_smoothness  f02/f13: the regularised parameters (Trajectory::regularised_parameters)
+//   path_length             f11: squared chords over `samples` subdivisions, or the true arc length
+//   esdf_barrier            f12: w/(n-1) sum_j exp(-alpha (o_j - sigma)) over tau_j = j/n, j = 1..n-1
+//   goal                    f14: p(1) - goal
+//   dynamic_limits          beyond the paper: velocity and acceleration hinges for a time scale
+//   jerk_smoothness         beyond the paper: the integral of |p'''(tau)|^2 over [0, 1]
+//
+// Each term's parameters are documented in its schema (`c3to plugins` prints them).
+
+#include "c3to/plugin_registry.hpp"
+
+namespace c3to {
+
+/// Registers the built-in classes into `registry`. Idempotent: a registry that already holds
+/// them is left unchanged. load_pipeline and parse_pipeline call it, so that pipelines can name
+/// the built-in terms without any plugin.
+void register_builtin_classes(PluginRegistry& registry);
+
+}  // namespace c3to

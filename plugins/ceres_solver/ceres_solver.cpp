@@ -1,0 +1,220 @@
+// ceres: solves a c3to Problem with Ceres Solver's nonlinear least squares.
+//
+// One ceres::CostFunction per objective block (one per cost term), all on the single parameter
+// block x, with analytic Jacobians from the terms. An EvaluationCallback calls
+// Problem::prepare(x) before Ceres evaluates a new point, so each evaluation makes exactly one
+// batched field query however many terms read the field. Ceres reports 1/2 sum r^2; the summary
+// converts to c3to's convention (sum r^2). Constraint terms are rejected: Ceres solves
+// unconstrained least squares (use the nlopt solver for constraints).
+
+#include <c3to/error.hpp>
+#include <c3to/plugin.hpp>
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+
+namespace {
+
+/// The shared state of one solve: the c3to problem and the parameter memory Ceres moves.
+struct Shared {
+  c3to::Problem* problem = nullptr;
+  Eigen::VectorXd x;
+  bool prepared_ok = true;
+};
+
+class PrepareCallback final : public ceres::EvaluationCallback {
+ public:
+  explicit PrepareCallback(Shared& shared) : shared_(shared) {}
+  void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override {
+    // Ceres also calls this for a point it evaluated before when it now wants Jacobians; the
+    // problem caches, so only a real change (point or gradients) queries the field.
+    shared_.prepared_ok = shared_.problem->prepare(shared_.x, evaluate_jacobians);
+    (void)new_evaluation_point;
+  }
+
+ private:
+  Shared& shared_;
+};
+
+class BlockCost final : public ceres::CostFunction {
+ public:
+  BlockCost(Shared& shared, int block, int residuals, int parameters) : shared_(shared), block_(block) {
+    set_num_residuals(residuals);
+    mutable_parameter_block_sizes()->assign(1, parameters);
+  }
+
+  bool Evaluate(double const* const* /*parameters*/, double* residuals, double** jacobians) const override {
+    // Ceres keeps the point in shared_.x (the user memory of the parameter block) while an
+    // EvaluationCallback is set, so the problem reads it from there.
+    if (!shared_.prepared_ok) return false;
+    Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
+    const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    shared_.problem->evaluate_block(block_, shared_.x, r, want_jacobian ? &jacobian_ : nullptr);
+    if (want_jacobian) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          jacobians[0], num_residuals(), parameter_block_sizes()[0]) = jacobian_;
+    }
+    return true;
+  }
+
+ private:
+  Shared& shared_;
+  int block_;
+  mutable Eigen::MatrixXd jacobian_;
+};
+
+template <class Enum>
+Enum choice(const std::map<std::string, Enum>& table, const std::string& value) {
+  return table.at(value);  // values were validated against the schema's choices
+}
+
+class CeresSolver final : public c3to::Optimizer {
+ public:
+  static void declare(c3to::ParamSchema& s) {
+    s.text("minimizer", "trust_region", "trust_region or line_search").one_of({"trust_region", "line_search"});
+    s.text("trust_region_strategy", "levenberg_marquardt", "levenberg_marquardt or dogleg (trust_region only)")
+        .one_of({"levenberg_marquardt", "dogleg"});
+    s.text("linear_solver", "dense_qr", "linear solver of the trust-region step")
+        .one_of({"dense_qr", "dense_normal_cholesky", "sparse_normal_cholesky", "cgnr", "dense_schur", "iterative_schur"});
+    s.text("line_search_direction", "lbfgs", "search direction of the line_search minimizer")
+        .one_of({"lbfgs", "bfgs", "nonlinear_conjugate_gradient", "steepest_descent"});
+    s.integer("max_iterations", 50, "maximum minimizer iterations (the paper: 50 per stage)").range(0, 1000000);
+    s.real("function_tolerance", 1e-6, "stop when |cost change| / cost falls below this").min(0.0);
+    s.real("gradient_tolerance", 1e-10, "stop when the max-norm of the projected gradient falls below this").min(0.0);
+    s.real("parameter_tolerance", 1e-8, "stop when |step| / (|x| + tolerance) falls below this").min(0.0);
+    s.real("max_time_s", 0.0, "wall-time limit of one solve in seconds; 0: none").min(0.0);
+    s.integer("num_threads", 1, "threads Ceres uses to evaluate the blocks and Jacobians").range(1, 256);
+  }
+
+  explicit CeresSolver(const c3to::Params& p) {
+    using namespace ceres;
+    options_.minimizer_type = choice<MinimizerType>({{"trust_region", TRUST_REGION}, {"line_search", LINE_SEARCH}},
+                                                    p.text("minimizer"));
+    options_.trust_region_strategy_type = choice<TrustRegionStrategyType>(
+        {{"levenberg_marquardt", LEVENBERG_MARQUARDT}, {"dogleg", DOGLEG}}, p.text("trust_region_strategy"));
+    options_.linear_solver_type = choice<LinearSolverType>({{"dense_qr", DENSE_QR},
+                                                            {"dense_normal_cholesky", DENSE_NORMAL_CHOLESKY},
+                                                            {"sparse_normal_cholesky", SPARSE_NORMAL_CHOLESKY},
+                                                            {"cgnr", CGNR},
+                                                            {"dense_schur", DENSE_SCHUR},
+                                                            {"iterative_schur", ITERATIVE_SCHUR}},
+                                                           p.text("linear_solver"));
+    options_.line_search_direction_type =
+        choice<LineSearchDirectionType>({{"lbfgs", LBFGS},
+                                         {"bfgs", BFGS},
+                                         {"nonlinear_conjugate_gradient", NONLINEAR_CONJUGATE_GRADIENT},
+                                         {"steepest_descent", STEEPEST_DESCENT}},
+                                        p.text("line_search_direction"));
+    options_.max_num_iterations = static_cast<int>(p.integer("max_iterations"));
+    options_.function_tolerance = p.real("function_tolerance");
+    options_.gradient_tolerance = p.real("gradient_tolerance");
+    options_.parameter_tolerance = p.real("parameter_tolerance");
+    if (p.real("max_time_s") > 0.0) options_.max_solver_time_in_seconds = p.real("max_time_s");
+    options_.num_threads = static_cast<int>(p.integer("num_threads"));
+    options_.logging_type = SILENT;
+    options_.minimizer_progress_to_stdout = false;
+    std::string error;
+    if (!options_.IsValid(&error)) throw c3to::Error(p.origin() + ": ceres rejects these options: " + error);
+
+    name_ = "ceres/" + (options_.minimizer_type == TRUST_REGION ? p.text("trust_region_strategy")
+                                                                : "line_search_" + p.text("line_search_direction"));
+  }
+
+  c3to::SolveSummary solve(c3to::Problem& problem, Eigen::VectorXd& parameters) override {
+    const auto begin = std::chrono::steady_clock::now();
+    if (problem.num_constraints() > 0) {
+      throw c3to::Error("ceres: the stage has " + std::to_string(problem.num_constraints()) +
+                        " constraint rows (a cost term with 'constraint: true'); Ceres solves unconstrained least "
+                        "squares: make the term a weighted cost or use a solver with constraints (nlopt)");
+    }
+    if (parameters.size() != problem.num_parameters()) {
+      throw c3to::Error("ceres: " + std::to_string(parameters.size()) + " parameters given, the problem has " +
+                        std::to_string(problem.num_parameters()));
+    }
+    shared_.problem = &problem;
+    shared_.x = parameters;
+    shared_.prepared_ok = true;
+    rebuild_if_needed(problem);
+
+    c3to::SolveSummary out;
+    out.solver = name_;
+    if (ceres_problem_->NumResidualBlocks() == 0) {
+      out.termination = "no_residuals";
+      out.message = "the stage has no residuals; parameters unchanged";
+      out.converged = true;
+      return out;
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(options_, ceres_problem_.get(), &summary);
+    parameters = shared_.x;
+
+    out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+    out.evaluations = summary.num_residual_evaluations;
+    out.cost_initial = 2.0 * summary.initial_cost;
+    out.cost_final = 2.0 * summary.final_cost;
+    out.converged = summary.termination_type == ceres::CONVERGENCE;
+    out.termination = termination(summary);
+    out.message = summary.message;
+    out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    return out;
+  }
+
+ private:
+  /// The ceres::Problem is kept while the block structure stays the same (the usual case when
+  /// one planner replans), which saves rebuilding it on every solve.
+  void rebuild_if_needed(c3to::Problem& problem) {
+    std::vector<int> sizes;
+    sizes.reserve(static_cast<std::size_t>(problem.num_blocks()) + 1);
+    sizes.push_back(problem.num_parameters());
+    for (int b = 0; b < problem.num_blocks(); ++b) sizes.push_back(problem.block_size(b));
+    if (ceres_problem_ && sizes == structure_) return;
+    structure_ = sizes;
+    ceres::Problem::Options po;
+    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.evaluation_callback = &callback_;
+    ceres_problem_ = std::make_unique<ceres::Problem>(po);
+    costs_.clear();
+    shared_.x.conservativeResize(problem.num_parameters());
+    ceres_problem_->AddParameterBlock(shared_.x.data(), problem.num_parameters());
+    for (int b = 0; b < problem.num_blocks(); ++b) {
+      if (problem.block_size(b) == 0) continue;
+      costs_.push_back(std::make_unique<BlockCost>(shared_, b, problem.block_size(b), problem.num_parameters()));
+      ceres_problem_->AddResidualBlock(costs_.back().get(), nullptr, shared_.x.data());
+    }
+  }
+
+  std::string termination(const ceres::Solver::Summary& s) const {
+    const std::string& m = s.message;
+    switch (s.termination_type) {
+      case ceres::CONVERGENCE:
+        if (m.find("Function tolerance") != std::string::npos) return "function_tolerance";
+        if (m.find("Gradient tolerance") != std::string::npos) return "gradient_tolerance";
+        if (m.find("Parameter tolerance") != std::string::npos) return "parameter_tolerance";
+        return "convergence";
+      case ceres::NO_CONVERGENCE:
+        if (m.find("time") != std::string::npos) return "max_time";
+        return "max_iterations";
+      case ceres::USER_SUCCESS: return "user_success";
+      case ceres::USER_FAILURE: return "user_failure";
+      case ceres::FAILURE: return "failure";
+    }
+    return "unknown";
+  }
+
+  ceres::Solver::Options options_;
+  std::string name_;
+  Shared shared_;
+  PrepareCallback callback_{shared_};
+  std::vector<std::unique_ptr<BlockCost>> costs_;  // outlives ceres_problem_, which points to them
+  std::unique_ptr<ceres::Problem> ceres_problem_;
+  std::vector<int> structure_;
+};
+
+}  // namespace
+
+C3TO_PLUGIN("ceres_solver",
+            c3to::make_class<c3to::Optimizer, CeresSolver>(
+                "ceres", "Ceres Solver nonlinear least squares (LM, dogleg or line search), one batched field query per evaluation"))

@@ -1,0 +1,1 @@
+c3to_add_plugin(goal_selectors SOURCES furthest_safe_waypoint.cpp)

@@ -1,0 +1,132 @@
+// furthest_safe_waypoint: the paper's local goal. Walking forward from the waypoint nearest the
+// vehicle while the path stays inside the local window, take the furthest waypoint whose field
+// distance is at least min_clearance; if it is unsafe, step back along the path; if no
+// waypoint is safe, take the point of largest clearance on the in-window path (sampled every
+// sample_spacing metres) when that clearance is positive.
+
+#include <c3to/error.hpp>
+#include <c3to/plugin.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using c3to::LocalGoal;
+using c3to::Vec3;
+
+class FurthestSafeWaypoint final : public c3to::GoalSelector {
+ public:
+  static void declare(c3to::ParamSchema& s) {
+    s.real("min_clearance", 0.5, "metres: a waypoint is a safe goal when its field distance is at least this").min(0.0);
+    s.real("min_distance", 0.3, "metres: waypoints closer than this to the vehicle are never chosen").min(0.0);
+    s.real("sample_spacing", 0.1, "metres between the path samples of the largest-clearance fallback").min(1e-3);
+  }
+
+  explicit FurthestSafeWaypoint(const c3to::Params& p)
+      : min_clearance_(p.real("min_clearance")),
+        min_distance_(p.real("min_distance")),
+        spacing_(p.real("sample_spacing")) {}
+
+  LocalGoal select(const c3to::GoalQuery& q) const override {
+    if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
+    const std::vector<Vec3>& w = q.path->waypoints;
+    if (w.empty()) return failure("invalid_path", "the global path is empty");
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (!w[i].allFinite()) return failure("invalid_path", "waypoint " + std::to_string(i) + " is not finite");
+    }
+    if (!q.position.allFinite()) return failure("invalid_path", "the vehicle position is not finite");
+
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
+    }
+    if (!q.window.contains(w[nearest])) {
+      return failure("no_waypoint_in_window", "the waypoint nearest the vehicle (" + std::to_string(nearest) +
+                                                  ") is outside the local window");
+    }
+    std::size_t last = nearest;
+    while (last + 1 < w.size() && q.window.contains(w[last + 1])) ++last;
+
+    // One batched query for every in-window waypoint.
+    const auto count = static_cast<Eigen::Index>(last - nearest + 1);
+    c3to::Points points(3, count);
+    for (Eigen::Index k = 0; k < count; ++k) points.col(k) = w[nearest + k];
+    c3to::FieldSamples samples;
+    q.field->evaluate(points, samples, false);
+
+    for (std::size_t i = last + 1; i-- > nearest;) {
+      const double clearance = samples.distance[static_cast<Eigen::Index>(i - nearest)];
+      if ((w[i] - q.position).norm() < min_distance_ || !(clearance >= min_clearance_)) continue;
+      LocalGoal goal;
+      goal.found = true;
+      goal.goal = w[i];
+      goal.waypoint_index = static_cast<int>(i);
+      goal.clearance = clearance;
+      goal.status = i == last ? "ok" : "stepped_back";
+      goal.message = i == last ? "furthest in-window waypoint " + std::to_string(i)
+                               : "waypoint " + std::to_string(last) + " is unsafe; stepped back to waypoint " +
+                                     std::to_string(i);
+      return goal;
+    }
+    return best_clearance(q, nearest, last);
+  }
+
+ private:
+  static LocalGoal failure(const std::string& status, const std::string& message) {
+    LocalGoal goal;
+    goal.status = status;
+    goal.message = message;
+    return goal;
+  }
+
+  /// The largest-clearance point of the polyline vehicle -> w[nearest] -> ... -> w[last].
+  LocalGoal best_clearance(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last) const {
+    const std::vector<Vec3>& w = q.path->waypoints;
+    std::vector<Vec3> samples;
+    Vec3 from = q.position;
+    for (std::size_t i = nearest; i <= last; ++i) {
+      const double length = (w[i] - from).norm();
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing_)));
+      for (int s = 1; s <= steps; ++s) samples.push_back(from + (w[i] - from) * (static_cast<double>(s) / steps));
+      from = w[i];
+    }
+    c3to::Points points(3, static_cast<Eigen::Index>(samples.size()));
+    for (std::size_t k = 0; k < samples.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = samples[k];
+    c3to::FieldSamples field;
+    q.field->evaluate(points, field, false);
+    double best = -std::numeric_limits<double>::infinity();
+    std::size_t best_k = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const double d = field.distance[static_cast<Eigen::Index>(k)];
+      if ((samples[k] - q.position).norm() >= min_distance_ && d > best) {
+        best = d;
+        best_k = k;
+      }
+    }
+    if (!(best > 0.0)) {
+      return failure("no_safe_goal", "no point of the in-window path (waypoints " + std::to_string(nearest) + ".." +
+                                         std::to_string(last) + ") is outside obstacles");
+    }
+    LocalGoal goal;
+    goal.found = true;
+    goal.goal = samples[best_k];
+    goal.clearance = best;
+    goal.status = "best_clearance";
+    goal.message = "no in-window waypoint has " + std::to_string(min_clearance_) +
+                   " m clearance; chose the path point of largest clearance";
+    for (std::size_t i = nearest; i <= last; ++i) {
+      if (w[i] == goal.goal) goal.waypoint_index = static_cast<int>(i);
+    }
+    return goal;
+  }
+
+  double min_clearance_, min_distance_, spacing_;
+};
+
+}  // namespace
+
+C3TO_PLUGIN("goal_selectors",
+            c3to::make_class<c3to::GoalSelector, FurthestSafeWaypoint>(
+                "furthest_safe_waypoint",
+                "The paper's local goal: the furthest in-window waypoint with safe clearance, stepping back if unsafe"))

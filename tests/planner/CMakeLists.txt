@@ -1,0 +1,5 @@
+set(planner_deps c3to_framework c3to_plugin_ceres_solver c3to_plugin_goal_selectors c3to_plugin_analytic_field
+    c3to_plugin_quintic_polynomial)
+
+c3to_add_test(planner_test SOURCES planner_test.cpp LIBRARIES c3to_framework)
+add_dependencies(planner_test ${planner_deps})

@@ -1,0 +1,48 @@
+#pragma once
+// Shared set-up of the planner tests: the build's plugins, the example pipelines and scenarios.
+
+#include "c3to/builtin.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+
+#include <string>
+
+namespace c3to::test {
+
+inline std::string example(const std::string& relative) { return std::string(C3TO_SOURCE_DIR) + "/examples/" + relative; }
+
+inline const std::string kS1 = example("scenarios/s1_corridor_one_obstacle.yaml");
+inline const std::string kS2 = example("scenarios/s2_corridor_obstacles.yaml");
+
+/// A registry with the build tree's plugins and the built-in terms.
+inline PluginRegistry& registry() {
+  static PluginRegistry* r = [] {
+    auto* registry = new PluginRegistry;
+    registry->load_search_path();
+    register_builtin_classes(*registry);
+    return registry;
+  }();
+  return *r;
+}
+
+/// An example pipeline planned on `scenario_file` (its analytic field reads the world from it).
+inline PipelineConfig pipeline(const std::string& name, const std::string& scenario_file) {
+  PipelineConfig config = load_pipeline(example("pipelines/" + name), registry());
+  substitute(config, "scenario", scenario_file);
+  return config;
+}
+
+/// Sets a parameter of the first cost term `term` of stage `stage`.
+inline void set_term_param(PipelineConfig& config, std::size_t stage, const std::string& term, const std::string& name,
+                           ParamValue value) {
+  for (CostConfig& cost : config.stages.at(stage).costs) {
+    if (cost.term == term) {
+      cost.params.set(name, std::move(value));
+      return;
+    }
+  }
+  throw Error("no term " + term);
+}
+
+}  // namespace c3to::test
