@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   };
   add(add_plugins_command);
   add(add_validate_command);
+  add(add_plan_command);
 
   try {
     app.parse(argc, argv);

@@ -23,6 +23,7 @@ struct Shared {
   c3to::Problem* problem = nullptr;
   Eigen::VectorXd x;
   bool prepared_ok = true;
+  int evaluations = 0;  // new points prepared during the solve
 };
 
 class PrepareCallback final : public ceres::EvaluationCallback {
@@ -32,7 +33,7 @@ class PrepareCallback final : public ceres::EvaluationCallback {
     // Ceres also calls this for a point it evaluated before when it now wants Jacobians; the
     // problem caches, so only a real change (point or gradients) queries the field.
     shared_.prepared_ok = shared_.problem->prepare(shared_.x, evaluate_jacobians);
-    (void)new_evaluation_point;
+    if (new_evaluation_point) ++shared_.evaluations;
   }
 
  private:
@@ -137,6 +138,7 @@ class CeresSolver final : public c3to::Optimizer {
     shared_.problem = &problem;
     shared_.x = parameters;
     shared_.prepared_ok = true;
+    shared_.evaluations = 0;
     rebuild_if_needed(problem);
 
     c3to::SolveSummary out;
@@ -152,7 +154,7 @@ class CeresSolver final : public c3to::Optimizer {
     parameters = shared_.x;
 
     out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
-    out.evaluations = summary.num_residual_evaluations;
+    out.evaluations = shared_.evaluations;
     out.cost_initial = 2.0 * summary.initial_cost;
     out.cost_final = 2.0 * summary.final_cost;
     out.converged = summary.termination_type == ceres::CONVERGENCE;

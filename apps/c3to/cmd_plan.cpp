@@ -1,0 +1,162 @@
+// `c3to plan`: plans one local trajectory on a scenario and writes DIR/result.json and
+// DIR/trajectory.csv; the report goes to stdout. Without --pipeline / --scenario it uses the
+// embedded example Ceres pipeline and S1 scenario.
+
+#include "commands.hpp"
+#include "embedded_examples.hpp"
+
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace c3to::app {
+
+namespace {
+
+struct PlanOptions {
+  std::string pipeline, scenario, out = "out/plan";
+  int samples = 101;
+  double speed = 1.0;
+};
+
+nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw Error(path.string() + ": cannot write");
+}
+
+nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& config, const PlanResult& r,
+                           const std::vector<TrajectorySample>& samples, const TrajectoryMetrics& m) {
+  nlohmann::json j;
+  j["success"] = r.success;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["scenario"] = scenario.name;
+  j["pipeline"] = config.source;
+  j["start"] = vec_json(r.start);
+  j["coefficients"] = r.coefficients;  // per axis x, y, z: highest order first, constant last
+  j["duration_s"] = r.duration_s;
+  nlohmann::json points = nlohmann::json::array();
+  for (const TrajectorySample& s : samples) points.push_back({s.t, s.position.x(), s.position.y(), s.position.z()});
+  j["samples"] = points;
+  j["local_goal"] = r.goal.found ? vec_json(r.goal.goal) : nlohmann::json(nullptr);
+  j["goal_status"] = r.goal.status;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageResult& s : r.stages) {
+    stages.push_back({{"name", s.name},
+                      {"solver", s.summary.solver},
+                      {"iterations", s.summary.iterations},
+                      {"evaluations", s.summary.evaluations},
+                      {"termination", s.summary.termination},
+                      {"cost_initial", s.summary.cost_initial},
+                      {"cost_final", s.summary.cost_final},
+                      {"constraint_violation", s.summary.constraint_violation},
+                      {"time_ms", s.summary.time_ms},
+                      {"field_queries", s.field.calls}});
+  }
+  j["stages"] = stages;
+  j["loop_time_ms"] = r.loop_time_ms;
+  j["field_queries"] = r.field.calls;
+  j["field_points"] = r.field.points;
+  j["field_time_ms"] = r.field.time_ms;
+  j["min_clearance_m"] = m.min_clearance_m;
+  j["mean_clearance_m"] = m.mean_clearance_m;
+  j["path_length_m"] = m.path_length_m;
+  j["goal_error_m"] = r.goal.found ? nlohmann::json(m.goal_error_m) : nlohmann::json(nullptr);
+  j["max_velocity"] = m.max_velocity;
+  j["max_acceleration"] = m.max_acceleration;
+  j["jerk_integral"] = m.jerk_integral;
+  return j;
+}
+
+std::string trajectory_csv(const std::vector<TrajectorySample>& samples) {
+  std::string text = "t,x,y,z,vx,vy,vz,ax,ay,az\n";
+  char line[512];
+  for (const TrajectorySample& s : samples) {
+    std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.t, s.position.x(),
+                  s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), s.acceleration.x(),
+                  s.acceleration.y(), s.acceleration.z());
+    text += line;
+  }
+  return text;
+}
+
+int run_plan(const GlobalOptions& global, const PlanOptions& o) {
+  const std::filesystem::path out = o.out;
+  std::filesystem::create_directories(out);
+
+  PluginRegistry registry;
+  registry.load_search_path(global.plugin_paths);
+  register_builtin_classes(registry);
+
+  Scenario scenario;
+  std::string scenario_file;
+  if (o.scenario.empty()) {
+    // The analytic field reads its world from a file: give it the embedded scenario's copy.
+    scenario_file = std::filesystem::absolute(out / "scenario.yaml").string();
+    write_file(scenario_file, kEmbeddedScenario);
+    scenario = parse_scenario(kEmbeddedScenario, kEmbeddedScenarioName);
+  } else {
+    scenario_file = std::filesystem::absolute(o.scenario).string();
+    scenario = load_scenario(o.scenario);
+  }
+  PipelineConfig config = o.pipeline.empty() ? parse_pipeline(kEmbeddedPipeline, kEmbeddedPipelineName, registry)
+                                             : load_pipeline(o.pipeline, registry);
+  substitute(config, "scenario", scenario_file);
+
+  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  const FieldPtr field = source->snapshot();
+  if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot yet");
+  PlannerOptions planner_options;
+  planner_options.nominal_speed = o.speed;
+  Planner planner(config, registry, planner_options);
+  const PlanResult result = planner.plan(scenario.start, scenario.path, *field);
+
+  const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
+  const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
+  const TrajectoryMetrics metrics = measure(samples, goal, scenario.world);
+  write_file(out / "result.json", result_json(scenario, config, result, samples, metrics).dump(2) + "\n");
+  write_file(out / "trajectory.csv", trajectory_csv(samples));
+
+  std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
+            << "Pipeline                    " << config.source << "\n"
+            << result.report();
+  std::printf("\nGround truth (%d samples)\n", o.samples);
+  std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", metrics.min_clearance_m, "Mean clearance",
+              metrics.mean_clearance_m, "Path length", metrics.path_length_m);
+  if (result.goal.found) std::printf("%-28s%.4f m\n", "Goal error", metrics.goal_error_m);
+  std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", metrics.max_velocity,
+              "Max acceleration", metrics.max_acceleration, "Jerk integral", metrics.jerk_integral);
+  std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());
+  return result.success ? kOk : kJobFailed;
+}
+
+}  // namespace
+
+Command add_plan_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand("plan", "Plan one local trajectory on a scenario; writes DIR/result.json and DIR/trajectory.csv");
+  auto o = std::make_shared<PlanOptions>();
+  cmd->add_option("--pipeline", o->pipeline, "pipeline YAML (default: the embedded examples/pipelines/ceres.yaml)");
+  cmd->add_option("--scenario", o->scenario,
+                  "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
+  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--samples", o->samples, "trajectory samples written and measured")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--speed", o->speed, "nominal speed in m/s that sets the time scale t = tau * T")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  return [&options, o]() { return run_plan(options, *o); };
+}
+
+}  // namespace c3to::app
