@@ -3,3 +3,11 @@ set(planner_deps c3to_framework c3to_plugin_ceres_solver c3to_plugin_goal_select
 
 c3to_add_test(planner_test SOURCES planner_test.cpp LIBRARIES c3to_framework)
 add_dependencies(planner_test ${planner_deps})
+
+c3to_add_test(cost_terms_test SOURCES cost_terms_test.cpp LIBRARIES c3to_framework)
+add_dependencies(cost_terms_test ${planner_deps})
+
+foreach(name stage_problem_test goal_selector_test scenario_test)
+  c3to_add_test(${name} SOURCES ${name}.cpp LIBRARIES c3to_framework)
+  add_dependencies(${name} ${planner_deps})
+endforeach()
