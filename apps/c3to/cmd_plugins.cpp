@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 
+#include "c3to/builtin.hpp"
 #include "c3to/plugin_registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,7 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options) {
   return [&options, json]() {
     PluginRegistry registry;
     registry.load_search_path(options.plugin_paths);
+    register_builtin_classes(registry);
     if (*json) {
       std::cout << to_json(registry).dump(2) << "\n";
     } else {

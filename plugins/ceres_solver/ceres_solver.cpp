@@ -12,6 +12,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -153,7 +154,7 @@ class CeresSolver final : public c3to::Optimizer {
     ceres::Solve(options_, ceres_problem_.get(), &summary);
     parameters = shared_.x;
 
-    out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+    out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);  // [0] is the start
     out.evaluations = shared_.evaluations;
     out.cost_initial = 2.0 * summary.initial_cost;
     out.cost_final = 2.0 * summary.final_cost;

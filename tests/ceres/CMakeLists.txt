@@ -1,0 +1,2 @@
+c3to_add_test(ceres_solver_test SOURCES ceres_solver_test.cpp LIBRARIES c3to_framework)
+add_dependencies(ceres_solver_test c3to_plugin_ceres_solver)

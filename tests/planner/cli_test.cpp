@@ -1,0 +1,119 @@
+// The command line: `c3to validate` on the example pipelines, `c3to plan` with the embedded
+// defaults and with files, and its outputs.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+const std::string kC3to = C3TO_BUILD_DIR "/bin/c3to";
+const std::string kExamples = C3TO_SOURCE_DIR "/examples/";
+
+int run(const std::string& arguments, std::string* output = nullptr) {
+  const auto log = std::filesystem::temp_directory_path() / "c3to_cli_test_output.txt";
+  const int status = std::system((kC3to + " " + arguments + " > " + log.string() + " 2>&1").c_str());
+  if (output) {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    *output = s.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(Cli, ValidateAcceptsTheCeresExamples) {
+  for (const char* name : {"ceres.yaml", "ceres_dynamic.yaml"}) {
+    std::string output;
+    EXPECT_EQ(run("validate " + kExamples + "pipelines/" + name, &output), 0) << output;
+    EXPECT_NE(output.find("valid"), std::string::npos) << output;
+  }
+}
+
+TEST(Cli, ValidateRejectsAnUnknownTermParameter) {
+  const auto path = std::filesystem::temp_directory_path() / "c3to_cli_bad_pipeline.yaml";
+  std::ifstream in(kExamples + "pipelines/ceres.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  text.replace(text.find("sigma: 1.5"), 10, "sigmaa: 1.5");
+  std::ofstream(path) << text;
+  std::string output;
+  EXPECT_EQ(run("validate " + path.string(), &output), 2) << output;
+  EXPECT_NE(output.find("did you mean 'sigma'"), std::string::npos) << output;
+}
+
+TEST(Cli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_default";
+  std::filesystem::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run("plan --out " + out.string(), &output), 0) << output;
+  EXPECT_NE(output.find("c3to plan report"), std::string::npos) << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_EQ(j["status"], "ok");
+  ASSERT_EQ(j["coefficients"].size(), 3u);
+  for (const auto& axis : j["coefficients"]) EXPECT_EQ(axis.size(), 6u);
+  EXPECT_EQ(j["samples"].size(), 101u);
+  EXPECT_EQ(j["samples"][0].size(), 4u);
+  EXPECT_EQ(j["local_goal"].size(), 3u);
+  ASSERT_EQ(j["stages"].size(), 2u);
+  for (const char* key : {"name", "solver", "iterations", "termination", "cost_initial", "cost_final", "time_ms"}) {
+    EXPECT_TRUE(j["stages"][1].contains(key)) << key;
+  }
+  for (const char* key : {"loop_time_ms", "field_queries", "min_clearance_m", "mean_clearance_m", "path_length_m",
+                          "goal_error_m", "max_velocity", "max_acceleration", "jerk_integral"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GT(j["min_clearance_m"].get<double>(), 0.5);
+  EXPECT_LT(j["goal_error_m"].get<double>(), 0.01);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,x,y,z", 0), 0u) << header;
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 101);
+}
+
+TEST(Cli, PlanWithFiles) {
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_s2";
+  std::string output;
+  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
+                    "scenarios/s2_corridor_obstacles.yaml --samples 51 --out " + out.string(),
+                &output),
+            0)
+      << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_EQ(j["scenario"], "s2_corridor_obstacles");
+  EXPECT_EQ(j["samples"].size(), 51u);
+}
+
+TEST(Cli, PlanFailureAndBadInputExitCodes) {
+  // A start inside the pole: the plan runs and fails (exit 1) with the status in result.json.
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto scenario = dir / "c3to_cli_start_in_pole.yaml";
+  std::ofstream(scenario) << "name: start_in_pole\nstart: [1.5, 0.15, 1.5]\n"
+                             "global_path: [[1.5, 0.15, 1.5], [3, 0, 1.5]]\n"
+                             "world: [{type: cylinder, centre: [1.5, 0.15, 2.0], radius: 0.3, height: 4.0}]\n";
+  std::string output;
+  EXPECT_EQ(run("plan --scenario " + scenario.string() + " --out " + (dir / "c3to_cli_fail").string(), &output), 1)
+      << output;
+  const nlohmann::json j = read_json(dir / "c3to_cli_fail" / "result.json");
+  EXPECT_FALSE(j["success"].get<bool>());
+  EXPECT_EQ(j["status"], "start_in_collision");
+  EXPECT_EQ(run("plan --scenario /nonexistent.yaml --out " + (dir / "c3to_cli_bad").string(), &output), 2) << output;
+  EXPECT_NE(output.find("/nonexistent.yaml"), std::string::npos) << output;
+}
+
+}  // namespace
