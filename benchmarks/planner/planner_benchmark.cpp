@@ -1,0 +1,78 @@
+// The whole planning loop (goal selection + both stages + validation) on the analytic field of
+// the example scenarios, with the paper's settings (50/50 iterations, n_ESDF = 5).
+//
+//   build/bin/planner_benchmark --benchmark_repetitions=5
+//
+// Counters per benchmark: loop_median_ms (median of the per-plan loop times measured by the
+// planner), field_share (time in field queries / loop time), field_calls and main_iterations
+// (per plan).
+
+#include "c3to/builtin.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace {
+
+using namespace c3to;
+
+c3to::PluginRegistry& registry() {
+  static PluginRegistry* r = [] {
+    auto* registry = new PluginRegistry;
+    registry->load_search_path();
+    register_builtin_classes(*registry);
+    return registry;
+  }();
+  return *r;
+}
+
+void plan_loop(benchmark::State& state, const std::string& pipeline_file, const std::string& scenario_file) {
+  const std::string examples = C3TO_SOURCE_DIR "/examples/";
+  PipelineConfig config = load_pipeline(examples + "pipelines/" + pipeline_file, registry());
+  substitute(config, "scenario", examples + "scenarios/" + scenario_file);
+  const Scenario scenario = load_scenario(examples + "scenarios/" + scenario_file);
+  const auto source = create_field(config, registry());
+  const FieldPtr field = source->snapshot();
+  Planner planner(config, registry());
+
+  std::vector<double> loop_ms;
+  double field_ms = 0.0, total_ms = 0.0;
+  long field_calls = 0, main_iterations = 0;
+  bool all_ok = true;
+  for (auto _ : state) {
+    PlanResult r = planner.plan(scenario.start, scenario.path, *field);
+    benchmark::DoNotOptimize(r.parameters.data());
+    all_ok = all_ok && r.success;
+    loop_ms.push_back(r.loop_time_ms);
+    field_ms += r.field.time_ms;
+    total_ms += r.loop_time_ms;
+    field_calls += r.field.calls;
+    main_iterations += r.stages.back().summary.iterations;
+  }
+  if (!all_ok) state.SkipWithError("a plan failed");
+  std::nth_element(loop_ms.begin(), loop_ms.begin() + loop_ms.size() / 2, loop_ms.end());
+  const double n = static_cast<double>(state.iterations());
+  state.counters["loop_median_ms"] = loop_ms[loop_ms.size() / 2];
+  state.counters["field_share"] = field_ms / total_ms;
+  state.counters["field_calls"] = field_calls / n;
+  state.counters["main_iterations"] = main_iterations / n;
+}
+
+void BM_PlanningLoop_S1_Ceres(benchmark::State& state) { plan_loop(state, "ceres.yaml", "s1_corridor_one_obstacle.yaml"); }
+void BM_PlanningLoop_S2_Ceres(benchmark::State& state) { plan_loop(state, "ceres.yaml", "s2_corridor_obstacles.yaml"); }
+void BM_PlanningLoop_S1_CeresDynamic(benchmark::State& state) {
+  plan_loop(state, "ceres_dynamic.yaml", "s1_corridor_one_obstacle.yaml");
+}
+
+BENCHMARK(BM_PlanningLoop_S1_Ceres)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningLoop_S2_Ceres)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningLoop_S1_CeresDynamic)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
