@@ -101,32 +101,26 @@ void StageProblem::evaluate_block(int block, const Eigen::VectorXd& x, Eigen::Re
   evaluate_term(objective_[block], x, residuals, jacobian);
 }
 
-bool StageProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) {
+bool StageProblem::stack(const std::vector<int>& indices, int rows, const Eigen::VectorXd& x, Eigen::VectorXd& values,
+                         Eigen::MatrixXd* jacobian) {
   if (!ensure_prepared(x, jacobian != nullptr)) return false;
-  Eigen::VectorXd& r = residuals ? *residuals : residuals_;
-  r.resize(num_residuals_);
-  if (jacobian) jacobian->resize(num_residuals_, num_parameters_);
+  values.resize(rows);
+  if (jacobian) jacobian->resize(rows, num_parameters_);
   int row = 0;
-  for (int index : objective_) {
-    evaluate_term(index, x, r.segment(row, sizes_[index]), jacobian ? &block_jacobian_ : nullptr);
+  for (int index : indices) {
+    evaluate_term(index, x, values.segment(row, sizes_[index]), jacobian ? &block_jacobian_ : nullptr);
     if (jacobian) jacobian->middleRows(row, sizes_[index]) = block_jacobian_;
     row += sizes_[index];
   }
-  return r.allFinite() && (!jacobian || jacobian->allFinite());
+  return values.allFinite() && (!jacobian || jacobian->allFinite());
+}
+
+bool StageProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) {
+  return stack(objective_, num_residuals_, x, residuals ? *residuals : residuals_, jacobian);
 }
 
 bool StageProblem::evaluate_constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values, Eigen::MatrixXd* jacobian) {
-  if (!ensure_prepared(x, jacobian != nullptr)) return false;
-  if (jacobian) jacobian->resize(num_constraints_, num_parameters_);
-  Eigen::VectorXd& h = values ? *values : constraint_values_;
-  h.resize(num_constraints_);
-  int row = 0;
-  for (int index : constraints_) {
-    evaluate_term(index, x, h.segment(row, sizes_[index]), jacobian ? &block_jacobian_ : nullptr);
-    if (jacobian) jacobian->middleRows(row, sizes_[index]) = block_jacobian_;
-    row += sizes_[index];
-  }
-  return h.allFinite() && (!jacobian || jacobian->allFinite());
+  return stack(constraints_, num_constraints_, x, values ? *values : constraint_values_, jacobian);
 }
 
 double StageProblem::cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {

@@ -69,6 +69,9 @@ class StageProblem final : public Problem {
  private:
   /// prepare() unless the field samples at x (with gradients when needed) are already there.
   bool ensure_prepared(const Eigen::VectorXd& x, bool with_jacobians);
+  /// The terms `indices` stacked into `values` (rows long) and optionally their Jacobian.
+  bool stack(const std::vector<int>& indices, int rows, const Eigen::VectorXd& x, Eigen::VectorXd& values,
+             Eigen::MatrixXd* jacobian);
   void evaluate_term(int index, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> residuals,
                      Eigen::MatrixXd* jacobian);
 

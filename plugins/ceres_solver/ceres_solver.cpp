@@ -49,11 +49,11 @@ class BlockCost final : public ceres::CostFunction {
   }
 
   bool Evaluate(double const* const* /*parameters*/, double* residuals, double** jacobians) const override {
-    // Ceres keeps the point in shared_.x (the user memory of the parameter block) while an
-    // EvaluationCallback is set, so the problem reads it from there.
+    // With an EvaluationCallback Ceres evaluates at the user memory of the parameter block,
+    // shared_.x, fixed from PrepareForEvaluation() until the next one; the callback prepared it.
     if (!shared_.prepared_ok) return false;
-    Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
     const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
     shared_.problem->evaluate_block(block_, shared_.x, r, want_jacobian ? &jacobian_ : nullptr);
     if (want_jacobian) {
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
