@@ -1,35 +1,13 @@
 // The c3to tool as a user runs it: exit codes and messages.
-#include <gtest/gtest.h>
+#include "cli_support.hpp"
 
-#include <array>
-#include <cstdio>
-#include <fstream>
-#include <string>
-#include <sys/wait.h>
+#include <cstdlib>
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Outcome run(const std::string& arguments) {
-  const std::string command = std::string(C3TO_EXE) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using c3to_cli::Outcome;
+using c3to_cli::run;
+using c3to_cli::write;
 
 TEST(Cli, VersionAndHelp) {
   const Outcome version = run("--version");

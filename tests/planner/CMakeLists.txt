@@ -12,9 +12,6 @@ foreach(name stage_problem_test goal_selector_test scenario_test)
   add_dependencies(${name} ${planner_deps})
 endforeach()
 
-c3to_add_test(cli_test SOURCES cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
-add_dependencies(cli_test c3to ${planner_deps})
-
 # Enabled once the nlopt solver plugin is in the tree.
 if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/nlopt_solver)
   c3to_add_test(nlopt_planning_test SOURCES nlopt_planning_test.cpp LIBRARIES c3to_framework nlohmann_json::nlohmann_json)

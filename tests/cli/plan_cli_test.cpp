@@ -1,30 +1,24 @@
 // The command line: `c3to validate` on the example pipelines, `c3to plan` with the embedded
 // defaults and with files, and its outputs.
 
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace {
 
-const std::string kC3to = C3TO_BUILD_DIR "/bin/c3to";
 const std::string kExamples = C3TO_SOURCE_DIR "/examples/";
 
+// The exit code; the combined output goes to `output` when given.
 int run(const std::string& arguments, std::string* output = nullptr) {
-  const auto log = std::filesystem::temp_directory_path() / "c3to_cli_test_output.txt";
-  const int status = std::system((kC3to + " " + arguments + " > " + log.string() + " 2>&1").c_str());
-  if (output) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *output = s.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const c3to_cli::Outcome outcome = c3to_cli::run(arguments);
+  if (output) *output = outcome.output;
+  return outcome.exit_code;
 }
 
 nlohmann::json read_json(const std::filesystem::path& path) {
@@ -32,7 +26,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   return nlohmann::json::parse(in);
 }
 
-TEST(Cli, ValidateAcceptsTheCeresExamples) {
+TEST(PlanCli, ValidateAcceptsTheCeresExamples) {
   for (const char* name : {"ceres.yaml", "ceres_dynamic.yaml"}) {
     std::string output;
     EXPECT_EQ(run("validate " + kExamples + "pipelines/" + name, &output), 0) << output;
@@ -40,7 +34,7 @@ TEST(Cli, ValidateAcceptsTheCeresExamples) {
   }
 }
 
-TEST(Cli, ValidateRejectsAnUnknownTermParameter) {
+TEST(PlanCli, ValidateRejectsAnUnknownTermParameter) {
   const auto path = std::filesystem::temp_directory_path() / "c3to_cli_bad_pipeline.yaml";
   std::ifstream in(kExamples + "pipelines/ceres.yaml");
   std::stringstream s;
@@ -53,7 +47,7 @@ TEST(Cli, ValidateRejectsAnUnknownTermParameter) {
   EXPECT_NE(output.find("did you mean 'sigma'"), std::string::npos) << output;
 }
 
-TEST(Cli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
+TEST(PlanCli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
   const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_default";
   std::filesystem::remove_all(out);
   std::string output;
@@ -86,7 +80,7 @@ TEST(Cli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
   EXPECT_EQ(lines, 101);
 }
 
-TEST(Cli, PlanWithFiles) {
+TEST(PlanCli, PlanWithFiles) {
   const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_s2";
   std::string output;
   ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
@@ -99,7 +93,7 @@ TEST(Cli, PlanWithFiles) {
   EXPECT_EQ(j["samples"].size(), 51u);
 }
 
-TEST(Cli, PlanFailureAndBadInputExitCodes) {
+TEST(PlanCli, PlanFailureAndBadInputExitCodes) {
   // A start inside the pole: the plan runs and fails (exit 1) with the status in result.json.
   const auto dir = std::filesystem::temp_directory_path();
   const auto scenario = dir / "c3to_cli_start_in_pole.yaml";
