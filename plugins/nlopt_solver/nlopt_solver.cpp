@@ -1,0 +1,267 @@
+// nlopt_solver: the c3to Problem through NLopt's C++ API. The objective is Problem::cost (its
+// gradient from the same analytic terms), equality constraints are Problem::evaluate_constraints
+// through add_equality_mconstraint. Nothing NLopt throws leaves solve(): every stop becomes a
+// SolveSummary, and the parameters hold the best point evaluated.
+
+#include "algorithms.hpp"
+#include "best_point.hpp"
+#include "termination.hpp"
+
+#include <c3to/error.hpp>
+#include <c3to/plugin.hpp>
+
+#include <nlopt.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+namespace {
+
+using c3to_nlopt::Algorithm;
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// One solve's callbacks and bookkeeping, handed to NLopt as the callbacks' data pointer.
+class Run {
+ public:
+  Run(c3to::Problem& problem, nlopt::opt& opt, const Eigen::VectorXd& x0, double constraint_tolerance)
+      : problem_(problem),
+        opt_(opt),
+        x0_(x0),
+        x_(x0.size()),
+        gradient_(x0.size()),
+        best_(static_cast<int>(x0.size()), problem.num_constraints() > 0, constraint_tolerance) {}
+
+  static double objective(unsigned n, const double* x, double* grad, void* self) {
+    return static_cast<Run*>(self)->cost(n, x, grad);
+  }
+  static void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* self) {
+    static_cast<Run*>(self)->constraint_values(m, result, n, x, grad);
+  }
+
+  int evaluations() const { return evaluations_; }
+  const std::optional<double>& cost_initial() const { return cost_initial_; }
+  /// Why the run was stopped from inside a callback; empty when it was not.
+  const std::string& failure() const { return failure_; }
+  const c3to_nlopt::BestPoint& best() const { return best_; }
+
+ private:
+  double cost(unsigned n, const double* x, double* grad) {
+    if (!failure_.empty()) return HUGE_VAL;
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    const int evaluation = ++evaluations_;
+    double f = 0.0;
+    try {
+      f = problem_.cost(x_, grad != nullptr ? &gradient_ : nullptr);
+    } catch (const std::exception& e) {
+      return stop("the problem failed at evaluation " + std::to_string(evaluation) + ": " + e.what());
+    }
+    if (evaluation == 1 && x_ == x0_) cost_initial_ = f;
+    if (!std::isfinite(f)) {
+      return stop("the problem returned a non-finite cost at evaluation " + std::to_string(evaluation));
+    }
+    if (grad != nullptr) {
+      if (gradient_.size() != x_.size() || !gradient_.allFinite()) {
+        return stop("the problem returned a non-finite or mis-sized gradient at evaluation " +
+                    std::to_string(evaluation));
+      }
+      Eigen::Map<Eigen::VectorXd>(grad, n) = gradient_;
+    }
+    best_.record_cost(x, f);
+    return f;
+  }
+
+  void constraint_values(unsigned m, double* result, unsigned n, const double* x, double* grad) {
+    Eigen::Map<Eigen::VectorXd> out(result, m);
+    out.setConstant(HUGE_VAL);
+    if (!failure_.empty()) return;
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    bool ok = false;
+    try {
+      ok = problem_.evaluate_constraints(x_, &h_, grad != nullptr ? &jacobian_ : nullptr);
+    } catch (const std::exception& e) {
+      stop(std::string("the problem's constraints failed: ") + e.what());
+      return;
+    }
+    const bool sizes_ok = h_.size() == static_cast<Eigen::Index>(m) &&
+                          (grad == nullptr || (jacobian_.rows() == h_.size() && jacobian_.cols() == x_.size()));
+    if (!ok || !sizes_ok || !h_.allFinite() || (grad != nullptr && !jacobian_.allFinite())) {
+      stop("the problem returned non-finite or mis-sized constraint values after evaluation " +
+           std::to_string(evaluations_));
+      return;
+    }
+    out = h_;
+    if (grad != nullptr) Eigen::Map<RowMajorMatrix>(grad, m, n) = jacobian_;
+    best_.record_violation(x, h_.cwiseAbs().maxCoeff());
+  }
+
+  /// Records why, asks NLopt to stop (optimize() then throws nlopt::forced_stop) and gives NLopt a
+  /// value it cannot mistake for progress.
+  double stop(std::string why) {
+    failure_ = std::move(why);
+    opt_.force_stop();
+    return HUGE_VAL;
+  }
+
+  c3to::Problem& problem_;
+  nlopt::opt& opt_;
+  const Eigen::VectorXd& x0_;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd gradient_;
+  Eigen::VectorXd h_;
+  Eigen::MatrixXd jacobian_;
+  int evaluations_ = 0;
+  std::optional<double> cost_initial_;
+  std::string failure_;
+  c3to_nlopt::BestPoint best_;
+};
+
+class NloptSolver final : public c3to::Optimizer {
+ public:
+  static void declare(c3to::ParamSchema& s) {
+    s.text("algorithm", "LD_SLSQP",
+           "NLopt algorithm; LD_* use the analytic gradient, LN_* are derivative-free; only LD_SLSQP and "
+           "LN_COBYLA accept constraint terms")
+        .one_of(c3to_nlopt::algorithm_names());
+    s.integer("max_iterations", 50,
+              "NLopt maxeval: counts objective evaluations (one batched field query each), not iterations")
+        .range(1, 10000000);
+    s.real("ftol_rel", 1e-8, "stop when a step changes the cost by less than this fraction of it; 0 disables")
+        .range(0.0, 1.0);
+    s.real("xtol_rel", 1e-8, "stop when a step changes every parameter by less than this fraction; 0 disables")
+        .range(0.0, 1.0);
+    s.real("max_time_s", 0.0, "wall-clock limit per solve in seconds; 0 means no limit").range(0.0, 86400.0);
+    s.real("constraint_tolerance", 1e-8,
+           "allowed |h_i(x)| of each equality constraint row; also the feasibility test of `converged`")
+        .range(0.0, 1.0);
+    s.real("initial_step", 0.0,
+           "first step on every parameter for LN_* methods; 0 lets NLopt choose (|x_i|, or 1 where x_i = 0)")
+        .range(0.0, 1e6);
+  }
+
+  explicit NloptSolver(const c3to::Params& p)
+      : algorithm_(c3to_nlopt::find_algorithm(p.text("algorithm"))),
+        max_evaluations_(static_cast<int>(p.integer("max_iterations"))),
+        ftol_rel_(p.real("ftol_rel")),
+        xtol_rel_(p.real("xtol_rel")),
+        max_time_s_(p.real("max_time_s")),
+        constraint_tolerance_(p.real("constraint_tolerance")),
+        initial_step_(p.real("initial_step")) {}
+
+  c3to::SolveSummary solve(c3to::Problem& problem, Eigen::VectorXd& parameters) override {
+    const auto start = std::chrono::steady_clock::now();
+    check_problem(problem, parameters);
+    const int n = problem.num_parameters();
+    const int m = problem.num_constraints();
+
+    c3to::SolveSummary summary;
+    summary.solver = std::string("nlopt/") + algorithm_.name;
+    const Eigen::VectorXd x0 = parameters;
+    std::optional<nlopt::result> code;
+    std::string nlopt_message;
+    nlopt::opt opt(algorithm_.id, static_cast<unsigned>(n));
+    Run run(problem, opt, x0, constraint_tolerance_);
+    try {
+      configure(opt, run, m);
+      std::vector<double> x(x0.data(), x0.data() + n);
+      double f = 0.0;
+      code = opt.optimize(x, f);
+    } catch (const nlopt::roundoff_limited&) {
+      code = nlopt::ROUNDOFF_LIMITED;
+    } catch (const nlopt::forced_stop&) {
+      code = nlopt::FORCED_STOP;
+    } catch (const std::invalid_argument& e) {
+      code = nlopt::INVALID_ARGS;
+      nlopt_message = e.what();
+    } catch (const std::bad_alloc&) {
+      code = nlopt::OUT_OF_MEMORY;
+    } catch (const std::exception& e) {
+      code = nlopt::FAILURE;
+      nlopt_message = e.what();
+    }
+
+    const c3to_nlopt::Termination term = c3to_nlopt::describe(*code, max_evaluations_, max_time_s_);
+    summary.iterations = summary.evaluations = run.evaluations();
+    summary.cost_initial = run.cost_initial() ? *run.cost_initial() : cost_or_nan(problem, x0);
+    const c3to_nlopt::BestPoint& best = run.best();
+    if (best.found()) {
+      parameters = best.x();
+      summary.cost_final = best.cost();
+      summary.constraint_violation = best.violation();
+    } else {
+      summary.cost_final = summary.cost_initial;
+      summary.constraint_violation = m > 0 ? std::nan("") : 0.0;
+    }
+
+    std::ostringstream message;
+    if (!run.failure().empty()) {
+      summary.termination = "failure";
+      message << run.failure();
+    } else {
+      summary.termination = term.reason;
+      message << term.message;
+      if (!nlopt_message.empty()) message << ": " << nlopt_message;
+    }
+    const bool feasible = m == 0 || summary.constraint_violation <= constraint_tolerance_;
+    summary.converged = term.converged && run.failure().empty() && best.found() && feasible;
+    if (term.converged && best.found() && !feasible) {
+      message << "; but the constraint violation " << summary.constraint_violation
+              << " exceeds constraint_tolerance " << constraint_tolerance_;
+    }
+    summary.message = message.str();
+    summary.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return summary;
+  }
+
+ private:
+  void check_problem(const c3to::Problem& problem, const Eigen::VectorXd& parameters) const {
+    if (problem.num_parameters() < 1 || parameters.size() != problem.num_parameters()) {
+      throw c3to::Error("nlopt: the problem has " + std::to_string(problem.num_parameters()) +
+                        " parameters, the start point " + std::to_string(parameters.size()) +
+                        " (expected the same number, at least 1)");
+    }
+    const int m = problem.num_constraints();
+    if (m > 0 && !algorithm_.equality_constraints) {
+      throw c3to::Error("nlopt: algorithm " + std::string(algorithm_.name) + " cannot take the " + std::to_string(m) +
+                        " equality constraint rows of this problem (cost terms marked `constraint: true`); use " +
+                        c3to_nlopt::constrained_alternatives() + ", or make the terms weighted costs");
+    }
+  }
+
+  /// The cost at a point NLopt did not evaluate first (no offered algorithm does that today).
+  static double cost_or_nan(c3to::Problem& problem, const Eigen::VectorXd& x) {
+    try {
+      return problem.cost(x, nullptr);
+    } catch (const std::exception&) {
+      return std::nan("");
+    }
+  }
+
+  void configure(nlopt::opt& opt, Run& run, int num_constraints) const {
+    opt.set_min_objective(&Run::objective, &run);
+    if (num_constraints > 0) {
+      opt.add_equality_mconstraint(&Run::constraints, &run,
+                                   std::vector<double>(num_constraints, constraint_tolerance_));
+    }
+    opt.set_maxeval(max_evaluations_);
+    opt.set_ftol_rel(ftol_rel_);
+    opt.set_xtol_rel(xtol_rel_);
+    if (max_time_s_ > 0.0) opt.set_maxtime(max_time_s_);
+    if (!algorithm_.uses_gradient && initial_step_ > 0.0) opt.set_initial_step(initial_step_);
+  }
+
+  const Algorithm& algorithm_;
+  int max_evaluations_;
+  double ftol_rel_;
+  double xtol_rel_;
+  double max_time_s_;
+  double constraint_tolerance_;
+  double initial_step_;
+};
+
+}  // namespace
+
+C3TO_PLUGIN("nlopt_solver",
+            c3to::make_class<c3to::Optimizer, NloptSolver>(
+                "nlopt", "NLopt local optimisers (LBFGS, MMA, SLSQP with equality constraints, COBYLA, BOBYQA ...)"));
