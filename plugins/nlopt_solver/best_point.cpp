@@ -35,6 +35,13 @@ void BestPoint::record_violation(const double* x, double violation) {
   offer_if_complete();
 }
 
+void BestPoint::replace(const double* x, double cost, double violation) {
+  best_x_ = Eigen::Map<const Eigen::VectorXd>(x, best_x_.size());
+  best_cost_ = cost;
+  best_violation_ = violation;
+  found_ = true;
+}
+
 bool BestPoint::better(double cost, double violation) const {
   if (!found_) return true;
   const bool feasible = violation <= tolerance_;

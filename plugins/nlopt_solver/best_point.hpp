@@ -16,6 +16,9 @@ class BestPoint {
   void record_cost(const double* x, double cost);
   void record_violation(const double* x, double violation);
 
+  /// Makes (x, cost, violation) the best point regardless of the rule.
+  void replace(const double* x, double cost, double violation);
+
   bool found() const { return found_; }
   const Eigen::VectorXd& x() const { return best_x_; }
   double cost() const { return best_cost_; }

@@ -25,10 +25,12 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 /// One solve's callbacks and bookkeeping, handed to NLopt as the callbacks' data pointer.
 class Run {
  public:
-  Run(c3to::Problem& problem, nlopt::opt& opt, const Eigen::VectorXd& x0, double constraint_tolerance)
+  Run(c3to::Problem& problem, nlopt::opt& opt, const Eigen::VectorXd& x0, int max_evaluations,
+      double constraint_tolerance)
       : problem_(problem),
         opt_(opt),
         x0_(x0),
+        max_evaluations_(max_evaluations),
         x_(x0.size()),
         gradient_(x0.size()),
         best_(static_cast<int>(x0.size()), problem.num_constraints() > 0, constraint_tolerance) {}
@@ -45,10 +47,33 @@ class Run {
   /// Why the run was stopped from inside a callback; empty when it was not.
   const std::string& failure() const { return failure_; }
   const c3to_nlopt::BestPoint& best() const { return best_; }
+  /// True when an algorithm asked for more evaluations than max_iterations and was stopped.
+  bool budget_exhausted() const { return budget_exhausted_; }
+
+  /// Makes NLopt's answer after a normal stop the result. With constraints, the best-point rule
+  /// (lowest cost among points within constraint_tolerance) can prefer an earlier point that
+  /// spends the tolerance as slack; the algorithm's converged answer is the more accurate one.
+  /// Costs one more evaluation when that answer is not the tracked best.
+  void adopt(const double* x) {
+    const Eigen::Index n = x_.size();
+    if (best_.found() && std::equal(x, x + n, best_.x().data())) return;
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    ++evaluations_;
+    const double f = problem_.cost(x_, nullptr);
+    if (!std::isfinite(f) || !problem_.evaluate_constraints(x_, &h_, nullptr) || !h_.allFinite()) return;
+    best_.replace(x, f, h_.cwiseAbs().maxCoeff());
+  }
 
  private:
   double cost(unsigned n, const double* x, double* grad) {
-    if (!failure_.empty()) return HUGE_VAL;
+    if (!failure_.empty() || budget_exhausted_) return HUGE_VAL;
+    // Some algorithms (LD_LBFGS's line search) check maxeval only between iterations; the limit
+    // bounds field queries, so it is enforced here.
+    if (evaluations_ >= max_evaluations_) {
+      budget_exhausted_ = true;
+      opt_.force_stop();
+      return HUGE_VAL;
+    }
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     const int evaluation = ++evaluations_;
     double f = 0.0;
@@ -75,7 +100,7 @@ class Run {
   void constraint_values(unsigned m, double* result, unsigned n, const double* x, double* grad) {
     Eigen::Map<Eigen::VectorXd> out(result, m);
     out.setConstant(HUGE_VAL);
-    if (!failure_.empty()) return;
+    if (!failure_.empty() || budget_exhausted_) return;
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     bool ok = false;
     try {
@@ -107,6 +132,7 @@ class Run {
   c3to::Problem& problem_;
   nlopt::opt& opt_;
   const Eigen::VectorXd& x0_;
+  const int max_evaluations_;
   Eigen::VectorXd x_;
   Eigen::VectorXd gradient_;
   Eigen::VectorXd h_;
@@ -114,6 +140,7 @@ class Run {
   int evaluations_ = 0;
   std::optional<double> cost_initial_;
   std::string failure_;
+  bool budget_exhausted_ = false;
   c3to_nlopt::BestPoint best_;
 };
 
@@ -161,12 +188,13 @@ class NloptSolver final : public c3to::Optimizer {
     std::optional<nlopt::result> code;
     std::string nlopt_message;
     nlopt::opt opt(algorithm_.id, static_cast<unsigned>(n));
-    Run run(problem, opt, x0, constraint_tolerance_);
+    Run run(problem, opt, x0, max_evaluations_, constraint_tolerance_);
     try {
       configure(opt, run, m);
       std::vector<double> x(x0.data(), x0.data() + n);
       double f = 0.0;
       code = opt.optimize(x, f);
+      if (m > 0) run.adopt(x.data());
     } catch (const nlopt::roundoff_limited&) {
       code = nlopt::ROUNDOFF_LIMITED;
     } catch (const nlopt::forced_stop&) {
@@ -181,6 +209,8 @@ class NloptSolver final : public c3to::Optimizer {
       nlopt_message = e.what();
     }
 
+    // After a stop from a callback some algorithms report FAILURE rather than FORCED_STOP.
+    if (run.budget_exhausted()) code = nlopt::MAXEVAL_REACHED;
     const c3to_nlopt::Termination term = c3to_nlopt::describe(*code, max_evaluations_, max_time_s_);
     summary.iterations = summary.evaluations = run.evaluations();
     summary.cost_initial = run.cost_initial() ? *run.cost_initial() : cost_or_nan(problem, x0);
