@@ -158,6 +158,9 @@ class NloptSolver final : public c3to::Optimizer {
         .range(0.0, 1.0);
     s.real("xtol_rel", 1e-8, "stop when a step changes every parameter by less than this fraction; 0 disables")
         .range(0.0, 1.0);
+    s.real("xtol_abs", 1e-12,
+           "stop when a step changes every parameter by less than this; > 0, as LN_COBYLA never ends without it")
+        .range(1e-15, 1.0);
     s.real("max_time_s", 0.0, "wall-clock limit per solve in seconds; 0 means no limit").range(0.0, 86400.0);
     s.real("constraint_tolerance", 1e-8,
            "allowed |h_i(x)| of each equality constraint row; also the feasibility test of `converged`")
@@ -172,6 +175,7 @@ class NloptSolver final : public c3to::Optimizer {
         max_evaluations_(static_cast<int>(p.integer("max_iterations"))),
         ftol_rel_(p.real("ftol_rel")),
         xtol_rel_(p.real("xtol_rel")),
+        xtol_abs_(p.real("xtol_abs")),
         max_time_s_(p.real("max_time_s")),
         constraint_tolerance_(p.real("constraint_tolerance")),
         initial_step_(p.real("initial_step")) {}
@@ -277,6 +281,10 @@ class NloptSolver final : public c3to::Optimizer {
     opt.set_maxeval(max_evaluations_);
     opt.set_ftol_rel(ftol_rel_);
     opt.set_xtol_rel(xtol_rel_);
+    // NLopt 2.7.1's COBYLA loops forever inside cobyla() once its trust radius shrinks below
+    // what x can resolve, unless some tolerance ends it (stevengj/nlopt#370); a positive
+    // absolute step tolerance always does, also at x = 0 where xtol_rel cannot.
+    opt.set_xtol_abs(xtol_abs_);
     if (max_time_s_ > 0.0) opt.set_maxtime(max_time_s_);
     if (!algorithm_.uses_gradient && initial_step_ > 0.0) opt.set_initial_step(initial_step_);
   }
@@ -285,6 +293,7 @@ class NloptSolver final : public c3to::Optimizer {
   int max_evaluations_;
   double ftol_rel_;
   double xtol_rel_;
+  double xtol_abs_;
   double max_time_s_;
   double constraint_tolerance_;
   double initial_step_;

@@ -66,7 +66,7 @@ TEST(NloptPlugin, RegistersOneSolverClassWithDocumentedParameters) {
   const c3to::ClassEntry& entry = nlopt_entry();
   EXPECT_STREQ(entry.info.kind, "solver");
   EXPECT_EQ(entry.plugin_name, "nlopt_solver");
-  for (const char* name : {"algorithm", "max_iterations", "ftol_rel", "xtol_rel", "max_time_s",
+  for (const char* name : {"algorithm", "max_iterations", "ftol_rel", "xtol_rel", "xtol_abs", "max_time_s",
                            "constraint_tolerance", "initial_step"}) {
     const c3to::ParamSpec* spec = entry.schema.find(name);
     ASSERT_NE(spec, nullptr) << name;
@@ -258,22 +258,44 @@ TEST(NloptSolver, AThrowingProblemBecomesAFailedSummary) {
   EXPECT_TRUE(x.allFinite());
 }
 
-TEST(NloptSolver, InvalidNloptArgumentsBecomeASummary) {
-  // BOBYQA needs at least two parameters; NLopt reports invalid arguments for one.
-  class OneParameter : public c3to_test::ResidualProblem {
-   public:
-    OneParameter() : ResidualProblem(1, 1) {}
-    void residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const override {
-      r[0] = x[0] - 3.0;
-      if (jacobian != nullptr) *jacobian = Eigen::MatrixXd::Ones(1, 1);
-    }
-  } problem;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
-  c3to::SolveSummary summary;
-  ASSERT_NO_THROW(summary = make_solver({{"algorithm", std::string("LN_BOBYQA")}})->solve(problem, x));
-  EXPECT_EQ(summary.termination, "invalid_arguments") << summary.message;
-  EXPECT_FALSE(summary.converged);
-  EXPECT_TRUE(x.allFinite());
+/// Reports the gradient with the wrong sign, so that line searches cannot make progress.
+class WrongGradient : public LinearLeastSquares {
+ public:
+  double cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) override {
+    const double value = LinearLeastSquares::cost(x, gradient);
+    if (gradient != nullptr) *gradient = -*gradient;
+    return value;
+  }
+};
+
+TEST(NloptSolver, NloptFailuresAndRoundoffBecomeASummary) {
+  for (const std::string& algorithm : {std::string("LD_LBFGS"), std::string("LD_SLSQP")}) {
+    WrongGradient problem;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
+    c3to::SolveSummary summary;
+    ASSERT_NO_THROW(summary = make_solver(thorough(algorithm))->solve(problem, x)) << algorithm;
+    EXPECT_FALSE(summary.converged) << algorithm;
+    EXPECT_TRUE(summary.termination == "failure" || summary.termination == "roundoff_limited")
+        << algorithm << ": " << summary.termination << ": " << summary.message;
+    EXPECT_LT(summary.evaluations, 20000) << algorithm;
+    // The best point is returned: never worse than the start.
+    EXPECT_DOUBLE_EQ(summary.cost_final, LinearLeastSquares().cost(x, nullptr));
+    EXPECT_LE(summary.cost_final, summary.cost_initial);
+  }
+}
+
+TEST(NloptSolver, CobylaEndsWithRelativeTolerancesOff) {
+  // NLopt's COBYLA never returns with every tolerance at zero; xtol_abs (> 0 by schema) ends it.
+  for (const std::string& algorithm : all_algorithms()) {
+    LinearLeastSquares problem;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
+    Overrides settings = thorough(algorithm);
+    settings["ftol_rel"] = 0.0;
+    settings["xtol_rel"] = 0.0;
+    const c3to::SolveSummary summary = make_solver(settings)->solve(problem, x);
+    EXPECT_LT(max_abs(x - problem.minimiser()), 1e-4) << algorithm << ": " << summary.message;
+  }
+  EXPECT_NE(nlopt_entry().schema.find("xtol_abs")->check(0.0), "");
 }
 
 TEST(NloptSolver, RejectsAStartPointOfTheWrongSize) {
