@@ -147,7 +147,7 @@ class Run {
 class NloptSolver final : public c3to::Optimizer {
  public:
   static void declare(c3to::ParamSchema& s) {
-    s.text("algorithm", "LD_SLSQP",
+    s.text("algorithm", "LD_LBFGS",
            "NLopt algorithm; LD_* use the analytic gradient, LN_* are derivative-free; only LD_SLSQP and "
            "LN_COBYLA accept constraint terms")
         .one_of(c3to_nlopt::algorithm_names());
@@ -165,6 +165,9 @@ class NloptSolver final : public c3to::Optimizer {
     s.real("constraint_tolerance", 1e-8,
            "allowed |h_i(x)| of each equality constraint row; also the feasibility test of `converged`")
         .range(0.0, 1.0);
+    s.integer("vector_storage", 10,
+              "gradients kept by the quasi-Newton methods (LD_LBFGS, LD_TNEWTON_*); 0 lets NLopt choose")
+        .range(0, 1000);
     s.real("initial_step", 0.0,
            "first step on every parameter for LN_* methods; 0 lets NLopt choose (|x_i|, or 1 where x_i = 0)")
         .range(0.0, 1e6);
@@ -178,7 +181,8 @@ class NloptSolver final : public c3to::Optimizer {
         xtol_abs_(p.real("xtol_abs")),
         max_time_s_(p.real("max_time_s")),
         constraint_tolerance_(p.real("constraint_tolerance")),
-        initial_step_(p.real("initial_step")) {}
+        initial_step_(p.real("initial_step")),
+        vector_storage_(static_cast<unsigned>(p.integer("vector_storage"))) {}
 
   c3to::SolveSummary solve(c3to::Problem& problem, Eigen::VectorXd& parameters) override {
     const auto start = std::chrono::steady_clock::now();
@@ -286,6 +290,7 @@ class NloptSolver final : public c3to::Optimizer {
     // absolute step tolerance always does, also at x = 0 where xtol_rel cannot.
     opt.set_xtol_abs(xtol_abs_);
     if (max_time_s_ > 0.0) opt.set_maxtime(max_time_s_);
+    opt.set_vector_storage(vector_storage_);
     if (!algorithm_.uses_gradient && initial_step_ > 0.0) opt.set_initial_step(initial_step_);
   }
 
@@ -297,6 +302,7 @@ class NloptSolver final : public c3to::Optimizer {
   double max_time_s_;
   double constraint_tolerance_;
   double initial_step_;
+  unsigned vector_storage_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The nlopt solver plugin, loaded through the registry from the build tree, on small problems
 // with known answers.
 
+#include "planner_shaped_problem.hpp"
 #include "residual_problem.hpp"
 
 #include <c3to/error.hpp>
@@ -67,7 +68,7 @@ TEST(NloptPlugin, RegistersOneSolverClassWithDocumentedParameters) {
   EXPECT_STREQ(entry.info.kind, "solver");
   EXPECT_EQ(entry.plugin_name, "nlopt_solver");
   for (const char* name : {"algorithm", "max_iterations", "ftol_rel", "xtol_rel", "xtol_abs", "max_time_s",
-                           "constraint_tolerance", "initial_step"}) {
+                           "constraint_tolerance", "vector_storage", "initial_step"}) {
     const c3to::ParamSpec* spec = entry.schema.find(name);
     ASSERT_NE(spec, nullptr) << name;
     EXPECT_FALSE(spec->doc.empty()) << name;
@@ -80,6 +81,7 @@ TEST(NloptPlugin, RegistersOneSolverClassWithDocumentedParameters) {
     EXPECT_NE(std::find(algorithms.begin(), algorithms.end(), required), algorithms.end()) << required;
   }
   EXPECT_EQ(std::get<std::int64_t>(entry.schema.find("max_iterations")->default_value), 50);
+  EXPECT_EQ(std::get<std::string>(entry.schema.find("algorithm")->default_value), "LD_LBFGS");
 }
 
 TEST(NloptPlugin, SchemaRejectsBadParameters) {
@@ -331,22 +333,53 @@ TEST(NloptSolver, InitialStepShapesTheFirstDerivativeFreeProbe) {
   EXPECT_DOUBLE_EQ(max_abs(recording.points[1] - recording.points[0]), 0.25);
 }
 
+TEST(NloptSolver, PlannerShapedProblemReachesTheGoalWithinTheDefaultBudget) {
+  // The paper's stage-2 shape at its 50-evaluation budget: weighted goal with LD_LBFGS, goal as
+  // an equality constraint with LD_SLSQP (which must then hit it exactly).
+  c3to_test::PlannerShapedProblem weighted(false);
+  Eigen::VectorXd x = weighted.straight_line();
+  c3to::SolveSummary summary = make_solver({})->solve(weighted, x);
+  EXPECT_LT((weighted.position(x, 1.0) - weighted.goal()).norm(), 0.01) << summary.message;
+  EXPECT_LT(summary.cost_final, 0.5 * summary.cost_initial);
+  EXPECT_LE(summary.evaluations, 50);
+
+  c3to_test::PlannerShapedProblem constrained(true);
+  x = constrained.straight_line();
+  summary = make_solver({{"algorithm", std::string("LD_SLSQP")}})->solve(constrained, x);
+  EXPECT_LT((constrained.position(x, 1.0) - constrained.goal()).norm(), 1e-8) << summary.message;
+  EXPECT_LE(summary.constraint_violation, 1e-8);
+  EXPECT_LT(summary.cost_final, 0.5 * summary.cost_initial);
+  EXPECT_LE(summary.evaluations, 51);  // 50, plus one to score NLopt's own answer
+}
+
 TEST(NloptSolver, ProblemGradientsMatchFiniteDifferences) {
   // The synthetic problems themselves must be right for the tests above to mean anything.
   LinearLeastSquares linear;
   Rosenbrock rosenbrock;
   NearestOnSphere sphere(Eigen::Vector3d(2.0, 1.0, 2.0));
-  for (c3to_test::ResidualProblem* problem : std::vector<c3to_test::ResidualProblem*>{&linear, &rosenbrock, &sphere}) {
+  c3to_test::PlannerShapedProblem weighted(false), constrained(true);
+  for (c3to_test::ResidualProblem* problem :
+       std::vector<c3to_test::ResidualProblem*>{&linear, &rosenbrock, &sphere, &weighted, &constrained}) {
     const int n = problem->num_parameters();
     Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -0.7, 0.9);
     Eigen::VectorXd gradient;
-    problem->cost(x, &gradient);
+    const double value = problem->cost(x, &gradient);
+    Eigen::VectorXd h0;
+    Eigen::MatrixXd h_jacobian;
+    if (problem->num_constraints() > 0) problem->evaluate_constraints(x, &h0, &h_jacobian);
     for (int i = 0; i < n; ++i) {
-      const double h = 1e-6;
+      const double step = 1e-6;
       Eigen::VectorXd plus = x, minus = x;
-      plus[i] += h;
-      minus[i] -= h;
-      EXPECT_NEAR(gradient[i], (problem->cost(plus, nullptr) - problem->cost(minus, nullptr)) / (2 * h), 1e-6);
+      plus[i] += step;
+      minus[i] -= step;
+      const double numeric = (problem->cost(plus, nullptr) - problem->cost(minus, nullptr)) / (2 * step);
+      EXPECT_NEAR(gradient[i], numeric, 1e-6 * std::max(1.0, std::abs(value))) << "parameter " << i;
+      if (problem->num_constraints() > 0) {
+        Eigen::VectorXd h_plus, h_minus;
+        problem->evaluate_constraints(plus, &h_plus, nullptr);
+        problem->evaluate_constraints(minus, &h_minus, nullptr);
+        EXPECT_LT(max_abs(h_jacobian.col(i) - (h_plus - h_minus) / (2 * step)), 1e-6) << "parameter " << i;
+      }
     }
   }
 }
