@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <map>
+#include <thread>
 
 namespace {
 
@@ -226,6 +228,30 @@ TEST(NloptSolver, EvaluationLimitIsHonouredAndReported) {
   EXPECT_EQ(problem.cost_evaluations, 5);
   EXPECT_DOUBLE_EQ(summary.cost_final, Rosenbrock().cost(x, nullptr));
   EXPECT_LE(summary.cost_final, summary.cost_initial);
+}
+
+/// Rosenbrock that takes 2 ms per evaluation, so that a 10 ms limit ends the run early.
+class SlowRosenbrock : public Rosenbrock {
+ public:
+  double cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return Rosenbrock::cost(x, gradient);
+  }
+};
+
+TEST(NloptSolver, TimeLimitIsHonouredAndReported) {
+  for (const std::string& algorithm : {std::string("LD_LBFGS"), std::string("LN_COBYLA")}) {
+    SlowRosenbrock problem;
+    Eigen::VectorXd x(2);
+    x << -1.2, 1.0;
+    Overrides settings = thorough(algorithm);
+    settings["max_time_s"] = 0.01;
+    const c3to::SolveSummary summary = make_solver(settings)->solve(problem, x);
+    EXPECT_EQ(summary.termination, "max_time") << algorithm << ": " << summary.message;
+    EXPECT_FALSE(summary.converged);
+    EXPECT_LT(summary.evaluations, 20) << algorithm;  // ~5 at 2 ms each, not the 20000 allowed
+    EXPECT_DOUBLE_EQ(summary.cost_final, Rosenbrock().cost(x, nullptr));
+  }
 }
 
 TEST(NloptSolver, NaNAtTheStartLeavesTheParametersUnchanged) {
