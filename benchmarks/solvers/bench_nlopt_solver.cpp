@@ -6,9 +6,9 @@
 //
 //   build/bin/bench_nlopt_solver --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+#include "nlopt_plugin.hpp"
 #include "planner_shaped_problem.hpp"
 
-#include <c3to/plugin_registry.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -52,14 +52,7 @@ class TimedProblem : public c3to::Problem {
   c3to::Problem& inner_;
 };
 
-c3to::PluginRegistry& registry() {
-  static c3to::PluginRegistry* instance = [] {
-    auto* r = new c3to::PluginRegistry;
-    r->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_nlopt_solver.so");
-    return r;
-  }();
-  return *instance;
-}
+c3to::PluginRegistry& registry() { return c3to_test::nlopt_registry(); }
 
 void solve_planner_shaped(benchmark::State& state, const std::string& algorithm, bool goal_as_constraint,
                           std::int64_t max_iterations) {

@@ -1,11 +1,11 @@
 // The nlopt solver plugin, loaded through the registry from the build tree, on small problems
 // with known answers.
 
+#include "nlopt_plugin.hpp"
 #include "planner_shaped_problem.hpp"
 #include "residual_problem.hpp"
 
 #include <c3to/error.hpp>
-#include <c3to/plugin_registry.hpp>
 
 #include <gtest/gtest.h>
 
@@ -22,14 +22,7 @@ using c3to_test::NearestOnSphere;
 using c3to_test::Rosenbrock;
 using Overrides = std::map<std::string, ParamValue>;
 
-c3to::PluginRegistry& registry() {
-  static c3to::PluginRegistry* instance = [] {
-    auto* r = new c3to::PluginRegistry;
-    r->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_nlopt_solver.so");
-    return r;
-  }();
-  return *instance;
-}
+c3to::PluginRegistry& registry() { return c3to_test::nlopt_registry(); }
 
 const c3to::ClassEntry& nlopt_entry() {
   const c3to::ClassEntry* entry = registry().find("nlopt");
