@@ -50,18 +50,24 @@ class Run {
   /// True when an algorithm asked for more evaluations than max_iterations and was stopped.
   bool budget_exhausted() const { return budget_exhausted_; }
 
-  /// Makes NLopt's answer after a normal stop the result. With constraints, the best-point rule
-  /// (lowest cost among points within constraint_tolerance) can prefer an earlier point that
-  /// spends the tolerance as slack; the algorithm's converged answer is the more accurate one.
-  /// Costs one more evaluation when that answer is not the tracked best.
-  void adopt(const double* x) {
+  /// Makes NLopt's converged answer of a constrained run the result when it is feasible. The
+  /// best-point rule (lowest cost within constraint_tolerance) can prefer an earlier point that
+  /// spends the tolerance as slack; the converged answer is the more accurate one. Not used after
+  /// a limit: COBYLA then returns its last point, not its best (stevengj/nlopt#57). Costs one
+  /// more evaluation when the answer is not the tracked best.
+  void adopt_converged(const double* x, double constraint_tolerance) {
     const Eigen::Index n = x_.size();
     if (best_.found() && std::equal(x, x + n, best_.x().data())) return;
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     ++evaluations_;
-    const double f = problem_.cost(x_, nullptr);
-    if (!std::isfinite(f) || !problem_.evaluate_constraints(x_, &h_, nullptr) || !h_.allFinite()) return;
-    best_.replace(x, f, h_.cwiseAbs().maxCoeff());
+    try {
+      const double f = problem_.cost(x_, nullptr);
+      if (!std::isfinite(f) || !problem_.evaluate_constraints(x_, &h_, nullptr) || !h_.allFinite()) return;
+      const double violation = h_.cwiseAbs().maxCoeff();
+      if (violation <= constraint_tolerance) best_.replace(x, f, violation);
+    } catch (const std::exception&) {
+      // Keep the tracked best: it was evaluated without failure.
+    }
   }
 
  private:
@@ -197,12 +203,11 @@ class NloptSolver final : public c3to::Optimizer {
     std::string nlopt_message;
     nlopt::opt opt(algorithm_.id, static_cast<unsigned>(n));
     Run run(problem, opt, x0, max_evaluations_, constraint_tolerance_);
+    std::vector<double> x(x0.data(), x0.data() + n);
     try {
       configure(opt, run, m);
-      std::vector<double> x(x0.data(), x0.data() + n);
       double f = 0.0;
       code = opt.optimize(x, f);
-      if (m > 0) run.adopt(x.data());
     } catch (const nlopt::roundoff_limited&) {
       code = nlopt::ROUNDOFF_LIMITED;
     } catch (const nlopt::forced_stop&) {
@@ -220,6 +225,7 @@ class NloptSolver final : public c3to::Optimizer {
     // After a stop from a callback some algorithms report FAILURE rather than FORCED_STOP.
     if (run.budget_exhausted()) code = nlopt::MAXEVAL_REACHED;
     const c3to_nlopt::Termination term = c3to_nlopt::describe(*code, max_evaluations_, max_time_s_);
+    if (m > 0 && term.converged && run.failure().empty()) run.adopt_converged(x.data(), constraint_tolerance_);
     summary.iterations = summary.evaluations = run.evaluations();
     summary.cost_initial = run.cost_initial() ? *run.cost_initial() : cost_or_nan(problem, x0);
     const c3to_nlopt::BestPoint& best = run.best();

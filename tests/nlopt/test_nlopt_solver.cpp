@@ -157,6 +157,18 @@ TEST_P(ConstrainedAlgorithm, FindsTheNearestPointOnTheSphere) {
 INSTANTIATE_TEST_SUITE_P(Nlopt, ConstrainedAlgorithm, ::testing::Values("LD_SLSQP", "LN_COBYLA"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
+TEST(NloptSolver, ConvergedConstrainedRunReturnsTheAlgorithmsAnswer) {
+  // COBYLA's lowest-cost point within constraint_tolerance sits 8e-6 from the optimum, spending
+  // the tolerance as slack; its converged answer is within 1e-7.
+  NearestOnSphere problem(Eigen::Vector3d(2.0, 1.0, 2.0));
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(3, 0.5);
+  const c3to::SolveSummary summary = make_solver(thorough("LN_COBYLA"))->solve(problem, x);
+  ASSERT_TRUE(summary.converged) << summary.message;
+  EXPECT_LT(max_abs(x - problem.minimiser()), 1e-7) << x.transpose();
+  EXPECT_DOUBLE_EQ(summary.cost_final, NearestOnSphere(Eigen::Vector3d(2.0, 1.0, 2.0)).cost(x, nullptr));
+  EXPECT_EQ(summary.evaluations, problem.cost_evaluations);
+}
+
 TEST(NloptSolver, SlsqpMeetsTheEqualityConstraintAtDefaultSettingsToo) {
   NearestOnSphere problem(Eigen::Vector3d(-1.0, 3.0, 0.5));
   Eigen::VectorXd x(3);
