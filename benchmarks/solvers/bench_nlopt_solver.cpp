@@ -55,11 +55,12 @@ class TimedProblem : public c3to::Problem {
 c3to::PluginRegistry& registry() { return c3to_test::nlopt_registry(); }
 
 void solve_planner_shaped(benchmark::State& state, const std::string& algorithm, bool goal_as_constraint,
-                          std::int64_t max_iterations) {
+                          std::int64_t max_iterations, std::int64_t vector_storage) {
   const c3to::ClassEntry* entry = registry().find("nlopt");
   c3to::Params params = c3to::Params::defaults(entry->schema, "benchmark");
   params.set("algorithm", algorithm);
   params.set("max_iterations", max_iterations);
+  params.set("vector_storage", vector_storage);
   auto solver = registry().create<c3to::Optimizer>("nlopt", params);
   c3to_test::PlannerShapedProblem problem(goal_as_constraint);
   TimedProblem timed(problem);
@@ -85,12 +86,16 @@ void register_all() {
   for (const std::int64_t budget : {50, 500}) {
     for (const std::string& algorithm : algorithms) {
       benchmark::RegisterBenchmark(("weighted_goal/" + algorithm + "/" + std::to_string(budget)).c_str(),
-                                   solve_planner_shaped, algorithm, false, budget)
+                                   solve_planner_shaped, algorithm, false, budget, std::int64_t{0})
           ->Unit(benchmark::kMicrosecond);
     }
+    // L-BFGS with a short memory instead of NLopt's choice (as many gradients as evaluations).
+    benchmark::RegisterBenchmark(("weighted_goal/LD_LBFGS_vector_storage_10/" + std::to_string(budget)).c_str(),
+                                 solve_planner_shaped, std::string("LD_LBFGS"), false, budget, std::int64_t{10})
+        ->Unit(benchmark::kMicrosecond);
     for (const std::string algorithm : {"LD_SLSQP", "LN_COBYLA"}) {
       benchmark::RegisterBenchmark(("goal_constraint/" + algorithm + "/" + std::to_string(budget)).c_str(),
-                                   solve_planner_shaped, algorithm, true, budget)
+                                   solve_planner_shaped, algorithm, true, budget, std::int64_t{0})
           ->Unit(benchmark::kMicrosecond);
     }
   }

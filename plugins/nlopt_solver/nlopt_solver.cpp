@@ -171,8 +171,8 @@ class NloptSolver final : public c3to::Optimizer {
     s.real("constraint_tolerance", 1e-8,
            "allowed |h_i(x)| of each equality constraint row; also the feasibility test of `converged`")
         .range(0.0, 1.0);
-    s.integer("vector_storage", 10,
-              "gradients kept by the quasi-Newton methods (LD_LBFGS, LD_TNEWTON_*); 0 lets NLopt choose")
+    s.integer("vector_storage", 0,
+              "gradients kept by LD_LBFGS and LD_TNEWTON_*; 0 lets NLopt choose (for 15 parameters: max_iterations)")
         .range(0, 1000);
     s.real("initial_step", 0.0,
            "first step on every parameter for LN_* methods; 0 lets NLopt choose (|x_i|, or 1 where x_i = 0)")
