@@ -45,6 +45,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(C3toPlugin)
+include(C3toSubdirectories)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)
