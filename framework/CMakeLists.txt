@@ -21,6 +21,11 @@ add_library(c3to_framework SHARED ${framework_sources})
 target_include_directories(c3to_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
+# io/: point clouds (bzip2, LZF for PCD binary_compressed) and meshes (Assimp).
+find_package(BZip2 REQUIRED)
+find_package(assimp REQUIRED)
+find_library(C3TO_LZF_LIBRARY lzf REQUIRED)
+target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_LZF_LIBRARY})
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
 install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,75 @@
+// Triangle meshes through Assimp, and surface sampling for building maps from meshes.
+
+#include "c3to/error.hpp"
+#include "c3to/io.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+
+namespace c3to::io {
+
+Aabb TriangleMesh::bounds() const {
+  Aabb box;
+  for (const Vec3& v : vertices) box.extend(v);
+  return box;
+}
+
+TriangleMesh read_mesh(const std::string& path) {
+  read_file_bytes(path);  // a missing file gets the same message as every other reader
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  if (scene == nullptr) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    const int base = static_cast<int>(mesh.vertices.size());
+    for (unsigned v = 0; v < part->mNumVertices; ++v) {
+      const aiVector3D& p = part->mVertices[v];
+      mesh.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      const aiFace& face = part->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines of a scene are not surfaces
+      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                  base + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  if (mesh.triangles.empty()) {
+    throw Error(path + ": the mesh has no triangles (" + std::to_string(scene->mNumMeshes) + " meshes, " +
+                std::to_string(mesh.vertices.size()) + " vertices)");
+  }
+  return mesh;
+}
+
+PointCloud sample_mesh_surface(const TriangleMesh& mesh, double spacing) {
+  if (!(spacing > 0.0)) throw Error("sample_mesh_surface: spacing must be > 0");
+  constexpr double kMaxPoints = 5e8;
+  double estimate = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const double n = std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / spacing);
+    estimate += (n + 1) * (n + 2) / 2;
+  }
+  if (estimate > kMaxPoints) {
+    throw Error("sample_mesh_surface: spacing " + std::to_string(spacing) + " m would make " +
+                std::to_string(estimate) + " points; use a coarser resolution");
+  }
+  PointCloud cloud;
+  cloud.points.reserve(static_cast<std::size_t>(estimate));
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    // A barycentric grid with n steps per edge: neighbours are at most (longest edge / n) apart.
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / spacing)));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        cloud.points.push_back(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a));
+      }
+    }
+  }
+  return cloud;
+}
+
+}  // namespace c3to::io
