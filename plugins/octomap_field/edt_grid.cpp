@@ -1,0 +1,96 @@
+#include "edt_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace c3to::octomap_field {
+
+Aabb EdtGridLayout::bounds() const {
+  const Vec3 half = Vec3::Constant(0.5 * resolution);
+  return Aabb{first_centre - half, first_centre + (size.cast<double>().array() - 1.0).matrix() * resolution + half};
+}
+
+EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
+                 double unknown_distance, double max_distance, std::uint64_t revision, std::string description)
+    : layout_(layout),
+      bounds_(layout.bounds()),
+      distance_(std::move(distance)),
+      known_(std::move(known)),
+      policy_(policy),
+      unknown_distance_(unknown_distance),
+      max_distance_(max_distance),
+      revision_(revision),
+      description_(std::move(description)) {}
+
+double EdtGrid::outside_distance() const {
+  switch (policy_) {
+    case UnknownPolicy::kOccupied: return 0.0;
+    case UnknownPolicy::kFree: return max_distance_;
+    case UnknownPolicy::kFixed: return unknown_distance_;
+  }
+  return 0.0;
+}
+
+void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const {
+  const double inv_res = 1.0 / layout_.resolution;
+  const Eigen::Vector3i& n = layout_.size;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 p = points.col(i);
+    if (with_gradients) out.gradient.col(i).setZero();
+    if (!p.allFinite() || !bounds_.contains(p)) {
+      out.distance[i] = outside_distance();
+      out.status[i] = PointStatus::kOutside;
+      continue;
+    }
+    // Continuous cell coordinates: integer values at cell centres.
+    const Vec3 u = (p - layout_.first_centre) * inv_res;
+    int cell[3], i0[3], i1[3];
+    double t[3];
+    bool clamped[3];
+    for (int a = 0; a < 3; ++a) {
+      cell[a] = std::clamp(static_cast<int>(std::floor(u[a] + 0.5)), 0, n[a] - 1);
+      // Between the outermost cell centres and the grid's faces the value is held constant.
+      const double lo = std::floor(u[a]);
+      i0[a] = std::clamp(static_cast<int>(lo), 0, std::max(n[a] - 2, 0));
+      i1[a] = std::min(i0[a] + 1, n[a] - 1);
+      const double frac = u[a] - i0[a];
+      clamped[a] = frac < 0.0 || frac > 1.0 || n[a] == 1;
+      t[a] = n[a] == 1 ? 0.0 : std::clamp(frac, 0.0, 1.0);
+    }
+    const bool known = known_[layout_.index(cell[0], cell[1], cell[2])] != 0;
+    out.status[i] = known ? PointStatus::kObserved : PointStatus::kUnknown;
+    if (!known && policy_ == UnknownPolicy::kFixed) {
+      out.distance[i] = unknown_distance_;
+      continue;
+    }
+    double v[2][2][2];
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c)
+          v[a][b][c] = distance_[layout_.index(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2])];
+    // Interpolate along x, then y, then z; the gradient is the exact derivative of this
+    // trilinear polynomial (zero along an axis where the position was held constant).
+    double vx[2][2], dvx[2][2];
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c) {
+        vx[b][c] = v[0][b][c] + t[0] * (v[1][b][c] - v[0][b][c]);
+        dvx[b][c] = v[1][b][c] - v[0][b][c];
+      }
+    double vxy[2], dx_xy[2], dy_xy[2];
+    for (int c = 0; c < 2; ++c) {
+      vxy[c] = vx[0][c] + t[1] * (vx[1][c] - vx[0][c]);
+      dx_xy[c] = dvx[0][c] + t[1] * (dvx[1][c] - dvx[0][c]);
+      dy_xy[c] = vx[1][c] - vx[0][c];
+    }
+    out.distance[i] = vxy[0] + t[2] * (vxy[1] - vxy[0]);
+    if (with_gradients) {
+      const double gx = dx_xy[0] + t[2] * (dx_xy[1] - dx_xy[0]);
+      const double gy = dy_xy[0] + t[2] * (dy_xy[1] - dy_xy[0]);
+      const double gz = vxy[1] - vxy[0];
+      out.gradient.col(i) << (clamped[0] ? 0.0 : gx * inv_res), (clamped[1] ? 0.0 : gy * inv_res),
+          (clamped[2] ? 0.0 : gz * inv_res);
+    }
+  }
+}
+
+}  // namespace c3to::octomap_field

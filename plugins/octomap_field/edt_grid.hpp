@@ -1,0 +1,62 @@
+#pragma once
+// The published snapshot of octomap_field: a dense copy of the EDT's distances (one float per
+// cell, cell centres on the octree's voxel centres) with a known/unknown flag per cell, queried
+// by trilinear interpolation. A copy, so that the mapping thread can keep updating the EDT while
+// planners read the snapshot.
+
+#include <c3to/distance_field.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace c3to::octomap_field {
+
+/// What a query returns for unknown cells and for points outside the grid.
+enum class UnknownPolicy {
+  kOccupied,  ///< unknown cells are obstacles in the EDT (distance 0 there); outside: 0
+  kFree,      ///< unknown cells are free in the EDT; outside: max_distance
+  kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
+};
+
+struct EdtGridLayout {
+  Vec3 first_centre = Vec3::Zero();  ///< centre of cell (0, 0, 0)
+  double resolution = 0.1;
+  Eigen::Vector3i size = Eigen::Vector3i::Zero();  ///< cells per axis
+
+  std::size_t cells() const { return std::size_t(size.x()) * std::size_t(size.y()) * std::size_t(size.z()); }
+  std::size_t index(int x, int y, int z) const {
+    return std::size_t(x) + std::size_t(size.x()) * (std::size_t(y) + std::size_t(size.y()) * std::size_t(z));
+  }
+  /// The box the cells cover (from the first cell's lower face to the last cell's upper face).
+  Aabb bounds() const;
+};
+
+class EdtGrid final : public DistanceField {
+ public:
+  EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
+          double unknown_distance, double max_distance, std::uint64_t revision, std::string description);
+
+  Aabb bounds() const override { return bounds_; }
+  std::uint64_t revision() const override { return revision_; }
+  std::string describe() const override { return description_; }
+  std::size_t memory_bytes() const { return distance_.size() * sizeof(float) + known_.size(); }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override;
+
+ private:
+  double outside_distance() const;
+
+  EdtGridLayout layout_;
+  Aabb bounds_;
+  std::vector<float> distance_;
+  std::vector<std::uint8_t> known_;
+  UnknownPolicy policy_;
+  double unknown_distance_;
+  double max_distance_;
+  std::uint64_t revision_;
+  std::string description_;
+};
+
+}  // namespace c3to::octomap_field

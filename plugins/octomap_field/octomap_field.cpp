@@ -1,0 +1,302 @@
+// octomap_field: the classic discrete baseline. An OctoMap OcTree (loaded from .bt / .ot or
+// built from clouds) with DynamicEDT3D's incrementally updated Euclidean distance transform;
+// queries interpolate the EDT trilinearly, with the exact gradient of the interpolant.
+//
+// Distances are unsigned: the distance from a point to the centre of the nearest occupied voxel,
+// 0 inside occupied voxels, saturating at max_distance. Unknown space follows `unknown_space`.
+
+#include "edt_grid.hpp"
+#include "octree_file.hpp"
+
+#include <c3to/error.hpp>
+#include <c3to/plugin.hpp>
+
+#include <dynamicEDT3D/dynamicEDTOctomap.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+namespace c3to::octomap_field {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
+Vec3 to_vec3(const octomap::point3d& p) { return Vec3(p.x(), p.y(), p.z()); }
+
+UnknownPolicy parse_policy(const std::string& s) {
+  if (s == "free") return UnknownPolicy::kFree;
+  if (s == "fixed") return UnknownPolicy::kFixed;
+  return UnknownPolicy::kOccupied;
+}
+
+/// Bytes DynamicEDT3D allocates for a grid: one cell record (distance, closest obstacle,
+/// squared distance, queue state) and one occupancy flag per cell, plus its row pointers.
+std::size_t edt_library_bytes(const Eigen::Vector3i& n) {
+  constexpr std::size_t kCellRecord = sizeof(float) + 4 * sizeof(int) + sizeof(char) + sizeof(bool);
+  const std::size_t cells = std::size_t(n.x()) * n.y() * n.z();
+  const std::size_t rows = std::size_t(n.x()) * n.y();
+  return cells * (((kCellRecord + 3) / 4) * 4 + sizeof(bool)) + rows * 2 * sizeof(void*) + n.x() * 2 * sizeof(void*);
+}
+
+class OctomapFieldSource final : public FieldSource, public MapUpdater {
+ public:
+  static void declare(ParamSchema& s) {
+    s.text("map_file", "", "OctoMap to load (.bt or .ot); empty starts an empty map at 'resolution'");
+    s.real("resolution", 0.1, "voxel size in metres of a new map (a loaded map keeps its own)").range(0.005, 10.0);
+    s.vec3("bounds_min", Vec3::Zero(), "lower corner of the EDT box; with bounds_max = bounds_min the box follows the map");
+    s.vec3("bounds_max", Vec3::Zero(), "upper corner of the EDT box");
+    s.real("max_distance", 2.0, "distances saturate here (metres); larger costs more update time").range(0.01, 100.0);
+    s.text("unknown_space", "occupied",
+           "unknown voxels: occupied (obstacles in the EDT), free (free in the EDT) or fixed (report unknown_distance)")
+        .one_of({"occupied", "free", "fixed"});
+    s.real("unknown_distance", 0.0, "distance reported in unknown space and outside the box when unknown_space is fixed");
+    s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
+    s.real("prob_hit", 0.7, "occupancy probability of a ray end point (OctoMap's default)").range(0.5, 1.0);
+    s.real("prob_miss", 0.4, "occupancy probability of a voxel a ray passes (OctoMap's default)").range(0.0, 0.5);
+    s.real("clamping_min", 0.1192, "lower occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
+    s.real("clamping_max", 0.971, "upper occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
+    s.real("occupancy_threshold", 0.5, "voxels above this probability are occupied").range(0.0, 1.0);
+    s.flag("discretize", false, "merge rays ending in the same voxel before ray casting (faster for dense clouds)");
+    s.real("max_edt_memory_mb", 2048.0, "refuse an EDT (and its snapshot copy) needing more memory than this, in MiB").min(1.0);
+  }
+
+  explicit OctomapFieldSource(const Params& p)
+      : origin_(p.origin()),
+        policy_(parse_policy(p.text("unknown_space"))),
+        unknown_distance_(p.real("unknown_distance")),
+        max_distance_(p.real("max_distance")),
+        max_range_(p.real("max_range")),
+        discretize_(p.flag("discretize")),
+        memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0) {
+    const auto start = Clock::now();
+    if (!p.text("map_file").empty()) {
+      tree_ = load_octree(p.text("map_file"));
+      source_ = p.text("map_file");
+    } else {
+      tree_ = std::make_unique<octomap::OcTree>(p.real("resolution"));
+      source_ = "new map";
+    }
+    load_ms_ = ms_since(start);
+    if (p.real("clamping_min") >= p.real("clamping_max")) throw Error(origin_ + ": clamping_min must be < clamping_max");
+    tree_->setProbHit(p.real("prob_hit"));
+    tree_->setProbMiss(p.real("prob_miss"));
+    tree_->setClampingThresMin(p.real("clamping_min"));
+    tree_->setClampingThresMax(p.real("clamping_max"));
+    tree_->setOccupancyThres(p.real("occupancy_threshold"));
+    fixed_bounds_ = Aabb{p.vec3("bounds_min"), p.vec3("bounds_max")};
+    if (fixed_bounds_.min == fixed_bounds_.max) {
+      fixed_bounds_ = Aabb{};  // follow the map
+      if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
+      rebuild_edt(map_bounds());
+    } else {
+      if (fixed_bounds_.empty()) throw Error(origin_ + ": bounds_min must be <= bounds_max on every axis");
+      rebuild_edt(fixed_bounds_);
+    }
+  }
+
+  FieldPtr snapshot() const override {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    return snapshot_;
+  }
+  MapUpdater* map_updater() override { return this; }
+
+  IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) override {
+    if (std::abs(sensor.orientation.norm() - 1.0) > 1e-6) {
+      throw Error("octomap_field: sensor pose orientation is not a unit quaternion (norm " +
+                  std::to_string(sensor.orientation.norm()) + ")");
+    }
+    if (!sensor.position.allFinite()) throw Error("octomap_field: sensor position is not finite");
+    const auto start = Clock::now();
+    IntegrationReport report;
+    octomap::Pointcloud scan;
+    scan.reserve(cloud.size());
+    for (const Vec3& point : cloud.points) {
+      if (!point.allFinite()) {
+        ++report.points_rejected_non_finite;
+        continue;
+      }
+      if (max_range_ >= 0.0 && (point - sensor.position).norm() > max_range_) ++report.points_rejected_range;
+      else ++report.points_used;
+      scan.push_back(to_octomap(point));
+    }
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    tree_->insertPointCloud(scan, to_octomap(sensor.position), max_range_, false, discretize_);
+    if (tree_->size() == 0) {  // nothing mapped yet, so no box to follow
+      report.time_ms = ms_since(start);
+      return report;
+    }
+    if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
+      update_edt();
+    } else {
+      // The map grew past the box that follows it (or there was none yet): a new EDT, with room
+      // to grow by max_distance before the next rebuild.
+      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_);
+    }
+    report.time_ms = ms_since(start);
+    return report;
+  }
+
+  void save(const std::string& path) const override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    save_octree(*tree_, path);
+  }
+
+  std::size_t memory_bytes() const override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    return tree_->memoryUsage() + edt_library_bytes(layout_.size) + 2 * layout_.cells() * (sizeof(float) + 1);
+  }
+
+ private:
+  /// The box of the map's known voxels, grown by `pad` on every side.
+  Aabb map_bounds(double pad = 0.0) const {
+    double x0, y0, z0, x1, y1, z1;
+    tree_->getMetricMin(x0, y0, z0);
+    tree_->getMetricMax(x1, y1, z1);
+    return Aabb{Vec3(x0, y0, z0) - Vec3::Constant(pad), Vec3(x1, y1, z1) + Vec3::Constant(pad)};
+  }
+
+  /// Whether the grid holds `box` (up to a quarter cell, as rebuild_edt() rounds).
+  bool grid_covers(const Aabb& box) const {
+    Aabb grid = layout_.bounds();
+    grid.min.array() -= 0.25 * layout_.resolution;
+    grid.max.array() += 0.25 * layout_.resolution;
+    return grid.contains(box.min) && grid.contains(box.max);
+  }
+
+  octomap::OcTreeKey key_of(const Vec3& p, const char* which) const {
+    octomap::OcTreeKey key;
+    if (!tree_->coordToKeyChecked(to_octomap(p), key)) {
+      std::ostringstream s;
+      s << origin_ << ": EDT " << which << " corner [" << p.transpose() << "] lies outside the octree's range";
+      throw Error(s.str());
+    }
+    return key;
+  }
+
+  void rebuild_edt(const Aabb& box) {
+    const auto start = Clock::now();
+    // The grid holds every voxel that overlaps the box by more than a quarter of its size, so
+    // that a box on voxel faces (as a map's own bounds are) gets no extra layer.
+    const Vec3 quarter = Vec3::Constant(0.25 * tree_->getResolution());
+    const octomap::OcTreeKey lo = key_of(box.min + quarter, "lower"), hi = key_of(box.max - quarter, "upper");
+    EdtGridLayout layout;
+    layout.resolution = tree_->getResolution();
+    layout.size = Eigen::Vector3i(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1);
+    layout.first_centre = to_vec3(tree_->keyToCoord(lo));
+    // The library's grid plus two snapshot copies (the published one, and the next while it is built).
+    const std::size_t bytes = edt_library_bytes(layout.size) + 2 * layout.cells() * (sizeof(float) + 1);
+    if (double(bytes) > memory_limit_) {
+      std::ostringstream s;
+      s << origin_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose() << "] at "
+        << layout.resolution << " m needs " << layout.size.x() << " x " << layout.size.y() << " x " << layout.size.z()
+        << " cells, about " << bytes / (1024 * 1024) << " MiB, more than max_edt_memory_mb = "
+        << memory_limit_ / (1024.0 * 1024.0) << "; shrink bounds_min/bounds_max or raise the limit";
+      throw Error(s.str());
+    }
+    edt_.reset();  // free the old grid before allocating the new one
+    layout_ = layout;
+    lo_ = lo;
+    edt_ = std::make_unique<DynamicEDTOctomap>(float(max_distance_), tree_.get(), tree_->keyToCoord(lo),
+                                               tree_->keyToCoord(hi), policy_ == UnknownPolicy::kOccupied);
+    known_.assign(layout_.cells(), 0);
+    for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+      const int span = 1 << (tree_->getTreeDepth() - it.getDepth());
+      const octomap::OcTreeKey first = it.getIndexKey();
+      mark_known(first, span);
+    }
+    edt_->update();
+    edt_build_ms_ = ms_since(start);
+    ++edt_builds_;
+    publish();
+  }
+
+  /// Marks the cube of `span` cells from `first` (clipped to the grid) as observed.
+  void mark_known(const octomap::OcTreeKey& first, int span) {
+    const Eigen::Vector3i& n = layout_.size;
+    int from[3], to[3];
+    for (int a = 0; a < 3; ++a) {
+      from[a] = std::max(0, int(first[a]) - int(lo_[a]));
+      to[a] = std::min(n[a], int(first[a]) - int(lo_[a]) + span);
+      if (from[a] >= to[a]) return;
+    }
+    for (int z = from[2]; z < to[2]; ++z)
+      for (int y = from[1]; y < to[1]; ++y)
+        for (int x = from[0]; x < to[0]; ++x) known_[layout_.index(x, y, z)] = 1;
+  }
+
+  void update_edt() {
+    const auto start = Clock::now();
+    // The changed keys (new or flipped voxels, at the finest level) are consumed by the EDT's
+    // update: read them first for the known flags. Voxels never become unknown again.
+    for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it) mark_known(it->first, 1);
+    edt_->update();
+    edt_update_ms_ = ms_since(start);
+    publish();
+  }
+
+  void publish() {
+    const Eigen::Vector3i& n = layout_.size;
+    std::vector<float> distance(layout_.cells());
+    octomap::OcTreeKey key;
+    for (int z = 0; z < n.z(); ++z) {
+      key[2] = static_cast<octomap::key_type>(lo_[2] + z);
+      for (int y = 0; y < n.y(); ++y) {
+        key[1] = static_cast<octomap::key_type>(lo_[1] + y);
+        for (int x = 0; x < n.x(); ++x) {
+          key[0] = static_cast<octomap::key_type>(lo_[0] + x);
+          // The library saturates near, not at, its maximum distance.
+          distance[layout_.index(x, y, z)] = std::min(edt_->getDistance_unsafe(key), float(max_distance_));
+        }
+      }
+    }
+    ++revision_;
+    std::ostringstream s;
+    s << "octomap_field: " << source_ << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
+      << " leaves; EDT " << n.x() << " x " << n.y() << " x " << n.z() << " cells over [" << layout_.bounds().min.transpose()
+      << "] .. [" << layout_.bounds().max.transpose() << "], max distance " << max_distance_ << " m, unknown space "
+      << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed")
+      << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
+      << edt_update_ms_ << " ms";
+    auto grid = std::make_shared<const EdtGrid>(layout_, std::move(distance), known_, policy_, unknown_distance_,
+                                                max_distance_, revision_, s.str());
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    snapshot_ = std::move(grid);
+  }
+
+  std::string origin_;
+  std::string source_;
+  UnknownPolicy policy_;
+  double unknown_distance_;
+  double max_distance_;
+  double max_range_;
+  bool discretize_;
+  double memory_limit_;
+  Aabb fixed_bounds_;  ///< empty: the EDT box follows the map
+
+  mutable std::mutex map_mutex_;  ///< guards the tree and the EDT
+  std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<DynamicEDTOctomap> edt_;
+  EdtGridLayout layout_;
+  octomap::OcTreeKey lo_;
+  std::vector<std::uint8_t> known_;
+  std::uint64_t revision_ = 0;
+  double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0;
+  int edt_builds_ = 0;
+
+  mutable std::mutex snapshot_mutex_;
+  FieldPtr snapshot_;
+};
+
+}  // namespace
+}  // namespace c3to::octomap_field
+
+C3TO_PLUGIN("octomap_field",
+            c3to::make_class<c3to::FieldSource, c3to::octomap_field::OctomapFieldSource>(
+                "octomap_field", "OctoMap OcTree with DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"))

@@ -1,0 +1,6 @@
+find_package(octomap REQUIRED)
+c3to_add_test(octomap_field_test SOURCES octomap_field_test.cpp geb079_test.cpp
+              LIBRARIES c3to_framework ${OCTOMAP_LIBRARIES})
+target_include_directories(octomap_field_test PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+# Not a build dependency of the test binary, but the tests load it.
+add_dependencies(octomap_field_test c3to_plugin_octomap_field)

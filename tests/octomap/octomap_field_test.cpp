@@ -1,0 +1,270 @@
+// octomap_field against analytic distances on maps the tests build, its gradient against finite
+// differences, unknown-space policies, integration, saving, the memory limit and bad files.
+
+#include "plugin_fixture.hpp"
+#include "temp_dir.hpp"
+
+#include <c3to/world.hpp>
+
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace c3to {
+namespace {
+
+using ::testing::HasSubstr;
+using test::make_field;
+using test::vec;
+
+constexpr double kRes = 0.1;
+
+/// Signed distance to an axis-aligned box.
+double box_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+  const Vec3 q = (p - c).cwiseAbs() - h;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+/// A map at 0.1 m: every voxel of [0, 4]^3 known, those with centres inside the box occupied.
+/// Voxels with x >= unknown_from_x are left unknown.
+std::string write_box_map(const test::TempDir& dir, const Vec3& lo, const Vec3& hi, double unknown_from_x = 1e9) {
+  octomap::OcTree tree(kRes);
+  for (double x = 0.05; x < 4.0; x += kRes)
+    for (double y = 0.05; y < 4.0; y += kRes)
+      for (double z = 0.05; z < 4.0; z += kRes) {
+        if (x >= unknown_from_x) continue;
+        const Vec3 p(x, y, z);
+        const bool inside = (p.array() > lo.array()).all() && (p.array() < hi.array()).all();
+        tree.updateNode(octomap::point3d(float(x), float(y), float(z)), inside);
+      }
+  const std::string path = dir.file("box.bt");
+  tree.writeBinary(path);
+  return path;
+}
+
+const Vec3 kBoxLo(1.5, 1.5, 1.0), kBoxHi(2.5, 2.5, 2.0);
+
+FieldSamples query(const FieldSource& source, const Points& points, bool gradients = true) {
+  FieldSamples s;
+  source.snapshot()->evaluate(points, s, gradients);
+  return s;
+}
+
+Points random_points(int n, const Vec3& lo, const Vec3& hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  Points p(3, n);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) p(a, i) = std::uniform_real_distribution<double>(lo[a], hi[a])(rng);
+  return p;
+}
+
+TEST(OctomapField, BoxMapDistanceMatchesAnalyticWithinOneVoxel) {
+  test::TempDir dir;
+  auto field = make_field("octomap_field", "octomap_field",
+                          {{"map_file", std::string(write_box_map(dir, kBoxLo, kBoxHi))}, {"max_distance", 3.0}});
+  const Points p = random_points(4000, Vec3(0.2, 0.2, 0.2), Vec3(3.8, 3.8, 3.8), 1);
+  const FieldSamples s = query(*field, p);
+  int outside_checked = 0, inside_checked = 0;
+  for (int i = 0; i < p.cols(); ++i) {
+    const double exact = box_distance(p.col(i), kBoxLo, kBoxHi);
+    EXPECT_EQ(s.status[i], PointStatus::kObserved);
+    if (exact > 0.0 && exact < 2.5) {
+      EXPECT_NEAR(s.distance[i], exact, kRes) << p.col(i).transpose();
+      ++outside_checked;
+    } else if (exact < -kRes) {
+      EXPECT_EQ(s.distance[i], 0.0) << p.col(i).transpose();
+      ++inside_checked;
+    }
+  }
+  EXPECT_GT(outside_checked, 3000);
+  EXPECT_GT(inside_checked, 10);
+  EXPECT_NE(field->snapshot()->describe().find("EDT"), std::string::npos);
+}
+
+TEST(OctomapField, InterpolatedGradientMatchesFiniteDifferences) {
+  test::TempDir dir;
+  auto field = make_field("octomap_field", "octomap_field", {{"map_file", std::string(write_box_map(dir, kBoxLo, kBoxHi))}});
+  const FieldPtr snap = field->snapshot();
+  const Points p = random_points(500, Vec3(0.3, 0.3, 0.3), Vec3(3.7, 3.7, 3.7), 2);
+  FieldSamples s;
+  snap->evaluate(p, s, true);
+  const double h = 1e-6;
+  int checked = 0;
+  for (int i = 0; i < p.cols(); ++i) {
+    // Skip points within h of a cell-centre plane, where the interpolant's derivative jumps.
+    const Vec3 u = (p.col(i).array() / kRes - 0.5).matrix();
+    if (((u.array() - u.array().round()).abs() < 1e-4).any()) continue;
+    for (int a = 0; a < 3; ++a) {
+      Points pm = p.col(i), pp = p.col(i);
+      pm(a, 0) -= h;
+      pp(a, 0) += h;
+      const double fd = (snap->distance(pp.col(0)) - snap->distance(pm.col(0))) / (2 * h);
+      EXPECT_NEAR(s.gradient(a, i), fd, 1e-5) << "axis " << a << " at " << p.col(i).transpose();
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 450);
+  // Next to a face, the gradient points away from the box.
+  const Vec3 g = query(*field, Points(Vec3(2.0, 2.0, 2.6))).gradient.col(0);
+  EXPECT_GT(g.z(), 0.9);
+}
+
+TEST(OctomapField, UnknownSpaceFollowsThePolicyAndIsReported) {
+  test::TempDir dir;
+  const std::string map = write_box_map(dir, kBoxLo, kBoxHi, 3.0);  // x >= 3 unknown
+  const Points p = (Points(3, 4) << 3.5, 2.9, 0.5, -2.0,  //
+                    0.5, 0.5, 0.5, 1.0,                   //
+                    3.5, 3.5, 3.5, 1.0).finished();
+  const test::ParamList common = {{"map_file", std::string(map)}, {"bounds_min", vec(0, 0, 0)},
+                                  {"bounds_max", vec(3.95, 3.95, 3.95)}, {"max_distance", 2.0}};
+  auto with = [&](const std::string& policy) {
+    test::ParamList params = common;
+    params.push_back({"unknown_space", policy});
+    params.push_back({"unknown_distance", 0.7});
+    return query(*make_field("octomap_field", "octomap_field", params), p);
+  };
+  const FieldSamples fixed = with("fixed"), occupied = with("occupied"), free = with("free");
+  for (const FieldSamples* s : {&fixed, &occupied, &free}) {
+    EXPECT_EQ(s->status[0], PointStatus::kUnknown);
+    EXPECT_EQ(s->status[1], PointStatus::kObserved);
+    EXPECT_EQ(s->status[2], PointStatus::kObserved);
+    EXPECT_EQ(s->status[3], PointStatus::kOutside);
+  }
+  EXPECT_EQ(fixed.distance[0], 0.7);
+  EXPECT_EQ(fixed.distance[3], 0.7);
+  EXPECT_EQ(occupied.distance[0], 0.0);
+  EXPECT_EQ(occupied.distance[3], 0.0);
+  EXPECT_NEAR(occupied.distance[1], 0.1, kRes);  // the unknown front at x = 3 is an obstacle
+  EXPECT_NEAR(free.distance[0], 2.0, 1e-6);       // nothing within max_distance
+  EXPECT_EQ(free.distance[3], 2.0);
+  EXPECT_GT(free.distance[1], 1.0);
+  // Known points far from the unknown region agree between the free and fixed policies.
+  EXPECT_EQ(free.distance[2], fixed.distance[2]);
+}
+
+/// A wall of points at x = wall_x, 0.03 m apart.
+PointCloud wall(double wall_x) {
+  PointCloud c;
+  for (double y = -2.0; y <= 2.0; y += 0.03)
+    for (double z = -0.5; z <= 2.5; z += 0.03) c.points.emplace_back(wall_x, y, z);
+  return c;
+}
+
+TEST(OctomapField, IntegratesCloudsIncrementallyAndSaves) {
+  test::TempDir dir;
+  const test::ParamList params = {{"bounds_min", vec(-1, -3, -1)}, {"bounds_max", vec(5, 3, 3)}, {"max_distance", 3.0},
+                                  {"unknown_space", std::string("fixed")}, {"unknown_distance", -1.0}};
+  auto field = make_field("octomap_field", "octomap_field", params);
+  ASSERT_NE(field->map_updater(), nullptr);
+  const std::uint64_t before = field->snapshot()->revision();
+  EXPECT_EQ(query(*field, Points(Vec3(1, 0, 1))).status[0], PointStatus::kUnknown);
+
+  const IntegrationReport first = field->map_updater()->integrate(wall(3.0), Pose{});
+  EXPECT_GT(first.points_used, 10000u);
+  FieldSamples s = query(*field, (Points(3, 2) << 1, 4, 0, 0, 1, 1).finished());
+  EXPECT_EQ(s.status[0], PointStatus::kObserved);
+  EXPECT_NEAR(s.distance[0], 2.0, kRes);
+  EXPECT_EQ(s.status[1], PointStatus::kUnknown);  // behind the wall
+  EXPECT_GT(field->snapshot()->revision(), before);
+
+  // A second cloud: an obstacle nearer the sensor, and rejected points.
+  PointCloud second = wall(1.5);
+  second.points.emplace_back(std::nan(""), 0.0, 0.0);
+  field->map_updater()->integrate(second, Pose{});
+  EXPECT_NEAR(query(*field, Points(Vec3(1, 0, 1))).distance[0], 0.5, kRes);
+
+  // The incrementally updated EDT equals a fresh one over the saved map.
+  field->save(dir.file("walls.bt"));
+  field->save(dir.file("walls.ot"));
+  const Points probe = random_points(3000, Vec3(-0.9, -2.9, -0.9), Vec3(4.9, 2.9, 2.9), 3);
+  const FieldSamples incremental = query(*field, probe);
+  for (const char* name : {"walls.bt", "walls.ot"}) {
+    test::ParamList reload = params;
+    reload.push_back({"map_file", dir.file(name)});
+    const FieldSamples fresh = query(*make_field("octomap_field", "octomap_field", reload), probe);
+    for (int i = 0; i < probe.cols(); ++i) {
+      ASSERT_EQ(fresh.status[i], incremental.status[i]) << name << " " << probe.col(i).transpose();
+      ASSERT_NEAR(fresh.distance[i], incremental.distance[i], 1e-5) << name << " " << probe.col(i).transpose();
+    }
+  }
+  EXPECT_GT(field->memory_bytes(), 60u * 60 * 40 * 30);
+}
+
+TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
+  auto field = make_field("octomap_field", "octomap_field",
+                          {{"bounds_min", vec(-1, -1, -1)}, {"bounds_max", vec(1, 1, 1)}, {"max_range", 5.0}});
+  PointCloud cloud;
+  cloud.points = {Vec3(0.5, 0, 0), Vec3(10, 0, 0), Vec3(0, std::numeric_limits<double>::infinity(), 0)};
+  const IntegrationReport r = field->map_updater()->integrate(cloud, Pose{});
+  EXPECT_EQ(r.points_used, 1u);
+  EXPECT_EQ(r.points_rejected_range, 1u);
+  EXPECT_EQ(r.points_rejected_non_finite, 1u);
+  Pose bad;
+  bad.orientation.coeffs() << 0, 0, 0, 2;
+  EXPECT_THAT([&] { field->map_updater()->integrate(cloud, bad); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("not a unit quaternion")));
+}
+
+TEST(OctomapField, FollowsAGrowingMapWhenNoBoundsAreGiven) {
+  auto field = make_field("octomap_field", "octomap_field", {{"max_distance", 1.0}});
+  EXPECT_EQ(field->snapshot(), nullptr);  // nothing mapped yet
+  field->map_updater()->integrate(wall(2.0), Pose{});
+  ASSERT_NE(field->snapshot(), nullptr);
+  EXPECT_TRUE(field->snapshot()->bounds().contains(Vec3(2.0, 1.9, 2.4)));
+  field->map_updater()->integrate(wall(6.0), Pose{});
+  EXPECT_TRUE(field->snapshot()->bounds().contains(Vec3(6.0, 0, 0)));
+  EXPECT_NEAR(field->snapshot()->distance(Vec3(5.5, 0, 1)), 0.5, kRes);
+}
+
+TEST(OctomapField, RefusesAnEdtOverTheMemoryLimit) {
+  EXPECT_THAT(
+      [] {
+        make_field("octomap_field", "octomap_field",
+                   {{"bounds_min", vec(-100, -100, -10)}, {"bounds_max", vec(100, 100, 10)}, {"max_edt_memory_mb", 100.0}});
+      },
+      ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("2000 x 2000 x 200 cells"), HasSubstr("more than max_edt_memory_mb = 100"))));
+}
+
+std::string expect_load_error(const std::string& path) {
+  try {
+    make_field("octomap_field", "octomap_field", {{"map_file", path}});
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path));
+    return e.what();
+  }
+  ADD_FAILURE() << path << " was accepted";
+  return "";
+}
+
+TEST(OctomapField, RejectsBadFilesWithTheirMessage) {
+  test::TempDir dir;
+  const std::string good = write_box_map(dir, kBoxLo, kBoxHi);
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  EXPECT_THAT(expect_load_error(dir.write("cut.bt", bytes.substr(0, bytes.size() / 2))), HasSubstr("truncated or corrupt"));
+  EXPECT_THAT(expect_load_error(dir.write("long.bt", bytes + "xyz")), HasSubstr("bytes left after"));
+  EXPECT_THAT(expect_load_error(dir.write("text.bt", "hello\n")), HasSubstr("not an OctoMap binary file"));
+  EXPECT_THAT(expect_load_error(dir.write("type.ot", "# Octomap OcTree file\nid FancyTree\nsize 1\nres 0.1\ndata\n\x01\x02")),
+              HasSubstr("cannot read tree type 'FancyTree'"));
+  octomap::ColorOcTree color(0.1);
+  color.updateNode(octomap::point3d(0, 0, 0), true);
+  color.write(dir.file("color.ot"));
+  EXPECT_THAT(expect_load_error(dir.file("color.ot")), HasSubstr("tree type 'ColorOcTree' is not supported"));
+  EXPECT_THAT(expect_load_error(dir.file("missing.bt")), HasSubstr("cannot open"));
+  EXPECT_THAT(expect_load_error(dir.write("map.vdb", "")), HasSubstr("unknown OctoMap extension '.vdb'"));
+  auto field = make_field("octomap_field", "octomap_field", {{"map_file", good}});
+  EXPECT_THAT([&] { field->save(dir.file("out.png")); }, ::testing::ThrowsMessage<Error>(HasSubstr("saves .bt or .ot")));
+}
+
+}  // namespace
+}  // namespace c3to
