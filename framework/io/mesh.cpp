@@ -4,6 +4,7 @@
 #include "c3to/io.hpp"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -20,6 +21,9 @@ Aabb TriangleMesh::bounds() const {
 TriangleMesh read_mesh(const std::string& path) {
   read_file_bytes(path);  // a missing file gets the same message as every other reader
   Assimp::Importer importer;
+  // Keep COLLADA's Z_UP models as authored: robot and building models are Z-up like the world,
+  // while Assimp would otherwise turn them to its Y-up convention.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
   if (scene == nullptr) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
   TriangleMesh mesh;

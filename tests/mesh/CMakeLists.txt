@@ -1,0 +1,2 @@
+c3to_add_test(mesh_field_test SOURCES mesh_field_test.cpp LIBRARIES c3to_framework)
+add_dependencies(mesh_field_test c3to_plugin_mesh_field)
