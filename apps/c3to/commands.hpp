@@ -22,5 +22,7 @@ using Command = std::function<int()>;
 
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);
+Command add_map_command(CLI::App& app, const GlobalOptions& options);
+Command add_info_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace c3to::app

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   };
   add(add_plugins_command);
   add(add_validate_command);
+  add(add_map_command);
+  add(add_info_command);
 
   try {
     app.parse(argc, argv);
