@@ -1,0 +1,6 @@
+find_package(octomap REQUIRED)
+add_executable(field_benchmarks field_benchmarks.cpp)
+target_link_libraries(field_benchmarks PRIVATE c3to_framework benchmark::benchmark ${OCTOMAP_LIBRARIES})
+target_include_directories(field_benchmarks PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(field_benchmarks PRIVATE C3TO_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(field_benchmarks c3to_plugin_octomap_field c3to_plugin_mesh_field)
