@@ -5,6 +5,7 @@
 #include "c3to/io.hpp"
 #include "record_fields.hpp"
 #include "text_scan.hpp"
+#include "write_helpers.hpp"
 
 #include <liblzf/lzf.h>
 
@@ -292,11 +293,7 @@ class PcdParser {
 PointCloud parse_pcd(std::string_view bytes, const std::string& origin) { return PcdParser(bytes, origin).parse(); }
 
 void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding) {
-  const bool with_intensity = !cloud.intensities.empty();
-  if (with_intensity && cloud.intensities.size() != cloud.points.size()) {
-    throw Error(path + ": cloud has " + std::to_string(cloud.intensities.size()) + " intensities for " +
-                std::to_string(cloud.points.size()) + " points");
-  }
+  const bool with_intensity = detail::has_intensities(path, cloud);
   const std::size_t n = cloud.size();
   const int fields = with_intensity ? 4 : 3;
   std::ostringstream out;
@@ -341,10 +338,7 @@ void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding enc
       body.append(packed.data(), size);
     }
   }
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw Error(path + ": cannot open for writing");
-  file << out.str() << body;
-  if (!file) throw Error(path + ": write failed");
+  detail::write_whole_file(path, out.str(), body);
 }
 
 }  // namespace c3to::io

@@ -6,6 +6,7 @@
 #include "c3to/io.hpp"
 #include "record_fields.hpp"
 #include "text_scan.hpp"
+#include "write_helpers.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -246,11 +247,7 @@ class PlyParser {
 PointCloud parse_ply(std::string_view bytes, const std::string& origin) { return PlyParser(bytes, origin).parse(); }
 
 void write_ply(const std::string& path, const PointCloud& cloud, PlyEncoding encoding) {
-  const bool with_intensity = !cloud.intensities.empty();
-  if (with_intensity && cloud.intensities.size() != cloud.points.size()) {
-    throw Error(path + ": cloud has " + std::to_string(cloud.intensities.size()) + " intensities for " +
-                std::to_string(cloud.points.size()) + " points");
-  }
+  const bool with_intensity = detail::has_intensities(path, cloud);
   const int fields = with_intensity ? 4 : 3;
   std::ostringstream out;
   out << "ply\nformat "
@@ -278,10 +275,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, PlyEncoding enc
       }
     }
   }
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw Error(path + ": cannot open for writing");
-  file << out.str() << body;
-  if (!file) throw Error(path + ": write failed");
+  detail::write_whole_file(path, out.str(), body);
 }
 
 }  // namespace c3to::io

@@ -4,6 +4,7 @@
 #include "c3to/error.hpp"
 #include "c3to/io.hpp"
 #include "text_scan.hpp"
+#include "write_helpers.hpp"
 
 #include <bzlib.h>
 
@@ -56,11 +57,7 @@ PointCloud read_point_cloud(const std::string& path) {
 }
 
 void write_xyz(const std::string& path, const PointCloud& cloud) {
-  const bool with_intensity = !cloud.intensities.empty();
-  if (with_intensity && cloud.intensities.size() != cloud.points.size()) {
-    throw Error(path + ": cloud has " + std::to_string(cloud.intensities.size()) + " intensities for " +
-                std::to_string(cloud.points.size()) + " points");
-  }
+  const bool with_intensity = detail::has_intensities(path, cloud);
   std::string text;
   char buffer[128];
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -82,10 +79,7 @@ void write_xyz(const std::string& path, const PointCloud& cloud) {
     packed.resize(size);
     text = std::move(packed);
   }
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw Error(path + ": cannot open for writing");
-  file << text;
-  if (!file) throw Error(path + ": write failed");
+  detail::write_whole_file(path, "", text);
 }
 
 }  // namespace c3to::io
