@@ -62,7 +62,7 @@ class PcdParser {
     std::vector<std::string_view> t;
     std::vector<std::string_view> sizes, types, counts;
     std::vector<std::string> names;
-    bool have_width = false, have_points = false, have_height = false;
+    bool have_width = false, have_points = false;
     std::uint64_t width = 0, height = 1, points = 0;
     std::string_view line;
     while (true) {
@@ -89,7 +89,6 @@ class PcdParser {
       } else if (key == "HEIGHT") {
         if (t.size() != 2) fail_line("HEIGHT needs one value");
         height = read_count(t[1], "HEIGHT");
-        have_height = true;
       } else if (key == "VIEWPOINT") {
         continue;  // the sensor pose; clouds are taken as already in the world frame
       } else if (key == "POINTS") {
@@ -169,7 +168,6 @@ class PcdParser {
     } else {
       header_.points = points;
     }
-    (void)have_height;
   }
 
   void add_point(PointCloud& cloud, const char* record, bool soa, std::size_t index) const {
