@@ -6,6 +6,7 @@
 #include "c3to/types.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -82,6 +83,17 @@ struct IntegrationReport {
   double time_ms = 0.0;
 };
 
+/// What a MapUpdater tells its snapshot listener each time it publishes a snapshot.
+struct SnapshotNotice {
+  FieldPtr field;               ///< the snapshot just published (what snapshot() now returns)
+  std::uint64_t revision = 0;   ///< field->revision()
+  std::string file;             ///< the file written for it, complete and renamed into place;
+                                ///< empty when the backend writes no file
+};
+
+/// Called by a MapUpdater after each published snapshot, on the thread that published it.
+using SnapshotListener = std::function<void(const SnapshotNotice&)>;
+
 /// The optional mapping facet of a field backend: takes sensor data and publishes snapshots.
 class MapUpdater {
  public:
@@ -92,6 +104,10 @@ class MapUpdater {
   /// Blocks until every integrated cloud is reflected in snapshot() (lock-step simulation).
   /// Backends that update synchronously return at once.
   virtual void wait_until_current() {}
+  /// Registers `listener` (replacing any earlier one; an empty function removes it). It must
+  /// return quickly and must not call integrate() or wait_until_current(). Backends that
+  /// publish no notifications ignore it (default).
+  virtual void set_snapshot_listener(SnapshotListener /*listener*/) {}
 };
 
 /// What a `field` plugin class creates: the source of the newest field snapshot.

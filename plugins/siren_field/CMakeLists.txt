@@ -1,0 +1,19 @@
+# siren_field: the neural SIREN distance field (libtorch 1.13 CPU, nanoflann).
+if(NOT C3TO_WITH_TORCH)
+  return()
+endif()
+find_package(Torch REQUIRED)
+
+# The plugin's core as a static library, so that the benchmarks can time the trainer directly.
+# Only torch_model.cpp and siren_trainer.cpp include libtorch headers (they compile slowly).
+add_library(c3to_siren_core STATIC
+  siren_weights.cpp
+  siren_snapshot.cpp
+  training_samples.cpp
+  torch_model.cpp
+  siren_trainer.cpp)
+target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES})
+set_target_properties(c3to_siren_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+c3to_add_plugin(siren_field SOURCES siren_field.cpp LIBRARIES c3to_siren_core ${TORCH_LIBRARIES})

@@ -1,0 +1,73 @@
+#include "siren_snapshot.hpp"
+
+#include <c3to/error.hpp>
+
+#include <sstream>
+
+namespace c3to::siren {
+
+namespace {
+const char* evaluator_name(Evaluator e) {
+  switch (e) {
+    case Evaluator::kFused: return "fused Eigen float32";
+    case Evaluator::kAutograd: return "libtorch batched autograd";
+    case Evaluator::kAutogradPointwise: return "libtorch point-by-point autograd";
+  }
+  return "?";
+}
+}  // namespace
+
+SirenSnapshot::SirenSnapshot(SnapshotContent content) : content_(std::move(content)) {
+  if (content_.evaluator == Evaluator::kFused ? !content_.weights : !content_.model) {
+    throw Error("siren_field: snapshot lacks the network its evaluator needs");
+  }
+}
+
+std::string SirenSnapshot::describe() const {
+  std::ostringstream s;
+  s << "siren_field: ";
+  if (content_.weights) {
+    s << content_.weights->hidden_layers() << "x" << content_.weights->width() << " SIREN (omega0 "
+      << content_.weights->omega0_first << "/" << content_.weights->omega0 << ", "
+      << content_.weights->parameter_count() << " parameters)";
+  } else {
+    s << "TorchScript model " << content_.model->origin();
+  }
+  s << ", " << evaluator_name(content_.evaluator) << ", revision " << content_.revision;
+  if (!content_.label.empty()) s << ", " << content_.label;
+  s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
+  return s.str();
+}
+
+void SirenSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const {
+  const Eigen::Index n = points.cols();
+  // Non-finite columns are replaced by the box centre for the network and overwritten after.
+  Points safe = points;
+  std::vector<bool> finite(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    finite[static_cast<std::size_t>(i)] = points.col(i).allFinite();
+    if (!finite[static_cast<std::size_t>(i)]) safe.col(i) = content_.bounds.centre();
+  }
+  Eigen::Matrix3Xd* gradients = with_gradients ? &out.gradient : nullptr;
+  switch (content_.evaluator) {
+    case Evaluator::kFused: evaluate_fused(*content_.weights, safe, out.distance, gradients); break;
+    case Evaluator::kAutograd: content_.model->evaluate(safe, out.distance, gradients); break;
+    case Evaluator::kAutogradPointwise: content_.model->evaluate_pointwise(safe, out.distance, gradients); break;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!finite[k]) {
+      out.distance[i] = 0.0;
+      if (with_gradients) out.gradient.col(i).setZero();
+      out.status[k] = PointStatus::kOutside;
+    } else if (!content_.bounds.contains(points.col(i))) {
+      out.status[k] = PointStatus::kOutside;
+    } else if (content_.observed_everywhere || content_.observed.contains(points.col(i))) {
+      out.status[k] = PointStatus::kObserved;
+    } else {
+      out.status[k] = PointStatus::kUnknown;
+    }
+  }
+}
+
+}  // namespace c3to::siren

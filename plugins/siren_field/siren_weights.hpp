@@ -1,0 +1,48 @@
+#pragma once
+// The weights of a SIREN MLP and the fused value + gradient evaluation of a batch in float32
+// (hand-written forward and backward pass with Eigen). No libtorch here: the planner's hot path
+// runs on plain matrices.
+//
+// Network: x_n = (x - input_offset) .* input_scale  (metres -> roughly [-1, 1] over the map box)
+//          h_1 = sin(omega0_first * (W_1 x_n + b_1))
+//          h_k = sin(omega0 * (W_k h_{k-1} + b_k))      k = 2 .. L
+//          f   = w_out . h_L + b_out                     (metres)
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace c3to::siren {
+
+struct SirenWeights {
+  float omega0_first = 30.0f;
+  float omega0 = 30.0f;
+  Eigen::Vector3f input_offset = Eigen::Vector3f::Zero();
+  Eigen::Vector3f input_scale = Eigen::Vector3f::Ones();
+  /// Sine layers first, the linear output layer last (1 x width).
+  std::vector<Eigen::MatrixXf> weights;
+  std::vector<Eigen::VectorXf> biases;
+
+  std::size_t hidden_layers() const { return weights.empty() ? 0 : weights.size() - 1; }
+  std::size_t width() const { return weights.empty() ? 0 : static_cast<std::size_t>(weights.front().rows()); }
+  std::size_t parameter_count() const;
+  /// Empty when the shapes form a 3 -> ... -> 1 chain; otherwise what is wrong.
+  std::string check_shapes() const;
+};
+
+/// SIREN initialisation (Sitzmann et al. 2020): first layer U(-1/3, 1/3), later layers
+/// U(-sqrt(6/n)/omega0, sqrt(6/n)/omega0), biases U(-1/sqrt(n), 1/sqrt(n)) like nn.Linear.
+/// Deterministic for a given seed.
+SirenWeights init_siren(int hidden_layers, int width, float omega0_first, float omega0, std::uint64_t seed);
+
+/// Sets input_offset / input_scale so that the box [lo, hi] maps to [-1, 1]^3.
+void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+/// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
+/// 3 x N gradient with respect to the points in metres. Thread-safe (no shared scratch).
+void evaluate_fused(const SirenWeights& w, const Eigen::Matrix3Xd& points, Eigen::VectorXd& values,
+                    Eigen::Matrix3Xd* gradients);
+
+}  // namespace c3to::siren

@@ -1,0 +1,40 @@
+#pragma once
+// Training samples of one round (HIO-SDF's two sources):
+//  - local samples along LiDAR rays, targets from the nearest cloud point (nanoflann kd-tree);
+//  - global samples from the teacher field over the observed region: near-surface points
+//    (cloud points jittered) and uniform free-space points.
+
+#include "siren_trainer.hpp"
+
+#include <c3to/distance_field.hpp>
+
+#include <random>
+#include <vector>
+
+namespace c3to::siren {
+
+struct RaySampleOptions {
+  int rays = 1000;            ///< rays drawn per cloud (all of them when the cloud is smaller)
+  int points_per_ray = 20;    ///< stratified over [0, hit + extension]
+  double extension = 0.2;     ///< metres sampled behind the hit (negative distance there)
+  double truncation = 0.2;    ///< targets above this become free-space bounds, not exact targets
+};
+
+/// Appends samples along rays from `origin` to points of `hits`: the target is the distance
+/// to the nearest point of `hits`, negative behind the hit. Samples whose target exceeds the
+/// truncation are appended as free-space bounds instead.
+void add_ray_samples(const std::vector<Vec3>& hits, const Vec3& origin, const RaySampleOptions& options,
+                     std::mt19937_64& rng, TrainingSet& set);
+
+struct TeacherSampleOptions {
+  int surface_samples = 4000;   ///< cloud points jittered by surface_noise
+  int free_samples = 12000;     ///< uniform over the observed region
+  double surface_noise = 0.1;   ///< standard deviation (metres) of the jitter
+};
+
+/// Appends exact samples from `teacher` (points it reports as observed): near-surface points
+/// around `surface` and uniform points in `region`.
+void add_teacher_samples(const DistanceField& teacher, const Aabb& region, const std::vector<Vec3>& surface,
+                         const TeacherSampleOptions& options, std::mt19937_64& rng, TrainingSet& set);
+
+}  // namespace c3to::siren
