@@ -89,7 +89,7 @@ std::optional<at::Tensor> vec3_attribute(const torch::jit::Module& m, const char
 std::string siren_source(std::size_t sine_layers) {
   std::ostringstream s;
   s << "def forward(self, x):\n"
-    << "    h = (x.to(torch.float32) - self.input_offset) * self.input_scale\n";
+    << "    h = (x.float() - self.input_offset) * self.input_scale\n";
   for (std::size_t k = 0; k < sine_layers; ++k) {
     s << "    h = torch.sin(" << (k == 0 ? "self.omega0_first" : "self.omega0") << " * torch.addmm(self.b" << k
       << ", h, self.w" << k << ".t()))\n";

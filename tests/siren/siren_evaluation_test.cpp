@@ -1,0 +1,146 @@
+// The fused Eigen path against libtorch autograd, against finite differences, and the file
+// round trip of a network.
+
+#include "siren_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+namespace {
+
+using siren_test::kBoundsMax;
+using siren_test::kBoundsMin;
+using siren_test::make_field;
+using siren_test::vec;
+
+c3to::Points random_points(int n, std::uint64_t seed, double margin) {
+  std::mt19937_64 rng(seed);
+  c3to::Points p(3, n);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      std::uniform_real_distribution<double> u(kBoundsMin[a] - margin, kBoundsMax[a] + margin);
+      p(a, i) = u(rng);
+    }
+  }
+  return p;
+}
+
+std::map<std::string, c3to::ParamValue> network(std::int64_t layers, std::int64_t width, double omega_first,
+                                                double omega, std::int64_t seed, const std::string& evaluator) {
+  return {{"hidden_layers", layers},      {"hidden_width", width},           {"omega0_first", omega_first},
+          {"omega0", omega},              {"seed", seed},                    {"evaluator", evaluator},
+          {"bounds_min", vec(kBoundsMin)}, {"bounds_max", vec(kBoundsMax)}};
+}
+
+// Norm-wise relative error max|a - b| / max|b|.
+double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+struct NetCase {
+  std::int64_t layers, width;
+  double omega_first, omega;
+  std::int64_t seed;
+};
+
+class FusedAgainstLibtorch : public ::testing::TestWithParam<NetCase> {};
+
+TEST_P(FusedAgainstLibtorch, ValuesAndGradientsAgree) {
+  const NetCase c = GetParam();
+  const auto fused = make_field("siren_field", network(c.layers, c.width, c.omega_first, c.omega, c.seed, "fused"));
+  const auto torch = make_field("siren_field", network(c.layers, c.width, c.omega_first, c.omega, c.seed, "autograd"));
+  for (int n : {1, 7, 300}) {
+    const c3to::Points points = random_points(n, static_cast<std::uint64_t>(c.seed * 100 + n), 1.0);
+    c3to::FieldSamples a, b;
+    fused->snapshot()->evaluate(points, a, true);
+    torch->snapshot()->evaluate(points, b, true);
+    EXPECT_LT(relative_error(a.distance, b.distance), 1e-4) << "n = " << n;
+    EXPECT_LT(relative_error(a.gradient, b.gradient), 1e-4) << "n = " << n;
+    EXPECT_GT(b.gradient.cwiseAbs().maxCoeff(), 1e-3);  // a real, non-constant network
+    c3to::FieldSamples values_only;
+    fused->snapshot()->evaluate(points, values_only, false);
+    EXPECT_EQ(values_only.gradient.cols(), 0);
+    EXPECT_EQ((values_only.distance - a.distance).cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomNetworks, FusedAgainstLibtorch,
+                         ::testing::Values(NetCase{1, 8, 30.0, 30.0, 1}, NetCase{2, 32, 30.0, 30.0, 2},
+                                           NetCase{3, 64, 10.0, 10.0, 3}, NetCase{4, 256, 30.0, 30.0, 4},
+                                           NetCase{3, 48, 5.0, 20.0, 5}));
+
+TEST(SirenEvaluation, PointwiseAutogradEqualsBatched) {
+  const auto batched = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd"));
+  const auto pointwise = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd_pointwise"));
+  const c3to::Points points = random_points(20, 5, 0.0);
+  c3to::FieldSamples a, b;
+  batched->snapshot()->evaluate(points, a, true);
+  pointwise->snapshot()->evaluate(points, b, true);
+  EXPECT_LT(relative_error(a.distance, b.distance), 1e-5);
+  EXPECT_LT(relative_error(a.gradient, b.gradient), 1e-5);
+}
+
+TEST(SirenEvaluation, GradientMatchesFiniteDifferences) {
+  for (const char* evaluator : {"fused", "autograd"}) {
+    const auto field = make_field("siren_field", network(3, 32, 30.0, 30.0, 21, evaluator));
+    const c3to::FieldPtr f = field->snapshot();
+    const c3to::Points points = random_points(25, 9, 0.0);
+    c3to::FieldSamples s;
+    f->evaluate(points, s, true);
+    const double h = 1e-3;  // metres; float32 rounding stays well below the tolerance
+    for (int i = 0; i < points.cols(); ++i) {
+      for (int a = 0; a < 3; ++a) {
+        c3to::Vec3 plus = points.col(i), minus = points.col(i);
+        plus[a] += h;
+        minus[a] -= h;
+        const double fd = (f->distance(plus) - f->distance(minus)) / (2.0 * h);
+        EXPECT_NEAR(s.gradient(a, i), fd, 2e-3 * std::max(1.0, std::abs(fd))) << evaluator << " point " << i << " axis " << a;
+      }
+    }
+  }
+}
+
+TEST(SirenEvaluation, StatusesBeforeTraining) {
+  const auto field = make_field("siren_field", network(1, 8, 30.0, 30.0, 1, "auto"));
+  c3to::Points points(3, 3);
+  points.col(0) = c3to::Vec3(0.0, 0.0, 1.0);  // inside bounds, nothing observed yet
+  points.col(1) = c3to::Vec3(50.0, 0.0, 1.0);
+  points.col(2) = c3to::Vec3(std::nan(""), 0.0, 1.0);
+  c3to::FieldSamples s;
+  field->snapshot()->evaluate(points, s, true);
+  EXPECT_EQ(s.status[0], c3to::PointStatus::kUnknown);
+  EXPECT_EQ(s.status[1], c3to::PointStatus::kOutside);
+  EXPECT_EQ(s.status[2], c3to::PointStatus::kOutside);
+  EXPECT_EQ(s.distance[2], 0.0);
+  EXPECT_EQ(s.gradient.col(2).norm(), 0.0);
+  EXPECT_TRUE(std::isfinite(s.distance[0]) && std::isfinite(s.distance[1]));
+  EXPECT_NE(field->snapshot()->describe().find("fused"), std::string::npos);
+  EXPECT_NE(field->map_updater(), nullptr);
+  EXPECT_GT(field->memory_bytes(), 0u);
+}
+
+TEST(SirenEvaluation, SavedNetworkLoadsBackWithBoundsAndSameValues) {
+  const auto original = make_field("siren_field", network(2, 24, 30.0, 15.0, 31, "fused"));
+  const std::string path = testing::TempDir() + "siren_round_trip.pt";
+  original->save(path);
+  // No bounds given: the file's bounds_min / bounds_max attributes are used.
+  const auto loaded = make_field("siren_field", {{"model", path}});
+  const auto loaded_torch = make_field("siren_field", {{"model", path}, {"evaluator", "autograd"}});
+  EXPECT_NE(loaded->snapshot()->describe().find("fused"), std::string::npos) << loaded->snapshot()->describe();
+  EXPECT_EQ(loaded->snapshot()->bounds().min, kBoundsMin);
+  EXPECT_EQ(loaded->snapshot()->bounds().max, kBoundsMax);
+  const c3to::Points points = random_points(50, 3, 0.5);
+  c3to::FieldSamples a, b, c;
+  original->snapshot()->evaluate(points, a, true);
+  loaded->snapshot()->evaluate(points, b, true);
+  loaded_torch->snapshot()->evaluate(points, c, true);
+  EXPECT_EQ((a.distance - b.distance).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT(relative_error(c.distance, a.distance), 1e-4);
+  EXPECT_LT(relative_error(c.gradient, a.gradient), 1e-4);
+  EXPECT_EQ(b.status[0] == c3to::PointStatus::kUnknown, false);  // a loaded model counts as observed
+  std::remove(path.c_str());
+}
+
+}  // namespace

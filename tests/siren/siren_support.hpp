@@ -1,0 +1,79 @@
+#pragma once
+// Helpers of the siren_field tests: plugin loading, parameter overrides, a test world and a
+// sphere-tracing LiDAR that scans it.
+
+#include <c3to/distance_field.hpp>
+#include <c3to/plugin_registry.hpp>
+#include <c3to/world.hpp>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace siren_test {
+
+inline c3to::PluginRegistry& registry() {
+  static c3to::PluginRegistry* r = [] {
+    auto* reg = new c3to::PluginRegistry;
+    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_siren_field.so");
+    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_analytic_field.so");
+    return reg;
+  }();
+  return *r;
+}
+
+/// Creates plugin `name` with its defaults overridden by `values`.
+inline std::unique_ptr<c3to::FieldSource> make_field(const std::string& name,
+                                                     const std::map<std::string, c3to::ParamValue>& values) {
+  const c3to::ClassEntry* entry = registry().find(name);
+  if (!entry) throw c3to::Error("no plugin class " + name);
+  c3to::Params params = c3to::Params::defaults(entry->schema, "test " + name);
+  for (const auto& [key, value] : values) {
+    const c3to::ParamSpec* spec = entry->schema.find(key);
+    if (!spec) throw c3to::Error("unknown parameter " + key);
+    const std::string why = spec->check(value);
+    if (!why.empty()) throw c3to::Error(key + ": expected " + why);
+    params.set(key, value);
+  }
+  return registry().create<c3to::FieldSource>(name, params);
+}
+
+inline std::vector<double> vec(const c3to::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+/// Ground, a box, a sphere and a cylinder inside [-6, 6] x [-6, 6] x [-0.5, 3.5].
+inline const char* kWorldYaml = R"(world:
+  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+  - {type: box, centre: [2.5, 1.0, 1.0], size: [1.5, 2.0, 2.0]}
+  - {type: sphere, centre: [-2.0, -2.0, 1.2], radius: 1.0}
+  - {type: cylinder, centre: [-1.5, 3.0, 1.5], radius: 0.6, height: 3.0}
+)";
+inline const c3to::Vec3 kBoundsMin(-6.0, -6.0, -0.5);
+inline const c3to::Vec3 kBoundsMax(6.0, 6.0, 3.5);
+
+/// A spinning LiDAR at `origin`: `azimuths` x `elevations` rays over +-`half_fov_deg` elevation,
+/// sphere-traced against `world` up to `max_range`; returns the hits.
+inline c3to::PointCloud scan(const c3to::World& world, const c3to::Vec3& origin, int azimuths, int elevations,
+                             double half_fov_deg = 30.0, double max_range = 20.0) {
+  c3to::PointCloud cloud;
+  const double pi = 3.14159265358979323846;
+  for (int a = 0; a < azimuths; ++a) {
+    for (int e = 0; e < elevations; ++e) {
+      const double az = 2.0 * pi * (a + 0.5) / azimuths;
+      const double el = (-half_fov_deg + 2.0 * half_fov_deg * (e + 0.5) / elevations) * pi / 180.0;
+      const c3to::Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      double t = 0.0;
+      for (int step = 0; step < 256 && t < max_range; ++step) {
+        const double d = world.distance(origin + t * dir);
+        if (d < 1e-4) {
+          cloud.points.push_back(origin + t * dir);
+          break;
+        }
+        t += d;
+      }
+    }
+  }
+  return cloud;
+}
+
+}  // namespace siren_test

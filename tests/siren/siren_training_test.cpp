@@ -1,0 +1,234 @@
+// Online training from simulated scans of an analytic world with the analytic field as the
+// teacher: the error falls, training is deterministic, snapshots are handed over safely.
+
+#include "siren_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <thread>
+
+namespace {
+
+using siren_test::kBoundsMax;
+using siren_test::kBoundsMin;
+using siren_test::kWorldYaml;
+using siren_test::make_field;
+using siren_test::vec;
+
+// Small and quick: the test checks behaviour, the benchmark measures the 4 x 256 network.
+std::map<std::string, c3to::ParamValue> small_training(std::int64_t seed = 3) {
+  return {{"hidden_layers", std::int64_t{2}}, {"hidden_width", std::int64_t{32}}, {"omega0_first", 15.0},
+          {"omega0", 15.0},                   {"seed", seed},                     {"bounds_min", vec(kBoundsMin)},
+          {"bounds_max", vec(kBoundsMax)},    {"rays", std::int64_t{300}},         {"points_per_ray", std::int64_t{10}},
+          {"surface_samples", std::int64_t{600}}, {"free_samples", std::int64_t{1400}},
+          {"learning_rate", 3e-3},            {"epochs_initial", std::int64_t{40}}, {"epochs", std::int64_t{20}}};
+}
+
+std::shared_ptr<c3to::FieldSource> analytic_teacher() {
+  return make_field("analytic_field", {{"world", std::string(kWorldYaml)}, {"bounds_min", vec(kBoundsMin)},
+                                       {"bounds_max", vec(kBoundsMax)}});
+}
+
+const c3to::World& world() {
+  static const c3to::World w = c3to::parse_world(kWorldYaml, "test world");
+  return w;
+}
+
+std::vector<c3to::Vec3> sensor_path() {
+  return {{0.0, 0.0, 1.5}, {1.0, -2.5, 1.5}, {-1.0, 0.5, 1.8}, {0.5, 3.5, 1.4}, {-3.5, 0.0, 1.5}, {3.5, -3.0, 2.0}};
+}
+
+// Points within 2 m of a surface, inside the region the sensors saw.
+c3to::Points evaluation_points() {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> x(-4.5, 4.5), y(-4.5, 4.5), z(0.05, 3.0);
+  c3to::Points p(3, 400);
+  int n = 0;
+  while (n < p.cols()) {
+    const c3to::Vec3 q(x(rng), y(rng), z(rng));
+    if (world().distance(q) < 2.0) p.col(n++) = q;
+  }
+  return p;
+}
+
+double mean_absolute_error(const c3to::DistanceField& field, const c3to::Points& points) {
+  c3to::FieldSamples s;
+  field.evaluate(points, s, false);
+  double sum = 0.0;
+  for (int i = 0; i < points.cols(); ++i) sum += std::abs(s.distance[i] - world().distance(points.col(i)));
+  return sum / static_cast<double>(points.cols());
+}
+
+void train_lock_step(c3to::FieldSource& field, std::size_t scans = 6) {
+  for (const c3to::Vec3& origin : sensor_path()) {
+    if (scans-- == 0) break;
+    c3to::Pose pose;
+    pose.position = origin;
+    field.map_updater()->integrate(siren_test::scan(world(), origin, 48, 12), pose);
+    field.map_updater()->wait_until_current();
+  }
+}
+
+TEST(SirenTraining, ErrorFallsOnAnAnalyticWorld) {
+  auto field = make_field("siren_field", small_training());
+  field->set_teacher(analytic_teacher());
+  const c3to::Points points = evaluation_points();
+  const double before = mean_absolute_error(*field->snapshot(), points);
+  train_lock_step(*field);
+  const c3to::FieldPtr trained = field->snapshot();
+  const double after = mean_absolute_error(*trained, points);
+  std::printf("MAE within 2 m of surfaces: %.3f m untrained, %.3f m after %zu scans\n", before, after,
+              sensor_path().size());
+  EXPECT_LT(after, 0.5 * before);
+  EXPECT_LT(after, 0.25);
+  EXPECT_EQ(trained->revision(), 1 + sensor_path().size());
+  c3to::FieldSamples s;
+  field->snapshot()->evaluate(points, s, false);
+  EXPECT_EQ(s.status[0], c3to::PointStatus::kObserved);
+}
+
+TEST(SirenTraining, SameSeedSameNetwork) {
+  auto a = make_field("siren_field", small_training(5));
+  auto b = make_field("siren_field", small_training(5));
+  auto c = make_field("siren_field", small_training(6));
+  for (auto* f : {a.get(), b.get(), c.get()}) {
+    f->set_teacher(analytic_teacher());
+    train_lock_step(*f, 2);
+  }
+  const c3to::Points points = evaluation_points();
+  c3to::FieldSamples sa, sb, sc;
+  a->snapshot()->evaluate(points, sa, false);
+  b->snapshot()->evaluate(points, sb, false);
+  c->snapshot()->evaluate(points, sc, false);
+  EXPECT_EQ((sa.distance - sb.distance).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT((sa.distance - sc.distance).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+// Mean cosine between the field's gradient and the true surface normal.
+double normal_agreement(const c3to::DistanceField& field, const c3to::Points& points) {
+  c3to::FieldSamples s;
+  field.evaluate(points, s, true);
+  double sum = 0.0;
+  for (int i = 0; i < points.cols(); ++i) {
+    c3to::Vec3 normal;
+    world().distance(points.col(i), &normal);
+    sum += s.gradient.col(i).normalized().dot(normal);
+  }
+  return sum / static_cast<double>(points.cols());
+}
+
+TEST(SirenTraining, LocalSamplesAloneTrainWithoutTeacher) {
+  auto params = small_training();
+  params["free_space_weight"] = 1.0;
+  auto field = make_field("siren_field", params);
+  // Rays alone teach the band within the truncation around the surface.
+  const c3to::Points points = evaluation_points();
+  c3to::Points near(3, points.cols());
+  int n = 0;
+  for (int i = 0; i < points.cols(); ++i)
+    if (std::abs(world().distance(points.col(i))) < 0.15) near.col(n++) = points.col(i);
+  near.conservativeResize(3, n);
+  ASSERT_GT(n, 10);
+  const double before = normal_agreement(*field->snapshot(), near);
+  train_lock_step(*field);
+  const double after = normal_agreement(*field->snapshot(), near);
+  std::printf("near-surface mean cos(gradient, normal) from rays only: %.3f -> %.3f\n", before, after);
+  EXPECT_LT(before, 0.3);
+  EXPECT_GT(after, 0.5);
+  EXPECT_GT(after, before + 0.3);
+}
+
+TEST(SirenTraining, SnapshotsHandOverWhileQueryingAndTraining) {
+  const std::string file = testing::TempDir() + "siren_snapshot.pt";
+  auto params = small_training();
+  params["snapshot_file"] = file;
+  auto field = make_field("siren_field", params);
+  field->set_teacher(analytic_teacher());
+  std::mutex notices_mutex;
+  std::vector<std::uint64_t> notified;
+  c3to::FieldPtr last_notified;
+  field->map_updater()->set_snapshot_listener([&](const c3to::SnapshotNotice& notice) {
+    std::lock_guard<std::mutex> lock(notices_mutex);
+    EXPECT_EQ(notice.file, file);
+    EXPECT_TRUE(std::ifstream(notice.file).good());
+    notified.push_back(notice.revision);
+    last_notified = notice.field;
+  });
+
+  std::atomic<bool> done{false};
+  std::atomic<int> failures{0}, queries{0};
+  auto query = [&](std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    std::uint64_t last_revision = 0;
+    while (!done.load()) {
+      const c3to::FieldPtr f = field->snapshot();
+      if (!f || f->revision() < last_revision) ++failures;
+      last_revision = f->revision();
+      c3to::Points p(3, 64);
+      for (int i = 0; i < p.cols(); ++i) p.col(i) = c3to::Vec3(u(rng), u(rng), 1.0 + 0.2 * u(rng));
+      c3to::FieldSamples s;
+      f->evaluate(p, s, true);
+      if (!s.distance.allFinite() || !s.gradient.allFinite()) ++failures;
+      ++queries;
+    }
+  };
+  std::thread q1(query, 1), q2(query, 2);
+  struct Joiner {  // joins the query threads even when an assertion throws
+    std::atomic<bool>& done;
+    std::thread &a, &b;
+    ~Joiner() {
+      done = true;
+      if (a.joinable()) a.join();
+      if (b.joinable()) b.join();
+    }
+  } joiner{done, q1, q2};
+  // Scans arrive without waiting: the trainer takes whatever is pending per round.
+  for (const c3to::Vec3& origin : sensor_path()) {
+    c3to::Pose pose;
+    pose.position = origin;
+    const auto report = field->map_updater()->integrate(siren_test::scan(world(), origin, 48, 12), pose);
+    EXPECT_GT(report.points_used, 100u);
+  }
+  field->map_updater()->wait_until_current();
+  done = true;
+  q1.join();
+  q2.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_GT(queries.load(), 0);
+  const c3to::FieldPtr final_snapshot = field->snapshot();
+  EXPECT_GE(final_snapshot->revision(), 2u);
+  std::lock_guard<std::mutex> lock(notices_mutex);
+  ASSERT_FALSE(notified.empty());
+  EXPECT_TRUE(std::is_sorted(notified.begin(), notified.end()));
+  EXPECT_EQ(notified.back(), final_snapshot->revision());
+  // The file written for the last notice holds that snapshot.
+  auto reloaded = make_field("siren_field", {{"model", file}});
+  const c3to::Points points = evaluation_points();
+  c3to::FieldSamples a, b;
+  last_notified->evaluate(points, a, false);
+  reloaded->snapshot()->evaluate(points, b, false);
+  EXPECT_EQ((a.distance - b.distance).cwiseAbs().maxCoeff(), 0.0);
+  std::remove(file.c_str());
+}
+
+TEST(SirenTraining, BadInputToIntegrate) {
+  auto field = make_field("siren_field", small_training());
+  c3to::Pose bad;
+  bad.orientation = Eigen::Quaterniond(2.0, 0.0, 0.0, 0.0);
+  c3to::PointCloud cloud;
+  cloud.points = {{1.0, 0.0, 0.0}, {std::nan(""), 0.0, 0.0}, {500.0, 0.0, 0.0}};
+  EXPECT_THROW(field->map_updater()->integrate(cloud, bad), c3to::Error);
+  const auto report = field->map_updater()->integrate(cloud, c3to::Pose{});
+  EXPECT_EQ(report.points_used, 1u);
+  EXPECT_EQ(report.points_rejected_non_finite, 1u);
+  EXPECT_EQ(report.points_rejected_range, 1u);
+  field->map_updater()->wait_until_current();
+  EXPECT_THROW(field->set_teacher(nullptr), c3to::Error);
+}
+
+}  // namespace
