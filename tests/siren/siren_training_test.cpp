@@ -142,10 +142,13 @@ TEST(SirenTraining, LocalSamplesAloneTrainWithoutTeacher) {
   EXPECT_GT(after, before + 0.3);
 }
 
-TEST(SirenTraining, SnapshotsHandOverWhileQueryingAndTraining) {
-  const std::string file = testing::TempDir() + "siren_snapshot.pt";
+class SnapshotHandOver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SnapshotHandOver, WhileQueryingAndTraining) {
+  const std::string file = testing::TempDir() + "siren_snapshot_" + GetParam() + ".pt";
   auto params = small_training();
   params["snapshot_file"] = file;
+  params["evaluator"] = GetParam();
   auto field = make_field("siren_field", params);
   field->set_teacher(analytic_teacher());
   std::mutex notices_mutex;
@@ -212,9 +215,12 @@ TEST(SirenTraining, SnapshotsHandOverWhileQueryingAndTraining) {
   c3to::FieldSamples a, b;
   last_notified->evaluate(points, a, false);
   reloaded->snapshot()->evaluate(points, b, false);
-  EXPECT_EQ((a.distance - b.distance).cwiseAbs().maxCoeff(), 0.0);
+  // The reload takes the fused path; the autograd snapshot differs by float32 rounding only.
+  EXPECT_LT((a.distance - b.distance).cwiseAbs().maxCoeff(), 1e-5);
   std::remove(file.c_str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Evaluators, SnapshotHandOver, ::testing::Values("fused", "autograd"));
 
 TEST(SirenTraining, BadInputToIntegrate) {
   auto field = make_field("siren_field", small_training());

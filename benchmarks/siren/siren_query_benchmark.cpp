@@ -1,0 +1,69 @@
+// Batched queries of a 4 x 256 SIREN (value + gradient) through the three evaluators, and the
+// time of one AdamW training step. Run: build/bin/siren_query_benchmark
+
+#include "siren_support.hpp"
+#include "siren_trainer.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+namespace {
+
+using siren_test::kBoundsMax;
+using siren_test::kBoundsMin;
+using siren_test::vec;
+
+const char* const kEvaluators[] = {"fused", "autograd", "autograd_pointwise"};
+
+c3to::Points random_points(int n) {
+  std::mt19937_64 rng(42);
+  c3to::Points p(3, n);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) p(a, i) = std::uniform_real_distribution<double>(kBoundsMin[a], kBoundsMax[a])(rng);
+  return p;
+}
+
+void BM_Query(benchmark::State& state) {
+  const char* evaluator = kEvaluators[state.range(0)];
+  const int n = static_cast<int>(state.range(1));
+  const auto source = siren_test::make_field(
+      "siren_field", {{"evaluator", std::string(evaluator)}, {"bounds_min", vec(kBoundsMin)}, {"bounds_max", vec(kBoundsMax)}});
+  const c3to::FieldPtr field = source->snapshot();
+  const c3to::Points points = random_points(n);
+  c3to::FieldSamples samples;
+  field->evaluate(points, samples, true);  // warm-up: libtorch's executor profiles the first runs
+  field->evaluate(points, samples, true);
+  for (auto _ : state) {
+    field->evaluate(points, samples, true);
+    benchmark::DoNotOptimize(samples.distance.data());
+  }
+  state.SetLabel(std::string(evaluator) + " " + std::to_string(n) + " points");
+  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Query)
+    ->ArgsProduct({{0, 1, 2}, {5, 50, 1000}})
+    ->ArgNames({"evaluator", "points"})
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// One AdamW step (forward, eikonal double backward, update) of a 4 x 256 SIREN on `points`
+// samples, as the trainer thread runs it.
+void BM_TrainingStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  c3to::siren::SirenWeights w = c3to::siren::init_siren(4, 256, 30.0f, 30.0f, 1);
+  c3to::siren::normalise_to_box(w, kBoundsMin, kBoundsMax);
+  c3to::siren::SirenTrainer trainer(w, c3to::siren::TrainingOptions{});
+  c3to::siren::TrainingSet set;
+  set.exact_points = random_points(n).cast<float>();
+  set.exact_targets = Eigen::VectorXf::Random(n);
+  for (auto _ : state) benchmark::DoNotOptimize(trainer.step(set).total);
+  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_TrainingStep)->Arg(1000)->Arg(8000)->Arg(36000)->ArgNames({"samples"})->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
