@@ -90,7 +90,7 @@ void BM_OnlineAccuracy(benchmark::State& state) {
     state.counters["training_s"] = training_s;
   }
 }
-BENCHMARK(BM_OnlineAccuracy)->Arg(6000)->ArgNames({"samples_per_round"})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_OnlineAccuracy)->Arg(4000)->ArgNames({"samples_per_round"})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
