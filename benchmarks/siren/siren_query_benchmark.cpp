@@ -14,7 +14,9 @@ using siren_test::kBoundsMax;
 using siren_test::kBoundsMin;
 using siren_test::vec;
 
-const char* const kEvaluators[] = {"fused", "autograd", "autograd_pointwise"};
+// evaluator, fused_kernel
+const char* const kEvaluators[][2] = {
+    {"fused", "avx2"}, {"fused", "portable"}, {"autograd", "auto"}, {"autograd_pointwise", "auto"}};
 
 c3to::Points random_points(int n) {
   std::mt19937_64 rng(42);
@@ -25,10 +27,12 @@ c3to::Points random_points(int n) {
 }
 
 void BM_Query(benchmark::State& state) {
-  const char* evaluator = kEvaluators[state.range(0)];
+  const char* evaluator = kEvaluators[state.range(0)][0];
+  const char* kernel = kEvaluators[state.range(0)][1];
   const int n = static_cast<int>(state.range(1));
   const auto source = siren_test::make_field(
-      "siren_field", {{"evaluator", std::string(evaluator)}, {"bounds_min", vec(kBoundsMin)}, {"bounds_max", vec(kBoundsMax)}});
+      "siren_field", {{"evaluator", std::string(evaluator)}, {"fused_kernel", std::string(kernel)},
+                      {"bounds_min", vec(kBoundsMin)}, {"bounds_max", vec(kBoundsMax)}});
   const c3to::FieldPtr field = source->snapshot();
   const c3to::Points points = random_points(n);
   c3to::FieldSamples samples;
@@ -38,11 +42,11 @@ void BM_Query(benchmark::State& state) {
     field->evaluate(points, samples, true);
     benchmark::DoNotOptimize(samples.distance.data());
   }
-  state.SetLabel(std::string(evaluator) + " " + std::to_string(n) + " points");
+  state.SetLabel(field->describe().substr(field->describe().find("parameters), ") + 13, 40));
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Query)
-    ->ArgsProduct({{0, 1, 2}, {5, 50, 1000}})
+    ->ArgsProduct({{0, 1, 2, 3}, {5, 50, 1000}})
     ->ArgNames({"evaluator", "points"})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)

@@ -8,6 +8,7 @@ find_package(Torch REQUIRED)
 # Only torch_model.cpp and siren_trainer.cpp include libtorch headers (they compile slowly).
 add_library(c3to_siren_core STATIC
   siren_weights.cpp
+  avx2_kernels.cpp
   siren_snapshot.cpp
   training_samples.cpp
   torch_model.cpp

@@ -39,6 +39,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) {
     s.text("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
+    s.text("fused_kernel", "auto", "products of the fused path: auto (AVX2 + FMA when the CPU has them), avx2, portable (Eigen)")
+        .one_of({"auto", "avx2", "portable"});
     s.text("evaluator", "auto", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
         .one_of({"auto", "fused", "autograd", "autograd_pointwise"});
     s.vec3("bounds_min", Vec3::Zero(), "lower corner of the map box (input normalisation, bounds()); with bounds_max = bounds_min, the model's stored bounds");
@@ -71,6 +73,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
   explicit SirenFieldSource(const Params& p) : origin_(p.origin()) {
     set_torch_threads(static_cast<int>(p.integer("threads")));
+    const std::string& kernel = p.text("fused_kernel");
+    kernel_ = kernel == "avx2" ? FusedKernel::kAvx2 : kernel == "portable" ? FusedKernel::kPortable : FusedKernel::kAuto;
     const std::string evaluator = p.text("evaluator");
     Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
     const bool bounds_given = bounds.min != bounds.max;
@@ -78,7 +82,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     SnapshotContent content;
     if (!p.text("model").empty()) {
       auto model = std::make_shared<const TorchModel>(TorchModel::load(p.text("model")));
-      if (auto w = model->as_siren()) content.weights = std::make_shared<const SirenWeights>(*w);
+      if (auto w = model->as_siren()) content.siren = std::make_shared<const FusedSiren>(std::move(*w), kernel_);
       if (!bounds_given) {
         const auto stored = model->stored_bounds();
         if (!stored) {
@@ -87,7 +91,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
         }
         bounds = *stored;
       }
-      if (evaluator == "fused" && !content.weights) {
+      if (evaluator == "fused" && !content.siren) {
         throw Error(origin_ + ": " + p.text("model") +
                     " is not a recognised SIREN MLP (expected parameters alternating [out,in] weight and [out] bias "
                     "from 3 inputs to 1 output, a float attribute omega0, and a forward matching them); use evaluator: "
@@ -102,19 +106,19 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
                                   static_cast<float>(p.real("omega0_first")), static_cast<float>(p.real("omega0")),
                                   static_cast<std::uint64_t>(p.integer("seed")));
       normalise_to_box(w, bounds.min, bounds.max);
-      content.weights = std::make_shared<const SirenWeights>(std::move(w));
+      content.siren = std::make_shared<const FusedSiren>(std::move(w), kernel_);
       content.label = "untrained";
     }
     content.bounds = bounds;
-    content.evaluator = evaluator == "auto" ? (content.weights ? Evaluator::kFused : Evaluator::kAutograd)
+    content.evaluator = evaluator == "auto" ? (content.siren ? Evaluator::kFused : Evaluator::kAutograd)
                                             : parse_evaluator(evaluator);
     if (content.evaluator != Evaluator::kFused && !content.model) {
-      content.model = std::make_shared<const TorchModel>(TorchModel::from_siren(*content.weights, bounds));
+      content.model = std::make_shared<const TorchModel>(TorchModel::from_siren(content.siren->weights(), bounds));
     }
     content.revision = 1;
     evaluator_ = content.evaluator;
     bounds_ = bounds;
-    trainable_ = content.weights != nullptr;
+    trainable_ = content.siren != nullptr;
     publish(std::make_shared<const SirenSnapshot>(content));
 
     options_.learning_rate = p.real("learning_rate");
@@ -136,7 +140,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     surface_memory_ = static_cast<std::size_t>(p.integer("surface_memory"));
     snapshot_file_ = p.text("snapshot_file");
     rng_.seed(static_cast<std::uint64_t>(p.integer("seed")) + 0x9e3779b97f4a7c15ULL);
-    if (content.weights) initial_weights_ = *content.weights;
+    if (content.siren) initial_weights_ = content.siren->weights();
   }
 
   ~SirenFieldSource() override {
@@ -163,8 +167,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   void save(const std::string& path) const override {
     const auto current = std::static_pointer_cast<const SirenSnapshot>(snapshot());
     const SnapshotContent& c = current->content();
-    if (c.weights) {
-      TorchModel::from_siren(*c.weights, c.bounds).save(path);
+    if (c.siren) {
+      TorchModel::from_siren(c.siren->weights(), c.bounds).save(path);
     } else {
       c.model->save(path);
     }
@@ -172,8 +176,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
   std::size_t memory_bytes() const override {
     const auto current = std::static_pointer_cast<const SirenSnapshot>(snapshot());
-    const auto& w = current->content().weights;
-    return w ? w->parameter_count() * sizeof(float) : 0;
+    const auto& siren = current->content().siren;
+    return siren ? 2 * siren->weights().parameter_count() * sizeof(float) : 0;  // weights + row-major copy
   }
 
   IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) override {
@@ -300,7 +304,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     }
     ++rounds_;
     SnapshotContent content;
-    content.weights = std::make_shared<const SirenWeights>(trainer_->weights());
+    content.siren = std::make_shared<const FusedSiren>(trainer_->weights(), kernel_);
     content.evaluator = evaluator_;
     content.bounds = bounds_;
     content.observed = observed_;
@@ -308,7 +312,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     content.label = "trained " + std::to_string(rounds_) + " rounds";
     std::shared_ptr<const TorchModel> module;
     if (evaluator_ != Evaluator::kFused || !snapshot_file_.empty()) {
-      module = std::make_shared<const TorchModel>(TorchModel::from_siren(*content.weights, bounds_));
+      module = std::make_shared<const TorchModel>(TorchModel::from_siren(content.siren->weights(), bounds_));
     }
     if (evaluator_ != Evaluator::kFused) content.model = module;
     auto field = std::make_shared<const SirenSnapshot>(std::move(content));
@@ -324,6 +328,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
   std::string origin_;
   Evaluator evaluator_ = Evaluator::kFused;
+  FusedKernel kernel_ = FusedKernel::kAuto;
   Aabb bounds_;
   bool trainable_ = false;
   FieldPtr snapshot_;  // accessed only through std::atomic_load / std::atomic_store

@@ -9,7 +9,7 @@ namespace c3to::siren {
 namespace {
 const char* evaluator_name(Evaluator e) {
   switch (e) {
-    case Evaluator::kFused: return "fused Eigen float32";
+    case Evaluator::kFused: return "fused float32";
     case Evaluator::kAutograd: return "libtorch batched autograd";
     case Evaluator::kAutogradPointwise: return "libtorch point-by-point autograd";
   }
@@ -18,7 +18,7 @@ const char* evaluator_name(Evaluator e) {
 }  // namespace
 
 SirenSnapshot::SirenSnapshot(SnapshotContent content) : content_(std::move(content)) {
-  if (content_.evaluator == Evaluator::kFused ? !content_.weights : !content_.model) {
+  if (content_.evaluator == Evaluator::kFused ? !content_.siren : !content_.model) {
     throw Error("siren_field: snapshot lacks the network its evaluator needs");
   }
 }
@@ -26,14 +26,16 @@ SirenSnapshot::SirenSnapshot(SnapshotContent content) : content_(std::move(conte
 std::string SirenSnapshot::describe() const {
   std::ostringstream s;
   s << "siren_field: ";
-  if (content_.weights) {
-    s << content_.weights->hidden_layers() << "x" << content_.weights->width() << " SIREN (omega0 "
-      << content_.weights->omega0_first << "/" << content_.weights->omega0 << ", "
-      << content_.weights->parameter_count() << " parameters)";
+  if (content_.siren) {
+    const SirenWeights& w = content_.siren->weights();
+    s << w.hidden_layers() << "x" << w.width() << " SIREN (omega0 " << w.omega0_first << "/" << w.omega0 << ", "
+      << w.parameter_count() << " parameters)";
   } else {
     s << "TorchScript model " << content_.model->origin();
   }
-  s << ", " << evaluator_name(content_.evaluator) << ", revision " << content_.revision;
+  s << ", " << evaluator_name(content_.evaluator);
+  if (content_.evaluator == Evaluator::kFused) s << (content_.siren->uses_avx2() ? " (AVX2)" : " (portable)");
+  s << ", revision " << content_.revision;
   if (!content_.label.empty()) s << ", " << content_.label;
   s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
   return s.str();
@@ -50,7 +52,7 @@ void SirenSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool
   }
   Eigen::Matrix3Xd* gradients = with_gradients ? &out.gradient : nullptr;
   switch (content_.evaluator) {
-    case Evaluator::kFused: evaluate_fused(*content_.weights, safe, out.distance, gradients); break;
+    case Evaluator::kFused: content_.siren->evaluate(safe, out.distance, gradients); break;
     case Evaluator::kAutograd: content_.model->evaluate(safe, out.distance, gradients); break;
     case Evaluator::kAutogradPointwise: content_.model->evaluate_pointwise(safe, out.distance, gradients); break;
   }

@@ -14,13 +14,13 @@ namespace c3to::siren {
 
 /// How queries are evaluated.
 enum class Evaluator {
-  kFused,              ///< hand-written Eigen forward + backward (recognised SIRENs only)
+  kFused,              ///< hand-written forward + backward in float32 (recognised SIRENs only)
   kAutograd,           ///< one batched libtorch forward + autograd pass
   kAutogradPointwise,  ///< libtorch, one point at a time (the paper authors' way; for comparison)
 };
 
 struct SnapshotContent {
-  std::shared_ptr<const SirenWeights> weights;  ///< needed by kFused
+  std::shared_ptr<const FusedSiren> siren;      ///< needed by kFused
   std::shared_ptr<const TorchModel> model;      ///< needed by the autograd evaluators
   Evaluator evaluator = Evaluator::kFused;
   Aabb bounds;                 ///< queries outside get kOutside

@@ -1,5 +1,9 @@
 #include "siren_weights.hpp"
 
+#include "avx2_kernels.hpp"
+
+#include <c3to/error.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -67,53 +71,82 @@ void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::V
   w.input_scale = half.cwiseInverse().cast<float>();
 }
 
-namespace {
+FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(weights)) {
+  const std::string shapes = w_.check_shapes();
+  if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);
+  if (kernel == FusedKernel::kAvx2 && !avx2_available()) {
+    throw Error("siren_field: fused_kernel avx2 needs a CPU with AVX2 and FMA; use auto or portable");
+  }
+  avx2_ = kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available());
+  for (const auto& m : w_.weights) row_major_.push_back(m.transpose());
+}
 
+namespace {
 // Columns per block: keeps the width x block activations of every layer in cache.
 constexpr Eigen::Index kBlock = 128;
+}  // namespace
 
-void evaluate_block(const SirenWeights& w, const Eigen::Ref<const Eigen::Matrix3Xd>& points,
-                    Eigen::Ref<Eigen::VectorXd> values, Eigen::Matrix3Xd* gradients, Eigen::Index first) {
-  const std::size_t layers = w.weights.size() - 1;  // sine layers
+void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points, Eigen::Ref<Eigen::VectorXd> values,
+                                Eigen::Matrix3Xd* gradients, Eigen::Index first) const {
+  const std::size_t layers = w_.weights.size() - 1;  // sine layers
   const Eigen::Index n = points.cols();
-  Eigen::MatrixXf h = ((points.cast<float>().colwise() - w.input_offset).array().colwise() * w.input_scale.array())
+  const int ni = static_cast<int>(n);
+  // The kernels need the summed dimension in multiples of 8 (every layer but the first).
+  auto fits = [this](std::size_t k) { return avx2_ && w_.weights[k].cols() % 8 == 0; };
+  Eigen::MatrixXf h = ((points.cast<float>().colwise() - w_.input_offset).array().colwise() * w_.input_scale.array())
                           .matrix();
   // d(sin(omega z))/dz of every sine layer, kept for the backward pass.
   std::vector<Eigen::MatrixXf> slope(gradients ? layers : 0);
   Eigen::MatrixXf z;
-  for (std::size_t k = 0; k < layers; ++k) {
-    const float omega = k == 0 ? w.omega0_first : w.omega0;
-    z.noalias() = w.weights[k] * h;
-    z.colwise() += w.biases[k];
+  for (std::size_t k = 0; k <= layers; ++k) {
+    const Eigen::MatrixXf& wk = w_.weights[k];
+    if (fits(k)) {
+      z.resize(wk.rows(), n);
+      avx2_forward(row_major_[k].data(), w_.biases[k].data(), static_cast<int>(wk.rows()), static_cast<int>(wk.cols()),
+                   h.data(), ni, z.data());
+    } else {
+      z.noalias() = wk * h;
+      z.colwise() += w_.biases[k];
+    }
+    if (k == layers) break;
+    const float omega = k == 0 ? w_.omega0_first : w_.omega0;
     z *= omega;
     h = z.array().sin().matrix();
     if (gradients) slope[k] = (omega * z.array().cos()).matrix();
   }
-  const Eigen::RowVectorXf f = (w.weights[layers] * h).array() + w.biases[layers](0);
-  values.segment(first, n) = f.transpose().cast<double>();
+  values.segment(first, n) = z.row(0).transpose().cast<double>();
   if (!gradients) return;
   // Backward: g = df/dh_k, starting from the output layer's row.
-  Eigen::MatrixXf g = w.weights[layers].transpose().replicate(1, n);
+  Eigen::MatrixXf g = w_.weights[layers].transpose().replicate(1, n);
+  Eigen::MatrixXf next;
   for (std::size_t k = layers; k-- > 0;) {
     g.array() *= slope[k].array();
-    Eigen::MatrixXf next;
-    next.noalias() = w.weights[k].transpose() * g;
+    const Eigen::MatrixXf& wk = w_.weights[k];
+    if (fits(k)) {
+      next.resize(wk.cols(), n);
+      avx2_backward(row_major_[k].data(), static_cast<int>(wk.rows()), static_cast<int>(wk.cols()), g.data(), ni,
+                    next.data());
+    } else {
+      next.noalias() = wk.transpose() * g;
+    }
     g.swap(next);
   }
-  gradients->middleCols(first, n) = (g.array().colwise() * w.input_scale.array()).matrix().cast<double>();
+  gradients->middleCols(first, n) = (g.array().colwise() * w_.input_scale.array()).matrix().cast<double>();
 }
 
-}  // namespace
-
-void evaluate_fused(const SirenWeights& w, const Eigen::Matrix3Xd& points, Eigen::VectorXd& values,
-                    Eigen::Matrix3Xd* gradients) {
+void FusedSiren::evaluate(const Eigen::Matrix3Xd& points, Eigen::VectorXd& values, Eigen::Matrix3Xd* gradients) const {
   const Eigen::Index n = points.cols();
   values.resize(n);
   if (gradients) gradients->resize(3, n);
   for (Eigen::Index first = 0; first < n; first += kBlock) {
     const Eigen::Index count = std::min(kBlock, n - first);
-    evaluate_block(w, points.middleCols(first, count), values, gradients, first);
+    evaluate_block(points.middleCols(first, count), values, gradients, first);
   }
+}
+
+void evaluate_fused(const SirenWeights& w, const Eigen::Matrix3Xd& points, Eigen::VectorXd& values,
+                    Eigen::Matrix3Xd* gradients) {
+  FusedSiren(w, FusedKernel::kPortable).evaluate(points, values, gradients);
 }
 
 }  // namespace c3to::siren

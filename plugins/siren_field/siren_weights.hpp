@@ -40,8 +40,36 @@ SirenWeights init_siren(int hidden_layers, int width, float omega0_first, float 
 /// Sets input_offset / input_scale so that the box [lo, hi] maps to [-1, 1]^3.
 void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
-/// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
-/// 3 x N gradient with respect to the points in metres. Thread-safe (no shared scratch).
+/// Which code runs the fused products.
+enum class FusedKernel {
+  kAuto,      ///< AVX2 + FMA when the CPU has them, else portable
+  kAvx2,      ///< hand-vectorised AVX2 + FMA products (avx2_kernels.cpp)
+  kPortable,  ///< Eigen products for the build's baseline instruction set
+};
+
+/// A SIREN ready for fused evaluation (keeps row-major copies of the weights for the kernels).
+class FusedSiren {
+ public:
+  /// Throws c3to::Error for kAvx2 on a CPU without AVX2 + FMA, or for inconsistent shapes.
+  FusedSiren(SirenWeights weights, FusedKernel kernel);
+
+  const SirenWeights& weights() const { return w_; }
+  bool uses_avx2() const { return avx2_; }
+
+  /// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
+  /// 3 x N gradient with respect to the points in metres. Thread-safe (no shared scratch).
+  void evaluate(const Eigen::Matrix3Xd& points, Eigen::VectorXd& values, Eigen::Matrix3Xd* gradients) const;
+
+ private:
+  void evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points, Eigen::Ref<Eigen::VectorXd> values,
+                      Eigen::Matrix3Xd* gradients, Eigen::Index first) const;
+
+  SirenWeights w_;
+  std::vector<Eigen::MatrixXf> row_major_;  // W_k^T stored column-major = W_k row-major
+  bool avx2_ = false;
+};
+
+/// One-off fused evaluation with the portable kernel (for checks; prefer a FusedSiren).
 void evaluate_fused(const SirenWeights& w, const Eigen::Matrix3Xd& points, Eigen::VectorXd& values,
                     Eigen::Matrix3Xd* gradients);
 

@@ -43,13 +43,21 @@ struct NetCase {
   std::int64_t layers, width;
   double omega_first, omega;
   std::int64_t seed;
+  std::string kernel;  // fused_kernel: avx2 or portable
 };
 
 class FusedAgainstLibtorch : public ::testing::TestWithParam<NetCase> {};
 
 TEST_P(FusedAgainstLibtorch, ValuesAndGradientsAgree) {
   const NetCase c = GetParam();
-  const auto fused = make_field("siren_field", network(c.layers, c.width, c.omega_first, c.omega, c.seed, "fused"));
+  auto fused_params = network(c.layers, c.width, c.omega_first, c.omega, c.seed, "fused");
+  fused_params["fused_kernel"] = c.kernel;
+  if (c.kernel == "avx2" && !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))) {
+    EXPECT_THROW(make_field("siren_field", fused_params), c3to::Error);  // a clear error on such a CPU
+    return;
+  }
+  const auto fused = make_field("siren_field", fused_params);
+  EXPECT_NE(fused->snapshot()->describe().find(c.kernel == "avx2" ? "(AVX2)" : "(portable)"), std::string::npos);
   const auto torch = make_field("siren_field", network(c.layers, c.width, c.omega_first, c.omega, c.seed, "autograd"));
   for (int n : {1, 7, 300}) {
     const c3to::Points points = random_points(n, static_cast<std::uint64_t>(c.seed * 100 + n), 1.0);
@@ -67,9 +75,13 @@ TEST_P(FusedAgainstLibtorch, ValuesAndGradientsAgree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomNetworks, FusedAgainstLibtorch,
-                         ::testing::Values(NetCase{1, 8, 30.0, 30.0, 1}, NetCase{2, 32, 30.0, 30.0, 2},
-                                           NetCase{3, 64, 10.0, 10.0, 3}, NetCase{4, 256, 30.0, 30.0, 4},
-                                           NetCase{3, 48, 5.0, 20.0, 5}));
+                         ::testing::Values(NetCase{1, 8, 30.0, 30.0, 1, "portable"}, NetCase{2, 32, 30.0, 30.0, 2, "portable"},
+                                           NetCase{4, 256, 30.0, 30.0, 4, "portable"},
+                                           NetCase{1, 8, 30.0, 30.0, 1, "avx2"}, NetCase{2, 32, 30.0, 30.0, 2, "avx2"},
+                                           NetCase{3, 64, 10.0, 10.0, 3, "avx2"}, NetCase{4, 256, 30.0, 30.0, 4, "avx2"},
+                                           NetCase{3, 48, 5.0, 20.0, 5, "avx2"},
+                                           // 20 is no multiple of 8: the AVX2 evaluation falls back to Eigen
+                                           NetCase{2, 20, 30.0, 30.0, 6, "avx2"}));
 
 TEST(SirenEvaluation, PointwiseAutogradEqualsBatched) {
   const auto batched = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd"));
