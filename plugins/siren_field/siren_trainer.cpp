@@ -1,5 +1,7 @@
 #include "siren_trainer.hpp"
 
+#include "torch_eigen.hpp"
+
 #include <torch/autograd.h>
 #include <torch/optim/adamw.h>
 
@@ -7,17 +9,8 @@ namespace c3to::siren {
 
 namespace {
 
-at::Tensor from_matrix(const Eigen::MatrixXf& m) {
-  // Column-major rows x cols is row-major cols x rows: transpose into torch's [out, in].
-  return torch::from_blob(const_cast<float*>(m.data()), {m.cols(), m.rows()}, torch::kFloat32).t().contiguous().clone();
-}
-
 at::Tensor points_tensor(const Eigen::Matrix3Xf& p) {
   return torch::from_blob(const_cast<float*>(p.data()), {p.cols(), 3}, torch::kFloat32).clone();
-}
-
-at::Tensor vector_tensor(const Eigen::VectorXf& v) {
-  return torch::from_blob(const_cast<float*>(v.data()), {v.size()}, torch::kFloat32).clone();
 }
 
 }  // namespace
@@ -45,13 +38,13 @@ SirenTrainer::SirenTrainer(const SirenWeights& initial, const TrainingOptions& o
   impl_->options = options;
   std::vector<at::Tensor> parameters;
   for (std::size_t k = 0; k < initial.weights.size(); ++k) {
-    impl_->weights.push_back(from_matrix(initial.weights[k]).requires_grad_(true));
-    impl_->biases.push_back(vector_tensor(initial.biases[k]).requires_grad_(true));
+    impl_->weights.push_back(tensor_from_matrix(initial.weights[k]).requires_grad_(true));
+    impl_->biases.push_back(tensor_from_vector(initial.biases[k]).requires_grad_(true));
     parameters.push_back(impl_->weights.back());
     parameters.push_back(impl_->biases.back());
   }
-  impl_->offset = vector_tensor(initial.input_offset);
-  impl_->scale = vector_tensor(initial.input_scale);
+  impl_->offset = tensor_from_vector(initial.input_offset);
+  impl_->scale = tensor_from_vector(initial.input_scale);
   impl_->optimizer = std::make_unique<torch::optim::AdamW>(
       parameters, torch::optim::AdamWOptions(options.learning_rate).weight_decay(options.weight_decay));
 }
@@ -68,7 +61,7 @@ StepLoss SirenTrainer::step(const TrainingSet& set) {
   StepLoss loss;
   at::Tensor total = torch::zeros({}, torch::kFloat32);
   if (n_exact > 0) {
-    const at::Tensor l1 = (f.slice(0, 0, n_exact) - vector_tensor(set.exact_targets)).abs().mean();
+    const at::Tensor l1 = (f.slice(0, 0, n_exact) - tensor_from_vector(set.exact_targets)).abs().mean();
     total = total + o.l1_weight * l1;
     loss.l1 = l1.item<double>();
   }
@@ -80,7 +73,7 @@ StepLoss SirenTrainer::step(const TrainingSet& set) {
   }
   if (o.free_space_weight > 0.0 && n_bound > 0) {
     const at::Tensor fb = f.slice(0, n_exact, n_exact + n_bound);
-    const at::Tensor free_space = (torch::relu(fb - vector_tensor(set.bounds)) + torch::relu(-fb)).mean();
+    const at::Tensor free_space = (torch::relu(fb - tensor_from_vector(set.bounds)) + torch::relu(-fb)).mean();
     total = total + o.free_space_weight * free_space;
     loss.free_space = free_space.item<double>();
   }
@@ -93,12 +86,9 @@ StepLoss SirenTrainer::step(const TrainingSet& set) {
 
 SirenWeights SirenTrainer::weights() const {
   SirenWeights w = impl_->layout;
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   for (std::size_t k = 0; k < impl_->weights.size(); ++k) {
-    const at::Tensor wk = impl_->weights[k].detach().contiguous();
-    const at::Tensor bk = impl_->biases[k].detach().contiguous();
-    w.weights[k] = Eigen::Map<const RowMajor>(wk.data_ptr<float>(), wk.size(0), wk.size(1));
-    w.biases[k] = Eigen::Map<const Eigen::VectorXf>(bk.data_ptr<float>(), bk.numel());
+    w.weights[k] = matrix_from_tensor(impl_->weights[k]);
+    w.biases[k] = vector_from_tensor(impl_->biases[k]);
   }
   return w;
 }

@@ -1,5 +1,7 @@
 #include "torch_model.hpp"
 
+#include "torch_eigen.hpp"
+
 #include <c3to/error.hpp>
 
 #include <ATen/Parallel.h>
@@ -52,22 +54,6 @@ void copy_values(const at::Tensor& out, Eigen::VectorXd& values) {
 void copy_gradients(const at::Tensor& grad, Eigen::Matrix3Xd& gradients) {
   const at::Tensor g = grad.to(torch::kFloat64).contiguous();
   gradients = Eigen::Map<const Eigen::Matrix3Xd>(g.data_ptr<double>(), 3, g.size(0));
-}
-
-at::Tensor from_matrix(const Eigen::MatrixXf& m) {
-  // Column-major rows x cols is row-major cols x rows: transpose into torch's [out, in].
-  return torch::from_blob(const_cast<float*>(m.data()), {m.cols(), m.rows()}, torch::kFloat32).t().contiguous().clone();
-}
-
-Eigen::MatrixXf to_matrix(const at::Tensor& t) {
-  const at::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  return Eigen::Map<const RowMajor>(c.data_ptr<float>(), c.size(0), c.size(1));
-}
-
-Eigen::Vector3f to_vec3(const at::Tensor& t) {
-  const at::Tensor c = t.detach().to(torch::kFloat32).reshape({-1}).contiguous();
-  return Eigen::Map<const Eigen::Vector3f>(c.data_ptr<float>());
 }
 
 std::optional<double> float_attribute(const torch::jit::Module& m, const char* name) {
@@ -157,13 +143,13 @@ TorchModel TorchModel::from_siren(const SirenWeights& w, const Aabb& bounds) {
   m.register_attribute("omega0_first", c10::FloatType::get(), static_cast<double>(w.omega0_first));
   m.register_attribute("omega0", c10::FloatType::get(), static_cast<double>(w.omega0));
   auto vec = [](const Eigen::Vector3d& v) { return torch::tensor({v.x(), v.y(), v.z()}, torch::kFloat64); };
-  m.register_buffer("input_offset", torch::from_blob(const_cast<float*>(w.input_offset.data()), {3}).clone());
-  m.register_buffer("input_scale", torch::from_blob(const_cast<float*>(w.input_scale.data()), {3}).clone());
+  m.register_buffer("input_offset", tensor_from_vector(w.input_offset));
+  m.register_buffer("input_scale", tensor_from_vector(w.input_scale));
   m.register_buffer("bounds_min", vec(bounds.min));
   m.register_buffer("bounds_max", vec(bounds.max));
   for (std::size_t k = 0; k < w.weights.size(); ++k) {
-    m.register_parameter("w" + std::to_string(k), from_matrix(w.weights[k]), false);
-    m.register_parameter("b" + std::to_string(k), from_matrix(w.biases[k]).reshape({-1}), false);
+    m.register_parameter("w" + std::to_string(k), tensor_from_matrix(w.weights[k]), false);
+    m.register_parameter("b" + std::to_string(k), tensor_from_vector(w.biases[k]), false);
   }
   m.define(siren_source(w.weights.size() - 1));
   m.eval();
@@ -223,15 +209,15 @@ std::optional<SirenWeights> TorchModel::as_siren() const {
   SirenWeights w;
   w.omega0 = static_cast<float>(*omega0);
   w.omega0_first = static_cast<float>(float_attribute(m, "omega0_first").value_or(*omega0));
-  if (auto offset = vec3_attribute(m, "input_offset")) w.input_offset = to_vec3(*offset);
-  if (auto scale = vec3_attribute(m, "input_scale")) w.input_scale = to_vec3(*scale);
+  if (auto offset = vec3_attribute(m, "input_offset")) w.input_offset = vector_from_tensor(*offset);
+  if (auto scale = vec3_attribute(m, "input_scale")) w.input_scale = vector_from_tensor(*scale);
   std::vector<at::Tensor> params;
   for (const auto& p : m.parameters()) params.push_back(p);
   if (params.size() % 2 != 0) return std::nullopt;
   for (std::size_t i = 0; i < params.size(); i += 2) {
     if (params[i].dim() != 2 || params[i + 1].dim() != 1) return std::nullopt;
-    w.weights.push_back(to_matrix(params[i]));
-    w.biases.push_back(to_matrix(params[i + 1].reshape({-1, 1})).col(0));
+    w.weights.push_back(matrix_from_tensor(params[i]));
+    w.biases.push_back(vector_from_tensor(params[i + 1]));
   }
   if (!w.check_shapes().empty()) return std::nullopt;
   // The names fit; the values must too (a module may hold the same tensors but compute

@@ -13,6 +13,7 @@ namespace {
 using siren_test::kBoundsMax;
 using siren_test::kBoundsMin;
 using siren_test::make_field;
+using siren_test::relative_error;
 using siren_test::vec;
 
 c3to::Points random_points(int n, std::uint64_t seed, double margin) {
@@ -32,11 +33,6 @@ std::map<std::string, c3to::ParamValue> network(std::int64_t layers, std::int64_
   return {{"hidden_layers", layers},      {"hidden_width", width},           {"omega0_first", omega_first},
           {"omega0", omega},              {"seed", seed},                    {"evaluator", evaluator},
           {"bounds_min", vec(kBoundsMin)}, {"bounds_max", vec(kBoundsMax)}};
-}
-
-// Norm-wise relative error max|a - b| / max|b|.
-double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
 }
 
 struct NetCase {

@@ -12,6 +12,7 @@
 namespace {
 
 using siren_test::make_field;
+using siren_test::relative_error;
 
 // Runs the Python script once per test binary; the models land in a temporary folder.
 const std::string& python_models() {
@@ -52,10 +53,6 @@ Reference read_reference(const std::string& path) {
     r.gradients.col(i) << v[4], v[5], v[6];
   }
   return r;
-}
-
-double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
 }
 
 const std::map<std::string, c3to::ParamValue> kGenericBounds = {{"bounds_min", std::vector<double>{-4, -3, -1}},

@@ -41,6 +41,11 @@ inline std::unique_ptr<c3to::FieldSource> make_field(const std::string& name,
 
 inline std::vector<double> vec(const c3to::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+/// Norm-wise relative error max|a - b| / max|b|.
+inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
 /// Ground, a box, a sphere and a cylinder inside [-6, 6] x [-6, 6] x [-0.5, 3.5].
 inline const char* kWorldYaml = R"(world:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
