@@ -72,7 +72,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   }
 
   explicit SirenFieldSource(const Params& p) : origin_(p.origin()) {
-    set_torch_threads(static_cast<int>(p.integer("threads")));
+    threads_ = static_cast<int>(p.integer("threads"));
+    set_torch_threads(threads_);
     const std::string& kernel = p.text("fused_kernel");
     kernel_ = kernel == "avx2" ? FusedKernel::kAvx2 : kernel == "portable" ? FusedKernel::kPortable : FusedKernel::kAuto;
     const std::string evaluator = p.text("evaluator");
@@ -234,6 +235,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
   // The training thread: takes every pending scan, feeds the teacher, trains one round.
   void run() {
+    set_torch_threads(threads_);  // OpenMP's thread count is a per-thread setting
     trainer_ = std::make_unique<SirenTrainer>(initial_weights_, options_);
     for (;;) {
       std::deque<Scan> scans;
@@ -329,6 +331,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   std::string origin_;
   Evaluator evaluator_ = Evaluator::kFused;
   FusedKernel kernel_ = FusedKernel::kAuto;
+  int threads_ = 1;
   Aabb bounds_;
   bool trainable_ = false;
   FieldPtr snapshot_;  // accessed only through std::atomic_load / std::atomic_store
