@@ -3,6 +3,7 @@
 
 #include "siren_support.hpp"
 #include "siren_trainer.hpp"
+#include "torch_model.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -56,6 +57,7 @@ BENCHMARK(BM_Query)
 // samples, as the trainer thread runs it.
 void BM_TrainingStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  c3to::siren::set_torch_threads(static_cast<int>(state.range(1)));
   c3to::siren::SirenWeights w = c3to::siren::init_siren(4, 256, 30.0f, 30.0f, 1);
   c3to::siren::normalise_to_box(w, kBoundsMin, kBoundsMax);
   c3to::siren::SirenTrainer trainer(w, c3to::siren::TrainingOptions{});
@@ -63,10 +65,16 @@ void BM_TrainingStep(benchmark::State& state) {
   set.exact_points = random_points(n).cast<float>();
   set.exact_targets = Eigen::VectorXf::Random(n);
   for (auto _ : state) benchmark::DoNotOptimize(trainer.step(set).total);
+  c3to::siren::set_torch_threads(1);
   state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TrainingStep)->Arg(1000)->Arg(8000)->Arg(36000)->ArgNames({"samples"})->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+// Wall time is what counts with 2 threads (CPU time adds both threads up).
+BENCHMARK(BM_TrainingStep)
+    ->ArgsProduct({{1000, 8000, 36000}, {1, 2}})
+    ->ArgNames({"samples", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 }  // namespace
 
