@@ -43,7 +43,7 @@ void BM_Query(benchmark::State& state) {
     field->evaluate(points, samples, true);
     benchmark::DoNotOptimize(samples.distance.data());
   }
-  state.SetLabel(field->describe().substr(field->describe().find("parameters), ") + 13, 40));
+  state.SetLabel(std::string(evaluator) + (std::string(evaluator) == "fused" ? std::string(" ") + kernel : ""));
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Query)
