@@ -278,8 +278,22 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     }
   }
 
-  void train_round(const std::deque<Scan>& scans) {
+  // Local samples along the rays of this round's scans and global samples from the teacher.
+  TrainingSet draw_samples(const std::deque<Scan>& scans, const DistanceField* teacher_field) {
     TrainingSet set;
+    RaySampleOptions per_scan = rays_;
+    per_scan.rays = std::max(1, rays_.rays / static_cast<int>(scans.size()));
+    for (const Scan& scan : scans) add_ray_samples(scan.hits, scan.sensor.position, per_scan, rng_, set);
+    if (teacher_field) {
+      Aabb region = observed_;
+      const Aabb tb = teacher_field->bounds();
+      if (!tb.empty()) region = Aabb{region.min.cwiseMax(tb.min), region.max.cwiseMin(tb.max)};
+      add_teacher_samples(*teacher_field, region, surface_, teacher_samples_, rng_, set);
+    }
+    return set;
+  }
+
+  void train_round(const std::deque<Scan>& scans) {
     MapUpdater* teacher_updater = teacher_ ? teacher_->map_updater() : nullptr;
     for (const Scan& scan : scans) {
       if (teacher_updater) teacher_updater->integrate(scan.cloud, scan.sensor);
@@ -287,22 +301,17 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       for (const Vec3& p : scan.hits) observed_.extend(p);
       remember_surface(scan.hits);
     }
-    RaySampleOptions per_scan = rays_;
-    per_scan.rays = std::max(1, rays_.rays / static_cast<int>(scans.size()));
-    for (const Scan& scan : scans) add_ray_samples(scan.hits, scan.sensor.position, per_scan, rng_, set);
+    FieldPtr teacher_field;
     if (teacher_) {
       if (teacher_updater) teacher_updater->wait_until_current();
-      const FieldPtr teacher_field = teacher_->snapshot();
-      if (teacher_field) {
-        Aabb region = observed_;
-        const Aabb tb = teacher_field->bounds();
-        if (!tb.empty()) region = Aabb{region.min.cwiseMax(tb.min), region.max.cwiseMin(tb.max)};
-        add_teacher_samples(*teacher_field, region, surface_, teacher_samples_, rng_, set);
-      }
+      teacher_field = teacher_->snapshot();
     }
+    // Every step draws fresh samples (as iSDF and HIO-SDF do), so a round does not overfit one set.
     const std::int64_t epochs = rounds_ < initial_updates_ ? epochs_initial_ : epochs_;
-    if (set.size() > 0) {
-      for (std::int64_t e = 0; e < epochs && !stop_requested(); ++e) trainer_->step(set);
+    for (std::int64_t e = 0; e < epochs && !stop_requested(); ++e) {
+      const TrainingSet set = draw_samples(scans, teacher_field.get());
+      if (set.size() == 0) break;
+      trainer_->step(set);
     }
     ++rounds_;
     SnapshotContent content;
