@@ -1,0 +1,75 @@
+#include "siren_snapshot.hpp"
+
+#include <c3to/error.hpp>
+
+#include <sstream>
+
+namespace c3to::siren {
+
+namespace {
+const char* evaluator_name(Evaluator e) {
+  switch (e) {
+    case Evaluator::kFused: return "fused float32";
+    case Evaluator::kAutograd: return "libtorch batched autograd";
+    case Evaluator::kAutogradPointwise: return "libtorch point-by-point autograd";
+  }
+  return "?";
+}
+}  // namespace
+
+SirenSnapshot::SirenSnapshot(SnapshotContent content) : content_(std::move(content)) {
+  if (content_.evaluator == Evaluator::kFused ? !content_.siren : !content_.model) {
+    throw Error("siren_field: snapshot lacks the network its evaluator needs");
+  }
+}
+
+std::string SirenSnapshot::describe() const {
+  std::ostringstream s;
+  s << "siren_field: ";
+  if (content_.siren) {
+    const SirenWeights& w = content_.siren->weights();
+    s << w.hidden_layers() << "x" << w.width() << " SIREN (omega0 " << w.omega0_first << "/" << w.omega0 << ", "
+      << w.parameter_count() << " parameters)";
+  } else {
+    s << "TorchScript model " << content_.model->origin();
+  }
+  s << ", " << evaluator_name(content_.evaluator);
+  if (content_.evaluator == Evaluator::kFused) s << (content_.siren->uses_avx2() ? " (AVX2)" : " (portable)");
+  s << ", revision " << content_.revision;
+  if (!content_.label.empty()) s << ", " << content_.label;
+  s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
+  return s.str();
+}
+
+void SirenSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const {
+  const Eigen::Index n = points.cols();
+  // Non-finite columns are replaced by the box centre for the network and overwritten after.
+  Points safe = points;
+  std::vector<bool> finite(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    finite[static_cast<std::size_t>(i)] = points.col(i).allFinite();
+    if (!finite[static_cast<std::size_t>(i)]) safe.col(i) = content_.bounds.centre();
+  }
+  Eigen::Matrix3Xd* gradients = with_gradients ? &out.gradient : nullptr;
+  switch (content_.evaluator) {
+    case Evaluator::kFused: content_.siren->evaluate(safe, out.distance, gradients); break;
+    case Evaluator::kAutograd: content_.model->evaluate(safe, out.distance, gradients); break;
+    case Evaluator::kAutogradPointwise: content_.model->evaluate_pointwise(safe, out.distance, gradients); break;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!finite[k]) {
+      out.distance[i] = 0.0;
+      if (with_gradients) out.gradient.col(i).setZero();
+      out.status[k] = PointStatus::kOutside;
+    } else if (!content_.bounds.contains(points.col(i))) {
+      out.status[k] = PointStatus::kOutside;
+    } else if (content_.observed_everywhere || content_.observed.contains(points.col(i))) {
+      out.status[k] = PointStatus::kObserved;
+    } else {
+      out.status[k] = PointStatus::kUnknown;
+    }
+  }
+}
+
+}  // namespace c3to::siren
