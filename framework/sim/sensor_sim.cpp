@@ -1,0 +1,194 @@
+#include "c3to/sensor_sim.hpp"
+
+#include "c3to/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace c3to {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+/// The parameter interval [lo, hi] of the ray inside one convex solid (lo > hi: never inside).
+struct Interval {
+  double lo = -kInf;
+  double hi = kInf;
+  void clip(double a, double b) {
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  }
+  bool empty() const { return lo > hi; }
+};
+
+/// Narrows `iv` to the ray parameters where |o + t d - c| <= h along one axis (a slab).
+void clip_slab(Interval& iv, double o, double d, double c, double h) {
+  if (std::abs(d) < 1e-300) {
+    if (std::abs(o - c) > h) iv.clip(kInf, -kInf);
+    return;
+  }
+  double t1 = (c - h - o) / d;
+  double t2 = (c + h - o) / d;
+  if (t1 > t2) std::swap(t1, t2);
+  iv.clip(t1, t2);
+}
+
+/// Narrows `iv` to where |(o + t d) - c|^2 <= r^2 over the given coordinates (a ball or disc).
+template <int Dims>
+void clip_round(Interval& iv, const Vec3& o, const Vec3& d, const Vec3& c, double r) {
+  const Eigen::Matrix<double, Dims, 1> oc = (o - c).head<Dims>();
+  const Eigen::Matrix<double, Dims, 1> dd = d.head<Dims>();
+  const double a = dd.squaredNorm();
+  const double b = oc.dot(dd);
+  const double cc = oc.squaredNorm() - r * r;
+  if (a < 1e-300) {
+    if (cc > 0.0) iv.clip(kInf, -kInf);
+    return;
+  }
+  const double disc = b * b - a * cc;
+  if (disc < 0.0) {
+    iv.clip(kInf, -kInf);
+    return;
+  }
+  const double s = std::sqrt(disc);
+  iv.clip((-b - s) / a, (-b + s) / a);
+}
+
+Interval inside_interval(const Primitive& p, const Vec3& o, const Vec3& d) {
+  Interval iv;
+  switch (p.type) {
+    case Primitive::Type::kSphere:
+      clip_round<3>(iv, o, d, p.centre, p.radius);
+      break;
+    case Primitive::Type::kBox:
+      for (int a = 0; a < 3; ++a) clip_slab(iv, o[a], d[a], p.centre[a], 0.5 * p.size[a]);
+      break;
+    case Primitive::Type::kCylinder:
+      clip_round<2>(iv, o, d, p.centre, p.radius);
+      clip_slab(iv, o.z(), d.z(), p.centre.z(), 0.5 * p.height);
+      break;
+    case Primitive::Type::kPlane: {
+      // Solid where normal . (x - point) <= 0.
+      const double f0 = p.normal.dot(o - p.centre);
+      const double fd = p.normal.dot(d);
+      if (std::abs(fd) < 1e-300) {
+        if (f0 > 0.0) iv.clip(kInf, -kInf);
+      } else if (fd < 0.0) {
+        iv.clip(-f0 / fd, kInf);
+      } else {
+        iv.clip(-kInf, -f0 / fd);
+      }
+      break;
+    }
+  }
+  return iv;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error(what);
+}
+
+}  // namespace
+
+bool cast_ray(const World& world, const Vec3& origin, const Vec3& direction, double max_range, double* range) {
+  double best = kInf;
+  for (const Primitive& p : world.primitives()) {
+    const Interval iv = inside_interval(p, origin, direction);
+    if (iv.empty() || iv.hi < 0.0) continue;
+    best = std::min(best, std::max(iv.lo, 0.0));
+  }
+  if (best > max_range) return false;
+  *range = best;
+  return true;
+}
+
+RangeSensor::RangeSensor(std::vector<Vec3> directions, double min_range, double max_range, double noise_stddev,
+                         std::uint64_t seed)
+    : directions_(std::move(directions)),
+      min_range_(min_range),
+      max_range_(max_range),
+      noise_stddev_(noise_stddev),
+      rng_(seed) {}
+
+SensorScan RangeSensor::capture(const World& world, const Pose& sensor) {
+  const double qn = sensor.orientation.norm();
+  require(std::abs(qn - 1.0) < 1e-6 && sensor.position.allFinite(),
+          "sensor_sim: the sensor pose must have a finite position and a unit quaternion (norm " +
+              std::to_string(qn) + ")");
+  SensorScan scan;
+  scan.sensor = sensor;
+  scan.rays = directions_.size();
+  scan.cloud.points.reserve(directions_.size());
+  const Eigen::Matrix3d rotation = sensor.orientation.toRotationMatrix();
+  std::normal_distribution<double> noise(0.0, noise_stddev_ > 0.0 ? noise_stddev_ : 1.0);  // unused when 0
+  for (const Vec3& local : directions_) {
+    const Vec3 dir = rotation * local;
+    double range = 0.0;
+    if (!cast_ray(world, sensor.position, dir, max_range_, &range) || range < min_range_) {
+      ++scan.misses;
+      continue;
+    }
+    if (noise_stddev_ > 0.0) range = std::max(0.0, range + noise(rng_));
+    scan.cloud.points.push_back(sensor.position + range * dir);
+  }
+  return scan;
+}
+
+namespace {
+
+std::vector<Vec3> camera_rays(const DepthCameraOptions& o) {
+  require(o.width > 0 && o.height > 0, "sensor_sim: depth camera width and height must be > 0, got " +
+                                           std::to_string(o.width) + " x " + std::to_string(o.height));
+  require(o.horizontal_fov_deg > 0.0 && o.horizontal_fov_deg < 180.0,
+          "sensor_sim: depth camera horizontal_fov_deg must be in (0, 180), got " + std::to_string(o.horizontal_fov_deg));
+  require(o.min_range >= 0.0 && o.max_range > o.min_range,
+          "sensor_sim: depth camera ranges must satisfy 0 <= min_range < max_range");
+  require(o.range_noise_stddev >= 0.0, "sensor_sim: depth camera range_noise_stddev must be >= 0");
+  const double f = 0.5 * o.width / std::tan(0.5 * o.horizontal_fov_deg * kPi / 180.0);
+  std::vector<Vec3> rays;
+  rays.reserve(static_cast<std::size_t>(o.width) * o.height);
+  for (int v = 0; v < o.height; ++v) {
+    for (int u = 0; u < o.width; ++u) {
+      rays.push_back(Vec3(1.0, -(u + 0.5 - 0.5 * o.width) / f, -(v + 0.5 - 0.5 * o.height) / f).normalized());
+    }
+  }
+  return rays;
+}
+
+std::vector<Vec3> lidar_rays(const LidarOptions& o) {
+  require(o.channels > 0 && o.horizontal_samples > 0, "sensor_sim: lidar channels and horizontal_samples must be > 0");
+  require(o.vertical_fov_min_deg >= -90.0 && o.vertical_fov_max_deg <= 90.0 &&
+              o.vertical_fov_min_deg <= o.vertical_fov_max_deg,
+          "sensor_sim: lidar vertical field of view must satisfy -90 <= vertical_fov_min_deg <= vertical_fov_max_deg <= 90");
+  require(o.min_range >= 0.0 && o.max_range > o.min_range,
+          "sensor_sim: lidar ranges must satisfy 0 <= min_range < max_range");
+  require(o.range_noise_stddev >= 0.0, "sensor_sim: lidar range_noise_stddev must be >= 0");
+  std::vector<Vec3> rays;
+  rays.reserve(static_cast<std::size_t>(o.channels) * o.horizontal_samples);
+  for (int c = 0; c < o.channels; ++c) {
+    const double elevation_deg =
+        o.channels == 1 ? 0.5 * (o.vertical_fov_min_deg + o.vertical_fov_max_deg)
+                        : o.vertical_fov_min_deg + c * (o.vertical_fov_max_deg - o.vertical_fov_min_deg) / (o.channels - 1);
+    const double el = elevation_deg * kPi / 180.0;
+    for (int k = 0; k < o.horizontal_samples; ++k) {
+      const double az = 2.0 * kPi * k / o.horizontal_samples;
+      rays.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    }
+  }
+  return rays;
+}
+
+}  // namespace
+
+DepthCamera::DepthCamera(const DepthCameraOptions& options)
+    : RangeSensor(camera_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed),
+      options_(options) {}
+
+Lidar::Lidar(const LidarOptions& options)
+    : RangeSensor(lidar_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed),
+      options_(options) {}
+
+}  // namespace c3to

@@ -1,0 +1,120 @@
+#pragma once
+// Simulated range sensors: a depth camera and a rotating LiDAR that cast rays into an analytic
+// c3to::World and return what a real sensor driver would hand to MapUpdater::integrate: a point
+// cloud in the world frame plus the sensor pose.
+//
+// Ray casting is exact: each primitive (sphere, box, cylinder, plane) is intersected in closed
+// form and the first entry into the union of solids is the hit (see cast_ray). Misses (nothing
+// within max_range) produce no point; they are counted in SensorScan::misses.
+//
+// Sensor frame (both sensors): x forward, y left, z up (the ROS body convention). The sensor
+// pose maps sensor-frame vectors to the world frame; an identity orientation looks along +x.
+//
+// Noise: optional zero-mean Gaussian noise on the range along each ray, drawn from a
+// std::mt19937_64 seeded with the options' seed at construction, so a sensor object produces
+// the same sequence of scans on every run. A ray whose true range is within
+// [min_range, max_range] yields a point even if the noisy range falls outside (noisy ranges are
+// clamped at 0).
+//
+// Example:
+//
+//   c3to::DepthCameraOptions o;            // 320 x 240, 90 degree horizontal FOV, 10 m
+//   o.range_noise_stddev = 0.01;
+//   c3to::DepthCamera camera(o);
+//   c3to::SensorScan scan = camera.capture(world, pose);
+//   map_updater->integrate(scan.cloud, scan.sensor);
+
+#include "c3to/types.hpp"
+#include "c3to/world.hpp"
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace c3to {
+
+/// Exact first intersection of the ray origin + t * direction, t in [0, max_range], with the
+/// union of the world's solids. `direction` must be unit length. Returns true and writes the
+/// range t of the first point inside a solid; a ray starting inside a solid hits at t = 0.
+bool cast_ray(const World& world, const Vec3& origin, const Vec3& direction, double max_range, double* range);
+
+/// One simulated measurement.
+struct SensorScan {
+  PointCloud cloud;        ///< hit points in the world frame (noisy when noise is on)
+  Pose sensor;             ///< the pose the scan was taken from (pass it to integrate())
+  std::size_t rays = 0;    ///< rays cast
+  std::size_t misses = 0;  ///< rays with no hit in [min_range, max_range]
+};
+
+/// A pinhole depth camera. Pixel (u, v), u = 0 at the image's left and v = 0 at its top, looks
+/// along the sensor-frame ray (1, -(u + 0.5 - width/2) / f, -(v + 0.5 - height/2) / f) with
+/// f = (width / 2) / tan(horizontal_fov / 2) (square pixels; the vertical field of view follows
+/// from the aspect ratio). Ranges are measured along the ray (not as z-depth).
+struct DepthCameraOptions {
+  int width = 320;                    ///< pixels, > 0
+  int height = 240;                   ///< pixels, > 0
+  double horizontal_fov_deg = 90.0;   ///< degrees, in (0, 180)
+  double min_range = 0.0;             ///< metres, >= 0; closer hits are dropped
+  double max_range = 10.0;            ///< metres, > min_range; farther hits are misses
+  double range_noise_stddev = 0.0;    ///< metres, >= 0; Gaussian noise on the range
+  std::uint64_t seed = 1;             ///< seed of the noise generator
+};
+
+/// A rotating multi-channel LiDAR. Channel c (0 .. channels-1) has elevation
+/// vertical_fov_min_deg + c * (max - min) / (channels - 1) (a single channel uses the mean);
+/// azimuths are k * 360 / horizontal_samples degrees, k = 0 .. horizontal_samples-1, measured
+/// counter-clockwise from +x about +z. One capture() is one full revolution taken at one pose
+/// (no motion distortion).
+struct LidarOptions {
+  int channels = 16;                  ///< rings, > 0
+  int horizontal_samples = 1024;      ///< rays per ring per revolution, > 0
+  double vertical_fov_min_deg = -15;  ///< lowest ring elevation, degrees, >= -90
+  double vertical_fov_max_deg = 15;   ///< highest ring elevation, degrees, <= 90, >= min
+  double min_range = 0.2;             ///< metres, >= 0; closer hits are dropped
+  double max_range = 30.0;            ///< metres, > min_range; farther hits are misses
+  double range_noise_stddev = 0.0;    ///< metres, >= 0; Gaussian noise on the range
+  std::uint64_t seed = 1;             ///< seed of the noise generator
+};
+
+/// Shared ray-casting machinery of the two sensors: a fixed set of unit ray directions in the
+/// sensor frame.
+class RangeSensor {
+ public:
+  /// Casts every ray from `sensor` (a unit quaternion, else c3to::Error) into `world`.
+  SensorScan capture(const World& world, const Pose& sensor);
+  /// The unit ray directions in the sensor frame, in capture order.
+  const std::vector<Vec3>& ray_directions() const { return directions_; }
+
+ protected:
+  RangeSensor(std::vector<Vec3> directions, double min_range, double max_range, double noise_stddev,
+              std::uint64_t seed);
+
+ private:
+  std::vector<Vec3> directions_;
+  double min_range_;
+  double max_range_;
+  double noise_stddev_;
+  std::mt19937_64 rng_;
+};
+
+class DepthCamera : public RangeSensor {
+ public:
+  /// Throws c3to::Error naming the option for any value outside its documented range.
+  explicit DepthCamera(const DepthCameraOptions& options);
+  const DepthCameraOptions& options() const { return options_; }
+
+ private:
+  DepthCameraOptions options_;
+};
+
+class Lidar : public RangeSensor {
+ public:
+  /// Throws c3to::Error naming the option for any value outside its documented range.
+  explicit Lidar(const LidarOptions& options);
+  const LidarOptions& options() const { return options_; }
+
+ private:
+  LidarOptions options_;
+};
+
+}  // namespace c3to

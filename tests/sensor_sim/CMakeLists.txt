@@ -1,0 +1,1 @@
+c3to_add_test(sensor_sim_test SOURCES sensor_sim_test.cpp LIBRARIES c3to_framework)
