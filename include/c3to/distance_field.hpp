@@ -79,6 +79,7 @@ struct IntegrationReport {
   std::size_t points_used = 0;
   std::size_t points_rejected_non_finite = 0;
   std::size_t points_rejected_range = 0;
+  std::size_t points_rejected_capacity = 0;  ///< skipped because the map reached its memory cap
   double time_ms = 0.0;
 };
 

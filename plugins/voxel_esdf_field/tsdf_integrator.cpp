@@ -1,0 +1,247 @@
+#include "tsdf_integrator.hpp"
+
+#include "snapshot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace c3to::voxel {
+
+std::size_t bytes_per_block(int block_size) {
+  const std::size_t n = static_cast<std::size_t>(block_size) * block_size * block_size;
+  return sizeof(Block) + n * (sizeof(TsdfVoxel) + sizeof(EsdfVoxel)) + sizeof(SnapshotBlock) +
+         n * (sizeof(float) + sizeof(std::uint8_t)) + 64;  // + hash node
+}
+
+TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
+    : config_(config),
+      grid_(grid),
+      max_blocks_(config.max_memory_mb * 1024 * 1024 / bytes_per_block(config.block_size)),
+      cos_max_incidence_(std::cos(config.max_incidence_deg * M_PI / 180.0)),
+      correction_reach_(config.truncation() / std::max(0.05, cos_max_incidence_)) {
+  const double limit = (kMaxVoxelCoord - 2 * config.block_size) * config.voxel_size;
+  clip_box_ = Aabb{Vec3::Constant(-limit), Vec3::Constant(limit)};
+  if (!config.bounds.empty()) {
+    clip_box_.min = clip_box_.min.cwiseMax(config.bounds.min);
+    clip_box_.max = clip_box_.max.cwiseMin(config.bounds.max);
+  }
+}
+
+void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, TsdfFrameResult& result) {
+  for (const Vec3& p : cloud.points) {
+    if (!p.allFinite()) {
+      ++result.points_non_finite;
+      continue;
+    }
+    const Vec3 ray = p - origin;
+    const double range = ray.norm();
+    if (range < config_.min_range || range > config_.max_range || range <= 0.0) {
+      ++result.points_out_of_range;
+      continue;
+    }
+    if (cast(origin, ray / range, range, result)) {
+      ++result.points_used;
+    }
+  }
+  merge(result);
+}
+
+Block* TsdfIntegrator::block_for(Block* current, const Index3& key, TsdfFrameResult& result, bool* over_capacity) {
+  if (current) {
+    const Index3 d = key - current->key;
+    if (d.cwiseAbs().maxCoeff() <= 1) {
+      Block* n = current->neighbours[(d.x() + 1) * 9 + (d.y() + 1) * 3 + (d.z() + 1)];
+      if (n) return n;
+    }
+  }
+  Block* b = grid_.find(key);
+  if (b) return b;
+  if (grid_.num_blocks() >= max_blocks_) {
+    *over_capacity = true;
+    return nullptr;
+  }
+  b = grid_.get_or_create(key);
+  result.created.push_back(b);
+  return b;
+}
+
+TsdfIntegrator::Accumulator& TsdfIntegrator::accumulator(Block* b, int i) {
+  if (b->scratch < 0) {
+    b->scratch = static_cast<int>(scratch_blocks_.size());
+    if (scratch_.size() <= scratch_blocks_.size()) scratch_.emplace_back(grid_.voxels_per_block());
+    scratch_blocks_.push_back(b);
+  }
+  return scratch_[b->scratch][i];
+}
+
+bool TsdfIntegrator::normal(Block* b, int i, Eigen::Vector3f* n) const {
+  const TsdfVoxel& c = b->tsdf[i];
+  // A voxel on the truncated plateau has no gradient worth reading.
+  if (c.weight <= 0.0f || std::abs(c.distance) >= 0.999f * static_cast<float>(config_.truncation())) return false;
+  Eigen::Vector3f g;
+  for (int a = 0; a < 3; ++a) {
+    int jp = 0, jm = 0;
+    const int dp[3] = {a == 0, a == 1, a == 2};
+    Block* bp = grid_.neighbour(b, i, dp[0], dp[1], dp[2], &jp);
+    Block* bm = grid_.neighbour(b, i, -dp[0], -dp[1], -dp[2], &jm);
+    const bool hp = bp && bp->tsdf[jp].weight > 0.0f;
+    const bool hm = bm && bm->tsdf[jm].weight > 0.0f;
+    if (hp && hm) {
+      g[a] = 0.5f * (bp->tsdf[jp].distance - bm->tsdf[jm].distance);
+    } else if (hp) {
+      g[a] = bp->tsdf[jp].distance - c.distance;
+    } else if (hm) {
+      g[a] = c.distance - bm->tsdf[jm].distance;
+    } else {
+      return false;
+    }
+  }
+  const float norm = g.norm();
+  // A gradient much flatter than 1 (per voxel, in voxel units) is a truncated plateau.
+  if (norm < 0.1f * static_cast<float>(grid_.voxel_size())) return false;
+  *n = g / norm;
+  return true;
+}
+
+bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result) {
+  const double trunc = config_.truncation();
+  const double v = grid_.voxel_size();
+  // Clip [0, range + trunc] to the map box (slabs).
+  double t0 = 0.0, t1 = range + trunc;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(dir[a]) < 1e-12) {
+      if (origin[a] < clip_box_.min[a] || origin[a] > clip_box_.max[a]) t1 = -1.0;
+      continue;
+    }
+    double ta = (clip_box_.min[a] - origin[a]) / dir[a];
+    double tb = (clip_box_.max[a] - origin[a]) / dir[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 >= t1) {
+    ++result.points_out_of_range;
+    return false;
+  }
+  const Vec3 start = origin + (t0 + 1e-9) * dir;
+  Index3 vox = grid_.voxel_of(start);
+  int step[3];
+  double t_max[3], t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    if (dir[a] > 0) {
+      step[a] = 1;
+      t_max[a] = t0 + ((vox[a] + 1) * v - start[a]) / dir[a];
+      t_delta[a] = v / dir[a];
+    } else if (dir[a] < 0) {
+      step[a] = -1;
+      t_max[a] = t0 + (vox[a] * v - start[a]) / dir[a];
+      t_delta[a] = -v / dir[a];
+    } else {
+      step[a] = 0;
+      t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+    }
+  }
+  Block* block = nullptr;
+  Index3 block_key = grid_.block_of(vox);
+  bool over = false;
+  block = block_for(nullptr, block_key, result, &over);
+  while (true) {
+    if (!block) {
+      ++result.points_over_capacity;
+      return false;
+    }
+    const int i = grid_.local_index(vox);
+    const Vec3 c = (vox.cast<double>().array() + 0.5).matrix() * v;
+    const double sdf_projective = range - (c - origin).dot(dir);
+    if (sdf_projective >= -trunc) {
+      double value = sdf_projective;
+      float weight = 1.0f;
+      Accumulator& acc = accumulator(block, i);
+      // Voxfield's non-projective distance: the projective one times |cos| of the angle between
+      // the ray and the voxel's surface normal (where the map already has one). Applied before
+      // truncating, so that oblique rays do not push near-surface voxels to the truncation value.
+      if (config_.non_projective && sdf_projective < correction_reach_) {
+        if (acc.normal_state == 0) {
+          Eigen::Vector3f n;
+          if (normal(block, i, &n)) {
+            for (int a = 0; a < 3; ++a) acc.normal[a] = static_cast<std::int8_t>(std::lround(n[a] * 127.0f));
+            acc.normal_state = 1;
+          } else {
+            acc.normal_state = 2;
+          }
+        }
+        if (acc.normal_state == 1) {
+          const double cos_theta = std::min(
+              1.0, std::abs(dir.x() * acc.normal[0] + dir.y() * acc.normal[1] + dir.z() * acc.normal[2]) / 127.0);
+          value *= cos_theta;
+          if (cos_theta < cos_max_incidence_ && value <= trunc) {
+            ++result.grazing_updates;
+            weight = 0.0f;
+          }
+        }
+      }
+      if (value > trunc) {
+        value = trunc;
+      } else if (config_.weight_dropoff && value < -v) {
+        weight *= static_cast<float>((trunc + value) / (trunc - v));
+      }
+      if (weight > 0.0f) {
+        acc.sum_wd += weight * static_cast<float>(value);
+        acc.sum_w += weight;
+      }
+    }
+    // Step to the next voxel.
+    int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[axis] > t1) break;
+    vox[axis] += step[axis];
+    t_max[axis] += t_delta[axis];
+    const Index3 key = grid_.block_of(vox);
+    if (key != block_key) {
+      block = block_for(block, key, result, &over);
+      block_key = key;
+    }
+  }
+  return true;
+}
+
+void TsdfIntegrator::merge(TsdfFrameResult& result) {
+  const float trunc = static_cast<float>(config_.truncation());
+  const float max_weight = static_cast<float>(config_.max_weight);
+  for (Block* b : scratch_blocks_) {
+    std::vector<Accumulator>& acc = scratch_[b->scratch];
+    bool changed = false;
+    for (int i = 0; i < grid_.voxels_per_block(); ++i) {
+      Accumulator& a = acc[i];
+      if (a.sum_w > 0.0f) {
+        const float m = std::clamp(a.sum_wd / a.sum_w, -trunc, trunc);
+        TsdfVoxel& t = b->tsdf[i];
+        // The newest frame wins where it contradicts the map: a sign flip by more than the
+        // truncation (an obstacle left, or appeared behind free space), or free space at the
+        // plateau that now lies close in front of a surface (the front of a new obstacle). The
+        // opposite case (near-surface now read as plateau) is averaged: rays passing a
+        // silhouette produce it in static scenes.
+        const bool contradicts =
+            t.weight > 0.0f && ((((m < 0.0f) != (t.distance < 0.0f)) && std::abs(m - t.distance) > trunc) ||
+                                (t.distance >= 0.99f * trunc && m < 0.5f * trunc));
+        if (t.weight <= 0.0f || contradicts) {
+          t.distance = m;
+          t.weight = std::min(a.sum_w, max_weight);
+        } else {
+          const float w = t.weight + a.sum_w;
+          t.distance = (t.distance * t.weight + m * a.sum_w) / w;
+          t.weight = std::min(w, max_weight);
+        }
+        changed = true;
+      }
+      a = Accumulator{};
+    }
+    b->scratch = -1;
+    if (changed) {
+      b->dirty = true;
+      result.touched.push_back(b);
+    }
+  }
+  scratch_blocks_.clear();
+}
+
+}  // namespace c3to::voxel

@@ -1,0 +1,64 @@
+#pragma once
+// TSDF integration of one point cloud by ray casting (Amanatides-Woo traversal) from the sensor
+// origin to each point plus the truncation distance. Every ray's contribution is first
+// accumulated per voxel for the whole frame and then merged once into the map, so that:
+//  - the voxel normal of the non-projective update comes from the map before this frame;
+//  - a frame that contradicts the map (stored inside, now seen through; stored free, now
+//    behind a new surface) replaces the stored value instead of being averaged away: a moved
+//    obstacle shows after one scan.
+
+#include "config.hpp"
+#include "voxel_grid.hpp"
+
+#include <c3to/types.hpp>
+
+#include <vector>
+
+namespace c3to::voxel {
+
+struct TsdfFrameResult {
+  std::size_t points_used = 0;
+  std::size_t points_non_finite = 0;
+  std::size_t points_out_of_range = 0;  ///< closer than min_range, beyond max_range or outside the bounds
+  std::size_t points_over_capacity = 0; ///< rays cut short because the memory cap was reached
+  std::size_t grazing_updates = 0;      ///< voxel updates rejected for a grazing ray
+  std::vector<Block*> touched;          ///< blocks whose TSDF changed
+  std::vector<Block*> created;          ///< blocks allocated by this frame
+};
+
+class TsdfIntegrator {
+ public:
+  TsdfIntegrator(const Config& config, VoxelGrid& grid);
+  /// `origin` must be finite (checked by the caller).
+  void integrate(const PointCloud& cloud, const Vec3& origin, TsdfFrameResult& result);
+  std::size_t max_blocks() const { return max_blocks_; }
+
+ private:
+  struct Accumulator {
+    float sum_wd = 0.0f;
+    float sum_w = 0.0f;
+    std::int8_t normal[3] = {0, 0, 0};
+    std::uint8_t normal_state = 0;  ///< 0 not computed, 1 valid, 2 unavailable
+  };
+
+  bool cast(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result);
+  Block* block_for(Block* current, const Index3& block_key, TsdfFrameResult& result, bool* over_capacity);
+  Accumulator& accumulator(Block* b, int i);
+  /// Unit normal (TSDF gradient direction) of voxel i of b from the stored map; false if unknown.
+  bool normal(Block* b, int i, Eigen::Vector3f* n) const;
+  void merge(TsdfFrameResult& result);
+
+  const Config& config_;
+  VoxelGrid& grid_;
+  std::size_t max_blocks_;
+  double cos_max_incidence_;
+  double correction_reach_;  ///< projective distances beyond this cannot fall inside the band
+  Aabb clip_box_;
+  std::vector<std::vector<Accumulator>> scratch_;
+  std::vector<Block*> scratch_blocks_;
+};
+
+/// Bytes one block costs (voxels, block record, published copy), for the memory cap and report.
+std::size_t bytes_per_block(int block_size);
+
+}  // namespace c3to::voxel

@@ -1,0 +1,105 @@
+#include "voxel_esdf_map.hpp"
+
+#include "map_file.hpp"
+
+#include <c3to/error.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace c3to::voxel {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+VoxelEsdfMap::VoxelEsdfMap(const Config& config, const std::string& origin)
+    : config_((config.validate(origin), config)),
+      grid_(config_.voxel_size, config_.block_size),
+      tsdf_(std::make_unique<TsdfIntegrator>(config_, grid_)),
+      esdf_(std::make_unique<EsdfUpdater>(config_, grid_)) {
+  publish();
+}
+
+FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const double qn = sensor.orientation.norm();
+  if (!(std::abs(qn - 1.0) < 1e-6) || !sensor.position.allFinite()) {
+    std::ostringstream s;
+    s << "voxel_esdf_field: integrate() needs a sensor pose with a finite position and a unit quaternion; got position ["
+      << sensor.position.transpose() << "], quaternion norm " << qn;
+    throw Error(s.str());
+  }
+  FrameReport report;
+  TsdfFrameResult frame;
+  tsdf_->integrate(cloud, sensor.position, frame);
+  report.tsdf_ms = ms_since(t_start);
+  report.integration.points_used = frame.points_used;
+  report.integration.points_rejected_non_finite = frame.points_non_finite;
+  report.integration.points_rejected_range = frame.points_out_of_range;
+  report.integration.points_rejected_capacity = frame.points_over_capacity;
+  report.grazing_updates = frame.grazing_updates;
+  report.blocks_created = frame.created.size();
+
+  const auto t_esdf = std::chrono::steady_clock::now();
+  if (!frame.touched.empty() || !frame.created.empty()) report.esdf = esdf_->update(frame.touched, frame.created);
+  report.esdf_ms = ms_since(t_esdf);
+
+  const auto t_publish = std::chrono::steady_clock::now();
+  if (!frame.touched.empty() || !frame.created.empty()) publish();
+  report.publish_ms = ms_since(t_publish);
+  report.integration.time_ms = ms_since(t_start);
+  return report;
+}
+
+void VoxelEsdfMap::publish() {
+  Aabb box = config_.bounds;
+  const bool bounded = !box.empty();
+  grid_.for_each_block([&](Block* b) {
+    if (b->dirty || !b->published) {
+      b->published = make_snapshot_block(*b, config_.esdf_max_distance);
+      b->dirty = false;
+      published_[pack_key(b->key)] = b->published;
+    }
+    if (!bounded) {
+      const Vec3 lo = b->key.cast<double>() * (grid_.block_size() * grid_.voxel_size());
+      box.extend(lo);
+      box.extend(lo + Vec3::Constant(grid_.block_size() * grid_.voxel_size()));
+    }
+  });
+  ++revision_;
+  std::ostringstream d;
+  d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << grid_.num_blocks() << " blocks of "
+    << grid_.block_size() << "^3, " << (config_.non_projective ? "non-projective" : "projective")
+    << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_policy)
+    << ", revision " << revision_;
+  snapshot_ = std::make_shared<EsdfSnapshot>(published_, config_.voxel_size, config_.block_size, box,
+                                             config_.unknown_value(), revision_, d.str());
+}
+
+std::size_t VoxelEsdfMap::memory_bytes() const {
+  return grid_.num_blocks() * bytes_per_block(config_.block_size);
+}
+
+void VoxelEsdfMap::save(const std::string& path) const { write_map_file(path, config_, grid_); }
+
+void VoxelEsdfMap::load(const std::string& path) {
+  // Read everything first: a bad file leaves the current map untouched.
+  Config loaded = config_;
+  VoxelGrid grid = read_map_file(path, &loaded);
+  loaded.validate(path);
+  config_ = loaded;
+  grid_ = std::move(grid);
+  tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
+  esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
+  published_.clear();
+  esdf_->rebuild();
+  publish();
+}
+
+}  // namespace c3to::voxel

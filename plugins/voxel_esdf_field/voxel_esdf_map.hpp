@@ -1,0 +1,66 @@
+#pragma once
+// The voxel ESDF map: TSDF integration, incremental ESDF and snapshot publishing behind one
+// class, used by the plugin (voxel_esdf_field.cpp), the tests and the benchmark.
+
+#include "config.hpp"
+#include "esdf_updater.hpp"
+#include "snapshot.hpp"
+#include "tsdf_integrator.hpp"
+#include "voxel_grid.hpp"
+
+#include <c3to/distance_field.hpp>
+
+#include <memory>
+#include <string>
+
+namespace c3to::voxel {
+
+/// What one integrate() did, with the two stages timed separately.
+struct FrameReport {
+  IntegrationReport integration;  ///< the generic counters (time_ms: the whole call)
+  std::size_t grazing_updates = 0;
+  std::size_t blocks_created = 0;
+  EsdfStats esdf;
+  double tsdf_ms = 0.0;
+  double esdf_ms = 0.0;
+  double publish_ms = 0.0;
+};
+
+class VoxelEsdfMap {
+ public:
+  /// Validates `config` (c3to::Error naming `origin` and the field otherwise).
+  explicit VoxelEsdfMap(const Config& config, const std::string& origin = "voxel_esdf_field");
+
+  /// Integrates a world-frame cloud seen from `sensor`, updates the ESDF and publishes a new
+  /// snapshot. Throws c3to::Error for a non-unit quaternion or a non-finite sensor position;
+  /// skips and counts non-finite, too close, too far and out-of-bounds points.
+  FrameReport integrate(const PointCloud& cloud, const Pose& sensor);
+
+  /// The newest snapshot (never null: an empty map publishes an all-unknown snapshot).
+  std::shared_ptr<const EsdfSnapshot> snapshot() const { return snapshot_; }
+
+  /// Writes the TSDF (the ESDF is recomputed on load) to `path`; see map_file.hpp for the format.
+  void save(const std::string& path) const;
+  /// Replaces the map with the one in `path`; its voxel size, block size and truncation win
+  /// over the configured ones. Throws c3to::Error for a missing, truncated or foreign file.
+  void load(const std::string& path);
+
+  std::size_t memory_bytes() const;
+  const Config& config() const { return config_; }
+  VoxelGrid& grid() { return grid_; }
+  EsdfUpdater& esdf() { return *esdf_; }
+  /// Publishes a snapshot of the current state (integrate() does this itself).
+  void publish();
+
+ private:
+  Config config_;
+  VoxelGrid grid_;
+  std::unique_ptr<TsdfIntegrator> tsdf_;  // hold references to config_ and grid_
+  std::unique_ptr<EsdfUpdater> esdf_;
+  SnapshotBlocks published_;
+  std::shared_ptr<const EsdfSnapshot> snapshot_;
+  std::uint64_t revision_ = 0;
+  std::size_t points_rejected_total_ = 0;
+};
+
+}  // namespace c3to::voxel

@@ -1,0 +1,158 @@
+// The incremental ESDF: exactness, sub-voxel sign convention, dynamic obstacles.
+
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+using namespace c3to;
+using namespace c3to::voxel;
+using namespace c3to::voxel::test;
+
+/// Allocates every block of the voxel box [lo, hi] and returns the grid's blocks.
+void allocate(VoxelGrid& grid, const Index3& lo, const Index3& hi) {
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int z = lo.z(); z <= hi.z(); ++z) grid.get_or_create(grid.block_of(Index3(x, y, z)));
+}
+
+TEST(Esdf, SinglePointObstacleGivesTheEuclideanDistanceToItsVoxelCentre) {
+  Config c = coarse_config(0.1);
+  c.esdf_max_distance = 1.5;
+  VoxelEsdfMap map(c);
+  VoxelGrid& grid = map.grid();
+  allocate(grid, Index3(-16, -16, -16), Index3(15, 15, 15));
+  const Index3 obstacle(2, -3, 1);
+  const Vec3 point = grid.centre(obstacle);
+  Block* b = grid.find(grid.block_of(obstacle));
+  map.esdf().set_site(b, grid.local_index(obstacle), point);
+  map.esdf().propagate();
+  std::size_t checked = 0;
+  grid.for_each_block([&](const Block* blk) {
+    for (int i = 0; i < grid.voxels_per_block(); ++i) {
+      const Vec3 centre = grid.centre(grid.voxel_coords(*blk, i));
+      const double truth = (centre - point).norm();
+      if (truth <= c.esdf_max_distance - 1e-6) {
+        ASSERT_NEAR(blk->esdf[i].distance, truth, 1e-5) << centre.transpose();
+        ++checked;
+      } else if (truth > c.esdf_max_distance + 1e-6) {
+        ASSERT_EQ(blk->esdf[i].distance, kUnreached);
+      }
+    }
+  });
+  EXPECT_GT(checked, 10000u);
+}
+
+TEST(Esdf, RandomSitesMatchBruteForceAndDeletionRestoresThem) {
+  Config c = coarse_config(0.1);
+  c.esdf_max_distance = 0.8;
+  VoxelEsdfMap map(c);
+  VoxelGrid& grid = map.grid();
+  allocate(grid, Index3(-8, -8, -8), Index3(15, 15, 7));
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> ux(-8, 15), uz(-8, 7);
+  std::uniform_real_distribution<double> off(-0.5, 0.5);
+  std::vector<std::pair<Index3, Vec3>> sites;
+  for (int k = 0; k < 40; ++k) {
+    const Index3 v(ux(rng), ux(rng), uz(rng));
+    const Vec3 p = grid.centre(v) + grid.voxel_size() * Vec3(off(rng), off(rng), off(rng));
+    sites.emplace_back(v, p);
+    map.esdf().set_site(grid.find(grid.block_of(v)), grid.local_index(v), p);
+  }
+  map.esdf().propagate();
+  auto check = [&](const std::vector<std::pair<Index3, Vec3>>& live) {
+    double worst = 0.0;
+    grid.for_each_block([&](const Block* blk) {
+      for (int i = 0; i < grid.voxels_per_block(); ++i) {
+        const Vec3 centre = grid.centre(grid.voxel_coords(*blk, i));
+        double truth = 1e9;
+        for (const auto& s : live) truth = std::min(truth, (centre - s.second).norm());
+        if (truth > c.esdf_max_distance - 0.05) continue;
+        worst = std::max(worst, std::abs(blk->esdf[i].distance - truth));
+      }
+    });
+    return worst;
+  };
+  // Offsets are quantised to voxel/127 per axis.
+  EXPECT_LT(check(sites), 0.002);
+  // Remove half of the sites: their regions must be recomputed from the others.
+  std::vector<std::pair<Index3, Vec3>> kept;
+  for (std::size_t k = 0; k < sites.size(); ++k) {
+    if (k % 2) {
+      map.esdf().clear_site(grid.find(grid.block_of(sites[k].first)), grid.local_index(sites[k].first));
+    } else {
+      kept.push_back(sites[k]);
+    }
+  }
+  map.esdf().propagate();
+  EXPECT_LT(check(kept), 0.002);
+}
+
+TEST(Esdf, SubVoxelCorrectionSignConventionOnAPlane) {
+  // Ground plane at z = 0.03 with 10 cm voxels: centres at z = 0.05 are 2 cm in front (+0.02),
+  // at z = -0.05 8 cm behind (-0.08), at z = 0.15 12 cm in front.
+  World world({plane(Vec3(0, 0, 0.03), Vec3::UnitZ())});
+  VoxelEsdfMap map(coarse_config(0.1));
+  DepthCamera camera = small_camera();
+  for (int k = 0; k < 3; ++k) scan(map, camera, world, look_at(Vec3(0, 0, 2.0), Vec3(0.01, 0.0, 0.0)));
+  auto snap = map.snapshot();
+  for (double x : {-0.25, 0.05, 0.35}) {
+    float d = 0;
+    ASSERT_TRUE(snap->voxel_value(map.grid().voxel_of(Vec3(x, 0.05, 0.05)), &d));
+    EXPECT_NEAR(d, 0.02, 0.005);
+    ASSERT_TRUE(snap->voxel_value(map.grid().voxel_of(Vec3(x, 0.05, 0.15)), &d));
+    EXPECT_NEAR(d, 0.12, 0.005);
+    ASSERT_TRUE(snap->voxel_value(map.grid().voxel_of(Vec3(x, 0.05, -0.05)), &d));
+    EXPECT_NEAR(d, -0.08, 0.005);
+  }
+}
+
+TEST(Esdf, IntegratedSceneMatchesTheAnalyticDistance) {
+  World world({plane(Vec3(0, 0, 0.03), Vec3::UnitZ()), sphere(Vec3(0.6, 0.4, 0.5), 0.4)});
+  VoxelEsdfMap map(coarse_config(0.1));
+  DepthCamera camera = small_camera();
+  for (const Vec3& p : {Vec3(-2, 0, 1.5), Vec3(2.5, 1, 1.5), Vec3(0.5, -2.5, 1.2), Vec3(0.5, 2.5, 1.8)}) {
+    scan(map, camera, world, look_at(p, Vec3(0.6, 0.4, 0.3)));
+  }
+  auto snap = map.snapshot();
+  double sum = 0;
+  std::size_t n = 0;
+  map.grid().for_each_block([&](const Block* b) {
+    for (int i = 0; i < map.grid().voxels_per_block(); ++i) {
+      if (b->tsdf[i].weight <= 0 || b->tsdf[i].distance <= 0) continue;
+      const Vec3 c = map.grid().centre(map.grid().voxel_coords(*b, i));
+      const double truth = world.distance(c);
+      if (truth <= 0 || truth > 0.8 || std::abs(c.x()) > 1.5 || std::abs(c.y()) > 1.5) continue;
+      float d = 0;
+      ASSERT_TRUE(snap->voxel_value(map.grid().voxel_coords(*b, i), &d));
+      sum += std::abs(d - truth);
+      ++n;
+    }
+  });
+  ASSERT_GT(n, 1000u);
+  EXPECT_LT(sum / n, 0.02);  // a fifth of a voxel
+}
+
+TEST(Esdf, ObstacleAppearsAndDisappearsAfterOneScan) {
+  const World empty = room_with({});
+  const World with_box = room_with({box(Vec3(1.5, 0, 0.5), Vec3(0.4, 0.4, 1.0))});
+  VoxelEsdfMap map(coarse_config(0.1));
+  DepthCamera camera = small_camera();
+  const Pose pose = look_at(Vec3(-1, 0, 1.0), Vec3(1.5, 0, 0.3));
+  const Vec3 probe(1.15, 0.0, 0.55);  // 15 cm in front of the box face, 55 cm above the floor
+  auto probe_distance = [&] { return map.snapshot()->distance(probe); };
+
+  for (int k = 0; k < 5; ++k) scan(map, camera, empty, pose);
+  EXPECT_NEAR(probe_distance(), 0.55, 0.03);
+  scan(map, camera, with_box, pose);  // one scan of the new obstacle
+  EXPECT_NEAR(probe_distance(), 0.15, 0.03);
+  for (int k = 0; k < 5; ++k) scan(map, camera, with_box, pose);
+  EXPECT_NEAR(probe_distance(), 0.15, 0.03);
+  scan(map, camera, empty, pose);  // one scan after it left
+  EXPECT_NEAR(probe_distance(), 0.55, 0.03);
+}
+
+}  // namespace
