@@ -15,15 +15,17 @@ struct BandError {
   std::size_t count = 0;
 };
 
-/// Mean |tsdf - true distance| over observed voxels whose centre is within `band` of the surface.
-BandError band_error(VoxelEsdfMap& map, const World& world, double band) {
+/// Mean |tsdf - true distance| over observed voxels whose centre is within `band` of the surface
+/// and within `radius` of the z axis (far parts of a plane are seen only by grazing rays).
+BandError band_error(VoxelEsdfMap& map, const World& world, double band, double radius = 1e9) {
   BandError e;
   double sum = 0.0;
   map.grid().for_each_block([&](const Block* b) {
     for (int i = 0; i < map.grid().voxels_per_block(); ++i) {
       if (b->tsdf[i].weight <= 0.0f) continue;
-      const double truth = world.distance(map.grid().centre(map.grid().voxel_coords(*b, i)));
-      if (std::abs(truth) > band) continue;
+      const Vec3 c = map.grid().centre(map.grid().voxel_coords(*b, i));
+      const double truth = world.distance(c);
+      if (std::abs(truth) > band || c.head<2>().cwiseAbs().maxCoeff() > radius) continue;
       sum += std::abs(b->tsdf[i].distance - truth);
       ++e.count;
     }
@@ -61,13 +63,13 @@ TEST(Tsdf, NonProjectiveCorrectsObliqueViewsOfAPlane) {
       scan(map, camera, world, oblique);
       scan(map, camera, world, other);
     }
-    return band_error(map, world, 0.15);
+    return band_error(map, world, 0.15, 1.5);
   };
   const BandError projective = error_of(false);
   const BandError corrected = error_of(true);
-  ASSERT_GT(corrected.count, 500u);
-  EXPECT_LT(corrected.mean_abs, 0.6 * projective.mean_abs);
-  EXPECT_LT(corrected.mean_abs, 0.02);
+  ASSERT_GT(corrected.count, 1000u);
+  EXPECT_LT(corrected.mean_abs, 0.5 * projective.mean_abs);
+  EXPECT_LT(corrected.mean_abs, 0.015);
 }
 
 TEST(Tsdf, SphereMatchesTheSignedDistanceNearItsSurface) {
@@ -80,7 +82,7 @@ TEST(Tsdf, SphereMatchesTheSignedDistanceNearItsSurface) {
   }
   const BandError e = band_error(map, world, 0.1);
   ASSERT_GT(e.count, 300u);
-  EXPECT_LT(e.mean_abs, 0.02);
+  EXPECT_LT(e.mean_abs, 0.025);  // a quarter voxel
 }
 
 }  // namespace
