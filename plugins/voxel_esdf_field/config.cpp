@@ -24,6 +24,8 @@ void Config::validate(const std::string& origin) const {
         max_incidence_deg);
   check(min_range >= 0.0, origin, "min_range", ">= 0", min_range);
   check(max_range > min_range && std::isfinite(max_range), origin, "max_range", "finite and > min_range", max_range);
+  check(free_ray_radius_voxels > 0.0 && free_ray_radius_voxels <= 1.0, origin, "free_ray_radius_voxels", "in (0, 1]",
+        free_ray_radius_voxels);
   check(max_weight > 0.0, origin, "max_weight", "> 0", max_weight);
   check(esdf_max_distance > voxel_size && std::isfinite(esdf_max_distance), origin, "esdf_max_distance",
         "finite and larger than voxel_size", esdf_max_distance);

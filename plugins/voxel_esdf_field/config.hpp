@@ -22,6 +22,7 @@ struct Config {
   double max_incidence_deg = 80.0;    ///< rays more grazing than this to the normal are rejected
   double min_range = 0.1;             ///< metres; closer points are skipped and counted
   double max_range = 10.0;            ///< metres; farther points are skipped and counted
+  double free_ray_radius_voxels = 0.3;  ///< free-space updates need the ray this close to the centre
   double max_weight = 1000.0;         ///< cap of the accumulated TSDF weight
   bool weight_dropoff = true;         ///< linear weight drop behind the surface
   double esdf_max_distance = 2.0;     ///< metres; the ESDF is propagated this far

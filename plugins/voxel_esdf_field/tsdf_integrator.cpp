@@ -2,6 +2,7 @@
 
 #include "snapshot.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,7 +19,7 @@ TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
       grid_(grid),
       max_blocks_(config.max_memory_mb * 1024 * 1024 / bytes_per_block(config.block_size)),
       cos_max_incidence_(std::cos(config.max_incidence_deg * M_PI / 180.0)),
-      correction_reach_(config.truncation() / std::max(0.05, cos_max_incidence_)) {
+      free_clip_sq_(std::pow(config.free_ray_radius_voxels * config.voxel_size, 2)) {
   const double limit = (kMaxVoxelCoord - 2 * config.block_size) * config.voxel_size;
   clip_box_ = Aabb{Vec3::Constant(-limit), Vec3::Constant(limit)};
   if (!config.bounds.empty()) {
@@ -160,7 +161,7 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, Tsd
       // Voxfield's non-projective distance: the projective one times |cos| of the angle between
       // the ray and the voxel's surface normal (where the map already has one). Applied before
       // truncating, so that oblique rays do not push near-surface voxels to the truncation value.
-      if (config_.non_projective && sdf_projective < correction_reach_) {
+      if (config_.non_projective) {
         if (acc.normal_state == 0) {
           Eigen::Vector3f n;
           if (normal(block, i, &n)) {
@@ -181,6 +182,10 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, Tsd
         }
       }
       if (value > trunc) {
+        // Free space. A ray that only clips a corner of the voxel says little about its centre,
+        // and next to a silhouette such rays would carve voxels whose centre is inside a solid.
+        const Vec3 off = (c - origin) - (range - sdf_projective) * dir;
+        if (off.squaredNorm() > free_clip_sq_) weight = 0.0f;
         value = trunc;
       } else if (config_.weight_dropoff && value < -v) {
         weight *= static_cast<float>((trunc + value) / (trunc - v));
@@ -215,13 +220,13 @@ void TsdfIntegrator::merge(TsdfFrameResult& result) {
       if (a.sum_w > 0.0f) {
         const float m = std::clamp(a.sum_wd / a.sum_w, -trunc, trunc);
         TsdfVoxel& t = b->tsdf[i];
-        // The newest frame wins where it contradicts the map: a sign flip by more than the
-        // truncation (an obstacle left, or appeared behind free space), or free space at the
+        // The newest frame wins where it contradicts the map: a sign flip by more than half
+        // the truncation (an obstacle left, or appeared behind free space), or free space at the
         // plateau that now lies close in front of a surface (the front of a new obstacle). The
         // opposite case (near-surface now read as plateau) is averaged: rays passing a
         // silhouette produce it in static scenes.
         const bool contradicts =
-            t.weight > 0.0f && ((((m < 0.0f) != (t.distance < 0.0f)) && std::abs(m - t.distance) > trunc) ||
+            t.weight > 0.0f && ((((m < 0.0f) != (t.distance < 0.0f)) && std::abs(m - t.distance) > 0.5f * trunc) ||
                                 (t.distance >= 0.99f * trunc && m < 0.5f * trunc));
         if (t.weight <= 0.0f || contradicts) {
           t.distance = m;

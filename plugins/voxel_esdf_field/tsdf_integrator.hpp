@@ -52,7 +52,7 @@ class TsdfIntegrator {
   VoxelGrid& grid_;
   std::size_t max_blocks_;
   double cos_max_incidence_;
-  double correction_reach_;  ///< projective distances beyond this cannot fall inside the band
+  double free_clip_sq_;  ///< free-space updates need the ray this close to the voxel centre (squared)
   Aabb clip_box_;
   std::vector<std::vector<Accumulator>> scratch_;
   std::vector<Block*> scratch_blocks_;

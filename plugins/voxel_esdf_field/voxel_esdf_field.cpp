@@ -26,6 +26,7 @@ Config config_from(const c3to::Params& p) {
   c.max_incidence_deg = p.real("max_incidence_deg");
   c.min_range = p.real("min_range");
   c.max_range = p.real("max_range");
+  c.free_ray_radius_voxels = p.real("free_ray_radius_voxels");
   c.max_weight = p.real("max_weight");
   c.weight_dropoff = p.flag("weight_dropoff");
   c.esdf_max_distance = p.real("esdf_max_distance");
@@ -54,6 +55,9 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
         .range(1.0, 90.0);
     s.real("min_range", 0.1, "points closer to the sensor are skipped and counted (metres)").min(0.0);
     s.real("max_range", 10.0, "points farther from the sensor are skipped and counted (metres)").range(0.01, 1e4);
+    s.real("free_ray_radius_voxels", 0.3,
+           "free-space updates only from rays passing this close (voxels) to the voxel centre; corner-clipping rays would carve solids at silhouettes")
+        .range(0.01, 1.0);
     s.real("max_weight", 1000.0, "cap of the accumulated TSDF weight per voxel").min(1e-3);
     s.flag("weight_dropoff", true, "weight drops linearly to 0 from one voxel to the truncation distance behind the surface");
     s.real("esdf_max_distance", 2.0, "the ESDF is propagated this far from surfaces; farther observed space reads this value (metres)")

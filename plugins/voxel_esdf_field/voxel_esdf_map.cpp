@@ -5,6 +5,7 @@
 #include <c3to/error.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -14,6 +15,12 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 }  // namespace
@@ -37,8 +44,11 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   }
   FrameReport report;
   TsdfFrameResult frame;
+  const double cpu_start = thread_cpu_ms();
   tsdf_->integrate(cloud, sensor.position, frame);
   report.tsdf_ms = ms_since(t_start);
+  const double cpu_esdf = thread_cpu_ms();
+  report.tsdf_cpu_ms = cpu_esdf - cpu_start;
   report.integration.points_used = frame.points_used;
   report.integration.points_rejected_non_finite = frame.points_non_finite;
   report.integration.points_rejected_range = frame.points_out_of_range;
@@ -49,10 +59,13 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   const auto t_esdf = std::chrono::steady_clock::now();
   if (!frame.touched.empty() || !frame.created.empty()) report.esdf = esdf_->update(frame.touched, frame.created);
   report.esdf_ms = ms_since(t_esdf);
+  const double cpu_publish = thread_cpu_ms();
+  report.esdf_cpu_ms = cpu_publish - cpu_esdf;
 
   const auto t_publish = std::chrono::steady_clock::now();
   if (!frame.touched.empty() || !frame.created.empty()) publish();
   report.publish_ms = ms_since(t_publish);
+  report.publish_cpu_ms = thread_cpu_ms() - cpu_publish;
   report.integration.time_ms = ms_since(t_start);
   return report;
 }

@@ -21,9 +21,12 @@ struct FrameReport {
   std::size_t grazing_updates = 0;
   std::size_t blocks_created = 0;
   EsdfStats esdf;
-  double tsdf_ms = 0.0;
+  double tsdf_ms = 0.0;      ///< wall clock
   double esdf_ms = 0.0;
   double publish_ms = 0.0;
+  double tsdf_cpu_ms = 0.0;  ///< CPU time of the calling thread (robust on a loaded machine)
+  double esdf_cpu_ms = 0.0;
+  double publish_cpu_ms = 0.0;
 };
 
 class VoxelEsdfMap {

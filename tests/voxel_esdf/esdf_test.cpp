@@ -140,7 +140,9 @@ TEST(Esdf, ObstacleAppearsAndDisappearsAfterOneScan) {
   const World empty = room_with({});
   const World with_box = room_with({box(Vec3(1.5, 0, 0.5), Vec3(0.4, 0.4, 1.0))});
   VoxelEsdfMap map(coarse_config(0.1));
-  DepthCamera camera = small_camera();
+  // Free space is carved only by rays passing within free_ray_radius_voxels of a voxel centre,
+  // so one scan clears a region when its rays are at most about half a voxel apart there.
+  DepthCamera camera = small_camera(256, 192);
   const Pose pose = look_at(Vec3(-1, 0, 1.0), Vec3(1.5, 0, 0.3));
   const Vec3 probe(1.15, 0.0, 0.55);  // 15 cm in front of the box face, 55 cm above the floor
   auto probe_distance = [&] { return map.snapshot()->distance(probe); };

@@ -52,7 +52,7 @@ TEST(VoxelEsdfPlugin, IntegratesAndPublishesImmutableSnapshots) {
   const FieldPtr after = field->snapshot();
   EXPECT_GT(after->revision(), before->revision());
   EXPECT_GT(field->memory_bytes(), memory_before);
-  const Vec3 probe(1.5, 0, 1.1);  // 20 cm above the sphere
+  const Vec3 probe(0.9, 0, 0.5);  // 20 cm in front of the sphere's visible side
   FieldSamples a, b;
   before->evaluate(Points(probe), a, false);
   after->evaluate(Points(probe), b, false);
