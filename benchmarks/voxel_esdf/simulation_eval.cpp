@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool projective = false;
   bool loose = false;
+  int outliers = 0;
   double max_incidence = 80.0;
   app.add_option("--voxel", voxel, "voxel size in metres")->check(CLI::PositiveNumber);
   app.add_option("--noise", noise, "range noise standard deviation in metres")->check(CLI::NonNegativeNumber);
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-incidence", max_incidence, "non-projective grazing limit, degrees");
   app.add_flag("--projective", projective, "projective TSDF instead of Voxfield's non-projective one");
   app.add_flag("--loose", loose, "count a closest point as observed when its voxel was merely passed by a ray");
+  app.add_option("--outliers", outliers, "print this many of the largest voxel errors, for diagnosis");
   CLI11_PARSE(app, argc, argv);
 
   const World world = simulation_world();
@@ -138,6 +140,13 @@ int main(int argc, char** argv) {
   };
 
   std::vector<double> errors;
+  struct Outlier {
+    double error;
+    Vec3 centre, site;
+    double truth;
+    float tsdf;
+  };
+  std::vector<Outlier> worst;
   std::size_t unreached = 0;
   grid.for_each_block([&](const voxel::Block* b) {
     for (int i = 0; i < grid.voxels_per_block(); ++i) {
@@ -155,6 +164,9 @@ int main(int argc, char** argv) {
       float value = 0;
       snap->voxel_value(grid.voxel_coords(*b, i), &value);
       errors.push_back(value - d);
+      if (outliers > 0 && std::abs(value - d) > 0.05) {
+        worst.push_back({value - d, c, map.esdf().site_point(b->esdf[i]), d, t.distance});
+      }
     }
   });
   double sum_abs = 0, sum_sq = 0, sum = 0;
@@ -193,6 +205,14 @@ int main(int argc, char** argv) {
     }
   }
 
+  std::sort(worst.begin(), worst.end(), [](const Outlier& a, const Outlier& b) { return std::abs(a.error) > std::abs(b.error); });
+  std::printf("%zu voxels with |error| > 5 cm\n", worst.size());
+  for (int k = 0; k < outliers && k < static_cast<int>(worst.size()); ++k) {
+    const Outlier& o = worst[k];
+    std::printf("  error %+.3f at [%.3f %.3f %.3f] true %.3f, site point [%.3f %.3f %.3f] (true distance there %+.3f), tsdf %.3f\n",
+                o.error, o.centre.x(), o.centre.y(), o.centre.z(), o.truth, o.site.x(), o.site.y(), o.site.z(),
+                world.distance(o.site), o.tsdf);
+  }
   std::printf("voxel %.3f m, noise %.3f m, %d views, %s TSDF, seed %llu, %s closest-point rule\n", voxel, noise,
               views, projective ? "projective" : "non-projective", static_cast<unsigned long long>(seed),
               loose ? "loose (voxel observed)" : "strict (voxel measured as surface)");

@@ -19,7 +19,8 @@ TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
       grid_(grid),
       max_blocks_(config.max_memory_mb * 1024 * 1024 / bytes_per_block(config.block_size)),
       cos_max_incidence_(std::cos(config.max_incidence_deg * M_PI / 180.0)),
-      free_clip_sq_(std::pow(config.free_ray_radius_voxels * config.voxel_size, 2)) {
+      free_clip_sq_(std::pow(config.free_ray_radius_voxels * config.voxel_size, 2)),
+      normals_(config.voxel_size) {
   const double limit = (kMaxVoxelCoord - 2 * config.block_size) * config.voxel_size;
   clip_box_ = Aabb{Vec3::Constant(-limit), Vec3::Constant(limit)};
   if (!config.bounds.empty()) {
@@ -29,20 +30,29 @@ TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
 }
 
 void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, TsdfFrameResult& result) {
-  for (const Vec3& p : cloud.points) {
+  const std::vector<Vec3>& points = cloud.points;
+  std::vector<char> use(points.size(), 0);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec3& p = points[k];
     if (!p.allFinite()) {
       ++result.points_non_finite;
       continue;
     }
-    const Vec3 ray = p - origin;
-    const double range = ray.norm();
+    const double range = (p - origin).norm();
     if (range < config_.min_range || range > config_.max_range || range <= 0.0) {
       ++result.points_out_of_range;
       continue;
     }
-    if (cast(origin, ray / range, range, result)) {
-      ++result.points_used;
-    }
+    use[k] = 1;
+  }
+  if (config_.non_projective) normals_.build(points, use);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!use[k]) continue;
+    const Vec3 ray = points[k] - origin;
+    const double range = ray.norm();
+    Eigen::Vector3f n;
+    const bool has_normal = config_.non_projective && normals_.normal_at(points[k], &n);
+    if (cast(origin, ray / range, range, has_normal ? &n : nullptr, result)) ++result.points_used;
   }
   merge(result);
 }
@@ -104,11 +114,17 @@ bool TsdfIntegrator::normal(Block* b, int i, Eigen::Vector3f* n) const {
   return true;
 }
 
-bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result) {
+bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, const Eigen::Vector3f* hit_normal,
+                          TsdfFrameResult& result) {
   const double trunc = config_.truncation();
   const double v = grid_.voxel_size();
-  // Clip [0, range + trunc] to the map box (slabs).
-  double t0 = 0.0, t1 = range + trunc;
+  // The hit surface's |cos| to the ray: the band behind the hit is truncation / cos deep along
+  // the ray (capped at the grazing limit).
+  const double cos_hit =
+      hit_normal ? std::min(1.0, std::abs(dir.x() * (*hit_normal)[0] + dir.y() * (*hit_normal)[1] + dir.z() * (*hit_normal)[2]))
+                 : 1.0;
+  // Clip [0, range + band] to the map box (slabs).
+  double t0 = 0.0, t1 = range + trunc / std::max(cos_hit, cos_max_incidence_);
   for (int a = 0; a < 3; ++a) {
     if (std::abs(dir[a]) < 1e-12) {
       if (origin[a] < clip_box_.min[a] || origin[a] > clip_box_.max[a]) t1 = -1.0;
@@ -161,7 +177,19 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, Tsd
       // Voxfield's non-projective distance: the projective one times |cos| of the angle between
       // the ray and the voxel's surface normal (where the map already has one). Applied before
       // truncating, so that oblique rays do not push near-surface voxels to the truncation value.
-      if (config_.non_projective) {
+      bool corrected = false;
+      if (hit_normal && sdf_projective * cos_hit <= trunc) {
+        // Within the band of the surface this ray hit: distance along that surface's normal.
+        value = sdf_projective * cos_hit;
+        if (cos_hit < cos_max_incidence_) {
+          ++result.grazing_updates;
+          weight = 0.0f;
+        }
+        corrected = true;
+      }
+      // Without a normal at the hit, fall back to the voxel's own normal from the map. (With
+      // one, voxels outside the hit's band are free space: the ray ends on another surface.)
+      if (config_.non_projective && !corrected && !hit_normal) {
         if (acc.normal_state == 0) {
           Eigen::Vector3f n;
           if (normal(block, i, &n)) {
@@ -175,6 +203,8 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, Tsd
           const double cos_theta = std::min(
               1.0, std::abs(dir.x() * acc.normal[0] + dir.y() * acc.normal[1] + dir.z() * acc.normal[2]) / 127.0);
           value *= cos_theta;
+          // Grazing rays give no reliable distance to a surface they run along. (They still carve
+          // free space: a removed obstacle's side faces are seen only by such rays.)
           if (cos_theta < cos_max_incidence_ && value <= trunc) {
             ++result.grazing_updates;
             weight = 0.0f;

@@ -8,6 +8,7 @@
 //    obstacle shows after one scan.
 
 #include "config.hpp"
+#include "frame_normals.hpp"
 #include "voxel_grid.hpp"
 
 #include <c3to/types.hpp>
@@ -41,7 +42,8 @@ class TsdfIntegrator {
     std::uint8_t normal_state = 0;  ///< 0 not computed, 1 valid, 2 unavailable
   };
 
-  bool cast(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result);
+  bool cast(const Vec3& origin, const Vec3& dir, double range, const Eigen::Vector3f* hit_normal,
+            TsdfFrameResult& result);
   Block* block_for(Block* current, const Index3& block_key, TsdfFrameResult& result, bool* over_capacity);
   Accumulator& accumulator(Block* b, int i);
   /// Unit normal (TSDF gradient direction) of voxel i of b from the stored map; false if unknown.
@@ -56,6 +58,7 @@ class TsdfIntegrator {
   Aabb clip_box_;
   std::vector<std::vector<Accumulator>> scratch_;
   std::vector<Block*> scratch_blocks_;
+  FrameNormals normals_;
 };
 
 /// Bytes one block costs (voxels, block record, published copy), for the memory cap and report.

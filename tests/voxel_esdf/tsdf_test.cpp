@@ -86,3 +86,23 @@ TEST(Tsdf, SphereMatchesTheSignedDistanceNearItsSurface) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FrameNormals, PlanePointsGiveThePlaneNormalAndSparsePointsNone) {
+  c3to::voxel::FrameNormals normals(0.1);
+  std::vector<Vec3> points;
+  const Vec3 n = Vec3(0.3, -0.2, 1.0).normalized();
+  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) points.push_back(Vec3(0.5, 0.5, 0.5) + 0.02 * i * u + 0.02 * j * w);
+  points.push_back(Vec3(5, 5, 5));  // a lone point: no normal
+  std::vector<char> use(points.size(), 1);
+  normals.build(points, use);
+  Eigen::Vector3f got;
+  ASSERT_TRUE(normals.normal_at(points[20 * 41 + 20], &got));
+  EXPECT_GT(std::abs(got.cast<double>().dot(n)), 0.999);
+  EXPECT_FALSE(normals.normal_at(points.back(), &got));
+}
+
+}  // namespace
