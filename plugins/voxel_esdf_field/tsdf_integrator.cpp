@@ -2,7 +2,6 @@
 
 #include "snapshot.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 
@@ -10,8 +9,9 @@ namespace c3to::voxel {
 
 std::size_t bytes_per_block(int block_size) {
   const std::size_t n = static_cast<std::size_t>(block_size) * block_size * block_size;
+  // Voxels, the block record, its published copy, a frame accumulator, a hash node.
   return sizeof(Block) + n * (sizeof(TsdfVoxel) + sizeof(EsdfVoxel)) + sizeof(SnapshotBlock) +
-         n * (sizeof(float) + sizeof(std::uint8_t)) + 64;  // + hash node
+         n * (sizeof(float) + sizeof(std::uint8_t)) + n * kAccumulatorBytes + 64;
 }
 
 TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
@@ -57,7 +57,7 @@ void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, Tsdf
   merge(result);
 }
 
-Block* TsdfIntegrator::block_for(Block* current, const Index3& key, TsdfFrameResult& result, bool* over_capacity) {
+Block* TsdfIntegrator::block_for(Block* current, const Index3& key, TsdfFrameResult& result) {
   if (current) {
     const Index3 d = key - current->key;
     if (d.cwiseAbs().maxCoeff() <= 1) {
@@ -67,10 +67,7 @@ Block* TsdfIntegrator::block_for(Block* current, const Index3& key, TsdfFrameRes
   }
   Block* b = grid_.find(key);
   if (b) return b;
-  if (grid_.num_blocks() >= max_blocks_) {
-    *over_capacity = true;
-    return nullptr;
-  }
+  if (grid_.num_blocks() >= max_blocks_) return nullptr;
   b = grid_.get_or_create(key);
   result.created.push_back(b);
   return b;
@@ -114,17 +111,34 @@ bool TsdfIntegrator::normal(Block* b, int i, Eigen::Vector3f* n) const {
   return true;
 }
 
+bool TsdfIntegrator::map_normal_cos(Block* b, int i, Accumulator& acc, const Vec3& dir, double* cos_theta) const {
+  if ((acc.normal_state & kNormalMask) == kNormalUnknown) {
+    Eigen::Vector3f n;
+    if (normal(b, i, &n)) {
+      for (int a = 0; a < 3; ++a) acc.normal[a] = static_cast<std::int8_t>(std::lround(n[a] * 127.0f));
+      acc.normal_state |= kNormalValid;
+    } else {
+      acc.normal_state |= kNormalNone;
+    }
+  }
+  if ((acc.normal_state & kNormalMask) != kNormalValid) return false;
+  *cos_theta = std::min(1.0, std::abs(dir.x() * acc.normal[0] + dir.y() * acc.normal[1] + dir.z() * acc.normal[2]) / 127.0);
+  return true;
+}
+
 bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, const Eigen::Vector3f* hit_normal,
                           TsdfFrameResult& result) {
   const double trunc = config_.truncation();
   const double v = grid_.voxel_size();
-  // The hit surface's |cos| to the ray: the band behind the hit is truncation / cos deep along
-  // the ray (capped at the grazing limit).
+  // The hit surface's |cos| to the ray.
   const double cos_hit =
       hit_normal ? std::min(1.0, std::abs(dir.x() * (*hit_normal)[0] + dir.y() * (*hit_normal)[1] + dir.z() * (*hit_normal)[2]))
                  : 1.0;
   // Clip [0, range + band] to the map box (slabs).
-  double t0 = 0.0, t1 = range + trunc / std::max(cos_hit, cos_max_incidence_);
+  // Behind the hit the ray goes on for the truncation distance (a deeper band along oblique rays
+  // was tried: it made the 10 cm benchmark worse, MAE 6 -> 20 mm).
+  const double behind = trunc;
+  double t0 = 0.0, t1 = range + behind;
   for (int a = 0; a < 3; ++a) {
     if (std::abs(dir[a]) < 1e-12) {
       if (origin[a] < clip_box_.min[a] || origin[a] > clip_box_.max[a]) t1 = -1.0;
@@ -140,28 +154,30 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
     ++result.points_out_of_range;
     return false;
   }
-  const Vec3 start = origin + (t0 + 1e-9) * dir;
+  // Traverse from the far end of the band back towards the sensor (any order would do: the
+  // contributions are accumulated and merged after the whole scan).
+  const Vec3 back = -dir;
+  const double length = t1 - t0;
+  const Vec3 start = origin + (t1 - 1e-9) * dir;
   Index3 vox = grid_.voxel_of(start);
   int step[3];
-  double t_max[3], t_delta[3];
+  double s_max[3], s_delta[3];
   for (int a = 0; a < 3; ++a) {
-    if (dir[a] > 0) {
+    if (back[a] > 0) {
       step[a] = 1;
-      t_max[a] = t0 + ((vox[a] + 1) * v - start[a]) / dir[a];
-      t_delta[a] = v / dir[a];
-    } else if (dir[a] < 0) {
+      s_max[a] = ((vox[a] + 1) * v - start[a]) / back[a];
+      s_delta[a] = v / back[a];
+    } else if (back[a] < 0) {
       step[a] = -1;
-      t_max[a] = t0 + (vox[a] * v - start[a]) / dir[a];
-      t_delta[a] = -v / dir[a];
+      s_max[a] = (vox[a] * v - start[a]) / back[a];
+      s_delta[a] = -v / back[a];
     } else {
       step[a] = 0;
-      t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+      s_max[a] = s_delta[a] = std::numeric_limits<double>::infinity();
     }
   }
-  Block* block = nullptr;
   Index3 block_key = grid_.block_of(vox);
-  bool over = false;
-  block = block_for(nullptr, block_key, result, &over);
+  Block* block = block_for(nullptr, block_key, result);
   while (true) {
     if (!block) {
       ++result.points_over_capacity;
@@ -170,47 +186,28 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
     const int i = grid_.local_index(vox);
     const Vec3 c = (vox.cast<double>().array() + 0.5).matrix() * v;
     const double sdf_projective = range - (c - origin).dot(dir);
-    if (sdf_projective >= -trunc) {
+    if (sdf_projective >= -behind) {
       double value = sdf_projective;
       float weight = 1.0f;
       Accumulator& acc = accumulator(block, i);
       // Voxfield's non-projective distance: the projective one times |cos| of the angle between
-      // the ray and the voxel's surface normal (where the map already has one). Applied before
-      // truncating, so that oblique rays do not push near-surface voxels to the truncation value.
-      bool corrected = false;
+      // the ray and the surface normal, applied before truncating so that oblique rays do not
+      // push near-surface voxels to the truncation value. The normal is the hit's (from this
+      // scan's points) for voxels within the band of the surface this ray hit; without one, the
+      // voxel's own normal from the map. Voxels outside the hit's band are free space.
       if (hit_normal && sdf_projective * cos_hit <= trunc) {
-        // Within the band of the surface this ray hit: distance along that surface's normal.
         value = sdf_projective * cos_hit;
-        if (cos_hit < cos_max_incidence_) {
-          ++result.grazing_updates;
-          weight = 0.0f;
-        }
-        corrected = true;
-      }
-      // Without a normal at the hit, fall back to the voxel's own normal from the map. (With
-      // one, voxels outside the hit's band are free space: the ray ends on another surface.)
-      if (config_.non_projective && !corrected && !hit_normal) {
-        if (acc.normal_state == 0) {
-          Eigen::Vector3f n;
-          if (normal(block, i, &n)) {
-            for (int a = 0; a < 3; ++a) acc.normal[a] = static_cast<std::int8_t>(std::lround(n[a] * 127.0f));
-            acc.normal_state = 1;
-          } else {
-            acc.normal_state = 2;
-          }
-        }
-        if (acc.normal_state == 1) {
-          const double cos_theta = std::min(
-              1.0, std::abs(dir.x() * acc.normal[0] + dir.y() * acc.normal[1] + dir.z() * acc.normal[2]) / 127.0);
+        if (cos_hit < cos_max_incidence_) weight = 0.0f;
+      } else if (config_.non_projective && !hit_normal) {
+        double cos_theta = 1.0;
+        if (map_normal_cos(block, i, acc, dir, &cos_theta)) {
           value *= cos_theta;
-          // Grazing rays give no reliable distance to a surface they run along. (They still carve
-          // free space: a removed obstacle's side faces are seen only by such rays.)
-          if (cos_theta < cos_max_incidence_ && value <= trunc) {
-            ++result.grazing_updates;
-            weight = 0.0f;
-          }
+          // Grazing rays give no reliable distance to a surface they run along. (They still
+          // carve free space: a removed obstacle's side faces are seen only by such rays.)
+          if (cos_theta < cos_max_incidence_ && value <= trunc) weight = 0.0f;
         }
       }
+      if (weight == 0.0f) ++result.grazing_updates;
       if (value > trunc) {
         // Free space. A ray that only clips a corner of the voxel says little about its centre,
         // and next to a silhouette such rays would carve voxels whose centre is inside a solid.
@@ -226,13 +223,13 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
       }
     }
     // Step to the next voxel.
-    int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[axis] > t1) break;
+    const int axis = s_max[0] < s_max[1] ? (s_max[0] < s_max[2] ? 0 : 2) : (s_max[1] < s_max[2] ? 1 : 2);
+    if (s_max[axis] > length) break;
     vox[axis] += step[axis];
-    t_max[axis] += t_delta[axis];
+    s_max[axis] += s_delta[axis];
     const Index3 key = grid_.block_of(vox);
     if (key != block_key) {
-      block = block_for(block, key, result, &over);
+      block = block_for(block, key, result);
       block_key = key;
     }
   }

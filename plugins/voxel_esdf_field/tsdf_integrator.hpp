@@ -27,6 +27,9 @@ struct TsdfFrameResult {
   std::vector<Block*> created;          ///< blocks allocated by this frame
 };
 
+/// Size of the per-voxel frame accumulator (counted in bytes_per_block).
+constexpr std::size_t kAccumulatorBytes = 12;
+
 class TsdfIntegrator {
  public:
   TsdfIntegrator(const Config& config, VoxelGrid& grid);
@@ -39,15 +42,21 @@ class TsdfIntegrator {
     float sum_wd = 0.0f;
     float sum_w = 0.0f;
     std::int8_t normal[3] = {0, 0, 0};
-    std::uint8_t normal_state = 0;  ///< 0 not computed, 1 valid, 2 unavailable
+    std::uint8_t normal_state = 0;  ///< one of kNormal*
   };
+  static constexpr std::uint8_t kNormalUnknown = 0, kNormalValid = 1, kNormalNone = 2, kNormalMask = 3;
+  static_assert(sizeof(Accumulator) == kAccumulatorBytes, "bytes_per_block() counts the accumulator");
 
   bool cast(const Vec3& origin, const Vec3& dir, double range, const Eigen::Vector3f* hit_normal,
             TsdfFrameResult& result);
-  Block* block_for(Block* current, const Index3& block_key, TsdfFrameResult& result, bool* over_capacity);
+  /// The block `block_key`, found from `current`'s neighbours or the hash, created when missing;
+  /// null when the memory cap is reached.
+  Block* block_for(Block* current, const Index3& block_key, TsdfFrameResult& result);
   Accumulator& accumulator(Block* b, int i);
   /// Unit normal (TSDF gradient direction) of voxel i of b from the stored map; false if unknown.
   bool normal(Block* b, int i, Eigen::Vector3f* n) const;
+  /// |cos| between `dir` and the map normal of voxel i of b (cached in `acc` for the frame).
+  bool map_normal_cos(Block* b, int i, Accumulator& acc, const Vec3& dir, double* cos_theta) const;
   void merge(TsdfFrameResult& result);
 
   const Config& config_;

@@ -96,6 +96,7 @@ void VoxelEsdfMap::publish() {
 }
 
 std::size_t VoxelEsdfMap::memory_bytes() const {
+  // bytes_per_block() includes each block's share of the frame accumulators.
   return grid_.num_blocks() * bytes_per_block(config_.block_size);
 }
 
