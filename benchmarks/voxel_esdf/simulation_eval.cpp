@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
   }
 
   std::sort(worst.begin(), worst.end(), [](const Outlier& a, const Outlier& b) { return std::abs(a.error) > std::abs(b.error); });
-  std::printf("%zu voxels with |error| > 5 cm\n", worst.size());
+  if (outliers > 0) std::printf("%zu voxels with |error| > 5 cm\n", worst.size());
   for (int k = 0; k < outliers && k < static_cast<int>(worst.size()); ++k) {
     const Outlier& o = worst[k];
     std::printf("  error %+.3f at [%.3f %.3f %.3f] true %.3f, site point [%.3f %.3f %.3f] (true distance there %+.3f), tsdf %.3f\n",

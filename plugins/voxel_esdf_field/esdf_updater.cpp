@@ -111,7 +111,6 @@ void EsdfUpdater::push(Block* b, int i, float d) {
   k = std::max(k, lowest_bucket_);
   if (k >= buckets_.size()) k = buckets_.size() - 1;
   buckets_[k].push_back(Item{b, i, d});
-  ++queued_;
 }
 
 void EsdfUpdater::assign_own(Block* b, int i, const std::int8_t q[3], bool was_site) {
@@ -224,7 +223,6 @@ void EsdfUpdater::insert_wave() {
         }
       }
     }
-    queued_ -= bucket.size();
     bucket.clear();
   }
   lowest_bucket_ = 0;

@@ -65,7 +65,6 @@ class EsdfUpdater {
   float bucket_width_;
   std::vector<std::vector<Item>> buckets_;
   std::size_t lowest_bucket_ = 0;
-  std::size_t queued_ = 0;
   std::vector<std::pair<Block*, int>> clear_seeds_;
   std::vector<std::pair<Block*, int>> insert_seeds_;
   std::uint32_t pass_ = 0;

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 namespace {
 
@@ -65,6 +67,31 @@ TEST(VoxelEsdfPlugin, IntegratesAndPublishesImmutableSnapshots) {
   after->evaluate(Points(probe), again, false);
   EXPECT_EQ(again.distance[0], b.distance[0]);
   EXPECT_NE(after->describe().find("voxel_esdf_field"), std::string::npos);
+}
+
+TEST(VoxelEsdfPlugin, SnapshotsCanBeReadWhileTheMapIntegrates) {
+  Plugin plugin;
+  auto field = plugin.make();
+  const SensorScan s = test_scan();
+  std::atomic<bool> done{false};
+  std::uint64_t last_revision = 0;
+  bool monotonic = true;
+  std::thread reader([&] {
+    Points probes(3, 64);
+    for (int i = 0; i < 64; ++i) probes.col(i) = Vec3(0.02 * i, 0.1, 0.5);
+    FieldSamples out;
+    while (!done) {
+      const FieldPtr snap = field->snapshot();
+      monotonic &= snap->revision() >= last_revision;
+      last_revision = snap->revision();
+      snap->evaluate(probes, out, true);
+    }
+  });
+  for (int k = 0; k < 4; ++k) field->map_updater()->integrate(s.cloud, s.sensor);
+  done = true;
+  reader.join();
+  EXPECT_TRUE(monotonic);
+  EXPECT_EQ(field->snapshot()->revision(), 5u);  // the empty map's, then one per scan
 }
 
 TEST(VoxelEsdfPlugin, BadPointsAreSkippedAndCounted) {
