@@ -1,6 +1,7 @@
 // Google Benchmark: batched trilinear queries (distance + gradient) and snapshot publishing on a
 // 10 cm map of the simulation_eval world built from 10 views.
 
+#include "simulation_world.hpp"
 #include "voxel_esdf_map.hpp"
 
 #include <c3to/sensor_sim.hpp>
@@ -13,27 +14,12 @@ namespace {
 
 using namespace c3to;
 
-Primitive make(Primitive::Type type, const Vec3& centre, double radius, const Vec3& size, const Vec3& normal) {
-  Primitive p;
-  p.type = type;
-  p.centre = centre;
-  p.radius = radius;
-  p.size = size;
-  p.normal = normal.normalized();
-  return p;
-}
-
 voxel::VoxelEsdfMap& map() {
   static voxel::VoxelEsdfMap* m = [] {
-    using T = Primitive::Type;
-    const World world({make(T::kSphere, Vec3(0, 0, 2), 2.0, Vec3::Zero(), Vec3::UnitZ()),
-                       make(T::kPlane, Vec3(-2, -4, 2), 0, Vec3::Zero(), Vec3::UnitY()),
-                       make(T::kPlane, Vec3(4, 0, 0), 0, Vec3::Zero(), -Vec3::UnitX()),
-                       make(T::kBox, Vec3(-4, 4, 2), 0, Vec3::Constant(4.0), Vec3::UnitZ()),
-                       make(T::kPlane, Vec3(0, 0, 0.03), 0, Vec3::Zero(), Vec3::UnitZ())});
+    const World world = bench::simulation_world();
     voxel::Config c;
     c.voxel_size = 0.1;
-    c.bounds = Aabb{Vec3(-5, -5, -1), Vec3(5, 5, 6)};
+    c.bounds = bench::simulation_bounds();
     auto* result = new voxel::VoxelEsdfMap(c);
     DepthCamera camera(DepthCameraOptions{});
     std::mt19937_64 rng(1);

@@ -10,6 +10,7 @@
 //
 //   voxel_simulation_eval --voxel 0.05 [--noise 0.01] [--views 50] [--seed 1] [--projective]
 
+#include "simulation_world.hpp"
 #include "voxel_esdf_map.hpp"
 
 #include <c3to/sensor_sim.hpp>
@@ -25,25 +26,6 @@
 namespace {
 
 using namespace c3to;
-
-Primitive make(Primitive::Type type, const Vec3& centre, double radius = 0, const Vec3& size = Vec3::Zero(),
-               const Vec3& normal = Vec3::UnitZ()) {
-  Primitive p;
-  p.type = type;
-  p.centre = centre;
-  p.radius = radius;
-  p.size = size;
-  p.normal = normal.normalized();
-  return p;
-}
-
-World simulation_world() {
-  using T = Primitive::Type;
-  return World({make(T::kSphere, Vec3(0, 0, 2), 2.0), make(T::kPlane, Vec3(-2, -4, 2), 0, Vec3::Zero(), Vec3::UnitY()),
-                make(T::kPlane, Vec3(4, 0, 0), 0, Vec3::Zero(), -Vec3::UnitX()),
-                make(T::kBox, Vec3(-4, 4, 2), 0, Vec3::Constant(4.0)),
-                make(T::kPlane, Vec3(0, 0, 0.03), 0, Vec3::Zero(), Vec3::UnitZ())});
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -79,8 +61,8 @@ int main(int argc, char** argv) {
   app.add_option("--outliers", outliers, "print this many of the largest voxel errors, for diagnosis");
   CLI11_PARSE(app, argc, argv);
 
-  const World world = simulation_world();
-  const Aabb bounds{Vec3(-5, -5, -1), Vec3(5, 5, 6)};
+  const World world = bench::simulation_world();
+  const Aabb bounds = bench::simulation_bounds();
   voxel::Config config;
   config.voxel_size = voxel;
   config.truncation_voxels = 2.0;

@@ -49,7 +49,7 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
     s.integer("block_size", 8, "voxels per hash-block side: 4, 8 or 16").range(4, 16);
     s.real("truncation_voxels", 2.0, "TSDF truncation distance in voxels").range(0.5, 100.0);
     s.text("integration", "non_projective",
-           "TSDF update: projective (distance along the ray) or non_projective (scaled by |cos| to the voxel normal, Voxfield)")
+           "TSDF update: projective (distance along the ray) or non_projective (times |cos| to the surface normal of the scan's points, else of the map; Voxfield)")
         .one_of({"projective", "non_projective"});
     s.real("max_incidence_deg", 80.0, "non_projective: updates from rays more grazing than this to the surface normal are rejected")
         .range(1.0, 90.0);

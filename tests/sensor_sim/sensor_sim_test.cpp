@@ -13,6 +13,14 @@ namespace {
 using c3to::Primitive;
 using c3to::Vec3;
 
+c3to::World one_plane(const Vec3& point, const Vec3& normal) {
+  Primitive plane;
+  plane.type = Primitive::Type::kPlane;
+  plane.centre = point;
+  plane.normal = normal;
+  return c3to::World({plane});
+}
+
 c3to::World mixed_world() {
   c3to::World w;
   Primitive sphere;
@@ -87,12 +95,7 @@ TEST(CastRay, RandomHitsLieOnTheSurfaceWithFreeSpaceBefore) {
 }
 
 TEST(DepthCamera, CentrePixelsSeeAWallAtTheRightRangeAndPose) {
-  c3to::World w;
-  Primitive wall;
-  wall.type = Primitive::Type::kPlane;
-  wall.centre = Vec3(0, 5, 0);
-  wall.normal = -Vec3::UnitY();
-  w.add(wall);
+  const c3to::World w = one_plane(Vec3(0, 5, 0), -Vec3::UnitY());
   c3to::DepthCameraOptions o;
   o.width = 8;
   o.height = 6;
@@ -111,12 +114,7 @@ TEST(DepthCamera, CentrePixelsSeeAWallAtTheRightRangeAndPose) {
 }
 
 TEST(DepthCamera, NoiseIsSeededAndOfTheRequestedSpread) {
-  c3to::World w;
-  Primitive wall;
-  wall.type = Primitive::Type::kPlane;
-  wall.centre = Vec3(4, 0, 0);
-  wall.normal = -Vec3::UnitX();
-  w.add(wall);
+  const c3to::World w = one_plane(Vec3(4, 0, 0), -Vec3::UnitX());
   c3to::DepthCameraOptions o;
   o.width = 64;
   o.height = 48;
@@ -137,12 +135,7 @@ TEST(DepthCamera, NoiseIsSeededAndOfTheRequestedSpread) {
 }
 
 TEST(Lidar, RingsAndRangeLimits) {
-  c3to::World w;
-  Primitive ground;
-  ground.type = Primitive::Type::kPlane;
-  ground.centre = Vec3(0, 0, -1);
-  ground.normal = Vec3::UnitZ();
-  w.add(ground);
+  const c3to::World w = one_plane(Vec3(0, 0, -1), Vec3::UnitZ());
   c3to::LidarOptions o;
   o.channels = 3;
   o.horizontal_samples = 36;
