@@ -158,3 +158,30 @@ TEST(Esdf, ObstacleAppearsAndDisappearsAfterOneScan) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Esdf, ARotatingLidarScanMapsTheRoom) {
+  const World world = room_with({sphere(Vec3(1.5, 0.5, 1.0), 0.5)});
+  VoxelEsdfMap map(coarse_config(0.1));
+  LidarOptions o;
+  o.channels = 32;
+  o.horizontal_samples = 720;
+  o.vertical_fov_min_deg = -45;
+  o.vertical_fov_max_deg = 45;
+  Lidar lidar(o);
+  Pose pose;
+  pose.position = Vec3(-0.5, 0, 1.0);
+  const SensorScan s = lidar.capture(world, pose);
+  const FrameReport r = map.integrate(s.cloud, s.sensor);
+  EXPECT_EQ(r.integration.points_used, s.cloud.size());
+  // Between the sensor and the sphere, about 30 cm from it: observed, at the right distance.
+  const Vec3 probe(0.7, 0.4, 1.0);
+  FieldSamples out;
+  map.snapshot()->evaluate(Points(probe), out, true);
+  const double truth = world.distance(probe);
+  EXPECT_EQ(out.status[0], PointStatus::kObserved);
+  EXPECT_NEAR(out.distance[0], truth, 0.03);
+}
+
+}  // namespace
