@@ -63,7 +63,6 @@ class VoxelEsdfMap {
   SnapshotBlocks published_;
   std::shared_ptr<const EsdfSnapshot> snapshot_;
   std::uint64_t revision_ = 0;
-  std::size_t points_rejected_total_ = 0;
 };
 
 }  // namespace c3to::voxel
