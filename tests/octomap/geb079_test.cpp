@@ -1,33 +1,36 @@
 // The real-data check: the Freiburg building 079 corridor that Debian's liboctomap-dev ships
 // (0.08 m, about 39 x 15 x 3 m). Loads it into octomap_field, checks clearance along the
-// corridor, integrates a scan and updates the EDT incrementally.
-//
-// For the lead, once the planner is merged: geb079_corridor_path() is the global path along the
-// corridor; plan along it on the field built in Geb079.LoadsAndHasClearanceAlongTheCorridor and
-// report clearance and loop time (see the note at the end of that test).
+// corridor, flies the corridor end to end with the planner replanning as it goes (the example
+// pipeline and scenario users run with `c3to plan`), integrates a scan and updates the EDT
+// incrementally.
 
 #include "plugin_fixture.hpp"
+#include "receding_horizon.hpp"
 
+#include <c3to/builtin.hpp>
 #include <c3to/io.hpp>
+#include <c3to/pipeline.hpp>
+#include <c3to/planner.hpp>
+#include <c3to/scenario.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <numeric>
 
 namespace c3to {
 namespace {
 
 const char* kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
 
-/// Waypoints along the corridor's centre line (y = -0.1 m, 1.2 m above the floor at z = -0.04),
-/// from its west end to its east end.
-GlobalPath geb079_corridor_path() {
-  GlobalPath path;
-  for (double x = -5.0; x <= 27.0; x += 0.5) path.waypoints.emplace_back(x, -0.1, 1.2);
-  return path;
-}
+const std::string kScenario = std::string(C3TO_SOURCE_DIR) + "/examples/scenarios/geb079_corridor.yaml";
+const std::string kPipeline = std::string(C3TO_SOURCE_DIR) + "/examples/pipelines/octomap_geb079.yaml";
+
+/// Waypoints every 0.5 m along the corridor's centre line (y = -0.1 m, 1.2 m above the floor at
+/// z = -0.04), from its west end (x = -5) to its east end (x = 27): the example scenario's path.
+GlobalPath geb079_corridor_path() { return load_scenario(kScenario).path; }
 
 TEST(Geb079, LoadsAndHasClearanceAlongTheCorridor) {
   ASSERT_TRUE(std::filesystem::exists(kGeb079)) << kGeb079 << " is missing: scripts/install-deps.sh installs liboctomap-dev";
@@ -68,9 +71,65 @@ TEST(Geb079, LoadsAndHasClearanceAlongTheCorridor) {
     snap->evaluate(across, s, false);
     EXPECT_LT(s.distance.minCoeff(), 0.3) << "no wall across the corridor at x = " << w.x();
   }
-  // For the lead, once the planner merges: plan_along_geb079(field, geb079_corridor_path()) here,
-  // i.e. plan from path.waypoints.front() to .back() on this field, assert a collision-free
-  // result, and print clearance min/mean and loop time.
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+TEST(Geb079, FliesTheCorridorRecedingHorizon) {
+  ASSERT_TRUE(std::filesystem::exists(kGeb079)) << kGeb079 << " is missing: scripts/install-deps.sh installs liboctomap-dev";
+  PluginRegistry registry;
+  registry.load_search_path();
+  register_builtin_classes(registry);
+  const PipelineConfig config = load_pipeline(kPipeline, registry);
+  const Scenario scenario = load_scenario(kScenario);
+  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  const FieldPtr field = source->snapshot();
+  ASSERT_NE(field, nullptr);
+  Planner planner(config, registry);
+
+  const test::Flight flight = test::fly_receding_horizon(planner, scenario.start, scenario.path, *field);
+  ASSERT_TRUE(flight.arrived) << flight.stop_reason << "\nstopped at " << flight.end.transpose();
+  EXPECT_EQ(flight.failures, 0);
+  EXPECT_GT(flight.end.x(), 26.8);
+
+  // Clearance along the flown path, on the EDT the planner used (interpolated, 0.08 m voxels).
+  Points flown(3, static_cast<Eigen::Index>(flight.flown.size()));
+  for (std::size_t i = 0; i < flight.flown.size(); ++i) flown.col(static_cast<Eigen::Index>(i)) = flight.flown[i];
+  FieldSamples s;
+  field->evaluate(flown, s, false);
+  Eigen::Index tightest = 0;
+  const double min_clearance = s.distance.minCoeff(&tightest);
+  const double mean_clearance = s.distance.mean();
+  const double length = [&] {
+    double l = 0.0;
+    for (Eigen::Index i = 1; i < flown.cols(); ++i) l += (flown.col(i) - flown.col(i - 1)).norm();
+    return l;
+  }();
+  const double unknown = std::count(s.status.begin(), s.status.end(), PointStatus::kUnknown);
+  const double loop_median = median(flight.loop_time_ms);
+  const double loop_max = *std::max_element(flight.loop_time_ms.begin(), flight.loop_time_ms.end());
+  std::printf("geb079 flight: %d plans (%d failed), %.1f m flown from x = %.1f to x = %.2f\n", flight.plans,
+              flight.failures, length, scenario.start.x(), flight.end.x());
+  std::printf("geb079 flight: loop time median %.2f ms, max %.2f ms\n", loop_median, loop_max);
+  std::printf("geb079 flight: EDT clearance min %.3f m (at [%.2f %.2f %.2f]), mean %.3f m over %ld samples, %.0f%% unknown\n",
+              min_clearance, flown(0, tightest), flown(1, tightest), flown(2, tightest), mean_clearance, long(flown.cols()),
+              100.0 * unknown / flown.cols());
+  RecordProperty("plans", flight.plans);
+  RecordProperty("loop_time_median_ms", std::to_string(loop_median));
+  RecordProperty("loop_time_max_ms", std::to_string(loop_max));
+  RecordProperty("clearance_min_m", std::to_string(min_clearance));
+  RecordProperty("clearance_mean_m", std::to_string(mean_clearance));
+
+  // At x = 11.4 a door frame narrows the 2.2 m corridor to a 1 m opening, whose best clearance
+  // is 0.40 m on this EDT: the flight must pass it (and everything else) with more than 0.3 m,
+  // which a small drone of 0.25 m radius needs with a voxel's margin.
+  EXPECT_GT(min_clearance, 0.3);
+  EXPECT_GT(mean_clearance, 0.8);
+  EXPECT_LT(length, 1.2 * (scenario.path.waypoints.back() - scenario.start).norm());
 }
 
 TEST(Geb079, IntegratesTheShippedScanIncrementally) {
