@@ -7,7 +7,8 @@ namespace c3to::octomap_field {
 
 Aabb EdtGridLayout::bounds() const {
   const Vec3 half = Vec3::Constant(0.5 * resolution);
-  return Aabb{first_centre - half, first_centre + (size.cast<double>().array() - 1.0).matrix() * resolution + half};
+  const Vec3 first = first_centre();
+  return Aabb{first - half, first + (size.cast<double>().array() - 1.0).matrix() * resolution + half};
 }
 
 EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
@@ -42,18 +43,19 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
       out.status[i] = PointStatus::kOutside;
       continue;
     }
-    // Continuous cell coordinates: integer values at cell centres.
-    const Vec3 u = (p - layout_.first_centre) * inv_res;
     int cell[3], i0[3], i1[3];
     double t[3];
     bool clamped[3];
     for (int a = 0; a < 3; ++a) {
-      cell[a] = std::clamp(static_cast<int>(std::floor(u[a] + 0.5)), 0, n[a] - 1);
+      // The voxel holding p, as OctoMap's coordToKey() finds it (see EdtGridLayout).
+      const double v = std::floor(p[a] * inv_res);
+      cell[a] = static_cast<int>(std::clamp(v - layout_.first_voxel[a], 0.0, double(n[a] - 1)));
+      // Continuous cell coordinate: integer values at cell centres.
+      const double u = p[a] * inv_res - (layout_.first_voxel[a] + 0.5);
       // Between the outermost cell centres and the grid's faces the value is held constant.
-      const double lo = std::floor(u[a]);
-      i0[a] = std::clamp(static_cast<int>(lo), 0, std::max(n[a] - 2, 0));
+      i0[a] = static_cast<int>(std::clamp(std::floor(u), 0.0, double(std::max(n[a] - 2, 0))));
       i1[a] = std::min(i0[a] + 1, n[a] - 1);
-      const double frac = u[a] - i0[a];
+      const double frac = u - i0[a];
       clamped[a] = frac < 0.0 || frac > 1.0 || n[a] == 1;
       t[a] = n[a] == 1 ? 0.0 : std::clamp(frac, 0.0, 1.0);
     }

@@ -19,10 +19,17 @@ enum class UnknownPolicy {
   kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
 };
 
+/// The grid's cells are OctoMap voxels: voxel v (on each axis) spans [v, v + 1) * resolution,
+/// the lattice of OctoMap's coordToKey(), which floors coordinate / resolution in double.
+/// Cells are located with the same double arithmetic (never through OctoMap's float point3d),
+/// so that a point on a voxel face gets the status of the voxel OctoMap's search() gives it.
 struct EdtGridLayout {
-  Vec3 first_centre = Vec3::Zero();  ///< centre of cell (0, 0, 0)
+  Eigen::Vector3i first_voxel = Eigen::Vector3i::Zero();  ///< lattice index of cell (0, 0, 0)
   double resolution = 0.1;
   Eigen::Vector3i size = Eigen::Vector3i::Zero();  ///< cells per axis
+
+  /// Centre of cell (0, 0, 0).
+  Vec3 first_centre() const { return (first_voxel.cast<double>().array() + 0.5).matrix() * resolution; }
 
   std::size_t cells() const { return std::size_t(size.x()) * std::size_t(size.y()) * std::size_t(size.z()); }
   std::size_t index(int x, int y, int z) const {

@@ -28,7 +28,6 @@ double ms_since(Clock::time_point start) {
 }
 
 octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
-Vec3 to_vec3(const octomap::point3d& p) { return Vec3(p.x(), p.y(), p.z()); }
 
 UnknownPolicy parse_policy(const std::string& s) {
   if (s == "free") return UnknownPolicy::kFree;
@@ -189,7 +188,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     EdtGridLayout layout;
     layout.resolution = tree_->getResolution();
     layout.size = Eigen::Vector3i(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1);
-    layout.first_centre = to_vec3(tree_->keyToCoord(lo));
+    // Not through keyToCoord(lo), whose point3d holds floats: the cell faces would sit a float
+    // rounding off OctoMap's voxel faces, and which way a point on a face went would depend on
+    // the compiler (GCC 12 at -O3 drops that rounding on two of the three axes).
+    for (int a = 0; a < 3; ++a) layout.first_voxel[a] = int(lo[a]) - int(tree_->coordToKey(0.0));
     // The library's grid plus two snapshot copies (the published one, and the next while it is built).
     const std::size_t bytes = edt_library_bytes(layout.size) + 2 * layout.cells() * (sizeof(float) + 1);
     if (double(bytes) > memory_limit_) {

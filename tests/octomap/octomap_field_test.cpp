@@ -168,13 +168,16 @@ TEST(OctomapField, IntegratesCloudsIncrementallyAndSaves) {
 
   const IntegrationReport first = field->map_updater()->integrate(wall(3.0), Pose{});
   EXPECT_GT(first.points_used, 10000u);
-  FieldSamples s = query(*field, (Points(3, 2) << 1, 4, 0, 0, 1, 1).finished());
+  // The wall's rays rise to atan(2.5 / 3) = 40 degrees: (1, 0, 0.5) lies on them, (1, 0, 1) at
+  // 45 degrees does not (every voxel within 1.2 m of the sensor at that height stays unknown).
+  FieldSamples s = query(*field, (Points(3, 3) << 1, 4, 1, 0, 0, 0, 0.5, 0.5, 1).finished());
   EXPECT_EQ(s.status[0], PointStatus::kObserved);
   EXPECT_NEAR(s.distance[0], 2.0, kRes);
   EXPECT_EQ(s.status[1], PointStatus::kUnknown);  // behind the wall
+  EXPECT_EQ(s.status[2], PointStatus::kUnknown);  // above the rays
   EXPECT_GT(field->snapshot()->revision(), before);
 
-  // A second cloud: an obstacle nearer the sensor, and rejected points.
+  // A second cloud: an obstacle nearer the sensor (its rays rise to 59 degrees), and rejected points.
   PointCloud second = wall(1.5);
   second.points.emplace_back(std::nan(""), 0.0, 0.0);
   field->map_updater()->integrate(second, Pose{});
@@ -195,6 +198,34 @@ TEST(OctomapField, IntegratesCloudsIncrementallyAndSaves) {
     }
   }
   EXPECT_GT(field->memory_bytes(), 60u * 60 * 40 * 30);
+}
+
+TEST(OctomapField, PointsOnVoxelFacesHaveTheStatusOctoMapGivesThem) {
+  // A point on a voxel face or corner belongs to the voxel OctoMap's coordToKey() picks (floor
+  // of coordinate / resolution in double); the field must agree, whatever the compiler does
+  // with float roundings. The sensor at the origin puts many observed/unknown borders on faces.
+  test::TempDir dir;
+  auto field = make_field("octomap_field", "octomap_field",
+                          {{"bounds_min", vec(-1, -3, -1)}, {"bounds_max", vec(5, 3, 3)}, {"unknown_space", std::string("fixed")}});
+  field->map_updater()->integrate(wall(3.0), Pose{});
+  field->save(dir.file("wall.bt"));
+  octomap::OcTree tree(kRes);
+  ASSERT_TRUE(tree.readBinary(dir.file("wall.bt")));
+  std::vector<Vec3> corners;
+  for (int x = -9; x <= 49; ++x)
+    for (int y = -29; y <= 29; ++y)
+      for (int z = -9; z <= 29; z += 2) corners.emplace_back(x * kRes, y * kRes, z * kRes);
+  Points p(3, static_cast<Eigen::Index>(corners.size()));
+  for (std::size_t i = 0; i < corners.size(); ++i) p.col(static_cast<Eigen::Index>(i)) = corners[i];
+  const FieldSamples s = query(*field, p, false);
+  int observed = 0, unknown = 0;
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    const bool in_tree = tree.search(p(0, i), p(1, i), p(2, i)) != nullptr;
+    ASSERT_EQ(s.status[i], in_tree ? PointStatus::kObserved : PointStatus::kUnknown) << p.col(i).transpose();
+    ++(in_tree ? observed : unknown);
+  }
+  EXPECT_GT(observed, 5000);
+  EXPECT_GT(unknown, 5000);
 }
 
 TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
