@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace c3to::octomap_field {
@@ -27,7 +28,11 @@ std::string header_value(const std::string& path, const std::string& key) {
   std::string line;
   for (int i = 0; i < 32 && std::getline(in, line); ++i) {
     if (line.rfind("data", 0) == 0) break;
-    if (line.rfind(key + " ", 0) == 0) return line.substr(key.size() + 1);
+    if (line.rfind(key + " ", 0) == 0) {
+      const std::size_t first = line.find_first_not_of(" \t", key.size());
+      const std::size_t last = line.find_last_not_of(" \t\r");
+      return first == std::string::npos ? "" : line.substr(first, last - first + 1);
+    }
   }
   return "";
 }
@@ -37,6 +42,62 @@ void check_complete(std::istream& in, const std::string& path, const char* what)
   if (in.fail()) throw Error(path + ": truncated or corrupt " + what + " (the node data ends early)");
   in.peek();
   if (!in.eof()) throw Error(path + ": corrupt " + what + " (bytes left after the tree's data)");
+}
+
+constexpr int kTreeDepth = 16;  // OcTree's depth: nodes at this depth are leaves
+
+/// Offset of the first byte after the header line starting with "data", or npos.
+std::size_t data_offset(const std::string& bytes) {
+  std::size_t pos = 0;
+  for (int line = 0; line < 64 && pos < bytes.size(); ++line) {
+    const std::size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) return std::string::npos;
+    if (bytes.compare(pos, 4, "data") == 0) return end + 1;
+    pos = end + 1;
+  }
+  return std::string::npos;
+}
+
+// OctoMap's node readers recurse with no depth limit and do not check the stream: past the end
+// of a truncated file they branch on uninitialised bytes, which can build a tree of any size or
+// overflow the stack. These walk the same node layout first and say where it goes wrong.
+
+/// A .bt node: 2 bytes, 2 bits per child (11: has children, read next, depth first).
+bool walk_binary_node(const std::string& b, std::size_t& pos, int depth, std::string& problem) {
+  if (pos + 2 > b.size()) return (problem = "truncated or corrupt .bt file (the node data ends early)", false);
+  const unsigned bits = static_cast<unsigned char>(b[pos]) | static_cast<unsigned char>(b[pos + 1]) << 8;
+  pos += 2;
+  for (int child = 0; child < 8; ++child) {
+    if (((bits >> (2 * child)) & 3u) != 3u) continue;
+    if (depth == kTreeDepth) return (problem = "corrupt .bt file (a node below the tree's 16 levels)", false);
+    if (!walk_binary_node(b, pos, depth + 1, problem)) return false;
+  }
+  return true;
+}
+
+/// An OcTree .ot node: its float log-odds, then one byte with a bit per existing child.
+bool walk_full_node(const std::string& b, std::size_t& pos, int depth, std::string& problem) {
+  if (pos + sizeof(float) + 1 > b.size()) return (problem = "truncated or corrupt .ot file (the node data ends early)", false);
+  const unsigned children = static_cast<unsigned char>(b[pos + sizeof(float)]);
+  pos += sizeof(float) + 1;
+  for (int child = 0; child < 8; ++child) {
+    if (!(children >> child & 1u)) continue;
+    if (depth == kTreeDepth) return (problem = "corrupt .ot file (a node below the tree's 16 levels)", false);
+    if (!walk_full_node(b, pos, depth + 1, problem)) return false;
+  }
+  return true;
+}
+
+/// Throws unless the node data after the header is exactly one well-formed tree.
+void check_node_data(const std::string& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char* what = binary ? ".bt file" : ".ot file";
+  std::size_t pos = data_offset(bytes);
+  if (pos == std::string::npos) throw Error(path + ": corrupt " + what + " (no 'data' line ends the header)");
+  std::string problem;
+  if (!(binary ? walk_binary_node : walk_full_node)(bytes, pos, 0, problem)) throw Error(path + ": " + problem);
+  if (pos != bytes.size()) throw Error(path + ": corrupt " + what + " (bytes left after the tree's data)");
 }
 
 }  // namespace
@@ -51,6 +112,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree binary file", 0) != 0) {
       throw Error(path + ": not an OctoMap binary file (the first line must be '# Octomap OcTree binary file')");
     }
+    check_node_data(path, true);
     in.seekg(0);
     auto tree = std::make_unique<octomap::OcTree>(0.1);
     if (!tree->readBinary(in)) {
@@ -67,17 +129,21 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree file", 0) != 0) {
       throw Error(path + ": not an OctoMap file (the first line must be '# Octomap OcTree file')");
     }
-    in.seekg(0);
+    // Other tree types are refused from the header, before their data is read.
     const std::string id = header_value(path, "id");
+    if (id != "OcTree") {
+      std::unique_ptr<octomap::AbstractOcTree> other(octomap::AbstractOcTree::createTree(id, 0.1));
+      if (!other) {
+        throw Error(path + ": cannot read tree type '" + id +
+                    "' (unknown to the OctoMap library, or a corrupt header; octomap_field reads OcTree)");
+      }
+      throw Error(path + ": tree type '" + id + "' is not supported (octomap_field reads OcTree)");
+    }
+    check_node_data(path, false);
+    in.seekg(0);
     std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
-    if (!tree) {
-      throw Error(path + ": cannot read tree type '" + id +
-                  "' (unknown to the OctoMap library, or a corrupt header; octomap_field reads OcTree)");
-    }
     auto* octree = dynamic_cast<octomap::OcTree*>(tree.get());
-    if (octree == nullptr) {
-      throw Error(path + ": tree type '" + tree->getTreeType() + "' is not supported (octomap_field reads OcTree)");
-    }
+    if (octree == nullptr) throw Error(path + ": corrupt .ot file (OctoMap could not read its header)");
     check_complete(in, path, ".ot file");
     tree.release();
     return std::unique_ptr<octomap::OcTree>(octree);

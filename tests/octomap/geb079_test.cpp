@@ -111,10 +111,12 @@ TEST(Geb079, FliesTheCorridorRecedingHorizon) {
   }();
   const double unknown = std::count(s.status.begin(), s.status.end(), PointStatus::kUnknown);
   const double loop_median = median(flight.loop_time_ms);
-  const double loop_max = *std::max_element(flight.loop_time_ms.begin(), flight.loop_time_ms.end());
+  const auto slowest = std::max_element(flight.loop_time_ms.begin(), flight.loop_time_ms.end());
+  const double loop_max = *slowest;
   std::printf("geb079 flight: %d plans (%d failed), %.1f m flown from x = %.1f to x = %.2f\n", flight.plans,
               flight.failures, length, scenario.start.x(), flight.end.x());
-  std::printf("geb079 flight: loop time median %.2f ms, max %.2f ms\n", loop_median, loop_max);
+  std::printf("geb079 flight: loop time median %.2f ms, max %.2f ms (plan %ld)\n", loop_median, loop_max,
+              long(slowest - flight.loop_time_ms.begin()) + 1);
   std::printf("geb079 flight: EDT clearance min %.3f m (at [%.2f %.2f %.2f]), mean %.3f m over %ld samples, %.0f%% unknown\n",
               min_clearance, flown(0, tightest), flown(1, tightest), flown(2, tightest), mean_clearance, long(flown.cols()),
               100.0 * unknown / flown.cols());

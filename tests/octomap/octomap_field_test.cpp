@@ -285,6 +285,24 @@ TEST(OctomapField, RejectsBadFilesWithTheirMessage) {
   EXPECT_THAT(expect_load_error(dir.write("cut.bt", bytes.substr(0, bytes.size() / 2))), HasSubstr("truncated or corrupt"));
   EXPECT_THAT(expect_load_error(dir.write("long.bt", bytes + "xyz")), HasSubstr("bytes left after"));
   EXPECT_THAT(expect_load_error(dir.write("text.bt", "hello\n")), HasSubstr("not an OctoMap binary file"));
+  // Node data that would make OctoMap's reader run past the end or below the tree's 16 levels.
+  const std::string header = bytes.substr(0, bytes.find("data\n") + 5);
+  std::string endless = header, deep = header;
+  for (int i = 0; i < 8; ++i) endless += "\xff\xff";
+  for (int i = 0; i < 17; ++i) deep += std::string("\x03\x00", 2);
+  deep += std::string("\x00\x00", 2);
+  EXPECT_THAT(expect_load_error(dir.write("endless.bt", endless)), HasSubstr("truncated or corrupt .bt file"));
+  EXPECT_THAT(expect_load_error(dir.write("deep.bt", deep)), HasSubstr("a node below the tree's 16 levels"));
+  {
+    octomap::OcTree tree(0.1);
+    tree.updateNode(octomap::point3d(0.5f, 0.5f, 0.5f), true);
+    tree.updateNode(octomap::point3d(-2.5f, 1.5f, 0.5f), false);
+    tree.write(dir.file("full.ot"));
+    std::ifstream in(dir.file("full.ot"), std::ios::binary);
+    const std::string ot((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_THAT(expect_load_error(dir.write("cut.ot", ot.substr(0, ot.size() - 7))), HasSubstr("truncated or corrupt .ot file"));
+    EXPECT_THAT(expect_load_error(dir.write("long.ot", ot + "x")), HasSubstr("bytes left after"));
+  }
   EXPECT_THAT(expect_load_error(dir.write("type.ot", "# Octomap OcTree file\nid FancyTree\nsize 1\nres 0.1\ndata\n\x01\x02")),
               HasSubstr("cannot read tree type 'FancyTree'"));
   octomap::ColorOcTree color(0.1);
