@@ -5,11 +5,11 @@
 # The whole corridor, replanning as the vehicle advances, is the test
 # Geb079.FliesTheCorridorRecedingHorizon (tests/octomap/geb079_test.cpp).
 #
-# The corridor is about 2.2 m wide (about 1.1 m clearance on the centre line), and a door frame
-# at x = 11.4 narrows it to a 1 m opening with 0.40 m clearance at best. sigma = 1.0 m, the
-# half-width, keeps the barrier near 1 on the centre line and makes it grow as
-# e^(alpha (sigma - o)) towards a wall. On the receding-horizon flight sigma 0.6 / 1.0 / 1.5 / 2.0
-# gave the same minimum clearance (0.40 m, the door) and mean 1.03 / 1.06 / 1.05 / 1.05 m.
+# The corridor is about 2.2 m wide (about 1.1 m clearance on the centre line), and at x = 11.4
+# obstacles 1 m apart (a door frame, by their look) leave 0.40 m clearance at best.
+# sigma = 1.0 m, the half-width, keeps the barrier near 1 on the centre line and makes it grow
+# as e^(alpha (sigma - o)) towards a wall. On the receding-horizon flight sigma 0.6 / 1.0 / 1.5 /
+# 2.0 gave the same minimum clearance (0.40 m, at the door) and mean 1.03 / 1.06 / 1.05 / 1.05 m.
 # The goal selector's min_clearance 0.3 m instead of 0.5 m gave the same flight.
 # The scan leaves small unobserved holes inside the corridor: as obstacles they would halve the
 # clearance, so unknown space is free here (as DynamicEDT3D's own example does); on a map still

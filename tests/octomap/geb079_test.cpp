@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <numeric>
 
 namespace c3to {
 namespace {
@@ -126,8 +125,8 @@ TEST(Geb079, FliesTheCorridorRecedingHorizon) {
   RecordProperty("clearance_min_m", std::to_string(min_clearance));
   RecordProperty("clearance_mean_m", std::to_string(mean_clearance));
 
-  // At x = 11.4 a door frame narrows the 2.2 m corridor to a 1 m opening, whose best clearance
-  // is 0.40 m on this EDT: the flight must pass it (and everything else) with more than 0.3 m,
+  // At x = 11.4 obstacles 1 m apart over the whole height (a door frame, by its look) narrow
+  // the 2.2 m corridor; the best clearance there is 0.40 m on this EDT: the flight must pass it (and everything else) with more than 0.3 m,
   // which a small drone of 0.25 m radius needs with a voxel's margin.
   EXPECT_GT(min_clearance, 0.3);
   EXPECT_GT(mean_clearance, 0.8);
