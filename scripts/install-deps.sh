@@ -9,7 +9,7 @@ packages=(
   libtorch-dev python3-torch
   liboctomap-dev libdynamicedt3d-dev libfcl-dev libassimp-dev libnanoflann-dev libembree-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libsleef-dev
   libbz2-dev zlib1g-dev liblzf-dev
   clang libclang-rt-14-dev
 )

@@ -3,6 +3,8 @@ if(NOT C3TO_WITH_TORCH)
   return()
 endif()
 find_package(Torch REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 # The plugin's core as a static library, so that the benchmarks can time the trainer directly.
 # Only torch_model.cpp and siren_trainer.cpp include libtorch headers (they compile slowly).
@@ -14,7 +16,10 @@ add_library(c3to_siren_core STATIC
   torch_model.cpp
   siren_trainer.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF)
+# The only file built for AVX2 + FMA: intrinsics and SLEEF's C functions, no inline C++ (see
+# avx2_kernels.hpp); the rest of the plugin stays at the build's baseline and dispatches at run time.
+set_source_files_properties(avx2_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 set_target_properties(c3to_siren_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 c3to_add_plugin(siren_field SOURCES siren_field.cpp LIBRARIES c3to_siren_core ${TORCH_LIBRARIES})

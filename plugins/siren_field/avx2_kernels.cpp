@@ -1,86 +1,89 @@
+// Compiled with -mavx2 -mfma (this file only, see CMakeLists.txt).
 #include "avx2_kernels.hpp"
 
 #include <immintrin.h>
+#include <sleef.h>
 
 namespace c3to::siren {
 
-bool avx2_available() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
-
 namespace {
 
-#define C3TO_AVX2 __attribute__((target("avx2,fma")))
-
-C3TO_AVX2 inline float horizontal_sum(__m256 v) {
-  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-  const __m128 t = _mm_add_ps(s, _mm_movehl_ps(s, s));
-  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
-}
-
-// P points x O outputs of the forward product, each a dot product over cols.
-template <int P, int O>
-C3TO_AVX2 void forward_block(const float* w, const float* bias, int rows, int cols, const float* in, int j0, int o0,
-                             float* out) {
-  __m256 acc[P][O];
-  for (int p = 0; p < P; ++p)
-    for (int o = 0; o < O; ++o) acc[p][o] = _mm256_setzero_ps();
-  for (int k = 0; k < cols; k += 8) {
-    __m256 wv[O];
-    for (int o = 0; o < O; ++o) wv[o] = _mm256_loadu_ps(w + static_cast<long>(o0 + o) * cols + k);
-    for (int p = 0; p < P; ++p) {
-      const __m256 x = _mm256_loadu_ps(in + static_cast<long>(j0 + p) * cols + k);
-      for (int o = 0; o < O; ++o) acc[p][o] = _mm256_fmadd_ps(x, wv[o], acc[p][o]);
-    }
-  }
-  for (int p = 0; p < P; ++p)
-    for (int o = 0; o < O; ++o) out[static_cast<long>(j0 + p) * rows + o0 + o] = bias[o0 + o] + horizontal_sum(acc[p][o]);
-}
-
-template <int P>
-C3TO_AVX2 void forward_points(const float* w, const float* bias, int rows, int cols, const float* in, int j0, float* out) {
-  int o = 0;
-  for (; o + 3 <= rows; o += 3) forward_block<P, 3>(w, bias, rows, cols, in, j0, o, out);
-  for (; o < rows; ++o) forward_block<P, 1>(w, bias, rows, cols, in, j0, o, out);
-}
-
-// P points x C chunks of 8 inputs of the backward product, accumulated over the rows.
+// Rows [o0, o0 + 8 C) of out = A * in for P points, from the panel of A holding those rows
+// (k columns of 8 C floats, contiguous): P x C accumulators, one broadcast of `in` per point and
+// column. P <= 6 with C = 2 keeps all of them in the 16 ymm registers.
 template <int P, int C>
-C3TO_AVX2 void backward_block(const float* w, int rows, int cols, const float* in, int j0, int i0, float* out) {
+inline void product_rows(const float* panel, int m, int k, const float* in, int o0, float* out) {
   __m256 acc[P][C];
+#pragma GCC unroll 8
   for (int p = 0; p < P; ++p)
+#pragma GCC unroll 4
     for (int c = 0; c < C; ++c) acc[p][c] = _mm256_setzero_ps();
-  for (int o = 0; o < rows; ++o) {
-    __m256 wv[C];
-    for (int c = 0; c < C; ++c) wv[c] = _mm256_loadu_ps(w + static_cast<long>(o) * cols + i0 + 8 * c);
+  for (int i = 0; i < k; ++i) {
+    __m256 av[C];
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) av[c] = _mm256_loadu_ps(panel + static_cast<long>(i) * 8 * C + 8 * c);
+#pragma GCC unroll 8
     for (int p = 0; p < P; ++p) {
-      const __m256 s = _mm256_broadcast_ss(in + static_cast<long>(j0 + p) * rows + o);
-      for (int c = 0; c < C; ++c) acc[p][c] = _mm256_fmadd_ps(s, wv[c], acc[p][c]);
+      const __m256 s = _mm256_broadcast_ss(in + static_cast<long>(p) * k + i);
+#pragma GCC unroll 4
+      for (int c = 0; c < C; ++c) acc[p][c] = _mm256_fmadd_ps(s, av[c], acc[p][c]);
     }
   }
+#pragma GCC unroll 8
   for (int p = 0; p < P; ++p)
-    for (int c = 0; c < C; ++c) _mm256_storeu_ps(out + static_cast<long>(j0 + p) * cols + i0 + 8 * c, acc[p][c]);
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) _mm256_storeu_ps(out + static_cast<long>(p) * m + o0 + 8 * c, acc[p][c]);
 }
 
 template <int P>
-C3TO_AVX2 void backward_points(const float* w, int rows, int cols, const float* in, int j0, float* out) {
-  int i = 0;
-  for (; i + 24 <= cols; i += 24) backward_block<P, 3>(w, rows, cols, in, j0, i, out);
-  for (; i < cols; i += 8) backward_block<P, 1>(w, rows, cols, in, j0, i, out);
+void product_points(const float* a, int m, int k, const float* in, float* out) {
+  int o = 0;
+  for (; o + 16 <= m; o += 16) product_rows<P, 2>(a + static_cast<long>(o) * k, m, k, in, o, out);
+  for (; o < m; o += 8) product_rows<P, 1>(a + static_cast<long>(o) * k, m, k, in, o, out);
 }
 
 }  // namespace
 
-C3TO_AVX2 void avx2_forward(const float* w, const float* bias, int rows, int cols, const float* in, int n, float* out) {
-  int j = 0;
-  for (; j + 4 <= n; j += 4) forward_points<4>(w, bias, rows, cols, in, j, out);
-  for (; j < n; ++j) forward_points<1>(w, bias, rows, cols, in, j, out);
+void pack_panels(const float* a, int m, int k, float* packed) {
+  for (int o = 0; o < m;) {
+    const int width = o + 16 <= m ? 16 : 8;
+    for (int i = 0; i < k; ++i)
+      for (int r = 0; r < width; ++r) *packed++ = a[static_cast<long>(i) * m + o + r];
+    o += width;
+  }
 }
 
-C3TO_AVX2 void avx2_backward(const float* w, int rows, int cols, const float* in, int n, float* out) {
+void avx2_product(const float* a, int m, int k, const float* in, int n, float* out) {
+  constexpr int kPoints = 6;
   int j = 0;
-  for (; j + 4 <= n; j += 4) backward_points<4>(w, rows, cols, in, j, out);
-  for (; j < n; ++j) backward_points<1>(w, rows, cols, in, j, out);
+  for (; j + kPoints <= n; j += kPoints) {
+    product_points<kPoints>(a, m, k, in + static_cast<long>(j) * k, out + static_cast<long>(j) * m);
+  }
+  in += static_cast<long>(j) * k;
+  out += static_cast<long>(j) * m;
+  switch (n - j) {  // the remaining points in one pass over A, not one pass each
+    case 5: product_points<5>(a, m, k, in, out); break;
+    case 4: product_points<4>(a, m, k, in, out); break;
+    case 3: product_points<3>(a, m, k, in, out); break;
+    case 2: product_points<2>(a, m, k, in, out); break;
+    case 1: product_points<1>(a, m, k, in, out); break;
+    default: break;
+  }
+}
+
+void avx2_sine_layer(float* z, const float* bias, float omega, int m, int n, float* slope) {
+  const __m256 w = _mm256_set1_ps(omega);
+  for (int j = 0; j < n; ++j) {
+    for (int o = 0; o < m; o += 8) {
+      const long at = static_cast<long>(j) * m + o;
+      const __m256 x = _mm256_mul_ps(w, _mm256_add_ps(_mm256_loadu_ps(z + at), _mm256_loadu_ps(bias + o)));
+      // sincos also without slopes: its sine differs from Sleef_sinf8's in the last bits, and
+      // values must not depend on whether gradients were asked for.
+      const Sleef___m256_2 sc = Sleef_sincosf8_u35avx2(x);
+      _mm256_storeu_ps(z + at, sc.x);
+      if (slope) _mm256_storeu_ps(slope + at, _mm256_mul_ps(w, sc.y));
+    }
+  }
 }
 
 }  // namespace c3to::siren

@@ -78,60 +78,90 @@ FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(
     throw Error("siren_field: fused_kernel avx2 needs a CPU with AVX2 and FMA; use auto or portable");
   }
   avx2_ = kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available());
-  for (const auto& m : w_.weights) row_major_.push_back(m.transpose());
+  auto packed = [this](const Eigen::MatrixXf& a) {
+    std::vector<float> p;
+    if (avx2_ && a.rows() % 8 == 0) {
+      p.resize(static_cast<std::size_t>(a.size()));
+      pack_panels(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
+    }
+    return p;
+  };
+  for (const auto& m : w_.weights) {
+    packed_.push_back(packed(m));
+    packed_transposed_.push_back(packed(m.transpose()));
+    max_width_ = std::max({max_width_, m.rows(), m.cols()});
+  }
 }
 
 namespace {
+
 // Columns per block: keeps the width x block activations of every layer in cache.
 constexpr Eigen::Index kBlock = 128;
+
+// Per-thread working memory of evaluate_block: grown on demand and then reused, so that a
+// query allocates nothing (the planner queries a few points thousands of times per second).
+struct Scratch {
+  std::vector<float> a, b;   // activations / backward vectors, ping-pong
+  std::vector<float> slope;  // d sin(omega z) / dz of every sine layer, for the backward pass
+};
+
+float* grow(std::vector<float>& v, Eigen::Index size) {
+  if (static_cast<Eigen::Index>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
+  return v.data();
+}
+
 }  // namespace
+
+bool avx2_available() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
 
 void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points, Eigen::Ref<Eigen::VectorXd> values,
                                 Eigen::Matrix3Xd* gradients, Eigen::Index first) const {
+  using MapF = Eigen::Map<Eigen::MatrixXf>;
   const std::size_t layers = w_.weights.size() - 1;  // sine layers
   const Eigen::Index n = points.cols();
   const int ni = static_cast<int>(n);
-  // The kernels need the summed dimension in multiples of 8 (every layer but the first).
-  auto fits = [this](std::size_t k) { return avx2_ && w_.weights[k].cols() % 8 == 0; };
-  Eigen::MatrixXf h = ((points.cast<float>().colwise() - w_.input_offset).array().colwise() * w_.input_scale.array())
-                          .matrix();
-  // d(sin(omega z))/dz of every sine layer, kept for the backward pass.
-  std::vector<Eigen::MatrixXf> slope(gradients ? layers : 0);
-  Eigen::MatrixXf z;
-  for (std::size_t k = 0; k <= layers; ++k) {
+  thread_local Scratch scratch;
+  float* in = grow(scratch.a, max_width_ * n);
+  float* out = grow(scratch.b, max_width_ * n);
+  float* slopes = gradients ? grow(scratch.slope, static_cast<Eigen::Index>(layers) * max_width_ * n) : nullptr;
+
+  MapF(in, 3, n) = ((points.cast<float>().colwise() - w_.input_offset).array().colwise() * w_.input_scale.array()).matrix();
+  for (std::size_t k = 0; k < layers; ++k) {
     const Eigen::MatrixXf& wk = w_.weights[k];
-    if (fits(k)) {
-      z.resize(wk.rows(), n);
-      avx2_forward(row_major_[k].data(), w_.biases[k].data(), static_cast<int>(wk.rows()), static_cast<int>(wk.cols()),
-                   h.data(), ni, z.data());
-    } else {
-      z.noalias() = wk * h;
-      z.colwise() += w_.biases[k];
-    }
-    if (k == layers) break;
+    const Eigen::Index rows = wk.rows();
     const float omega = k == 0 ? w_.omega0_first : w_.omega0;
-    z *= omega;
-    h = z.array().sin().matrix();
-    if (gradients) slope[k] = (omega * z.array().cos()).matrix();
+    float* slope = slopes ? slopes + static_cast<Eigen::Index>(k) * max_width_ * n : nullptr;
+    MapF z(out, rows, n);
+    if (!packed_[k].empty()) {
+      avx2_product(packed_[k].data(), static_cast<int>(rows), static_cast<int>(wk.cols()), in, ni, out);
+      avx2_sine_layer(out, w_.biases[k].data(), omega, static_cast<int>(rows), ni, slope);
+    } else {
+      z.noalias() = wk * MapF(in, wk.cols(), n);
+      z = ((z.colwise() + w_.biases[k]) * omega);
+      if (slope) MapF(slope, rows, n) = (omega * z.array().cos()).matrix();
+      z = z.array().sin().matrix();
+    }
+    std::swap(in, out);
   }
-  values.segment(first, n) = z.row(0).transpose().cast<double>();
+  const Eigen::MatrixXf& w_out = w_.weights[layers];
+  const MapF h(in, w_out.cols(), n);
+  values.segment(first, n) = ((w_out * h).row(0).array() + w_.biases[layers][0]).transpose().cast<double>();
   if (!gradients) return;
   // Backward: g = df/dh_k, starting from the output layer's row.
-  Eigen::MatrixXf g = w_.weights[layers].transpose().replicate(1, n);
-  Eigen::MatrixXf next;
+  MapF(out, w_out.cols(), n) = w_out.transpose().replicate(1, n);
+  std::swap(in, out);
   for (std::size_t k = layers; k-- > 0;) {
-    g.array() *= slope[k].array();
     const Eigen::MatrixXf& wk = w_.weights[k];
-    if (fits(k)) {
-      next.resize(wk.cols(), n);
-      avx2_backward(row_major_[k].data(), static_cast<int>(wk.rows()), static_cast<int>(wk.cols()), g.data(), ni,
-                    next.data());
+    MapF g(in, wk.rows(), n);
+    g.array() *= MapF(slopes + static_cast<Eigen::Index>(k) * max_width_ * n, wk.rows(), n).array();
+    if (!packed_transposed_[k].empty()) {
+      avx2_product(packed_transposed_[k].data(), static_cast<int>(wk.cols()), static_cast<int>(wk.rows()), in, ni, out);
     } else {
-      next.noalias() = wk.transpose() * g;
+      MapF(out, wk.cols(), n).noalias() = wk.transpose() * g;
     }
-    g.swap(next);
+    std::swap(in, out);
   }
-  gradients->middleCols(first, n) = (g.array().colwise() * w_.input_scale.array()).matrix().cast<double>();
+  gradients->middleCols(first, n) = (MapF(in, 3, n).array().colwise() * w_.input_scale.array()).matrix().cast<double>();
 }
 
 void FusedSiren::evaluate(const Eigen::Matrix3Xd& points, Eigen::VectorXd& values, Eigen::Matrix3Xd* gradients) const {

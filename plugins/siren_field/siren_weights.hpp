@@ -43,11 +43,11 @@ void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::V
 /// Which code runs the fused products.
 enum class FusedKernel {
   kAuto,      ///< AVX2 + FMA when the CPU has them, else portable
-  kAvx2,      ///< hand-vectorised AVX2 + FMA products (avx2_kernels.cpp)
+  kAvx2,      ///< hand-vectorised AVX2 + FMA products and SLEEF sines (avx2_kernels.cpp)
   kPortable,  ///< Eigen products for the build's baseline instruction set
 };
 
-/// A SIREN ready for fused evaluation (keeps row-major copies of the weights for the kernels).
+/// A SIREN ready for fused evaluation (keeps packed copies of the weights for the AVX2 kernels).
 class FusedSiren {
  public:
   /// Throws c3to::Error for kAvx2 on a CPU without AVX2 + FMA, or for inconsistent shapes.
@@ -57,7 +57,7 @@ class FusedSiren {
   bool uses_avx2() const { return avx2_; }
 
   /// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
-  /// 3 x N gradient with respect to the points in metres. Thread-safe (no shared scratch).
+  /// 3 x N gradient with respect to the points in metres. Thread-safe (per-thread scratch).
   void evaluate(const Eigen::Matrix3Xd& points, Eigen::VectorXd& values, Eigen::Matrix3Xd* gradients) const;
 
  private:
@@ -65,7 +65,9 @@ class FusedSiren {
                       Eigen::Matrix3Xd* gradients, Eigen::Index first) const;
 
   SirenWeights w_;
-  std::vector<Eigen::MatrixXf> row_major_;  // W_k^T stored column-major = W_k row-major
+  // The AVX2 kernels' copies of W_k and W_k^T (pack_panels), empty where they do not apply.
+  std::vector<std::vector<float>> packed_, packed_transposed_;
+  Eigen::Index max_width_ = 3;              // widest layer input or output
   bool avx2_ = false;
 };
 

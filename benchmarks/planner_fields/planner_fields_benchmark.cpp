@@ -1,0 +1,169 @@
+// The whole planning loop (Planner::plan: goal selection, both stages, validation) of the example
+// Ceres pipeline on the S1 scenario, over several fields in one run:
+//   analytic       the exact field (reference);
+//   voxel_esdf     voxel_esdf_field (10 cm) built from 5 simulated LiDAR scans;
+//   siren_fused    a 4 x 256 SIREN trained online on the same scans (analytic teacher), queried
+//                  by the fused float32 forward + backward pass;
+//   siren_autograd the same network, one batched libtorch forward + autograd per query;
+//   siren_pointwise the same network, libtorch one point at a time (the paper authors' way).
+// Settings: the paper's 50/50/5 (max iterations of stage 1 / stage 2, n_ESDF), 30/30/5, 50/50/15.
+// Everything runs on one thread (libtorch intra-op threads = 1).
+//
+//   build/bin/planner_fields_benchmark        # first run trains the SIREN (minutes), then cached
+//
+// Counters per benchmark: loop_median_ms (median of the planner's per-plan loop time), success
+// (fraction of plans), gt_min_clearance_m / gt_mean_clearance_m (ground truth, 401 samples of the
+// plan), planned_min_m (the field's own minimum at validation), field_share, field_points and
+// main_iterations per plan. A summary with the speed-ups of the fused path follows the table.
+
+#include "s1_maps.hpp"
+
+#include <c3to/planner.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <random>
+
+namespace {
+
+using namespace c3to;
+using c3to::bench::s1_maps;
+
+struct Setting {
+  const char* name;
+  std::int64_t iterations;  // of both stages
+  std::int64_t esdf_samples;
+};
+const Setting kSettings[] = {{"50_50_5", 50, 5}, {"30_30_5", 30, 5}, {"50_50_15", 50, 15}};
+const char* const kFields[] = {"analytic", "voxel_esdf", "siren_fused", "siren_autograd", "siren_pointwise"};
+
+PipelineConfig with_setting(PipelineConfig config, const Setting& s) {
+  for (StageConfig& stage : config.stages) {
+    stage.solver.params.set("max_iterations", s.iterations);
+    for (CostConfig& cost : stage.costs) {
+      if (cost.term == "esdf_barrier") cost.params.set("samples", s.esdf_samples);
+    }
+  }
+  return config;
+}
+
+std::shared_ptr<FieldSource> make_source(const std::string& name) {
+  const auto& m = s1_maps();
+  if (name == "analytic") return create_field(m.pipeline, bench::registry());
+  if (name == "voxel_esdf") return bench::voxel_map(0.1);
+  const std::string evaluator = name == "siren_fused" ? "fused" : name == "siren_autograd" ? "autograd" : "autograd_pointwise";
+  return create_field(bench::with_field(m.pipeline, bench::component("siren_field", {{"model", bench::trained_siren_file()},
+                                                                                   {"evaluator", evaluator}})),
+                      bench::registry());
+}
+
+std::map<std::string, std::shared_ptr<FieldSource>> g_sources;  // created on first use
+
+FieldPtr field_named(const std::string& name) {
+  auto& source = g_sources[name];
+  if (!source) source = make_source(name);
+  return source->snapshot();
+}
+
+// Mean absolute error against the ground truth at random observed points of the planning
+// window (the local window around the start) within 2 m of a surface.
+double window_mae(const DistanceField& field) {
+  const auto& m = s1_maps();
+  const Aabb window = Aabb::from_centre(m.scenario.start, m.pipeline.local_window_size);
+  std::mt19937_64 rng(3);
+  Points p(3, 4000);
+  for (int i = 0; i < p.cols();) {
+    Vec3 q;
+    for (int a = 0; a < 3; ++a) q[a] = std::uniform_real_distribution<double>(window.min[a], window.max[a])(rng);
+    const double d = m.scenario.world.distance(q);
+    if (d > 0.0 && d < 2.0) p.col(i++) = q;
+  }
+  FieldSamples s;
+  field.evaluate(p, s, false);
+  double sum = 0.0;
+  int n = 0;
+  for (int i = 0; i < p.cols(); ++i) {
+    if (s.status[i] != PointStatus::kObserved) continue;
+    sum += std::abs(s.distance[i] - m.scenario.world.distance(p.col(i)));
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+std::map<std::string, double> g_loop_median_ms;  // per benchmark name, for the summary
+
+void plan_loop(benchmark::State& state, const std::string& field_name, const Setting& setting) {
+  const auto& m = s1_maps();
+  const FieldPtr field = field_named(field_name);
+  Planner planner(with_setting(m.pipeline, setting), bench::registry());
+  std::vector<double> loop_ms;
+  double field_ms = 0.0, total_ms = 0.0, field_points = 0.0, main_iterations = 0.0, successes = 0.0;
+  PlanResult last;
+  for (auto _ : state) {
+    last = planner.plan(m.scenario.start, m.scenario.path, *field);
+    benchmark::DoNotOptimize(last.parameters.data());
+    successes += last.success;
+    loop_ms.push_back(last.loop_time_ms);
+    field_ms += last.field.time_ms;
+    total_ms += last.loop_time_ms;
+    field_points += static_cast<double>(last.field.points);
+    main_iterations += last.stages.empty() ? 0 : last.stages.back().summary.iterations;
+  }
+  std::nth_element(loop_ms.begin(), loop_ms.begin() + loop_ms.size() / 2, loop_ms.end());
+  const double n = static_cast<double>(state.iterations());
+  // Plans are deterministic: the last one stands for all. Its attempted trajectory is measured
+  // even when it failed, so that a wrong plan shows as low ground-truth clearance.
+  PlanResult attempted = last;
+  if (attempted.attempted_parameters.size()) attempted.parameters = attempted.attempted_parameters;
+  const TrajectoryMetrics truth = measure(planner.sample(attempted, 401), last.goal.goal, m.scenario.world);
+  state.counters["loop_median_ms"] = loop_ms[loop_ms.size() / 2];
+  state.counters["success"] = successes / n;
+  state.counters["gt_min_clearance_m"] = truth.min_clearance_m;
+  state.counters["gt_mean_clearance_m"] = truth.mean_clearance_m;
+  state.counters["planned_min_m"] = last.min_clearance_planned;
+  state.counters["field_share"] = field_ms / total_ms;
+  state.counters["field_points"] = field_points / n;
+  state.counters["main_iterations"] = main_iterations / n;
+  state.SetLabel(to_string(last.status));
+  g_loop_median_ms[field_name + "/" + setting.name] = loop_ms[loop_ms.size() / 2];
+}
+
+void print_summary() {
+  std::printf("\nSpeed-up of the fused SIREN path (ratios of loop_median_ms, same run):\n");
+  for (const Setting& s : kSettings) {
+    auto get = [&](const char* f) {
+      const auto it = g_loop_median_ms.find(std::string(f) + "/" + s.name);
+      return it == g_loop_median_ms.end() ? 0.0 : it->second;
+    };
+    const double fused = get("siren_fused");
+    if (fused <= 0.0) continue;
+    std::printf("  %-9s fused %.3f ms | autograd %.3f ms (x%.1f) | pointwise %.3f ms (x%.1f) | voxel %.3f ms | analytic %.3f ms\n",
+                s.name, fused, get("siren_autograd"), get("siren_autograd") / fused, get("siren_pointwise"),
+                get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
+  }
+  std::printf("Field MAE within 2 m of surfaces over the planning window (observed points):\n");
+  for (const auto& [name, source] : g_sources) std::printf("  %-16s %.4f m\n", name.c_str(), window_mae(*source->snapshot()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const char* field : kFields) {
+    for (const Setting& setting : kSettings) {
+      benchmark::RegisterBenchmark((std::string("Plan/") + field + "/" + setting.name).c_str(),
+                                   [field = std::string(field), setting](benchmark::State& state) {
+                                     plan_loop(state, field, setting);
+                                   })
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  print_summary();
+  return 0;
+}
