@@ -3,7 +3,8 @@
 //   analytic       the exact field (reference);
 //   voxel_esdf     voxel_esdf_field (10 cm) built from 5 simulated LiDAR scans;
 //   siren_fused    a 4 x 256 SIREN trained online on the same scans (analytic teacher), queried
-//                  by the fused float32 forward + backward pass;
+//                  by the fused float32 forward + backward pass (the widest SIMD kernels the CPU
+//                  runs: AVX-512 here); siren_fused_avx2 the same with the AVX2 kernels;
 //   siren_autograd the same network, one batched libtorch forward + autograd per query;
 //   siren_pointwise the same network, libtorch one point at a time (the paper authors' way).
 // Settings: the paper's 50/50/5 (max iterations of stage 1 / stage 2, n_ESDF), 30/30/5, 50/50/15.
@@ -38,7 +39,8 @@ struct Setting {
   std::int64_t esdf_samples;
 };
 const Setting kSettings[] = {{"50_50_5", 50, 5}, {"30_30_5", 30, 5}, {"50_50_15", 50, 15}};
-const char* const kFields[] = {"analytic", "voxel_esdf", "siren_fused", "siren_autograd", "siren_pointwise"};
+const char* const kFields[] = {"analytic",       "voxel_esdf",     "siren_fused", "siren_fused_avx2",
+                               "siren_autograd", "siren_pointwise"};
 
 PipelineConfig with_setting(PipelineConfig config, const Setting& s) {
   for (StageConfig& stage : config.stages) {
@@ -54,9 +56,12 @@ std::shared_ptr<FieldSource> make_source(const std::string& name) {
   const auto& m = s1_maps();
   if (name == "analytic") return create_field(m.pipeline, bench::registry());
   if (name == "voxel_esdf") return bench::voxel_map(0.1);
-  const std::string evaluator = name == "siren_fused" ? "fused" : name == "siren_autograd" ? "autograd" : "autograd_pointwise";
+  const bool fused = name.rfind("siren_fused", 0) == 0;
+  const std::string evaluator = fused ? "fused" : name == "siren_autograd" ? "autograd" : "autograd_pointwise";
+  const std::string kernel = name == "siren_fused_avx2" ? "avx2" : "auto";
   return create_field(bench::with_field(m.pipeline, bench::component("siren_field", {{"model", bench::trained_siren_file()},
-                                                                                   {"evaluator", evaluator}})),
+                                                                                   {"evaluator", evaluator},
+                                                                                   {"fused_kernel", kernel}})),
                       bench::registry());
 }
 
@@ -140,9 +145,10 @@ void print_summary() {
     };
     const double fused = get("siren_fused");
     if (fused <= 0.0) continue;
-    std::printf("  %-9s fused %.3f ms | autograd %.3f ms (x%.1f) | pointwise %.3f ms (x%.1f) | voxel %.3f ms | analytic %.3f ms\n",
-                s.name, fused, get("siren_autograd"), get("siren_autograd") / fused, get("siren_pointwise"),
-                get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
+    std::printf("  %-9s fused %.3f ms (AVX2 %.3f) | autograd %.3f ms (x%.1f) | pointwise %.3f ms (x%.1f) | voxel %.3f ms | "
+                "analytic %.3f ms\n",
+                s.name, fused, get("siren_fused_avx2"), get("siren_autograd"), get("siren_autograd") / fused,
+                get("siren_pointwise"), get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
   }
   std::printf("Field MAE within 2 m of surfaces over the planning window (observed points):\n");
   for (const auto& [name, source] : g_sources) std::printf("  %-16s %.4f m\n", name.c_str(), window_mae(*source->snapshot()));

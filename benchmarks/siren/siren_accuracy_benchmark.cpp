@@ -1,9 +1,18 @@
-// Accuracy of the online-trained 4 x 256 SIREN: simulated LiDAR scans of an analytic world
-// (sphere tracing), the analytic field as the teacher, lock-step rounds; the mean absolute
-// error against the exact distance at points within 2 m of a surface, after every round, over
-// the cumulative training time. Run: build/bin/siren_accuracy_benchmark (a few minutes).
+// Accuracy of the online-trained 4 x 256 SIREN over training time, lock-step rounds (one scan,
+// one training round), the mean absolute error against the exact distance after every round:
+//   BM_OnlineAccuracy             sphere-traced scans of the test world, the analytic field as
+//                                 the teacher; points within 2 m of a surface;
+//   BM_OnlineAccuracyVoxelTeacher the voxel ESDF benchmark world (Voxblox simulation_eval, see
+//                                 benchmarks/voxel_esdf) scanned by a simulated 64-ring LiDAR,
+//                                 voxel_esdf_field (5 cm) as the teacher (the paper's and
+//                                 HIO-SDF's design); free-space points within 2 m of a surface
+//                                 that the teacher observed.
+// Run: build/bin/siren_accuracy_benchmark (a few minutes per benchmark).
 
+#include "simulation_world.hpp"
 #include "siren_support.hpp"
+
+#include <c3to/sensor_sim.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -17,80 +26,172 @@ using siren_test::kBoundsMax;
 using siren_test::kBoundsMin;
 using siren_test::vec;
 
-const c3to::World& world() {
-  static const c3to::World w = c3to::parse_world(siren_test::kWorldYaml, "benchmark world");
-  return w;
-}
+struct Scan {
+  c3to::PointCloud cloud;
+  c3to::Pose pose;
+};
 
-c3to::Points near_surface_points(int n) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> x(-4.5, 4.5), y(-4.5, 4.5), z(0.02, 3.0);
-  c3to::Points p(3, n);
-  for (int i = 0; i < n;) {
-    const c3to::Vec3 q(x(rng), y(rng), z(rng));
-    if (std::abs(world().distance(q)) < 2.0) p.col(i++) = q;
-  }
-  return p;
-}
+// Evaluation points and their exact distances.
+struct Probe {
+  c3to::Points points;
+  std::vector<double> truth;
+};
 
-double mean_absolute_error(const c3to::DistanceField& field, const c3to::Points& points, double* near_mae) {
+// Mean absolute error over the probe, and over its points within 0.5 m of a surface.
+double mean_absolute_error(const c3to::DistanceField& field, const Probe& probe, double* near_mae) {
   c3to::FieldSamples s;
-  field.evaluate(points, s, false);
+  field.evaluate(probe.points, s, false);
   double sum = 0.0, near_sum = 0.0;
   int near = 0;
-  for (int i = 0; i < points.cols(); ++i) {
-    const double truth = world().distance(points.col(i));
-    const double e = std::abs(s.distance[i] - truth);
+  for (int i = 0; i < probe.points.cols(); ++i) {
+    const double e = std::abs(s.distance[i] - probe.truth[i]);
     sum += e;
-    if (std::abs(truth) < 0.5) {
+    if (std::abs(probe.truth[i]) < 0.5) {
       near_sum += e;
       ++near;
     }
   }
   *near_mae = near_sum / std::max(near, 1);
-  return sum / static_cast<double>(points.cols());
+  return sum / static_cast<double>(probe.points.cols());
+}
+
+// Per-round sample counts scaled from the defaults (36000) to ~`samples` per step, so that a run
+// takes minutes on a CPU; everything else at the defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012,
+// 50 epochs for 5 updates then 10, 5 L1 + 2 eikonal).
+std::map<std::string, c3to::ParamValue> siren_params(const c3to::Aabb& box, std::int64_t samples) {
+  return {{"bounds_min", vec(box.min)},           {"bounds_max", vec(box.max)},
+          {"rays", samples / 30},                 {"points_per_ray", std::int64_t{10}},
+          {"surface_samples", samples / 6},       {"free_samples", samples / 2}};
+}
+
+// Integrates the scans one per round, printing the error curve; counters of the last round.
+void train_rounds(benchmark::State& state, c3to::FieldSource& field, const std::vector<Scan>& scans, const Probe& probe) {
+  double training_s = 0.0, mae = 0.0, near_mae = 0.0;
+  std::printf("# round  training_s  mae_2m  mae_0.5m   (%lld probe points)\n", static_cast<long long>(probe.points.cols()));
+  int round = 0;
+  for (const Scan& scan : scans) {
+    const auto start = std::chrono::steady_clock::now();
+    field.map_updater()->integrate(scan.cloud, scan.pose);
+    field.map_updater()->wait_until_current();
+    training_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mae = mean_absolute_error(*field.snapshot(), probe, &near_mae);
+    std::printf("%d %.1f %.4f %.4f\n", ++round, training_s, mae, near_mae);
+    std::fflush(stdout);
+  }
+  state.counters["mae_2m_m"] = mae;
+  state.counters["mae_0.5m_m"] = near_mae;
+  state.counters["training_s"] = training_s;
+}
+
+const c3to::World& test_world() {
+  static const c3to::World w = c3to::parse_world(siren_test::kWorldYaml, "benchmark world");
+  return w;
 }
 
 void BM_OnlineAccuracy(benchmark::State& state) {
-  const std::int64_t samples_per_round = state.range(0);
   const std::vector<c3to::Vec3> path = {{0.0, 0.0, 1.5},  {1.0, -2.5, 1.5}, {-1.0, 0.5, 1.8}, {0.5, 3.5, 1.4},
                                         {-3.5, 0.0, 1.5}, {3.5, -3.0, 2.0}, {-3.0, -4.0, 1.2}, {4.0, 4.0, 1.6},
                                         {0.0, -4.5, 2.2}, {-4.0, 4.0, 1.5}};
-  const c3to::Points points = near_surface_points(4000);
+  std::vector<Scan> scans;
+  for (const c3to::Vec3& origin : path) {
+    Scan s;
+    s.pose.position = origin;
+    s.cloud = siren_test::scan(test_world(), origin, 180, 16);
+    scans.push_back(std::move(s));
+  }
+  Probe probe;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(-4.5, 4.5), y(-4.5, 4.5), z(0.02, 3.0);
+  while (probe.truth.size() < 4000) {
+    const c3to::Vec3 q(x(rng), y(rng), z(rng));
+    const double d = test_world().distance(q);
+    if (std::abs(d) >= 2.0) continue;
+    probe.points.conservativeResize(3, probe.points.cols() + 1);
+    probe.points.col(probe.points.cols() - 1) = q;
+    probe.truth.push_back(d);
+  }
   for (auto _ : state) {
-    // Defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012, 50 epochs for 5 updates then 10, 5 L1 +
-    // 2 eikonal) except the per-round sample counts, scaled so the run takes minutes on a CPU.
-    auto field = siren_test::make_field(
-        "siren_field", {{"bounds_min", vec(kBoundsMin)},
-                        {"bounds_max", vec(kBoundsMax)},
-                        {"rays", samples_per_round / 30},
-                        {"points_per_ray", std::int64_t{10}},
-                        {"surface_samples", samples_per_round / 6},
-                        {"free_samples", samples_per_round / 2}});
-    field->set_teacher(siren_test::make_field(
-        "analytic_field", {{"world", std::string(siren_test::kWorldYaml)}, {"bounds_min", vec(kBoundsMin)},
-                           {"bounds_max", vec(kBoundsMax)}}));
-    double training_s = 0.0, mae = 0.0, near_mae = 0.0;
-    std::printf("# samples/round %lld: round  training_s  mae_2m  mae_0.5m\n", static_cast<long long>(samples_per_round));
-    int round = 0;
-    for (const c3to::Vec3& origin : path) {
-      c3to::Pose pose;
-      pose.position = origin;
-      const c3to::PointCloud cloud = siren_test::scan(world(), origin, 180, 16);
-      const auto start = std::chrono::steady_clock::now();
-      field->map_updater()->integrate(cloud, pose);
-      field->map_updater()->wait_until_current();
-      training_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      mae = mean_absolute_error(*field->snapshot(), points, &near_mae);
-      std::printf("%d %.1f %.4f %.4f\n", ++round, training_s, mae, near_mae);
-      std::fflush(stdout);
-    }
-    state.counters["mae_2m_m"] = mae;
-    state.counters["mae_0.5m_m"] = near_mae;
-    state.counters["training_s"] = training_s;
+    const c3to::Aabb box{kBoundsMin, kBoundsMax};
+    auto field = siren_test::make_field_with_teacher(
+        siren_test::component("siren_field", siren_params(box, state.range(0))),
+        siren_test::component("analytic_field", {{"world", std::string(siren_test::kWorldYaml)},
+                                                 {"bounds_min", vec(kBoundsMin)},
+                                                 {"bounds_max", vec(kBoundsMax)}}));
+    train_rounds(state, *field, scans, probe);
   }
 }
 BENCHMARK(BM_OnlineAccuracy)->Arg(4000)->ArgNames({"samples_per_round"})->Iterations(1)->Unit(benchmark::kSecond);
+
+// Random LiDAR poses of the simulation_eval kind: x, y in [-3.5, 3.5], z in [0.5, 3.5], at
+// least 0.5 m from every surface, random heading.
+std::vector<Scan> simulation_scans(const c3to::World& world, int count) {
+  c3to::LidarOptions o;
+  o.channels = 64;
+  o.horizontal_samples = 1024;
+  o.vertical_fov_min_deg = -45.0;
+  o.vertical_fov_max_deg = 45.0;
+  o.max_range = 20.0;
+  c3to::Lidar lidar(o);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> xy(-3.5, 3.5), z(0.5, 3.5), yaw(-3.14159265358979, 3.14159265358979);
+  std::vector<Scan> scans;
+  while (static_cast<int>(scans.size()) < count) {
+    c3to::Pose pose;
+    pose.position = c3to::Vec3(xy(rng), xy(rng), z(rng));
+    pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw(rng), c3to::Vec3::UnitZ()));
+    if (world.distance(pose.position) < 0.5) continue;
+    scans.push_back({lidar.capture(world, pose).cloud, pose});
+  }
+  return scans;
+}
+
+void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
+  const c3to::World world = c3to::bench::simulation_world();
+  const c3to::Aabb box = c3to::bench::simulation_bounds();
+  const std::vector<Scan> scans = simulation_scans(world, static_cast<int>(state.range(1)));
+  const std::map<std::string, c3to::ParamValue> voxel = {
+      {"voxel_size", 0.05},
+      {"free_ray_radius_voxels", 1.0},  // carve every voxel a ray passes: a LiDAR's rays are sparse
+      {"max_range", 20.0},
+      {"bounds_min", vec(box.min)},
+      {"bounds_max", vec(box.max)}};
+  // The probe: free-space points within 2 m of a surface that a twin of the teacher, fed all the
+  // scans, reports as observed (the region any teacher could teach).
+  const auto twin = siren_test::make_field("voxel_esdf_field", voxel);
+  for (const Scan& s : scans) twin->map_updater()->integrate(s.cloud, s.pose);
+  twin->map_updater()->wait_until_current();
+  const c3to::FieldPtr teacher_map = twin->snapshot();
+  Probe probe;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+
+  c3to::Points q(3, 1);
+  c3to::FieldSamples s;
+  while (probe.truth.size() < 4000) {
+    for (int a = 0; a < 3; ++a) q(a, 0) = box.min[a] + u(rng) * (box.max[a] - box.min[a]);
+    const double d = world.distance(q.col(0));
+    if (!(d > 0.0 && d < 2.0)) continue;
+    teacher_map->evaluate(q, s, false);
+    if (s.status[0] != c3to::PointStatus::kObserved) continue;
+    probe.points.conservativeResize(3, probe.points.cols() + 1);
+    probe.points.col(probe.points.cols() - 1) = q.col(0);
+    probe.truth.push_back(d);
+  }
+  double teacher_near = 0.0;
+  const double teacher_mae = mean_absolute_error(*teacher_map, probe, &teacher_near);
+  std::printf("# teacher (voxel_esdf_field 5 cm, all scans): mae_2m %.4f mae_0.5m %.4f\n", teacher_mae, teacher_near);
+  for (auto _ : state) {
+    auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", siren_params(box, state.range(0))),
+                                                     siren_test::component("voxel_esdf_field", voxel));
+    train_rounds(state, *field, scans, probe);
+  }
+  state.counters["teacher_mae_2m_m"] = teacher_mae;
+}
+BENCHMARK(BM_OnlineAccuracyVoxelTeacher)
+    ->Args({4000, 30})
+    ->ArgNames({"samples_per_round", "scans"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -11,15 +11,18 @@ pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 add_library(c3to_siren_core STATIC
   siren_weights.cpp
   avx2_kernels.cpp
+  avx512_kernels.cpp
   siren_snapshot.cpp
   training_samples.cpp
   torch_model.cpp
   siren_trainer.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF)
-# The only file built for AVX2 + FMA: intrinsics and SLEEF's C functions, no inline C++ (see
-# avx2_kernels.hpp); the rest of the plugin stays at the build's baseline and dispatches at run time.
+# The only files built for AVX2 + FMA and for AVX-512F: intrinsics, SLEEF's C functions and
+# internal templates (see simd_kernels.hpp); the rest of the plugin stays at the build's baseline
+# and picks a kernel table at run time.
 set_source_files_properties(avx2_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(avx512_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 set_target_properties(c3to_siren_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 c3to_add_plugin(siren_field SOURCES siren_field.cpp LIBRARIES c3to_siren_core ${TORCH_LIBRARIES})

@@ -39,8 +39,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) {
     s.text("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
-    s.text("fused_kernel", "auto", "products of the fused path: auto (AVX2 + FMA when the CPU has them), avx2, portable (Eigen)")
-        .one_of({"auto", "avx2", "portable"});
+    s.text("fused_kernel", "auto", "kernels of the fused path: auto (the widest the CPU runs), avx512, avx2 (+ FMA), portable (Eigen)")
+        .one_of({"auto", "avx512", "avx2", "portable"});
     s.text("evaluator", "auto", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
         .one_of({"auto", "fused", "autograd", "autograd_pointwise"});
     s.vec3("bounds_min", Vec3::Zero(), "lower corner of the map box (input normalisation, bounds()); with bounds_max = bounds_min, the model's stored bounds");
@@ -75,7 +75,10 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     threads_ = static_cast<int>(p.integer("threads"));
     set_torch_threads(threads_);
     const std::string& kernel = p.text("fused_kernel");
-    kernel_ = kernel == "avx2" ? FusedKernel::kAvx2 : kernel == "portable" ? FusedKernel::kPortable : FusedKernel::kAuto;
+    kernel_ = kernel == "avx512"     ? FusedKernel::kAvx512
+              : kernel == "avx2"     ? FusedKernel::kAvx2
+              : kernel == "portable" ? FusedKernel::kPortable
+                                     : FusedKernel::kAuto;
     const std::string evaluator = p.text("evaluator");
     Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
     const bool bounds_given = bounds.min != bounds.max;

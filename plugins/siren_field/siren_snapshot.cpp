@@ -34,7 +34,7 @@ std::string SirenSnapshot::describe() const {
     s << "TorchScript model " << content_.model->origin();
   }
   s << ", " << evaluator_name(content_.evaluator);
-  if (content_.evaluator == Evaluator::kFused) s << (content_.siren->uses_avx2() ? " (AVX2)" : " (portable)");
+  if (content_.evaluator == Evaluator::kFused) s << " (" << content_.siren->kernel_name() << ")";
   s << ", revision " << content_.revision;
   if (!content_.label.empty()) s << ", " << content_.label;
   s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";

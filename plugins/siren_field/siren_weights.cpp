@@ -1,6 +1,6 @@
 #include "siren_weights.hpp"
 
-#include "avx2_kernels.hpp"
+#include "simd_kernels.hpp"
 
 #include <c3to/error.hpp>
 
@@ -74,15 +74,22 @@ void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::V
 FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(weights)) {
   const std::string shapes = w_.check_shapes();
   if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);
+  if (kernel == FusedKernel::kAvx512 && !avx512_available()) {
+    throw Error("siren_field: fused_kernel avx512 needs a CPU with AVX-512F; use auto, avx2 or portable");
+  }
   if (kernel == FusedKernel::kAvx2 && !avx2_available()) {
     throw Error("siren_field: fused_kernel avx2 needs a CPU with AVX2 and FMA; use auto or portable");
   }
-  avx2_ = kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available());
+  if (kernel == FusedKernel::kAvx512 || (kernel == FusedKernel::kAuto && avx512_available())) {
+    simd_ = &kAvx512Kernels;
+  } else if (kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available())) {
+    simd_ = &kAvx2Kernels;
+  }
   auto packed = [this](const Eigen::MatrixXf& a) {
     std::vector<float> p;
-    if (avx2_ && a.rows() % 8 == 0) {
+    if (simd_ && a.rows() % simd_->rows_multiple == 0) {
       p.resize(static_cast<std::size_t>(a.size()));
-      pack_panels(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
+      simd_->pack(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
     }
     return p;
   };
@@ -113,6 +120,9 @@ float* grow(std::vector<float>& v, Eigen::Index size) {
 }  // namespace
 
 bool avx2_available() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+bool avx512_available() { return __builtin_cpu_supports("avx512f"); }
+
+const char* FusedSiren::kernel_name() const { return simd_ ? simd_->name : "portable"; }
 
 void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points, Eigen::Ref<Eigen::VectorXd> values,
                                 Eigen::Matrix3Xd* gradients, Eigen::Index first) const {
@@ -133,8 +143,8 @@ void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points
     float* slope = slopes ? slopes + static_cast<Eigen::Index>(k) * max_width_ * n : nullptr;
     MapF z(out, rows, n);
     if (!packed_[k].empty()) {
-      avx2_product(packed_[k].data(), static_cast<int>(rows), static_cast<int>(wk.cols()), in, ni, out);
-      avx2_sine_layer(out, w_.biases[k].data(), omega, static_cast<int>(rows), ni, slope);
+      simd_->product(packed_[k].data(), static_cast<int>(rows), static_cast<int>(wk.cols()), in, ni, out);
+      simd_->sine_layer(out, w_.biases[k].data(), omega, static_cast<int>(rows), ni, slope);
     } else {
       z.noalias() = wk * MapF(in, wk.cols(), n);
       z = ((z.colwise() + w_.biases[k]) * omega);
@@ -155,7 +165,7 @@ void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points
     MapF g(in, wk.rows(), n);
     g.array() *= MapF(slopes + static_cast<Eigen::Index>(k) * max_width_ * n, wk.rows(), n).array();
     if (!packed_transposed_[k].empty()) {
-      avx2_product(packed_transposed_[k].data(), static_cast<int>(wk.cols()), static_cast<int>(wk.rows()), in, ni, out);
+      simd_->product(packed_transposed_[k].data(), static_cast<int>(wk.cols()), static_cast<int>(wk.rows()), in, ni, out);
     } else {
       MapF(out, wk.cols(), n).noalias() = wk.transpose() * g;
     }

@@ -40,21 +40,26 @@ SirenWeights init_siren(int hidden_layers, int width, float omega0_first, float 
 /// Sets input_offset / input_scale so that the box [lo, hi] maps to [-1, 1]^3.
 void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
-/// Which code runs the fused products.
+/// Which code runs the fused products and sines.
 enum class FusedKernel {
-  kAuto,      ///< AVX2 + FMA when the CPU has them, else portable
+  kAuto,      ///< the widest of AVX-512, AVX2 + FMA the CPU runs, else portable
+  kAvx512,    ///< hand-vectorised AVX-512F products and SLEEF sines (avx512_kernels.cpp)
   kAvx2,      ///< hand-vectorised AVX2 + FMA products and SLEEF sines (avx2_kernels.cpp)
-  kPortable,  ///< Eigen products for the build's baseline instruction set
+  kPortable,  ///< Eigen, for the build's baseline instruction set
 };
 
-/// A SIREN ready for fused evaluation (keeps packed copies of the weights for the AVX2 kernels).
+struct SimdKernels;
+
+/// A SIREN ready for fused evaluation (keeps packed copies of the weights for the SIMD kernels).
 class FusedSiren {
  public:
-  /// Throws c3to::Error for kAvx2 on a CPU without AVX2 + FMA, or for inconsistent shapes.
+  /// Throws c3to::Error for kAvx512 / kAvx2 on a CPU without that instruction set, or for
+  /// inconsistent shapes.
   FusedSiren(SirenWeights weights, FusedKernel kernel);
 
   const SirenWeights& weights() const { return w_; }
-  bool uses_avx2() const { return avx2_; }
+  /// "AVX-512", "AVX2" or "portable".
+  const char* kernel_name() const;
 
   /// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
   /// 3 x N gradient with respect to the points in metres. Thread-safe (per-thread scratch).
@@ -65,10 +70,10 @@ class FusedSiren {
                       Eigen::Matrix3Xd* gradients, Eigen::Index first) const;
 
   SirenWeights w_;
-  // The AVX2 kernels' copies of W_k and W_k^T (pack_panels), empty where they do not apply.
+  const SimdKernels* simd_ = nullptr;  // null: portable
+  // The SIMD kernels' packed copies of W_k and W_k^T, empty where they do not apply.
   std::vector<std::vector<float>> packed_, packed_transposed_;
-  Eigen::Index max_width_ = 3;              // widest layer input or output
-  bool avx2_ = false;
+  Eigen::Index max_width_ = 3;  // widest layer input or output
 };
 
 /// One-off fused evaluation with the portable kernel (for checks; prefer a FusedSiren).

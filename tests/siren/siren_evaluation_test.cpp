@@ -39,7 +39,7 @@ struct NetCase {
   std::int64_t layers, width;
   double omega_first, omega;
   std::int64_t seed;
-  std::string kernel;  // fused_kernel: avx2 or portable
+  std::string kernel;  // fused_kernel: avx512, avx2 or portable
 };
 
 class FusedAgainstLibtorch : public ::testing::TestWithParam<NetCase> {};
@@ -48,12 +48,16 @@ TEST_P(FusedAgainstLibtorch, ValuesAndGradientsAgree) {
   const NetCase c = GetParam();
   auto fused_params = network(c.layers, c.width, c.omega_first, c.omega, c.seed, "fused");
   fused_params["fused_kernel"] = c.kernel;
-  if (c.kernel == "avx2" && !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))) {
+  const bool runs = c.kernel == "avx512" ? __builtin_cpu_supports("avx512f")
+                    : c.kernel == "avx2"  ? __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
+                                          : true;
+  if (!runs) {
     EXPECT_THROW(make_field("siren_field", fused_params), c3to::Error);  // a clear error on such a CPU
     return;
   }
   const auto fused = make_field("siren_field", fused_params);
-  EXPECT_NE(fused->snapshot()->describe().find(c.kernel == "avx2" ? "(AVX2)" : "(portable)"), std::string::npos);
+  const char* label = c.kernel == "avx512" ? "(AVX-512)" : c.kernel == "avx2" ? "(AVX2)" : "(portable)";
+  EXPECT_NE(fused->snapshot()->describe().find(label), std::string::npos);
   const auto torch = make_field("siren_field", network(c.layers, c.width, c.omega_first, c.omega, c.seed, "autograd"));
   for (int n : {1, 7, 300}) {
     const c3to::Points points = random_points(n, static_cast<std::uint64_t>(c.seed * 100 + n), 1.0);
@@ -77,7 +81,11 @@ INSTANTIATE_TEST_SUITE_P(RandomNetworks, FusedAgainstLibtorch,
                                            NetCase{3, 64, 10.0, 10.0, 3, "avx2"}, NetCase{4, 256, 30.0, 30.0, 4, "avx2"},
                                            NetCase{3, 48, 5.0, 20.0, 5, "avx2"},
                                            // 20 is no multiple of 8: the AVX2 evaluation falls back to Eigen
-                                           NetCase{2, 20, 30.0, 30.0, 6, "avx2"}));
+                                           NetCase{2, 20, 30.0, 30.0, 6, "avx2"},
+                                           NetCase{1, 16, 30.0, 30.0, 1, "avx512"}, NetCase{2, 32, 30.0, 30.0, 2, "avx512"},
+                                           NetCase{3, 48, 5.0, 20.0, 5, "avx512"}, NetCase{4, 256, 30.0, 30.0, 4, "avx512"},
+                                           // 24 is no multiple of 16: Eigen for those products
+                                           NetCase{2, 24, 30.0, 30.0, 6, "avx512"}));
 
 TEST(SirenEvaluation, PointwiseAutogradEqualsBatched) {
   const auto batched = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd"));

@@ -1,8 +1,9 @@
 #pragma once
-// Helpers of the siren_field tests: plugin loading, parameter overrides, a test world and a
-// sphere-tracing LiDAR that scans it.
+// Helpers of the siren_field tests and benchmarks: plugin loading, parameter overrides, a test
+// world and a sphere-tracing LiDAR that scans it.
 
 #include <c3to/distance_field.hpp>
+#include <c3to/pipeline.hpp>
 #include <c3to/plugin_registry.hpp>
 #include <c3to/world.hpp>
 
@@ -18,25 +19,44 @@ inline c3to::PluginRegistry& registry() {
     auto* reg = new c3to::PluginRegistry;
     reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_siren_field.so");
     reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_analytic_field.so");
+    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_voxel_esdf_field.so");
     return reg;
   }();
   return *r;
 }
 
-/// Creates plugin `name` with its defaults overridden by `values`.
-inline std::unique_ptr<c3to::FieldSource> make_field(const std::string& name,
-                                                     const std::map<std::string, c3to::ParamValue>& values) {
+/// Plugin `name` with its defaults overridden by `values` (each checked against the schema), as a
+/// pipeline component.
+inline c3to::ComponentConfig component(const std::string& name, const std::map<std::string, c3to::ParamValue>& values) {
   const c3to::ClassEntry* entry = registry().find(name);
   if (!entry) throw c3to::Error("no plugin class " + name);
-  c3to::Params params = c3to::Params::defaults(entry->schema, "test " + name);
+  c3to::ComponentConfig c;
+  c.plugin = name;
+  c.params = c3to::Params::defaults(entry->schema, "test " + name);
   for (const auto& [key, value] : values) {
     const c3to::ParamSpec* spec = entry->schema.find(key);
     if (!spec) throw c3to::Error("unknown parameter " + key);
     const std::string why = spec->check(value);
     if (!why.empty()) throw c3to::Error(key + ": expected " + why);
-    params.set(key, value);
+    c.params.set(key, value);
   }
-  return registry().create<c3to::FieldSource>(name, params);
+  return c;
+}
+
+/// Creates plugin `name` with its defaults overridden by `values`.
+inline std::unique_ptr<c3to::FieldSource> make_field(const std::string& name,
+                                                     const std::map<std::string, c3to::ParamValue>& values) {
+  return registry().create<c3to::FieldSource>(name, component(name, values).params);
+}
+
+/// The pipeline's field entry `field: {plugin: siren_field, params: ..., teacher: {...}}`, created
+/// the way the planner's pipeline creates it.
+inline std::shared_ptr<c3to::FieldSource> make_field_with_teacher(const c3to::ComponentConfig& field,
+                                                                  const c3to::ComponentConfig& teacher) {
+  c3to::PipelineConfig config;
+  config.field = field;
+  config.field_teacher = teacher;
+  return c3to::create_field(config, registry());
 }
 
 inline std::vector<double> vec(const c3to::Vec3& v) { return {v.x(), v.y(), v.z()}; }

@@ -91,6 +91,41 @@ TEST(SirenTraining, ErrorFallsOnAnAnalyticWorld) {
   EXPECT_EQ(s.status[0], c3to::PointStatus::kObserved);
 }
 
+// The paper's and HIO-SDF's design: a voxel ESDF, fed the same scans, teaches the network
+// (pipeline `field: {plugin: siren_field, teacher: {plugin: voxel_esdf_field}}`). Coarse voxels;
+// free-space carving from every ray passing a voxel (the scans are sparse). The error is measured
+// where a twin of the teacher, built from the same scans, has observed space: elsewhere (the sky
+// of this open world) no teacher knows anything.
+TEST(SirenTraining, VoxelTeacherReducesTheError) {
+  const std::map<std::string, c3to::ParamValue> voxel = {{"voxel_size", 0.2},
+                                                         {"max_range", 20.0},
+                                                         {"free_ray_radius_voxels", 1.0},
+                                                         {"bounds_min", vec(kBoundsMin)},
+                                                         {"bounds_max", vec(kBoundsMax)}};
+  const auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", small_training()),
+                                                         siren_test::component("voxel_esdf_field", voxel));
+  const auto twin = make_field("voxel_esdf_field", voxel);
+  train_lock_step(*twin);
+  const c3to::Points candidates = evaluation_points();
+  c3to::FieldSamples s;
+  twin->snapshot()->evaluate(candidates, s, false);
+  c3to::Points points(3, candidates.cols());
+  int n = 0;
+  for (int i = 0; i < candidates.cols(); ++i)
+    if (s.status[i] == c3to::PointStatus::kObserved) points.col(n++) = candidates.col(i);
+  points.conservativeResize(3, n);
+  ASSERT_GT(n, 50);
+
+  const double before = mean_absolute_error(*field->snapshot(), points);
+  train_lock_step(*field);
+  const double after = mean_absolute_error(*field->snapshot(), points);
+  std::printf("voxel teacher: MAE at %d observed points within 2 m of surfaces: teacher %.3f m; network %.3f m "
+              "untrained, %.3f m after %zu scans\n",
+              n, mean_absolute_error(*twin->snapshot(), points), before, after, sensor_path().size());
+  EXPECT_LT(after, 0.3 * before);
+  EXPECT_LT(after, 0.15);
+}
+
 TEST(SirenTraining, SameSeedSameNetwork) {
   auto a = make_field("siren_field", small_training(5));
   auto b = make_field("siren_field", small_training(5));
