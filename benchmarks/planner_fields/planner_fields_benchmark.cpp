@@ -6,13 +6,16 @@
 //                  by the fused float32 forward + backward pass (the widest SIMD kernels the CPU
 //                  runs: AVX-512 here); siren_fused_avx2 the same with the AVX2 kernels;
 //   siren_autograd the same network, one batched libtorch forward + autograd per query;
-//   siren_pointwise the same network, libtorch one point at a time (the paper authors' way).
+//   siren_pointwise the same network, libtorch one point at a time (the paper authors' way);
+//   siren_voxel_taught a 4 x 256 SIREN trained on the same scans with a 10 cm voxel_esdf_field
+//                  as the teacher (the paper's design), fused path.
 // Settings: the paper's 50/50/5 (max iterations of stage 1 / stage 2, n_ESDF), 30/30/5, 50/50/15.
 // Everything runs on one thread (libtorch intra-op threads = 1).
 //
 //   build/bin/planner_fields_benchmark        # first run trains the SIREN (minutes), then cached
 //
-// Counters per benchmark: loop_median_ms (median of the planner's per-plan loop time), success
+// Counters per benchmark: loop_median_ms (median of the planner's per-plan loop time, wall clock),
+// cpu_median_ms (median per-plan CPU time of the planning thread), success
 // (fraction of plans), gt_min_clearance_m / gt_mean_clearance_m (ground truth, 401 samples of the
 // plan), planned_min_m (the field's own minimum at validation), field_share, field_points and
 // main_iterations per plan. A summary with the speed-ups of the fused path follows the table.
@@ -22,6 +25,8 @@
 #include <c3to/planner.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -39,8 +44,8 @@ struct Setting {
   std::int64_t esdf_samples;
 };
 const Setting kSettings[] = {{"50_50_5", 50, 5}, {"30_30_5", 30, 5}, {"50_50_15", 50, 15}};
-const char* const kFields[] = {"analytic",       "voxel_esdf",     "siren_fused", "siren_fused_avx2",
-                               "siren_autograd", "siren_pointwise"};
+const char* const kFields[] = {"analytic",       "voxel_esdf",      "siren_fused",       "siren_fused_avx2",
+                               "siren_autograd", "siren_pointwise", "siren_voxel_taught"};
 
 PipelineConfig with_setting(PipelineConfig config, const Setting& s) {
   for (StageConfig& stage : config.stages) {
@@ -56,10 +61,12 @@ std::shared_ptr<FieldSource> make_source(const std::string& name) {
   const auto& m = s1_maps();
   if (name == "analytic") return create_field(m.pipeline, bench::registry());
   if (name == "voxel_esdf") return bench::voxel_map(0.1);
-  const bool fused = name.rfind("siren_fused", 0) == 0;
-  const std::string evaluator = fused ? "fused" : name == "siren_autograd" ? "autograd" : "autograd_pointwise";
+  const bool pointwise = name == "siren_pointwise";
+  const std::string evaluator = name == "siren_autograd" ? "autograd" : pointwise ? "autograd_pointwise" : "fused";
   const std::string kernel = name == "siren_fused_avx2" ? "avx2" : "auto";
-  return create_field(bench::with_field(m.pipeline, bench::component("siren_field", {{"model", bench::trained_siren_file()},
+  const std::string model = bench::trained_siren_file(name == "siren_voxel_taught" ? bench::Teacher::kVoxel
+                                                                                   : bench::Teacher::kAnalytic);
+  return create_field(bench::with_field(m.pipeline, bench::component("siren_field", {{"model", model},
                                                                                    {"evaluator", evaluator},
                                                                                    {"fused_kernel", kernel}})),
                       bench::registry());
@@ -98,17 +105,32 @@ double window_mae(const DistanceField& field) {
   return n ? sum / n : 0.0;
 }
 
-std::map<std::string, double> g_loop_median_ms;  // per benchmark name, for the summary
+std::map<std::string, double> g_loop_median_ms, g_cpu_median_ms;  // per benchmark name, for the summary
+
+// CPU time of this thread: on a machine shared with other jobs the wall clock also counts time
+// the thread waited for a core.
+double thread_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
 
 void plan_loop(benchmark::State& state, const std::string& field_name, const Setting& setting) {
   const auto& m = s1_maps();
   const FieldPtr field = field_named(field_name);
   Planner planner(with_setting(m.pipeline, setting), bench::registry());
-  std::vector<double> loop_ms;
+  std::vector<double> loop_ms, cpu_ms;
   double field_ms = 0.0, total_ms = 0.0, field_points = 0.0, main_iterations = 0.0, successes = 0.0;
   PlanResult last;
   for (auto _ : state) {
+    const double cpu_begin = thread_cpu_ms();
     last = planner.plan(m.scenario.start, m.scenario.path, *field);
+    cpu_ms.push_back(thread_cpu_ms() - cpu_begin);
     benchmark::DoNotOptimize(last.parameters.data());
     successes += last.success;
     loop_ms.push_back(last.loop_time_ms);
@@ -117,14 +139,14 @@ void plan_loop(benchmark::State& state, const std::string& field_name, const Set
     field_points += static_cast<double>(last.field.points);
     main_iterations += last.stages.empty() ? 0 : last.stages.back().summary.iterations;
   }
-  std::nth_element(loop_ms.begin(), loop_ms.begin() + loop_ms.size() / 2, loop_ms.end());
   const double n = static_cast<double>(state.iterations());
   // Plans are deterministic: the last one stands for all. Its attempted trajectory is measured
   // even when it failed, so that a wrong plan shows as low ground-truth clearance.
   PlanResult attempted = last;
   if (attempted.attempted_parameters.size()) attempted.parameters = attempted.attempted_parameters;
   const TrajectoryMetrics truth = measure(planner.sample(attempted, 401), last.goal.goal, m.scenario.world);
-  state.counters["loop_median_ms"] = loop_ms[loop_ms.size() / 2];
+  state.counters["loop_median_ms"] = median(loop_ms);
+  state.counters["cpu_median_ms"] = median(cpu_ms);
   state.counters["success"] = successes / n;
   state.counters["gt_min_clearance_m"] = truth.min_clearance_m;
   state.counters["gt_mean_clearance_m"] = truth.mean_clearance_m;
@@ -133,24 +155,27 @@ void plan_loop(benchmark::State& state, const std::string& field_name, const Set
   state.counters["field_points"] = field_points / n;
   state.counters["main_iterations"] = main_iterations / n;
   state.SetLabel(to_string(last.status));
-  g_loop_median_ms[field_name + "/" + setting.name] = loop_ms[loop_ms.size() / 2];
+  g_loop_median_ms[field_name + "/" + setting.name] = median(loop_ms);
+  g_cpu_median_ms[field_name + "/" + setting.name] = median(cpu_ms);
 }
 
 void print_summary() {
-  std::printf("\nSpeed-up of the fused SIREN path (ratios of loop_median_ms, same run):\n");
-  for (const Setting& s : kSettings) {
-    auto get = [&](const char* f) {
-      const auto it = g_loop_median_ms.find(std::string(f) + "/" + s.name);
-      return it == g_loop_median_ms.end() ? 0.0 : it->second;
-    };
-    const double fused = get("siren_fused");
-    if (fused <= 0.0) continue;
-    std::printf("  %-9s fused %.3f ms (AVX2 %.3f) | autograd %.3f ms (x%.1f) | pointwise %.3f ms (x%.1f) | voxel %.3f ms | "
-                "analytic %.3f ms\n",
-                s.name, fused, get("siren_fused_avx2"), get("siren_autograd"), get("siren_autograd") / fused,
-                get("siren_pointwise"), get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
+  for (const auto* table : {&g_loop_median_ms, &g_cpu_median_ms}) {
+    std::printf("\nPer-plan median %s, ms (ratios to the fused SIREN path, same run):\n",
+                table == &g_loop_median_ms ? "loop time (planner's wall clock)" : "CPU time of the planning thread");
+    for (const Setting& s : kSettings) {
+      auto get = [&](const char* f) {
+        const auto it = table->find(std::string(f) + "/" + s.name);
+        return it == table->end() ? 0.0 : it->second;
+      };
+      const double fused = get("siren_fused");
+      if (fused <= 0.0) continue;
+      std::printf("  %-9s fused %.3f (AVX2 %.3f) | autograd %.3f (x%.1f) | pointwise %.3f (x%.1f) | voxel %.3f | analytic %.3f\n",
+                  s.name, fused, get("siren_fused_avx2"), get("siren_autograd"), get("siren_autograd") / fused,
+                  get("siren_pointwise"), get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
+    }
   }
-  std::printf("Field MAE within 2 m of surfaces over the planning window (observed points):\n");
+  std::printf("\nField MAE within 2 m of surfaces over the planning window (observed points):\n");
   for (const auto& [name, source] : g_sources) std::printf("  %-16s %.4f m\n", name.c_str(), window_mae(*source->snapshot()));
 }
 

@@ -82,51 +82,59 @@ PipelineConfig with_field(const PipelineConfig& pipeline, ComponentConfig field,
   return config;
 }
 
+ComponentConfig voxel_component(double voxel_size, double free_ray_radius_voxels) {
+  const S1Maps& m = s1_maps();
+  return component("voxel_esdf_field", {{"voxel_size", voxel_size},
+                                        {"free_ray_radius_voxels", free_ray_radius_voxels},
+                                        {"max_range", 20.0},
+                                        {"bounds_min", vec(m.map_box.min)},
+                                        {"bounds_max", vec(m.map_box.max)}});
+}
+
 std::shared_ptr<FieldSource> voxel_map(double voxel_size) {
   const S1Maps& m = s1_maps();
-  const auto source = create_field(
-      with_field(m.pipeline, component("voxel_esdf_field", {{"voxel_size", voxel_size},
-                                                            {"max_range", 20.0},
-                                                            {"bounds_min", vec(m.map_box.min)},
-                                                            {"bounds_max", vec(m.map_box.max)}})),
-      registry());
+  const auto source = create_field(with_field(m.pipeline, voxel_component(voxel_size, 0.3)), registry());
   for (const SensorScan& scan : m.scans) source->map_updater()->integrate(scan.cloud, scan.sensor);
   source->map_updater()->wait_until_current();
   return source;
 }
 
-const std::string& trained_siren_file() {
+std::string trained_siren_file(Teacher teacher) {
   // Bump the version when the training below changes, so that stale caches are not reused.
-  static const std::string file = [] {
-    const std::string path = C3TO_BUILD_DIR "/cache/planner_fields/siren_s1_4x256_v1.pt";
-    if (std::filesystem::exists(path)) return path;
-    const S1Maps& m = s1_maps();
-    // Defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012, 5 L1 + 2 eikonal, 50 epochs per update
-    // for the first 5 updates) except ~4700 samples per step, so that training takes minutes.
-    const ComponentConfig siren = component("siren_field", {{"bounds_min", vec(m.map_box.min)},
-                                                            {"bounds_max", vec(m.map_box.max)},
-                                                            {"max_range", 15.0},
-                                                            {"rays", std::int64_t{150}},
-                                                            {"points_per_ray", std::int64_t{10}},
-                                                            {"surface_samples", std::int64_t{800}},
-                                                            {"free_samples", std::int64_t{2400}}});
-    const ComponentConfig teacher = component(
-        "analytic_field",
-        {{"world_file", m.scenario_file}, {"bounds_min", vec(m.map_box.min)}, {"bounds_max", vec(m.map_box.max)}});
-    const auto source = create_field(with_field(m.pipeline, siren, teacher), registry());
-    const auto begin = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < m.scans.size(); ++i) {
-      source->map_updater()->integrate(m.scans[i].cloud, m.scans[i].sensor);
-      source->map_updater()->wait_until_current();
-      std::fprintf(stderr, "planner_fields: trained on scan %zu/%zu (%.0f s)\n", i + 1, m.scans.size(),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
-    }
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    source->save(path + ".tmp");
-    std::filesystem::rename(path + ".tmp", path);
-    return path;
-  }();
-  return file;
+  const std::string path = std::string(C3TO_BUILD_DIR "/cache/planner_fields/siren_s1_4x256_") +
+                           (teacher == Teacher::kAnalytic ? "analytic" : "voxel") + "_v1.pt";
+  if (std::filesystem::exists(path)) return path;
+  const S1Maps& m = s1_maps();
+  // Defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012, 5 L1 + 2 eikonal, 50 epochs per update
+  // for the first 5 updates) except ~4700 samples per step, so that training takes minutes.
+  const ComponentConfig siren = component("siren_field", {{"bounds_min", vec(m.map_box.min)},
+                                                          {"bounds_max", vec(m.map_box.max)},
+                                                          {"max_range", 15.0},
+                                                          {"rays", std::int64_t{150}},
+                                                          {"points_per_ray", std::int64_t{10}},
+                                                          {"surface_samples", std::int64_t{800}},
+                                                          {"free_samples", std::int64_t{2400}}});
+  // The voxel teacher carves free space from every ray passing a voxel: the 32-ring scans are
+  // too sparse for the default 0.3-voxel radius to observe much free space.
+  const ComponentConfig teacher_config =
+      teacher == Teacher::kAnalytic
+          ? component("analytic_field", {{"world_file", m.scenario_file},
+                                         {"bounds_min", vec(m.map_box.min)},
+                                         {"bounds_max", vec(m.map_box.max)}})
+          : voxel_component(0.1, 1.0);
+  const auto source = create_field(with_field(m.pipeline, siren, teacher_config), registry());
+  const auto begin = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < m.scans.size(); ++i) {
+    source->map_updater()->integrate(m.scans[i].cloud, m.scans[i].sensor);
+    source->map_updater()->wait_until_current();
+    std::fprintf(stderr, "planner_fields: trained on scan %zu/%zu (%.0f s, %s teacher)\n", i + 1, m.scans.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(),
+                 teacher == Teacher::kAnalytic ? "analytic" : "voxel");
+  }
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  source->save(path + ".tmp");
+  std::filesystem::rename(path + ".tmp", path);
+  return path;
 }
 
 }  // namespace c3to::bench

@@ -36,12 +36,19 @@ const S1Maps& s1_maps();
 PipelineConfig with_field(const PipelineConfig& pipeline, ComponentConfig field,
                           std::optional<ComponentConfig> teacher = std::nullopt);
 
+/// The voxel_esdf_field of the benchmarks: `voxel_size` metres, bounded to map_box, free space
+/// carved by every ray passing a voxel within `free_ray_radius_voxels`.
+ComponentConfig voxel_component(double voxel_size, double free_ray_radius_voxels);
+
 /// A voxel_esdf_field (`voxel_size` metres, other parameters at their defaults) that has
 /// integrated every scan.
 std::shared_ptr<FieldSource> voxel_map(double voxel_size);
 
-/// Path of a TorchScript 4 x 256 SIREN trained online on the scans with the analytic field as
-/// the teacher; trains it (a few minutes) only when the cached file is missing.
-const std::string& trained_siren_file();
+enum class Teacher { kAnalytic, kVoxel };
+
+/// Path of a TorchScript 4 x 256 SIREN trained online on the scans (one training round per scan)
+/// with the analytic field or a voxel_esdf_field (10 cm, fed the same scans) as the teacher;
+/// trains it (a few minutes) only when the cached file is missing.
+std::string trained_siren_file(Teacher teacher);
 
 }  // namespace c3to::bench
