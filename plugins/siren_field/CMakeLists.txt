@@ -1,4 +1,4 @@
-# siren_field: the neural SIREN distance field (libtorch 1.13 CPU, nanoflann).
+# siren_field: the neural SIREN distance field (libtorch 1.13 CPU, nanoflann, SLEEF).
 if(NOT C3TO_WITH_TORCH)
   return()
 endif()

@@ -181,7 +181,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   std::size_t memory_bytes() const override {
     const auto current = std::static_pointer_cast<const SirenSnapshot>(snapshot());
     const auto& siren = current->content().siren;
-    return siren ? 2 * siren->weights().parameter_count() * sizeof(float) : 0;  // weights + row-major copy
+    return siren ? siren->memory_bytes() : 0;
   }
 
   IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) override {

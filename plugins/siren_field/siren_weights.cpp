@@ -124,6 +124,12 @@ bool avx512_available() { return __builtin_cpu_supports("avx512f"); }
 
 const char* FusedSiren::kernel_name() const { return simd_ ? simd_->name : "portable"; }
 
+std::size_t FusedSiren::memory_bytes() const {
+  std::size_t floats = w_.parameter_count();
+  for (std::size_t k = 0; k < packed_.size(); ++k) floats += packed_[k].size() + packed_transposed_[k].size();
+  return floats * sizeof(float);
+}
+
 void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points, Eigen::Ref<Eigen::VectorXd> values,
                                 Eigen::Matrix3Xd* gradients, Eigen::Index first) const {
   using MapF = Eigen::Map<Eigen::MatrixXf>;

@@ -60,6 +60,8 @@ class FusedSiren {
   const SirenWeights& weights() const { return w_; }
   /// "AVX-512", "AVX2" or "portable".
   const char* kernel_name() const;
+  /// Bytes of the weights and of their packed copies.
+  std::size_t memory_bytes() const;
 
   /// Evaluates `points` (3 x N, metres). Writes N values and, when `gradients` is non-null, the
   /// 3 x N gradient with respect to the points in metres. Thread-safe (per-thread scratch).
