@@ -22,13 +22,7 @@ namespace {
 using namespace c3to;
 
 c3to::PluginRegistry& registry() {
-  static PluginRegistry* r = [] {
-    auto* registry = new PluginRegistry;
-    registry->load_search_path();
-    register_builtin_classes(*registry);
-    return registry;
-  }();
-  return *r;
+  return default_registry();
 }
 
 void plan_loop(benchmark::State& state, const std::string& pipeline_file, const std::string& scenario_file) {

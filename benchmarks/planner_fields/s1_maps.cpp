@@ -10,13 +10,7 @@
 namespace c3to::bench {
 
 PluginRegistry& registry() {
-  static PluginRegistry* r = [] {
-    auto* registry = new PluginRegistry;
-    registry->load_search_path();
-    register_builtin_classes(*registry);
-    return registry;
-  }();
-  return *r;
+  return default_registry();
 }
 
 ComponentConfig component(const std::string& plugin, const std::map<std::string, ParamValue>& values) {

@@ -22,4 +22,15 @@ void register_builtin_classes(PluginRegistry& registry) {
   registry.add_builtin(classes, sizeof(classes) / sizeof(classes[0]));
 }
 
+PluginRegistry& default_registry() {
+  // Never destroyed: plugin objects may outlive any scope, and plugins are never unloaded.
+  static PluginRegistry* registry = [] {
+    auto* r = new PluginRegistry;
+    r->load_search_path();
+    register_builtin_classes(*r);
+    return r;
+  }();
+  return *registry;
+}
+
 }  // namespace c3to

@@ -20,4 +20,10 @@ namespace c3to {
 /// the built-in terms without any plugin.
 void register_builtin_classes(PluginRegistry& registry);
 
+/// A process-wide registry with the plugins of the default search path (see
+/// PluginRegistry::search_path) and the built-in classes, loaded on first use (thread-safe).
+/// For tools, tests and benchmarks; a program that needs its own plugin paths makes its own
+/// PluginRegistry. Throws c3to::Error, on first use, for a bad plugin on the path.
+PluginRegistry& default_registry();
+
 }  // namespace c3to

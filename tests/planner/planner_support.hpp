@@ -17,13 +17,7 @@ inline const std::string kS2 = example("scenarios/s2_corridor_obstacles.yaml");
 
 /// A registry with the build tree's plugins and the built-in terms.
 inline PluginRegistry& registry() {
-  static PluginRegistry* r = [] {
-    auto* registry = new PluginRegistry;
-    registry->load_search_path();
-    register_builtin_classes(*registry);
-    return registry;
-  }();
-  return *r;
+  return default_registry();
 }
 
 /// An example pipeline planned on `scenario_file` (its analytic field reads the world from it).
