@@ -1,7 +1,8 @@
 #pragma once
-// Helpers of the siren_field tests and benchmarks: plugin loading, parameter overrides, a test
+// Helpers of the siren_field tests and benchmarks: the plugin registry, parameter overrides, a test
 // world and a sphere-tracing LiDAR that scans it.
 
+#include <c3to/builtin.hpp>
 #include <c3to/distance_field.hpp>
 #include <c3to/pipeline.hpp>
 #include <c3to/plugin_registry.hpp>
@@ -14,16 +15,8 @@
 
 namespace siren_test {
 
-inline c3to::PluginRegistry& registry() {
-  static c3to::PluginRegistry* r = [] {
-    auto* reg = new c3to::PluginRegistry;
-    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_siren_field.so");
-    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_analytic_field.so");
-    reg->load_file(C3TO_BUILD_DIR "/lib/c3to/plugins/c3to_voxel_esdf_field.so");
-    return reg;
-  }();
-  return *r;
-}
+/// The build tree's plugins and the built-in classes (c3to::default_registry()).
+inline c3to::PluginRegistry& registry() { return c3to::default_registry(); }
 
 /// Plugin `name` with its defaults overridden by `values` (each checked against the schema), as a
 /// pipeline component.
