@@ -158,6 +158,8 @@ class PlyParser {
       ascii_line_ += element.count;
       return;
     }
+    // An element without properties holds no bytes, however large its declared count.
+    if (element.properties.empty()) return;
     for (std::uint64_t i = 0; i < element.count; ++i) {
       for (const PlyProperty& p : element.properties) skip_binary_property(p);
     }
