@@ -169,6 +169,18 @@ TEST(PointCloudIo, ReadsPlyVerticesAfterOtherElementsAndSkipsFaces) {
   EXPECT_EQ(c.points[0], Vec3(1.25, -2.5, 1e10));
 }
 
+// Found by the fuzzer: an element without properties and a huge count used to loop over the count.
+TEST(PointCloudIo, SkipsAPropertylessElementOfAnyCountAtOnce) {
+  test::TempDir dir;
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement marker 5555555555555555\n"
+                    "element vertex 1\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+  const double xyz[3] = {1.0, 2.0, 3.0};
+  ply.append(reinterpret_cast<const char*>(xyz), sizeof(xyz));
+  const PointCloud c = io::read_point_cloud(dir.write("m.ply", ply));
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c.points[0], Vec3(1.0, 2.0, 3.0));
+}
+
 TEST(PointCloudIo, RejectsBadTextAndBzip2) {
   test::TempDir dir;
   EXPECT_THAT(expect_error(dir.write("a.xyz", "1 2 3\n1 2\n")), HasSubstr("a.xyz:2: expected 3 or 4 numbers"));
