@@ -23,13 +23,24 @@ EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<
       revision_(revision),
       description_(std::move(description)) {}
 
-double EdtGrid::outside_distance() const {
+double EdtGrid::outside_distance(const Vec3& p, Vec3* gradient) const {
+  const double half = 0.5 * layout_.resolution;
+  gradient->setZero();
   switch (policy_) {
-    case UnknownPolicy::kOccupied: return 0.0;
-    case UnknownPolicy::kFree: return max_distance_;
+    case UnknownPolicy::kOccupied: {
+      // Unobserved space is solid: deeper inside it the farther from the box, so that the
+      // gradient points back into the box.
+      if (!p.allFinite()) return -half;
+      const Vec3 nearest = p.cwiseMax(bounds_.min).cwiseMin(bounds_.max);
+      const Vec3 back = nearest - p;
+      const double d = back.norm();
+      if (d > 0.0) *gradient = back / d;
+      return -half - d;
+    }
+    case UnknownPolicy::kFree: return max_distance_ - half;
     case UnknownPolicy::kFixed: return unknown_distance_;
   }
-  return 0.0;
+  return -half;
 }
 
 void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const {
@@ -39,7 +50,9 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
     const Vec3 p = points.col(i);
     if (with_gradients) out.gradient.col(i).setZero();
     if (!p.allFinite() || !bounds_.contains(p)) {
-      out.distance[i] = outside_distance();
+      Vec3 g;
+      out.distance[i] = outside_distance(p, &g);
+      if (with_gradients) out.gradient.col(i) = g;
       out.status[i] = PointStatus::kOutside;
       continue;
     }

@@ -1,5 +1,5 @@
 #pragma once
-// The published snapshot of octomap_field: a dense copy of the EDT's distances (one float per
+// The published snapshot of octomap_field: a dense copy of the signed EDT's distances (one float per
 // cell, cell centres on the octree's voxel centres) with a known/unknown flag per cell, queried
 // by trilinear interpolation. A copy, so that the mapping thread can keep updating the EDT while
 // planners read the snapshot.
@@ -12,10 +12,11 @@
 
 namespace c3to::octomap_field {
 
-/// What a query returns for unknown cells and for points outside the grid.
+/// What a query returns for unknown cells and for points outside the grid (h = resolution / 2).
 enum class UnknownPolicy {
-  kOccupied,  ///< unknown cells are obstacles in the EDT (distance 0 there); outside: 0
-  kFree,      ///< unknown cells are free in the EDT; outside: max_distance
+  kOccupied,  ///< unknown cells are obstacles of the signed EDT (<= -h there); outside: -h minus
+              ///< the distance to the grid, gradient towards the grid
+  kFree,      ///< unknown cells are free in the EDT; outside: max_distance - h, zero gradient
   kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
 };
 
@@ -53,7 +54,8 @@ class EdtGrid final : public DistanceField {
   void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override;
 
  private:
-  double outside_distance() const;
+  /// The value (and gradient) of a point outside the grid or not finite, by the policy.
+  double outside_distance(const Vec3& p, Vec3* gradient) const;
 
   EdtGridLayout layout_;
   Aabb bounds_;

@@ -2,10 +2,15 @@
 // built from clouds) with DynamicEDT3D's incrementally updated Euclidean distance transform;
 // queries interpolate the EDT trilinearly, with the exact gradient of the interpolant.
 //
-// Distances are unsigned: the distance from a point to the centre of the nearest occupied voxel,
-// 0 inside occupied voxels, saturating at max_distance. Unknown space follows `unknown_space`.
+// Distances are signed, zero on the faces of obstacle voxels: a free voxel centre reads its EDT
+// distance to the nearest obstacle voxel centre minus half a voxel, an obstacle voxel centre
+// minus (its distance to the nearest free voxel centre minus half a voxel). The inside distance
+// is an exact separable transform of the obstacle cells recomputed at each publish
+// (inside_distance.hpp). Both saturate at max_distance - resolution / 2. Unknown space and
+// points outside the EDT box follow `unknown_space` (docs/fields.md).
 
 #include "edt_grid.hpp"
+#include "inside_distance.hpp"
 #include "octree_file.hpp"
 
 #include <c3to/error.hpp>
@@ -49,11 +54,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   static void declare(ParamSchema& s) {
     s.text("map_file", "", "OctoMap to load (.bt or .ot); empty starts an empty map at 'resolution'");
     s.real("resolution", 0.1, "voxel size in metres of a new map (a loaded map keeps its own)").range(0.005, 10.0);
-    s.vec3("bounds_min", Vec3::Zero(), "lower corner of the EDT box; with bounds_max = bounds_min the box follows the map");
+    s.vec3("bounds_min", Vec3::Zero(),
+           "lower corner of the EDT box; with bounds_max = bounds_min the box follows the map, grown by max_distance");
     s.vec3("bounds_max", Vec3::Zero(), "upper corner of the EDT box");
-    s.real("max_distance", 2.0, "distances saturate here (metres); larger costs more update time").range(0.01, 100.0);
+    s.real("max_distance", 2.0,
+           "distances saturate at this minus half a voxel (metres), inside and outside obstacles; a box that follows the "
+           "map is grown by this on every side; larger costs more update time")
+        .range(0.01, 100.0);
     s.text("unknown_space", "occupied",
-           "unknown voxels: occupied (obstacles in the EDT), free (free in the EDT) or fixed (report unknown_distance)")
+           "unobserved voxels: occupied (obstacles of the signed EDT; outside the box: minus half a voxel minus the "
+           "distance to the box), free (free in the EDT; outside: the saturation value) or fixed (unknown_distance, zero "
+           "gradient, also outside); status unknown or outside either way")
         .one_of({"occupied", "free", "fixed"});
     s.real("unknown_distance", 0.0, "distance reported in unknown space and outside the box when unknown_space is fixed");
     s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
@@ -93,7 +104,9 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     if (fixed_bounds_.min == fixed_bounds_.max) {
       fixed_bounds_ = Aabb{};  // follow the map
       if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
-      rebuild_edt(map_bounds());
+      // The same margin as a map built from clouds: obstacles at the map's edge are seen from
+      // max_distance away, and a point beyond the margin is truly farther than max_distance.
+      rebuild_edt(map_bounds(max_distance_));
     } else {
       if (fixed_bounds_.empty()) throw Error(origin_ + ": bounds_min must be <= bounds_max on every axis");
       rebuild_edt(fixed_bounds_);
@@ -149,7 +162,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   std::size_t memory_bytes() const override {
     std::lock_guard<std::mutex> lock(map_mutex_);
-    return tree_->memoryUsage() + edt_library_bytes(layout_.size) + 2 * layout_.cells() * (sizeof(float) + 1);
+    return tree_->memoryUsage() + edt_bytes(layout_);
   }
 
  private:
@@ -159,6 +172,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     tree_->getMetricMin(x0, y0, z0);
     tree_->getMetricMax(x1, y1, z1);
     return Aabb{Vec3(x0, y0, z0) - Vec3::Constant(pad), Vec3(x1, y1, z1) + Vec3::Constant(pad)};
+  }
+
+  /// The library's grid, the inside transform's obstacle flags and squared distances while a
+  /// snapshot is built, and two snapshot copies (the published one, and the next).
+  static std::size_t edt_bytes(const EdtGridLayout& layout) {
+    return edt_library_bytes(layout.size) + layout.cells() * (1 + sizeof(float)) + 2 * layout.cells() * (sizeof(float) + 1);
   }
 
   /// Whether the grid holds `box` (up to a quarter cell, as rebuild_edt() rounds).
@@ -192,8 +211,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     // rounding off OctoMap's voxel faces, and which way a point on a face went would depend on
     // the compiler (GCC 12 at -O3 drops that rounding on two of the three axes).
     for (int a = 0; a < 3; ++a) layout.first_voxel[a] = int(lo[a]) - int(tree_->coordToKey(0.0));
-    // The library's grid plus two snapshot copies (the published one, and the next while it is built).
-    const std::size_t bytes = edt_library_bytes(layout.size) + 2 * layout.cells() * (sizeof(float) + 1);
+    const std::size_t bytes = edt_bytes(layout);
     if (double(bytes) > memory_limit_) {
       std::ostringstream s;
       s << origin_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose() << "] at "
@@ -245,7 +263,9 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   void publish() {
     const Eigen::Vector3i& n = layout_.size;
+    const float half = float(0.5 * layout_.resolution), cap = float(max_distance_);
     std::vector<float> distance(layout_.cells());
+    std::vector<std::uint8_t> blocked(layout_.cells());
     octomap::OcTreeKey key;
     for (int z = 0; z < n.z(); ++z) {
       key[2] = static_cast<octomap::key_type>(lo_[2] + z);
@@ -253,11 +273,21 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         key[1] = static_cast<octomap::key_type>(lo_[1] + y);
         for (int x = 0; x < n.x(); ++x) {
           key[0] = static_cast<octomap::key_type>(lo_[0] + x);
+          const std::size_t i = layout_.index(x, y, z);
           // The library saturates near, not at, its maximum distance.
-          distance[layout_.index(x, y, z)] = std::min(edt_->getDistance_unsafe(key), float(max_distance_));
+          const float d = std::min(edt_->getDistance_unsafe(key), cap);
+          distance[i] = d - half;
+          blocked[i] = d <= 0.0f ? 1 : 0;  // an obstacle cell of the EDT (occupied, or unknown as occupied)
         }
       }
     }
+    const auto inside_start = Clock::now();
+    const float cap_cells = cap / float(layout_.resolution);
+    const std::vector<float> inside = squared_distance_to_free(blocked, n, cap_cells * cap_cells);
+    for (std::size_t i = 0; i < distance.size(); ++i) {
+      if (blocked[i]) distance[i] = half - std::min(std::sqrt(inside[i]) * float(layout_.resolution), cap);
+    }
+    inside_ms_ = ms_since(inside_start);
     ++revision_;
     std::ostringstream s;
     s << "octomap_field: " << source_ << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
@@ -265,7 +295,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       << "] .. [" << layout_.bounds().max.transpose() << "], max distance " << max_distance_ << " m, unknown space "
       << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed")
       << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
-      << edt_update_ms_ << " ms";
+      << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
     auto grid = std::make_shared<const EdtGrid>(layout_, std::move(distance), known_, policy_, unknown_distance_,
                                                 max_distance_, revision_, s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
@@ -284,12 +314,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   mutable std::mutex map_mutex_;  ///< guards the tree and the EDT
   std::unique_ptr<octomap::OcTree> tree_;
-  std::unique_ptr<DynamicEDTOctomap> edt_;
+  std::unique_ptr<DynamicEDTOctomap> edt_;  ///< distance of every cell to the nearest obstacle cell
   EdtGridLayout layout_;
   octomap::OcTreeKey lo_;
   std::vector<std::uint8_t> known_;
   std::uint64_t revision_ = 0;
-  double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0;
+  double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0, inside_ms_ = 0.0;
   int edt_builds_ = 0;
 
   mutable std::mutex snapshot_mutex_;
@@ -301,4 +331,4 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
 C3TO_PLUGIN("octomap_field",
             c3to::make_class<c3to::FieldSource, c3to::octomap_field::OctomapFieldSource>(
-                "octomap_field", "OctoMap OcTree with DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"))
+                "octomap_field", "OctoMap OcTree with signed DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"))

@@ -43,9 +43,10 @@ TEST(Geb079, LoadsAndHasClearanceAlongTheCorridor) {
   ASSERT_NE(snap, nullptr);
   std::printf("geb079: %s\ngeb079: load + EDT %.0f ms, memory %.1f MiB\n", snap->describe().c_str(), build_ms,
               field->memory_bytes() / 1048576.0);
+  // The map's box grown by max_distance on every side.
   const Aabb b = snap->bounds();
-  EXPECT_NEAR(b.size().x(), 39.0, 0.5);
-  EXPECT_NEAR(b.size().y(), 15.0, 0.5);
+  EXPECT_NEAR(b.size().x(), 39.0 + 4.0, 0.5);
+  EXPECT_NEAR(b.size().y(), 15.0 + 4.0, 0.5);
 
   // On the centre line the clearance stays above a small drone's radius; across the corridor
   // the walls come within 0.3 m (the field sees them), and most of the line was observed.

@@ -65,10 +65,12 @@ Points random_points(int n, const Vec3& lo, const Vec3& hi, unsigned seed) {
   return p;
 }
 
-TEST(OctomapField, BoxMapDistanceMatchesAnalyticWithinOneVoxel) {
+TEST(OctomapField, BoxMapSignedDistanceMatchesAnalyticWithinOneVoxel) {
   test::TempDir dir;
+  // Unknown space free: the unobserved margin around the map would otherwise be a wall.
   auto field = make_field("octomap_field", "octomap_field",
-                          {{"map_file", std::string(write_box_map(dir, kBoxLo, kBoxHi))}, {"max_distance", 3.0}});
+                          {{"map_file", std::string(write_box_map(dir, kBoxLo, kBoxHi))}, {"max_distance", 3.0},
+                           {"unknown_space", std::string("free")}});
   const Points p = random_points(4000, Vec3(0.2, 0.2, 0.2), Vec3(3.8, 3.8, 3.8), 1);
   const FieldSamples s = query(*field, p);
   int outside_checked = 0, inside_checked = 0;
@@ -78,14 +80,20 @@ TEST(OctomapField, BoxMapDistanceMatchesAnalyticWithinOneVoxel) {
     if (exact > 0.0 && exact < 2.5) {
       EXPECT_NEAR(s.distance[i], exact, kRes) << p.col(i).transpose();
       ++outside_checked;
-    } else if (exact < -kRes) {
-      EXPECT_EQ(s.distance[i], 0.0) << p.col(i).transpose();
+    } else if (exact < 0.0) {
+      // Negative inside, as deep as the box is (the box's faces are voxel faces).
+      EXPECT_NEAR(s.distance[i], exact, kRes) << p.col(i).transpose();
+      EXPECT_LT(s.distance[i], exact < -kRes ? 0.0 : kRes) << p.col(i).transpose();
       ++inside_checked;
     }
   }
   EXPECT_GT(outside_checked, 3000);
-  EXPECT_GT(inside_checked, 10);
+  EXPECT_GT(inside_checked, 50);
   EXPECT_NE(field->snapshot()->describe().find("EDT"), std::string::npos);
+  // A loaded map's EDT box has the margin of a map built from clouds: max_distance on every side.
+  const Aabb b = field->snapshot()->bounds();
+  EXPECT_NEAR(b.min.x(), -3.0, 1e-9);
+  EXPECT_NEAR(b.max.x(), 7.0, 1e-9);
 }
 
 TEST(OctomapField, InterpolatedGradientMatchesFiniteDifferences) {
@@ -139,11 +147,13 @@ TEST(OctomapField, UnknownSpaceFollowsThePolicyAndIsReported) {
   }
   EXPECT_EQ(fixed.distance[0], 0.7);
   EXPECT_EQ(fixed.distance[3], 0.7);
-  EXPECT_EQ(occupied.distance[0], 0.0);
-  EXPECT_EQ(occupied.distance[3], 0.0);
+  // Unknown space is solid under occupied: 0.5 m deep behind the unknown front at x = 3 (signed,
+  // zero on the front), and outside the box deeper still by the distance to the box.
+  EXPECT_NEAR(occupied.distance[0], -0.5, kRes);
+  EXPECT_NEAR(occupied.distance[3], -0.05 - 2.0, 1e-9);
   EXPECT_NEAR(occupied.distance[1], 0.1, kRes);  // the unknown front at x = 3 is an obstacle
-  EXPECT_NEAR(free.distance[0], 2.0, 1e-6);       // nothing within max_distance
-  EXPECT_EQ(free.distance[3], 2.0);
+  EXPECT_NEAR(free.distance[0], 2.0 - 0.05, 1e-6);  // nothing within max_distance
+  EXPECT_NEAR(free.distance[3], 2.0 - 0.05, 1e-6);
   EXPECT_GT(free.distance[1], 1.0);
   // Known points far from the unknown region agree between the free and fixed policies.
   EXPECT_EQ(free.distance[2], fixed.distance[2]);
