@@ -68,6 +68,12 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     s.real("surface_noise", 0.1, "standard deviation (m) of the jitter of near-surface samples").min(0.0);
     s.real("max_range", 100.0, "cloud points farther than this from the sensor are rejected (m)").min(0.0);
     s.integer("surface_memory", 200000, "cloud points kept for near-surface sampling (reservoir)").range(1, 100000000);
+    s.text("unknown_space", "free",
+           "points outside the observed box (status unknown) and outside bounds (outside): free (the network's value: "
+           "what the teacher's own unknown_space taught it), occupied (minus the distance to the observed box, gradient "
+           "towards it) or fixed (unknown_distance, zero gradient)")
+        .one_of({"occupied", "free", "fixed"});
+    s.real("unknown_distance", 0.0, "distance of unknown and outside points under unknown_space: fixed (metres)");
     s.text("snapshot_file", "", "TorchScript .pt written atomically after every training round; empty: none");
   }
 
@@ -114,6 +120,11 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       content.label = "untrained";
     }
     content.bounds = bounds;
+    const std::string& unknown = p.text("unknown_space");
+    unknown_space_ = unknown == "occupied" ? UnknownSpace::kOccupied : unknown == "fixed" ? UnknownSpace::kFixed : UnknownSpace::kFree;
+    unknown_distance_ = p.real("unknown_distance");
+    content.unknown_space = unknown_space_;
+    content.unknown_distance = unknown_distance_;
     content.evaluator = evaluator == "auto" ? (content.siren ? Evaluator::kFused : Evaluator::kAutograd)
                                             : parse_evaluator(evaluator);
     if (content.evaluator != Evaluator::kFused && !content.model) {
@@ -322,6 +333,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     content.evaluator = evaluator_;
     content.bounds = bounds_;
     content.observed = observed_;
+    content.unknown_space = unknown_space_;
+    content.unknown_distance = unknown_distance_;
     content.revision = ++revision_;
     content.label = "trained " + std::to_string(rounds_) + " rounds";
     std::shared_ptr<const TorchModel> module;
@@ -374,6 +387,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   std::unique_ptr<SirenTrainer> trainer_;
   std::mt19937_64 rng_;
   Aabb observed_;
+  UnknownSpace unknown_space_ = UnknownSpace::kFree;
+  double unknown_distance_ = 0.0;
   std::vector<Vec3> surface_;
   std::size_t surface_seen_ = 0;
   std::int64_t rounds_ = 0;

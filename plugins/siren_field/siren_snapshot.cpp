@@ -56,18 +56,50 @@ void SirenSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool
     case Evaluator::kAutograd: content_.model->evaluate(safe, out.distance, gradients); break;
     case Evaluator::kAutogradPointwise: content_.model->evaluate_pointwise(safe, out.distance, gradients); break;
   }
+  // The region a point must lie in to read the network under occupied or fixed.
+  const Aabb known = content_.observed_everywhere
+                         ? content_.bounds
+                         : Aabb{content_.observed.min.cwiseMax(content_.bounds.min), content_.observed.max.cwiseMin(content_.bounds.max)};
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
+    const Vec3 p = points.col(i);
     if (!finite[k]) {
-      out.distance[i] = 0.0;
-      if (with_gradients) out.gradient.col(i).setZero();
       out.status[k] = PointStatus::kOutside;
-    } else if (!content_.bounds.contains(points.col(i))) {
+    } else if (!content_.bounds.contains(p)) {
       out.status[k] = PointStatus::kOutside;
-    } else if (content_.observed_everywhere || content_.observed.contains(points.col(i))) {
+    } else if (content_.observed_everywhere || content_.observed.contains(p)) {
       out.status[k] = PointStatus::kObserved;
+      continue;
     } else {
       out.status[k] = PointStatus::kUnknown;
+    }
+    switch (content_.unknown_space) {
+      case UnknownSpace::kFree:
+        if (!finite[k]) {
+          out.distance[i] = 0.0;
+          if (with_gradients) out.gradient.col(i).setZero();
+        }
+        break;
+      case UnknownSpace::kFixed:
+        out.distance[i] = content_.unknown_distance;
+        if (with_gradients) out.gradient.col(i).setZero();
+        break;
+      case UnknownSpace::kOccupied: {
+        // Unobserved space is solid: deeper the farther from what was observed.
+        if (!finite[k] || known.empty()) {
+          out.distance[i] = 0.0;
+          if (with_gradients) out.gradient.col(i).setZero();
+          break;
+        }
+        const Vec3 back = p.cwiseMax(known.min).cwiseMin(known.max) - p;
+        const double d = back.norm();
+        out.distance[i] = -d;
+        if (with_gradients) {
+          if (d > 0.0) out.gradient.col(i) = back / d;
+          else out.gradient.col(i).setZero();
+        }
+        break;
+      }
     }
   }
 }

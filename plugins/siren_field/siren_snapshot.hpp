@@ -19,6 +19,13 @@ enum class Evaluator {
   kAutogradPointwise,  ///< libtorch, one point at a time (the paper authors' way; for comparison)
 };
 
+/// What unknown points (and points outside bounds) read; docs/fields.md has the table.
+enum class UnknownSpace {
+  kOccupied,  ///< minus the distance to the observed box (0 on its faces), gradient towards it
+  kFree,      ///< the network's own (extrapolated) value and gradient
+  kFixed,     ///< `unknown_distance`, zero gradient
+};
+
 struct SnapshotContent {
   std::shared_ptr<const FusedSiren> siren;      ///< needed by kFused
   std::shared_ptr<const TorchModel> model;      ///< needed by the autograd evaluators
@@ -26,13 +33,15 @@ struct SnapshotContent {
   Aabb bounds;                 ///< queries outside get kOutside
   Aabb observed;               ///< inside bounds but outside this box: kUnknown
   bool observed_everywhere = false;  ///< a loaded model: everything inside bounds is observed
+  UnknownSpace unknown_space = UnknownSpace::kFree;
+  double unknown_distance = 0.0;     ///< under UnknownSpace::kFixed
   std::uint64_t revision = 0;
   std::string label;           ///< for describe(), e.g. "trained 12 rounds"
 };
 
-/// Unknown-space policy: points inside bounds but outside the observed box, and points outside
-/// bounds, get the network's (extrapolated) value with status kUnknown / kOutside; non-finite
-/// points get distance 0, gradient 0 and kOutside.
+/// Points inside bounds but outside the observed box get status kUnknown, points outside bounds
+/// kOutside; both read the value `unknown_space` gives them. Non-finite points get kOutside and
+/// the policy's value without the network (0 under kFree), gradient 0.
 class SirenSnapshot final : public DistanceField {
  public:
   explicit SirenSnapshot(SnapshotContent content);

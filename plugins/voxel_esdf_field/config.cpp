@@ -50,11 +50,11 @@ const char* to_string(UnknownPolicy policy) {
   return "?";
 }
 
-UnknownPolicy parse_unknown_policy(const std::string& text, const std::string& origin) {
+UnknownPolicy parse_unknown_space(const std::string& text, const std::string& origin) {
   if (text == "occupied") return UnknownPolicy::kOccupied;
   if (text == "free") return UnknownPolicy::kFree;
   if (text == "fixed") return UnknownPolicy::kFixed;
-  throw Error(origin + ": 'unknown_policy' must be one of: occupied, free, fixed; got '" + text + "'");
+  throw Error(origin + ": 'unknown_space' must be one of: occupied, free, fixed; got '" + text + "'");
 }
 
 }  // namespace c3to::voxel

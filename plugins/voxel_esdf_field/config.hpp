@@ -27,7 +27,7 @@ struct Config {
   bool weight_dropoff = true;         ///< linear weight drop behind the surface
   double esdf_max_distance = 2.0;     ///< metres; the ESDF is propagated this far
   double site_update_voxels = 0.1;    ///< a site moving less than this (voxels) is not re-propagated
-  UnknownPolicy unknown_policy = UnknownPolicy::kOccupied;
+  UnknownPolicy unknown_space = UnknownPolicy::kOccupied;
   double unknown_distance = 0.2;      ///< metres, the value of unknown space under kFixed
   Aabb bounds;                        ///< map region; empty: unbounded
   std::size_t max_memory_mb = 2048;   ///< the grid never allocates beyond this
@@ -35,7 +35,7 @@ struct Config {
   double truncation() const { return truncation_voxels * voxel_size; }
   /// The distance unknown and outside points read under the policy.
   double unknown_value() const {
-    switch (unknown_policy) {
+    switch (unknown_space) {
       case UnknownPolicy::kOccupied: return -voxel_size;
       case UnknownPolicy::kFree: return esdf_max_distance;
       case UnknownPolicy::kFixed: return unknown_distance;
@@ -48,6 +48,6 @@ struct Config {
 
 const char* to_string(UnknownPolicy policy);
 /// "occupied", "free" or "fixed"; throws c3to::Error naming `origin` otherwise.
-UnknownPolicy parse_unknown_policy(const std::string& text, const std::string& origin);
+UnknownPolicy parse_unknown_space(const std::string& text, const std::string& origin);
 
 }  // namespace c3to::voxel

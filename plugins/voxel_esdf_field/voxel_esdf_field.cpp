@@ -1,7 +1,7 @@
 // voxel_esdf_field: a block-hashed TSDF with an incremental Euclidean ESDF (Voxfield-style),
 // queried by trilinear interpolation with the exact gradient of the interpolant.
 //
-//   field: {plugin: voxel_esdf_field, params: {voxel_size: 0.1, unknown_policy: occupied}}
+//   field: {plugin: voxel_esdf_field, params: {voxel_size: 0.1, unknown_space: occupied}}
 //
 // Snapshots are copy-on-write per block: after each integrate() the blocks that changed are
 // copied into new immutable arrays, the others are shared with the previous snapshot.
@@ -31,7 +31,7 @@ Config config_from(const c3to::Params& p) {
   c.weight_dropoff = p.flag("weight_dropoff");
   c.esdf_max_distance = p.real("esdf_max_distance");
   c.site_update_voxels = p.real("site_update_voxels");
-  c.unknown_policy = c3to::voxel::parse_unknown_policy(p.text("unknown_policy"), p.origin());
+  c.unknown_space = c3to::voxel::parse_unknown_space(p.text("unknown_space"), p.origin());
   c.unknown_distance = p.real("unknown_distance");
   const c3to::Vec3 lo = p.vec3("bounds_min"), hi = p.vec3("bounds_max");
   if (lo != hi) {
@@ -64,10 +64,10 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
         .range(0.01, 1e3);
     s.real("site_update_voxels", 0.1, "a surface point moving less than this (voxels) between scans is not re-propagated")
         .range(0.0, 1.0);
-    s.text("unknown_policy", "occupied",
+    s.text("unknown_space", "occupied",
            "value of unobserved space (status unknown): occupied (-voxel_size), free (+esdf_max_distance) or fixed (unknown_distance)")
         .one_of({"occupied", "free", "fixed"});
-    s.real("unknown_distance", 0.2, "distance of unobserved space under unknown_policy: fixed (metres)");
+    s.real("unknown_distance", 0.2, "distance of unobserved space under unknown_space: fixed (metres)");
     s.vec3("bounds_min", c3to::Vec3::Zero(), "lower corner of the mapped region; equal to bounds_max: unbounded");
     s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the mapped region");
     s.integer("max_memory_mb", 2048, "memory cap of the map; points needing new blocks beyond it are skipped and counted")

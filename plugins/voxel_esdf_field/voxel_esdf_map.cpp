@@ -89,7 +89,7 @@ void VoxelEsdfMap::publish() {
   std::ostringstream d;
   d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << grid_.num_blocks() << " blocks of "
     << grid_.block_size() << "^3, " << (config_.non_projective ? "non-projective" : "projective")
-    << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_policy)
+    << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_space)
     << ", revision " << revision_;
   snapshot_ = std::make_shared<EsdfSnapshot>(published_, config_.voxel_size, config_.block_size, box,
                                              config_.unknown_value(), revision_, d.str());

@@ -132,7 +132,7 @@ TEST(VoxelEsdfPlugin, BadPosesAndParametersAreClearErrors) {
   c = voxel::Config{};
   c.block_size = 6;
   EXPECT_THROW(voxel::VoxelEsdfMap{c}, Error);
-  EXPECT_THROW(plugin.make({{"unknown_policy", std::string("maybe")}}), Error);
+  EXPECT_THROW(plugin.make({{"unknown_space", std::string("maybe")}}), Error);
   EXPECT_THROW(plugin.make({{"bounds_min", std::vector<double>{1, 1, 1}}}), Error);
   // A map that would not fit in int16 voxel coordinates.
   EXPECT_THROW(plugin.make({{"voxel_size", 0.01}, {"bounds_min", std::vector<double>{-1e3, 0, 0}},

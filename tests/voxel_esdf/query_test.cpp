@@ -17,7 +17,7 @@ VoxelEsdfMap& sphere_map(UnknownPolicy policy = UnknownPolicy::kOccupied) {
   auto& m = maps[static_cast<int>(policy)];
   if (!m) {
     Config c = coarse_config(0.1);
-    c.unknown_policy = policy;
+    c.unknown_space = policy;
     c.unknown_distance = 0.37;
     m = std::make_unique<VoxelEsdfMap>(c);
     const World world = room_with({sphere(Vec3(0, 0, 1.0), 0.6)});
