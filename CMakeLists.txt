@@ -45,6 +45,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(C3toPlugin)
+include(C3toFieldConformance)
 include(C3toSubdirectories)
 
 add_subdirectory(framework)
@@ -64,7 +65,7 @@ endif()
 # Package config, so that third-party plugins can find_package(c3to).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/c3to DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES cmake/C3toPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
+install(FILES cmake/C3toPlugin.cmake cmake/C3toFieldConformance.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 install(EXPORT c3toTargets NAMESPACE c3to:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 configure_package_config_file(cmake/c3toConfig.cmake.in ${CMAKE_BINARY_DIR}/c3toConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to

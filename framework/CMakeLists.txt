@@ -14,12 +14,14 @@ add_library(c3to::api ALIAS c3to_api)
 install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # c3to_framework: the host (plugin loader, pipeline, planner, io, simulation). Knows no plugin.
-# Sources: every .cpp below framework/ except api/ (each area in its own folder: io/, planner/ ...).
+# Sources: every .cpp below framework/ except api/ and testing/ (each area in its own folder: io/,
+# planner/ ...).
 file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER framework_sources EXCLUDE REGEX "/framework/api/")
+list(FILTER framework_sources EXCLUDE REGEX "/framework/(api|testing)/")
 add_library(c3to_framework SHARED ${framework_sources})
 target_include_directories(c3to_framework PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
 # io/: point clouds (bzip2, LZF for PCD binary_compressed) and meshes (Assimp).
 find_package(BZip2 REQUIRED)
@@ -28,4 +30,14 @@ find_library(C3TO_LZF_LIBRARY lzf REQUIRED)
 target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_LZF_LIBRARY})
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
-install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set_target_properties(c3to_framework PROPERTIES EXPORT_NAME framework)
+add_library(c3to::framework ALIAS c3to_framework)
+install(TARGETS c3to_framework EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# c3to_field_conformance: the DistanceField conformance checks (c3to/testing/), for our tests and
+# third-party field plugins (c3to_add_field_conformance_test() in C3toFieldConformance.cmake).
+add_library(c3to_field_conformance SHARED testing/field_conformance.cpp)
+target_link_libraries(c3to_field_conformance PUBLIC c3to_framework Threads::Threads)
+set_target_properties(c3to_field_conformance PROPERTIES EXPORT_NAME field_conformance VERSION ${PROJECT_VERSION} SOVERSION 0)
+add_library(c3to::field_conformance ALIAS c3to_field_conformance)
+install(TARGETS c3to_field_conformance EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
