@@ -655,6 +655,13 @@ std::shared_ptr<FieldSource> ConformanceSuite::source(const FieldRequest& reques
   return s;
 }
 
+std::shared_ptr<FieldSource> ConformanceSuite::field(const FieldRequest& request) {
+  Violations v;
+  auto s = source(request, v);
+  if (!s) throw Error("field conformance: " + (v.empty() ? std::string("no field") : v.front().detail));
+  return s;
+}
+
 namespace {
 void append(Violations& to, const Violations& from) { to.insert(to.end(), from.begin(), from.end()); }
 }  // namespace

@@ -33,7 +33,9 @@ FieldContract exact_contract() {
   c.exact_outside = true;  // exact geometry: the value outside bounds() is exact too
   return c;
 }
+}  // namespace
 C3TO_FIELD_CONFORMANCE_TESTS(AnalyticFieldConformance, analytic, exact_contract(), standard_world())
+namespace {
 
 std::shared_ptr<FieldSource> mesh(const FieldRequest&) {
   static c3to::test::TempDir dir;
@@ -49,7 +51,9 @@ FieldContract mesh_contract() {
   c.outlier_fraction = 0.01;  // the gradient of the mesh's distance differs from the sphere's near edges
   return c;
 }
+}  // namespace
 C3TO_FIELD_CONFORMANCE_TESTS(MeshFieldConformance, mesh, mesh_contract(), standard_world())
+namespace {
 
 std::shared_ptr<FieldSource> voxel(const FieldRequest& r) {
   ParamList p = region_bounds();
@@ -69,7 +73,9 @@ FieldContract grid_contract() {
   c.has_unknown_space = true;
   return c;
 }
+}  // namespace
 C3TO_FIELD_CONFORMANCE_TESTS(VoxelEsdfFieldConformance, voxel, grid_contract(), standard_world())
+namespace {
 
 std::shared_ptr<FieldSource> octomap(const FieldRequest& r) {
   ParamList p = region_bounds();
@@ -79,7 +85,9 @@ std::shared_ptr<FieldSource> octomap(const FieldRequest& r) {
   c3to::testing::integrate_scans(*f, standard_world().scans);
   return f;
 }
+}  // namespace
 C3TO_FIELD_CONFORMANCE_TESTS(OctomapFieldConformance, octomap, grid_contract(), standard_world())
+namespace {
 
 #ifdef C3TO_HAVE_SIREN
 std::shared_ptr<FieldSource> siren(const FieldRequest& r) {
@@ -107,7 +115,9 @@ FieldContract siren_contract() {
   c.has_unknown_space = true;
   return c;
 }
+}  // namespace
 C3TO_FIELD_CONFORMANCE_TESTS(SirenFieldConformance, siren, siren_contract(), standard_world())
+namespace {
 #endif
 
 }  // namespace

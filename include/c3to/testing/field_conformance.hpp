@@ -121,6 +121,9 @@ class ConformanceSuite {
   Violations all();
 
   const FieldContract& contract() const { return contract_; }
+  /// The field built for `request` (built on first use and kept, shared with the checks), e.g.
+  /// for planning tests on the same fields. Throws c3to::Error when the factory fails.
+  std::shared_ptr<FieldSource> field(const FieldRequest& request);
 
  private:
   /// The field built for `request`, or null with a "build" violation appended.

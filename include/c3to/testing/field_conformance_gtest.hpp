@@ -5,8 +5,10 @@
 //   c3to::testing::FieldContract my_contract() { c3to::testing::FieldContract c; c.accuracy = 0.1; return c; }
 //   C3TO_FIELD_CONFORMANCE_TESTS(MyField, make_my_field, my_contract(), c3to::testing::standard_world())
 //
-// defines MyField.Geometry, MyField.Status, MyField.Batch and MyField.Threads. The field is
-// built once per unknown_space value and shared by the tests of the suite.
+// defines the tests MyField.geometry, MyField.status, MyField.batch and MyField.threads, and
+// `c3to::testing::ConformanceSuite& MyField_conformance_suite()`, whose field() other tests may
+// use (declare it there). Use it at namespace scope, outside any anonymous namespace. The field
+// is built once per unknown_space value and shared by the tests of the suite.
 
 #include <c3to/testing/field_conformance.hpp>
 
@@ -22,7 +24,7 @@
   }
 
 #define C3TO_FIELD_CONFORMANCE_TESTS(Suite, factory, contract, world)                              \
-  static ::c3to::testing::ConformanceSuite& Suite##_conformance_suite() {                         \
+  ::c3to::testing::ConformanceSuite& Suite##_conformance_suite() {                                \
     static ::c3to::testing::ConformanceSuite suite((factory), (contract), (world));               \
     return suite;                                                                                 \
   }                                                                                               \
