@@ -8,14 +8,16 @@
 // the installed CMake function c3to_add_field_conformance_test() builds such a test.
 //
 // The contract (docs/fields.md):
-//  - sign:          points deeper than `accuracy` inside a solid read < 0, points farther than
-//                   `accuracy` outside read > 0 (observed points; unknown ones too under
-//                   unknown_space: occupied);
-//  - zero crossing: across the surface (surface point +- 1.5 accuracy along the normal) the
-//                   value goes from > 0 to < 0, and within `band` of a surface |value - exact| <=
-//                   `accuracy`;
+//  - sign:          observed points deeper than `accuracy` inside a solid read < 0, observed
+//                   points farther than `accuracy` outside read > 0; under unknown_space:
+//                   occupied, unknown points inside solids must read < 0 as well;
+//  - zero crossing: across the surface (surface point +- (1.5 accuracy + 1 mm) along the
+//                   normal, the outer point observed, the inner one observed or unknown under
+//                   occupied) the value goes from > 0 to < 0;
+//  - accuracy:      within `band` of a surface, observed points read within `accuracy` of exact;
 //  - gradient:      matches central finite differences, and points away from the nearest
-//                   surface (cosine >= 0.5 with the exact gradient), at observed points between
+//                   surface (cosine >= 0.5 with the exact gradient, where the nearest primitive
+//                   is nearer than the next by more than 2 accuracy), at observed points between
 //                   2 accuracy and `band` from a surface;
 //  - status:        outside bounds() and for non-finite points kOutside with a finite value; a
 //                   point that no ray came near, if reported kUnknown, reads < 0 under
