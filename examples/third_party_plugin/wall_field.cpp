@@ -1,4 +1,7 @@
 // A complete third-party field plugin: an infinite vertical wall x = position, solid for x > position.
+// It keeps the DistanceField contract (docs/fields.md): signed (negative inside the solid), exact
+// gradient, status outside beyond its bounds and for non-finite points;
+// wall_field_conformance_test.cpp checks that.
 #include <c3to/plugin.hpp>
 
 #include <sstream>
@@ -18,10 +21,14 @@ class Wall final : public c3to::DistanceField {
 
  protected:
   void evaluate_batch(const c3to::Points& points, c3to::FieldSamples& out, bool with_gradients) const override {
+    const c3to::Aabb box = bounds();
     for (Eigen::Index i = 0; i < points.cols(); ++i) {
-      out.distance[i] = position_ - points(0, i);
-      out.status[i] = c3to::PointStatus::kObserved;
-      if (with_gradients) out.gradient.col(i) = c3to::Vec3(-1.0, 0.0, 0.0);
+      const c3to::Vec3 p = points.col(i);
+      const bool finite = p.allFinite();
+      // The geometry is exact everywhere, so outside the bounds the value is still exact.
+      out.distance[i] = finite ? position_ - p.x() : 0.0;
+      out.status[i] = finite && box.contains(p) ? c3to::PointStatus::kObserved : c3to::PointStatus::kOutside;
+      if (with_gradients) out.gradient.col(i) = finite ? c3to::Vec3(-1.0, 0.0, 0.0) : c3to::Vec3::Zero();
     }
   }
 

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Usage: third_party_plugin.sh BUILD_DIR EXAMPLE_DIR GENERATOR
+# Installs c3to, builds the example plugin and its conformance test against the installed
+# package, loads the plugin with the installed c3to and runs the conformance test.
 set -euo pipefail
 build_dir=$1 example=$2 generator=$3
 work=$(mktemp -d)
@@ -16,4 +18,9 @@ for class in wall_field analytic_field quintic_polynomial; do
   grep -q "\"name\": \"$class\"" <<<"$out" || { echo "FAIL: class $class not listed"; echo "$out"; exit 1; }
 done
 grep -q "\"file\": \"$(dirname "$plugin")" <<<"$out" || { echo "FAIL: wall_field not loaded from the example build"; exit 1; }
-echo "third-party plugin built against $prefix and loaded"
+# The installed conformance checks, built into the example's own test (c3to_add_field_conformance_test).
+tests=$(ctest --test-dir "$work/build" -N | grep -c "WallFieldConformance\." || true)
+[ "$tests" -ge 4 ] || { echo "FAIL: the example registered $tests conformance tests, expected 4"; exit 1; }
+ctest --test-dir "$work/build" --output-on-failure >"$work/ctest.log" 2>&1 ||
+  { echo "FAIL: wall_field does not pass the field conformance tests"; cat "$work/ctest.log"; exit 1; }
+echo "third-party plugin built against $prefix, loaded, and passes the $tests field conformance tests"
