@@ -1,6 +1,8 @@
 #pragma once
 // The distance field interface: a Euclidean signed distance (metres, negative inside obstacles)
-// that the planner queries in batches.
+// that the planner queries in batches. What each field means by inside, how exact it is and what
+// it returns in unobserved space and outside its bounds: docs/fields.md. A field plugin checks
+// itself against this contract with c3to/testing/field_conformance.hpp.
 
 #include "c3to/error.hpp"
 #include "c3to/types.hpp"
@@ -17,8 +19,10 @@ namespace c3to {
 enum class PointStatus : std::uint8_t {
   kObserved = 0,  ///< the distance comes from observed data (or exact geometry)
   kUnknown = 1,   ///< inside the bounds but never observed; the distance follows the field's
-                  ///< unknown-space policy (documented per plugin), never a silent 0 m
-  kOutside = 2,   ///< outside bounds(); the distance follows the same policy
+                  ///< `unknown_space` parameter (occupied | free | fixed, docs/fields.md),
+                  ///< never a silent 0 m
+  kOutside = 2,   ///< outside bounds() or not finite; the distance is finite and documented per
+                  ///< field (docs/fields.md): exact for exact geometry, else as unknown space
 };
 
 const char* to_string(PointStatus status);
