@@ -3,7 +3,8 @@ add_library(c3to_api SHARED
   api/params.cpp
   api/yaml_read.cpp
   api/world.cpp
-  api/distance_field.cpp)
+  api/distance_field.cpp
+  api/goal_selector.cpp)
 target_include_directories(c3to_api PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -4,14 +4,23 @@
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 namespace c3to {
 
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",  "trajectory",
-                                                "goal_selector", "local_window", "stages"};
+const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",        "trajectory",      "goal_selector",
+                                                "local_window", "robot_radius", "unknown_is_free", "stages"};
+
+bool read_bool(const YAML::Node& node, const std::string& file, const std::string& context) {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    throw Error(yaml::where(file, node) + ": '" + context + "' must be true or false");
+  }
+  return value;
+}
 
 ComponentConfig read_component(const YAML::Node& root, const std::string& key, const std::string& kind,
                                const std::string& file, const std::string& context,
@@ -52,11 +61,7 @@ CostConfig read_cost(const YAML::Node& node, const std::string& file, const std:
     cost.weight = yaml::read_double(w, file, context + ".weight");
     if (cost.weight <= 0.0) throw Error(yaml::where(file, w) + ": '" + context + ".weight' must be > 0, got " + w.Scalar());
   }
-  if (const YAML::Node c = node["constraint"]) {
-    if (!c.IsScalar() || !YAML::convert<bool>::decode(c, cost.constraint)) {
-      throw Error(yaml::where(file, c) + ": '" + context + ".constraint' must be true or false");
-    }
-  }
+  if (const YAML::Node c = node["constraint"]) cost.constraint = read_bool(c, file, context + ".constraint");
   cost.params = yaml::read_params(node, entry->schema, file, context, {"term", "weight", "constraint"});
   return cost;
 }
@@ -108,6 +113,13 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
       throw Error(yaml::where(file, window["size"]) + ": 'local_window.size' must be three lengths > 0");
     }
   }
+  if (const YAML::Node radius = root["robot_radius"]) {
+    config.robot_radius = yaml::read_double(radius, file, "robot_radius");
+    if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
+      throw Error(yaml::where(file, radius) + ": 'robot_radius' must be a length in metres >= 0, got " + radius.Scalar());
+    }
+  }
+  if (const YAML::Node free = root["unknown_is_free"]) config.unknown_is_free = read_bool(free, file, "unknown_is_free");
   const YAML::Node stages = yaml::child(root, "stages", file, "", true);
   if (!stages.IsSequence() || stages.size() == 0) {
     throw Error(yaml::where(file, stages) + ": 'stages' must be a non-empty list of stages");

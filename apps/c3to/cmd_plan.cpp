@@ -12,10 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace c3to::app {
 
@@ -35,8 +37,39 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw Error(path.string() + ": cannot write");
 }
 
+/// A number, or null when it is not finite (JSON has no NaN).
+nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+nlohmann::json metrics_json(const TrajectoryMetrics& m, bool with_goal) {
+  return {{"min_clearance_m", m.min_clearance_m},
+          {"mean_clearance_m", m.mean_clearance_m},
+          {"path_length_m", m.path_length_m},
+          {"goal_error_m", with_goal ? nlohmann::json(m.goal_error_m) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json validation_json(const PlanResult& r) {
+  const Validation& v = r.validation;
+  if (v.samples == 0) return nullptr;
+  return {{"samples", v.samples},
+          {"spacing_m", v.spacing_m},
+          {"min_clearance_m", number(v.min_clearance)},
+          {"min_clearance_tau", v.min_clearance_tau},
+          {"min_clearance_position", vec_json(v.min_clearance_position)},
+          {"min_clearance_status", to_string(v.min_clearance_status)},
+          {"unknown_samples", v.unknown_samples},
+          {"unknown_share", number(v.unknown_share)}};
+}
+
+/// The trajectory the last stage produced, when the plan failed and flies the fallback instead:
+/// its planning-field validation is in "validation", its ground truth here.
+struct Attempt {
+  std::vector<std::vector<double>> coefficients;
+  TrajectoryMetrics metrics;
+};
+
 nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& config, const PlanResult& r,
-                           const std::vector<TrajectorySample>& samples, const TrajectoryMetrics& m) {
+                           const std::vector<TrajectorySample>& samples, const TrajectoryMetrics& m,
+                           const std::optional<Attempt>& attempt) {
   nlohmann::json j;
   j["success"] = r.success;
   j["status"] = to_string(r.status);
@@ -50,7 +83,10 @@ nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& confi
   for (const TrajectorySample& s : samples) points.push_back({s.t, s.position.x(), s.position.y(), s.position.z()});
   j["samples"] = points;
   j["local_goal"] = r.goal.found ? vec_json(r.goal.goal) : nlohmann::json(nullptr);
-  j["goal_status"] = r.goal.status;
+  j["goal_status"] = to_string(r.goal.status);
+  j["robot_radius_m"] = r.robot_radius;
+  j["start_clearance_m"] = number(r.start_clearance);
+  j["validation"] = validation_json(r);
   nlohmann::json stages = nlohmann::json::array();
   for (const StageResult& s : r.stages) {
     stages.push_back({{"name", s.name},
@@ -58,11 +94,12 @@ nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& confi
                       {"iterations", s.summary.iterations},
                       {"evaluations", s.summary.evaluations},
                       {"termination", s.summary.termination},
-                      {"cost_initial", s.summary.cost_initial},
-                      {"cost_final", s.summary.cost_final},
+                      {"cost_initial", number(s.summary.cost_initial)},
+                      {"cost_final", number(s.summary.cost_final)},
                       {"constraint_violation", s.summary.constraint_violation},
                       {"time_ms", s.summary.time_ms},
-                      {"field_queries", s.field.calls}});
+                      {"field_queries", s.field.calls},
+                      {"non_finite", s.non_finite.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.non_finite)}});
   }
   j["stages"] = stages;
   j["loop_time_ms"] = r.loop_time_ms;
@@ -76,6 +113,13 @@ nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& confi
   j["max_velocity"] = m.max_velocity;
   j["max_acceleration"] = m.max_acceleration;
   j["jerk_integral"] = m.jerk_integral;
+  if (attempt) {
+    nlohmann::json a = metrics_json(attempt->metrics, r.goal.found);
+    a["coefficients"] = attempt->coefficients;
+    j["attempted"] = a;
+  } else {
+    j["attempted"] = nullptr;
+  }
   return j;
 }
 
@@ -125,16 +169,26 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
   const TrajectoryMetrics metrics = measure(samples, goal, scenario.world);
-  write_file(out / "result.json", result_json(scenario, config, result, samples, metrics).dump(2) + "\n");
+  std::optional<Attempt> attempt;
+  if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
+    attempt = Attempt{planner.trajectory().coefficients(result.attempted_parameters),
+                      measure(planner.sample(result, result.attempted_parameters, o.samples), goal, scenario.world)};
+  }
+  write_file(out / "result.json", result_json(scenario, config, result, samples, metrics, attempt).dump(2) + "\n");
   write_file(out / "trajectory.csv", trajectory_csv(samples));
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
             << "Pipeline                    " << config.source << "\n"
             << result.report();
-  std::printf("\nGround truth (%d samples)\n", o.samples);
+  std::printf("\nGround truth (%d samples, %s)\n", o.samples, result.success ? "the planned trajectory" : "the fallback: hold position");
   std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", metrics.min_clearance_m, "Mean clearance",
               metrics.mean_clearance_m, "Path length", metrics.path_length_m);
   if (result.goal.found) std::printf("%-28s%.4f m\n", "Goal error", metrics.goal_error_m);
+  if (attempt) {
+    std::printf("\nGround truth of the attempted trajectory (not flown)\n");
+    std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", attempt->metrics.min_clearance_m,
+                "Mean clearance", attempt->metrics.mean_clearance_m, "Path length", attempt->metrics.path_length_m);
+  }
   std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", metrics.max_velocity,
               "Max acceleration", metrics.max_acceleration, "Jerk integral", metrics.jerk_integral);
   std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());

@@ -9,8 +9,9 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.5}
+  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
+robot_radius: 0.3               # metres: every validation sample needs this much clearance
 stages:
   - name: initial
     solver:

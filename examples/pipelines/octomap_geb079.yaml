@@ -10,10 +10,11 @@
 # sigma = 1.0 m, the half-width, keeps the barrier near 1 on the centre line and makes it grow
 # as e^(alpha (sigma - o)) towards a wall. On the receding-horizon flight sigma 0.6 / 1.0 / 1.5 /
 # 2.0 gave the same minimum clearance (0.40 m, at the door) and mean 1.03 / 1.06 / 1.05 / 1.05 m.
-# The goal selector's min_clearance 0.3 m instead of 0.5 m gave the same flight.
+# A goal selector clearance of 0.3 m instead of 0.5 m (min_clearance 0 instead of 0.2) gave the same flight.
 # The scan leaves small unobserved holes inside the corridor: as obstacles they would halve the
 # clearance, so unknown space is free here (as DynamicEDT3D's own example does); on a map still
-# being explored use the default, occupied.
+# being explored use the default, occupied. For the same reason the planner may fly through
+# them (unknown_is_free: true); the default, false, fails any plan that touches unknown space.
 field:
   plugin: octomap_field
   params:
@@ -23,8 +24,10 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.5}
+  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
+robot_radius: 0.3               # metres: every validation sample needs this much clearance
+unknown_is_free: true
 stages:
   - name: initial
     solver:

@@ -2,6 +2,7 @@
 
 #include "c3to/planner.hpp"
 
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <sstream>
@@ -22,6 +23,9 @@ std::string format(const char* pattern, ...) {
 
 std::string vec(const Vec3& v) { return format("[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z()); }
 
+/// A solver's cost, or "-" when it could not be evaluated.
+std::string cost(double value) { return std::isfinite(value) ? format("%.6e", value) : std::string("-"); }
+
 }  // namespace
 
 std::string PlanResult::report() const {
@@ -29,12 +33,13 @@ std::string PlanResult::report() const {
   s << "\nc3to plan report\n----------------\n";
   s << format("%-28s%s (%s)\n", "Status", to_string(status), success ? "success" : "FAILED");
   s << format("%-28s%s\n", "Message", message.c_str());
-  s << format("%-28s%s\n", "Start", vec(start).c_str());
+  s << format("%-28s%s, clearance %.3f m\n", "Start", vec(start).c_str(), start_clearance);
+  s << format("%-28s%.3f m\n", "Robot radius", robot_radius);
   if (goal.found) {
     s << format("%-28s%s  %s, waypoint %d, clearance %.3f m\n", "Local goal", vec(goal.goal).c_str(),
-                goal.status.c_str(), goal.waypoint_index, goal.clearance);
+                to_string(goal.status), goal.waypoint_index, goal.clearance);
   } else {
-    s << format("%-28s none (%s)\n", "Local goal", goal.status.empty() ? "not selected" : goal.status.c_str());
+    s << format("%-28s none (%s)\n", "Local goal", goal.message.empty() ? "not selected" : to_string(goal.status));
   }
   s << format("%-28s%d\n", "Waypoints fitted", num_waypoints);
   s << format("%-28s%.3f s\n", "Duration (time scale)", duration_s);
@@ -44,15 +49,21 @@ std::string PlanResult::report() const {
                 "Final cost", "Termination", "Time (ms)", "Queries");
     for (const StageResult& stage : stages) {
       const SolveSummary& m = stage.summary;
-      s << format("%-10s %-30s %5d %6d %13.6e %13.6e %-22s %9.3f %8ld\n", stage.name.c_str(), m.solver.c_str(),
-                  m.iterations, m.evaluations, m.cost_initial, m.cost_final, m.termination.c_str(), m.time_ms,
-                  stage.field.calls);
+      s << format("%-10s %-30s %5d %6d %13s %13s %-22s %9.3f %8ld\n", stage.name.c_str(), m.solver.c_str(),
+                  m.iterations, m.evaluations, cost(m.cost_initial).c_str(), cost(m.cost_final).c_str(),
+                  m.termination.c_str(), m.time_ms, stage.field.calls);
       if (m.constraint_violation != 0.0) s << format("%-10s constraint violation %.3e\n", "", m.constraint_violation);
+      if (!stage.non_finite.empty()) s << format("%-10s non-finite: %s\n", "", stage.non_finite.c_str());
     }
   }
   s << "\n";
-  if (min_clearance_planned == min_clearance_planned) {
-    s << format("%-28s%.3f m at tau %.3f\n", "Min clearance (planning)", min_clearance_planned, min_clearance_tau);
+  if (validation.samples > 0) {
+    const Validation& v = validation;
+    s << format("%-28s%.3f m at tau %.3f, world %s (%s)%s\n", "Min clearance (planning)", v.min_clearance,
+                v.min_clearance_tau, vec(v.min_clearance_position).c_str(), to_string(v.min_clearance_status),
+                success ? "" : ", attempted trajectory");
+    s << format("%-28s%d, <= %.3f m apart, %d unknown or outside (%.1f%%)\n", "Validation samples", v.samples,
+                v.spacing_m, v.unknown_samples, 100.0 * v.unknown_share);
     s << format("%-28s%.4f m\n", "Goal error", goal_error_m);
   }
   const double share = loop_time_ms > 0.0 ? 100.0 * field.time_ms / loop_time_ms : 0.0;

@@ -1,9 +1,13 @@
 #include "c3to/planner.hpp"
 
 #include "c3to/error.hpp"
+#include "planner/arc_length.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace c3to {
 
@@ -38,11 +42,37 @@ class CountingField final : public DistanceField {
   FieldQueryStats& stats_;
 };
 
-PlanStatus goal_failure_status(const std::string& status) {
-  if (status == "invalid_path") return PlanStatus::kInvalidPath;
-  if (status == "no_waypoint_in_window") return PlanStatus::kNoWaypointInWindow;
-  return PlanStatus::kNoSafeGoal;
+/// The plan status of a goal selector's failure (found goals never reach this).
+PlanStatus goal_failure_status(GoalStatus status) {
+  switch (status) {
+    case GoalStatus::kInvalidPath: return PlanStatus::kInvalidPath;
+    case GoalStatus::kNoWaypointInWindow: return PlanStatus::kNoWaypointInWindow;
+    default: return PlanStatus::kNoSafeGoal;
+  }
 }
+
+bool is_found(GoalStatus status) {
+  return status == GoalStatus::kOk || status == GoalStatus::kSteppedBack || status == GoalStatus::kBestClearance ||
+         status == GoalStatus::kAtGoal;
+}
+
+bool is_known(PointStatus status) { return status == PointStatus::kObserved; }
+
+std::string metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f m", value);
+  return text;
+}
+
+std::string position(const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.3f, %.3f, %.3f]", p.x(), p.y(), p.z());
+  return text;
+}
+
+/// At most this many validation intervals (1 km at 5 cm): a finite but absurd trajectory must not
+/// exhaust memory; Validation::spacing_m then says how far apart the samples really were.
+constexpr int kMaxValidationIntervals = 20000;
 
 template <class Interface>
 std::unique_ptr<Interface> create(const PluginRegistry& registry, const std::string& name, const Params& params,
@@ -61,12 +91,15 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::kOk: return "ok";
     case PlanStatus::kAtGoal: return "at_goal";
     case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kStartUnknown: return "start_unknown";
     case PlanStatus::kStartInCollision: return "start_in_collision";
     case PlanStatus::kInvalidPath: return "invalid_path";
     case PlanStatus::kNoWaypointInWindow: return "no_waypoint_in_window";
     case PlanStatus::kNoSafeGoal: return "no_safe_goal";
+    case PlanStatus::kNonFinite: return "non_finite";
     case PlanStatus::kSolverFailed: return "solver_failed";
     case PlanStatus::kInCollision: return "in_collision";
+    case PlanStatus::kEntersUnknown: return "enters_unknown";
     case PlanStatus::kGoalNotReached: return "goal_not_reached";
   }
   return "?";
@@ -90,24 +123,108 @@ struct Planner::Impl {
   Eigen::VectorXd x;
   Points points;
   FieldSamples samples;
+  planner::ArcLengthTable arc;
+  std::vector<double> taus;
 
-  /// The in-window waypoints the trajectory should pass, local frame, ending with the goal.
-  void collect_waypoints(const Vec3& start, const GlobalPath& path, const LocalGoal& goal) {
-    context.waypoints.clear();
-    const std::vector<Vec3>& w = path.waypoints;
-    if (goal.waypoint_index >= 0) {
-      std::size_t nearest = 0;
+  /// What one plan() call works on. Each step below either lets the plan go on (returns true)
+  /// or ends it with a status (returns false after fail()).
+  struct Plan {
+    const Vec3& start;
+    const GlobalPath& path;
+    const DistanceField& field;  // the counting wrapper
+    PlanResult& r;
+    int nearest = -1;            // the path waypoint nearest the start, computed once
+  };
+
+  static bool fail(PlanResult& r, PlanStatus status, std::string message) {
+    r.status = status;
+    r.message = std::move(message);
+    return false;
+  }
+
+  std::string last_termination(const PlanResult& r) const {
+    return r.stages.empty() ? std::string("no stage") : r.stages.back().summary.termination;
+  }
+
+  /// The start is finite, in known space (unless unknown is free) and at least robot_radius
+  /// from obstacles: otherwise no trajectory from it can pass validation.
+  bool check_start(Plan& p) {
+    if (!p.start.allFinite()) return fail(p.r, PlanStatus::kInvalidStart, "the start position is not finite");
+    points.resize(3, 1);
+    points.col(0) = p.start;
+    p.field.evaluate(points, samples, false);
+    const double d = samples.distance[0];
+    p.r.start_clearance = d;
+    if (!is_known(samples.status[0]) && !config.unknown_is_free) {
+      return fail(p.r, PlanStatus::kStartUnknown,
+                  std::string("the start lies in ") +
+                      (samples.status[0] == PointStatus::kOutside ? "space outside the field's bounds" : "unknown space") +
+                      " (field status " + to_string(samples.status[0]) + ", distance read " + metres(d) +
+                      "); set unknown_is_free: true in the pipeline to plan from it anyway");
+    }
+    if (!(d >= config.robot_radius)) {
+      return fail(p.r, PlanStatus::kStartInCollision,
+                  d < 0.0 || !std::isfinite(d)
+                      ? "the start lies inside an obstacle (field distance " + metres(d) + ")"
+                      : "the start is " + metres(d) + " from an obstacle, closer than the robot radius " +
+                            metres(config.robot_radius));
+    }
+    return true;
+  }
+
+  /// Goal selection: one nearest-waypoint search, shared with the waypoint collection.
+  bool select(Plan& p) {
+    const auto begin = Clock::now();
+    const std::vector<Vec3>& w = p.path.waypoints;
+    if (!w.empty()) {
+      p.nearest = 0;
       for (std::size_t i = 1; i < w.size(); ++i) {
-        if ((w[i] - start).squaredNorm() < (w[nearest] - start).squaredNorm()) nearest = i;
+        if ((w[i] - p.start).squaredNorm() < (w[static_cast<std::size_t>(p.nearest)] - p.start).squaredNorm()) {
+          p.nearest = static_cast<int>(i);
+        }
       }
+    }
+    GoalQuery query;
+    query.position = p.start;
+    query.path = &p.path;
+    query.window = Aabb::from_centre(p.start, config.local_window_size);
+    query.field = &p.field;
+    query.robot_radius = config.robot_radius;
+    query.unknown_is_free = config.unknown_is_free;
+    query.nearest_waypoint = p.nearest;
+    p.r.goal = selector->select(query);
+    p.r.goal_selection_ms = ms_since(begin);
+    const LocalGoal& goal = p.r.goal;
+    if (!is_found(goal.status)) {
+      return fail(p.r, goal_failure_status(goal.status), std::string(to_string(goal.status)) + ": " + goal.message);
+    }
+    if (!goal.goal.allFinite()) {
+      return fail(p.r, PlanStatus::kNoSafeGoal, "the goal selector returned a non-finite goal: " + goal.message);
+    }
+    if (goal.status == GoalStatus::kAtGoal || (goal.goal - p.start).norm() < 1e-6) {
+      p.r.status = PlanStatus::kAtGoal;
+      p.r.message = "the vehicle is at the local goal: hold position (" + goal.message + ")";
+      return false;
+    }
+    return true;
+  }
+
+  /// The in-window waypoints the trajectory should pass, local frame, ending with the goal, and
+  /// their taus by chord length; returns the chord length.
+  double collect_waypoints(const Plan& p) {
+    context.waypoints.clear();
+    const std::vector<Vec3>& w = p.path.waypoints;
+    const LocalGoal& goal = p.r.goal;
+    if (goal.waypoint_index >= 0 && p.nearest >= 0) {
+      const auto nearest = static_cast<std::size_t>(p.nearest);
       const auto goal_index = static_cast<std::size_t>(goal.waypoint_index);
       for (std::size_t i = nearest; i < goal_index; ++i) {
         // The nearest waypoint may lie behind the vehicle: fit it only when it is still ahead.
-        const bool ahead = i > nearest || (w[i + 1] - w[i]).dot(w[i] - start) > 0.0;
-        if (ahead && (w[i] - start).norm() > 1e-6) context.waypoints.push_back(w[i] - start);
+        const bool ahead = i > nearest || (w[i + 1] - w[i]).dot(w[i] - p.start) > 0.0;
+        if (ahead && (w[i] - p.start).norm() > 1e-6) context.waypoints.push_back(w[i] - p.start);
       }
     }
-    context.waypoints.push_back(goal.goal - start);
+    context.waypoints.push_back(goal.goal - p.start);
     context.waypoint_taus.resize(context.waypoints.size());
     double total = 0.0;
     Vec3 previous = Vec3::Zero();
@@ -118,14 +235,121 @@ struct Planner::Impl {
     }
     for (double& tau : context.waypoint_taus) tau /= total;
     context.waypoint_taus.back() = 1.0;
+    return total;
+  }
+
+  /// The pipeline's stages in order from the straight line; each starts from the previous result.
+  bool fit(Plan& p) {
+    const Vec3 goal_local = p.r.goal.goal - p.start;
+    context.origin_world = p.start;
+    context.goal = goal_local;
+    context.chord_length = collect_waypoints(p);
+    p.r.num_waypoints = static_cast<int>(context.waypoints.size());
+    p.r.duration_s = context.chord_length / options.nominal_speed;
+
+    x = trajectory->straight_line(goal_local, 1.0);
+    context.initial_parameters = &x;
+    for (Stage& stage : stages) {
+      stage.problem->setup(context, p.field);
+      StageResult s;
+      s.name = stage.name;
+      s.summary = stage.solver->solve(*stage.problem, x);
+      s.field = stage.problem->field_stats();
+      s.non_finite = stage.problem->non_finite_reason();
+      p.r.stages.push_back(std::move(s));
+      const StageResult& done = p.r.stages.back();
+      p.r.attempted_parameters = x;
+      if (!done.non_finite.empty()) {
+        return fail(p.r, PlanStatus::kNonFinite, "stage '" + stage.name + "' (" + done.summary.solver +
+                                                     ") stopped: " + done.non_finite + ": hold position");
+      }
+      if (!x.allFinite()) {
+        return fail(p.r, PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + done.summary.solver +
+                                                        ") returned non-finite parameters: " + done.summary.message);
+      }
+    }
+    context.initial_parameters = nullptr;
+    return true;
+  }
+
+  /// Samples the attempted trajectory every validation_spacing metres of arc on the planning
+  /// field: the figures stay in the result whatever the verdict.
+  void validate(Plan& p) {
+    const auto begin = Clock::now();
+    Validation& v = p.r.validation;
+    arc.build(*trajectory, x);
+    arc.spaced_taus(options.validation_spacing, 1, kMaxValidationIntervals, taus);
+    const auto n = static_cast<Eigen::Index>(taus.size());
+    points.resize(3, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      points.col(k) = p.start + trajectory->derivative(x, taus[static_cast<std::size_t>(k)], 0);
+    }
+    p.field.evaluate(points, samples, false);
+    v = Validation{};
+    v.samples = static_cast<int>(n);
+    // A NaN distance ranks as the worst possible sample.
+    const auto rank = [](double d) { return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d; };
+    Eigen::Index worst = 0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (rank(samples.distance[k]) < rank(samples.distance[worst])) worst = k;
+      if (k > 0) v.spacing_m = std::max(v.spacing_m, (points.col(k) - points.col(k - 1)).norm());
+      if (!is_known(samples.status[static_cast<std::size_t>(k)])) {
+        if (v.unknown_samples == 0) v.first_unknown_tau = taus[static_cast<std::size_t>(k)];
+        ++v.unknown_samples;
+      }
+    }
+    v.min_clearance = samples.distance[worst];
+    v.min_clearance_tau = taus[static_cast<std::size_t>(worst)];
+    v.min_clearance_position = points.col(worst);
+    v.min_clearance_status = samples.status[static_cast<std::size_t>(worst)];
+    v.unknown_share = static_cast<double>(v.unknown_samples) / static_cast<double>(n);
+    p.r.min_clearance_planned = v.min_clearance;
+    p.r.min_clearance_tau = v.min_clearance_tau;
+    p.r.goal_error_m = (trajectory->derivative(x, 1.0, 0) - context.goal).norm();
+    p.r.validation_ms = ms_since(begin);
+  }
+
+  /// The verdict on the validated trajectory.
+  bool accept(Plan& p) {
+    const Validation& v = p.r.validation;
+    const std::string where = " at tau " + std::to_string(v.min_clearance_tau) + " (world " +
+                              position(v.min_clearance_position) + ")";
+    const std::string ended = "; last stage ended by " + last_termination(p.r) + ": hold position";
+    if (!(v.min_clearance >= config.robot_radius)) {
+      return fail(p.r, PlanStatus::kInCollision,
+                  v.min_clearance < 0.0 || !std::isfinite(v.min_clearance)
+                      ? "the optimised trajectory enters an obstacle (field distance " + metres(v.min_clearance) + where +
+                            ")" + ended
+                      : "the optimised trajectory passes " + metres(v.min_clearance) + " from an obstacle" + where +
+                            ", closer than the robot radius " + metres(config.robot_radius) + ended);
+    }
+    if (v.unknown_samples > 0 && !config.unknown_is_free) {
+      return fail(p.r, PlanStatus::kEntersUnknown,
+                  "the optimised trajectory leaves known space: " + std::to_string(v.unknown_samples) + " of " +
+                      std::to_string(v.samples) + " validation samples are unknown or outside the field, the first at tau " +
+                      std::to_string(v.first_unknown_tau) + ended);
+    }
+    if (!(p.r.goal_error_m <= options.goal_tolerance)) {
+      return fail(p.r, PlanStatus::kGoalNotReached,
+                  "the trajectory ends " + std::to_string(p.r.goal_error_m) + " m from the local goal (tolerance " +
+                      std::to_string(options.goal_tolerance) + " m)" + ended);
+    }
+    p.r.status = PlanStatus::kOk;
+    p.r.message = std::string("goal ") + to_string(p.r.goal.status) + ": " + p.r.goal.message;
+    return true;
   }
 };
 
 Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, PlannerOptions options)
     : impl_(std::make_unique<Impl>()) {
-  if (options.validation_samples < 2) throw Error("planner: validation_samples must be >= 2");
+  if (!(options.validation_spacing > 0.0) || !std::isfinite(options.validation_spacing)) {
+    throw Error("planner: validation_spacing must be a finite length > 0 m");
+  }
   if (!(options.goal_tolerance > 0.0)) throw Error("planner: goal_tolerance must be > 0");
   if (!(options.nominal_speed > 0.0)) throw Error("planner: nominal_speed must be > 0");
+  if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
+    throw Error(config.source + ": robot_radius must be a finite length >= 0 m");
+  }
   Impl& m = *impl_;
   m.config = config;
   m.options = options;
@@ -143,7 +367,6 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
                                    std::make_unique<StageProblem>(std::move(terms))});
   }
   m.context.trajectory = m.trajectory.get();
-  m.points.resize(3, options.validation_samples);
 }
 
 Planner::~Planner() = default;
@@ -157,108 +380,41 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
   Impl& m = *impl_;
   PlanResult r;
   r.start = start;
+  r.robot_radius = m.config.robot_radius;
   r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
   CountingField field(planning_field, r.field);
+  Impl::Plan p{start, path, field, r};
 
-  auto finish = [&](PlanStatus status, std::string message) {
-    r.status = status;
-    r.success = status == PlanStatus::kOk || status == PlanStatus::kAtGoal;
-    r.message = std::move(message);
-    if (!r.success) r.parameters.setZero();
-    r.coefficients = m.trajectory->coefficients(r.parameters);
-    r.loop_time_ms = ms_since(begin);
-    return r;
-  };
-
-  if (!start.allFinite()) return finish(PlanStatus::kInvalidStart, "the start position is not finite");
-  m.points.resize(3, 1);
-  m.points.col(0) = start;
-  field.evaluate(m.points, m.samples, false);
-  if (!(m.samples.distance[0] >= 0.0)) {
-    return finish(PlanStatus::kStartInCollision,
-                  "the start lies inside an obstacle (field distance " + std::to_string(m.samples.distance[0]) + " m)");
+  if (m.check_start(p) && m.select(p) && m.fit(p)) {
+    m.validate(p);
+    if (m.accept(p)) r.parameters = m.x;
   }
-
-  const auto goal_begin = Clock::now();
-  GoalQuery query;
-  query.position = start;
-  query.path = &path;
-  query.window = Aabb::from_centre(start, m.config.local_window_size);
-  query.field = &field;
-  r.goal = m.selector->select(query);
-  r.goal_selection_ms = ms_since(goal_begin);
-  if (!r.goal.found) return finish(goal_failure_status(r.goal.status), r.goal.status + ": " + r.goal.message);
-
-  const Vec3 goal_local = r.goal.goal - start;
-  if (goal_local.norm() < 1e-6) return finish(PlanStatus::kAtGoal, "the vehicle is at the local goal: hold position");
-  m.context.origin_world = start;
-  m.context.goal = goal_local;
-  m.collect_waypoints(start, path, r.goal);
-  r.num_waypoints = static_cast<int>(m.context.waypoints.size());
-  double chord = 0.0;
-  Vec3 previous = Vec3::Zero();
-  for (const Vec3& w : m.context.waypoints) {
-    chord += (w - previous).norm();
-    previous = w;
-  }
-  r.duration_s = chord / m.options.nominal_speed;
-
-  m.x = m.trajectory->straight_line(goal_local, 1.0);
-  for (Impl::Stage& stage : m.stages) {
-    stage.problem->setup(m.context, field);
-    StageResult s;
-    s.name = stage.name;
-    s.summary = stage.solver->solve(*stage.problem, m.x);
-    s.field = stage.problem->field_stats();
-    r.stages.push_back(std::move(s));
-    if (!m.x.allFinite()) {
-      r.attempted_parameters = m.x;
-      return finish(PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + r.stages.back().summary.solver +
-                                                   ") returned non-finite parameters: " +
-                                                   r.stages.back().summary.message);
-    }
-  }
-  r.attempted_parameters = m.x;
-
-  const auto validation_begin = Clock::now();
-  const int n = m.options.validation_samples;
-  m.points.resize(3, n);
-  for (int k = 0; k < n; ++k) {
-    m.points.col(k) = start + m.trajectory->derivative(m.x, static_cast<double>(k) / (n - 1), 0);
-  }
-  field.evaluate(m.points, m.samples, false);
-  Eigen::Index worst = 0;
-  r.min_clearance_planned = m.samples.distance.minCoeff(&worst);
-  r.min_clearance_tau = static_cast<double>(worst) / (n - 1);
-  r.goal_error_m = (m.trajectory->derivative(m.x, 1.0, 0) - goal_local).norm();
-  r.validation_ms = ms_since(validation_begin);
-
-  const std::string& termination = r.stages.empty() ? std::string("no stage") : r.stages.back().summary.termination;
-  if (!(r.min_clearance_planned >= 0.0)) {
-    return finish(PlanStatus::kInCollision, "the optimised trajectory enters an obstacle (field distance " +
-                                                std::to_string(r.min_clearance_planned) + " m at tau " +
-                                                std::to_string(r.min_clearance_tau) + "); last stage ended by " +
-                                                termination + ": hold position");
-  }
-  if (!(r.goal_error_m <= m.options.goal_tolerance)) {
-    return finish(PlanStatus::kGoalNotReached, "the trajectory ends " + std::to_string(r.goal_error_m) +
-                                                   " m from the local goal (tolerance " +
-                                                   std::to_string(m.options.goal_tolerance) + " m); last stage ended by " +
-                                                   termination + ": hold position");
-  }
-  r.parameters = m.x;
-  return finish(PlanStatus::kOk, "goal " + r.goal.status + ": " + r.goal.message);
+  m.context.initial_parameters = nullptr;
+  r.success = r.status == PlanStatus::kOk || r.status == PlanStatus::kAtGoal;
+  if (!r.success) r.parameters.setZero();
+  r.coefficients = m.trajectory->coefficients(r.parameters);
+  r.loop_time_ms = ms_since(begin);
+  return r;
 }
 
 std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int count) const {
+  return sample(result, result.parameters, count);
+}
+
+std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Eigen::VectorXd& parameters,
+                                              int count) const {
   if (count < 2) throw Error("planner: sample count must be >= 2");
+  if (parameters.size() != impl_->trajectory->num_parameters()) {
+    throw Error("planner: " + std::to_string(parameters.size()) + " parameters to sample, the trajectory has " +
+                std::to_string(impl_->trajectory->num_parameters()));
+  }
   const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
   std::vector<TrajectorySample> samples(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     TrajectorySample& s = samples[static_cast<std::size_t>(k)];
     s.tau = static_cast<double>(k) / (count - 1);
     s.t = s.tau * T;
-    const TrajectoryPoint p = impl_->trajectory->point(result.parameters, s.tau);
+    const TrajectoryPoint p = impl_->trajectory->point(parameters, s.tau);
     s.position = result.start + p.position;
     s.velocity = p.velocity / T;
     s.acceleration = p.acceleration / (T * T);

@@ -42,6 +42,11 @@ void StageProblem::setup(const PlanningContext& context, const DistanceField& fi
   jacobian_.resize(num_residuals_, num_parameters_);
   prepared_ = false;
   stats_ = FieldQueryStats{};
+  non_finite_reason_.clear();
+}
+
+void StageProblem::record_non_finite(int index, const std::string& what) {
+  if (non_finite_reason_.empty()) non_finite_reason_ = "term '" + terms_[index].name + "': " + what;
 }
 
 bool StageProblem::prepare(const Eigen::VectorXd& x, bool with_jacobians) {
@@ -75,6 +80,20 @@ bool StageProblem::prepare(const Eigen::VectorXd& x, bool with_jacobians) {
     views_[i].gradient = with_jacobians ? samples_.gradient.data() + 3 * offset : nullptr;
   }
   prepared_ok_ = samples_.distance.allFinite() && (!with_jacobians || samples_.gradient.allFinite());
+  if (!prepared_ok_) {
+    for (std::size_t i = 0; i < terms_.size() && non_finite_reason_.empty(); ++i) {
+      const int n = terms_[i].term->num_field_points();
+      for (int k = point_offsets_[i]; k < point_offsets_[i] + n; ++k) {
+        if (std::isfinite(samples_.distance[k]) && (!with_jacobians || samples_.gradient.col(k).allFinite())) continue;
+        const Vec3 p = points_.col(k);
+        record_non_finite(static_cast<int>(i), "the field returned a non-finite " +
+                                                   std::string(std::isfinite(samples_.distance[k]) ? "gradient" : "distance") +
+                                                   " at world (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                                                   ", " + std::to_string(p.z()) + ")");
+        break;
+      }
+    }
+  }
   return prepared_ok_;
 }
 
@@ -92,6 +111,12 @@ void StageProblem::evaluate_term(int index, const Eigen::VectorXd& x, Eigen::Ref
   if (w != 1.0) {
     residuals *= w;
     if (jacobian) *jacobian *= w;
+  }
+  // The weighted sum of squares must be finite too: huge finite residuals can overflow it.
+  if (!std::isfinite(residuals.squaredNorm())) {
+    record_non_finite(index, residuals.allFinite() ? "the weighted sum of squares overflows" : "non-finite residual");
+  } else if (jacobian && !jacobian->allFinite()) {
+    record_non_finite(index, "non-finite Jacobian");
   }
 }
 
@@ -112,7 +137,7 @@ bool StageProblem::stack(const std::vector<int>& indices, int rows, const Eigen:
     if (jacobian) jacobian->middleRows(row, sizes_[index]) = block_jacobian_;
     row += sizes_[index];
   }
-  return values.allFinite() && (!jacobian || jacobian->allFinite());
+  return std::isfinite(values.squaredNorm()) && (!jacobian || jacobian->allFinite());
 }
 
 bool StageProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) {
@@ -125,8 +150,14 @@ bool StageProblem::evaluate_constraints(const Eigen::VectorXd& x, Eigen::VectorX
 
 double StageProblem::cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {
   if (!evaluate(x, &residuals_, gradient ? &jacobian_ : nullptr)) return std::numeric_limits<double>::quiet_NaN();
+  const double value = residuals_.squaredNorm();
+  if (!std::isfinite(value)) {
+    // Every term is finite on its own but their sum overflows.
+    if (non_finite_reason_.empty()) non_finite_reason_ = "the stage cost (sum of all terms) overflows";
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   if (gradient) *gradient = 2.0 * jacobian_.transpose() * residuals_;
-  return residuals_.squaredNorm();
+  return value;
 }
 
 }  // namespace c3to

@@ -21,6 +21,12 @@ struct PlanningContext {
   Vec3 goal = Vec3::Zero();            ///< local goal
   std::vector<Vec3> waypoints;         ///< in-window global waypoints after the start, last = goal
   std::vector<double> waypoint_taus;   ///< tau of each waypoint, by chord length, last = 1
+  /// Length of the polyline origin -> waypoints (the planner computes it once per plan); 0 when
+  /// not filled in, and terms that need it then compute it from `waypoints`.
+  double chord_length = 0.0;
+  /// The parameters the solve starts from (the planner sets them before each stage's setup),
+  /// or null. Terms may size themselves from the initial trajectory (esdf_barrier's `spacing`).
+  const Eigen::VectorXd* initial_parameters = nullptr;
 };
 
 /// Field samples for one term's points, in the order the term asked for them. `gradient` holds

@@ -7,27 +7,52 @@
 
 namespace c3to {
 
+/// The goal selector's answer. The first four are found goals (LocalGoal::found is true), the
+/// rest failures; the planner maps each to a PlanStatus without going through text.
+enum class GoalStatus {
+  kOk,                  ///< the furthest in-window waypoint is a safe goal
+  kSteppedBack,         ///< the furthest is unsafe: an earlier waypoint is the goal
+  kBestClearance,       ///< no waypoint is safe: the path point of largest clearance (waypoint_index -1)
+  kAtGoal,              ///< the path ends at the vehicle (nothing to fly to): the goal is the vehicle position
+  kInvalidPath,         ///< empty path, a non-finite waypoint or a non-finite position
+  kNoWaypointInWindow,  ///< the waypoint nearest the vehicle lies outside the local window
+  kNoSafeGoal,          ///< no point of the in-window path has the required clearance in known space
+};
+
+/// "ok", "stepped_back", "best_clearance", "at_goal", "invalid_path", "no_waypoint_in_window",
+/// "no_safe_goal".
+const char* to_string(GoalStatus status);
+
 struct GoalQuery {
   Vec3 position = Vec3::Zero();       ///< vehicle position, world frame
   const GlobalPath* path = nullptr;
   Aabb window;                        ///< local window, world frame, centred on `position`
   const DistanceField* field = nullptr;
+  /// Metres (default 0): the vehicle's radius. A safe goal has at least this much field
+  /// distance plus the selector's own margin; the planner passes the pipeline's robot_radius.
+  double robot_radius = 0.0;
+  /// Default false: points whose field status is kUnknown or kOutside are never goals. True
+  /// (the pipeline's unknown_is_free) treats them as free space with the distance the field reads.
+  bool unknown_is_free = false;
+  /// Index of the path waypoint nearest `position` when the caller has computed it (the planner
+  /// does, once per plan); -1 (default): the selector computes it.
+  int nearest_waypoint = -1;
 };
 
 struct LocalGoal {
-  bool found = false;
+  bool found = false;                 ///< status is kOk, kSteppedBack, kBestClearance or kAtGoal
   Vec3 goal = Vec3::Zero();           ///< world frame
   int waypoint_index = -1;            ///< index in the path, or -1 for a point between waypoints
   double clearance = 0.0;             ///< field distance at the goal
-  /// "ok", "stepped_back", "best_clearance", or a failure: "no_waypoint_in_window",
-  /// "invalid_path", "no_safe_goal".
-  std::string status;
+  GoalStatus status = GoalStatus::kNoSafeGoal;
   std::string message;                ///< human-readable detail
 };
 
 class GoalSelector {
  public:
   virtual ~GoalSelector() = default;
+  /// Never throws for bad input (that is a failure status); throws c3to::Error only for a query
+  /// without path or field.
   virtual LocalGoal select(const GoalQuery& query) const = 0;
 };
 

@@ -41,6 +41,12 @@ class Problem {
                                     Eigen::MatrixXd* jacobian) = 0;
   /// cost(x) = ||residuals||^2 and optionally its gradient 2 J^T r. Returns NaN on failure.
   virtual double cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) = 0;
+
+  /// True once any evaluation since the stage began produced a non-finite field value, residual,
+  /// Jacobian or sum of squares. Solvers stop the solve as soon as they see it: a non-finite cost
+  /// is a failure of the stage (the planner reports `non_finite`, naming the term), not a step
+  /// to shrink. Default false, for problems that do not track it.
+  virtual bool non_finite() const { return false; }
 };
 
 /// What a solve did. Costs follow the c3to convention (sum of weighted squared residuals).
@@ -48,11 +54,13 @@ struct SolveSummary {
   std::string solver;           ///< e.g. "ceres/levenberg_marquardt", "nlopt/LD_SLSQP"
   int iterations = 0;
   int evaluations = 0;          ///< objective evaluations (each one batched field query)
-  double cost_initial = 0.0;
-  double cost_final = 0.0;
+  double cost_initial = 0.0;    ///< >= 0, or NaN when it could not be evaluated (never negative)
+  double cost_final = 0.0;      ///< >= 0, or NaN when it could not be evaluated (never negative)
   double constraint_violation = 0.0;  ///< max |h(x)| at the result; 0 without constraints
   bool converged = false;       ///< a convergence criterion was met (not a limit)
-  std::string termination;      ///< e.g. "function_tolerance", "max_iterations", "failure"
+  /// Why the solve ended: "function_tolerance", "gradient_tolerance", "parameter_tolerance",
+  /// "max_iterations", "max_time", "non_finite" (Problem::non_finite() was set), "failure", ...
+  std::string termination;
   std::string message;          ///< the solver's own words
   double time_ms = 0.0;
 };

@@ -7,6 +7,8 @@
 //   trajectory:    {plugin: NAME, params: {...}}
 //   goal_selector: {plugin: NAME, params: {...}}
 //   local_window:  {size: [6.0, 6.0, 3.2]}   # metres, centred on the vehicle (the default)
+//   robot_radius:  0.3                   # metres (the default); see PipelineConfig::robot_radius
+//   unknown_is_free: false               # the default; see PipelineConfig::unknown_is_free
 //   stages:                              # run in order, each starting from the previous result
 //     - name: initial
 //       solver: {plugin: NAME, params: {...}}
@@ -58,6 +60,15 @@ struct PipelineConfig {
   ComponentConfig trajectory;
   ComponentConfig goal_selector;
   Vec3 local_window_size = Vec3(6.0, 6.0, 3.2);
+  /// `robot_radius`, metres >= 0 (default 0.3): the radius of a sphere around the vehicle. A plan
+  /// succeeds only when the planning field's distance is at least this along the whole
+  /// trajectory (and at the start); the goal selector adds its own margin to it.
+  double robot_radius = 0.3;
+  /// `unknown_is_free` (default false): false means a point the field reports as unknown or
+  /// outside its bounds (PointStatus kUnknown / kOutside) is never a goal and makes a trajectory
+  /// through it fail validation, whatever distance the field reads there; true lets the planner
+  /// use such points with the distance the field reads (the field's own unknown-space setting).
+  bool unknown_is_free = false;
   std::vector<StageConfig> stages;
 };
 

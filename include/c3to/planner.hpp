@@ -1,6 +1,9 @@
 #pragma once
-// The C-3TO local planner: goal selection, then the pipeline's stages in order (the paper:
-// an initial waypoint fit, then the main optimisation on the field), then validation.
+// The C-3TO local planner: a start check, goal selection, then the pipeline's stages in order
+// (the paper: an initial waypoint fit, then the main optimisation on the field), then
+// validation: success means the planning field's distance is at least the pipeline's
+// robot_radius at points at most validation_spacing apart along the whole trajectory, in known
+// space (unless the pipeline's unknown_is_free), and the end reaches the goal.
 //
 //   PluginRegistry registry;
 //   PipelineConfig config = load_pipeline("ceres.yaml", registry);
@@ -26,9 +29,10 @@
 namespace c3to {
 
 struct PlannerOptions {
-  /// Taus checked on the planning field after the last stage, evenly spaced over [0, 1]
-  /// (default 101). A plan whose smallest sampled distance is below zero never succeeds.
-  int validation_samples = 101;
+  /// Metres (default 0.05, > 0): validation samples the final trajectory on the planning field
+  /// at points this far apart along its arc (both ends included), so that no stretch longer
+  /// than this goes unchecked however long the trajectory is.
+  double validation_spacing = 0.05;
   /// Metres (default 0.05): a plan whose end misses the local goal by more fails.
   double goal_tolerance = 0.05;
   /// m/s (default 1.0): the time scale of results, T = chord length of the waypoint polyline
@@ -40,23 +44,47 @@ enum class PlanStatus {
   kOk,                  ///< the trajectory is safe on the planning field and reaches the goal
   kAtGoal,              ///< the vehicle already is at the local goal: hold position (success)
   kInvalidStart,        ///< the start is not finite
-  kStartInCollision,    ///< the field distance at the start is below zero
+  kStartUnknown,        ///< the field reports the start as unknown or outside its bounds
+                        ///< (and the pipeline's unknown_is_free is false)
+  kStartInCollision,    ///< the field distance at the start is below the robot radius
   kInvalidPath,         ///< empty path or a non-finite waypoint
   kNoWaypointInWindow,  ///< the waypoint nearest the vehicle lies outside the local window
-  kNoSafeGoal,          ///< no point of the in-window path is outside obstacles
-  kSolverFailed,        ///< a stage returned non-finite parameters or the field failed
-  kInCollision,         ///< the optimised trajectory's sampled clearance is below zero
+  kNoSafeGoal,          ///< no point of the in-window path is a safe goal in known space
+  kNonFinite,           ///< a stage met a non-finite cost, Jacobian or field value (the message
+                        ///< names the stage and the term)
+  kSolverFailed,        ///< a stage returned non-finite parameters
+  kInCollision,         ///< a validation sample is closer than the robot radius to an obstacle
+  kEntersUnknown,       ///< a validation sample lies in unknown space or outside the field
+                        ///< (and the pipeline's unknown_is_free is false)
   kGoalNotReached,      ///< the optimised trajectory ends further than goal_tolerance from the goal
 };
 
-/// "ok", "at_goal", "invalid_start", "start_in_collision", "invalid_path",
-/// "no_waypoint_in_window", "no_safe_goal", "solver_failed", "in_collision", "goal_not_reached".
+/// "ok", "at_goal", "invalid_start", "start_unknown", "start_in_collision", "invalid_path",
+/// "no_waypoint_in_window", "no_safe_goal", "non_finite", "solver_failed", "in_collision",
+/// "enters_unknown", "goal_not_reached".
 const char* to_string(PlanStatus status);
 
 struct StageResult {
   std::string name;          ///< the pipeline's stage name
   SolveSummary summary;
   FieldQueryStats field;     ///< the stage problem's batched queries
+  /// Empty, or what produced the stage's first non-finite value (StageProblem::non_finite_reason).
+  std::string non_finite;
+};
+
+/// The planning-field check of one trajectory (PlanResult::validation).
+struct Validation {
+  int samples = 0;                      ///< points checked, at most validation_spacing apart along the arc
+  double spacing_m = 0.0;               ///< the largest distance between consecutive sample points
+  /// Smallest field distance over the samples (NaN when none ran), where it occurs (tau and the
+  /// world position) and its status there.
+  double min_clearance = std::numeric_limits<double>::quiet_NaN();
+  double min_clearance_tau = 0.0;
+  Vec3 min_clearance_position = Vec3::Zero();
+  PointStatus min_clearance_status = PointStatus::kObserved;
+  int unknown_samples = 0;              ///< samples whose status is kUnknown or kOutside
+  double unknown_share = std::numeric_limits<double>::quiet_NaN();  ///< unknown_samples / samples
+  double first_unknown_tau = -1.0;      ///< tau of the first of them, -1 when none
 };
 
 /// One plan. Positions are in the world frame unless said otherwise.
@@ -66,6 +94,8 @@ struct PlanResult {
   std::string message;
 
   Vec3 start = Vec3::Zero();
+  double start_clearance = std::numeric_limits<double>::quiet_NaN();  ///< field distance at the start
+  double robot_radius = 0.0;            ///< the pipeline's robot_radius used for this plan
   LocalGoal goal;                       ///< the goal selector's answer
   int num_waypoints = 0;                ///< waypoints fitted (the last is the goal)
 
@@ -78,8 +108,10 @@ struct PlanResult {
   double duration_s = 0.0;                        ///< T: t = tau * T
 
   std::vector<StageResult> stages;
-  /// Smallest field distance over the validation samples of the attempted trajectory (NaN when
-  /// none ran), and the tau where it occurs.
+  /// The validation of the attempted trajectory (samples 0 when none ran). On failure these stay
+  /// the attempted trajectory's figures, not the fallback's.
+  Validation validation;
+  /// validation.min_clearance and validation.min_clearance_tau (kept for existing readers).
   double min_clearance_planned = std::numeric_limits<double>::quiet_NaN();
   double min_clearance_tau = 0.0;
   double goal_error_m = std::numeric_limits<double>::quiet_NaN();  ///< |p(1) - goal| (attempted)
@@ -134,6 +166,9 @@ class Planner {
 
   /// `count` (>= 2) samples of result.parameters, evenly spaced in tau over [0, 1].
   std::vector<TrajectorySample> sample(const PlanResult& result, int count) const;
+  /// The same for other parameters on result's time scale, e.g. result.attempted_parameters of a
+  /// failed plan (throws c3to::Error for a wrong parameter count).
+  std::vector<TrajectorySample> sample(const PlanResult& result, const Eigen::VectorXd& parameters, int count) const;
 
   const Trajectory& trajectory() const;
   const PipelineConfig& config() const;

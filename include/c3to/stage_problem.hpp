@@ -9,6 +9,9 @@
 // makes exactly one batched DistanceField::evaluate call; each term then reads its slice of the
 // result. Repeated prepare calls at the same x are free (NLopt asks for the objective and the
 // constraints at one point). Buffers are sized in setup(), so evaluations allocate nothing.
+// The first non-finite value since setup() (a field sample, a term's residuals or Jacobian) is
+// recorded with the term that produced it, and every later evaluation at a non-finite point
+// fails: see non_finite_reason().
 
 #include "c3to/cost_term.hpp"
 #include "c3to/optimizer.hpp"
@@ -65,6 +68,11 @@ class StageProblem final : public Problem {
   bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) override;
   bool evaluate_constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values, Eigen::MatrixXd* jacobian) override;
   double cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) override;
+  bool non_finite() const override { return !non_finite_reason_.empty(); }
+
+  /// Empty while every evaluation since setup() was finite; otherwise what produced the first
+  /// non-finite value, naming the term, e.g. "term 'esdf_barrier': non-finite residual".
+  const std::string& non_finite_reason() const { return non_finite_reason_; }
 
  private:
   /// prepare() unless the field samples at x (with gradients when needed) are already there.
@@ -74,6 +82,7 @@ class StageProblem final : public Problem {
              Eigen::MatrixXd* jacobian);
   void evaluate_term(int index, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> residuals,
                      Eigen::MatrixXd* jacobian);
+  void record_non_finite(int index, const std::string& what);
 
   std::vector<WeightedTerm> terms_;
   std::vector<int> objective_, constraints_;  // indices into terms_
@@ -90,6 +99,7 @@ class StageProblem final : public Problem {
   Eigen::MatrixXd jacobian_, block_jacobian_;
   bool prepared_ = false, prepared_with_jacobians_ = false, prepared_ok_ = false;
   FieldQueryStats stats_;
+  std::string non_finite_reason_;
 };
 
 }  // namespace c3to

@@ -12,10 +12,14 @@
 
 #include <ceres/ceres.h>
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 
 namespace {
 
@@ -51,10 +55,13 @@ class BlockCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* /*parameters*/, double* residuals, double** jacobians) const override {
     // With an EvaluationCallback Ceres evaluates at the user memory of the parameter block,
     // shared_.x, fixed from PrepareForEvaluation() until the next one; the callback prepared it.
+    // Returning false (rather than non-finite values) makes Ceres reject the point quietly: it
+    // prints a 60-line glog dump for non-finite residuals it finds itself.
     if (!shared_.prepared_ok) return false;
     const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
     Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
     shared_.problem->evaluate_block(block_, shared_.x, r, want_jacobian ? &jacobian_ : nullptr);
+    if (!r.allFinite() || (want_jacobian && !jacobian_.allFinite())) return false;
     if (want_jacobian) {
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
           jacobians[0], num_residuals(), parameter_block_sizes()[0]) = jacobian_;
@@ -67,6 +74,28 @@ class BlockCost final : public ceres::CostFunction {
   int block_;
   mutable Eigen::MatrixXd jacobian_;
 };
+
+/// Ends the solve at the first iteration after the problem met a non-finite value: that is a
+/// failure of the stage, not a step for the trust region to shrink from.
+class NonFiniteAbort final : public ceres::IterationCallback {
+ public:
+  explicit NonFiniteAbort(Shared& shared) : shared_(shared) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return shared_.problem->non_finite() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  Shared& shared_;
+};
+
+/// Ceres logs through glog, which before InitGoogleLogging() writes every message to stderr.
+/// Solves run with logging_type SILENT; what glog still emits below WARNING is dropped.
+void quiet_glog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (FLAGS_minloglevel < google::GLOG_WARNING) FLAGS_minloglevel = google::GLOG_WARNING;
+  });
+}
 
 template <class Enum>
 Enum choice(const std::map<std::string, Enum>& table, const std::string& value) {
@@ -118,6 +147,8 @@ class CeresSolver final : public c3to::Optimizer {
     options_.num_threads = static_cast<int>(p.integer("num_threads"));
     options_.logging_type = SILENT;
     options_.minimizer_progress_to_stdout = false;
+    options_.callbacks.push_back(&abort_);
+    quiet_glog();
     std::string error;
     if (!options_.IsValid(&error)) throw c3to::Error(p.origin() + ": ceres rejects these options: " + error);
 
@@ -156,10 +187,11 @@ class CeresSolver final : public c3to::Optimizer {
 
     out.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);  // [0] is the start
     out.evaluations = shared_.evaluations;
-    out.cost_initial = 2.0 * summary.initial_cost;
-    out.cost_final = 2.0 * summary.final_cost;
+    // Ceres leaves a cost it could not evaluate at -1: c3to says NaN, never a negative sum of squares.
+    out.cost_initial = summary.initial_cost >= 0.0 ? 2.0 * summary.initial_cost : std::nan("");
+    out.cost_final = summary.final_cost >= 0.0 ? 2.0 * summary.final_cost : std::nan("");
     out.converged = summary.termination_type == ceres::CONVERGENCE;
-    out.termination = termination(summary);
+    out.termination = problem.non_finite() ? "non_finite" : termination(summary);
     out.message = summary.message;
     out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
     return out;
@@ -189,17 +221,17 @@ class CeresSolver final : public c3to::Optimizer {
     }
   }
 
+  /// c3to's termination word from Ceres's TerminationType and the summary's numbers, never from
+  /// its message text. Ceres does not record which tolerance ended a converged solve (it stops
+  /// before recording the last candidate step), so that is "convergence"; the message has the
+  /// detail in Ceres's words.
   std::string termination(const ceres::Solver::Summary& s) const {
-    const std::string& m = s.message;
     switch (s.termination_type) {
-      case ceres::CONVERGENCE:
-        if (m.find("Function tolerance") != std::string::npos) return "function_tolerance";
-        if (m.find("Gradient tolerance") != std::string::npos) return "gradient_tolerance";
-        if (m.find("Parameter tolerance") != std::string::npos) return "parameter_tolerance";
-        return "convergence";
+      case ceres::CONVERGENCE: return "convergence";
       case ceres::NO_CONVERGENCE:
-        if (m.find("time") != std::string::npos) return "max_time";
-        return "max_iterations";
+        // Iteration 0 is the start point: a full run records max_num_iterations + 1 entries.
+        return static_cast<int>(s.iterations.size()) - 1 >= options_.max_num_iterations ? "max_iterations"
+                                                                                          : "max_time";
       case ceres::USER_SUCCESS: return "user_success";
       case ceres::USER_FAILURE: return "user_failure";
       case ceres::FAILURE: return "failure";
@@ -211,6 +243,7 @@ class CeresSolver final : public c3to::Optimizer {
   std::string name_;
   Shared shared_;
   PrepareCallback callback_{shared_};
+  NonFiniteAbort abort_{shared_};
   std::vector<std::unique_ptr<BlockCost>> costs_;  // outlives ceres_problem_, which points to them
   std::unique_ptr<ceres::Problem> ceres_problem_;
   std::vector<int> structure_;

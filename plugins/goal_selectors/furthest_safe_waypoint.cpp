@@ -1,8 +1,9 @@
 // furthest_safe_waypoint: the paper's local goal. Walking forward from the waypoint nearest the
 // vehicle while the path stays inside the local window, take the furthest waypoint whose field
-// distance is at least min_clearance; if it is unsafe, step back along the path; if no
-// waypoint is safe, take the point of largest clearance on the in-window path (sampled every
-// sample_spacing metres) when that clearance is positive.
+// distance is at least robot_radius + min_clearance (in known space); if it is unsafe, step back
+// along the path; if no waypoint is safe, take the point of largest clearance on the in-window
+// path (sampled every sample_spacing metres) when that clearance exceeds the robot radius. A
+// path that ends at the vehicle is `at_goal`: there is nothing to fly to.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -12,13 +13,18 @@
 
 namespace {
 
+using c3to::GoalStatus;
 using c3to::LocalGoal;
+using c3to::PointStatus;
 using c3to::Vec3;
 
 class FurthestSafeWaypoint final : public c3to::GoalSelector {
  public:
   static void declare(c3to::ParamSchema& s) {
-    s.real("min_clearance", 0.5, "metres: a waypoint is a safe goal when its field distance is at least this").min(0.0);
+    s.real("min_clearance", 0.2,
+           "metres beyond the robot radius: a waypoint is a safe goal when its field distance is at least "
+           "robot_radius + min_clearance")
+        .min(0.0);
     s.real("min_distance", 0.3, "metres: waypoints closer than this to the vehicle are never chosen").min(0.0);
     s.real("sample_spacing", 0.1, "metres between the path samples of the largest-clearance fallback").min(1e-3);
   }
@@ -31,19 +37,23 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
   LocalGoal select(const c3to::GoalQuery& q) const override {
     if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
     const std::vector<Vec3>& w = q.path->waypoints;
-    if (w.empty()) return failure("invalid_path", "the global path is empty");
+    if (w.empty()) return failure(GoalStatus::kInvalidPath, "the global path is empty");
     for (std::size_t i = 0; i < w.size(); ++i) {
-      if (!w[i].allFinite()) return failure("invalid_path", "waypoint " + std::to_string(i) + " is not finite");
+      if (!w[i].allFinite()) return failure(GoalStatus::kInvalidPath, "waypoint " + std::to_string(i) + " is not finite");
     }
-    if (!q.position.allFinite()) return failure("invalid_path", "the vehicle position is not finite");
+    if (!q.position.allFinite()) return failure(GoalStatus::kInvalidPath, "the vehicle position is not finite");
 
     std::size_t nearest = 0;
-    for (std::size_t i = 1; i < w.size(); ++i) {
-      if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
+    if (q.nearest_waypoint >= 0 && static_cast<std::size_t>(q.nearest_waypoint) < w.size()) {
+      nearest = static_cast<std::size_t>(q.nearest_waypoint);
+    } else {
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
+      }
     }
     if (!q.window.contains(w[nearest])) {
-      return failure("no_waypoint_in_window", "the waypoint nearest the vehicle (" + std::to_string(nearest) +
-                                                  ") is outside the local window");
+      return failure(GoalStatus::kNoWaypointInWindow, "the waypoint nearest the vehicle (" + std::to_string(nearest) +
+                                                          ") is outside the local window");
     }
     std::size_t last = nearest;
     while (last + 1 < w.size() && q.window.contains(w[last + 1])) ++last;
@@ -55,28 +65,58 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     c3to::FieldSamples samples;
     q.field->evaluate(points, samples, false);
 
+    const double required = q.robot_radius + min_clearance_;
+    bool any_ahead = false;
     for (std::size_t i = last + 1; i-- > nearest;) {
-      const double clearance = samples.distance[static_cast<Eigen::Index>(i - nearest)];
-      if ((w[i] - q.position).norm() < min_distance_ || !(clearance >= min_clearance_)) continue;
+      const auto k = static_cast<std::size_t>(i - nearest);
+      if ((w[i] - q.position).norm() < min_distance_) continue;
+      any_ahead = true;
+      const double clearance = samples.distance[static_cast<Eigen::Index>(k)];
+      if (!usable(samples.status[k], q) || !(clearance >= required)) continue;
       LocalGoal goal;
       goal.found = true;
       goal.goal = w[i];
       goal.waypoint_index = static_cast<int>(i);
       goal.clearance = clearance;
-      goal.status = i == last ? "ok" : "stepped_back";
+      goal.status = i == last ? GoalStatus::kOk : GoalStatus::kSteppedBack;
       goal.message = i == last ? "furthest in-window waypoint " + std::to_string(i)
                                : "waypoint " + std::to_string(last) + " is unsafe; stepped back to waypoint " +
                                      std::to_string(i);
       return goal;
     }
+    if (!any_ahead && last + 1 == w.size()) return at_goal(q);
     return best_clearance(q, nearest, last);
   }
 
  private:
-  static LocalGoal failure(const std::string& status, const std::string& message) {
+  static bool usable(PointStatus status, const c3to::GoalQuery& q) {
+    return status == PointStatus::kObserved || q.unknown_is_free;
+  }
+
+  static LocalGoal failure(GoalStatus status, const std::string& message) {
     LocalGoal goal;
     goal.status = status;
     goal.message = message;
+    return goal;
+  }
+
+  /// Every waypoint up to the end of the path lies within min_distance of the vehicle: the goal
+  /// is the vehicle position, when that is itself clear.
+  LocalGoal at_goal(const c3to::GoalQuery& q) const {
+    c3to::FieldSamples here;
+    q.field->evaluate(c3to::Points(q.position), here, false);
+    if (!usable(here.status[0], q) || !(here.distance[0] >= q.robot_radius)) {
+      return failure(GoalStatus::kNoSafeGoal, "the global path ends at the vehicle, whose own position is not clear (" +
+                                                  std::string(c3to::to_string(here.status[0])) + ", field distance " +
+                                                  std::to_string(here.distance[0]) + " m)");
+    }
+    LocalGoal goal;
+    goal.found = true;
+    goal.goal = q.position;
+    goal.clearance = here.distance[0];
+    goal.status = GoalStatus::kAtGoal;
+    goal.message = "the global path ends within min_distance (" + std::to_string(min_distance_) +
+                   " m) of the vehicle: hold position";
     return goal;
   }
 
@@ -99,21 +139,23 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     std::size_t best_k = 0;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const double d = field.distance[static_cast<Eigen::Index>(k)];
-      if ((samples[k] - q.position).norm() >= min_distance_ && d > best) {
+      if ((samples[k] - q.position).norm() >= min_distance_ && usable(field.status[k], q) && d > best) {
         best = d;
         best_k = k;
       }
     }
-    if (!(best > 0.0)) {
-      return failure("no_safe_goal", "no point of the in-window path (waypoints " + std::to_string(nearest) + ".." +
-                                         std::to_string(last) + ") is outside obstacles");
+    if (!(best > q.robot_radius)) {
+      return failure(GoalStatus::kNoSafeGoal, "no point of the in-window path (waypoints " + std::to_string(nearest) +
+                                                  ".." + std::to_string(last) + ") in known space is more than the " +
+                                                  "robot radius (" + std::to_string(q.robot_radius) +
+                                                  " m) from obstacles");
     }
     LocalGoal goal;
     goal.found = true;
     goal.goal = samples[best_k];
     goal.clearance = best;
-    goal.status = "best_clearance";
-    goal.message = "no in-window waypoint has " + std::to_string(min_clearance_) +
+    goal.status = GoalStatus::kBestClearance;
+    goal.message = "no in-window waypoint has " + std::to_string(q.robot_radius + min_clearance_) +
                    " m clearance; chose the path point of largest clearance";
     for (std::size_t i = nearest; i <= last; ++i) {
       if (w[i] == goal.goal) goal.waypoint_index = static_cast<int>(i);

@@ -240,7 +240,7 @@ class NloptSolver final : public c3to::Optimizer {
 
     std::ostringstream message;
     if (!run.failure().empty()) {
-      summary.termination = "failure";
+      summary.termination = problem.non_finite() ? "non_finite" : "failure";
       message << run.failure();
     } else {
       summary.termination = term.reason;

@@ -6,7 +6,17 @@
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
 
+#include <ostream>
 #include <string>
+
+namespace c3to {
+
+// Readable enums in GoogleTest's failure messages.
+inline void PrintTo(PlanStatus status, std::ostream* os) { *os << to_string(status); }
+inline void PrintTo(GoalStatus status, std::ostream* os) { *os << to_string(status); }
+inline void PrintTo(PointStatus status, std::ostream* os) { *os << to_string(status); }
+
+}  // namespace c3to
 
 namespace c3to::test {
 

@@ -30,7 +30,7 @@ TEST(Planner, S1WithCeresReachesTheGoalAndKeepsClearance) {
   const Plan p = plan_scenario(test::pipeline("ceres.yaml", test::kS1), test::kS1);
   ASSERT_TRUE(p.result.success) << p.result.report();
   EXPECT_EQ(p.result.status, PlanStatus::kOk);
-  EXPECT_EQ(p.result.goal.status, "ok");
+  EXPECT_EQ(p.result.goal.status, GoalStatus::kOk);
   EXPECT_NEAR(p.result.goal.goal.x(), 3.0, 1e-12);
   EXPECT_LT(p.metrics.goal_error_m, 0.01) << p.result.report();
   EXPECT_GT(p.metrics.min_clearance_m, 0.5) << p.result.report();
@@ -162,7 +162,7 @@ TEST_F(PlannerFailures, GoalInsideAnObstacleStepsBack) {
   GlobalPath path;
   path.waypoints = {Vec3(0, 0, 1.5), Vec3(0.5, 0, 1.5), Vec3(0.8, 0, 1.5), Vec3(1.5, 0.2, 1.5)};
   const PlanResult r = plan(scenario_.start, path);
-  EXPECT_EQ(r.goal.status, "stepped_back");
+  EXPECT_EQ(r.goal.status, GoalStatus::kSteppedBack);
   EXPECT_EQ(r.goal.waypoint_index, 1);  // waypoint 2 has 0.23 m clearance, below 0.5
   EXPECT_TRUE(r.success) << r.report();
 }
@@ -170,11 +170,12 @@ TEST_F(PlannerFailures, GoalInsideAnObstacleStepsBack) {
 TEST_F(PlannerFailures, EveryWaypointInsideObstacles) {
   GlobalPath path;
   path.waypoints = {Vec3(1.5, 0.2, 1.5), Vec3(1.6, 0.2, 1.5)};
-  const PlanResult r = plan(Vec3(0.6, 0.2, 1.5), path);
-  // No waypoint is safe: the goal is the point of largest clearance on the in-window path.
-  EXPECT_EQ(r.goal.status, "best_clearance") << r.report();
+  const PlanResult r = plan(Vec3(0.3, 0.2, 1.5), path);
+  // No waypoint is safe: the goal is the point of largest clearance on the in-window path,
+  // which must exceed the robot radius.
+  EXPECT_EQ(r.goal.status, GoalStatus::kBestClearance) << r.report();
   EXPECT_EQ(r.goal.waypoint_index, -1);
-  EXPECT_GT(r.goal.clearance, 0.0);
+  EXPECT_GT(r.goal.clearance, config_.robot_radius);
   EXPECT_LT(r.goal.goal.x(), 1.2);
 }
 

@@ -29,13 +29,15 @@ void DynamicLimits::setup(const PlanningContext& context) {
     duration_ = fixed_duration_;
     return;
   }
-  double length = 0.0;
-  Vec3 previous = Vec3::Zero();
-  for (const Vec3& w : context.waypoints) {
-    length += (w - previous).norm();
-    previous = w;
+  double length = context.chord_length;
+  if (!(length > 0.0)) {
+    Vec3 previous = Vec3::Zero();
+    for (const Vec3& w : context.waypoints) {
+      length += (w - previous).norm();
+      previous = w;
+    }
+    if (context.waypoints.empty()) length = context.goal.norm();
   }
-  if (context.waypoints.empty()) length = context.goal.norm();
   duration_ = std::max(length, 1e-3) / nominal_speed_;
 }
 

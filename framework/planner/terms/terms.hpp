@@ -7,6 +7,7 @@
 
 #include "c3to/cost_term.hpp"
 #include "c3to/params.hpp"
+#include "planner/arc_length.hpp"
 #include "quadrature.hpp"
 
 #include <vector>
@@ -62,21 +63,26 @@ class PathLength final : public CostTerm {
   mutable Eigen::Matrix3Xd scratch_, previous_;
 };
 
-/// f12: exponential barrier on the field distance at tau_j = j/n, j = 1..n-1.
+/// f12: exponential barrier on the field distance at tau_j = j/n, j = 1..n-1, or (`spacing` > 0)
+/// at interior points spaced by arc length along the solve's initial trajectory.
 class EsdfBarrier final : public CostTerm {
  public:
   static void declare(ParamSchema& schema);
   explicit EsdfBarrier(const Params& params);
   void setup(const PlanningContext& context) override;
-  int num_residuals() const override { return samples_ - 1; }
-  int num_field_points() const override { return samples_ - 1; }
+  int num_residuals() const override { return static_cast<int>(taus_.size()); }
+  int num_field_points() const override { return static_cast<int>(taus_.size()); }
   void field_points(const Eigen::VectorXd& x, Eigen::Ref<Points> points) const override;
   void evaluate(const Eigen::VectorXd& x, const FieldView& field, Eigen::Ref<Eigen::VectorXd> r,
                 Eigen::MatrixXd* jacobian) const override;
+  /// The taus of the current solve (fixed from setup() on, so the cost is smooth in x).
+  const std::vector<double>& taus() const { return taus_; }
 
  private:
-  double alpha_, sigma_;
-  int samples_;
+  double alpha_, sigma_, spacing_;
+  int samples_, max_samples_;
+  std::vector<double> taus_;
+  planner::ArcLengthTable table_;
   const Trajectory* trajectory_ = nullptr;
   mutable Eigen::Matrix3Xd scratch_;
 };
