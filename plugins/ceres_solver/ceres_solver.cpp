@@ -88,12 +88,15 @@ class NonFiniteAbort final : public ceres::IterationCallback {
   Shared& shared_;
 };
 
-/// Ceres logs through glog, which before InitGoogleLogging() writes every message to stderr.
-/// Solves run with logging_type SILENT; what glog still emits below WARNING is dropped.
+/// Ceres logs through glog, which writes every message raw to stderr until the program calls
+/// InitGoogleLogging() (c3to's tools do not; a host that does keeps its own glog settings). Even
+/// with logging_type SILENT, Ceres logs a failed solve at ERROR ("Terminating: Residual and
+/// Jacobian evaluation failed."), which the stage's summary already carries and c3to reports
+/// as the stage's termination and message: so everything below FATAL is dropped then.
 void quiet_glog() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (FLAGS_minloglevel < google::GLOG_WARNING) FLAGS_minloglevel = google::GLOG_WARNING;
+    if (!google::IsGoogleLoggingInitialized()) FLAGS_minloglevel = google::GLOG_FATAL;
   });
 }
 

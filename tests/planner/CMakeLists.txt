@@ -7,7 +7,7 @@ add_dependencies(planner_test ${planner_deps})
 c3to_add_test(cost_terms_test SOURCES cost_terms_test.cpp LIBRARIES c3to_framework)
 add_dependencies(cost_terms_test ${planner_deps})
 
-foreach(name stage_problem_test goal_selector_test scenario_test)
+foreach(name stage_problem_test goal_selector_test scenario_test planner_safety_test)
   c3to_add_test(${name} SOURCES ${name}.cpp LIBRARIES c3to_framework)
   add_dependencies(${name} ${planner_deps})
 endforeach()

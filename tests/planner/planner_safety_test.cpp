@@ -1,0 +1,269 @@
+// What "success" means: the robot radius, dense validation by arc length, unknown and outside
+// space, the at_goal and unknown-start cases, and numerical failure as a status. Exact test
+// fields (a World behind a DistanceField) so that every figure can be checked.
+
+#include "planner_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace c3to {
+namespace {
+
+Primitive pole(double x, double y, double radius) {
+  Primitive p;
+  p.type = Primitive::Type::kCylinder;
+  p.centre = Vec3(x, y, 2.0);
+  p.radius = radius;
+  p.height = 4.0;
+  return p;
+}
+
+/// An exact world. Points inside `unknown` have status kUnknown and points outside `bounds`
+/// kOutside; both then read `unknown_distance` (NaN: the world's distance).
+class StatusField final : public DistanceField {
+ public:
+  explicit StatusField(World world) : world_(std::move(world)) {}
+  Aabb bounds_box{Vec3::Constant(-100), Vec3::Constant(100)};
+  Aabb unknown;  // empty by default
+  double unknown_distance = std::nan("");
+
+  Aabb bounds() const override { return bounds_box; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "status test field"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      Vec3 g;
+      out.distance[i] = world_.distance(points.col(i), &g);
+      if (with_gradients) out.gradient.col(i) = g;
+      PointStatus& status = out.status[static_cast<std::size_t>(i)];
+      status = !bounds_box.contains(points.col(i)) ? PointStatus::kOutside
+               : unknown.contains(points.col(i))   ? PointStatus::kUnknown
+                                                   : PointStatus::kObserved;
+      if (status != PointStatus::kObserved && !std::isnan(unknown_distance)) out.distance[i] = unknown_distance;
+    }
+  }
+
+ private:
+  World world_;
+};
+
+/// The example Ceres pipeline; with `straight` no stage moves the straight start line.
+PipelineConfig ceres(bool straight, double robot_radius = 0.3) {
+  PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  config.robot_radius = robot_radius;
+  if (straight) {
+    for (StageConfig& stage : config.stages) stage.solver.params.set("max_iterations", std::int64_t{0});
+  }
+  return config;
+}
+
+GlobalPath line_path(double length) {
+  GlobalPath path;
+  for (double x = 0.0; x <= length + 1e-9; x += 0.5) path.waypoints.push_back(Vec3(x, 0, 1.5));
+  return path;
+}
+
+const Vec3 kStart(0, 0, 1.5);
+
+TEST(PlannerSafety, AThreeMillimetrePassIsNotASuccessWithARobotRadius) {
+  // The straight line (0,0) -> (3,0) passes the pole's surface 3 mm away at x = 1.5.
+  const StatusField field(World({pole(1.5, 0.303, 0.3)}));
+  Planner robot(ceres(true, 0.3), test::registry());
+  const PlanResult r = robot.plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kInCollision) << r.report();
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.parameters.isZero());
+  EXPECT_NE(r.message.find("robot radius"), std::string::npos) << r.message;
+  // The attempted trajectory's figures stay: where and how close it came.
+  EXPECT_NEAR(r.validation.min_clearance, 0.003, 0.002);
+  EXPECT_NEAR(r.validation.min_clearance_tau, 0.5, 0.02);
+  EXPECT_NEAR(r.validation.min_clearance_position.x(), 1.5, 0.03);
+  EXPECT_NEAR(r.validation.min_clearance_position.y(), 0.0, 1e-9);
+  EXPECT_EQ(r.attempted_parameters.size(), 15);
+
+  // The same trajectory for a point robot: the radius, nothing else, decided.
+  Planner point(ceres(true, 0.0), test::registry());
+  const PlanResult p = point.plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(p.status, PlanStatus::kOk) << p.report();
+}
+
+TEST(PlannerSafety, ValidationSamplesAreSpacedByArcLength) {
+  // A 25 m straight flight and a 5 cm pole midway between the old 101 tau samples (0.25 m
+  // apart): the samples, at most 5 cm apart, find it.
+  PipelineConfig config = ceres(true, 0.0);
+  config.local_window_size = Vec3(60, 60, 10);
+  const StatusField field(World({pole(12.125, 0.0, 0.05)}));
+  Planner planner(config, test::registry());
+  const PlanResult r = planner.plan(kStart, line_path(25.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kInCollision) << r.report();
+  EXPECT_LT(r.validation.min_clearance, 0.0);
+  EXPECT_GE(r.validation.samples, 25.0 / 0.05);
+  EXPECT_LE(r.validation.spacing_m, 0.05 + 1e-9);
+  EXPECT_NEAR(r.validation.min_clearance_position.x(), 12.125, 0.05);
+}
+
+TEST(PlannerSafety, ValidationSpacingIsAnOption) {
+  PlannerOptions options;
+  options.validation_spacing = 0.01;
+  Planner planner(ceres(true, 0.0), test::registry(), options);
+  const StatusField field(World({pole(1.5, 2.0, 0.3)}));
+  const PlanResult r = planner.plan(kStart, line_path(3.0), field);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_GE(r.validation.samples, 301);
+  EXPECT_LE(r.validation.spacing_m, 0.01 + 1e-9);
+  options.validation_spacing = 0.0;
+  EXPECT_THROW(Planner(ceres(true), test::registry(), options), Error);
+}
+
+TEST(PlannerSafety, UnknownSpaceOnTheWayIsNotASuccessUnlessThePipelineSaysItIsFree) {
+  StatusField field(World({pole(1.5, 2.5, 0.3)}));
+  field.unknown = Aabb{Vec3(1.0, -1, 0), Vec3(1.3, 1, 3)};  // 0.3 m of the 3 m line
+  const PlanResult r = Planner(ceres(true), test::registry()).plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kEntersUnknown) << r.report();
+  EXPECT_FALSE(r.success);
+  EXPECT_NEAR(r.validation.unknown_share, 0.1, 0.02);
+  EXPECT_NEAR(r.validation.first_unknown_tau, 1.0 / 3.0, 0.02);
+
+  PipelineConfig free = ceres(true);
+  free.unknown_is_free = true;
+  const PlanResult f = Planner(free, test::registry()).plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(f.status, PlanStatus::kOk) << f.report();
+  EXPECT_NEAR(f.validation.unknown_share, 0.1, 0.02) << "the share is reported either way";
+}
+
+TEST(PlannerSafety, OutsideTheFieldIsTreatedLikeUnknownSpace) {
+  StatusField field(World({pole(1.5, 2.5, 0.3)}));
+  field.bounds_box = Aabb{Vec3(-1, -3, 0), Vec3(2.0, 3, 3)};  // the line leaves the map at x = 2
+  PipelineConfig config = ceres(true);
+  config.goal_selector.params.set("min_distance", 0.3);
+  // The goal selector takes no waypoint outside the field: the goal is x = 2.0 at most.
+  const PlanResult r = Planner(config, test::registry()).plan(kStart, line_path(3.0), field);
+  ASSERT_TRUE(r.goal.found) << r.report();
+  EXPECT_LE(r.goal.goal.x(), 2.0);
+  EXPECT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_EQ(r.validation.unknown_samples, 0);
+}
+
+TEST(PlannerSafety, AStartInUnknownSpaceIsNotAStartInCollision) {
+  // What an empty map reports: every point unknown, read as -0.1 m.
+  StatusField field(World({pole(1.5, 2.5, 0.3)}));
+  field.unknown = Aabb{Vec3::Constant(-50), Vec3::Constant(50)};
+  field.unknown_distance = -0.1;
+  const PlanResult r = Planner(ceres(false), test::registry()).plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kStartUnknown) << r.report();
+  EXPECT_EQ(r.message.find("inside an obstacle"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("unknown"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.parameters.isZero());
+
+  field.bounds_box = Aabb{Vec3::Constant(10), Vec3::Constant(20)};  // the start outside the map
+  EXPECT_EQ(Planner(ceres(false), test::registry()).plan(kStart, line_path(3.0), field).status,
+            PlanStatus::kStartUnknown);
+}
+
+TEST(PlannerSafety, AStartCloserThanTheRobotRadiusIsInCollision) {
+  const StatusField field(World({pole(0.0, 0.5, 0.3)}));  // 0.2 m from the start
+  const PlanResult r = Planner(ceres(false), test::registry()).plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kStartInCollision) << r.report();
+  EXPECT_NE(r.message.find("robot radius"), std::string::npos) << r.message;
+  EXPECT_NEAR(r.start_clearance, 0.2, 1e-9);
+}
+
+TEST(PlannerSafety, APathWhoseOnlyPointIsTheStartIsAtGoal) {
+  const StatusField field(World({pole(1.5, 1.2 + 0.3, 0.3)}));  // 1.2 m clearance... at x = 1.5
+  GlobalPath path;
+  path.waypoints = {kStart};
+  const PlanResult r = Planner(ceres(false), test::registry()).plan(kStart, path, field);
+  EXPECT_EQ(r.status, PlanStatus::kAtGoal) << r.report();
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.goal.status, GoalStatus::kAtGoal);
+  EXPECT_TRUE(r.parameters.isZero()) << "hold position";
+}
+
+TEST(PlannerSafety, SuccessfulPlansReportTheirValidation) {
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  const Scenario scenario = load_scenario(test::kS1);
+  const PlanResult r =
+      Planner(config, test::registry()).plan(scenario.start, scenario.path, *create_field(config, test::registry())->snapshot());
+  ASSERT_TRUE(r.success) << r.report();
+  EXPECT_GE(r.validation.min_clearance, config.robot_radius);
+  EXPECT_EQ(r.validation.min_clearance, r.min_clearance_planned);
+  EXPECT_EQ(r.validation.unknown_samples, 0);
+  EXPECT_EQ(r.validation.unknown_share, 0.0);
+  const std::string report = r.report();
+  EXPECT_NE(report.find("Robot radius"), std::string::npos) << report;
+  EXPECT_NE(report.find("Validation samples"), std::string::npos) << report;
+}
+
+// --- Numerical failure --------------------------------------------------------------------
+
+class NonFinite : public ::testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(NonFinite, EndsTheStageWithOneClearStatusAndNoGlogOutput) {
+  PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  test::set_term_param(config, 1, "esdf_barrier", GetParam().first, GetParam().second);
+  const Scenario scenario = load_scenario(test::kS1);
+  const auto field = create_field(config, test::registry());
+  Planner planner(config, test::registry());
+  ::testing::internal::CaptureStderr();
+  const PlanResult r = planner.plan(scenario.start, scenario.path, *field->snapshot());
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "") << "Ceres's glog output";
+  EXPECT_EQ(r.status, PlanStatus::kNonFinite) << r.report();
+  EXPECT_NE(r.message.find("stage 'main'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("esdf_barrier"), std::string::npos) << r.message;
+  ASSERT_EQ(r.stages.size(), 2u);
+  const SolveSummary& main = r.stages[1].summary;
+  EXPECT_EQ(main.termination, "non_finite");
+  EXPECT_FALSE(main.cost_final < 0.0) << "a sum of squares is never negative: " << main.cost_final;
+  EXPECT_FALSE(main.cost_initial < 0.0) << main.cost_initial;
+  EXPECT_NE(r.stages[1].non_finite.find("esdf_barrier"), std::string::npos);
+  EXPECT_TRUE(r.parameters.isZero());
+  EXPECT_EQ(r.report().find("-2.0"), std::string::npos) << r.report();
+}
+
+INSTANTIATE_TEST_SUITE_P(Barrier, NonFinite,
+                         ::testing::Values(std::make_pair("alpha", 10000.0), std::make_pair("sigma", 1e300)),
+                         [](const auto& info) { return std::string(info.param.first); });
+
+/// The S1 pole; the field reads NaN wherever |y| > 0.25 m, which the optimised trajectory
+/// reaches only after a few iterations (the straight start line has y = 0).
+class NanAsideField final : public DistanceField {
+ public:
+  Aabb bounds() const override { return Aabb{Vec3::Constant(-100), Vec3::Constant(100)}; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "NaN beside the path"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      Vec3 g;
+      out.distance[i] = std::abs(points(1, i)) > 0.25 ? std::nan("") : world_.distance(points.col(i), &g);
+      if (with_gradients) out.gradient.col(i) = g;
+      out.status[static_cast<std::size_t>(i)] = PointStatus::kObserved;
+    }
+  }
+
+ private:
+  World world_{{pole(1.5, 0.15, 0.3)}};
+};
+
+TEST(PlannerSafety, ANonFiniteFieldValueMidSolveEndsTheStage) {
+  const NanAsideField field;
+  Planner planner(test::pipeline("ceres.yaml", test::kS1), test::registry());
+  const PlanResult r = planner.plan(kStart, line_path(3.0), field);
+  EXPECT_EQ(r.status, PlanStatus::kNonFinite) << r.report();
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_NE(r.stages[1].non_finite.find("term 'esdf_barrier': the field returned a non-finite distance at world"),
+            std::string::npos)
+      << r.stages[1].non_finite;
+  EXPECT_EQ(r.stages[1].summary.termination, "non_finite");
+  EXPECT_LT(r.stages[1].summary.iterations, 50) << "the stage stops at once";
+  EXPECT_TRUE(std::isfinite(r.stages[1].summary.cost_final));
+}
+
+}  // namespace
+}  // namespace c3to
