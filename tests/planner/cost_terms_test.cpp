@@ -66,6 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"path_length_arc", "path_length", {{"mode", std::string("arc_length")}, {"samples", std::int64_t{8}}}},
                       Case{"esdf_barrier", "esdf_barrier", {{"samples", std::int64_t{12}}}},
                       Case{"esdf_barrier_sigma", "esdf_barrier", {{"sigma", 2.5}, {"alpha", 2.0}}},
+                      Case{"esdf_barrier_spacing", "esdf_barrier", {{"spacing", 0.25}}},
                       Case{"goal", "goal", {}},
                       Case{"dynamic_limits_active", "dynamic_limits", {{"v_max", 0.01}, {"a_max", 0.01}}},
                       Case{"dynamic_limits_inactive", "dynamic_limits", {{"v_max", 1e3}, {"a_max", 1e3}}},
@@ -112,6 +113,40 @@ TEST_F(TermValue, EsdfBarrierIsThePapersF12OverTheWholeOpenInterval) {
     EXPECT_EQ(field.last_points.cols(), n - 1);
     EXPECT_LT((field.last_points.col(n - 2) - (c.origin_world + p((n - 1.0) / n))).norm(), 1e-12);
   }
+}
+
+TEST_F(TermValue, EsdfBarrierSpacingSamplesEveryFewCentimetresOfTheInitialArc) {
+  // The solve starts from the curved x: its samples lie 0.2 m apart along that arc, and the
+  // count follows the arc's length.
+  c.initial_parameters = &x;
+  auto barrier = term("esdf_barrier", {{"spacing", 0.2}});
+  barrier->setup(c);
+  double length = 0.0;
+  for (int k = 1; k <= 4000; ++k) length += (p(k / 4000.0) - p((k - 1) / 4000.0)).norm();
+  const int intervals = static_cast<int>(std::ceil(length / 0.2));
+  ASSERT_EQ(barrier->num_field_points(), intervals - 1) << "interior samples of " << length << " m";
+  ASSERT_EQ(barrier->num_residuals(), intervals - 1);
+  Points points(3, barrier->num_field_points());
+  barrier->field_points(x, points);
+  Vec3 previous = p(0.0);
+  for (Eigen::Index k = 0; k < points.cols(); ++k) {
+    EXPECT_NEAR((points.col(k) - previous).norm(), length / intervals, 0.01) << "sample " << k;
+    previous = points.col(k);
+  }
+  EXPECT_NEAR((p(1.0) - previous).norm(), length / intervals, 0.01);
+
+  // The value is f12 at those samples, normalised by their count.
+  double expected = 0.0;
+  for (Eigen::Index k = 0; k < points.cols(); ++k) {
+    expected += std::exp(-4.0 * (world.distance(c.origin_world + points.col(k)) - 1.5));
+  }
+  expected *= 3.0 / static_cast<double>(points.cols());
+  EXPECT_NEAR(term_cost("esdf_barrier", {{"spacing", 0.2}}, 3.0, x, c, field), expected, 1e-9 * expected);
+
+  // Without initial parameters: the straight line to the goal (3.0083 m here).
+  c.initial_parameters = nullptr;
+  barrier->setup(c);
+  EXPECT_EQ(barrier->num_field_points(), 15);  // ceil(3.0083 / 0.2) - 1
 }
 
 TEST_F(TermValue, PathLengthSquaredChordsAndArcLength) {

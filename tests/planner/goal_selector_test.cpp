@@ -84,5 +84,70 @@ TEST_F(GoalSelectorTest, InvalidPaths) {
   EXPECT_EQ(select(Vec3(0, 0, 1), {{10, 0, 1}, {11, 0, 1}}).status, GoalStatus::kNoWaypointInWindow);
 }
 
+TEST_F(GoalSelectorTest, ThePathEndingAtTheVehicleIsAtGoal) {
+  const LocalGoal g = select(Vec3(0, 0, 1), {{-1, 0, 1}, {0, 0, 1}});
+  EXPECT_EQ(g.status, GoalStatus::kAtGoal) << g.message;
+  EXPECT_TRUE(g.found);
+  EXPECT_EQ(g.goal, Vec3(0, 0, 1));
+  EXPECT_NEAR(g.clearance, 2.2, 1e-9);  // the pole's surface is 2.2 m away
+  // The same inside the pole is no safe goal, not a place to hold.
+  EXPECT_EQ(select(Vec3(2.4, 0, 1), {{2.5, 0, 1}}).status, GoalStatus::kNoSafeGoal);
+}
+
+TEST_F(GoalSelectorTest, TheRobotRadiusRaisesTheRequiredClearance) {
+  // (2, 0.7) has 0.56 m clearance: a goal for a 0.3 m robot (needs 0.5), not for a 0.4 m one.
+  const std::vector<Vec3> path = {{0, 0, 1}, {1, 0.4, 1}, {2, 0.7, 1}};
+  EXPECT_EQ(select(Vec3(0, 0, 1), path).waypoint_index, 2);
+  robot_radius = 0.4;
+  const LocalGoal g = select(Vec3(0, 0, 1), path);
+  EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(g.waypoint_index, 1);
+}
+
+TEST_F(GoalSelectorTest, UsesTheNearestWaypointItIsGiven) {
+  path.waypoints = {{0, 0, 1}, {1, 0, 1}, {1.5, 1.5, 1}};
+  GoalQuery q;
+  q.position = Vec3(0, 0, 1);
+  q.path = &path;
+  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
+  q.field = &field;
+  q.robot_radius = robot_radius;
+  q.nearest_waypoint = 2;  // the caller's answer is used as it is
+  const LocalGoal g = selector->select(q);
+  EXPECT_EQ(g.waypoint_index, 2) << g.message;
+}
+
+/// The pole world with every point at x > 1.2 unknown (read as free, 5 m).
+class HalfKnownField final : public DistanceField {
+ public:
+  Aabb bounds() const override { return Aabb{Vec3::Constant(-100), Vec3::Constant(100)}; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "half known"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const bool unknown = points(0, i) > 1.2;
+      out.distance[i] = unknown ? 5.0 : 1.0;
+      out.status[static_cast<std::size_t>(i)] = unknown ? PointStatus::kUnknown : PointStatus::kObserved;
+    }
+  }
+};
+
+TEST_F(GoalSelectorTest, UnknownWaypointsAreNoGoalsUnlessUnknownIsFree) {
+  const HalfKnownField half;
+  path.waypoints = {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0, 1}};
+  GoalQuery q;
+  q.position = Vec3(0, 0, 1);
+  q.path = &path;
+  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
+  q.field = &half;
+  const LocalGoal known = selector->select(q);
+  EXPECT_EQ(known.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(known.waypoint_index, 1);
+  q.unknown_is_free = true;
+  EXPECT_EQ(selector->select(q).waypoint_index, 3);
+}
+
 }  // namespace
 }  // namespace c3to

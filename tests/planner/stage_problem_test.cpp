@@ -108,6 +108,36 @@ TEST_F(StageProblemTest, NonFiniteFieldFailsThePrepare) {
   // The analytic test field returns NaN distances for NaN points.
   EXPECT_FALSE(problem.prepare(bad, false));
   EXPECT_TRUE(std::isnan(problem.cost(bad, nullptr)));
+  // Recorded with the first term that reads the field, until the next setup().
+  EXPECT_TRUE(problem.non_finite());
+  EXPECT_NE(problem.non_finite_reason().find("term 'esdf_barrier': the field returned a non-finite distance"),
+            std::string::npos)
+      << problem.non_finite_reason();
+  EXPECT_FALSE(std::isnan(problem.cost(x, nullptr)));
+  EXPECT_TRUE(problem.non_finite()) << "sticky for the stage";
+  problem.setup(context, field);
+  EXPECT_FALSE(problem.non_finite());
+}
+
+TEST_F(StageProblemTest, NonFiniteResidualsNameTheirTerm) {
+  std::vector<WeightedTerm> t;
+  t.push_back(WeightedTerm{"path_length", term("path_length"), 1.0, false});
+  t.push_back(WeightedTerm{"esdf_barrier", term("esdf_barrier", {{"alpha", 10000.0}}), 3.0, false});
+  StageProblem problem(std::move(t));
+  problem.setup(context, field);
+  EXPECT_TRUE(problem.prepare(x, true)) << "the field itself is finite";
+  EXPECT_TRUE(std::isnan(problem.cost(x, nullptr)));
+  EXPECT_EQ(problem.non_finite_reason(), "term 'esdf_barrier': non-finite residual");
+
+  // Finite residuals whose weighted squares overflow.
+  std::vector<WeightedTerm> huge;
+  huge.push_back(WeightedTerm{"goal", term("goal"), 1e300, false});
+  StageProblem overflow(std::move(huge));
+  overflow.setup(context, field);
+  Eigen::VectorXd r, far = x;
+  far[4] += 1e10;  // the end 1e10 m from the goal: r = 1e160
+  EXPECT_FALSE(overflow.evaluate(far, &r, nullptr));
+  EXPECT_EQ(overflow.non_finite_reason(), "term 'goal': the weighted sum of squares overflows");
 }
 
 TEST_F(StageProblemTest, RejectsBadWeightsAndSizes) {
