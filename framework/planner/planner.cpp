@@ -272,27 +272,42 @@ struct Planner::Impl {
     return true;
   }
 
+  /// `taus` and world `points` along x no more than validation_spacing apart (`largest_gap` is the
+  /// largest distance between neighbours). The arc-length table interpolates tau linearly inside
+  /// its cells, which can stretch a gap by a few per cent where the speed changes: the spacing
+  /// then shrinks by what was measured and the samples are placed again.
+  void place_validation_samples(const Vec3& start, double& largest_gap) {
+    arc.build(*trajectory, x);
+    double spacing = options.validation_spacing;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      arc.spaced_taus(spacing, 1, kMaxValidationIntervals, taus);
+      const auto n = static_cast<Eigen::Index>(taus.size());
+      points.resize(3, n);
+      largest_gap = 0.0;
+      for (Eigen::Index k = 0; k < n; ++k) {
+        points.col(k) = start + trajectory->derivative(x, taus[static_cast<std::size_t>(k)], 0);
+        if (k > 0) largest_gap = std::max(largest_gap, (points.col(k) - points.col(k - 1)).norm());
+      }
+      if (largest_gap <= options.validation_spacing) return;
+      spacing *= 0.999 * options.validation_spacing / largest_gap;
+    }
+  }
+
   /// Samples the attempted trajectory every validation_spacing metres of arc on the planning
   /// field: the figures stay in the result whatever the verdict.
   void validate(Plan& p) {
     const auto begin = Clock::now();
     Validation& v = p.r.validation;
-    arc.build(*trajectory, x);
-    arc.spaced_taus(options.validation_spacing, 1, kMaxValidationIntervals, taus);
-    const auto n = static_cast<Eigen::Index>(taus.size());
-    points.resize(3, n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      points.col(k) = p.start + trajectory->derivative(x, taus[static_cast<std::size_t>(k)], 0);
-    }
-    p.field.evaluate(points, samples, false);
     v = Validation{};
+    place_validation_samples(p.start, v.spacing_m);
+    const auto n = static_cast<Eigen::Index>(taus.size());
+    p.field.evaluate(points, samples, false);
     v.samples = static_cast<int>(n);
     // A NaN distance ranks as the worst possible sample.
     const auto rank = [](double d) { return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d; };
     Eigen::Index worst = 0;
     for (Eigen::Index k = 0; k < n; ++k) {
       if (rank(samples.distance[k]) < rank(samples.distance[worst])) worst = k;
-      if (k > 0) v.spacing_m = std::max(v.spacing_m, (points.col(k) - points.col(k - 1)).norm());
       if (!is_known(samples.status[static_cast<std::size_t>(k)])) {
         if (v.unknown_samples == 0) v.first_unknown_tau = taus[static_cast<std::size_t>(k)];
         ++v.unknown_samples;

@@ -24,6 +24,7 @@ inline std::string example(const std::string& relative) { return std::string(C3T
 
 inline const std::string kS1 = example("scenarios/s1_corridor_one_obstacle.yaml");
 inline const std::string kS2 = example("scenarios/s2_corridor_obstacles.yaml");
+inline const std::string kPoles = example("scenarios/pole_field.yaml");
 
 /// A registry with the build tree's plugins and the built-in terms.
 inline PluginRegistry& registry() {

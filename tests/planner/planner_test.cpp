@@ -71,6 +71,25 @@ TEST(Planner, S2WithCeresIsSafe) {
   EXPECT_GT(p.metrics.min_clearance_m, 0.0);
 }
 
+TEST(Planner, ArcLengthBarrierSamplingSeesThePoleThePapersFiveSamplesMiss) {
+  // The pole field with the paper's n_ESDF = 5: the optimum swings wide and passes 2 cm from a
+  // pole between two samples, which validation refuses for a 0.3 m robot. Samples every 0.25 m
+  // of arc see it: a safe plan.
+  const Plan paper = plan_scenario(test::pipeline("ceres.yaml", test::kPoles), test::kPoles);
+  EXPECT_EQ(paper.result.status, PlanStatus::kInCollision) << paper.result.report();
+  EXPECT_LT(paper.result.validation.min_clearance, 0.1);
+  EXPECT_LE(paper.result.validation.spacing_m, 0.05) << "arc-length validation on a curved trajectory";
+
+  PipelineConfig spaced = test::pipeline("ceres.yaml", test::kPoles);
+  test::set_term_param(spaced, 1, "esdf_barrier", "spacing", 0.25);
+  const Plan p = plan_scenario(spaced, test::kPoles);
+  ASSERT_TRUE(p.result.success) << p.result.report();
+  EXPECT_GT(p.metrics.min_clearance_m, 0.5) << "ground truth";
+  EXPECT_LT(p.metrics.goal_error_m, 0.01);
+  // Every main-stage query holds the arc's samples: ceil(L / 0.25) - 1 of them for L >= 3 m.
+  EXPECT_GE(p.result.stages[1].field.points, 11 * p.result.stages[1].field.calls);
+}
+
 TEST(Planner, DynamicPipelineRespectsItsLimits) {
   const Plan p = plan_scenario(test::pipeline("ceres_dynamic.yaml", test::kS1), test::kS1);
   ASSERT_TRUE(p.result.success) << p.result.report();
