@@ -135,6 +135,22 @@ TEST(Pipeline, BadWindowSizeIsRejected) {
   EXPECT_NE(message.find("local_window.size"), std::string::npos) << message;
 }
 
+TEST(Pipeline, RobotRadiusAndUnknownSpaceKeys) {
+  PluginRegistry registry;
+  const PipelineConfig defaults = parse_pipeline(kValid, "p.yaml", registry);
+  EXPECT_DOUBLE_EQ(defaults.robot_radius, 0.3);
+  EXPECT_FALSE(defaults.unknown_is_free);
+  const PipelineConfig set = parse_pipeline(
+      variant("local_window:", "robot_radius: 0.45\nunknown_is_free: true\nlocal_window:"), "p.yaml", registry);
+  EXPECT_DOUBLE_EQ(set.robot_radius, 0.45);
+  EXPECT_TRUE(set.unknown_is_free);
+
+  const std::string negative = error_of(variant("local_window:", "robot_radius: -0.1\nlocal_window:"));
+  EXPECT_NE(negative.find("p.yaml:5:15: 'robot_radius' must be a length in metres >= 0"), std::string::npos) << negative;
+  const std::string word = error_of(variant("local_window:", "unknown_is_free: maybe\nlocal_window:"));
+  EXPECT_NE(word.find("p.yaml:5:18: 'unknown_is_free' must be true or false"), std::string::npos) << word;
+}
+
 TEST(Pipeline, EmptyStagesAreRejected) {
   const std::string message = error_of(variant("costs: [{term: test_term, weight: 10}]", "costs: []"));
   EXPECT_NE(message.find("'stages[0].costs' must be a non-empty list"), std::string::npos) << message;

@@ -65,6 +65,20 @@ TEST(NloptPlanning, DerivativeFreeMethodGivesAnHonestStatus) {
   EXPECT_EQ(p.result.stages.size(), 2u);
 }
 
+TEST(NloptPlanning, ANonFiniteBarrierIsANonFiniteStageNamingTheTerm) {
+  for (const char* name : {"nlopt_lbfgs.yaml", "nlopt_slsqp.yaml"}) {
+    PipelineConfig config = test::pipeline(name, test::kS1);
+    test::set_term_param(config, 1, "esdf_barrier", "alpha", 10000.0);
+    const Plan p = plan_s1(config);
+    EXPECT_EQ(p.result.status, PlanStatus::kNonFinite) << name << p.result.report();
+    EXPECT_NE(p.result.message.find("stage 'main'"), std::string::npos) << p.result.message;
+    EXPECT_NE(p.result.message.find("term 'esdf_barrier'"), std::string::npos) << p.result.message;
+    EXPECT_EQ(p.result.stages.at(1).summary.termination, "non_finite") << name;
+    EXPECT_FALSE(p.result.stages[1].summary.cost_final < 0.0);
+    EXPECT_TRUE(p.result.parameters.isZero());
+  }
+}
+
 TEST(NloptPlanning, ValidateAcceptsTheNloptExamples) {
   for (const char* name : {"nlopt_lbfgs.yaml", "nlopt_slsqp.yaml"}) {
     const std::string command = std::string(C3TO_BUILD_DIR "/bin/c3to validate ") + C3TO_SOURCE_DIR "/examples/pipelines/" +
