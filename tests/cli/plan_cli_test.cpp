@@ -71,6 +71,11 @@ TEST(PlanCli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
   }
   EXPECT_GT(j["min_clearance_m"].get<double>(), 0.5);
   EXPECT_LT(j["goal_error_m"].get<double>(), 0.01);
+  EXPECT_EQ(j["robot_radius_m"], 0.3);
+  EXPECT_GE(j["validation"]["min_clearance_m"].get<double>(), 0.3);
+  EXPECT_EQ(j["validation"]["unknown_share"], 0.0);
+  EXPECT_EQ(j["validation"]["min_clearance_position"].size(), 3u);
+  EXPECT_TRUE(j["attempted"].is_null()) << "a success flies what it planned";
   std::ifstream csv(out / "trajectory.csv");
   std::string header;
   std::getline(csv, header);
@@ -91,6 +96,47 @@ TEST(PlanCli, PlanWithFiles) {
   const nlohmann::json j = read_json(out / "result.json");
   EXPECT_EQ(j["scenario"], "s2_corridor_obstacles");
   EXPECT_EQ(j["samples"].size(), 51u);
+}
+
+TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
+  // The pole field with the paper's five barrier samples passes 2 cm from a pole: exit 1, the
+  // fallback's ground truth at the top level, the attempt's beside it.
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_poles";
+  std::string output;
+  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
+                    "scenarios/pole_field.yaml --out " + out.string(),
+                &output),
+            1)
+      << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_EQ(j["status"], "in_collision");
+  EXPECT_LT(j["validation"]["min_clearance_m"].get<double>(), 0.1);
+  ASSERT_TRUE(j["attempted"].is_object()) << j.dump(2);
+  EXPECT_LT(j["attempted"]["min_clearance_m"].get<double>(), 0.1);
+  EXPECT_GT(j["attempted"]["path_length_m"].get<double>(), 3.0);
+  EXPECT_EQ(j["path_length_m"].get<double>(), 0.0) << "the fallback holds position";
+  EXPECT_NE(output.find("attempted trajectory"), std::string::npos) << output;
+}
+
+TEST(PlanCli, ANonFiniteCostEndsWithOneClearLine) {
+  const auto path = std::filesystem::temp_directory_path() / "c3to_cli_alpha.yaml";
+  std::ifstream in(kExamples + "pipelines/ceres.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  text.replace(text.find("alpha: 4"), 8, "alpha: 10000");
+  std::ofstream(path) << text;
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_alpha";
+  std::string output;
+  EXPECT_EQ(run("plan --pipeline " + path.string() + " --out " + out.string(), &output), 1) << output;
+  EXPECT_EQ(output.find("ResidualBlock"), std::string::npos) << output;
+  EXPECT_EQ(output.find("Terminating"), std::string::npos) << output;
+  EXPECT_EQ(output.find("-2.0"), std::string::npos) << output;
+  EXPECT_NE(output.find("non_finite (FAILED)"), std::string::npos) << output;
+  EXPECT_NE(output.find("term 'esdf_barrier': non-finite residual"), std::string::npos) << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_EQ(j["status"], "non_finite");
+  EXPECT_TRUE(j["stages"][1]["cost_final"].is_null());
 }
 
 TEST(PlanCli, PlanFailureAndBadInputExitCodes) {
