@@ -28,47 +28,125 @@ class GoalSelectorTest : public ::testing::Test {
     q.path = &path;
     q.window = Aabb::from_centre(position, Vec3(6, 6, 3.2));
     q.field = &field;
+    q.robot_radius = robot_radius;
     return selector->select(q);
   }
 
   test::RecordingField field;
   std::unique_ptr<GoalSelector> selector;
   GlobalPath path;
+  double robot_radius = 0.3;  // with the default min_clearance 0.2 a goal needs 0.5 m
 };
 
 TEST_F(GoalSelectorTest, FurthestWaypointInsideTheWindow) {
   const LocalGoal g = select(Vec3(0, 0, 1), {{-1, 0, 1}, {0, 0, 1}, {1, 1, 1}, {2, 2, 1}, {3, 2, 1}, {4, 2, 1}});
   EXPECT_TRUE(g.found);
-  EXPECT_EQ(g.status, "ok");
+  EXPECT_EQ(g.status, GoalStatus::kOk);
   EXPECT_EQ(g.waypoint_index, 4);  // x = 4 is outside the 6 m window centred on x = 0
   EXPECT_EQ(field.calls, 1) << "one batched query for the in-window waypoints";
 }
 
 TEST_F(GoalSelectorTest, StepsBackFromAnUnsafeWaypoint) {
   const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0.5, 1}});
-  EXPECT_EQ(g.status, "stepped_back");
+  EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
   EXPECT_EQ(g.waypoint_index, 1);  // (2, 0) has 0.2 m clearance, (2.5, 0.5) 0.2 m
   EXPECT_GE(g.clearance, 0.5);
 }
 
 TEST_F(GoalSelectorTest, LargestClearanceWhenNoWaypointIsSafe) {
-  const LocalGoal g = select(Vec3(1.7, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
-  EXPECT_EQ(g.status, "best_clearance");
+  // Both waypoints are within 0.2 m of the pole; the path from the vehicle to them is not.
+  const LocalGoal g = select(Vec3(1.2, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
+  EXPECT_EQ(g.status, GoalStatus::kBestClearance);
   EXPECT_TRUE(g.found);
-  EXPECT_GT(g.clearance, 0.0);
-  EXPECT_LT(g.clearance, 0.5);
+  EXPECT_EQ(g.waypoint_index, -1);
+  EXPECT_GT(g.clearance, robot_radius);
+}
+
+TEST_F(GoalSelectorTest, LargestClearanceMustExceedTheRobotRadius) {
+  // From 1.7 m the best path point (2.0, 0) has 0.2 m: clear of the pole, not of a 0.3 m robot.
+  const LocalGoal g = select(Vec3(1.7, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
+  EXPECT_EQ(g.status, GoalStatus::kNoSafeGoal) << g.message;
+  robot_radius = 0.1;
+  const LocalGoal small = select(Vec3(1.7, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
+  EXPECT_EQ(small.status, GoalStatus::kBestClearance) << small.message;
+  EXPECT_GT(small.clearance, 0.1);
 }
 
 TEST_F(GoalSelectorTest, NoSafeGoalInsideAnObstacle) {
   const LocalGoal g = select(Vec3(2.4, 0, 1), {{2.5, 0, 1}, {2.6, 0.05, 1}});
   EXPECT_FALSE(g.found);
-  EXPECT_EQ(g.status, "no_safe_goal");
+  EXPECT_EQ(g.status, GoalStatus::kNoSafeGoal);
 }
 
 TEST_F(GoalSelectorTest, InvalidPaths) {
-  EXPECT_EQ(select(Vec3(0, 0, 1), {}).status, "invalid_path");
-  EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, std::nan(""), 1}}).status, "invalid_path");
-  EXPECT_EQ(select(Vec3(0, 0, 1), {{10, 0, 1}, {11, 0, 1}}).status, "no_waypoint_in_window");
+  EXPECT_EQ(select(Vec3(0, 0, 1), {}).status, GoalStatus::kInvalidPath);
+  EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, std::nan(""), 1}}).status, GoalStatus::kInvalidPath);
+  EXPECT_EQ(select(Vec3(0, 0, 1), {{10, 0, 1}, {11, 0, 1}}).status, GoalStatus::kNoWaypointInWindow);
+}
+
+TEST_F(GoalSelectorTest, ThePathEndingAtTheVehicleIsAtGoal) {
+  const LocalGoal g = select(Vec3(0, 0, 1), {{-1, 0, 1}, {0, 0, 1}});
+  EXPECT_EQ(g.status, GoalStatus::kAtGoal) << g.message;
+  EXPECT_TRUE(g.found);
+  EXPECT_EQ(g.goal, Vec3(0, 0, 1));
+  EXPECT_NEAR(g.clearance, 2.2, 1e-9);  // the pole's surface is 2.2 m away
+  // The same inside the pole is no safe goal, not a place to hold.
+  EXPECT_EQ(select(Vec3(2.4, 0, 1), {{2.5, 0, 1}}).status, GoalStatus::kNoSafeGoal);
+}
+
+TEST_F(GoalSelectorTest, TheRobotRadiusRaisesTheRequiredClearance) {
+  // (2, 0.7) has 0.56 m clearance: a goal for a 0.3 m robot (needs 0.5), not for a 0.4 m one.
+  const std::vector<Vec3> path = {{0, 0, 1}, {1, 0.4, 1}, {2, 0.7, 1}};
+  EXPECT_EQ(select(Vec3(0, 0, 1), path).waypoint_index, 2);
+  robot_radius = 0.4;
+  const LocalGoal g = select(Vec3(0, 0, 1), path);
+  EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(g.waypoint_index, 1);
+}
+
+TEST_F(GoalSelectorTest, UsesTheNearestWaypointItIsGiven) {
+  path.waypoints = {{0, 0, 1}, {1, 0, 1}, {1.5, 1.5, 1}};
+  GoalQuery q;
+  q.position = Vec3(0, 0, 1);
+  q.path = &path;
+  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
+  q.field = &field;
+  q.robot_radius = robot_radius;
+  q.nearest_waypoint = 2;  // the caller's answer is used as it is
+  const LocalGoal g = selector->select(q);
+  EXPECT_EQ(g.waypoint_index, 2) << g.message;
+}
+
+/// The pole world with every point at x > 1.2 unknown (read as free, 5 m).
+class HalfKnownField final : public DistanceField {
+ public:
+  Aabb bounds() const override { return Aabb{Vec3::Constant(-100), Vec3::Constant(100)}; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "half known"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool) const override {
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const bool unknown = points(0, i) > 1.2;
+      out.distance[i] = unknown ? 5.0 : 1.0;
+      out.status[static_cast<std::size_t>(i)] = unknown ? PointStatus::kUnknown : PointStatus::kObserved;
+    }
+  }
+};
+
+TEST_F(GoalSelectorTest, UnknownWaypointsAreNoGoalsUnlessUnknownIsFree) {
+  const HalfKnownField half;
+  path.waypoints = {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0, 1}};
+  GoalQuery q;
+  q.position = Vec3(0, 0, 1);
+  q.path = &path;
+  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
+  q.field = &half;
+  const LocalGoal known = selector->select(q);
+  EXPECT_EQ(known.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(known.waypoint_index, 1);
+  q.unknown_is_free = true;
+  EXPECT_EQ(selector->select(q).waypoint_index, 3);
 }
 
 }  // namespace

@@ -6,7 +6,17 @@
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
 
+#include <ostream>
 #include <string>
+
+namespace c3to {
+
+// Readable enums in GoogleTest's failure messages.
+inline void PrintTo(PlanStatus status, std::ostream* os) { *os << to_string(status); }
+inline void PrintTo(GoalStatus status, std::ostream* os) { *os << to_string(status); }
+inline void PrintTo(PointStatus status, std::ostream* os) { *os << to_string(status); }
+
+}  // namespace c3to
 
 namespace c3to::test {
 
@@ -14,6 +24,7 @@ inline std::string example(const std::string& relative) { return std::string(C3T
 
 inline const std::string kS1 = example("scenarios/s1_corridor_one_obstacle.yaml");
 inline const std::string kS2 = example("scenarios/s2_corridor_obstacles.yaml");
+inline const std::string kPoles = example("scenarios/pole_field.yaml");
 
 /// A registry with the build tree's plugins and the built-in terms.
 inline PluginRegistry& registry() {
