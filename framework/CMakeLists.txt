@@ -3,7 +3,8 @@ add_library(c3to_api SHARED
   api/params.cpp
   api/yaml_read.cpp
   api/world.cpp
-  api/distance_field.cpp)
+  api/distance_field.cpp
+  api/distance_grid.cpp)
 target_include_directories(c3to_api PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -26,6 +27,12 @@ find_package(BZip2 REQUIRED)
 find_package(assimp REQUIRED)
 find_library(C3TO_LZF_LIBRARY lzf REQUIRED)
 target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_LZF_LIBRARY})
+# sim/: ground truths (Embree for rays and closest-point queries on meshes and boxes; OctoMap
+# files as ground truth).
+find_package(embree 3 REQUIRED)
+find_package(octomap REQUIRED)
+target_link_libraries(c3to_framework PRIVATE embree ${OCTOMAP_LIBRARIES})
+target_include_directories(c3to_framework PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
 install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

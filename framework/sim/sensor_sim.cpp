@@ -106,35 +106,75 @@ bool cast_ray(const World& world, const Vec3& origin, const Vec3& direction, dou
 }
 
 RangeSensor::RangeSensor(std::vector<Vec3> directions, double min_range, double max_range, double noise_stddev,
-                         std::uint64_t seed)
+                         std::uint64_t seed, double rate_hz, const Pose& mount)
     : directions_(std::move(directions)),
       min_range_(min_range),
       max_range_(max_range),
       noise_stddev_(noise_stddev),
-      rng_(seed) {}
+      rng_(seed),
+      period_(1.0 / rate_hz),
+      mount_(mount) {}
 
-SensorScan RangeSensor::capture(const World& world, const Pose& sensor) {
-  const double qn = sensor.orientation.norm();
-  require(std::abs(qn - 1.0) < 1e-6 && sensor.position.allFinite(),
-          "sensor_sim: the sensor pose must have a finite position and a unit quaternion (norm " +
+namespace {
+
+void require_pose(const Pose& pose, const char* what) {
+  const double qn = pose.orientation.norm();
+  require(std::abs(qn - 1.0) < 1e-6 && pose.position.allFinite(),
+          std::string("sensor_sim: the ") + what + " must have a finite position and a unit quaternion (norm " +
               std::to_string(qn) + ")");
+}
+
+}  // namespace
+
+Pose RangeSensor::sensor_pose(const Pose& body) const {
+  require_pose(body, "body pose");
+  Pose sensor;
+  sensor.position = body.transform(mount_.position);
+  sensor.orientation = (body.orientation * mount_.orientation).normalized();
+  return sensor;
+}
+
+SensorScan RangeSensor::finish(const Eigen::VectorXd& ranges, const Points& world_directions, const Pose& sensor) {
   SensorScan scan;
   scan.sensor = sensor;
   scan.rays = directions_.size();
   scan.cloud.points.reserve(directions_.size());
-  const Eigen::Matrix3d rotation = sensor.orientation.toRotationMatrix();
+  // Draws one noise sample per hit, in ray order, so a seed gives the same scans whatever the
+  // ground truth's ray-casting order.
   std::normal_distribution<double> noise(0.0, noise_stddev_ > 0.0 ? noise_stddev_ : 1.0);  // unused when 0
-  for (const Vec3& local : directions_) {
-    const Vec3 dir = rotation * local;
-    double range = 0.0;
-    if (!cast_ray(world, sensor.position, dir, max_range_, &range) || range < min_range_) {
+  for (Eigen::Index i = 0; i < ranges.size(); ++i) {
+    double range = ranges[i];
+    if (!(range <= max_range_) || range < min_range_) {
       ++scan.misses;
       continue;
     }
     if (noise_stddev_ > 0.0) range = std::max(0.0, range + noise(rng_));
-    scan.cloud.points.push_back(sensor.position + range * dir);
+    scan.cloud.points.push_back(sensor.position + range * world_directions.col(i));
   }
   return scan;
+}
+
+SensorScan RangeSensor::capture(const World& world, const Pose& sensor) {
+  require_pose(sensor, "sensor pose");
+  const Eigen::Matrix3d rotation = sensor.orientation.toRotationMatrix();
+  Points dirs(3, static_cast<Eigen::Index>(directions_.size()));
+  Eigen::VectorXd ranges(dirs.cols());
+  for (Eigen::Index i = 0; i < dirs.cols(); ++i) {
+    dirs.col(i) = rotation * directions_[static_cast<std::size_t>(i)];
+    double range = 0.0;
+    ranges[i] = cast_ray(world, sensor.position, dirs.col(i), max_range_, &range) ? range : kInf;
+  }
+  return finish(ranges, dirs, sensor);
+}
+
+SensorScan RangeSensor::capture(const GroundTruth& truth, const Pose& sensor) {
+  require_pose(sensor, "sensor pose");
+  const Eigen::Matrix3d rotation = sensor.orientation.toRotationMatrix();
+  Points dirs(3, static_cast<Eigen::Index>(directions_.size()));
+  for (Eigen::Index i = 0; i < dirs.cols(); ++i) dirs.col(i) = rotation * directions_[static_cast<std::size_t>(i)];
+  Eigen::VectorXd ranges;
+  truth.cast_rays(sensor.position, dirs, max_range_, ranges);
+  return finish(ranges, dirs, sensor);
 }
 
 namespace {
@@ -147,6 +187,8 @@ std::vector<Vec3> camera_rays(const DepthCameraOptions& o) {
   require(o.min_range >= 0.0 && o.max_range > o.min_range,
           "sensor_sim: depth camera ranges must satisfy 0 <= min_range < max_range");
   require(o.range_noise_stddev >= 0.0, "sensor_sim: depth camera range_noise_stddev must be >= 0");
+  require(o.rate_hz > 0.0, "sensor_sim: depth camera rate_hz must be > 0, got " + std::to_string(o.rate_hz));
+  require_pose(o.mount, "depth camera mount");
   const double f = 0.5 * o.width / std::tan(0.5 * o.horizontal_fov_deg * kPi / 180.0);
   std::vector<Vec3> rays;
   rays.reserve(static_cast<std::size_t>(o.width) * o.height);
@@ -166,6 +208,8 @@ std::vector<Vec3> lidar_rays(const LidarOptions& o) {
   require(o.min_range >= 0.0 && o.max_range > o.min_range,
           "sensor_sim: lidar ranges must satisfy 0 <= min_range < max_range");
   require(o.range_noise_stddev >= 0.0, "sensor_sim: lidar range_noise_stddev must be >= 0");
+  require(o.rate_hz > 0.0, "sensor_sim: lidar rate_hz must be > 0, got " + std::to_string(o.rate_hz));
+  require_pose(o.mount, "lidar mount");
   std::vector<Vec3> rays;
   rays.reserve(static_cast<std::size_t>(o.channels) * o.horizontal_samples);
   for (int c = 0; c < o.channels; ++c) {
@@ -184,11 +228,13 @@ std::vector<Vec3> lidar_rays(const LidarOptions& o) {
 }  // namespace
 
 DepthCamera::DepthCamera(const DepthCameraOptions& options)
-    : RangeSensor(camera_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed),
+    : RangeSensor(camera_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed,
+                  options.rate_hz, options.mount),
       options_(options) {}
 
 Lidar::Lidar(const LidarOptions& options)
-    : RangeSensor(lidar_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed),
+    : RangeSensor(lidar_rays(options), options.min_range, options.max_range, options.range_noise_stddev, options.seed,
+                  options.rate_hz, options.mount),
       options_(options) {}
 
 }  // namespace c3to

@@ -1,14 +1,19 @@
 #pragma once
-// Simulated range sensors: a depth camera and a rotating LiDAR that cast rays into an analytic
-// c3to::World and return what a real sensor driver would hand to MapUpdater::integrate: a point
+// Simulated range sensors: a depth camera and a rotating LiDAR that cast rays into a ground truth
+// (any c3to::GroundTruth: analytic world, triangle mesh, OctoMap boxes; or a c3to::World
+// directly) and return what a real sensor driver would hand to MapUpdater::integrate: a point
 // cloud in the world frame plus the sensor pose.
 //
-// Ray casting is exact: each primitive (sphere, box, cylinder, plane) is intersected in closed
-// form and the first entry into the union of solids is the hit (see cast_ray). Misses (nothing
-// within max_range) produce no point; they are counted in SensorScan::misses.
+// Ray casting is exact on analytic worlds: each primitive (sphere, box, cylinder, plane) is
+// intersected in closed form and the first entry into the union of solids is the hit (see
+// cast_ray). Meshes and boxes are cast through Embree (single precision: hits agree with the
+// exact ones to about 1e-6 of the range). Misses (nothing within max_range) produce no point;
+// they are counted in SensorScan::misses.
 //
-// Sensor frame (both sensors): x forward, y left, z up (the ROS body convention). The sensor
-// pose maps sensor-frame vectors to the world frame; an identity orientation looks along +x.
+// Frames (docs/simulation.md): sensor frame x forward, y left, z up (the ROS convention); the
+// sensor pose maps sensor-frame vectors to the world frame, so an identity orientation looks
+// along +x. A sensor is mounted on the vehicle body at `mount` (the sensor frame expressed in
+// the body frame); capture_from_body() takes the body pose and composes body * mount.
 //
 // Noise: optional zero-mean Gaussian noise on the range along each ray, drawn from a
 // std::mt19937_64 seeded with the options' seed at construction, so a sensor object produces
@@ -24,6 +29,7 @@
 //   c3to::SensorScan scan = camera.capture(world, pose);
 //   map_updater->integrate(scan.cloud, scan.sensor);
 
+#include "c3to/ground_truth.hpp"
 #include "c3to/types.hpp"
 #include "c3to/world.hpp"
 
@@ -58,6 +64,8 @@ struct DepthCameraOptions {
   double max_range = 10.0;            ///< metres, > min_range; farther hits are misses
   double range_noise_stddev = 0.0;    ///< metres, >= 0; Gaussian noise on the range
   std::uint64_t seed = 1;             ///< seed of the noise generator
+  double rate_hz = 30.0;              ///< frames per second, > 0 (the simulation's sensor period)
+  Pose mount;                         ///< sensor frame in the body frame; identity by default
 };
 
 /// A rotating multi-channel LiDAR. Channel c (0 .. channels-1) has elevation
@@ -65,15 +73,23 @@ struct DepthCameraOptions {
 /// azimuths are k * 360 / horizontal_samples degrees, k = 0 .. horizontal_samples-1, measured
 /// counter-clockwise from +x about +z. One capture() is one full revolution taken at one pose
 /// (no motion distortion).
+///
+/// The defaults are a Velodyne VLP-16 (Puck): 16 rings over +-15 degrees, 0.2 degree azimuth
+/// steps at 10 Hz (1800 per revolution), 0.2 - 100 m, about 3 cm range noise (1 sigma; the
+/// default here is 0, noise-free, so tests are exact unless they ask for noise). Other sensors
+/// are other values, e.g. an OS1-64: channels 64, +-22.5 degrees, 1024 samples, 120 m.
+/// The paper mounts its LiDAR upside down: mount.orientation = AngleAxis(pi, UnitX).
 struct LidarOptions {
   int channels = 16;                  ///< rings, > 0
-  int horizontal_samples = 1024;      ///< rays per ring per revolution, > 0
+  int horizontal_samples = 1800;      ///< rays per ring per revolution, > 0
   double vertical_fov_min_deg = -15;  ///< lowest ring elevation, degrees, >= -90
   double vertical_fov_max_deg = 15;   ///< highest ring elevation, degrees, <= 90, >= min
   double min_range = 0.2;             ///< metres, >= 0; closer hits are dropped
-  double max_range = 30.0;            ///< metres, > min_range; farther hits are misses
+  double max_range = 100.0;           ///< metres, > min_range; farther hits are misses
   double range_noise_stddev = 0.0;    ///< metres, >= 0; Gaussian noise on the range
   std::uint64_t seed = 1;             ///< seed of the noise generator
+  double rate_hz = 10.0;              ///< revolutions per second, > 0 (the simulation's scan period)
+  Pose mount;                         ///< sensor frame in the body frame; identity by default
 };
 
 /// Shared ray-casting machinery of the two sensors: a fixed set of unit ray directions in the
@@ -82,19 +98,32 @@ class RangeSensor {
  public:
   /// Casts every ray from `sensor` (a unit quaternion, else c3to::Error) into `world`.
   SensorScan capture(const World& world, const Pose& sensor);
+  /// The same into any ground truth (one batched cast_rays call).
+  SensorScan capture(const GroundTruth& truth, const Pose& sensor);
+  /// Captures from the vehicle's body pose: the sensor pose is sensor_pose(body).
+  SensorScan capture_from_body(const GroundTruth& truth, const Pose& body) { return capture(truth, sensor_pose(body)); }
+  /// body * mount: the sensor pose in the world frame for a body pose.
+  Pose sensor_pose(const Pose& body) const;
   /// The unit ray directions in the sensor frame, in capture order.
   const std::vector<Vec3>& ray_directions() const { return directions_; }
+  /// Seconds between two captures (1 / rate_hz).
+  double period() const { return period_; }
 
  protected:
   RangeSensor(std::vector<Vec3> directions, double min_range, double max_range, double noise_stddev,
-              std::uint64_t seed);
+              std::uint64_t seed, double rate_hz, const Pose& mount);
 
  private:
+  /// Turns the ranges of the rays (+infinity for a miss) into a scan: range limits, noise.
+  SensorScan finish(const Eigen::VectorXd& ranges, const Points& world_directions, const Pose& sensor);
+
   std::vector<Vec3> directions_;
   double min_range_;
   double max_range_;
   double noise_stddev_;
   std::mt19937_64 rng_;
+  double period_;
+  Pose mount_;
 };
 
 class DepthCamera : public RangeSensor {

@@ -1,0 +1,177 @@
+#include "c3to/ground_truth.hpp"
+
+#include "c3to/error.hpp"
+#include "c3to/sensor_sim.hpp"
+#include "sim/embree_scene.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace c3to {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void size_outputs(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) {
+  distance.resize(points.cols());
+  if (gradient) gradient->resize(3, points.cols());
+}
+
+std::string box_text(const Aabb& b) {
+  std::ostringstream s;
+  const Vec3 size = b.size();
+  s << size.x() << " x " << size.y() << " x " << size.z() << " m";
+  return s.str();
+}
+
+}  // namespace
+
+double GroundTruth::distance(const Vec3& p) const {
+  Eigen::VectorXd d;
+  distance(Points(p), d);
+  return d[0];
+}
+
+void GroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
+  ranges.resize(directions.cols());
+  for (Eigen::Index i = 0; i < directions.cols(); ++i) {
+    double r = 0.0;
+    ranges[i] = cast_ray(origin, directions.col(i), max_range, &r) ? r : kInf;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Analytic
+
+AnalyticGroundTruth::AnalyticGroundTruth(World world) : world_(std::move(world)) {}
+
+void AnalyticGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
+  size_outputs(points, distance, gradient);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 p = points.col(i);
+    if (!p.allFinite()) {
+      distance[i] = kNaN;
+      if (gradient) gradient->col(i).setZero();
+      continue;
+    }
+    Vec3 g = Vec3::Zero();
+    distance[i] = world_.distance(p, gradient ? &g : nullptr);
+    if (gradient) gradient->col(i) = g;
+  }
+}
+
+bool AnalyticGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
+  return c3to::cast_ray(world_, origin, direction, max_range, range);
+}
+
+std::string AnalyticGroundTruth::describe() const {
+  return "analytic world: " + std::to_string(world_.primitives().size()) + " primitives, " + box_text(bounds());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mesh
+
+MeshGroundTruth::MeshGroundTruth(const io::TriangleMesh& mesh, const std::string& origin)
+    : scene_(std::make_unique<EmbreeScene>(mesh.vertices, mesh.triangles, origin)), origin_(origin) {}
+
+MeshGroundTruth::~MeshGroundTruth() = default;
+
+void MeshGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
+  size_outputs(points, distance, gradient);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 p = points.col(i);
+    if (!p.allFinite()) {
+      distance[i] = kNaN;
+      if (gradient) gradient->col(i).setZero();
+      continue;
+    }
+    Vec3 closest;
+    const double unsigned_d = scene_->nearest(p, &closest);
+    const double sign = scene_->inside(p) ? -1.0 : 1.0;
+    distance[i] = sign * unsigned_d;
+    // The gradient of the signed distance points away from the nearest surface point outside
+    // and towards it inside; undefined on the surface.
+    if (gradient) gradient->col(i) = unsigned_d > 0.0 ? Vec3(sign * (p - closest) / unsigned_d) : Vec3::Zero();
+  }
+}
+
+bool MeshGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
+  if (scene_->inside(origin)) {
+    *range = 0.0;
+    return true;
+  }
+  const double t = scene_->intersect(origin, direction, max_range);
+  if (!(t <= max_range)) return false;
+  *range = t;
+  return true;
+}
+
+void MeshGroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
+  if (scene_->inside(origin)) {
+    ranges.setZero(directions.cols());
+    return;
+  }
+  scene_->intersect_many(origin, directions, max_range, ranges);
+}
+
+Aabb MeshGroundTruth::bounds() const { return scene_->bounds(); }
+
+std::size_t MeshGroundTruth::triangle_count() const { return scene_->triangle_count(); }
+
+std::string MeshGroundTruth::describe() const {
+  return "mesh " + origin_ + ": " + std::to_string(triangle_count()) + " triangles, " + box_text(bounds());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boxes
+
+BoxesGroundTruth::BoxesGroundTruth(const std::vector<Aabb>& boxes, const std::string& origin)
+    : scene_(std::make_unique<EmbreeScene>(boxes, origin)), origin_(origin) {}
+
+BoxesGroundTruth::~BoxesGroundTruth() = default;
+
+void BoxesGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
+  size_outputs(points, distance, gradient);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 p = points.col(i);
+    if (!p.allFinite()) {
+      distance[i] = kNaN;
+      if (gradient) gradient->col(i).setZero();
+      continue;
+    }
+    Vec3 g;
+    distance[i] = scene_->nearest(p, &g);
+    if (gradient) gradient->col(i) = g;
+  }
+}
+
+bool BoxesGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
+  if (scene_->inside(origin)) {
+    *range = 0.0;
+    return true;
+  }
+  const double t = scene_->intersect(origin, direction, max_range);
+  if (!(t <= max_range)) return false;
+  *range = t;
+  return true;
+}
+
+void BoxesGroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
+  if (scene_->inside(origin)) {
+    ranges.setZero(directions.cols());
+    return;
+  }
+  scene_->intersect_many(origin, directions, max_range, ranges);
+}
+
+Aabb BoxesGroundTruth::bounds() const { return scene_->bounds(); }
+
+std::size_t BoxesGroundTruth::box_count() const { return scene_->box_count(); }
+
+std::string BoxesGroundTruth::describe() const {
+  return "boxes " + origin_ + ": " + std::to_string(box_count()) + " boxes, " + box_text(bounds());
+}
+
+}  // namespace c3to
