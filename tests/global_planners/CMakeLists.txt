@@ -1,0 +1,2 @@
+c3to_add_test(global_planner_test SOURCES global_planner_test.cpp LIBRARIES c3to_framework)
+add_dependencies(global_planner_test c3to_plugin_global_planners)
