@@ -90,20 +90,15 @@ double box_entry(const Aabb& b, const Vec3& o, const Vec3& d) {
   return std::max(lo, 0.0);
 }
 
-/// Möller-Trumbore in double precision; +infinity when the ray misses the triangle.
-double triangle_hit(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e1 = b - a, e2 = c - a;
-  const Vec3 pv = d.cross(e2);
-  const double det = e1.dot(pv);
-  if (std::abs(det) < 1e-300) return kInf;
-  const double inv = 1.0 / det;
-  const Vec3 tv = o - a;
-  const double u = tv.dot(pv) * inv;
-  if (u < 0.0 || u > 1.0) return kInf;
-  const Vec3 qv = tv.cross(e1);
-  const double v = d.dot(qv) * inv;
-  if (v < 0.0 || u + v > 1.0) return kInf;
-  const double t = e2.dot(qv) * inv;
+/// Range to the plane of triangle (a, b, c) along the ray, in double precision; +infinity when
+/// the ray is parallel to it. Embree has already decided that the ray crosses the triangle, so
+/// the plane gives the exact range even at an edge shared by two triangles, where a barycentric
+/// test in either triangle may fail by rounding.
+double plane_hit(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double nd = n.dot(d);
+  if (std::abs(nd) < 1e-300) return kInf;
+  const double t = n.dot(a - o) / nd;
   return t >= 0.0 ? t : kInf;
 }
 
@@ -305,9 +300,9 @@ double EmbreeScene::refine(unsigned prim, const Vec3& o, const Vec3& d, double f
     t = box_entry(boxes_[prim / 12], o, d);
   } else {
     const Eigen::Vector3i& tri = triangles_[prim];
-    t = triangle_hit(o, d, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+    t = plane_hit(o, d, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
   }
-  // Embree's float test and the double test disagree only on a grazing edge hit; keep Embree's.
+  // Far from Embree's range only for a ray grazing a triangle's plane: keep Embree's range.
   return std::isfinite(t) && std::abs(t - fallback) <= 1e-4 * (1.0 + fallback) ? t : fallback;
 }
 
