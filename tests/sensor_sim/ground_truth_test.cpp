@@ -1,7 +1,7 @@
 // Ground truths: the mesh and box implementations (Embree) against exact analytic answers for
 // the same shapes, the loaders, and bad input.
 
-#include "shapes.hpp"
+#include "mesh_shapes.hpp"
 #include "temp_dir.hpp"
 
 #include <c3to/error.hpp>

@@ -1,7 +1,7 @@
 // The simulated LiDAR and depth camera cast into ground truths: VLP-16 defaults, ring layout,
 // mount pose, agreement of the World, analytic, mesh and box ground truths, and bad options.
 
-#include "shapes.hpp"
+#include "mesh_shapes.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/ground_truth.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Triangle meshes of simple shapes for the ground-truth tests.
+// Triangle meshes of simple shapes for the ground-truth tests and benchmarks.
 
 #include <c3to/io.hpp>
 #include <c3to/world.hpp>
