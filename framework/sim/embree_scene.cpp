@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace c3to {
 namespace {
@@ -245,6 +247,8 @@ void EmbreeScene::build(const std::vector<Eigen::Vector3f>& vertices, const std:
   rtcSetDeviceErrorFunction(device, on_error, &sink);
   RTCScene scene = rtcNewScene(device);
   scene_ = scene;
+  // The inside test gathers every crossing of a ray through a context filter.
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -355,19 +359,48 @@ double EmbreeScene::nearest(const Vec3& p, Vec3* out) const {
   return q.best;
 }
 
+namespace {
+
+/// Every surface crossing of one ray, gathered by a context filter that records each candidate
+/// hit and rejects it so that Embree keeps traversing.
+struct AllHits {
+  RTCIntersectContext context;  // first member: the filter gets this pointer back
+  std::vector<std::pair<float, bool>> hits;  // (range, the ray leaves through the face)
+};
+
+void collect_hit(const RTCFilterFunctionNArguments* args) {
+  auto* all = reinterpret_cast<AllHits*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const float t = RTCRayN_tfar(args->ray, args->N, i);
+    const float along = RTCHitN_Ng_x(args->hit, args->N, i) * RTCRayN_dir_x(args->ray, args->N, i) +
+                        RTCHitN_Ng_y(args->hit, args->N, i) * RTCRayN_dir_y(args->ray, args->N, i) +
+                        RTCHitN_Ng_z(args->hit, args->N, i) * RTCRayN_dir_z(args->ray, args->N, i);
+    all->hits.emplace_back(t, along > 0.0f);
+    args->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
 int EmbreeScene::crossings(const Vec3& origin, const Vec3& direction) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  AllHits all;
+  rtcInitIntersectContext(&all.context);
+  all.context.filter = collect_hit;
+  RTCRayHit rh = make_ray(origin, direction, 0.0f, std::numeric_limits<float>::infinity());
+  rtcIntersect1(as_scene(scene_), &all.context, &rh);
+  std::sort(all.hits.begin(), all.hits.end());
+  // A ray through an edge shared by two triangles of one surface may report both: merge equal
+  // ranges facing the same way. Two solids touching face to face give two crossings at one
+  // range facing opposite ways (leave one, enter the other): both count.
+  const float eps = static_cast<float>(1e-6 * (1.0 + bounds_.size().norm()));
   int count = 0;
-  float tnear = 0.0f;
-  const float scale = static_cast<float>(1e-6 * (1.0 + bounds_.size().norm()));
-  for (int guard = 0; guard < 100000; ++guard) {
-    RTCRayHit rh = make_ray(origin, direction, tnear, std::numeric_limits<float>::infinity());
-    rtcIntersect1(as_scene(scene_), &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
-    ++count;
-    // Step past this surface; two triangles meeting at an edge on the ray count once.
-    tnear = rh.ray.tfar + scale;
+  for (std::size_t i = 0; i < all.hits.size(); ++i) {
+    bool duplicate = false;
+    for (std::size_t j = i; j-- > 0 && all.hits[i].first - all.hits[j].first <= eps;) {
+      if (all.hits[j].second == all.hits[i].second) duplicate = true;
+    }
+    if (!duplicate) ++count;
   }
   return count;
 }
@@ -375,8 +408,9 @@ int EmbreeScene::crossings(const Vec3& origin, const Vec3& direction) const {
 bool EmbreeScene::inside(const Vec3& p) const {
   if (!bounds_.contains(p)) return false;
   if (is_boxes()) return nearest(p, nullptr) <= 0.0;
-  // Three fixed, skewed directions: a ray through an edge or vertex can miscount; a majority of
-  // three independent rays does not (unless the point is on the surface, where the sign is moot).
+  // Three fixed, skewed directions: a ray grazing an edge or vertex can still miscount; a
+  // majority of three independent rays does not (unless the point is on the surface, where the
+  // sign is moot).
   static const std::array<Vec3, 3> kDirs = {Vec3(0.8017, 0.5345, 0.2673).normalized(),
                                             Vec3(-0.3015, 0.9045, -0.3015).normalized(),
                                             Vec3(0.2182, -0.4364, 0.8729).normalized()};

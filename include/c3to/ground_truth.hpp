@@ -84,9 +84,11 @@ class AnalyticGroundTruth final : public GroundTruth {
 class EmbreeScene;
 
 /// A triangle mesh. Distances are exact to the nearest triangle; the sign is negative where a
-/// ray from the point crosses the surface an odd number of times (a majority over three axis
-/// directions, so a ray through an edge does not flip it). For an open mesh (a single wall, a
-/// terrain) the sign is meaningful only where the surface encloses space.
+/// ray from the point crosses the surface an odd number of times (a majority over three skewed
+/// directions, so a ray through an edge does not flip it). A mesh may be several closed parts
+/// that touch face to face (walls meeting a floor); parts must not overlap, since a point inside
+/// two parts counts as outside. For an open mesh (a single wall, a terrain) the sign is
+/// meaningful only where the surface encloses space.
 class MeshGroundTruth final : public GroundTruth {
  public:
   /// Throws c3to::Error for a mesh without triangles, a non-finite vertex or an index out of

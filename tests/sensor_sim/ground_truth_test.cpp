@@ -108,6 +108,35 @@ TEST(MeshGroundTruth, RaysAndDistancesOfABoxMeshEqualTheAnalyticBox) {
   EXPECT_GT(hits, 100);
 }
 
+TEST(MeshGroundTruth, ClosedPartsTouchingFaceToFaceAreOneSolid) {
+  // Three boxes meeting face to face (an L of walls on a floor slab), as one mesh: rays from
+  // inside cross the shared faces, which must not flip the sign.
+  const std::vector<Aabb> parts{Aabb{Vec3(0, 0, 0), Vec3(4, 4, 0.2)}, Aabb{Vec3(0, 0, 0.2), Vec3(4, 0.2, 3)},
+                                Aabb{Vec3(0, 0.2, 0.2), Vec3(0.2, 4, 3)}};
+  io::TriangleMesh m;
+  World world;
+  for (const Aabb& b : parts) {
+    test::append(m, box_mesh(b));
+    world.add(box_primitive(b));
+  }
+  const MeshGroundTruth truth(m, "walls");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 4.5);
+  int inside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p(u(rng), u(rng), 0.7 * u(rng));
+    const double exact = world.distance(p);
+    if (std::abs(exact) < 1e-6) continue;
+    ASSERT_EQ(truth.distance(p) < 0, exact < 0) << p.transpose() << " exact " << exact;
+    // Outside, the nearest triangle is the nearest point of the union.
+    if (exact > 0) {
+      ASSERT_NEAR(truth.distance(p), exact, 1e-12);
+    }
+    inside += exact < 0;
+  }
+  EXPECT_GT(inside, 100);
+}
+
 TEST(MeshGroundTruth, BatchedRaysOnASphereMeshEqualBruteForceExactHits) {
   const io::TriangleMesh m = test::sphere_mesh(Vec3(0.3, -0.2, 1.0), 1.5, 24, 48);
   const MeshGroundTruth truth(m, "sphere mesh");
