@@ -27,6 +27,7 @@
 //   double range;
 //   if (truth->cast_ray(origin, direction, 100.0, &range)) { ... }
 
+#include "c3to/distance_field.hpp"
 #include "c3to/io.hpp"
 #include "c3to/types.hpp"
 #include "c3to/world.hpp"
@@ -141,5 +142,11 @@ GroundTruthPtr load_octomap_ground_truth(const std::string& path);
 /// By extension: .yaml/.yml a world file (see world.hpp), .bt/.ot an OctoMap, anything else a
 /// mesh (with `placement`). Throws c3to::Error naming the file.
 GroundTruthPtr load_ground_truth(const std::string& path, const MeshPlacement& placement = {});
+
+/// The ground truth as a distance field snapshot, e.g. to plan or sample a grid on the exact
+/// world (the "precalculated ground-truth field" of a benchmark). Points inside `bounds` (empty:
+/// truth->bounds()) are kObserved; outside they are kOutside with the same exact distance;
+/// gradients are the ground truth's. Throws c3to::Error for a null truth.
+FieldPtr make_ground_truth_field(GroundTruthPtr truth, const Aabb& bounds = {});
 
 }  // namespace c3to

@@ -1,0 +1,2 @@
+c3to_add_test(building_test SOURCES building_test.cpp LIBRARIES c3to_framework)
+add_dependencies(building_test c3to_plugin_global_planners)
