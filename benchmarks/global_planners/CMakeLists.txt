@@ -1,0 +1,5 @@
+add_executable(global_planner_benchmarks global_planner_benchmarks.cpp)
+target_link_libraries(global_planner_benchmarks PRIVATE c3to_framework benchmark::benchmark)
+target_include_directories(global_planner_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(global_planner_benchmarks PRIVATE C3TO_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(global_planner_benchmarks c3to_plugin_global_planners)
