@@ -1,6 +1,6 @@
 // Simulated sensing on ground truths: a VLP-16 revolution (16 x 1800 rays) into a mesh of
 // about 100k triangles (target: <= 20 ms on one core), the same into the analytic world of the
-// same shapes, and batched exact distances on the mesh.
+// same shapes, batched exact distances on the mesh, and an OctoMap (geb079) as boxes.
 //
 //   build/bin/sim_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -103,6 +103,33 @@ void BM_MeshSignedDistance1000Points(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MeshSignedDistance1000Points)->Unit(benchmark::kMillisecond);
+
+// Debian's liboctomap-dev example map: the Freiburg building 079 corridor, 143,729 occupied
+// leaves as boxes.
+const char* kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
+
+void BM_OctoMapBoxesLoad(benchmark::State& state) {
+  for (auto _ : state) {
+    const c3to::GroundTruthPtr truth = c3to::load_ground_truth(kGeb079);
+    benchmark::DoNotOptimize(truth.get());
+  }
+}
+BENCHMARK(BM_OctoMapBoxesLoad)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Vlp16ScanOfOctoMapBoxes(benchmark::State& state) {
+  const c3to::GroundTruthPtr truth = c3to::load_ground_truth(kGeb079);
+  c3to::Lidar lidar{c3to::LidarOptions{}};
+  c3to::Pose pose;
+  pose.position = Vec3(-5.0, -0.1, 1.2);  // in the corridor
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const c3to::SensorScan scan = lidar.capture(*truth, pose);
+    points = scan.cloud.size();
+    benchmark::DoNotOptimize(scan.cloud.points.data());
+  }
+  state.counters["hits"] = static_cast<double>(points);
+}
+BENCHMARK(BM_Vlp16ScanOfOctoMapBoxes)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -144,8 +144,8 @@ struct NearestQuery {
 bool nearest_callback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<NearestQuery*>(args->userPtr);
   if (!q->boxes->empty()) {
-    // The query scene of boxes is a user geometry whose primitives are the boxes themselves, so
-    // every box containing p overlaps a query of any radius and is visited.
+    // The primitives of a box scene are the boxes themselves, so every box containing p
+    // overlaps a query of any radius and is visited.
     const Aabb& b = (*q->boxes)[args->primID];
     Vec3 g;
     const double d = box_distance(b, q->p, &g);
@@ -189,6 +189,45 @@ void box_bounds(const RTCBoundsFunctionArguments* args) {
   args->bounds_o->upper_z = std::nextafter(static_cast<float>(b.max.z()), inf);
 }
 
+/// Ray-box entry for every valid ray of a packet (a ray starting inside a box does not hit it:
+/// the ground truths test the origin first).
+void box_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* boxes = static_cast<const std::vector<Aabb>*>(args->geometryUserPtr);
+  const Aabb& b = (*boxes)[args->primID];
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Vec3 o(RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i), RTCRayN_org_z(ray, args->N, i));
+    const Vec3 d(RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i), RTCRayN_dir_z(ray, args->N, i));
+    const double t = box_entry(b, o, d);
+    if (!(t > 0.0) || t < RTCRayN_tnear(ray, args->N, i) || t > RTCRayN_tfar(ray, args->N, i)) continue;
+    RTCRayN_tfar(ray, args->N, i) = static_cast<float>(t);
+    RTCHitN_primID(hit, args->N, i) = args->primID;
+    RTCHitN_geomID(hit, args->N, i) = args->geomID;
+    RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+    RTCHitN_u(hit, args->N, i) = 0.0f;
+    RTCHitN_v(hit, args->N, i) = 0.0f;
+    RTCHitN_Ng_x(hit, args->N, i) = 0.0f;
+    RTCHitN_Ng_y(hit, args->N, i) = 0.0f;
+    RTCHitN_Ng_z(hit, args->N, i) = 0.0f;
+  }
+}
+
+void box_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* boxes = static_cast<const std::vector<Aabb>*>(args->geometryUserPtr);
+  const Aabb& b = (*boxes)[args->primID];
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i), RTCRayN_org_z(args->ray, args->N, i));
+    const Vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i));
+    const double t = box_entry(b, o, d);
+    if (t > 0.0 && t >= RTCRayN_tnear(args->ray, args->N, i) && t <= RTCRayN_tfar(args->ray, args->N, i)) {
+      RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+    }
+  }
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(std::vector<Vec3> vertices, std::vector<Eigen::Vector3i> triangles, const std::string& origin)
@@ -213,14 +252,6 @@ EmbreeScene::EmbreeScene(std::vector<Vec3> vertices, std::vector<Eigen::Vector3i
 
 EmbreeScene::EmbreeScene(std::vector<Aabb> boxes, const std::string& origin) : origin_(origin), boxes_(std::move(boxes)) {
   if (boxes_.empty()) throw Error(origin_ + ": no box");
-  std::vector<Eigen::Vector3f> fv;
-  std::vector<Eigen::Vector3i> ft;
-  fv.reserve(8 * boxes_.size());
-  ft.reserve(12 * boxes_.size());
-  // Corner k has bit 0 = x, bit 1 = y, bit 2 = z (0 min, 1 max); two triangles per face.
-  static constexpr std::array<std::array<int, 3>, 12> kFaces = {{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
-                                                                  {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
-                                                                  {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}}};
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     const Aabb& b = boxes_[i];
     if (!b.min.allFinite() || !b.max.allFinite() || b.empty()) {
@@ -228,14 +259,8 @@ EmbreeScene::EmbreeScene(std::vector<Aabb> boxes, const std::string& origin) : o
     }
     bounds_.extend(b.min);
     bounds_.extend(b.max);
-    const int base = static_cast<int>(fv.size());
-    for (int k = 0; k < 8; ++k) {
-      fv.emplace_back(static_cast<float>((k & 1) ? b.max.x() : b.min.x()), static_cast<float>((k & 2) ? b.max.y() : b.min.y()),
-                      static_cast<float>((k & 4) ? b.max.z() : b.min.z()));
-    }
-    for (const auto& f : kFaces) ft.emplace_back(base + f[0], base + f[1], base + f[2]);
   }
-  build(fv, ft);
+  build({}, {});
 }
 
 void EmbreeScene::build(const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles) {
@@ -247,53 +272,51 @@ void EmbreeScene::build(const std::vector<Eigen::Vector3f>& vertices, const std:
   rtcSetDeviceErrorFunction(device, on_error, &sink);
   RTCScene scene = rtcNewScene(device);
   scene_ = scene;
-  // The inside test gathers every crossing of a ray through a context filter.
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                         3 * sizeof(float), vertices.size()));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), triangles.size()));
-  if (vb == nullptr || ib == nullptr) {
-    rtcReleaseGeometry(geom);
-    throw Error(origin_ + ": Embree cannot allocate the geometry (" + sink.message + ")");
-  }
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    vb[3 * i] = vertices[i].x();
-    vb[3 * i + 1] = vertices[i].y();
-    vb[3 * i + 2] = vertices[i].z();
-  }
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(triangles[i][k]);
-  }
-  rtcCommitGeometry(geom);
-  rtcAttachGeometry(scene, geom);
-  rtcReleaseGeometry(geom);
-  rtcCommitScene(scene);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
   if (is_boxes()) {
-    // Point queries on boxes run on a second scene whose primitives are the boxes (see
-    // nearest_callback); rays keep the triangles, which Embree traverses fastest.
-    RTCScene qscene = rtcNewScene(device);
-    query_scene_ = qscene;
+    // One primitive per box (a user geometry): its bounds are the box, rays enter it by the slab
+    // test and point queries see every box that contains the point (see nearest_callback).
+    // Twelve triangles per box would be a BVH twelve times larger for large OctoMaps.
     RTCGeometry user = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(user, static_cast<unsigned>(boxes_.size()));
     rtcSetGeometryUserData(user, &boxes_);
     rtcSetGeometryBoundsFunction(user, box_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(user, box_intersect);
+    rtcSetGeometryOccludedFunction(user, box_occluded);
     rtcCommitGeometry(user);
-    rtcAttachGeometry(qscene, user);
+    rtcAttachGeometry(scene, user);
     rtcReleaseGeometry(user);
-    rtcCommitScene(qscene);
   } else {
-    query_scene_ = scene_;
+    // The inside test gathers every crossing of a ray through a context filter.
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), vertices.size()));
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                              3 * sizeof(unsigned), triangles.size()));
+    if (vb == nullptr || ib == nullptr) {
+      rtcReleaseGeometry(geom);
+      throw Error(origin_ + ": Embree cannot allocate the geometry (" + sink.message + ")");
+    }
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      vb[3 * i] = vertices[i].x();
+      vb[3 * i + 1] = vertices[i].y();
+      vb[3 * i + 2] = vertices[i].z();
+    }
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+      for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(triangles[i][k]);
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
   }
+  rtcCommitScene(scene);
   // Later errors (none are expected from queries) must not write to the sink on this stack.
   rtcSetDeviceErrorFunction(device, nullptr, nullptr);
   if (!sink.message.empty()) throw Error(origin_ + ": " + sink.message);
 }
 
 EmbreeScene::~EmbreeScene() {
-  if (query_scene_ && query_scene_ != scene_) rtcReleaseScene(as_scene(query_scene_));
   if (scene_) rtcReleaseScene(as_scene(scene_));
   if (device_) rtcReleaseDevice(as_device(device_));
 }
@@ -301,7 +324,7 @@ EmbreeScene::~EmbreeScene() {
 double EmbreeScene::refine(unsigned prim, const Vec3& o, const Vec3& d, double fallback) const {
   double t = kInf;
   if (is_boxes()) {
-    t = box_entry(boxes_[prim / 12], o, d);
+    t = box_entry(boxes_[prim], o, d);
   } else {
     const Eigen::Vector3i& tri = triangles_[prim];
     t = plane_hit(o, d, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
@@ -354,7 +377,7 @@ double EmbreeScene::nearest(const Vec3& p, Vec3* out) const {
   query.radius = std::numeric_limits<float>::infinity();
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  rtcPointQuery(as_scene(query_scene_), &query, &context, nearest_callback, &q);
+  rtcPointQuery(as_scene(scene_), &query, &context, nearest_callback, &q);
   if (out) *out = q.best_vec;
   return q.best;
 }

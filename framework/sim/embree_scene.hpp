@@ -18,7 +18,7 @@ class EmbreeScene {
  public:
   /// A triangle mesh. Throws c3to::Error prefixed by `origin` for bad input or an Embree failure.
   EmbreeScene(std::vector<Vec3> vertices, std::vector<Eigen::Vector3i> triangles, const std::string& origin);
-  /// A union of boxes (12 triangles each for rays; the boxes themselves for point queries).
+  /// A union of boxes (one Embree user primitive per box).
   EmbreeScene(std::vector<Aabb> boxes, const std::string& origin);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
@@ -42,7 +42,7 @@ class EmbreeScene {
 
  private:
   void build(const std::vector<Eigen::Vector3f>& vertices, const std::vector<Eigen::Vector3i>& triangles);
-  /// Exact range along the ray to primitive `prim` (Embree's triangle id), or `fallback`.
+  /// Exact range along the ray to primitive `prim` (a triangle or a box), or `fallback`.
   double refine(unsigned prim, const Vec3& origin, const Vec3& direction, double fallback) const;
   int crossings(const Vec3& origin, const Vec3& direction) const;
 
@@ -52,8 +52,7 @@ class EmbreeScene {
   std::vector<Aabb> boxes_;                 // boxes
   Aabb bounds_;
   void* device_ = nullptr;  // RTCDevice
-  void* scene_ = nullptr;   // RTCScene of triangles, for rays
-  void* query_scene_ = nullptr;  // RTCScene for point queries: scene_ for meshes, the boxes for boxes
+  void* scene_ = nullptr;        // RTCScene
 };
 
 }  // namespace c3to
