@@ -73,7 +73,8 @@ enum class GlobalPlanStatus : std::uint8_t {
   kStartBlocked = 2,    ///< the start is outside the grid or too close to an obstacle
   kGoalBlocked = 3,     ///< the goal is outside the grid or too close to an obstacle
   kExpansionLimit = 4,  ///< the search stopped at the planner's max_expansions
-  kInvalidInput = 5,    ///< no field and no grid, a non-finite start/goal, or a grid of another resolution
+  kInvalidInput = 5,    ///< no field and no grid, a non-finite start/goal, a grid of another
+                        ///< resolution, or a grid that could not be sampled
 };
 
 /// "found", "no_path", "start_blocked", "goal_blocked", "expansion_limit", "invalid_input".
@@ -109,8 +110,9 @@ struct GlobalPlanResult {
 };
 
 /// What a `global_planner` plugin class creates. plan() is const and may be called from
-/// several threads at once; it never throws for an unreachable goal (that is a status) and
-/// throws c3to::Error only for a failing field.
+/// several threads at once. It reports every failure as a status with a message and does not
+/// throw: an unreachable goal is kNoPath, and a grid that cannot be sampled (too many cells,
+/// bad bounds, a c3to::Error from the field) is kInvalidInput.
 class GlobalPlanner {
  public:
   virtual ~GlobalPlanner() = default;
