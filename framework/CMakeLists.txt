@@ -3,7 +3,8 @@ add_library(c3to_api SHARED
   api/params.cpp
   api/yaml_read.cpp
   api/world.cpp
-  api/distance_field.cpp)
+  api/distance_field.cpp
+  api/trajectory.cpp)
 target_include_directories(c3to_api PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -20,7 +21,7 @@ list(FILTER framework_sources EXCLUDE REGEX "/framework/api/")
 add_library(c3to_framework SHARED ${framework_sources})
 target_include_directories(c3to_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
+target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 # io/: point clouds (bzip2, LZF for PCD binary_compressed) and meshes (Assimp).
 find_package(BZip2 REQUIRED)
 find_package(assimp REQUIRED)

@@ -11,6 +11,7 @@ packages=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsleef-dev
   libbz2-dev zlib1g-dev liblzf-dev
+  python3-matplotlib
   clang libclang-rt-14-dev
 )
 

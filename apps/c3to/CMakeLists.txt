@@ -14,7 +14,13 @@ set(EMBEDDED_PIPELINE_FILE ${PROJECT_SOURCE_DIR}/examples/pipelines/ceres.yaml)
 set(EMBEDDED_SCENARIO_FILE ${PROJECT_SOURCE_DIR}/examples/scenarios/s1_corridor_one_obstacle.yaml)
 file(READ ${EMBEDDED_PIPELINE_FILE} EMBEDDED_PIPELINE)
 file(READ ${EMBEDDED_SCENARIO_FILE} EMBEDDED_SCENARIO)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EMBEDDED_PIPELINE_FILE} ${EMBEDDED_SCENARIO_FILE})
+# `c3to fly` without --pipeline flies the paper's design (SIREN + voxel teacher, Ceres).
+set(EMBEDDED_FLIGHT_PIPELINE_FILE ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml)
+file(READ ${EMBEDDED_FLIGHT_PIPELINE_FILE} EMBEDDED_FLIGHT_PIPELINE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EMBEDDED_PIPELINE_FILE} ${EMBEDDED_SCENARIO_FILE}
+             ${EMBEDDED_FLIGHT_PIPELINE_FILE})
 configure_file(embedded_examples.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp @ONLY)
 target_sources(c3to PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp)
 target_include_directories(c3to PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# `c3to fly` runs scripts/plot_flight.py from the source tree for its plots.
+target_compile_definitions(c3to PRIVATE C3TO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

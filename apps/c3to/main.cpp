@@ -1,4 +1,4 @@
-// The c3to command line: plan, validate and inspect pipelines and plugins.
+// The c3to command line: plan, fly, validate and inspect pipelines and plugins.
 
 #include "commands.hpp"
 
@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(add_plugins_command);
   add(add_validate_command);
   add(add_plan_command);
+  add(add_fly_command);
   add(add_map_command);
   add(add_info_command);
 

@@ -24,5 +24,5 @@ stages:
       - {term: path_length, weight: 1, samples: 5}
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 10}
       - {term: jerk_smoothness, weight: 0.01}
-      - {term: dynamic_limits, weight: 100, nominal_speed: 1.0, v_max: 2.0, a_max: 3.0}
+      - {term: dynamic_limits, weight: 100, v_max: 2.0, a_max: 3.0}
       - {term: goal, weight: 10000}

@@ -1,5 +1,8 @@
 #include "c3to/world.hpp"
 
+#include <cstdio>
+#include <fstream>
+
 #include "c3to/error.hpp"
 #include "yaml_read.hpp"
 
@@ -106,6 +109,14 @@ Aabb World::bounds() const {
   return box;
 }
 
+World World::prior_map() const {
+  World prior;
+  for (const Primitive& p : primitives_) {
+    if (p.mapped) prior.add(p);
+  }
+  return prior;
+}
+
 namespace {
 
 double positive(const YAML::Node& node, const std::string& file, const std::string& context) {
@@ -120,12 +131,12 @@ Primitive read_primitive(const YAML::Node& node, const std::string& file, const 
   const std::string type = yaml::read_string(yaml::child(node, "type", file, context, true), file, context + ".type");
   auto need = [&](const char* key) { return yaml::child(node, key, file, context, true); };
   if (type == "sphere") {
-    yaml::reject_unknown_keys(node, {"type", "centre", "radius"}, file, context);
+    yaml::reject_unknown_keys(node, {"type", "centre", "radius", "mapped"}, file, context);
     p.type = Primitive::Type::kSphere;
     p.centre = yaml::read_vec3(need("centre"), file, context + ".centre");
     p.radius = positive(need("radius"), file, context + ".radius");
   } else if (type == "box") {
-    yaml::reject_unknown_keys(node, {"type", "centre", "size"}, file, context);
+    yaml::reject_unknown_keys(node, {"type", "centre", "size", "mapped"}, file, context);
     p.type = Primitive::Type::kBox;
     p.centre = yaml::read_vec3(need("centre"), file, context + ".centre");
     p.size = yaml::read_vec3(need("size"), file, context + ".size");
@@ -133,13 +144,13 @@ Primitive read_primitive(const YAML::Node& node, const std::string& file, const 
       throw Error(yaml::where(file, node["size"]) + ": '" + context + ".size' must be three lengths > 0");
     }
   } else if (type == "cylinder") {
-    yaml::reject_unknown_keys(node, {"type", "centre", "radius", "height"}, file, context);
+    yaml::reject_unknown_keys(node, {"type", "centre", "radius", "height", "mapped"}, file, context);
     p.type = Primitive::Type::kCylinder;
     p.centre = yaml::read_vec3(need("centre"), file, context + ".centre");
     p.radius = positive(need("radius"), file, context + ".radius");
     p.height = positive(need("height"), file, context + ".height");
   } else if (type == "plane") {
-    yaml::reject_unknown_keys(node, {"type", "point", "normal"}, file, context);
+    yaml::reject_unknown_keys(node, {"type", "point", "normal", "mapped"}, file, context);
     p.type = Primitive::Type::kPlane;
     p.centre = yaml::read_vec3(need("point"), file, context + ".point");
     const Vec3 n = yaml::read_vec3(need("normal"), file, context + ".normal");
@@ -150,6 +161,12 @@ Primitive read_primitive(const YAML::Node& node, const std::string& file, const 
     const std::string s = closest_name(type, {"sphere", "box", "cylinder", "plane"});
     if (!s.empty()) message += "; did you mean '" + s + "'?";
     throw Error(yaml::where(file, node["type"]) + ": " + message);
+  }
+  if (const YAML::Node mapped = node["mapped"]) {
+    if (!mapped.IsScalar() || (mapped.Scalar() != "true" && mapped.Scalar() != "false")) {
+      throw Error(yaml::where(file, mapped) + ": '" + context + ".mapped' must be true or false");
+    }
+    p.mapped = mapped.Scalar() == "true";
   }
   return p;
 }
@@ -166,6 +183,39 @@ World read_world(const YAML::Node& root, const std::string& file) {
 }
 
 }  // namespace
+
+std::string world_yaml(const World& world) {
+  auto vec = [](const Vec3& v) {
+    char text[128];
+    std::snprintf(text, sizeof(text), "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
+    return std::string(text);
+  };
+  auto num = [](double v) {
+    char text[40];
+    std::snprintf(text, sizeof(text), "%.17g", v);
+    return std::string(text);
+  };
+  std::string out = "world:\n";
+  for (const Primitive& p : world.primitives()) {
+    out += std::string("  - {type: ") + p.type_name();
+    switch (p.type) {
+      case Primitive::Type::kSphere: out += ", centre: " + vec(p.centre) + ", radius: " + num(p.radius); break;
+      case Primitive::Type::kBox: out += ", centre: " + vec(p.centre) + ", size: " + vec(p.size); break;
+      case Primitive::Type::kCylinder:
+        out += ", centre: " + vec(p.centre) + ", radius: " + num(p.radius) + ", height: " + num(p.height);
+        break;
+      case Primitive::Type::kPlane: out += ", point: " + vec(p.centre) + ", normal: " + vec(p.normal); break;
+    }
+    out += p.mapped ? "}\n" : ", mapped: false}\n";
+  }
+  return out;
+}
+
+void save_world_file(const World& world, const std::string& path) {
+  std::ofstream out(path);
+  out << world_yaml(world);
+  if (!out) throw Error(path + ": cannot write the world file");
+}
 
 World load_world_file(const std::string& path) { return read_world(yaml::load_file(path), path); }
 

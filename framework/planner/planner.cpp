@@ -1,8 +1,11 @@
 #include "c3to/planner.hpp"
 
 #include "c3to/error.hpp"
+#include "planner/warm_start.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <algorithm>
 #include <cmath>
 
 namespace c3to {
@@ -68,6 +71,7 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::kSolverFailed: return "solver_failed";
     case PlanStatus::kInCollision: return "in_collision";
     case PlanStatus::kGoalNotReached: return "goal_not_reached";
+    case PlanStatus::kDynamicLimits: return "dynamic_limits_exceeded";
   }
   return "?";
 }
@@ -84,6 +88,10 @@ struct Planner::Impl {
   std::unique_ptr<Trajectory> trajectory;
   std::unique_ptr<GoalSelector> selector;
   std::vector<Stage> stages;
+
+  // The pipeline's dynamic_limits (the last configured), checked in validation.
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
 
   // Reused across plans.
   PlanningContext context;
@@ -144,6 +152,13 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
   }
   m.context.trajectory = m.trajectory.get();
   m.points.resize(3, options.validation_samples);
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term != "dynamic_limits") continue;
+      m.v_max = cost.params.real("v_max");
+      m.a_max = cost.params.real("a_max");
+    }
+  }
 }
 
 Planner::~Planner() = default;
@@ -153,10 +168,39 @@ const PipelineConfig& Planner::config() const { return impl_->config; }
 const PlannerOptions& Planner::options() const { return impl_->options; }
 
 PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const DistanceField& planning_field) {
+  VehicleState state;
+  state.position = start;
+  return plan_from(state, false, path, planning_field, WarmStart{});
+}
+
+PlanResult Planner::plan(const VehicleState& state, const GlobalPath& path, const DistanceField& planning_field,
+                         const WarmStart& warm) {
+  return plan_from(state, true, path, planning_field, warm);
+}
+
+PlanResult Planner::plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path,
+                              const DistanceField& planning_field, const WarmStart& warm) {
   const auto begin = Clock::now();
   Impl& m = *impl_;
+  const Vec3& start = state.position;
   PlanResult r;
   r.start = start;
+  r.start_state = state;
+  r.v_max = m.v_max;
+  r.a_max = m.a_max;
+  // The start constraint for the time scale T (tau units), set before every use of the trajectory.
+  auto set_start = [&](double T) {
+    TrajectoryStart s;
+    // A non-finite state is reported below (invalid_start), never handed to the trajectory.
+    s.fixed = fixed_start && state.velocity.allFinite() && state.acceleration.allFinite();
+    if (s.fixed) {
+      s.velocity = state.velocity * T;
+      s.acceleration = state.acceleration * (T * T);
+    }
+    m.trajectory->set_start(s);
+    r.trajectory_start = s;
+  };
+  set_start(1.0);
   r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
   CountingField field(planning_field, r.field);
 
@@ -164,13 +208,21 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
     r.status = status;
     r.success = status == PlanStatus::kOk || status == PlanStatus::kAtGoal;
     r.message = std::move(message);
-    if (!r.success) r.parameters.setZero();
+    if (!r.success || status == PlanStatus::kAtGoal) {
+      // The fallback holds position: a free start with all parameters zero is p(tau) = 0.
+      r.trajectory_start = TrajectoryStart{};
+      m.trajectory->set_start(r.trajectory_start);
+      r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
+    }
     r.coefficients = m.trajectory->coefficients(r.parameters);
     r.loop_time_ms = ms_since(begin);
     return r;
   };
 
   if (!start.allFinite()) return finish(PlanStatus::kInvalidStart, "the start position is not finite");
+  if (fixed_start && !(state.velocity.allFinite() && state.acceleration.allFinite())) {
+    return finish(PlanStatus::kInvalidStart, "the start velocity or acceleration is not finite");
+  }
   m.points.resize(3, 1);
   m.points.col(0) = start;
   field.evaluate(m.points, m.samples, false);
@@ -201,30 +253,63 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
     chord += (w - previous).norm();
     previous = w;
   }
-  r.duration_s = chord / m.options.nominal_speed;
-
-  m.x = m.trajectory->straight_line(goal_local, 1.0);
-  for (Impl::Stage& stage : m.stages) {
-    stage.problem->setup(m.context, field);
-    StageResult s;
-    s.name = stage.name;
-    s.summary = stage.solver->solve(*stage.problem, m.x);
-    s.field = stage.problem->field_stats();
-    r.stages.push_back(std::move(s));
-    if (!m.x.allFinite()) {
-      r.attempted_parameters = m.x;
-      return finish(PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + r.stages.back().summary.solver +
-                                                   ") returned non-finite parameters: " +
-                                                   r.stages.back().summary.message);
-    }
+  // The plan's one time scale: T from the chord at the nominal speed, raised once when the
+  // optimised curve is much longer than its chord (a detour must not be flown fast).
+  double T = std::max(chord, 1e-6) / m.options.nominal_speed;
+  // The warm start's route: the unflown part of the previous plan, relative to this start.
+  std::vector<Vec3> route;
+  if (fixed_start && m.options.warm_start && warm.previous != nullptr && warm.previous->success &&
+      warm.previous->duration_s > 0.0) {
+    route = planner::remaining_positions(*m.trajectory, *warm.previous, warm.elapsed_s, 12);
+    for (Vec3& p : route) p -= start;
   }
-  r.attempted_parameters = m.x;
+  const int n = m.options.validation_samples;
+  for (int solve = 1;; ++solve) {
+    set_start(T);
+    r.duration_s = T;
+    r.time_scale_solves = solve;
+    m.context.duration = T;
+    r.stages.clear();
+    m.x = m.trajectory->straight_line(goal_local, 1.0);
+    r.warm_started = !route.empty() && planner::fit_route(*m.trajectory, route, goal_local, m.x);
+    for (Impl::Stage& stage : m.stages) {
+      stage.problem->setup(m.context, field);
+      StageResult s;
+      s.name = stage.name;
+      s.summary = stage.solver->solve(*stage.problem, m.x);
+      s.field = stage.problem->field_stats();
+      r.stages.push_back(std::move(s));
+      if (!m.x.allFinite()) {
+        r.attempted_parameters = m.x;
+        return finish(PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + r.stages.back().summary.solver +
+                                                     ") returned non-finite parameters: " +
+                                                     r.stages.back().summary.message);
+      }
+    }
+    r.attempted_parameters = m.x;
+    double length = 0.0;
+    Vec3 last = Vec3::Zero();
+    for (int k = 1; k < n; ++k) {
+      const Vec3 p = m.trajectory->derivative(m.x, static_cast<double>(k) / (n - 1), 0);
+      length += (p - last).norm();
+      last = p;
+    }
+    if (solve == 1 && length / T > 1.1 * m.options.nominal_speed) {
+      T = length / m.options.nominal_speed;
+      continue;
+    }
+    break;
+  }
 
   const auto validation_begin = Clock::now();
-  const int n = m.options.validation_samples;
   m.points.resize(3, n);
+  r.max_speed = 0.0;
+  r.max_acceleration = 0.0;
   for (int k = 0; k < n; ++k) {
-    m.points.col(k) = start + m.trajectory->derivative(m.x, static_cast<double>(k) / (n - 1), 0);
+    const TrajectoryPoint p = m.trajectory->point(m.x, static_cast<double>(k) / (n - 1));
+    m.points.col(k) = start + p.position;
+    r.max_speed = std::max(r.max_speed, p.velocity.norm() / T);
+    r.max_acceleration = std::max(r.max_acceleration, p.acceleration.norm() / (T * T));
   }
   field.evaluate(m.points, m.samples, false);
   Eigen::Index worst = 0;
@@ -246,6 +331,13 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
                                                    std::to_string(m.options.goal_tolerance) + " m); last stage ended by " +
                                                    termination + ": hold position");
   }
+  // Rounding of the sampled maximum: a limit met with equality is not a violation.
+  if (r.max_speed > m.v_max * (1.0 + 1e-6) || r.max_acceleration > m.a_max * (1.0 + 1e-6)) {
+    char text[200];
+    std::snprintf(text, sizeof(text), "the trajectory breaks the dynamic limits: %.3f m/s (v_max %.3f), %.3f m/s^2 (a_max %.3f)",
+                  r.max_speed, m.v_max, r.max_acceleration, m.a_max);
+    return finish(PlanStatus::kDynamicLimits, std::string(text) + "; last stage ended by " + termination + ": hold position");
+  }
   r.parameters = m.x;
   return finish(PlanStatus::kOk, "goal " + r.goal.status + ": " + r.goal.message);
 }
@@ -253,6 +345,7 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
 std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int count) const {
   if (count < 2) throw Error("planner: sample count must be >= 2");
   const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
+  impl_->trajectory->set_start(result.trajectory_start);
   std::vector<TrajectorySample> samples(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     TrajectorySample& s = samples[static_cast<std::size_t>(k)];
@@ -265,6 +358,20 @@ std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int coun
     s.jerk = p.jerk / (T * T * T);
   }
   return samples;
+}
+
+TrajectorySample Planner::sample_at(const PlanResult& result, double t) const {
+  const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
+  impl_->trajectory->set_start(result.trajectory_start);
+  TrajectorySample s;
+  s.t = std::clamp(t, 0.0, T);
+  s.tau = s.t / T;
+  const TrajectoryPoint p = impl_->trajectory->point(result.parameters, s.tau);
+  s.position = result.start + p.position;
+  s.velocity = p.velocity / T;
+  s.acceleration = p.acceleration / (T * T);
+  s.jerk = p.jerk / (T * T * T);
+  return s;
 }
 
 TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world) {

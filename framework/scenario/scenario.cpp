@@ -3,6 +3,7 @@
 #include "api/yaml_read.hpp"
 #include "c3to/error.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,14 +12,81 @@ namespace c3to {
 
 namespace {
 
+double read_positive(const YAML::Node& node, const std::string& file, const std::string& key, double min = 0.0,
+                     bool inclusive = false) {
+  const double v = yaml::read_double(node, file, key);
+  if (!(inclusive ? v >= min : v > min)) {
+    throw Error(yaml::where(file, node) + ": '" + key + "' must be " + (inclusive ? ">= " : "> ") +
+                std::to_string(min) + ", got " + node.Scalar());
+  }
+  return v;
+}
+
+/// `generator: {type: forest, ...}`: the ForestOptions from YAML; start and goal from the root.
+Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::string& file) {
+  yaml::require_map(g, file, "generator");
+  const std::string type = yaml::read_string(yaml::child(g, "type", file, "generator", true), file, "generator.type");
+  if (type != "forest") {
+    throw Error(yaml::where(file, g["type"]) + ": 'generator.type' must be 'forest', got '" + type + "'");
+  }
+  yaml::reject_unknown_keys(g, {"type", "seed", "density", "pole_radius", "area", "height", "keep_clear", "path_spacing"},
+                            file, "generator");
+  ForestOptions o;
+  o.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
+  o.goal = yaml::read_vec3(yaml::child(root, "goal", file, "", true), file, "goal");
+  if (const YAML::Node n = g["seed"]) {
+    const double seed = yaml::read_double(n, file, "generator.seed");
+    if (!(seed >= 0.0) || seed != std::floor(seed)) {
+      throw Error(yaml::where(file, n) + ": 'generator.seed' must be a whole number >= 0, got " + n.Scalar());
+    }
+    o.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (const YAML::Node n = g["density"]) o.density = read_positive(n, file, "generator.density");
+  if (const YAML::Node n = g["height"]) o.height = read_positive(n, file, "generator.height");
+  if (const YAML::Node n = g["keep_clear"]) o.keep_clear = read_positive(n, file, "generator.keep_clear", 0.0, true);
+  if (const YAML::Node n = g["path_spacing"]) o.path_spacing = read_positive(n, file, "generator.path_spacing");
+  if (const YAML::Node n = g["pole_radius"]) {
+    if (!n.IsSequence() || n.size() != 2) {
+      throw Error(yaml::where(file, n) + ": 'generator.pole_radius' must be [min, max] in metres");
+    }
+    o.min_radius = read_positive(n[0], file, "generator.pole_radius[0]");
+    o.max_radius = read_positive(n[1], file, "generator.pole_radius[1]");
+  }
+  if (const YAML::Node n = g["area"]) {
+    if (!n.IsSequence() || n.size() != 2 || !n[0].IsSequence() || n[0].size() != 2 || !n[1].IsSequence() ||
+        n[1].size() != 2) {
+      throw Error(yaml::where(file, n) + ": 'generator.area' must be [[x0, y0], [x1, y1]] in metres");
+    }
+    o.area_min = Vec3(yaml::read_double(n[0][0], file, "generator.area"), yaml::read_double(n[0][1], file, "generator.area"), 0.0);
+    o.area_max = Vec3(yaml::read_double(n[1][0], file, "generator.area"), yaml::read_double(n[1][1], file, "generator.area"), 0.0);
+  }
+  try {
+    return generate_forest(o);
+  } catch (const Error& e) {
+    throw Error(yaml::where(file, g) + ": generator: " + e.what());
+  }
+}
+
 Scenario read_scenario(const YAML::Node& root, const std::string& file, const std::filesystem::path& base) {
   yaml::require_map(root, file, "");
-  yaml::reject_unknown_keys(root, {"name", "description", "start", "global_path", "global_path_file", "world"}, file, "");
+  yaml::reject_unknown_keys(root, {"name", "description", "start", "start_velocity", "robot_radius", "goal",
+                                   "global_path", "global_path_file", "world", "generator"},
+                            file, "");
   Scenario s;
+  const YAML::Node generator = root["generator"];
+  if (generator) {
+    if (root["world"]) throw Error(yaml::where(file, root["world"]) + ": give either 'world' or 'generator', not both");
+    s = read_generator(root, generator, file);
+  } else if (root["goal"]) {
+    throw Error(yaml::where(file, root["goal"]) +
+                ": 'goal' alone needs a generated world (generator); give a global_path with the world");
+  }
   s.source = file;
   s.name = yaml::read_string(yaml::child(root, "name", file, "", true), file, "name");
   if (const YAML::Node d = root["description"]) s.description = yaml::read_string(d, file, "description");
   s.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
+  if (const YAML::Node v = root["start_velocity"]) s.start_velocity = yaml::read_vec3(v, file, "start_velocity");
+  if (const YAML::Node r = root["robot_radius"]) s.robot_radius = read_positive(r, file, "robot_radius");
 
   const YAML::Node inline_path = root["global_path"];
   const YAML::Node path_file = root["global_path_file"];
@@ -35,27 +103,29 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   } else if (path_file) {
     const std::filesystem::path p = yaml::read_string(path_file, file, "global_path_file");
     s.path = load_path_csv((p.is_absolute() ? p : base / p).lexically_normal().string());
-  } else {
+  } else if (!generator) {
     throw Error(file + ": missing key 'global_path' (or 'global_path_file'): the scenario needs a global path");
   }
 
   // The world list itself is read by the world reader (load_world_file / parse_world).
-  yaml::child(root, "world", file, "", true);
+  if (!generator) yaml::child(root, "world", file, "", true);
   return s;
 }
 
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  Scenario s = read_scenario(yaml::load_file(path), path, std::filesystem::absolute(path).parent_path());
-  s.world = load_world_file(path);
+  const YAML::Node root = yaml::load_file(path);
+  Scenario s = read_scenario(root, path, std::filesystem::absolute(path).parent_path());
+  if (!root["generator"]) s.world = load_world_file(path);
   return s;
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin, const std::string& base_directory) {
   const std::filesystem::path base = base_directory.empty() ? std::filesystem::current_path() : std::filesystem::path(base_directory);
-  Scenario s = read_scenario(yaml::load_text(yaml_text, origin), origin, base);
-  s.world = parse_world(yaml_text, origin);
+  const YAML::Node root = yaml::load_text(yaml_text, origin);
+  Scenario s = read_scenario(root, origin, base);
+  if (!root["generator"]) s.world = parse_world(yaml_text, origin);
   return s;
 }
 

@@ -21,6 +21,9 @@ struct PlanningContext {
   Vec3 goal = Vec3::Zero();            ///< local goal
   std::vector<Vec3> waypoints;         ///< in-window global waypoints after the start, last = goal
   std::vector<double> waypoint_taus;   ///< tau of each waypoint, by chord length, last = 1
+  /// The plan's time scale T in seconds (t = tau * T), set once per solve by the planner; terms
+  /// that need time units (dynamic_limits) read it here, so every part of a plan uses one T.
+  double duration = 1.0;
 };
 
 /// Field samples for one term's points, in the order the term asked for them. `gradient` holds

@@ -25,15 +25,38 @@
 
 namespace c3to {
 
+/// The vehicle at the replanning instant (world frame; m, m/s, m/s^2).
+struct VehicleState {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+};
+
 struct PlannerOptions {
   /// Taus checked on the planning field after the last stage, evenly spaced over [0, 1]
   /// (default 101). A plan whose smallest sampled distance is below zero never succeeds.
   int validation_samples = 101;
   /// Metres (default 0.05): a plan whose end misses the local goal by more fails.
   double goal_tolerance = 0.05;
-  /// m/s (default 1.0): the time scale of results, T = chord length of the waypoint polyline
-  /// start -> waypoints -> goal divided by this speed; t = tau * T.
+  /// m/s (default 1.0): the one time scale of a plan, t = tau * T. T is set before the stages
+  /// run as the chord length of the waypoint polyline start -> waypoints -> goal divided by this
+  /// speed (the stages' `dynamic_limits` and a fixed start state use this T); when the optimised
+  /// trajectory is longer than the chord, so that its mean speed would exceed this speed by more
+  /// than 10 %, the plan is solved again once with T = arc length / speed, so a short plan with
+  /// a long detour is not a fast one.
   double nominal_speed = 1.0;
+  /// Warm start (default true): plan(state, ..., warm) with a previous plan starts the first
+  /// stage from the unflown part of that plan (followed by the straight line to the new goal)
+  /// instead of the straight line start -> goal.
+  bool warm_start = true;
+};
+
+struct PlanResult;
+
+/// The previous plan and how far the vehicle has flown along it, for a warm start.
+struct WarmStart {
+  const PlanResult* previous = nullptr;  ///< null: no warm start
+  double elapsed_s = 0.0;                       ///< time flown along `previous` (t = tau * T)
 };
 
 enum class PlanStatus {
@@ -47,10 +70,12 @@ enum class PlanStatus {
   kSolverFailed,        ///< a stage returned non-finite parameters or the field failed
   kInCollision,         ///< the optimised trajectory's sampled clearance is below zero
   kGoalNotReached,      ///< the optimised trajectory ends further than goal_tolerance from the goal
+  kDynamicLimits,       ///< the pipeline's dynamic_limits v_max / a_max are broken on the samples
 };
 
 /// "ok", "at_goal", "invalid_start", "start_in_collision", "invalid_path",
-/// "no_waypoint_in_window", "no_safe_goal", "solver_failed", "in_collision", "goal_not_reached".
+/// "no_waypoint_in_window", "no_safe_goal", "solver_failed", "in_collision", "goal_not_reached",
+/// "dynamic_limits_exceeded".
 const char* to_string(PlanStatus status);
 
 struct StageResult {
@@ -66,6 +91,12 @@ struct PlanResult {
   std::string message;
 
   Vec3 start = Vec3::Zero();
+  VehicleState start_state;             ///< the state planned from (position = start)
+  /// The start constraint of `parameters` (tau units): fixed for plan(VehicleState), free for
+  /// the paper's plan(Vec3). Planner::sample() applies it.
+  TrajectoryStart trajectory_start;
+  bool warm_started = false;            ///< the first stage began from the previous plan
+  int time_scale_solves = 0;            ///< 1, or 2 when T was raised after the first solve
   LocalGoal goal;                       ///< the goal selector's answer
   int num_waypoints = 0;                ///< waypoints fitted (the last is the goal)
 
@@ -83,6 +114,13 @@ struct PlanResult {
   double min_clearance_planned = std::numeric_limits<double>::quiet_NaN();
   double min_clearance_tau = 0.0;
   double goal_error_m = std::numeric_limits<double>::quiet_NaN();  ///< |p(1) - goal| (attempted)
+  /// Largest speed (m/s) and acceleration (m/s^2) over the validation samples of the attempted
+  /// trajectory for the time scale duration_s (NaN when none ran); the limits checked against
+  /// them are the pipeline's dynamic_limits v_max / a_max (infinite without that term).
+  double max_speed = std::numeric_limits<double>::quiet_NaN();
+  double max_acceleration = std::numeric_limits<double>::quiet_NaN();
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
 
   FieldQueryStats field;     ///< every field query of the plan (goal selection, stages, validation)
   double goal_selection_ms = 0.0;
@@ -130,16 +168,36 @@ class Planner {
   /// Plans from `start` (world frame) along `path` on `field`. Never throws for bad input
   /// (that is a status); throws c3to::Error only when a component rejects the configuration
   /// (e.g. a constraint term given to a solver without constraints).
+  ///
+  /// This is the paper's single plan from a standing start: the trajectory's start velocity and
+  /// acceleration are free parameters (15 for the quintic), so the optimiser picks the initial
+  /// velocity. A vehicle that must join the plan smoothly calls plan(VehicleState) instead (a
+  /// state at rest fixes both at zero).
   PlanResult plan(const Vec3& start, const GlobalPath& path, const DistanceField& field);
 
-  /// `count` (>= 2) samples of result.parameters, evenly spaced in tau over [0, 1].
+  /// Plans from the vehicle's full state: the trajectory starts at state.position with
+  /// velocity state.velocity and acceleration state.acceleration at t = 0 (fixed, not
+  /// optimised: p'(0) = v T, p''(0) = a T^2 in tau units), so consecutive plans join with
+  /// continuous velocity and acceleration. `warm` (optional) starts the first stage from the
+  /// unflown part of the previous plan. Needs a parameterisation that supports a fixed start
+  /// (quintic_polynomial with degree >= 3); otherwise throws c3to::Error.
+  PlanResult plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                  const WarmStart& warm = {});
+
+  /// `count` (>= 2) samples of result.parameters (with result.trajectory_start), evenly spaced
+  /// in tau over [0, 1]; velocities per second for the time scale result.duration_s.
   std::vector<TrajectorySample> sample(const PlanResult& result, int count) const;
+  /// One sample of result.parameters at time t (seconds, clamped to [0, duration_s]).
+  TrajectorySample sample_at(const PlanResult& result, double t) const;
 
   const Trajectory& trajectory() const;
   const PipelineConfig& config() const;
   const PlannerOptions& options() const;
 
  private:
+  PlanResult plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path, const DistanceField& field,
+                       const WarmStart& warm);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -7,8 +7,20 @@
 //   global_path: [[x, y, z], ...]         # the waypoints inline, or
 //   global_path_file: path.csv            #   a CSV file (x,y,z per line; a header line and
 //                                         #   '#' comments are skipped), relative to this file
-//   world:                                # required: primitives as in c3to/world.hpp
-//     - {type: sphere, centre: [x, y, z], radius: r}
+//   world:                                # required: primitives as in c3to/world.hpp, the
+//     - {type: sphere, centre: [x, y, z], radius: r}   # ground truth; `mapped: false` leaves
+//                                         #   one out of the prior map (an unmapped obstacle)
+//   start_velocity: [vx, vy, vz]          # optional (default rest), m/s, for flights
+//   robot_radius: 0.3                     # optional (default 0.3 m): a flight whose ground-truth
+//                                         #   clearance falls below it collided
+//
+// Instead of `world` (and optionally the path), a generated world:
+//
+//   generator: {type: forest, seed: 1, density: 0.08, pole_radius: [0.15, 0.3],
+//               area: [[x0, y0], [x1, y1]], height: 4.0, keep_clear: 1.0}
+//
+// makes a seeded random forest of vertical poles (see ForestOptions) with a floor; without a
+// global path the path is the straight line from `start` to `goal: [x, y, z]`.
 //
 // The loader checks the structure (and reports file:line:column and key); it does not judge the
 // geometry: a start inside an obstacle or a NaN waypoint is the planner's status to report.
@@ -16,6 +28,7 @@
 #include "c3to/types.hpp"
 #include "c3to/world.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace c3to {
@@ -25,9 +38,31 @@ struct Scenario {
   std::string description;
   std::string source;      ///< the file it was read from, or the origin given to parse_scenario
   Vec3 start = Vec3::Zero();
+  Vec3 start_velocity = Vec3::Zero();  ///< m/s, the vehicle's velocity at the start of a flight
+  double robot_radius = 0.3;           ///< metres, > 0
   GlobalPath path;
-  World world;             ///< the ground truth
+  World world;             ///< the ground truth (World::prior_map() is what the prior map knows)
 };
+
+/// A seeded random forest: vertical poles (cylinders) on a floor plane at z = 0.
+struct ForestOptions {
+  std::uint64_t seed = 1;               ///< the same seed gives the same forest
+  double density = 0.08;                ///< poles per square metre of `area`, > 0
+  double min_radius = 0.15;             ///< pole radii drawn uniformly in [min, max] metres, > 0
+  double max_radius = 0.3;
+  Vec3 area_min = Vec3(1.0, -4.0, 0.0); ///< the poles' footprint (x, y used), metres
+  Vec3 area_max = Vec3(11.0, 4.0, 0.0);
+  double height = 4.0;                  ///< metres, > 0
+  /// No pole surface closer than this to the start or the goal (default 1 m), >= 0.
+  double keep_clear = 1.0;
+  Vec3 start = Vec3(0.0, 0.0, 1.5);
+  Vec3 goal = Vec3(12.0, 0.0, 1.5);
+  double path_spacing = 0.5;            ///< the straight global path's waypoint spacing, > 0
+};
+
+/// The forest scenario: floor + poles, the straight path start -> goal. Throws c3to::Error
+/// naming the option for a value out of range.
+Scenario generate_forest(const ForestOptions& options);
 
 /// Reads a scenario file. Throws c3to::Error naming the file, line, column and key.
 Scenario load_scenario(const std::string& path);

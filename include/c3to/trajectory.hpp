@@ -17,11 +17,32 @@ struct TrajectoryPoint {
   Vec3 jerk = Vec3::Zero();
 };
 
-/// Stateless mapping parameters -> curve. The start of the curve is fixed at the local origin
-/// (p(0) = 0): a planner expresses goals and waypoints relative to the start.
+/// What the curve must honour at tau = 0 besides p(0) = 0, in tau units: for a time scale T
+/// (t = tau * T) and a vehicle moving with velocity v and acceleration a,
+/// velocity = v * T and acceleration = a * T^2.
+struct TrajectoryStart {
+  /// false (default): p'(0) and p''(0) are free parameters, as in the paper's single plan from
+  /// a standing start (the optimiser chooses the initial velocity). true: both are fixed to the
+  /// values below and are no longer parameters, so consecutive plans join with continuous
+  /// velocity and acceleration.
+  bool fixed = false;
+  Vec3 velocity = Vec3::Zero();      ///< dp/dtau at tau = 0 (used when fixed)
+  Vec3 acceleration = Vec3::Zero();  ///< d2p/dtau2 at tau = 0 (used when fixed)
+};
+
+/// Mapping parameters -> curve. The start of the curve is fixed at the local origin
+/// (p(0) = 0): a planner expresses goals and waypoints relative to the start. The only state is
+/// the start constraint (set_start), which may change num_parameters(); the owner sets it before
+/// each solve, so one object serves one planner.
 class Trajectory {
  public:
   virtual ~Trajectory() = default;
+
+  /// Sets the start constraint for the following calls. Parameterisations that cannot fix
+  /// their start derivatives keep the default, which throws c3to::Error for `start.fixed`.
+  virtual void set_start(const TrajectoryStart& start);
+  /// The constraint last set (default: free).
+  const TrajectoryStart& start() const { return start_; }
 
   /// Length of the parameter vector.
   virtual int num_parameters() const = 0;
@@ -48,6 +69,9 @@ class Trajectory {
     return {derivative(parameters, tau, 0), derivative(parameters, tau, 1),
             derivative(parameters, tau, 2), derivative(parameters, tau, 3)};
   }
+
+ protected:
+  TrajectoryStart start_;
 };
 
 }  // namespace c3to

@@ -10,6 +10,10 @@
 //     - {type: cylinder, centre: [x, y, z], radius: r, height: h}        # axis along z
 //     - {type: plane,    point: [x, y, z], normal: [nx, ny, nz]}         # solid behind the normal
 //
+// Any primitive may say `mapped: false` (default true): it is part of the ground truth but left
+// out of the prior map (World::prior_map), the paper's "unmapped obstacle" that a flight has to
+// discover with its sensor.
+//
 // The distance of a world is the minimum over its primitives (a union of solids), negative inside.
 
 #include "c3to/types.hpp"
@@ -27,6 +31,7 @@ struct Primitive {
   Vec3 normal = Vec3::UnitZ(); ///< plane normal (unit), pointing into free space
   double radius = 0.0;         ///< sphere, cylinder
   double height = 0.0;         ///< cylinder
+  bool mapped = true;          ///< false: missing from the prior map (still in the ground truth)
 
   /// Exact signed distance at `p`; writes the unit gradient when `gradient` is non-null.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
@@ -46,6 +51,8 @@ class World {
   void add(const Primitive& primitive) { primitives_.push_back(primitive); }
   /// Union of the primitives' bounds (planes clipped as in Primitive::bounds).
   Aabb bounds() const;
+  /// The primitives with `mapped` set: what the prior map knows.
+  World prior_map() const;
 
  private:
   std::vector<Primitive> primitives_;
@@ -56,5 +63,9 @@ class World {
 World load_world_file(const std::string& path);
 /// The same from YAML text; `origin` names it in messages.
 World parse_world(const std::string& yaml_text, const std::string& origin);
+/// The world as YAML text (`world:` list) that parse_world reads back exactly (17 digits).
+std::string world_yaml(const World& world);
+/// Writes world_yaml(world) to `path`; throws c3to::Error naming the file when it cannot.
+void save_world_file(const World& world, const std::string& path);
 
 }  // namespace c3to

@@ -2,6 +2,10 @@
 //   p(tau) = c0 tau^5 + c1 tau^4 + c2 tau^3 + c3 tau^2 + c4 tau + d,
 // with d fixed at the start (0 in the local frame), so 5 free coefficients per axis, 15 in all,
 // ordered x (c0..c4), y (c5..c9), z (c10..c14) as in the paper.
+//
+// With a fixed start (TrajectoryStart::fixed) the two lowest coefficients are no longer free:
+// c4 = p'(0) and c3 = p''(0) / 2 come from the vehicle's state and the time scale, leaving
+// degree - 2 free coefficients per axis (9 for the quintic), ordered x (c0..c2), y, z.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -20,7 +24,18 @@ class QuinticPolynomial final : public c3to::Trajectory {
 
   explicit QuinticPolynomial(const c3to::Params& p) : degree_(static_cast<int>(p.integer("degree"))) {}
 
-  int num_parameters() const override { return kAxes * degree_; }
+  void set_start(const c3to::TrajectoryStart& start) override {
+    if (start.fixed && degree_ < 3) {
+      throw c3to::Error("quintic_polynomial: a fixed start velocity and acceleration needs degree >= 3 (have " +
+                        std::to_string(degree_) + ")");
+    }
+    if (start.fixed && !(start.velocity.allFinite() && start.acceleration.allFinite())) {
+      throw c3to::Error("quintic_polynomial: the start velocity or acceleration is not finite");
+    }
+    start_ = start;
+  }
+
+  int num_parameters() const override { return kAxes * free_per_axis(); }
 
   c3to::Vec3 derivative(const Eigen::VectorXd& c, double tau, int order,
                         Eigen::Matrix3Xd* jacobian) const override {
@@ -39,11 +54,17 @@ class QuinticPolynomial final : public c3to::Trajectory {
       for (int m = 0; m < order; ++m) factor *= power - m;
       basis[k] = factor * std::pow(tau, power - order);
     }
+    const int n = free_per_axis();
     c3to::Vec3 value;
-    for (int axis = 0; axis < kAxes; ++axis) value[axis] = basis.dot(c.segment(axis * degree_, degree_));
+    for (int axis = 0; axis < kAxes; ++axis) {
+      value[axis] = basis.head(n).dot(c.segment(axis * n, n));
+      if (start_.fixed) {
+        value[axis] += basis[degree_ - 2] * 0.5 * start_.acceleration[axis] + basis[degree_ - 1] * start_.velocity[axis];
+      }
+    }
     if (jacobian) {
       jacobian->setZero(3, num_parameters());
-      for (int axis = 0; axis < kAxes; ++axis) jacobian->block(axis, axis * degree_, 1, degree_) = basis.transpose();
+      for (int axis = 0; axis < kAxes; ++axis) jacobian->block(axis, axis * n, 1, n) = basis.head(n).transpose();
     }
     return value;
   }
@@ -51,29 +72,48 @@ class QuinticPolynomial final : public c3to::Trajectory {
   Eigen::VectorXd straight_line(const c3to::Vec3& goal, double tau_goal) const override {
     if (!(tau_goal > 0.0)) throw c3to::Error("quintic_polynomial: tau_goal must be > 0");
     Eigen::VectorXd c = Eigen::VectorXd::Zero(num_parameters());
-    for (int axis = 0; axis < kAxes; ++axis) c[axis * degree_ + degree_ - 1] = goal[axis] / tau_goal;
+    const int n = free_per_axis();
+    for (int axis = 0; axis < kAxes; ++axis) {
+      if (!start_.fixed) {
+        c[axis * n + n - 1] = goal[axis] / tau_goal;
+        continue;
+      }
+      // The lowest free power (tau^3) closes the gap the fixed terms leave at tau_goal.
+      const double fixed = start_.velocity[axis] * tau_goal + 0.5 * start_.acceleration[axis] * tau_goal * tau_goal;
+      c[axis * n + n - 1] = (goal[axis] - fixed) / std::pow(tau_goal, 3);
+    }
     return c;
   }
 
   std::vector<int> regularised_parameters() const override {
+    // Orders >= 2: all but the tau^1 coefficient when the start is free; every free one otherwise.
+    const int n = free_per_axis();
+    const int regularised = start_.fixed ? n : n - 1;
     std::vector<int> indices;
     for (int axis = 0; axis < kAxes; ++axis) {
-      for (int k = 0; k < degree_ - 1; ++k) indices.push_back(axis * degree_ + k);
+      for (int k = 0; k < regularised; ++k) indices.push_back(axis * n + k);
     }
     return indices;
   }
 
   std::vector<std::vector<double>> coefficients(const Eigen::VectorXd& c) const override {
     check_size(c);
+    const int n = free_per_axis();
     std::vector<std::vector<double>> axes(kAxes);
     for (int axis = 0; axis < kAxes; ++axis) {
-      for (int k = 0; k < degree_; ++k) axes[axis].push_back(c[axis * degree_ + k]);
+      for (int k = 0; k < n; ++k) axes[axis].push_back(c[axis * n + k]);
+      if (start_.fixed) {
+        axes[axis].push_back(0.5 * start_.acceleration[axis]);
+        axes[axis].push_back(start_.velocity[axis]);
+      }
       axes[axis].push_back(0.0);  // the fixed constant term: the local origin
     }
     return axes;
   }
 
  private:
+  int free_per_axis() const { return start_.fixed ? degree_ - 2 : degree_; }
+
   void check_size(const Eigen::VectorXd& c) const {
     if (c.size() != num_parameters()) {
       throw c3to::Error("quintic_polynomial: expected " + std::to_string(num_parameters()) + " parameters, got " +
@@ -88,4 +128,6 @@ class QuinticPolynomial final : public c3to::Trajectory {
 
 C3TO_PLUGIN("quintic_polynomial",
             c3to::make_class<c3to::Trajectory, QuinticPolynomial>(
-                "quintic_polynomial", "The paper's trajectory: one polynomial per axis (default quintic, 15 parameters), start fixed"))
+                "quintic_polynomial",
+                "The paper's trajectory: one polynomial per axis (default quintic, 15 parameters), start fixed; "
+                "with a fixed start state 9 parameters"))

@@ -153,9 +153,10 @@ TEST_F(TermValue, JerkIntegralIsExactForAQuintic) {
 }
 
 TEST_F(TermValue, DynamicLimitsHinge) {
-  // Duration from the waypoint chords at 1 m/s; limits far above: no cost. Tight: positive.
+  // The time scale is the context's (the planner's one T); limits far above: no cost. Tight: positive.
   EXPECT_EQ(term_cost("dynamic_limits", {{"v_max", 1e3}, {"a_max", 1e3}}, 1.0, x, c, field), 0.0);
   const double T = 2.0;
+  c.duration = T;
   const double v_max = 0.5;
   double expected = 0.0;
   for (int k = 0; k < 11; ++k) {
@@ -163,7 +164,7 @@ TEST_F(TermValue, DynamicLimitsHinge) {
     expected += std::pow(std::max(0.0, p(tau, 1).norm() / T - v_max), 2);
     expected += std::pow(std::max(0.0, p(tau, 2).norm() / (T * T) - 1e3), 2);
   }
-  EXPECT_NEAR(term_cost("dynamic_limits", {{"duration", T}, {"v_max", v_max}, {"a_max", 1e3}}, 1.0, x, c, field), expected,
+  EXPECT_NEAR(term_cost("dynamic_limits", {{"v_max", v_max}, {"a_max", 1e3}}, 1.0, x, c, field), expected,
               1e-9 * std::max(1.0, expected));
   EXPECT_GT(expected, 0.0);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -69,6 +70,81 @@ TEST(Scenario, BadFilesNameTheKey) {
   EXPECT_NE(error_of("name: t\nstart: [0, 0, 1]\nglobal_path: [[0, 0, 1]]\nworld: [{type: sphere, centre: [0, 0, 0]}]\n")
                 .find("radius"),
             std::string::npos);
+}
+
+// The flight keys: the unmapped obstacles, a start velocity and the robot radius.
+TEST(Scenario, FlightKeysAndThePriorMap) {
+  const Scenario s1 = load_scenario(test::kS1);
+  EXPECT_EQ(s1.robot_radius, 0.3);
+  EXPECT_EQ(s1.start_velocity, Vec3::Zero());
+  // The pole is in the ground truth but not in the prior map.
+  EXPECT_EQ(s1.world.prior_map().primitives().size(), 3u);
+  EXPECT_GT(s1.world.prior_map().distance(Vec3(1.5, 0, 1.5)), 1.0);
+  const Scenario s = parse_scenario(
+      "name: t\nstart: [0, 0, 1]\nstart_velocity: [0.5, 0, 0]\nrobot_radius: 0.2\nglobal_path: [[0, 0, 1], [3, 0, 1]]\n"
+      "world: [{type: sphere, centre: [5, 0, 1], radius: 1, mapped: false}]\n",
+      "s.yaml");
+  EXPECT_EQ(s.start_velocity, Vec3(0.5, 0, 0));
+  EXPECT_EQ(s.robot_radius, 0.2);
+  EXPECT_TRUE(s.world.prior_map().primitives().empty());
+}
+
+// Bad flight input names the file, the line and the key.
+TEST(Scenario, BadFlightKeysNameFileLineAndKey) {
+  const std::string head = "name: t\nstart: [0, 0, 1]\nglobal_path: [[0, 0, 1]]\n";
+  const std::string world = "world: [{type: sphere, centre: [5, 0, 1], radius: 1}]\n";
+  std::string e = error_of(head + "robot_radius: -1\n" + world);
+  EXPECT_NE(e.find("s.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'robot_radius'"), std::string::npos) << e;
+  e = error_of(head + "start_velocity: [1, 2]\n" + world);
+  EXPECT_NE(e.find("s.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("start_velocity"), std::string::npos) << e;
+  e = error_of(head + "world: [{type: sphere, centre: [5, 0, 1], radius: 1, mapped: maybe}]\n");
+  EXPECT_NE(e.find("s.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("world[0].mapped"), std::string::npos) << e;
+  const std::string forest = "name: f\nstart: [0, 0, 1.5]\ngoal: [12, 0, 1.5]\n";
+  e = error_of(forest + "generator: {type: forest, density: 0}\n");
+  EXPECT_NE(e.find("s.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("generator.density"), std::string::npos) << e;
+  e = error_of(forest + "generator: {type: forest, pole_radius: 0.2}\n");
+  EXPECT_NE(e.find("generator.pole_radius"), std::string::npos) << e;
+  e = error_of(forest + "generator: {type: forset}\n");
+  EXPECT_NE(e.find("generator.type"), std::string::npos) << e;
+  e = error_of(forest + "generator: {type: forest, densty: 0.1}\n");
+  EXPECT_NE(e.find("densty"), std::string::npos) << e;
+  e = error_of("name: f\nstart: [0, 0, 1.5]\ngenerator: {type: forest}\n");
+  EXPECT_NE(e.find("'goal'"), std::string::npos) << e;
+}
+
+// The forest generator: the same seed gives the same forest, another seed another; the density
+// sets the pole count; start and goal stay clear.
+TEST(Scenario, ForestIsSeededAndKeepsStartAndGoalClear) {
+  ForestOptions o;
+  o.seed = 7;
+  const Scenario a = generate_forest(o), b = generate_forest(o);
+  o.seed = 8;
+  const Scenario c = generate_forest(o);
+  ASSERT_EQ(a.world.primitives().size(), b.world.primitives().size());
+  const std::size_t poles = a.world.primitives().size() - 1;  // the floor
+  EXPECT_EQ(poles, static_cast<std::size_t>(std::lround(o.density * 10.0 * 8.0)));
+  for (std::size_t i = 1; i < a.world.primitives().size(); ++i) {
+    EXPECT_EQ(a.world.primitives()[i].centre, b.world.primitives()[i].centre);
+    const double r = a.world.primitives()[i].radius;
+    EXPECT_GE(r, o.min_radius);
+    EXPECT_LE(r, o.max_radius);
+    EXPECT_FALSE(a.world.primitives()[i].mapped);
+  }
+  EXPECT_NE(a.world.primitives()[1].centre, c.world.primitives()[1].centre);
+  EXPECT_GE(a.world.distance(o.start), o.keep_clear - 1e-9);
+  EXPECT_GE(a.world.distance(o.goal), o.keep_clear - 1e-9);
+  EXPECT_EQ(a.path.waypoints.front(), o.start);
+  EXPECT_EQ(a.path.waypoints.back(), o.goal);
+  // From a file: generator + seed.
+  const Scenario f = load_scenario(std::string(C3TO_SOURCE_DIR) + "/examples/scenarios/forest.yaml");
+  EXPECT_EQ(f.name, "forest");
+  EXPECT_GT(f.world.primitives().size(), 5u);
+  o.density = 0.0;
+  EXPECT_THROW(generate_forest(o), Error);
 }
 
 }  // namespace

@@ -9,34 +9,18 @@
 namespace c3to::terms {
 
 void DynamicLimits::declare(ParamSchema& s) {
-  s.real("duration", 0.0, "T in seconds, the time at the goal; 0: the waypoint chord length / nominal_speed").min(0.0);
-  s.real("nominal_speed", 1.0, "m/s, sets T when duration is 0").min(1e-6);
-  s.real("v_max", 2.0, "speed limit in m/s").min(0.0);
+  s.real("v_max", 2.0, "speed limit in m/s (for the plan's time scale T, PlanningContext::duration)").min(0.0);
   s.real("a_max", 3.0, "acceleration limit in m/s^2").min(0.0);
   s.integer("samples", 11, "taus checked, evenly spaced over [0, 1] including both ends").range(2, 10000);
 }
 
 DynamicLimits::DynamicLimits(const Params& p)
-    : fixed_duration_(p.real("duration")),
-      nominal_speed_(p.real("nominal_speed")),
-      v_max_(p.real("v_max")),
-      a_max_(p.real("a_max")),
-      samples_(static_cast<int>(p.integer("samples"))) {}
+    : v_max_(p.real("v_max")), a_max_(p.real("a_max")), samples_(static_cast<int>(p.integer("samples"))) {}
 
 void DynamicLimits::setup(const PlanningContext& context) {
   trajectory_ = context.trajectory;
-  if (fixed_duration_ > 0.0) {
-    duration_ = fixed_duration_;
-    return;
-  }
-  double length = 0.0;
-  Vec3 previous = Vec3::Zero();
-  for (const Vec3& w : context.waypoints) {
-    length += (w - previous).norm();
-    previous = w;
-  }
-  if (context.waypoints.empty()) length = context.goal.norm();
-  duration_ = std::max(length, 1e-3) / nominal_speed_;
+  // The planner's T: the same time scale as the plan's result, its start state and validation.
+  duration_ = std::max(context.duration, 1e-6);
 }
 
 void DynamicLimits::evaluate(const Eigen::VectorXd& x, const FieldView&, Eigen::Ref<Eigen::VectorXd> r,

@@ -97,7 +97,7 @@ class GoalTerm final : public CostTerm {
   mutable Eigen::Matrix3Xd scratch_;
 };
 
-/// Velocity and acceleration limits for the time scale t = tau * duration: hinge residuals
+/// Velocity and acceleration limits for the plan's time scale t = tau * T (PlanningContext::duration): hinge residuals
 /// max(0, |p'(tau)| / T - v_max) and max(0, |p''(tau)| / T^2 - a_max) at `samples` taus.
 class DynamicLimits final : public CostTerm {
  public:
@@ -110,7 +110,7 @@ class DynamicLimits final : public CostTerm {
   double duration() const { return duration_; }
 
  private:
-  double fixed_duration_, nominal_speed_, v_max_, a_max_;
+  double v_max_, a_max_;
   int samples_;
   double duration_ = 1.0;
   const Trajectory* trajectory_ = nullptr;

@@ -1,0 +1,142 @@
+// `c3to fly`: one closed-loop flight of a scenario with a pipeline; writes DIR/flight.json,
+// flight.csv, plans.jsonl, world.json, report.md and (with matplotlib) PNG plots. Without
+// --pipeline / --scenario it flies the embedded S1 scenario with the paper's design: a SIREN
+// trained online from a voxel-ESDF teacher, planned with Ceres.
+
+#include "commands.hpp"
+#include "embedded_examples.hpp"
+
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+#include "c3to/flight.hpp"
+#include "c3to/version.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+namespace c3to::app {
+
+namespace {
+
+struct FlyOptions {
+  std::string pipeline, scenario, out = "out/fly";
+  std::uint64_t seed = 1;
+  bool realtime = false, plots = true;
+  double max_time = 60.0, replan = 0.5, speed = 1.0;
+};
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
+void print_progress(const FlightProgress& p) {
+  // ETA from the wall time per simulated second so far, against the longer of the time left
+  // by distance (at the nominal 1 m/s) and nothing beyond the time limit.
+  const double rate = p.time_s > 0.0 ? p.wall_s / p.time_s : 0.0;
+  const double sim_left = std::min(p.max_time_s - p.time_s, p.distance_to_goal_m / 1.0);
+  std::fprintf(stderr, "\rfly: t %5.1f / %.0f s  %5.2f m to the goal  %3d plans  wall %5.1f s  ETA %4.0f s ", p.time_s,
+               p.max_time_s, p.distance_to_goal_m, p.plans, p.wall_s, std::max(0.0, sim_left * rate));
+  std::fflush(stderr);
+}
+
+int run_fly(const GlobalOptions& global, const FlyOptions& o) {
+  const std::filesystem::path out = std::filesystem::absolute(o.out);
+  std::filesystem::create_directories(out);
+  PluginRegistry registry;
+  registry.load_search_path(global.plugin_paths);
+  register_builtin_classes(registry);
+
+  const Scenario scenario = o.scenario.empty() ? parse_scenario(kEmbeddedScenario, kEmbeddedScenarioName)
+                                               : load_scenario(o.scenario);
+  PipelineConfig config = o.pipeline.empty()
+                              ? parse_pipeline(kEmbeddedFlightPipeline, kEmbeddedFlightPipelineName, registry)
+                              : load_pipeline(o.pipeline, registry);
+  // Fields that read the world (analytic_field) get the whole ground truth, generated or not.
+  const std::filesystem::path world_file = out / "world.yaml";
+  save_world_file(scenario.world, world_file.string());
+  substitute(config, "scenario", world_file.string());
+
+  FlightOptions options;
+  options.seed = o.seed;
+  options.realtime = o.realtime;
+  options.max_time_s = o.max_time;
+  options.replanning_period_s = o.replan;
+  options.nominal_speed = o.speed;
+  options.progress = print_progress;
+  std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
+               static_cast<unsigned long long>(o.seed));
+  const FlightResult flight = fly(config, registry, scenario, options);
+  std::fprintf(stderr, "\n");
+
+  const std::string extra = "{\"c3to_version\": " + json_string(kVersion) + ", \"cpu\": " + json_string(cpu_model()) +
+                            ", \"hardware_threads\": " + std::to_string(std::thread::hardware_concurrency()) +
+                            ", \"mode\": " + json_string(o.realtime ? "realtime" : "lock-step") + "}";
+  write_flight_outputs(flight, scenario, out.string(), extra);
+
+  std::cout << "Flight " << scenario.name << " (" << scenario.source << ")\nPipeline " << config.source << "\n\n"
+            << flight.summary();
+  bool plotted = false;
+  if (o.plots) {
+    // Plots need matplotlib, which Debian installs for /usr/bin/python3 only.
+    const std::filesystem::path script = std::filesystem::path(C3TO_SOURCE_DIR) / "scripts" / "plot_flight.py";
+    if (std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
+      const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
+      plotted = std::system(command.c_str()) == 0;
+      if (!plotted) std::cerr << "warning: the plots failed (" << command << ")\n";
+    } else {
+      std::cerr << "warning: no plots (" << script << " or /usr/bin/python3 missing)\n";
+    }
+  }
+  std::cout << "\nReport: " << (out / "report.md").string() << "\n";
+  if (plotted) {
+    std::cout << "Plots:  " << (out / "top_view.png").string() << ", " << (out / "clearance.png").string() << ", "
+              << (out / "loop_time.png").string() << "\n";
+  }
+  return flight.success ? kOk : kJobFailed;
+}
+
+}  // namespace
+
+Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand("fly",
+                                 "Fly a scenario closed-loop (sense, map/train, plan, follow); writes DIR/flight.json, "
+                                 "flight.csv, plans.jsonl, report.md and plots");
+  auto o = std::make_shared<FlyOptions>();
+  cmd->add_option("--pipeline", o->pipeline,
+                  "pipeline YAML (default: the embedded examples/pipelines/flight_siren_voxel.yaml, the paper's design)");
+  cmd->add_option("--scenario", o->scenario,
+                  "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
+  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the sensor noise and the field's training")->capture_default_str();
+  cmd->add_flag("--realtime", o->realtime, "mapping and training on their own thread, paced to wall time");
+  cmd->add_option("--max-time", o->max_time, "simulated time limit in seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--replan-period", o->replan, "seconds between plans")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--speed", o->speed, "nominal speed in m/s (the planner's time scale)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");
+  return [&options, o]() { return run_fly(options, *o); };
+}
+
+}  // namespace c3to::app

@@ -1,0 +1,29 @@
+# A flight on an OctoMap built online from the simulated LiDAR, with its DynamicEDT3D distance
+# field over a fixed box that holds the S1/S2 corridor (c3to fly --pipeline ...). Unobserved
+# space reads as free (see flight_voxel.yaml).
+field:
+  plugin: octomap_field
+  params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
+           max_range: 15.0, discretize: true}
+trajectory: {plugin: quintic_polynomial}
+goal_selector:
+  plugin: furthest_safe_waypoint
+  params: {min_clearance: 0.5}
+local_window: {size: [6.0, 6.0, 3.2]}
+stages:
+  - name: initial
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50, linear_solver: dense_normal_cholesky}
+    costs:
+      - {term: waypoint_fit, weight: 10}
+      - {term: coefficient_smoothness, weight: 1}
+  - name: main
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50, linear_solver: dense_normal_cholesky}
+    costs:
+      - {term: path_length, weight: 1, samples: 5}
+      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 5}
+      - {term: coefficient_smoothness, weight: 0.1}
+      - {term: goal, weight: 10000}

@@ -1,0 +1,325 @@
+// fly(): the closed loop of sensing, mapping (and training), planning and following.
+
+#include "c3to/flight.hpp"
+
+#include "c3to/error.hpp"
+#include "mapping_thread.hpp"
+#include "motion.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace c3to {
+
+const char* to_string(FlightStatus status) {
+  switch (status) {
+    case FlightStatus::kReachedGoal: return "reached_goal";
+    case FlightStatus::kCollision: return "collision";
+    case FlightStatus::kTimeLimit: return "time_limit";
+    case FlightStatus::kNoProgress: return "no_progress";
+    case FlightStatus::kOscillation: return "oscillation";
+    case FlightStatus::kStartInCollision: return "start_in_collision";
+  }
+  return "?";
+}
+
+SeriesStats SeriesStats::of(std::vector<double> values) {
+  SeriesStats s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  auto quantile = [&](double q) {
+    const double position = q * static_cast<double>(values.size() - 1);
+    const auto below = static_cast<std::size_t>(std::floor(position));
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+  };
+  s.median = quantile(0.5);
+  s.p95 = quantile(0.95);
+  s.max = values.back();
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  return s;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point begin) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+}
+
+/// The pipeline's dynamic_limits (the last one configured), if any.
+bool pipeline_limits(const PipelineConfig& config, double& v_max, double& a_max) {
+  bool found = false;
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term != "dynamic_limits") continue;
+      v_max = cost.params.real("v_max");
+      a_max = cost.params.real("a_max");
+      found = true;
+    }
+  }
+  return found;
+}
+
+void check_options(const FlightOptions& o) {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw Error(std::string("flight options: ") + what);
+  };
+  require(o.step_s > 0.0 && std::isfinite(o.step_s), "step_s must be > 0");
+  require(o.replanning_period_s > 0.0 && std::isfinite(o.replanning_period_s), "replanning_period_s must be > 0");
+  require(o.max_time_s > 0.0 && std::isfinite(o.max_time_s), "max_time_s must be > 0");
+  require(o.nominal_speed > 0.0, "nominal_speed must be > 0");
+  require(o.goal_tolerance_m > 0.0, "goal_tolerance_m must be > 0");
+  require(o.lidar_rate_hz > 0.0, "lidar_rate_hz must be > 0");
+  require(o.braking_deceleration > 0.0, "braking_deceleration must be > 0");
+  require(o.v_max > 0.0 && o.a_max > 0.0, "v_max and a_max must be > 0");
+  require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
+}
+
+double path_length(const GlobalPath& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) length += (path.waypoints[i] - path.waypoints[i - 1]).norm();
+  return length;
+}
+
+}  // namespace
+
+FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+                 const FlightOptions& options) {
+  check_options(options);
+  if (scenario.path.waypoints.empty()) throw Error(scenario.source + ": the scenario has no global path to fly");
+  const auto wall_begin = Clock::now();
+
+  FlightResult r;
+  r.scenario = scenario.name;
+  r.pipeline = config.source;
+  r.seed = options.seed;
+  r.robot_radius_m = scenario.robot_radius;
+  r.v_max = options.v_max;
+  r.a_max = options.a_max;
+  double braking = options.braking_deceleration;
+  if (pipeline_limits(config, r.v_max, r.a_max)) braking = r.a_max;
+
+  // The flight's persistent field: built once, fed by the LiDAR for the whole flight.
+  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  MapUpdater* updater = source->map_updater();
+  PlannerOptions planner_options;
+  planner_options.nominal_speed = options.nominal_speed;
+  Planner planner(config, registry, planner_options);
+  LidarOptions lidar_options = options.lidar;
+  lidar_options.seed = options.seed;
+  Lidar lidar(lidar_options);
+  const World& truth = scenario.world;
+  const Vec3 goal = scenario.path.waypoints.back();
+  const double total_path = path_length(scenario.path);
+
+  const double dt = options.step_s;
+  const long sensor_steps = std::max(1L, std::lround(1.0 / (options.lidar_rate_hz * dt)));
+  const long plan_steps = std::max(1L, std::lround(options.replanning_period_s / dt));
+  const long max_steps = static_cast<long>(std::ceil(options.max_time_s / dt));
+
+  VehicleState state{scenario.start, scenario.start_velocity, Vec3::Zero()};
+  std::unique_ptr<flight::Motion> motion;  // none until the first plan
+  double motion_begin = 0.0;
+
+  std::unique_ptr<flight::MappingThread> mapping;
+  if (updater && options.realtime) mapping = std::make_unique<flight::MappingThread>(*updater);
+  std::vector<double> map_ms, train_ms, loop_ms, ages;
+  double last_scan_t = -std::numeric_limits<double>::infinity();
+  FieldPtr field = source->snapshot();
+
+  double best_distance = (state.position - goal).norm();
+  double improved_at = 0.0, flown_at_improvement = 0.0;
+  double clearance_sum = 0.0;
+  int unknown_samples = 0;
+  bool finished = false;
+  r.status = FlightStatus::kTimeLimit;
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+
+  for (long k = 0; !finished; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (options.realtime) std::this_thread::sleep_until(wall_begin + std::chrono::duration<double>(t));
+
+    // 1. Sense and map: the scan at the vehicle's pose goes to the field's map updater.
+    if (updater && k % sensor_steps == 0) {
+      Pose body;
+      body.position = state.position;
+      Pose sensor;
+      sensor.position = body.transform(options.lidar_mount.position);
+      sensor.orientation = body.orientation * options.lidar_mount.orientation;
+      SensorScan scan = lidar.capture(truth, sensor);
+      ++r.scans;
+      if (mapping) {
+        mapping->submit(std::move(scan), t);
+      } else {
+        const auto begin = Clock::now();
+        updater->integrate(scan.cloud, scan.sensor);
+        map_ms.push_back(ms_since(begin));
+        const auto wait_begin = Clock::now();
+        updater->wait_until_current();
+        train_ms.push_back(ms_since(wait_begin));
+        last_scan_t = t;
+      }
+    }
+
+    // 2. Plan at the replanning period from the vehicle's state, on the newest snapshot.
+    if (k % plan_steps == 0) {
+      field = source->snapshot();
+      if (mapping) last_scan_t = mapping->completed_scan_time();
+      FlightPlan plan;
+      plan.t = t;
+      plan.window = Aabb::from_centre(state.position, config.local_window_size);
+      plan.snapshot_age_s = updater && std::isfinite(last_scan_t) ? t - last_scan_t : 0.0;
+      if (field) {
+        plan.field_revision = field->revision();
+        WarmStart warm;
+        const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
+        if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
+        plan.result = planner.plan(state, scenario.path, *field, warm);
+      } else {
+        plan.result.message = "the field has no snapshot yet";
+      }
+      ++r.plans;
+      loop_ms.push_back(plan.result.loop_time_ms);
+      ages.push_back(plan.snapshot_age_s);
+      const PlanResult& pr = plan.result;
+      if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
+        auto next = std::make_unique<flight::PlannedMotion>(planner, pr);
+        const VehicleState start = next->at(0.0);
+        plan.velocity_jump = (start.velocity - state.velocity).norm();
+        plan.acceleration_jump = (start.acceleration - state.acceleration).norm();
+        r.max_velocity_jump = std::max(r.max_velocity_jump, plan.velocity_jump);
+        r.max_acceleration_jump = std::max(r.max_acceleration_jump, plan.acceleration_jump);
+        r.max_velocity_jump_relative =
+            std::max(r.max_velocity_jump_relative, plan.velocity_jump / std::max(state.velocity.norm(), 1e-3));
+        r.max_acceleration_jump_relative = std::max(r.max_acceleration_jump_relative,
+                                                    plan.acceleration_jump / std::max(state.acceleration.norm(), 1e-3));
+        motion = std::move(next);
+        motion_begin = t;
+      } else if (!pr.success) {
+        ++r.plans_failed;
+        if (!motion || !motion->braking()) {
+          // Brake along the rest of the last safe trajectory.
+          const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
+          std::vector<Vec3> path;
+          if (planned) path = planned->remaining_path(t - motion_begin, 0.05);
+          motion = std::make_unique<flight::BrakingMotion>(state, std::move(path), braking);
+          motion_begin = t;
+          ++r.brakes;
+        }
+        plan.braking = true;
+      }
+      if (pr.duration_s > 0.0 || pr.success) {
+        plan.samples = planner.sample(pr, 41);
+        double worst = std::numeric_limits<double>::infinity();
+        for (const TrajectorySample& s : plan.samples) worst = std::min(worst, truth.distance(s.position));
+        plan.ground_truth_min_clearance_m = worst;
+      }
+      // At the local goal already (or no snapshot): keep the motion, or hold from the start.
+      if (!motion) motion = std::make_unique<flight::BrakingMotion>(state, std::vector<Vec3>{}, braking);
+      r.plan_log.push_back(std::move(plan));
+      if (options.progress) {
+        FlightProgress progress;
+        progress.time_s = t;
+        progress.max_time_s = options.max_time_s;
+        progress.distance_to_goal_m = (state.position - goal).norm();
+        progress.path_length_m = total_path;
+        progress.plans = r.plans;
+        progress.wall_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
+        options.progress(progress);
+      }
+    }
+
+    // 3. Record the vehicle against the ground truth; end on a collision, the goal, a stall.
+    FlightSample sample;
+    sample.t = t;
+    sample.state = state;
+    sample.clearance_m = truth.distance(state.position);
+    sample.braking = motion->braking();
+    if (field) {
+      FieldSamples at;
+      field->evaluate(Points(state.position), at, false);
+      sample.field_status = at.status[0];
+    } else {
+      sample.field_status = PointStatus::kUnknown;
+    }
+    if (sample.field_status != PointStatus::kObserved) ++unknown_samples;
+    r.samples.push_back(sample);
+    clearance_sum += sample.clearance_m;
+    r.min_clearance_m = std::min(r.min_clearance_m, sample.clearance_m);
+    r.max_velocity = std::max(r.max_velocity, state.velocity.norm());
+    r.max_acceleration = std::max(r.max_acceleration, state.acceleration.norm());
+    if (state.velocity.norm() > r.v_max * (1.0 + 1e-6) || state.acceleration.norm() > r.a_max * (1.0 + 1e-6)) {
+      ++r.dynamic_limit_violations;
+    }
+    r.time_s = t;
+    const double to_goal = (state.position - goal).norm();
+    if (!(sample.clearance_m >= scenario.robot_radius)) {
+      ++r.collisions;
+      r.status = k == 0 ? FlightStatus::kStartInCollision : FlightStatus::kCollision;
+      char text[200];
+      std::snprintf(text, sizeof(text), "ground-truth clearance %.3f m < robot radius %.3f m at t = %.2f s", sample.clearance_m,
+                    scenario.robot_radius, t);
+      r.message = text;
+      break;
+    }
+    if (to_goal <= options.goal_tolerance_m) {
+      r.status = FlightStatus::kReachedGoal;
+      r.message = "reached the goal";
+      break;
+    }
+    if (to_goal < best_distance - options.stall_progress_m) {
+      best_distance = to_goal;
+      improved_at = t;
+      flown_at_improvement = r.distance_m;
+    } else if (t - improved_at > options.stall_time_s) {
+      const double flown = r.distance_m - flown_at_improvement;
+      r.status = flown > 4.0 * options.stall_progress_m ? FlightStatus::kOscillation : FlightStatus::kNoProgress;
+      char text[200];
+      std::snprintf(text, sizeof(text), "no progress for %.1f s: %.2f m from the goal, flew %.2f m meanwhile",
+                    options.stall_time_s, to_goal, flown);
+      r.message = text;
+      break;
+    }
+    if (k >= max_steps) {
+      r.message = "time limit reached";
+      break;
+    }
+
+    // 4. Follow: a plan that runs out before the next one brakes from its end state.
+    const double next_t = static_cast<double>(k + 1) * dt;
+    if (next_t - motion_begin > motion->duration()) {
+      const double end = motion->duration();
+      motion = std::make_unique<flight::BrakingMotion>(motion->at(end), std::vector<Vec3>{}, braking);
+      motion_begin += end;
+      ++r.brakes;
+    }
+    const VehicleState next = motion->at(next_t - motion_begin);
+    r.distance_m += (next.position - state.position).norm();
+    state = next;
+  }
+
+  if (mapping) {
+    mapping->stop();
+    map_ms = mapping->integrate_ms();
+    train_ms = mapping->wait_ms();
+  }
+  r.success = r.status == FlightStatus::kReachedGoal && r.collisions == 0;
+  r.mean_clearance_m = clearance_sum / static_cast<double>(r.samples.size());
+  r.unknown_share = static_cast<double>(unknown_samples) / static_cast<double>(r.samples.size());
+  r.loop_time_ms = SeriesStats::of(loop_ms);
+  r.map_update_ms = SeriesStats::of(map_ms);
+  r.training_ms = SeriesStats::of(train_ms);
+  r.snapshot_age_s = SeriesStats::of(ages);
+  r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
+  return r;
+}
+
+}  // namespace c3to

@@ -1,0 +1,187 @@
+#pragma once
+// A closed-loop flight: the vehicle senses its ground truth with a simulated LiDAR, the
+// pipeline's field integrates the scans (a neural field forwards them to its teacher and
+// trains), the planner replans from the vehicle's full state at a fixed period, and the vehicle
+// follows each plan until the next one, braking when a plan fails. Every metric is measured
+// against the ground truth, never against the planning field.
+//
+//   PluginRegistry& registry = default_registry();
+//   PipelineConfig config = load_pipeline("ceres.yaml", registry);
+//   Scenario scenario = load_scenario("s1_flight.yaml");
+//   FlightOptions options;            // lock-step, 10 Hz LiDAR, replan every 0.5 s
+//   options.seed = 3;
+//   FlightResult flight = fly(config, registry, scenario, options);
+//   std::cout << flight.summary();
+//
+// Lock-step mode (the default) is deterministic for a seed: sensing, map update, training and
+// planning happen at fixed simulated times, each waiting for the previous step
+// (MapUpdater::wait_until_current). Real-time mode (`realtime`) runs mapping and training on
+// their own thread; the planner takes the newest snapshot without waiting, and each plan
+// records the age of the scan its snapshot reflects.
+//
+// The flight builds the field once (create_field) and keeps it for the whole flight: a map is
+// built once per flight, not once per plan.
+
+#include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+#include "c3to/sensor_sim.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace c3to {
+
+struct FlightProgress {
+  double time_s = 0.0;             ///< simulated time
+  double max_time_s = 0.0;         ///< the limit
+  double distance_to_goal_m = 0.0;
+  double path_length_m = 0.0;      ///< the global path's length, for an ETA by distance
+  int plans = 0;
+  double wall_s = 0.0;             ///< wall time since the flight began
+};
+
+struct FlightOptions {
+  /// Simulated seconds per follower step (default 0.02): the vehicle state and its ground-truth
+  /// clearance are recorded at this period. > 0.
+  double step_s = 0.02;
+  /// Seconds between plans (default 0.5). Rounded to whole steps. > 0.
+  double replanning_period_s = 0.5;
+  /// Simulated time limit in seconds (default 60). > 0.
+  double max_time_s = 60.0;
+  /// m/s (default 1.0): the planner's nominal speed (PlannerOptions::nominal_speed).
+  double nominal_speed = 1.0;
+  /// Metres (default 0.3): the flight reached its goal when the vehicle is this close to the
+  /// global path's last waypoint.
+  double goal_tolerance_m = 0.3;
+  /// The LiDAR (default: VLP-16-like rings, `lidar_horizontal_samples` per ring). Its rate sets
+  /// the sensing period: one scan every 1 / lidar_rate_hz seconds.
+  LidarOptions lidar;
+  double lidar_rate_hz = 10.0;   ///< scans per second (default 10), > 0
+  Pose lidar_mount;              ///< the sensor in the body frame (default identity, level)
+  /// Deceleration of a braking manoeuvre in m/s^2 when the pipeline has no `dynamic_limits`
+  /// term (default 3); with one, its a_max is used.
+  double braking_deceleration = 3.0;
+  /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
+  /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own.
+  double v_max = 2.0;
+  double a_max = 3.0;
+  /// No progress: when the distance to the goal has not shrunk by `stall_progress_m` (default
+  /// 0.25 m) within `stall_time_s` (default 8 s) the flight ends with kNoProgress, or with
+  /// kOscillation when the vehicle flew more than 4 x stall_progress_m in that time.
+  double stall_time_s = 8.0;
+  double stall_progress_m = 0.25;
+  /// Warm start each plan from the unflown part of the previous one (default true).
+  bool warm_start = true;
+  /// Seed (default 1): the LiDAR noise and anything random in the flight.
+  std::uint64_t seed = 1;
+  /// Real time (default false): mapping and training on their own thread, paced to wall time.
+  bool realtime = false;
+  /// Called once per plan, for a progress line (default: none).
+  std::function<void(const FlightProgress&)> progress;
+};
+
+enum class FlightStatus {
+  kReachedGoal,       ///< within goal_tolerance_m of the last waypoint, no collision (success)
+  kCollision,         ///< the ground-truth clearance fell below the robot radius
+  kTimeLimit,         ///< max_time_s passed
+  kNoProgress,        ///< the distance to the goal stalled while the vehicle hovered
+  kOscillation,       ///< the distance to the goal stalled while the vehicle kept moving
+  kStartInCollision,  ///< the start's ground-truth clearance is below the robot radius
+};
+
+/// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision".
+const char* to_string(FlightStatus status);
+
+/// The vehicle at one follower step.
+struct FlightSample {
+  double t = 0.0;
+  VehicleState state;
+  double clearance_m = 0.0;  ///< ground truth
+  bool braking = false;
+  PointStatus field_status = PointStatus::kObserved;  ///< the planning field's status here
+};
+
+/// One plan of the flight.
+struct FlightPlan {
+  double t = 0.0;                 ///< simulated time of the plan
+  PlanResult result;
+  std::vector<TrajectorySample> samples;  ///< of the planned trajectory (the fallback on failure)
+  double snapshot_age_s = 0.0;    ///< sim time since the scan the field snapshot reflects
+  std::uint64_t field_revision = 0;
+  double velocity_jump = 0.0;     ///< |v(0) of this plan - the vehicle's v| (successful plans)
+  double acceleration_jump = 0.0; ///< the same for the acceleration
+  Aabb window;                    ///< the local window, world frame
+  bool braking = false;           ///< the plan failed and the vehicle brakes
+  /// Ground truth along the planned trajectory: the smallest clearance and its figures.
+  double ground_truth_min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Median, 95th percentile and maximum of a series (0 when empty).
+struct SeriesStats {
+  double median = 0.0, p95 = 0.0, max = 0.0, mean = 0.0;
+  int count = 0;
+  static SeriesStats of(std::vector<double> values);
+};
+
+struct FlightResult {
+  bool success = false;            ///< status kReachedGoal and no collision
+  FlightStatus status = FlightStatus::kTimeLimit;
+  std::string message;
+  std::string scenario, pipeline;
+  std::uint64_t seed = 0;
+  double robot_radius_m = 0.0;
+
+  int collisions = 0;              ///< follower steps with clearance below the robot radius
+  double time_s = 0.0;             ///< simulated flight time
+  double distance_m = 0.0;         ///< flown path length
+  int plans = 0, plans_failed = 0;
+  int brakes = 0;                  ///< braking manoeuvres begun (a failed plan, or a plan that ran
+                                   ///< out before the next one)
+  double min_clearance_m = 0.0, mean_clearance_m = 0.0;  ///< ground truth over the flown samples
+  SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
+  SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
+  SeriesStats training_ms;         ///< wait_until_current per scan (the neural field's training)
+  SeriesStats snapshot_age_s;      ///< per plan (0 in lock-step)
+  int scans = 0;
+  double max_velocity = 0.0, max_acceleration = 0.0;  ///< over the flown samples
+  double v_max = 0.0, a_max = 0.0;                     ///< the limits checked
+  int dynamic_limit_violations = 0;                    ///< flown samples above v_max or a_max
+  /// Largest |v| / |a| jump between the vehicle and a new plan's start, absolute and relative
+  /// to max(|v|, 1e-3) (continuity: 0 up to rounding).
+  double max_velocity_jump = 0.0, max_acceleration_jump = 0.0;
+  double max_velocity_jump_relative = 0.0, max_acceleration_jump_relative = 0.0;
+  double unknown_share = 0.0;      ///< flown samples in the planning field's unknown/outside space
+  double wall_time_s = 0.0;
+
+  std::vector<FlightSample> samples;
+  std::vector<FlightPlan> plan_log;
+
+  /// A multi-line human summary.
+  std::string summary() const;
+};
+
+/// Flies `scenario` with `config` (whose classes `registry` holds). `${scenario}` in the
+/// pipeline's string parameters must already be substituted. Throws c3to::Error for bad
+/// options or a component that cannot be created; everything that happens in flight is a
+/// status.
+FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+                 const FlightOptions& options = {});
+
+/// Writes a flight's files into `directory` (created when missing):
+///   flight.json   every figure of FlightResult (no per-sample arrays) plus `extra`'s keys
+///   flight.csv    t,x,y,z,vx,vy,vz,ax,ay,az,clearance,braking,field_status per follower step
+///   plans.jsonl   one JSON object per plan: status, message, start state, coefficients,
+///                 duration, samples [t,x,y,z], local goal, stages, loop time, field queries,
+///                 planning-field and ground-truth clearance, snapshot age, v/a jumps, window
+///   world.json    the ground truth's primitives (for plots)
+///   report.md     the summary as Markdown
+/// `extra` is a JSON object text (e.g. provenance: revision, CPU) merged into flight.json; empty
+/// for none. Throws c3to::Error naming the file it cannot write.
+void write_flight_outputs(const FlightResult& flight, const Scenario& scenario, const std::string& directory,
+                          const std::string& extra = "");
+
+}  // namespace c3to

@@ -1,0 +1,117 @@
+// Planning from a vehicle state: the trajectory starts with the state's velocity and
+// acceleration, consecutive plans join continuously, one time scale, and dynamic limits are
+// part of validation.
+
+#include "planner_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace c3to {
+namespace {
+
+struct S1 {
+  Scenario scenario = load_scenario(test::kS1);
+  PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  std::shared_ptr<FieldSource> source = create_field(config, test::registry());
+};
+
+double relative(const Vec3& a, const Vec3& b) { return (a - b).norm() / std::max(b.norm(), 1e-3); }
+
+TEST(PlanFromState, HonoursVelocityAndAccelerationAndJoinsConsecutivePlans) {
+  S1 s;
+  Planner planner(s.config, test::registry());
+  VehicleState state;
+  state.position = s.scenario.start;
+  state.velocity = Vec3(0.8, 0.1, 0.0);
+  state.acceleration = Vec3(0.2, -0.3, 0.05);
+  const PlanResult first = planner.plan(state, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(first.success) << first.report();
+  EXPECT_TRUE(first.trajectory_start.fixed);
+  EXPECT_EQ(planner.trajectory().num_parameters(), 9);
+  const TrajectorySample at0 = planner.sample_at(first, 0.0);
+  EXPECT_LE(relative(at0.velocity, state.velocity), 1e-12);
+  EXPECT_LE(relative(at0.acceleration, state.acceleration), 1e-12);
+  EXPECT_LT((at0.position - state.position).norm(), 1e-12);
+
+  // Fly 0.5 s, replan from there with a warm start: velocity and acceleration are continuous.
+  const TrajectorySample flown = planner.sample_at(first, 0.5);
+  const VehicleState next{flown.position, flown.velocity, flown.acceleration};
+  const PlanResult second = planner.plan(next, s.scenario.path, *s.source->snapshot(), WarmStart{&first, 0.5});
+  ASSERT_TRUE(second.success) << second.report();
+  EXPECT_TRUE(second.warm_started);
+  const TrajectorySample joined = planner.sample_at(second, 0.0);
+  EXPECT_LE(relative(joined.velocity, flown.velocity), 1e-6);
+  EXPECT_LE(relative(joined.acceleration, flown.acceleration), 1e-6);
+  // The first plan is still evaluated with its own start constraint after the second one.
+  EXPECT_LT((planner.sample_at(first, 0.5).position - flown.position).norm(), 1e-12);
+}
+
+// Velocities and accelerations of samples are the time derivatives of the positions.
+TEST(PlanFromState, SampledDerivativesMatchFiniteDifferencesInTime) {
+  S1 s;
+  Planner planner(s.config, test::registry());
+  VehicleState state;
+  state.position = s.scenario.start;
+  state.velocity = Vec3(1.0, 0.0, 0.0);
+  const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(r.success) << r.report();
+  const double h = 1e-5;
+  for (double t : {0.1, 0.37 * r.duration_s, 0.8 * r.duration_s}) {
+    const TrajectorySample s0 = planner.sample_at(r, t), sp = planner.sample_at(r, t + h), sm = planner.sample_at(r, t - h);
+    EXPECT_LT(((sp.position - sm.position) / (2 * h) - s0.velocity).norm(), 1e-6 * std::max(1.0, s0.velocity.norm()));
+    EXPECT_LT(((sp.velocity - sm.velocity) / (2 * h) - s0.acceleration).norm(), 1e-5 * std::max(1.0, s0.acceleration.norm()));
+  }
+}
+
+// One time scale: the plan's mean speed is the nominal speed (within 10 %), also for a short plan
+// from a state that forces a detour, and the paper's free-start plan keeps its 15 parameters.
+TEST(PlanFromState, ShortPlansAreNotFastOnes) {
+  S1 s;
+  PlannerOptions options;
+  options.nominal_speed = 1.0;
+  Planner planner(s.config, test::registry(), options);
+  for (const Vec3& velocity : {Vec3(0, 0, 0), Vec3(0.5, 0.8, 0), Vec3(-0.5, 0, 0)}) {
+    VehicleState state;
+    state.position = Vec3(1.0, -0.6, 1.5);
+    state.velocity = velocity;
+    const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
+    ASSERT_TRUE(r.success) << r.report();
+    const std::vector<TrajectorySample> samples = planner.sample(r, 401);
+    double length = 0.0;
+    for (std::size_t k = 1; k < samples.size(); ++k) length += (samples[k].position - samples[k - 1].position).norm();
+    EXPECT_LE(length / r.duration_s, 1.1 * options.nominal_speed) << "start velocity " << velocity.transpose();
+  }
+  const PlanResult paper = planner.plan(s.scenario.start, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(paper.success);
+  EXPECT_FALSE(paper.trajectory_start.fixed);
+  EXPECT_EQ(paper.parameters.size(), 15);
+}
+
+// With dynamic_limits in the pipeline, a plan that breaks v_max is not a success.
+TEST(PlanFromState, DynamicLimitsAreValidated) {
+  S1 s;
+  PipelineConfig config = test::pipeline("ceres_dynamic.yaml", test::kS1);
+  test::set_term_param(config, 1, "dynamic_limits", "v_max", 0.5);
+  Planner planner(config, test::registry());
+  VehicleState state;
+  state.position = s.scenario.start;
+  state.velocity = Vec3(1.5, 0, 0);  // already above v_max: no trajectory from here keeps it
+  const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.status, PlanStatus::kDynamicLimits) << r.report();
+  EXPECT_GT(r.max_speed, 0.5);
+  EXPECT_EQ(r.v_max, 0.5);
+  // Within the limits the same pipeline succeeds and reports speeds below them.
+  test::set_term_param(config, 1, "dynamic_limits", "v_max", 2.0);
+  Planner relaxed(config, test::registry());
+  state.velocity = Vec3(0.5, 0, 0);
+  const PlanResult ok = relaxed.plan(state, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(ok.success) << ok.report();
+  EXPECT_LE(ok.max_speed, 2.0 + 1e-9);
+  double sampled = 0.0;
+  for (const TrajectorySample& x : relaxed.sample(ok, 201)) sampled = std::max(sampled, x.velocity.norm());
+  EXPECT_NEAR(sampled, ok.max_speed, 0.02 * ok.max_speed);
+}
+
+}  // namespace
+}  // namespace c3to
