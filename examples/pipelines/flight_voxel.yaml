@@ -7,8 +7,10 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.5}
+  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
+robot_radius: 0.3
+unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial
     solver:

@@ -1,12 +1,14 @@
 #include "c3to/planner.hpp"
 
 #include "c3to/error.hpp"
+#include "planner/arc_length.hpp"
 #include "planner/warm_start.hpp"
 
-#include <chrono>
-#include <cstdio>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace c3to {
 
@@ -41,11 +43,37 @@ class CountingField final : public DistanceField {
   FieldQueryStats& stats_;
 };
 
-PlanStatus goal_failure_status(const std::string& status) {
-  if (status == "invalid_path") return PlanStatus::kInvalidPath;
-  if (status == "no_waypoint_in_window") return PlanStatus::kNoWaypointInWindow;
-  return PlanStatus::kNoSafeGoal;
+/// The plan status of a goal selector's failure (found goals never reach this).
+PlanStatus goal_failure_status(GoalStatus status) {
+  switch (status) {
+    case GoalStatus::kInvalidPath: return PlanStatus::kInvalidPath;
+    case GoalStatus::kNoWaypointInWindow: return PlanStatus::kNoWaypointInWindow;
+    default: return PlanStatus::kNoSafeGoal;
+  }
 }
+
+bool is_found(GoalStatus status) {
+  return status == GoalStatus::kOk || status == GoalStatus::kSteppedBack || status == GoalStatus::kBestClearance ||
+         status == GoalStatus::kAtGoal;
+}
+
+bool is_known(PointStatus status) { return status == PointStatus::kObserved; }
+
+std::string metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f m", value);
+  return text;
+}
+
+std::string position(const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.3f, %.3f, %.3f]", p.x(), p.y(), p.z());
+  return text;
+}
+
+/// At most this many validation intervals (1 km at 5 cm): a finite but absurd trajectory must not
+/// exhaust memory; Validation::spacing_m then says how far apart the samples really were.
+constexpr int kMaxValidationIntervals = 20000;
 
 template <class Interface>
 std::unique_ptr<Interface> create(const PluginRegistry& registry, const std::string& name, const Params& params,
@@ -64,12 +92,15 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::kOk: return "ok";
     case PlanStatus::kAtGoal: return "at_goal";
     case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kStartUnknown: return "start_unknown";
     case PlanStatus::kStartInCollision: return "start_in_collision";
     case PlanStatus::kInvalidPath: return "invalid_path";
     case PlanStatus::kNoWaypointInWindow: return "no_waypoint_in_window";
     case PlanStatus::kNoSafeGoal: return "no_safe_goal";
+    case PlanStatus::kNonFinite: return "non_finite";
     case PlanStatus::kSolverFailed: return "solver_failed";
     case PlanStatus::kInCollision: return "in_collision";
+    case PlanStatus::kEntersUnknown: return "enters_unknown";
     case PlanStatus::kGoalNotReached: return "goal_not_reached";
     case PlanStatus::kDynamicLimits: return "dynamic_limits_exceeded";
   }
@@ -98,24 +129,140 @@ struct Planner::Impl {
   Eigen::VectorXd x;
   Points points;
   FieldSamples samples;
+  planner::ArcLengthTable arc;
+  std::vector<double> taus;
 
-  /// The in-window waypoints the trajectory should pass, local frame, ending with the goal.
-  void collect_waypoints(const Vec3& start, const GlobalPath& path, const LocalGoal& goal) {
-    context.waypoints.clear();
-    const std::vector<Vec3>& w = path.waypoints;
-    if (goal.waypoint_index >= 0) {
-      std::size_t nearest = 0;
+  /// What one plan() call works on. Each step below either lets the plan go on (returns true)
+  /// or ends it with a status (returns false after fail()).
+  struct Plan {
+    const Vec3& start;
+    const GlobalPath& path;
+    const DistanceField& field;  // the counting wrapper
+    PlanResult& r;
+    const VehicleState& state;   // start = state.position
+    bool fixed_start;            // honour the state's velocity and acceleration (else the paper's free start)
+    const WarmStart& warm;
+    int nearest = -1;            // the path waypoint nearest the start, computed once
+  };
+
+  /// The trajectory's start constraint for time scale T (tau units): v T and a T^2.
+  void set_start(Plan& p, double T) {
+    TrajectoryStart s;
+    // A non-finite state is reported by check_start (invalid_start), never handed on.
+    s.fixed = p.fixed_start && p.state.velocity.allFinite() && p.state.acceleration.allFinite();
+    if (s.fixed) {
+      s.velocity = p.state.velocity * T;
+      s.acceleration = p.state.acceleration * (T * T);
+    }
+    trajectory->set_start(s);
+    p.r.trajectory_start = s;
+  }
+
+  /// The warm start's route: the unflown part of the previous plan, local frame (empty: none).
+  std::vector<Vec3> warm_route(const Plan& p) {
+    std::vector<Vec3> route;
+    const PlanResult* previous = p.warm.previous;
+    if (!p.fixed_start || !options.warm_start || previous == nullptr || !previous->success ||
+        !(previous->duration_s > 0.0)) {
+      return route;
+    }
+    route = planner::remaining_positions(*trajectory, *previous, p.warm.elapsed_s, 12);
+    for (Vec3& point : route) point -= p.start;
+    return route;
+  }
+
+  static bool fail(PlanResult& r, PlanStatus status, std::string message) {
+    r.status = status;
+    r.message = std::move(message);
+    return false;
+  }
+
+  std::string last_termination(const PlanResult& r) const {
+    return r.stages.empty() ? std::string("no stage") : r.stages.back().summary.termination;
+  }
+
+  /// The start is finite, in known space (unless unknown is free) and at least robot_radius
+  /// from obstacles: otherwise no trajectory from it can pass validation.
+  bool check_start(Plan& p) {
+    if (!p.start.allFinite()) return fail(p.r, PlanStatus::kInvalidStart, "the start position is not finite");
+    if (p.fixed_start && !(p.state.velocity.allFinite() && p.state.acceleration.allFinite())) {
+      return fail(p.r, PlanStatus::kInvalidStart, "the start velocity or acceleration is not finite");
+    }
+    points.resize(3, 1);
+    points.col(0) = p.start;
+    p.field.evaluate(points, samples, false);
+    const double d = samples.distance[0];
+    p.r.start_clearance = d;
+    if (!is_known(samples.status[0]) && !config.unknown_is_free) {
+      return fail(p.r, PlanStatus::kStartUnknown,
+                  std::string("the start lies in ") +
+                      (samples.status[0] == PointStatus::kOutside ? "space outside the field's bounds" : "unknown space") +
+                      " (field status " + to_string(samples.status[0]) + ", distance read " + metres(d) +
+                      "); set unknown_is_free: true in the pipeline to plan from it anyway");
+    }
+    if (!(d >= config.robot_radius)) {
+      return fail(p.r, PlanStatus::kStartInCollision,
+                  d < 0.0 || !std::isfinite(d)
+                      ? "the start lies inside an obstacle (field distance " + metres(d) + ")"
+                      : "the start is " + metres(d) + " from an obstacle, closer than the robot radius " +
+                            metres(config.robot_radius));
+    }
+    return true;
+  }
+
+  /// Goal selection: one nearest-waypoint search, shared with the waypoint collection.
+  bool select(Plan& p) {
+    const auto begin = Clock::now();
+    const std::vector<Vec3>& w = p.path.waypoints;
+    if (!w.empty()) {
+      p.nearest = 0;
       for (std::size_t i = 1; i < w.size(); ++i) {
-        if ((w[i] - start).squaredNorm() < (w[nearest] - start).squaredNorm()) nearest = i;
+        if ((w[i] - p.start).squaredNorm() < (w[static_cast<std::size_t>(p.nearest)] - p.start).squaredNorm()) {
+          p.nearest = static_cast<int>(i);
+        }
       }
+    }
+    GoalQuery query;
+    query.position = p.start;
+    query.path = &p.path;
+    query.window = Aabb::from_centre(p.start, config.local_window_size);
+    query.field = &p.field;
+    query.robot_radius = config.robot_radius;
+    query.unknown_is_free = config.unknown_is_free;
+    query.nearest_waypoint = p.nearest;
+    p.r.goal = selector->select(query);
+    p.r.goal_selection_ms = ms_since(begin);
+    const LocalGoal& goal = p.r.goal;
+    if (!is_found(goal.status)) {
+      return fail(p.r, goal_failure_status(goal.status), std::string(to_string(goal.status)) + ": " + goal.message);
+    }
+    if (!goal.goal.allFinite()) {
+      return fail(p.r, PlanStatus::kNoSafeGoal, "the goal selector returned a non-finite goal: " + goal.message);
+    }
+    if (goal.status == GoalStatus::kAtGoal || (goal.goal - p.start).norm() < 1e-6) {
+      p.r.status = PlanStatus::kAtGoal;
+      p.r.message = "the vehicle is at the local goal: hold position (" + goal.message + ")";
+      return false;
+    }
+    return true;
+  }
+
+  /// The in-window waypoints the trajectory should pass, local frame, ending with the goal, and
+  /// their taus by chord length; returns the chord length.
+  double collect_waypoints(const Plan& p) {
+    context.waypoints.clear();
+    const std::vector<Vec3>& w = p.path.waypoints;
+    const LocalGoal& goal = p.r.goal;
+    if (goal.waypoint_index >= 0 && p.nearest >= 0) {
+      const auto nearest = static_cast<std::size_t>(p.nearest);
       const auto goal_index = static_cast<std::size_t>(goal.waypoint_index);
       for (std::size_t i = nearest; i < goal_index; ++i) {
         // The nearest waypoint may lie behind the vehicle: fit it only when it is still ahead.
-        const bool ahead = i > nearest || (w[i + 1] - w[i]).dot(w[i] - start) > 0.0;
-        if (ahead && (w[i] - start).norm() > 1e-6) context.waypoints.push_back(w[i] - start);
+        const bool ahead = i > nearest || (w[i + 1] - w[i]).dot(w[i] - p.start) > 0.0;
+        if (ahead && (w[i] - p.start).norm() > 1e-6) context.waypoints.push_back(w[i] - p.start);
       }
     }
-    context.waypoints.push_back(goal.goal - start);
+    context.waypoints.push_back(goal.goal - p.start);
     context.waypoint_taus.resize(context.waypoints.size());
     double total = 0.0;
     Vec3 previous = Vec3::Zero();
@@ -126,14 +273,194 @@ struct Planner::Impl {
     }
     for (double& tau : context.waypoint_taus) tau /= total;
     context.waypoint_taus.back() = 1.0;
+    return total;
+  }
+
+  /// The pipeline's stages in order from the straight line (or the warm start); each starts from
+  /// the previous result. The plan's one time scale is set here: T from the chord at the nominal
+  /// speed, raised once (a second solve) when the optimised curve is more than 10 % longer than
+  /// the nominal speed allows, so that a short plan with a detour is not a fast one.
+  bool fit(Plan& p) {
+    const Vec3 goal_local = p.r.goal.goal - p.start;
+    context.origin_world = p.start;
+    context.goal = goal_local;
+    context.chord_length = collect_waypoints(p);
+    p.r.num_waypoints = static_cast<int>(context.waypoints.size());
+    const std::vector<Vec3> route = warm_route(p);
+    auto solve = [&](double T) {
+      set_start(p, T);
+      p.r.attempted_start = p.r.trajectory_start;
+      p.r.duration_s = T;
+      context.duration = T;
+      p.r.stages.clear();
+      x = trajectory->straight_line(goal_local, 1.0);
+      p.r.warm_started = !route.empty() && planner::fit_route(*trajectory, route, goal_local, x);
+      if (!run_stages(p)) return false;
+      arc.build(*trajectory, x);
+      return true;
+    };
+    const double T1 = std::max(context.chord_length, 1e-6) / options.nominal_speed;
+    p.r.time_scale_solves = 1;
+    if (!solve(T1)) return false;
+    const double speed1 = arc.length() / T1;
+    if (speed1 <= 1.1 * options.nominal_speed) return true;
+    // A fixed start velocity scales with T, so a longer T can make the curve longer still: keep
+    // the second solve only when its mean speed is lower.
+    const Eigen::VectorXd x1 = x;
+    const std::vector<StageResult> stages1 = p.r.stages;
+    const bool warm1 = p.r.warm_started;
+    const double T2 = arc.length() / options.nominal_speed;
+    p.r.time_scale_solves = 2;
+    if (solve(T2) && arc.length() / T2 < speed1) return true;
+    x = x1;
+    p.r.stages = stages1;
+    p.r.warm_started = warm1;
+    p.r.attempted_parameters = x1;
+    p.r.status = PlanStatus::kSolverFailed;  // cleared: the first solve stands
+    p.r.message.clear();
+    set_start(p, T1);
+    p.r.attempted_start = p.r.trajectory_start;
+    p.r.duration_s = T1;
+    context.duration = T1;
+    arc.build(*trajectory, x);
+    return true;
+  }
+
+  bool run_stages(Plan& p) {
+    context.initial_parameters = &x;
+    for (Stage& stage : stages) {
+      stage.problem->setup(context, p.field);
+      StageResult s;
+      s.name = stage.name;
+      s.summary = stage.solver->solve(*stage.problem, x);
+      s.field = stage.problem->field_stats();
+      s.non_finite = stage.problem->non_finite_reason();
+      p.r.stages.push_back(std::move(s));
+      const StageResult& done = p.r.stages.back();
+      p.r.attempted_parameters = x;
+      if (!done.non_finite.empty()) {
+        return fail(p.r, PlanStatus::kNonFinite, "stage '" + stage.name + "' (" + done.summary.solver +
+                                                     ") stopped: " + done.non_finite + ": hold position");
+      }
+      if (!x.allFinite()) {
+        return fail(p.r, PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + done.summary.solver +
+                                                        ") returned non-finite parameters: " + done.summary.message);
+      }
+    }
+    context.initial_parameters = nullptr;
+    return true;
+  }
+
+  /// `taus` and world `points` along x no more than validation_spacing apart (`largest_gap` is the
+  /// largest distance between neighbours). The arc-length table interpolates tau linearly inside
+  /// its cells, which can stretch a gap by a few per cent where the speed changes: the spacing
+  /// then shrinks by what was measured and the samples are placed again.
+  void place_validation_samples(const Vec3& start, double& largest_gap) {
+    arc.build(*trajectory, x);
+    double spacing = options.validation_spacing;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      arc.spaced_taus(spacing, 1, kMaxValidationIntervals, taus);
+      const auto n = static_cast<Eigen::Index>(taus.size());
+      points.resize(3, n);
+      largest_gap = 0.0;
+      for (Eigen::Index k = 0; k < n; ++k) {
+        points.col(k) = start + trajectory->derivative(x, taus[static_cast<std::size_t>(k)], 0);
+        if (k > 0) largest_gap = std::max(largest_gap, (points.col(k) - points.col(k - 1)).norm());
+      }
+      if (largest_gap <= options.validation_spacing) return;
+      spacing *= 0.999 * options.validation_spacing / largest_gap;
+    }
+  }
+
+  /// Samples the attempted trajectory every validation_spacing metres of arc on the planning
+  /// field: the figures stay in the result whatever the verdict.
+  void validate(Plan& p) {
+    const auto begin = Clock::now();
+    Validation& v = p.r.validation;
+    v = Validation{};
+    place_validation_samples(p.start, v.spacing_m);
+    const auto n = static_cast<Eigen::Index>(taus.size());
+    p.field.evaluate(points, samples, false);
+    v.samples = static_cast<int>(n);
+    // Speed and acceleration on the same samples, for the plan's time scale.
+    const double T = p.r.duration_s;
+    p.r.max_speed = 0.0;
+    p.r.max_acceleration = 0.0;
+    for (double tau : taus) {
+      const TrajectoryPoint point = trajectory->point(x, tau);
+      p.r.max_speed = std::max(p.r.max_speed, point.velocity.norm() / T);
+      p.r.max_acceleration = std::max(p.r.max_acceleration, point.acceleration.norm() / (T * T));
+    }
+    // A NaN distance ranks as the worst possible sample.
+    const auto rank = [](double d) { return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d; };
+    Eigen::Index worst = 0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (rank(samples.distance[k]) < rank(samples.distance[worst])) worst = k;
+      if (!is_known(samples.status[static_cast<std::size_t>(k)])) {
+        if (v.unknown_samples == 0) v.first_unknown_tau = taus[static_cast<std::size_t>(k)];
+        ++v.unknown_samples;
+      }
+    }
+    v.min_clearance = samples.distance[worst];
+    v.min_clearance_tau = taus[static_cast<std::size_t>(worst)];
+    v.min_clearance_position = points.col(worst);
+    v.min_clearance_status = samples.status[static_cast<std::size_t>(worst)];
+    v.unknown_share = static_cast<double>(v.unknown_samples) / static_cast<double>(n);
+    p.r.min_clearance_planned = v.min_clearance;
+    p.r.min_clearance_tau = v.min_clearance_tau;
+    p.r.goal_error_m = (trajectory->derivative(x, 1.0, 0) - context.goal).norm();
+    p.r.validation_ms = ms_since(begin);
+  }
+
+  /// The verdict on the validated trajectory.
+  bool accept(Plan& p) {
+    const Validation& v = p.r.validation;
+    const std::string where = " at tau " + std::to_string(v.min_clearance_tau) + " (world " +
+                              position(v.min_clearance_position) + ")";
+    const std::string ended = "; last stage ended by " + last_termination(p.r) + ": hold position";
+    if (!(v.min_clearance >= config.robot_radius)) {
+      return fail(p.r, PlanStatus::kInCollision,
+                  v.min_clearance < 0.0 || !std::isfinite(v.min_clearance)
+                      ? "the optimised trajectory enters an obstacle (field distance " + metres(v.min_clearance) + where +
+                            ")" + ended
+                      : "the optimised trajectory passes " + metres(v.min_clearance) + " from an obstacle" + where +
+                            ", closer than the robot radius " + metres(config.robot_radius) + ended);
+    }
+    if (v.unknown_samples > 0 && !config.unknown_is_free) {
+      return fail(p.r, PlanStatus::kEntersUnknown,
+                  "the optimised trajectory leaves known space: " + std::to_string(v.unknown_samples) + " of " +
+                      std::to_string(v.samples) + " validation samples are unknown or outside the field, the first at tau " +
+                      std::to_string(v.first_unknown_tau) + ended);
+    }
+    if (!(p.r.goal_error_m <= options.goal_tolerance)) {
+      return fail(p.r, PlanStatus::kGoalNotReached,
+                  "the trajectory ends " + std::to_string(p.r.goal_error_m) + " m from the local goal (tolerance " +
+                      std::to_string(options.goal_tolerance) + " m)" + ended);
+    }
+    // Sampled maxima: a limit met with equality (up to rounding) is not a violation.
+    if (p.r.max_speed > v_max * (1.0 + 1e-6) || p.r.max_acceleration > a_max * (1.0 + 1e-6)) {
+      char text[200];
+      std::snprintf(text, sizeof(text),
+                    "the trajectory breaks the dynamic limits: %.3f m/s (v_max %.3f), %.3f m/s^2 (a_max %.3f)",
+                    p.r.max_speed, v_max, p.r.max_acceleration, a_max);
+      return fail(p.r, PlanStatus::kDynamicLimits, text + ended);
+    }
+    p.r.status = PlanStatus::kOk;
+    p.r.message = std::string("goal ") + to_string(p.r.goal.status) + ": " + p.r.goal.message;
+    return true;
   }
 };
 
 Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, PlannerOptions options)
     : impl_(std::make_unique<Impl>()) {
-  if (options.validation_samples < 2) throw Error("planner: validation_samples must be >= 2");
+  if (!(options.validation_spacing > 0.0) || !std::isfinite(options.validation_spacing)) {
+    throw Error("planner: validation_spacing must be a finite length > 0 m");
+  }
   if (!(options.goal_tolerance > 0.0)) throw Error("planner: goal_tolerance must be > 0");
   if (!(options.nominal_speed > 0.0)) throw Error("planner: nominal_speed must be > 0");
+  if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
+    throw Error(config.source + ": robot_radius must be a finite length >= 0 m");
+  }
   Impl& m = *impl_;
   m.config = config;
   m.options = options;
@@ -151,7 +478,6 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
                                    std::make_unique<StageProblem>(std::move(terms))});
   }
   m.context.trajectory = m.trajectory.get();
-  m.points.resize(3, options.validation_samples);
   for (const StageConfig& stage : config.stages) {
     for (const CostConfig& cost : stage.costs) {
       if (cost.term != "dynamic_limits") continue;
@@ -182,176 +508,55 @@ PlanResult Planner::plan_from(const VehicleState& state, bool fixed_start, const
                               const DistanceField& planning_field, const WarmStart& warm) {
   const auto begin = Clock::now();
   Impl& m = *impl_;
-  const Vec3& start = state.position;
   PlanResult r;
-  r.start = start;
+  r.start = state.position;
   r.start_state = state;
+  r.robot_radius = m.config.robot_radius;
   r.v_max = m.v_max;
   r.a_max = m.a_max;
-  // The start constraint for the time scale T (tau units), set before every use of the trajectory.
-  auto set_start = [&](double T) {
-    TrajectoryStart s;
-    // A non-finite state is reported below (invalid_start), never handed to the trajectory.
-    s.fixed = fixed_start && state.velocity.allFinite() && state.acceleration.allFinite();
-    if (s.fixed) {
-      s.velocity = state.velocity * T;
-      s.acceleration = state.acceleration * (T * T);
-    }
-    m.trajectory->set_start(s);
-    r.trajectory_start = s;
-  };
-  set_start(1.0);
-  r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
   CountingField field(planning_field, r.field);
+  Impl::Plan p{state.position, path, field, r, state, fixed_start, warm};
+  m.set_start(p, 1.0);
+  r.attempted_start = r.trajectory_start;
 
-  auto finish = [&](PlanStatus status, std::string message) {
-    r.status = status;
-    r.success = status == PlanStatus::kOk || status == PlanStatus::kAtGoal;
-    r.message = std::move(message);
-    if (!r.success || status == PlanStatus::kAtGoal) {
-      // The fallback holds position: a free start with all parameters zero is p(tau) = 0.
-      r.trajectory_start = TrajectoryStart{};
-      m.trajectory->set_start(r.trajectory_start);
-      r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
-    }
-    r.coefficients = m.trajectory->coefficients(r.parameters);
-    r.loop_time_ms = ms_since(begin);
-    return r;
-  };
-
-  if (!start.allFinite()) return finish(PlanStatus::kInvalidStart, "the start position is not finite");
-  if (fixed_start && !(state.velocity.allFinite() && state.acceleration.allFinite())) {
-    return finish(PlanStatus::kInvalidStart, "the start velocity or acceleration is not finite");
+  if (m.check_start(p) && m.select(p) && m.fit(p)) {
+    m.validate(p);
+    if (m.accept(p)) r.parameters = m.x;
   }
-  m.points.resize(3, 1);
-  m.points.col(0) = start;
-  field.evaluate(m.points, m.samples, false);
-  if (!(m.samples.distance[0] >= 0.0)) {
-    return finish(PlanStatus::kStartInCollision,
-                  "the start lies inside an obstacle (field distance " + std::to_string(m.samples.distance[0]) + " m)");
+  m.context.initial_parameters = nullptr;
+  r.success = r.status == PlanStatus::kOk || r.status == PlanStatus::kAtGoal;
+  if (!r.success || r.status == PlanStatus::kAtGoal) {
+    // The fallback holds position: a free start with all parameters zero is p(tau) = 0.
+    r.trajectory_start = TrajectoryStart{};
+    m.trajectory->set_start(r.trajectory_start);
+    r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
   }
-
-  const auto goal_begin = Clock::now();
-  GoalQuery query;
-  query.position = start;
-  query.path = &path;
-  query.window = Aabb::from_centre(start, m.config.local_window_size);
-  query.field = &field;
-  r.goal = m.selector->select(query);
-  r.goal_selection_ms = ms_since(goal_begin);
-  if (!r.goal.found) return finish(goal_failure_status(r.goal.status), r.goal.status + ": " + r.goal.message);
-
-  const Vec3 goal_local = r.goal.goal - start;
-  if (goal_local.norm() < 1e-6) return finish(PlanStatus::kAtGoal, "the vehicle is at the local goal: hold position");
-  m.context.origin_world = start;
-  m.context.goal = goal_local;
-  m.collect_waypoints(start, path, r.goal);
-  r.num_waypoints = static_cast<int>(m.context.waypoints.size());
-  double chord = 0.0;
-  Vec3 previous = Vec3::Zero();
-  for (const Vec3& w : m.context.waypoints) {
-    chord += (w - previous).norm();
-    previous = w;
-  }
-  // The plan's one time scale: T from the chord at the nominal speed, raised once when the
-  // optimised curve is much longer than its chord (a detour must not be flown fast).
-  double T = std::max(chord, 1e-6) / m.options.nominal_speed;
-  // The warm start's route: the unflown part of the previous plan, relative to this start.
-  std::vector<Vec3> route;
-  if (fixed_start && m.options.warm_start && warm.previous != nullptr && warm.previous->success &&
-      warm.previous->duration_s > 0.0) {
-    route = planner::remaining_positions(*m.trajectory, *warm.previous, warm.elapsed_s, 12);
-    for (Vec3& p : route) p -= start;
-  }
-  const int n = m.options.validation_samples;
-  for (int solve = 1;; ++solve) {
-    set_start(T);
-    r.duration_s = T;
-    r.time_scale_solves = solve;
-    m.context.duration = T;
-    r.stages.clear();
-    m.x = m.trajectory->straight_line(goal_local, 1.0);
-    r.warm_started = !route.empty() && planner::fit_route(*m.trajectory, route, goal_local, m.x);
-    for (Impl::Stage& stage : m.stages) {
-      stage.problem->setup(m.context, field);
-      StageResult s;
-      s.name = stage.name;
-      s.summary = stage.solver->solve(*stage.problem, m.x);
-      s.field = stage.problem->field_stats();
-      r.stages.push_back(std::move(s));
-      if (!m.x.allFinite()) {
-        r.attempted_parameters = m.x;
-        return finish(PlanStatus::kSolverFailed, "stage '" + stage.name + "' (" + r.stages.back().summary.solver +
-                                                     ") returned non-finite parameters: " +
-                                                     r.stages.back().summary.message);
-      }
-    }
-    r.attempted_parameters = m.x;
-    double length = 0.0;
-    Vec3 last = Vec3::Zero();
-    for (int k = 1; k < n; ++k) {
-      const Vec3 p = m.trajectory->derivative(m.x, static_cast<double>(k) / (n - 1), 0);
-      length += (p - last).norm();
-      last = p;
-    }
-    if (solve == 1 && length / T > 1.1 * m.options.nominal_speed) {
-      T = length / m.options.nominal_speed;
-      continue;
-    }
-    break;
-  }
-
-  const auto validation_begin = Clock::now();
-  m.points.resize(3, n);
-  r.max_speed = 0.0;
-  r.max_acceleration = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const TrajectoryPoint p = m.trajectory->point(m.x, static_cast<double>(k) / (n - 1));
-    m.points.col(k) = start + p.position;
-    r.max_speed = std::max(r.max_speed, p.velocity.norm() / T);
-    r.max_acceleration = std::max(r.max_acceleration, p.acceleration.norm() / (T * T));
-  }
-  field.evaluate(m.points, m.samples, false);
-  Eigen::Index worst = 0;
-  r.min_clearance_planned = m.samples.distance.minCoeff(&worst);
-  r.min_clearance_tau = static_cast<double>(worst) / (n - 1);
-  r.goal_error_m = (m.trajectory->derivative(m.x, 1.0, 0) - goal_local).norm();
-  r.validation_ms = ms_since(validation_begin);
-
-  const std::string& termination = r.stages.empty() ? std::string("no stage") : r.stages.back().summary.termination;
-  if (!(r.min_clearance_planned >= 0.0)) {
-    return finish(PlanStatus::kInCollision, "the optimised trajectory enters an obstacle (field distance " +
-                                                std::to_string(r.min_clearance_planned) + " m at tau " +
-                                                std::to_string(r.min_clearance_tau) + "); last stage ended by " +
-                                                termination + ": hold position");
-  }
-  if (!(r.goal_error_m <= m.options.goal_tolerance)) {
-    return finish(PlanStatus::kGoalNotReached, "the trajectory ends " + std::to_string(r.goal_error_m) +
-                                                   " m from the local goal (tolerance " +
-                                                   std::to_string(m.options.goal_tolerance) + " m); last stage ended by " +
-                                                   termination + ": hold position");
-  }
-  // Rounding of the sampled maximum: a limit met with equality is not a violation.
-  if (r.max_speed > m.v_max * (1.0 + 1e-6) || r.max_acceleration > m.a_max * (1.0 + 1e-6)) {
-    char text[200];
-    std::snprintf(text, sizeof(text), "the trajectory breaks the dynamic limits: %.3f m/s (v_max %.3f), %.3f m/s^2 (a_max %.3f)",
-                  r.max_speed, m.v_max, r.max_acceleration, m.a_max);
-    return finish(PlanStatus::kDynamicLimits, std::string(text) + "; last stage ended by " + termination + ": hold position");
-  }
-  r.parameters = m.x;
-  return finish(PlanStatus::kOk, "goal " + r.goal.status + ": " + r.goal.message);
+  r.coefficients = m.trajectory->coefficients(r.parameters);
+  r.loop_time_ms = ms_since(begin);
+  return r;
 }
 
 std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int count) const {
+  return sample(result, result.parameters, count);
+}
+
+std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Eigen::VectorXd& parameters,
+                                              int count) const {
   if (count < 2) throw Error("planner: sample count must be >= 2");
-  const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
+  // The start constraint `parameters` belong to: the result's, or the attempted trajectory's.
   impl_->trajectory->set_start(result.trajectory_start);
+  if (parameters.size() != impl_->trajectory->num_parameters()) impl_->trajectory->set_start(result.attempted_start);
+  if (parameters.size() != impl_->trajectory->num_parameters()) {
+    throw Error("planner: " + std::to_string(parameters.size()) + " parameters to sample, the trajectory has " +
+                std::to_string(impl_->trajectory->num_parameters()));
+  }
+  const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
   std::vector<TrajectorySample> samples(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     TrajectorySample& s = samples[static_cast<std::size_t>(k)];
     s.tau = static_cast<double>(k) / (count - 1);
     s.t = s.tau * T;
-    const TrajectoryPoint p = impl_->trajectory->point(result.parameters, s.tau);
+    const TrajectoryPoint p = impl_->trajectory->point(parameters, s.tau);
     s.position = result.start + p.position;
     s.velocity = p.velocity / T;
     s.acceleration = p.acceleration / (T * T);

@@ -86,9 +86,11 @@ class QuinticPolynomial final : public c3to::Trajectory {
   }
 
   std::vector<int> regularised_parameters() const override {
-    // Orders >= 2: all but the tau^1 coefficient when the start is free; every free one otherwise.
+    // Every free coefficient but the lowest: with a free start the paper's orders >= 2 (the
+    // linear term, which alone draws the straight line, is free); with a fixed start the cubic
+    // term plays that part (it alone closes the gap to the goal), so orders >= 4.
     const int n = free_per_axis();
-    const int regularised = start_.fixed ? n : n - 1;
+    const int regularised = n - 1;
     std::vector<int> indices;
     for (int axis = 0; axis < kAxes; ++axis) {
       for (int k = 0; k < regularised; ++k) indices.push_back(axis * n + k);

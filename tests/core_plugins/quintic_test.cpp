@@ -93,7 +93,7 @@ TEST(Quintic, FixedStartHonoursVelocityAndAccelerationAndKeepsExactDerivatives) 
     start.acceleration = Vec3(-0.3, 2.0, 0.0);
     trajectory->set_start(start);
     ASSERT_EQ(trajectory->num_parameters(), 3 * (degree - 2));
-    EXPECT_EQ(trajectory->regularised_parameters().size(), static_cast<std::size_t>(3 * (degree - 2)));
+    EXPECT_EQ(trajectory->regularised_parameters().size(), static_cast<std::size_t>(3 * (degree - 3)));
     std::mt19937 rng(10 + degree);
     std::normal_distribution<double> normal(0.0, 2.0);
     std::uniform_real_distribution<double> uniform(0.05, 0.95);

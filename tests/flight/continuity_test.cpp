@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace c3to {
 namespace {
 
@@ -70,16 +72,21 @@ TEST(PlanFromState, ShortPlansAreNotFastOnes) {
   PlannerOptions options;
   options.nominal_speed = 1.0;
   Planner planner(s.config, test::registry(), options);
-  for (const Vec3& velocity : {Vec3(0, 0, 0), Vec3(0.5, 0.8, 0), Vec3(-0.5, 0, 0)}) {
-    VehicleState state;
-    state.position = Vec3(1.0, -0.6, 1.5);
-    state.velocity = velocity;
+  // States of a flight along S1 (beside the pole, and past it), at rest and moving.
+  const std::vector<VehicleState> states = {
+      {Vec3(0.06, -0.86, 1.56), Vec3(0.21, -0.7, 0.07), Vec3::Zero()},
+      {Vec3(2.39, -1.81, 1.79), Vec3(0.83, 0.35, 0.08), Vec3(0.1, 0.2, 0.0)},
+      {Vec3(5.0, 0.0, 1.5), Vec3::Zero(), Vec3::Zero()}};
+  for (const VehicleState& state : states) {
     const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
     ASSERT_TRUE(r.success) << r.report();
     const std::vector<TrajectorySample> samples = planner.sample(r, 401);
     double length = 0.0;
     for (std::size_t k = 1; k < samples.size(); ++k) length += (samples[k].position - samples[k - 1].position).norm();
-    EXPECT_LE(length / r.duration_s, 1.1 * options.nominal_speed) << "start velocity " << velocity.transpose();
+    std::printf("state [%.2f, %.2f, %.2f]: T %.3f s, mean speed %.3f m/s, max %.3f m/s, solves %d\n", state.position.x(),
+                state.position.y(), state.position.z(), r.duration_s, length / r.duration_s, r.max_speed,
+                r.time_scale_solves);
+    EXPECT_LE(length / r.duration_s, 1.1 * options.nominal_speed) << "start " << state.position.transpose();
   }
   const PlanResult paper = planner.plan(s.scenario.start, s.scenario.path, *s.source->snapshot());
   ASSERT_TRUE(paper.success);
@@ -94,8 +101,8 @@ TEST(PlanFromState, DynamicLimitsAreValidated) {
   test::set_term_param(config, 1, "dynamic_limits", "v_max", 0.5);
   Planner planner(config, test::registry());
   VehicleState state;
-  state.position = s.scenario.start;
-  state.velocity = Vec3(1.5, 0, 0);  // already above v_max: no trajectory from here keeps it
+  state.position = Vec3(5.0, 0.0, 1.5);  // past the pole, the corridor straight ahead
+  state.velocity = Vec3(1.5, 0, 0);      // already above v_max: no trajectory from here keeps it
   const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.status, PlanStatus::kDynamicLimits) << r.report();

@@ -66,7 +66,7 @@ TEST(Flight, FailedPlansBrake) {
   Scenario scenario = load_scenario(test::kS1);
   scenario.start_velocity = Vec3(1.0, 0.0, 0.0);
   PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
-  config.goal_selector.params.set("min_clearance", 3.0);  // the corridor never offers 3 m
+  config.robot_radius = 3.0;  // the 7 m corridor never offers 3 m: every plan starts in collision
   FlightOptions o = quick();
   o.stall_time_s = 3.0;
   const FlightResult f = fly(config, test::registry(), scenario, o);
