@@ -74,13 +74,13 @@ def top_view(directory, flight, world, plans, rows):
     ax.set_aspect("equal")
     margin = 1.5
     ax.set_xlim(min(xs + [goal[0], path[0][0]]) - margin, max(xs + [goal[0]]) + margin)
-    ax.set_ylim(min(ys + [goal[1]]) - 3.0, max(ys + [goal[1]]) + 3.0)
+    ax.set_ylim(min(ys + [goal[1]]) - 4.5, max(ys + [goal[1]]) + 4.5)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     status = "success" if flight["success"] else "FAILED"
     ax.set_title(f"{flight['scenario']} seed {flight['seed']}: {flight['status']} ({status}), "
-                 f"{flight['plans']} plans, min clearance {flight['min_clearance_m']:.2f} m  "
-                 f"(slice z = {height:.1f} m; hatched: unmapped)")
+                 f"{flight['plans']} plans, min clearance {flight['min_clearance_m']:.2f} m\n"
+                 f"top view, obstacles cut at z = {height:.1f} m; hatched: not in the prior map", fontsize=10)
     ax.legend(loc="upper right", fontsize=8)
     fig.tight_layout()
     fig.savefig(directory / "top_view.png", dpi=120)

@@ -27,7 +27,7 @@ struct FlyOptions {
   std::string pipeline, scenario, out = "out/fly";
   std::uint64_t seed = 1;
   bool realtime = false, plots = true;
-  double max_time = 60.0, replan = 0.5, speed = 1.0;
+  double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0;
 };
 
 std::string cpu_model() {
@@ -81,6 +81,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   options.max_time_s = o.max_time;
   options.replanning_period_s = o.replan;
   options.nominal_speed = o.speed;
+  options.lidar_rate_hz = o.lidar_rate;
   options.progress = print_progress;
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
                static_cast<unsigned long long>(o.seed));
@@ -133,6 +134,9 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--replan-period", o->replan, "seconds between plans")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--speed", o->speed, "nominal speed in m/s (the planner's time scale)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second (each is integrated into the field)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");

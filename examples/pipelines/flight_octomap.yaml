@@ -4,13 +4,13 @@
 field:
   plugin: octomap_field
   params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
-           max_range: 15.0, discretize: true}
+           max_range: 10.0, discretize: true}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
   params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.3
+robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial
@@ -26,6 +26,6 @@ stages:
       params: {max_iterations: 50, linear_solver: dense_normal_cholesky}
     costs:
       - {term: path_length, weight: 1, samples: 5}
-      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 5}
+      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
       - {term: coefficient_smoothness, weight: 0.1}
       - {term: goal, weight: 10000}

@@ -44,6 +44,14 @@ struct FlightProgress {
   double wall_s = 0.0;             ///< wall time since the flight began
 };
 
+/// The flight's default LiDAR (see FlightOptions::lidar).
+inline LidarOptions default_flight_lidar() {
+  LidarOptions o;
+  o.horizontal_samples = 360;
+  o.max_range = 30.0;
+  return o;
+}
+
 struct FlightOptions {
   /// Simulated seconds per follower step (default 0.02): the vehicle state and its ground-truth
   /// clearance are recorded at this period. > 0.
@@ -57,9 +65,11 @@ struct FlightOptions {
   /// Metres (default 0.3): the flight reached its goal when the vehicle is this close to the
   /// global path's last waypoint.
   double goal_tolerance_m = 0.3;
-  /// The LiDAR (default: VLP-16-like rings, `lidar_horizontal_samples` per ring). Its rate sets
-  /// the sensing period: one scan every 1 / lidar_rate_hz seconds.
-  LidarOptions lidar;
+  /// The LiDAR (default: a VLP-16's 16 rings over +-15 degrees, 0.2 - 30 m, but 360 azimuth
+  /// steps per ring (1 degree) instead of its 1800, which keeps mapping to milliseconds per scan;
+  /// set lidar.horizontal_samples = 1800 for the real sensor's density). Its rate sets the
+  /// sensing period: one scan every 1 / lidar_rate_hz seconds.
+  LidarOptions lidar = default_flight_lidar();
   double lidar_rate_hz = 10.0;   ///< scans per second (default 10), > 0
   Pose lidar_mount;              ///< the sensor in the body frame (default identity, level)
   /// Deceleration of a braking manoeuvre in m/s^2 when the pipeline has no `dynamic_limits`

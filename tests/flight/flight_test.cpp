@@ -81,16 +81,20 @@ TEST(Flight, FailedPlansBrake) {
 }
 
 // The voxel ESDF built from the LiDAR in flight discovers the unmapped pole; two flights with the
-// same seed (noisy LiDAR) are identical, another seed differs.
+// same seed (noisy LiDAR) are identical, another seed differs. The flight ends past the pole
+// (x = 3.5 m) and scans at 5 Hz, to keep the test to seconds.
 TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
-  const Scenario scenario = load_scenario(test::kS1);
+  Scenario scenario = load_scenario(test::kS1);
+  while (scenario.path.waypoints.back().x() > 3.5) scenario.path.waypoints.pop_back();
   const PipelineConfig config = test::pipeline("flight_voxel.yaml", test::kS1);
   FlightOptions o = quick();
   o.lidar.range_noise_stddev = 0.01;
-  o.max_time_s = 15.0;
+  o.lidar_rate_hz = 5.0;
+  o.max_time_s = 12.0;
   const FlightResult a = fly(config, test::registry(), scenario, o);
   ASSERT_TRUE(a.success) << a.summary();
   EXPECT_EQ(a.collisions, 0);
+  EXPECT_GE(a.min_clearance_m, scenario.robot_radius);
   EXPECT_GT(a.scans, 10);
   EXPECT_LE(a.max_velocity_jump_relative, 1e-6);
   const FlightResult b = fly(config, test::registry(), scenario, o);
@@ -99,9 +103,10 @@ TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
     ASSERT_EQ(a.samples[i].state.position, b.samples[i].state.position) << "step " << i;
   }
   o.seed = 2;
+  o.max_time_s = 2.0;  // a different noise draw shows in the first plans already
   const FlightResult c = fly(config, test::registry(), scenario, o);
-  bool differs = c.samples.size() != a.samples.size();
-  for (std::size_t i = 0; !differs && i < a.samples.size(); ++i) differs = a.samples[i].state.position != c.samples[i].state.position;
+  bool differs = false;
+  for (std::size_t i = 0; !differs && i < c.samples.size(); ++i) differs = a.samples[i].state.position != c.samples[i].state.position;
   EXPECT_TRUE(differs);
 }
 
