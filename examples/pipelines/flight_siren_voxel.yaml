@@ -1,11 +1,11 @@
 # The paper's design for a flight (the default of c3to fly): a SIREN trained online in C++ from
 # a voxel-ESDF teacher that integrates the simulated LiDAR, planned with Ceres at the paper's
 # settings. The network and the training budget are small so that a flight of S1 takes under 3
-# minutes on 2 cores: 2 x 64 sine layers, ~1600 samples and 2 AdamW steps per scan (10 for the
+# minutes on 2 cores: 2 x 64 sine layers, ~1600 samples and 3 AdamW steps per scan (40 for the
 # first 2). Unobserved space reads as free (see flight_voxel.yaml).
 field:
   plugin: siren_field
-  params: {hidden_layers: 2, hidden_width: 64, epochs_initial: 10, initial_updates: 2, epochs: 2,
+  params: {hidden_layers: 2, hidden_width: 64, epochs_initial: 40, initial_updates: 2, epochs: 3,
            rays: 100, points_per_ray: 8, surface_samples: 400, free_samples: 400,
            bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the S1/S2 corridor
   teacher:

@@ -1,0 +1,49 @@
+// `c3to fly` as a user runs it: a flight's files and exit codes; bad scenario input names the
+// file, line and key.
+
+#include "cli_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+const std::string kExamples = std::string(C3TO_SOURCE_DIR) + "/examples/";
+
+TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
+  const std::string out = testing::TempDir() + "/fly_s1";
+  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " +
+                                            kExamples + "scenarios/s1_corridor_one_obstacle.yaml --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "report.md", "world.json", "world.yaml"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
+  }
+  nlohmann::json j;
+  std::ifstream(out + "/flight.json") >> j;
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_EQ(j["status"], "reached_goal");
+  EXPECT_EQ(j["collisions"], 0);
+  EXPECT_GE(j["min_clearance_m"].get<double>(), 0.3);
+  EXPECT_LE(j["max_velocity_jump_relative"].get<double>(), 1e-6);
+  EXPECT_NE(o.output.find("Report: "), std::string::npos) << o.output;
+  // One JSON line per plan.
+  std::ifstream plans(out + "/plans.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(plans, line); ++lines) EXPECT_TRUE(nlohmann::json::parse(line).contains("status"));
+  EXPECT_EQ(lines, j["plans"].get<int>());
+}
+
+TEST(FlyCli, BadScenarioNamesFileLineAndKey) {
+  const std::string bad = c3to_cli::write("bad_flight.yaml",
+                                          "name: t\nstart: [0, 0, 1.5]\nstart_velocity: [1, x, 0]\n"
+                                          "global_path: [[0, 0, 1.5], [5, 0, 1.5]]\nworld: []\n");
+  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " +
+                                            bad + " --out " + testing::TempDir() + "/fly_bad");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("bad_flight.yaml:3:"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("start_velocity"), std::string::npos) << o.output;
+}
+
+}  // namespace
