@@ -1,7 +1,7 @@
 // `c3to fly`: one closed-loop flight of a scenario with a pipeline; writes DIR/flight.json,
 // flight.csv, plans.jsonl, world.json, report.md and (with matplotlib) PNG plots. Without
-// --pipeline / --scenario it flies the embedded S1 scenario with the paper's design: a SIREN
-// trained online from a voxel-ESDF teacher, planned with Ceres.
+// --pipeline / --scenario it flies the embedded S1 scenario on a voxel ESDF mapped from the
+// simulated LiDAR, planned with Ceres at the paper's settings.
 
 #include "commands.hpp"
 #include "embedded_examples.hpp"
@@ -123,7 +123,7 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                                  "flight.csv, plans.jsonl, report.md and plots");
   auto o = std::make_shared<FlyOptions>();
   cmd->add_option("--pipeline", o->pipeline,
-                  "pipeline YAML (default: the embedded examples/pipelines/flight_siren_voxel.yaml, the paper's design)");
+                  "pipeline YAML (default: the embedded examples/pipelines/flight_voxel.yaml)");
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();

@@ -129,6 +129,25 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   std::unique_ptr<flight::Motion> motion;  // none until the first plan
   double motion_begin = 0.0;
 
+  // The prior map, surveyed before take-off (the unmapped obstacles are not in it).
+  if (updater && options.prior_survey_spacing_m > 0.0) {
+    const World prior = truth.prior_map();
+    const std::vector<Vec3>& w = scenario.path.waypoints;
+    double since = options.prior_survey_spacing_m;  // the first waypoint is surveyed
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (i > 0) since += (w[i] - w[i - 1]).norm();
+      if (since < options.prior_survey_spacing_m && i + 1 < w.size()) continue;
+      since = 0.0;
+      Pose sensor;
+      sensor.position = w[i] + options.lidar_mount.position;
+      sensor.orientation = options.lidar_mount.orientation;
+      const SensorScan scan = lidar.capture(prior, sensor);
+      updater->integrate(scan.cloud, scan.sensor);
+      updater->wait_until_current();
+      ++r.survey_scans;
+    }
+  }
+
   std::unique_ptr<flight::MappingThread> mapping;
   if (updater && options.realtime) mapping = std::make_unique<flight::MappingThread>(*updater);
   std::vector<double> map_ms, train_ms, loop_ms, ages;

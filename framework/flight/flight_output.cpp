@@ -53,6 +53,7 @@ json flight_json(const FlightResult& f) {
   j["training_ms"] = stats(f.training_ms);
   j["snapshot_age_s"] = stats(f.snapshot_age_s);
   j["scans"] = f.scans;
+  j["survey_scans"] = f.survey_scans;
   j["max_velocity"] = f.max_velocity;
   j["max_acceleration"] = f.max_acceleration;
   j["v_max"] = f.v_max;
@@ -154,7 +155,8 @@ std::string FlightResult::summary() const {
       robot_radius_m);
   row("collisions", "%d", collisions);
   row("loop time median / p95 / max", "%.2f / %.2f / %.2f ms", loop_time_ms.median, loop_time_ms.p95, loop_time_ms.max);
-  row("map update median / p95 (scans)", "%.2f / %.2f ms (%d)", map_update_ms.median, map_update_ms.p95, scans);
+  row("map update median / p95 (scans)", "%.2f / %.2f ms (%d, %d of the prior map before take-off)",
+      map_update_ms.median, map_update_ms.p95, scans, survey_scans);
   row("training wait median / p95", "%.2f / %.2f ms", training_ms.median, training_ms.p95);
   row("snapshot age median / max", "%.3f / %.3f s", snapshot_age_s.median, snapshot_age_s.max);
   row("max velocity / acceleration", "%.2f m/s / %.2f m/s^2 (limits %.2f / %.2f)", max_velocity, max_acceleration, v_max,

@@ -84,6 +84,11 @@ struct FlightOptions {
   /// kOscillation when the vehicle flew more than 4 x stall_progress_m in that time.
   double stall_time_s = 8.0;
   double stall_progress_m = 0.25;
+  /// Metres (default 0: off, the map starts empty). When > 0 the prior map
+  /// (World::prior_map(): the ground truth without its `mapped: false` primitives) is surveyed
+  /// before take-off: LiDAR scans of it from poses this far apart along the global path go to
+  /// the map updater, as a map built on an earlier flight would.
+  double prior_survey_spacing_m = 0.0;
   /// Warm start each plan from the unflown part of the previous one (default true).
   bool warm_start = true;
   /// Seed (default 1): the LiDAR noise and anything random in the flight.
@@ -156,7 +161,8 @@ struct FlightResult {
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
   SeriesStats training_ms;         ///< wait_until_current per scan (the neural field's training)
   SeriesStats snapshot_age_s;      ///< per plan (0 in lock-step)
-  int scans = 0;
+  int scans = 0;                   ///< in flight (the prior survey's scans not counted)
+  int survey_scans = 0;            ///< scans of the prior map before take-off
   double max_velocity = 0.0, max_acceleration = 0.0;  ///< over the flown samples
   double v_max = 0.0, a_max = 0.0;                     ///< the limits checked
   int dynamic_limit_violations = 0;                    ///< flown samples above v_max or a_max
