@@ -2,6 +2,7 @@
 
 #include "c3to/error.hpp"
 #include "planner/arc_length.hpp"
+#include "planner/warm_start.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -101,6 +102,7 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::kInCollision: return "in_collision";
     case PlanStatus::kEntersUnknown: return "enters_unknown";
     case PlanStatus::kGoalNotReached: return "goal_not_reached";
+    case PlanStatus::kDynamicLimits: return "dynamic_limits_exceeded";
   }
   return "?";
 }
@@ -118,6 +120,10 @@ struct Planner::Impl {
   std::unique_ptr<GoalSelector> selector;
   std::vector<Stage> stages;
 
+  // The pipeline's dynamic_limits (the last configured), checked in validation.
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
+
   // Reused across plans.
   PlanningContext context;
   Eigen::VectorXd x;
@@ -133,8 +139,37 @@ struct Planner::Impl {
     const GlobalPath& path;
     const DistanceField& field;  // the counting wrapper
     PlanResult& r;
+    const VehicleState& state;   // start = state.position
+    bool fixed_start;            // honour the state's velocity and acceleration (else the paper's free start)
+    const WarmStart& warm;
     int nearest = -1;            // the path waypoint nearest the start, computed once
   };
+
+  /// The trajectory's start constraint for time scale T (tau units): v T and a T^2.
+  void set_start(Plan& p, double T) {
+    TrajectoryStart s;
+    // A non-finite state is reported by check_start (invalid_start), never handed on.
+    s.fixed = p.fixed_start && p.state.velocity.allFinite() && p.state.acceleration.allFinite();
+    if (s.fixed) {
+      s.velocity = p.state.velocity * T;
+      s.acceleration = p.state.acceleration * (T * T);
+    }
+    trajectory->set_start(s);
+    p.r.trajectory_start = s;
+  }
+
+  /// The warm start's route: the unflown part of the previous plan, local frame (empty: none).
+  std::vector<Vec3> warm_route(const Plan& p) {
+    std::vector<Vec3> route;
+    const PlanResult* previous = p.warm.previous;
+    if (!p.fixed_start || !options.warm_start || previous == nullptr || !previous->success ||
+        !(previous->duration_s > 0.0)) {
+      return route;
+    }
+    route = planner::remaining_positions(*trajectory, *previous, p.warm.elapsed_s, 12);
+    for (Vec3& point : route) point -= p.start;
+    return route;
+  }
 
   static bool fail(PlanResult& r, PlanStatus status, std::string message) {
     r.status = status;
@@ -150,6 +185,9 @@ struct Planner::Impl {
   /// from obstacles: otherwise no trajectory from it can pass validation.
   bool check_start(Plan& p) {
     if (!p.start.allFinite()) return fail(p.r, PlanStatus::kInvalidStart, "the start position is not finite");
+    if (p.fixed_start && !(p.state.velocity.allFinite() && p.state.acceleration.allFinite())) {
+      return fail(p.r, PlanStatus::kInvalidStart, "the start velocity or acceleration is not finite");
+    }
     points.resize(3, 1);
     points.col(0) = p.start;
     p.field.evaluate(points, samples, false);
@@ -238,16 +276,57 @@ struct Planner::Impl {
     return total;
   }
 
-  /// The pipeline's stages in order from the straight line; each starts from the previous result.
+  /// The pipeline's stages in order from the straight line (or the warm start); each starts from
+  /// the previous result. The plan's one time scale is set here: T from the chord at the nominal
+  /// speed, raised once (a second solve) when the optimised curve is more than 10 % longer than
+  /// the nominal speed allows, so that a short plan with a detour is not a fast one.
   bool fit(Plan& p) {
     const Vec3 goal_local = p.r.goal.goal - p.start;
     context.origin_world = p.start;
     context.goal = goal_local;
     context.chord_length = collect_waypoints(p);
     p.r.num_waypoints = static_cast<int>(context.waypoints.size());
-    p.r.duration_s = context.chord_length / options.nominal_speed;
+    const std::vector<Vec3> route = warm_route(p);
+    auto solve = [&](double T) {
+      set_start(p, T);
+      p.r.attempted_start = p.r.trajectory_start;
+      p.r.duration_s = T;
+      context.duration = T;
+      p.r.stages.clear();
+      x = trajectory->straight_line(goal_local, 1.0);
+      p.r.warm_started = !route.empty() && planner::fit_route(*trajectory, route, goal_local, x);
+      if (!run_stages(p)) return false;
+      arc.build(*trajectory, x);
+      return true;
+    };
+    const double T1 = std::max(context.chord_length, 1e-6) / options.nominal_speed;
+    p.r.time_scale_solves = 1;
+    if (!solve(T1)) return false;
+    const double speed1 = arc.length() / T1;
+    if (speed1 <= 1.1 * options.nominal_speed) return true;
+    // A fixed start velocity scales with T, so a longer T can make the curve longer still: keep
+    // the second solve only when its mean speed is lower.
+    const Eigen::VectorXd x1 = x;
+    const std::vector<StageResult> stages1 = p.r.stages;
+    const bool warm1 = p.r.warm_started;
+    const double T2 = arc.length() / options.nominal_speed;
+    p.r.time_scale_solves = 2;
+    if (solve(T2) && arc.length() / T2 < speed1) return true;
+    x = x1;
+    p.r.stages = stages1;
+    p.r.warm_started = warm1;
+    p.r.attempted_parameters = x1;
+    p.r.status = PlanStatus::kSolverFailed;  // cleared: the first solve stands
+    p.r.message.clear();
+    set_start(p, T1);
+    p.r.attempted_start = p.r.trajectory_start;
+    p.r.duration_s = T1;
+    context.duration = T1;
+    arc.build(*trajectory, x);
+    return true;
+  }
 
-    x = trajectory->straight_line(goal_local, 1.0);
+  bool run_stages(Plan& p) {
     context.initial_parameters = &x;
     for (Stage& stage : stages) {
       stage.problem->setup(context, p.field);
@@ -303,6 +382,15 @@ struct Planner::Impl {
     const auto n = static_cast<Eigen::Index>(taus.size());
     p.field.evaluate(points, samples, false);
     v.samples = static_cast<int>(n);
+    // Speed and acceleration on the same samples, for the plan's time scale.
+    const double T = p.r.duration_s;
+    p.r.max_speed = 0.0;
+    p.r.max_acceleration = 0.0;
+    for (double tau : taus) {
+      const TrajectoryPoint point = trajectory->point(x, tau);
+      p.r.max_speed = std::max(p.r.max_speed, point.velocity.norm() / T);
+      p.r.max_acceleration = std::max(p.r.max_acceleration, point.acceleration.norm() / (T * T));
+    }
     // A NaN distance ranks as the worst possible sample.
     const auto rank = [](double d) { return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d; };
     Eigen::Index worst = 0;
@@ -349,6 +437,14 @@ struct Planner::Impl {
                   "the trajectory ends " + std::to_string(p.r.goal_error_m) + " m from the local goal (tolerance " +
                       std::to_string(options.goal_tolerance) + " m)" + ended);
     }
+    // Sampled maxima: a limit met with equality (up to rounding) is not a violation.
+    if (p.r.max_speed > v_max * (1.0 + 1e-6) || p.r.max_acceleration > a_max * (1.0 + 1e-6)) {
+      char text[200];
+      std::snprintf(text, sizeof(text),
+                    "the trajectory breaks the dynamic limits: %.3f m/s (v_max %.3f), %.3f m/s^2 (a_max %.3f)",
+                    p.r.max_speed, v_max, p.r.max_acceleration, a_max);
+      return fail(p.r, PlanStatus::kDynamicLimits, text + ended);
+    }
     p.r.status = PlanStatus::kOk;
     p.r.message = std::string("goal ") + to_string(p.r.goal.status) + ": " + p.r.goal.message;
     return true;
@@ -382,6 +478,13 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
                                    std::make_unique<StageProblem>(std::move(terms))});
   }
   m.context.trajectory = m.trajectory.get();
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term != "dynamic_limits") continue;
+      m.v_max = cost.params.real("v_max");
+      m.a_max = cost.params.real("a_max");
+    }
+  }
 }
 
 Planner::~Planner() = default;
@@ -391,14 +494,30 @@ const PipelineConfig& Planner::config() const { return impl_->config; }
 const PlannerOptions& Planner::options() const { return impl_->options; }
 
 PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const DistanceField& planning_field) {
+  VehicleState state;
+  state.position = start;
+  return plan_from(state, false, path, planning_field, WarmStart{});
+}
+
+PlanResult Planner::plan(const VehicleState& state, const GlobalPath& path, const DistanceField& planning_field,
+                         const WarmStart& warm) {
+  return plan_from(state, true, path, planning_field, warm);
+}
+
+PlanResult Planner::plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path,
+                              const DistanceField& planning_field, const WarmStart& warm) {
   const auto begin = Clock::now();
   Impl& m = *impl_;
   PlanResult r;
-  r.start = start;
+  r.start = state.position;
+  r.start_state = state;
   r.robot_radius = m.config.robot_radius;
-  r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
+  r.v_max = m.v_max;
+  r.a_max = m.a_max;
   CountingField field(planning_field, r.field);
-  Impl::Plan p{start, path, field, r};
+  Impl::Plan p{state.position, path, field, r, state, fixed_start, warm};
+  m.set_start(p, 1.0);
+  r.attempted_start = r.trajectory_start;
 
   if (m.check_start(p) && m.select(p) && m.fit(p)) {
     m.validate(p);
@@ -406,7 +525,12 @@ PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const Distan
   }
   m.context.initial_parameters = nullptr;
   r.success = r.status == PlanStatus::kOk || r.status == PlanStatus::kAtGoal;
-  if (!r.success) r.parameters.setZero();
+  if (!r.success || r.status == PlanStatus::kAtGoal) {
+    // The fallback holds position: a free start with all parameters zero is p(tau) = 0.
+    r.trajectory_start = TrajectoryStart{};
+    m.trajectory->set_start(r.trajectory_start);
+    r.parameters = Eigen::VectorXd::Zero(m.trajectory->num_parameters());
+  }
   r.coefficients = m.trajectory->coefficients(r.parameters);
   r.loop_time_ms = ms_since(begin);
   return r;
@@ -419,6 +543,9 @@ std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int coun
 std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Eigen::VectorXd& parameters,
                                               int count) const {
   if (count < 2) throw Error("planner: sample count must be >= 2");
+  // The start constraint `parameters` belong to: the result's, or the attempted trajectory's.
+  impl_->trajectory->set_start(result.trajectory_start);
+  if (parameters.size() != impl_->trajectory->num_parameters()) impl_->trajectory->set_start(result.attempted_start);
   if (parameters.size() != impl_->trajectory->num_parameters()) {
     throw Error("planner: " + std::to_string(parameters.size()) + " parameters to sample, the trajectory has " +
                 std::to_string(impl_->trajectory->num_parameters()));
@@ -436,6 +563,20 @@ std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Ei
     s.jerk = p.jerk / (T * T * T);
   }
   return samples;
+}
+
+TrajectorySample Planner::sample_at(const PlanResult& result, double t) const {
+  const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
+  impl_->trajectory->set_start(result.trajectory_start);
+  TrajectorySample s;
+  s.t = std::clamp(t, 0.0, T);
+  s.tau = s.t / T;
+  const TrajectoryPoint p = impl_->trajectory->point(result.parameters, s.tau);
+  s.position = result.start + p.position;
+  s.velocity = p.velocity / T;
+  s.acceleration = p.acceleration / (T * T);
+  s.jerk = p.jerk / (T * T * T);
+  return s;
 }
 
 TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world) {

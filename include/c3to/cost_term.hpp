@@ -27,6 +27,9 @@ struct PlanningContext {
   /// The parameters the solve starts from (the planner sets them before each stage's setup),
   /// or null. Terms may size themselves from the initial trajectory (esdf_barrier's `spacing`).
   const Eigen::VectorXd* initial_parameters = nullptr;
+  /// The plan's time scale T in seconds (t = tau * T), set once per solve by the planner; terms
+  /// that need time units (dynamic_limits) read it here, so every part of a plan uses one T.
+  double duration = 1.0;
 };
 
 /// Field samples for one term's points, in the order the term asked for them. `gradient` holds
