@@ -29,3 +29,10 @@ target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
 install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# bench/: nlohmann_json for results.json; the build's own description for the provenance.
+target_link_libraries(c3to_framework PRIVATE nlohmann_json::nlohmann_json)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set(C3TO_BENCH_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} -Wall -Wextra C3TO_NATIVE=${C3TO_NATIVE} C3TO_SANITIZE=${C3TO_SANITIZE}")
+configure_file(bench/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/bench/build_info.hpp @ONLY)
+target_include_directories(c3to_framework PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -18,3 +18,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EMBEDDED_PIPELI
 configure_file(embedded_examples.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp @ONLY)
 target_sources(c3to PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp)
 target_include_directories(c3to PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# `c3to bench` writes its plotting script (matplotlib) into the output directory and runs it.
+set(BENCH_PLOTS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/bench_plots.py)
+file(READ ${BENCH_PLOTS_FILE} BENCH_PLOTS_SCRIPT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BENCH_PLOTS_FILE})
+configure_file(bench_plots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bench_plots.cpp @ONLY)
+target_sources(c3to PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/bench_plots.cpp)

@@ -25,5 +25,6 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options);
 Command add_plan_command(CLI::App& app, const GlobalOptions& options);
 Command add_map_command(CLI::App& app, const GlobalOptions& options);
 Command add_info_command(CLI::App& app, const GlobalOptions& options);
+Command add_bench_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace c3to::app

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add(add_plan_command);
   add(add_map_command);
   add(add_info_command);
+  add(add_bench_command);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,383 @@
+// load_bench: the bench file reader (format at the top of c3to/bench.hpp).
+
+#include "api/yaml_read.hpp"
+#include "bench/overrides.hpp"
+#include "c3to/bench.hpp"
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace c3to {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::string resolve(const fs::path& base, const std::string& path) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
+// A value as written, for labels and provenance: scalars bare, the rest in flow style.
+std::string value_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+int read_int(const YAML::Node& node, const std::string& file, const std::string& key, int lo, int hi) {
+  long long v = 0;
+  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v) || v < lo || v > hi) {
+    throw Error(yaml::where(file, node) + ": '" + key + "' must be an integer in [" + std::to_string(lo) + ", " +
+                std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+struct Override {
+  std::string path;
+  YAML::Node key;    // the bench file's node of the path (for its mark)
+  YAML::Node value;
+};
+
+std::vector<Override> read_set(const YAML::Node& set, const std::string& file, const std::string& context) {
+  std::vector<Override> overrides;
+  if (!set) return overrides;
+  yaml::require_map(set, file, context);
+  for (const auto& entry : set) overrides.push_back({entry.first.as<std::string>(), entry.first, entry.second});
+  return overrides;
+}
+
+struct Axis {
+  std::string name, path;
+  YAML::Node key;
+  std::vector<YAML::Node> values;
+};
+
+std::vector<Axis> read_grid(const YAML::Node& grid, const std::string& file, const std::string& context) {
+  std::vector<Axis> axes;
+  if (!grid) return axes;
+  yaml::require_map(grid, file, context);
+  for (const auto& entry : grid) {
+    Axis axis;
+    axis.name = entry.first.as<std::string>();
+    axis.key = entry.first;
+    YAML::Node values = entry.second;
+    if (values.IsMap()) {
+      yaml::reject_unknown_keys(values, {"key", "values"}, file, context + "." + axis.name);
+      const YAML::Node key = yaml::child(values, "key", file, context + "." + axis.name, true);
+      axis.path = yaml::read_string(key, file, context + "." + axis.name + ".key");
+      axis.key = key;
+      values = yaml::child(values, "values", file, context + "." + axis.name, true);
+    } else {
+      axis.path = axis.name;
+    }
+    if (!values.IsSequence() || values.size() == 0) {
+      throw Error(yaml::where(file, values) + ": '" + context + "." + axis.name + "' must be a non-empty list of values");
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) axis.values.push_back(values[i]);
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+// Makes the base's plugin_paths absolute, since the edited pipeline is parsed from text.
+void absolute_plugin_paths(YAML::Node& root, const fs::path& base_dir) {
+  YAML::Node paths = root["plugin_paths"];
+  if (!paths || !paths.IsSequence()) return;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (paths[i].IsScalar()) paths[i] = resolve(base_dir, paths[i].Scalar());
+  }
+}
+
+void read_pipelines(const YAML::Node& list, const std::string& file, const fs::path& dir, PluginRegistry& registry,
+                    BenchSpec& spec) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw Error(yaml::where(file, list) + ": 'pipelines' must be a non-empty list of pipeline entries");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node entry = list[i];
+    const std::string context = "pipelines[" + std::to_string(i) + "]";
+    yaml::require_map(entry, file, context);
+    yaml::reject_unknown_keys(entry, {"file", "base", "label", "set", "variants", "grid"}, file, context);
+    const YAML::Node file_node = entry["file"] ? entry["file"] : entry["base"];
+    if (!file_node || (entry["file"] && entry["base"])) {
+      throw Error(yaml::where(file, entry) + ": '" + context + "' needs exactly one of 'file' or 'base'");
+    }
+    const std::string pipeline_file = resolve(dir, yaml::read_string(file_node, file, context + ".file"));
+    if (!fs::exists(pipeline_file)) throw Error(yaml::where(file, file_node) + ": " + context + ": no pipeline file " + pipeline_file);
+    const std::string label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label")
+                                             : fs::path(pipeline_file).stem().string();
+    const std::vector<Override> common = read_set(entry["set"], file, context + ".set");
+    const std::vector<Axis> axes = read_grid(entry["grid"], file, context + ".grid");
+    if (entry["file"] && (entry["set"] || entry["grid"] || entry["variants"])) {
+      throw Error(yaml::where(file, entry) + ": '" + context + "': overrides need 'base:' (a 'file:' entry runs the file as it is)");
+    }
+
+    struct Variant {
+      std::string label;
+      std::vector<Override> set;
+    };
+    std::vector<Variant> variants;
+    if (const YAML::Node v = entry["variants"]) {
+      if (!v.IsSequence() || v.size() == 0) throw Error(yaml::where(file, v) + ": '" + context + ".variants' must be a non-empty list");
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        const std::string vc = context + ".variants[" + std::to_string(k) + "]";
+        yaml::require_map(v[k], file, vc);
+        yaml::reject_unknown_keys(v[k], {"label", "set"}, file, vc);
+        variants.push_back({yaml::read_string(yaml::child(v[k], "label", file, vc, true), file, vc + ".label"),
+                            read_set(v[k]["set"], file, vc + ".set")});
+      }
+    } else {
+      variants.push_back({"", {}});
+    }
+
+    const std::string base_text = read_text(pipeline_file);
+    const YAML::Node base_root = yaml::load_text(base_text, pipeline_file);
+    std::size_t combinations = 1;
+    for (const Axis& a : axes) combinations *= a.values.size();
+
+    for (const Variant& variant : variants) {
+      for (std::size_t c = 0; c < combinations; ++c) {
+        BenchConfiguration config;
+        config.label = label + (variant.label.empty() ? "" : " " + variant.label);
+        std::vector<Override> overrides = common;
+        overrides.insert(overrides.end(), variant.set.begin(), variant.set.end());
+        std::size_t rest = c;
+        // The last axis varies fastest (as nested loops written in the order of the grid).
+        std::vector<std::size_t> pick(axes.size());
+        for (std::size_t a = axes.size(); a-- > 0;) {
+          pick[a] = rest % axes[a].values.size();
+          rest /= axes[a].values.size();
+        }
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+          const YAML::Node value = axes[a].values[pick[a]];
+          overrides.push_back({axes[a].path, axes[a].key, value});
+          config.axes.emplace_back(axes[a].name, value_text(value));
+          config.label += " " + axes[a].name + "=" + value_text(value);
+        }
+        config.origin = yaml::where(file, entry) + " (" + pipeline_file + (overrides.empty() ? ")" : " + overrides)");
+        if (overrides.empty()) {
+          config.pipeline_text = base_text;
+          config.pipeline = load_pipeline(pipeline_file, registry);
+        } else {
+          YAML::Node root = YAML::Clone(base_root);
+          absolute_plugin_paths(root, fs::path(pipeline_file).parent_path());
+          registry.load_search_path({});
+          for (const Override& o : overrides) {
+            // The classes a base names must be known before paths below them are checked.
+            if (root["plugin_paths"]) {
+              std::vector<std::string> paths;
+              for (const auto& p : root["plugin_paths"]) paths.push_back(p.Scalar());
+              registry.load_search_path(paths);
+            }
+            bench::apply_override(root, o.path, o.key, o.value, file, registry);
+            config.overrides[o.path] = value_text(o.value);
+          }
+          YAML::Emitter out;
+          out << root;
+          config.pipeline_text = std::string("# ") + pipeline_file + " with the overrides of " + config.origin + "\n" +
+                                 out.c_str() + "\n";
+          try {
+            config.pipeline = parse_pipeline(config.pipeline_text, "configuration '" + config.label + "'", registry);
+          } catch (const Error& e) {
+            throw Error(config.origin + ": configuration '" + config.label + "' is not a valid pipeline: " + e.what());
+          }
+          config.pipeline.source = pipeline_file;
+        }
+        for (const auto& [name, value] : config.axes) {
+          if (std::find(spec.axis_names.begin(), spec.axis_names.end(), name) == spec.axis_names.end()) {
+            spec.axis_names.push_back(name);
+          }
+        }
+        for (const BenchConfiguration& other : spec.configurations) {
+          if (other.label == config.label) {
+            throw Error(yaml::where(file, entry) + ": configuration label '" + config.label + "' is used twice; give the entries distinct 'label's");
+          }
+        }
+        spec.configurations.push_back(std::move(config));
+      }
+    }
+  }
+}
+
+LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const std::string& context) {
+  LidarOptions o;
+  o.channels = 32;
+  o.horizontal_samples = 720;
+  o.vertical_fov_min_deg = -45.0;
+  o.vertical_fov_max_deg = 30.0;
+  o.max_range = 20.0;
+  if (!node) return o;
+  yaml::require_map(node, file, context);
+  yaml::reject_unknown_keys(node, {"channels", "horizontal_samples", "vertical_fov_min_deg", "vertical_fov_max_deg",
+                                   "min_range", "max_range", "range_noise_stddev"},
+                            file, context);
+  if (node["channels"]) o.channels = read_int(node["channels"], file, context + ".channels", 1, 1024);
+  if (node["horizontal_samples"]) o.horizontal_samples = read_int(node["horizontal_samples"], file, context + ".horizontal_samples", 1, 100000);
+  if (node["vertical_fov_min_deg"]) o.vertical_fov_min_deg = yaml::read_double(node["vertical_fov_min_deg"], file, context + ".vertical_fov_min_deg");
+  if (node["vertical_fov_max_deg"]) o.vertical_fov_max_deg = yaml::read_double(node["vertical_fov_max_deg"], file, context + ".vertical_fov_max_deg");
+  if (node["min_range"]) o.min_range = yaml::read_double(node["min_range"], file, context + ".min_range");
+  if (node["max_range"]) o.max_range = yaml::read_double(node["max_range"], file, context + ".max_range");
+  if (node["range_noise_stddev"]) o.range_noise_stddev = yaml::read_double(node["range_noise_stddev"], file, context + ".range_noise_stddev");
+  try {
+    Lidar check(o);  // the sensor's own range checks, reported at the bench file's entry
+  } catch (const Error& e) {
+    throw Error(yaml::where(file, node) + ": '" + context + "': " + e.what());
+  }
+  return o;
+}
+
+void read_scenarios(const YAML::Node& list, const std::string& file, const fs::path& dir, BenchSpec& spec) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw Error(yaml::where(file, list) + ": 'scenarios' must be a non-empty list of scenario entries");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node entry = list[i];
+    const std::string context = "scenarios[" + std::to_string(i) + "]";
+    yaml::require_map(entry, file, context);
+    yaml::reject_unknown_keys(entry, {"file", "label", "scans", "lidar"}, file, context);
+    BenchScenario s;
+    const YAML::Node file_node = yaml::child(entry, "file", file, context, true);
+    s.file = resolve(dir, yaml::read_string(file_node, file, context + ".file"));
+    try {
+      s.scenario = load_scenario(s.file);
+    } catch (const Error& e) {
+      throw Error(yaml::where(file, file_node) + ": " + context + ": " + e.what());
+    }
+    s.label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label") : s.scenario.name;
+    if (const YAML::Node scans = entry["scans"]) {
+      if (!scans.IsSequence()) throw Error(yaml::where(file, scans) + ": '" + context + ".scans' must be a list of positions [x, y, z]");
+      for (std::size_t k = 0; k < scans.size(); ++k) {
+        s.scans.push_back(yaml::read_vec3(scans[k], file, context + ".scans[" + std::to_string(k) + "]"));
+      }
+    } else {
+      s.scans.push_back(s.scenario.start);
+    }
+    s.lidar = read_lidar(entry["lidar"], file, context + ".lidar");
+    for (const BenchScenario& other : spec.scenarios) {
+      if (other.label == s.label) throw Error(yaml::where(file, entry) + ": scenario label '" + s.label + "' is used twice");
+    }
+    spec.scenarios.push_back(std::move(s));
+  }
+}
+
+std::vector<double> read_numbers(const YAML::Node& node, const std::string& file, const std::string& context,
+                                 std::size_t count) {
+  if (!node.IsSequence() || node.size() != count) {
+    throw Error(yaml::where(file, node) + ": '" + context + "' must be a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<double> v;
+  for (std::size_t i = 0; i < count; ++i) v.push_back(yaml::read_double(node[i], file, context + "[" + std::to_string(i) + "]"));
+  return v;
+}
+
+void read_paper(const YAML::Node& node, const std::string& file, BenchSpec& spec) {
+  if (!node) return;
+  yaml::require_map(node, file, "paper");
+  yaml::reject_unknown_keys(node, {"source", "hardware", "rows"}, file, "paper");
+  spec.paper.source = yaml::read_string(yaml::child(node, "source", file, "paper", true), file, "paper.source");
+  spec.paper.hardware = yaml::read_string(yaml::child(node, "hardware", file, "paper", true), file, "paper.hardware");
+  const YAML::Node rows = yaml::child(node, "rows", file, "paper", true);
+  if (!rows.IsSequence()) throw Error(yaml::where(file, rows) + ": 'paper.rows' must be a list");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string context = "paper.rows[" + std::to_string(i) + "]";
+    const YAML::Node r = rows[i];
+    yaml::require_map(r, file, context);
+    yaml::reject_unknown_keys(r, {"match", "scenario", "loop_ms", "clearance_m", "length_m"}, file, context);
+    PaperRow row;
+    const YAML::Node match = yaml::child(r, "match", file, context, true);
+    yaml::require_map(match, file, context + ".match");
+    for (const auto& m : match) {
+      const std::string key = m.first.as<std::string>();
+      std::vector<std::string> known = spec.axis_names;
+      known.push_back("label");
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        std::string message = yaml::where(file, m.first) + ": unknown key '" + key + "' in '" + context + ".match' (known: label";
+        for (const auto& a : spec.axis_names) message += ", " + a;
+        const std::string suggestion = closest_name(key, known);
+        throw Error(message + ")" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?"));
+      }
+      row.match[key] = value_text(m.second);
+    }
+    if (r["scenario"]) row.scenario = yaml::read_string(r["scenario"], file, context + ".scenario");
+    row.loop_ms = read_numbers(yaml::child(r, "loop_ms", file, context, true), file, context + ".loop_ms", 3);
+    row.clearance_m = read_numbers(yaml::child(r, "clearance_m", file, context, true), file, context + ".clearance_m", 2);
+    row.length_m = yaml::read_double(yaml::child(r, "length_m", file, context, true), file, context + ".length_m");
+    spec.paper.rows.push_back(row);
+  }
+}
+
+}  // namespace
+
+BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
+  BenchSpec spec;
+  register_builtin_classes(registry);
+  spec.source = path;
+  spec.text = read_text(path);
+  const YAML::Node root = yaml::load_text(spec.text, path);
+  const fs::path dir = fs::absolute(path).parent_path();
+  yaml::require_map(root, path, "");
+  yaml::reject_unknown_keys(root, {"name", "description", "mode", "repetitions", "warmup", "seeds", "samples",
+                                   "nominal_speed", "dynamic_limits", "pipelines", "scenarios", "paper"},
+                            path, "");
+  spec.name = yaml::read_string(yaml::child(root, "name", path, "", true), path, "name");
+  if (root["description"]) spec.description = yaml::read_string(root["description"], path, "description");
+  if (const YAML::Node mode = root["mode"]) {
+    spec.mode = yaml::read_string(mode, path, "mode");
+    std::vector<std::string> known;
+    for (const auto& [name, factory] : bench_modes()) known.push_back(name);
+    if (!bench_modes().count(spec.mode)) {
+      const std::string suggestion = closest_name(spec.mode, known);
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw Error(yaml::where(path, mode) + ": unknown mode '" + spec.mode + "'" +
+                  (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") + " (known: " + list + ")");
+    }
+  }
+  if (root["repetitions"]) spec.repetitions = read_int(root["repetitions"], path, "repetitions", 1, 1000000);
+  if (root["warmup"]) spec.warmup = read_int(root["warmup"], path, "warmup", 0, 1000000);
+  if (root["samples"]) spec.samples = read_int(root["samples"], path, "samples", 2, 1000000);
+  if (const YAML::Node seeds = root["seeds"]) {
+    if (!seeds.IsSequence() || seeds.size() == 0) throw Error(yaml::where(path, seeds) + ": 'seeds' must be a non-empty list of integers >= 0");
+    spec.seeds.clear();
+    std::set<std::uint64_t> seen;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      unsigned long long v = 0;
+      if (!seeds[i].IsScalar() || !YAML::convert<unsigned long long>::decode(seeds[i], v)) {
+        throw Error(yaml::where(path, seeds[i]) + ": 'seeds[" + std::to_string(i) + "]' must be an integer >= 0");
+      }
+      if (!seen.insert(v).second) throw Error(yaml::where(path, seeds[i]) + ": seed " + std::to_string(v) + " is listed twice");
+      spec.seeds.push_back(v);
+    }
+  }
+  if (root["nominal_speed"]) {
+    spec.nominal_speed = yaml::read_double(root["nominal_speed"], path, "nominal_speed");
+    if (spec.nominal_speed <= 0.0) throw Error(yaml::where(path, root["nominal_speed"]) + ": 'nominal_speed' must be > 0");
+  }
+  if (const YAML::Node limits = root["dynamic_limits"]) {
+    yaml::require_map(limits, path, "dynamic_limits");
+    yaml::reject_unknown_keys(limits, {"max_velocity", "max_acceleration"}, path, "dynamic_limits");
+    if (limits["max_velocity"]) spec.max_velocity = yaml::read_double(limits["max_velocity"], path, "dynamic_limits.max_velocity");
+    if (limits["max_acceleration"]) spec.max_acceleration = yaml::read_double(limits["max_acceleration"], path, "dynamic_limits.max_acceleration");
+  }
+  read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
+  read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);
+  read_paper(root["paper"], path, spec);
+  return spec;
+}
+
+}  // namespace c3to

@@ -1,0 +1,167 @@
+// The `plan` bench mode: one field per run (built from the scenario's mapping scans when the
+// field has a MapUpdater), then `warmup` untimed and `repetitions` timed warm plans from the
+// scenario's start, measured against the scenario's exact world.
+
+#include "bench/modes.hpp"
+#include "bench/run_metrics.hpp"
+#include "c3to/bench.hpp"
+#include "c3to/error.hpp"
+#include "c3to/planner.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+
+namespace c3to {
+
+namespace {
+
+double thread_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double ms_since(std::chrono::steady_clock::time_point begin) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+}
+
+class PlanMode final : public BenchMode {
+ public:
+  void run(const BenchSpec& spec, const BenchConfiguration& configuration, const BenchScenario& scenario,
+           std::uint64_t seed, PluginRegistry& registry, RunRecord& record) override {
+    PipelineConfig pipeline = configuration.pipeline;
+    substitute(pipeline, "scenario", scenario.file);
+    substitute(pipeline, "seed", std::to_string(seed));
+    const World& world = scenario.scenario.world;
+
+    std::unique_ptr<Planner> planner;
+    FieldPtr field;
+    try {
+      const BuiltField& built = field_for(pipeline, scenario, seed, registry);
+      field = built.field;
+      record.metrics["field_setup_ms"] = built.setup_ms;
+      record.metrics["map_update_ms"] = built.map_update_ms;
+      record.metrics["field_memory_bytes"] = built.memory_bytes;
+      record.field_description = field->describe();
+      PlannerOptions options;
+      options.nominal_speed = spec.nominal_speed;
+      planner = std::make_unique<Planner>(pipeline, registry, options);
+    } catch (const std::exception& e) {
+      record.status = "setup_failed";
+      record.message = e.what();
+      return;
+    }
+
+    const Scenario& s = scenario.scenario;
+    for (int i = 0; i < spec.warmup; ++i) planner->plan(s.start, s.path, *field);
+    PlanResult last;
+    double main_iterations = 0.0, field_points = 0.0;
+    for (int i = 0; i < spec.repetitions; ++i) {
+      const double cpu_begin = thread_cpu_ms();
+      last = planner->plan(s.start, s.path, *field);
+      record.cpu_times_ms.push_back(thread_cpu_ms() - cpu_begin);
+      record.loop_times_ms.push_back(last.loop_time_ms);
+      main_iterations += last.stages.empty() ? 0.0 : last.stages.back().summary.iterations;
+      field_points += static_cast<double>(last.field.points);
+    }
+    record.metrics["plans"] = spec.repetitions;
+    bench::store_timing(record.loop_times_ms, "loop", record);
+    RunRecord cpu;
+    bench::store_timing(record.cpu_times_ms, "cpu", cpu);
+    record.metrics["cpu_median_ms"] = cpu.metrics["cpu_median_ms"];
+    record.metrics["main_iterations"] = main_iterations / spec.repetitions;
+    record.metrics["field_points"] = field_points / spec.repetitions;
+    record.metrics["planned_min_clearance_m"] = last.min_clearance_planned;
+
+    // Plans are deterministic: the last stands for all. A failed plan's attempted trajectory is
+    // measured (its status says it failed), so that a wrong plan shows in the ground truth.
+    PlanResult measured = last;
+    if (!last.success && measured.attempted_parameters.size()) measured.parameters = measured.attempted_parameters;
+    const Vec3 goal = last.goal.found ? last.goal.goal : last.start;
+    const std::vector<TrajectorySample> samples = planner->sample(measured, spec.samples);
+    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal, world, *field, spec);
+    bench::store(quality, record);
+    const std::vector<TrajectorySample> view = planner->sample(measured, std::min(spec.samples, 101));
+    for (const TrajectorySample& t : view) record.trajectory.push_back(t.position);
+
+    record.status = to_string(last.status);
+    record.message = last.message;
+    record.success = last.success;
+    if (last.success && quality.collisions > 0) {
+      record.status = "in_collision_ground_truth";
+      record.success = false;
+    }
+  }
+
+ private:
+  struct BuiltField {
+    std::shared_ptr<FieldSource> source;
+    FieldPtr field;
+    double setup_ms = 0.0, map_update_ms = std::numeric_limits<double>::quiet_NaN(), memory_bytes = 0.0;
+  };
+
+  // Configurations that differ only in their planner settings plan on one field: it is built
+  // (mapped, trained) once per field configuration, scenario and seed, and its build times are
+  // reported on every row that uses it.
+  const BuiltField& field_for(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
+                              PluginRegistry& registry) {
+    std::string key = scenario.label + "\n" + std::to_string(seed) + "\n" + component_key(pipeline.field);
+    if (pipeline.field_teacher) key += "\nteacher " + component_key(*pipeline.field_teacher);
+    const auto cached = fields_.find(key);
+    if (cached != fields_.end()) return cached->second;
+
+    BuiltField built;
+    auto begin = std::chrono::steady_clock::now();
+    built.source = create_field(pipeline, registry);
+    built.setup_ms = ms_since(begin);
+    if (MapUpdater* updater = built.source->map_updater()) {
+      LidarOptions lidar_options = scenario.lidar;
+      lidar_options.seed = seed;
+      Lidar lidar(lidar_options);
+      begin = std::chrono::steady_clock::now();
+      for (const Vec3& position : scenario.scans) {
+        Pose pose;
+        pose.position = position;
+        const SensorScan scan = lidar.capture(scenario.scenario.world, pose);
+        updater->integrate(scan.cloud, scan.sensor);
+      }
+      updater->wait_until_current();  // includes a neural field's training
+      built.map_update_ms = ms_since(begin);
+    }
+    built.field = built.source->snapshot();
+    if (!built.field) throw Error("the field '" + pipeline.field.plugin + "' has no snapshot after mapping");
+    built.memory_bytes = static_cast<double>(built.source->memory_bytes());
+    return fields_.emplace(key, std::move(built)).first->second;
+  }
+
+  static std::string component_key(const ComponentConfig& c) {
+    std::ostringstream key;
+    key << std::setprecision(17) << c.plugin;
+    for (const auto& [name, value] : c.params.values()) {
+      key << " " << name << "=";
+      std::visit([&key](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::vector<double>>) {
+          for (double x : v) key << x << ",";
+        } else {
+          key << v;
+        }
+      }, value);
+    }
+    return key.str();
+  }
+
+  std::map<std::string, BuiltField> fields_;
+};
+
+}  // namespace
+
+std::unique_ptr<BenchMode> make_plan_mode() { return std::make_unique<PlanMode>(); }
+
+}  // namespace c3to
