@@ -20,7 +20,8 @@
 //       label: ceres                    # default: the file's stem
 //     - base: ../pipelines/ceres.yaml   # a base pipeline edited by key path, then validated
 //       label: c3to                     # prefix of the generated labels
-//       set: {stages[1].costs[1].sigma: 1.5}           # overrides applied to every variant
+//       set:                            # overrides applied to every variant (in a flow map
+//         stages[1].costs[1].sigma: 1.5 # {...}, quote keys holding '[': {"stages[1].x": 1})
 //       variants:                       # optional: named override sets (one configuration each)
 //         - {label: voxel, set: {field: {plugin: voxel_esdf_field, params: {...}}}}
 //       grid:                           # optional: every combination of the listed values

@@ -1,0 +1,235 @@
+// `c3to bench` as a user runs it: every output of a tiny matrix, the OMPL log read by OMPL's own
+// ompl_benchmark_statistics, shard + merge = unsharded, one row rerun alone, override paths
+// validated with file:line:column, and a failing configuration kept as a row.
+
+#include "cli_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kTiny = C3TO_SOURCE_DIR "/tests/bench/data/tiny.yaml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("c3to_bench_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A bench file beside the tiny one (so that its relative paths resolve the same way).
+std::string tiny_variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = read_text(kTiny);
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path path = fs::path(C3TO_BUILD_DIR) / "tests_bench" / "data" / name;
+  fs::create_directories(path.parent_path());
+  std::string relocated = text;
+  // The copy lives in the build tree: point its relative paths at the source tree.
+  for (auto p = relocated.find("../../../"); p != std::string::npos; p = relocated.find("../../../", p)) {
+    relocated.replace(p, 9, C3TO_SOURCE_DIR "/");
+  }
+  std::ofstream(path) << relocated;
+  return path.string();
+}
+
+bool is_png(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in && std::string(magic + 1, 3) == "PNG" && fs::file_size(path) > 1000;
+}
+
+// Metrics that depend on the computation only (not on the clock).
+void expect_same_deterministic(const json& a, const json& b) {
+  ASSERT_EQ(a["index"], b["index"]);
+  EXPECT_EQ(a["configuration"], b["configuration"]);
+  EXPECT_EQ(a["scenario"], b["scenario"]);
+  EXPECT_EQ(a["seed"], b["seed"]);
+  EXPECT_EQ(a["status"], b["status"]);
+  EXPECT_EQ(a["success"], b["success"]);
+  EXPECT_EQ(a["trajectory"], b["trajectory"]);
+  for (const auto& [name, value] : a["metrics"].items()) {
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, "_ms") == 0) continue;
+    EXPECT_EQ(value, b["metrics"][name]) << "run " << a["index"] << " metric " << name;
+  }
+  EXPECT_EQ(a["loop_times_ms"].size(), b["loop_times_ms"].size());
+}
+
+class BenchCli : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    full_ = new fs::path(fresh_dir("full"));
+    outcome_ = new c3to_cli::Outcome(c3to_cli::run("bench " + kTiny + " --out " + full_->string()));
+  }
+  static void TearDownTestSuite() {
+    delete full_;
+    delete outcome_;
+  }
+  static fs::path* full_;
+  static c3to_cli::Outcome* outcome_;
+};
+fs::path* BenchCli::full_ = nullptr;
+c3to_cli::Outcome* BenchCli::outcome_ = nullptr;
+
+TEST_F(BenchCli, WritesEveryOutputOfATinyMatrix) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*full_ / "results.json");
+  ASSERT_EQ(results["rows"].size(), 16u);  // 4 configurations x 2 scenarios x 2 seeds
+  EXPECT_EQ(results["bench"]["run_count"], 16);
+  for (const char* key : {"git_revision", "cpu_model", "cpu_isa", "build_type", "cxx_flags", "command"}) {
+    EXPECT_FALSE(results["provenance"][key].get<std::string>().empty()) << key;
+  }
+  for (const json& c : results["bench"]["configurations"]) EXPECT_NE(c["pipeline_text"].get<std::string>().find("stages:"), std::string::npos);
+
+  std::istringstream csv(read_text(*full_ / "results.csv"));
+  std::string line;
+  int lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  EXPECT_EQ(lines, 17);
+
+  const std::string summary = read_text(*full_ / "summary.md");
+  for (const char* part : {"## S1", "## S2", "paper loop mean / min / max ms", "AMD Ryzen 7 7735HS", "268 / 184 / 374",
+                           "git revision", "Rerun any row alone", "## Runs without success", "## Pipelines"}) {
+    EXPECT_NE(summary.find(part), std::string::npos) << part;
+  }
+  for (const char* log : {"ompl/S1.log", "ompl/S2.log"}) EXPECT_TRUE(fs::exists(*full_ / log)) << log;
+  for (const char* png : {"loop_time.png", "clearance_vs_length.png", "success_rate.png", "topview_S1.png", "topview_S2.png"}) {
+    EXPECT_TRUE(is_png(*full_ / "plots" / png)) << png;
+  }
+  EXPECT_NE(outcome_->output.find("ETA"), std::string::npos) << outcome_->output;
+}
+
+TEST_F(BenchCli, AFailingConfigurationIsARowWithItsStatus) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*full_ / "results.json");
+  int broken = 0, ok = 0;
+  for (const json& row : results["rows"]) {
+    if (row["configuration"] == "broken") {
+      ++broken;
+      EXPECT_EQ(row["status"], "setup_failed");
+      EXPECT_FALSE(row["success"].get<bool>());
+      EXPECT_NE(row["message"].get<std::string>().find("/nonexistent/world.yaml"), std::string::npos) << row["message"];
+    } else {
+      ok += row["success"].get<bool>();
+      EXPECT_GT(row["metrics"]["gt_min_clearance_m"].get<double>(), 0.0);
+      EXPECT_EQ(row["loop_times_ms"].size(), 3u);
+    }
+  }
+  EXPECT_EQ(broken, 4);
+  EXPECT_EQ(ok, 12);
+}
+
+TEST_F(BenchCli, OmplBenchmarkStatisticsReadsTheLogIntoItsDatabase) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const fs::path db = *full_ / "benchmark.db";
+  fs::remove(db);
+  const std::string command = "/usr/bin/ompl_benchmark_statistics " + (*full_ / "ompl/S1.log").string() + " " +
+                              (*full_ / "ompl/S2.log").string() + " -d " + db.string() + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+  ASSERT_EQ(pclose(pipe), 0) << output;
+  // Count what the database holds with Python's sqlite3 (no SQLite client needed).
+  const std::string query = "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+                            "'); print(c.execute('select count(*) from runs').fetchone()[0], "
+                            "c.execute('select count(*) from experiments').fetchone()[0], "
+                            "c.execute('select count(*) from plannerConfigs').fetchone()[0], "
+                            "c.execute('select count(*) from runs where solved = 1 and gt_min_clearance_m > 0').fetchone()[0])\"";
+  pipe = popen(query.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string counts;
+  while (std::fgets(buffer, sizeof(buffer), pipe)) counts += buffer;
+  ASSERT_EQ(pclose(pipe), 0) << counts;
+  EXPECT_EQ(counts, "16 2 4 12\n");  // every run; one experiment per scenario; 4 planners
+}
+
+TEST_F(BenchCli, ShardsMergedEqualTheUnshardedRun) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  std::string dirs;
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path dir = fresh_dir("shard" + std::to_string(k));
+    const auto shard = c3to_cli::run("bench " + kTiny + " --no-plots --shard " + std::to_string(k) + "/3 --out " + dir.string());
+    ASSERT_EQ(shard.exit_code, 0) << shard.output;
+    const json rows = read_json(dir / "results.json")["rows"];
+    for (const json& row : rows) EXPECT_EQ(row["index"].get<int>() % 3, k - 1);
+    dirs += " " + dir.string();
+  }
+  const fs::path merged = fresh_dir("merged");
+  const auto merge = c3to_cli::run("bench merge" + dirs + " --no-plots --out " + merged.string());
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  const json a = read_json(*full_ / "results.json")["rows"];
+  const json b = read_json(merged / "results.json")["rows"];
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    expect_same_deterministic(a[i], b[i]);
+    if (a[i]["success"].get<bool>()) {
+      EXPECT_TRUE(std::isfinite(b[i]["metrics"]["loop_median_ms"].get<double>()));
+    }
+  }
+  for (const char* file : {"results.csv", "summary.md", "ompl/S1.log", "ompl/S2.log"}) EXPECT_TRUE(fs::exists(merged / file)) << file;
+
+  // A slice given twice is refused.
+  const auto twice = c3to_cli::run("bench merge" + dirs + dirs.substr(0, dirs.find(' ', 1)) + " --no-plots --out " +
+                                   fresh_dir("twice").string());
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("is also in"), std::string::npos) << twice.output;
+}
+
+TEST_F(BenchCli, OneRowRerunsAloneWithTheSameResult) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const fs::path dir = fresh_dir("rerun");
+  const auto rerun = c3to_cli::run("bench " + kTiny + " --no-plots --run 6 --out " + dir.string());
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  const json rows = read_json(dir / "results.json")["rows"];
+  ASSERT_EQ(rows.size(), 1u);
+  expect_same_deterministic(read_json(*full_ / "results.json")["rows"][6], rows[0]);
+}
+
+TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"stages[1].solver.params.max_iterations", "stages[1].solver.params.max_iteratons", "did you mean 'max_iterations'?"},
+      {"stages[1].solver.params.max_iterations", "stages[2].solver.params.max_iterations", "has 2 entries"},
+      {"stages[1].solver.params.max_iterations", "stage[1].solver.params.max_iterations", "did you mean 'stages'?"},
+      {"stages[1].costs[1].sigma", "stages[1].costs[1].sigmaa", "did you mean 'sigma'?"},
+      {"values: [30, 10]", "values: [30, -10]", "max_iterations"},
+      {"field.params.world_file: /nonexistent/world.yaml", "field.plugin: analytic_feld", "did you mean 'analytic_field'?"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = tiny_variant("bad.yaml", c.from, c.to);
+    const auto outcome = c3to_cli::run("bench " + file + " --no-plots --out " + fresh_dir("bad").string());
+    EXPECT_EQ(outcome.exit_code, 2) << c.to << "\n" << outcome.output;
+    EXPECT_NE(outcome.output.find(file + ":"), std::string::npos) << outcome.output;  // file:line:column
+    EXPECT_NE(outcome.output.find(c.expect), std::string::npos) << c.to << "\n" << outcome.output;
+  }
+}
+
+}  // namespace
