@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libsleef-dev
   libbz2-dev zlib1g-dev liblzf-dev
   clang libclang-rt-14-dev
+  python3-matplotlib ompl-demos
+  slurm-wlm munge parallel
 )
 
 missing=()
