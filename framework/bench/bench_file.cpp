@@ -62,7 +62,8 @@ std::vector<Override> read_set(const YAML::Node& set, const std::string& file, c
 }
 
 struct Axis {
-  std::string name, path;
+  std::string name;
+  std::vector<std::string> paths;  // one value sets every path (e.g. both stages' solver)
   YAML::Node key;
   std::vector<YAML::Node> values;
 };
@@ -79,11 +80,18 @@ std::vector<Axis> read_grid(const YAML::Node& grid, const std::string& file, con
     if (values.IsMap()) {
       yaml::reject_unknown_keys(values, {"key", "values"}, file, context + "." + axis.name);
       const YAML::Node key = yaml::child(values, "key", file, context + "." + axis.name, true);
-      axis.path = yaml::read_string(key, file, context + "." + axis.name + ".key");
+      if (key.IsSequence()) {
+        for (std::size_t k = 0; k < key.size(); ++k) {
+          axis.paths.push_back(yaml::read_string(key[k], file, context + "." + axis.name + ".key[" + std::to_string(k) + "]"));
+        }
+        if (axis.paths.empty()) throw Error(yaml::where(file, key) + ": '" + context + "." + axis.name + ".key' lists no key path");
+      } else {
+        axis.paths.push_back(yaml::read_string(key, file, context + "." + axis.name + ".key"));
+      }
       axis.key = key;
       values = yaml::child(values, "values", file, context + "." + axis.name, true);
     } else {
-      axis.path = axis.name;
+      axis.paths.push_back(axis.name);
     }
     if (!values.IsSequence() || values.size() == 0) {
       throw Error(yaml::where(file, values) + ": '" + context + "." + axis.name + "' must be a non-empty list of values");
@@ -165,7 +173,7 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
         }
         for (std::size_t a = 0; a < axes.size(); ++a) {
           const YAML::Node value = axes[a].values[pick[a]];
-          overrides.push_back({axes[a].path, axes[a].key, value});
+          for (const std::string& path : axes[a].paths) overrides.push_back({path, axes[a].key, value});
           config.axes.emplace_back(axes[a].name, value_text(value));
           config.label += " " + axes[a].name + "=" + value_text(value);
         }

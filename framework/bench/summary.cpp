@@ -30,7 +30,7 @@ double metric(const RunRecord& row, const std::string& name) {
 // The rows of one configuration on one scenario (one per seed), pooled.
 struct Cell {
   int runs = 0, successes = 0, measured = 0;
-  std::vector<double> loops;
+  std::vector<double> loops, cpu;
   double clearance_mean = 0.0, clearance_min = kNan, length = 0.0;
   double jerk = 0.0, max_v = kNan, max_a = kNan, violations = 0.0, collisions = 0.0;
   double field_error_mean = 0.0, field_error_max = kNan, map_update = 0.0, memory = 0.0;
@@ -43,6 +43,7 @@ struct Cell {
     if (statuses.find(row.status) == std::string::npos) statuses += (statuses.empty() ? "" : ", ") + row.status;
     if (field.empty()) field = row.field_description;
     loops.insert(loops.end(), row.loop_times_ms.begin(), row.loop_times_ms.end());
+    cpu.insert(cpu.end(), row.cpu_times_ms.begin(), row.cpu_times_ms.end());
     const double clearance = metric(row, "gt_mean_clearance_m");
     if (!std::isfinite(clearance)) return;
     ++measured;
@@ -68,9 +69,9 @@ struct Cell {
     if (std::isfinite(metric(row, "field_memory_bytes"))) memory = std::max(memory, metric(row, "field_memory_bytes"));
   }
 
-  double loop(const char* which) const {
-    if (loops.empty()) return kNan;
-    std::vector<double> v = loops;
+  double loop(const char* which, bool cpu_time = false) const {
+    if ((cpu_time ? cpu : loops).empty()) return kNan;
+    std::vector<double> v = cpu_time ? cpu : loops;
     std::sort(v.begin(), v.end());
     const std::string w = which;
     if (w == "min") return v.front();
@@ -147,8 +148,8 @@ std::string summary_markdown(const BenchResults& r) {
       header += " " + axis + " |";
       rule += "---|";
     }
-    header += " success | loop mean ms | loop min ms | loop max ms | loop median ms | loop p95 ms |";
-    rule += "---|---|---|---|---|---|";
+    header += " success | loop mean ms | loop min ms | loop max ms | loop median ms | loop p95 ms | CPU median ms |";
+    rule += "---|---|---|---|---|---|---|";
     if (paper) {
       header += " paper loop mean / min / max ms | paper / ours (mean) |";
       rule += "---|---|";
@@ -182,6 +183,7 @@ std::string summary_markdown(const BenchResults& r) {
       }
       line += " " + std::to_string(cell.successes) + "/" + std::to_string(cell.runs) + " |";
       for (const char* w : {"mean", "min", "max", "median", "p95"}) line += " " + fmt(cell.loop(w), "%.3f") + " |";
+      line += " " + fmt(cell.loop("median", true), "%.3f") + " |";
       const PaperRow* published = paper ? paper_row(spec, config, scenario.label) : nullptr;
       if (paper) {
         if (published) {
@@ -204,7 +206,8 @@ std::string summary_markdown(const BenchResults& r) {
                  fmt(cell.field_error_max, "%.4f") + " | " + fmt(cell.mapped ? cell.map_update / cell.mapped : kNan, "%.0f") +
                  " | " + fmt(cell.memory / (1024.0 * 1024.0), "%.2f") + " | " + cell_text(cell.field) + " |\n";
     }
-    md += "\nLoop time: the planner's wall clock per plan (goal selection, both stages, validation), pooled over the runs' timed plans. "
+    md += "\nLoop time: the planner's wall clock per plan (goal selection, both stages, validation), pooled over the runs' timed plans; "
+          "CPU: the planning thread's CPU time (on a shared machine the wall clock also counts waiting for a core). "
           "Clearance and length: the exact world along " + std::to_string(spec.samples) +
           " samples of the planned trajectory (a failed plan's attempted trajectory), means over runs; min over runs.\n\n";
     md += details + "\n";

@@ -27,6 +27,8 @@
 //       grid:                           # optional: every combination of the listed values
 //         stages[0].solver.params.max_iterations: [50, 30]            # axis named by its path, or
 //         iter_main: {key: stages[1].solver.params.max_iterations, values: [50, 30, 10]}
+//         solver: {key: [stages[0].solver.plugin, stages[1].solver.plugin], values: [...]}  # one
+//                                       # value for several paths
 //   scenarios:
 //     - file: ../scenarios/s1_corridor_one_obstacle.yaml
 //       label: S1                       # default: the scenario's name
