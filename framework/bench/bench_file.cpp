@@ -120,7 +120,27 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
     const YAML::Node entry = list[i];
     const std::string context = "pipelines[" + std::to_string(i) + "]";
     yaml::require_map(entry, file, context);
-    yaml::reject_unknown_keys(entry, {"file", "base", "label", "set", "variants", "grid"}, file, context);
+    yaml::reject_unknown_keys(entry, {"file", "base", "label", "set", "variants", "grid", "local_planner"}, file, context);
+    std::optional<ComponentConfig> local_planner;
+    std::string local_planner_text;
+    if (const YAML::Node lp = entry["local_planner"]) {
+      const std::string lc = context + ".local_planner";
+      yaml::require_map(lp, file, lc);
+      yaml::reject_unknown_keys(lp, {"plugin", "params"}, file, lc);
+      const YAML::Node plugin = yaml::child(lp, "plugin", file, lc, true);
+      ComponentConfig c;
+      c.plugin = yaml::read_string(plugin, file, lc + ".plugin");
+      c.where = yaml::where(file, lp);
+      const ClassEntry* found = registry.find(c.plugin);
+      if (found == nullptr || std::string(found->info.kind) != "global_planner") {
+        throw Error(yaml::where(file, plugin) + ": " + lc + ".plugin: " +
+                    (found == nullptr ? registry.unknown_class_message("global_planner", c.plugin)
+                                      : "'" + c.plugin + "' is a " + found->info.kind + ", not a global_planner"));
+      }
+      c.params = yaml::read_params(lp["params"], found->schema, file, lc + ".params");
+      local_planner = c;
+      local_planner_text = "# local_planner (replaces the stages): " + value_text(lp) + "\n";
+    }
     const YAML::Node file_node = entry["file"] ? entry["file"] : entry["base"];
     if (!file_node || (entry["file"] && entry["base"])) {
       throw Error(yaml::where(file, entry) + ": '" + context + "' needs exactly one of 'file' or 'base'");
@@ -162,6 +182,8 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
       for (std::size_t c = 0; c < combinations; ++c) {
         BenchConfiguration config;
         config.label = label + (variant.label.empty() ? "" : " " + variant.label);
+        config.group = config.label;
+        config.local_planner = local_planner;
         std::vector<Override> overrides = common;
         overrides.insert(overrides.end(), variant.set.begin(), variant.set.end());
         std::size_t rest = c;
@@ -206,6 +228,7 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
           }
           config.pipeline.source = pipeline_file;
         }
+        config.pipeline_text += local_planner_text;
         for (const auto& [name, value] : config.axes) {
           if (std::find(spec.axis_names.begin(), spec.axis_names.end(), name) == spec.axis_names.end()) {
             spec.axis_names.push_back(name);

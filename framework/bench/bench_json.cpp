@@ -74,7 +74,7 @@ json results_to_json(const BenchResults& r) {
                 {"run_count", s.run_count()}};
   json configurations = json::array();
   for (const BenchConfiguration& c : s.configurations) {
-    configurations.push_back({{"label", c.label}, {"origin", c.origin}, {"axes", pairs(c.axes)},
+    configurations.push_back({{"label", c.label}, {"group", c.group}, {"origin", c.origin}, {"axes", pairs(c.axes)},
                               {"overrides", c.overrides}, {"pipeline_text", c.pipeline_text}});
   }
   bench["configurations"] = configurations;
@@ -142,6 +142,7 @@ BenchResults results_from_json(const json& j, const std::string& origin) {
     for (const json& c : b.at("configurations")) {
       BenchConfiguration config;
       config.label = c.at("label");
+      config.group = c.at("group");
       config.origin = c.at("origin");
       config.axes = pairs(c.at("axes"));
       config.overrides = c.at("overrides").get<std::map<std::string, std::string>>();

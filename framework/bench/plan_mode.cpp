@@ -6,8 +6,12 @@
 #include "bench/run_metrics.hpp"
 #include "c3to/bench.hpp"
 #include "c3to/error.hpp"
+#include "c3to/global_planner.hpp"
+#include "c3to/goal_selector.hpp"
+#include "c3to/plugin.hpp"
 #include "c3to/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <iomanip>
@@ -40,6 +44,10 @@ class PlanMode final : public BenchMode {
     substitute(pipeline, "seed", std::to_string(seed));
     const World& world = scenario.scenario.world;
 
+    if (configuration.local_planner) {
+      run_grid_planner(spec, pipeline, *configuration.local_planner, scenario, seed, registry, record);
+      return;
+    }
     std::unique_ptr<Planner> planner;
     FieldPtr field;
     try {
@@ -100,6 +108,104 @@ class PlanMode final : public BenchMode {
   }
 
  private:
+  // A grid planner in the local window: goal selection as the pipeline's, then the global
+  // planner from the start to that goal over the window's grid, sampled from the field on every
+  // plan (as a replanning loop would); the loop time covers all of it.
+  void run_grid_planner(const BenchSpec& spec, const PipelineConfig& pipeline, const ComponentConfig& local,
+                        const BenchScenario& scenario, std::uint64_t seed, PluginRegistry& registry, RunRecord& record) {
+    FieldPtr field;
+    std::unique_ptr<GoalSelector> selector;
+    std::unique_ptr<GlobalPlanner> planner;
+    try {
+      const BuiltField& built = field_for(pipeline, scenario, seed, registry);
+      field = built.field;
+      record.metrics["field_setup_ms"] = built.setup_ms;
+      record.metrics["map_update_ms"] = built.map_update_ms;
+      record.metrics["field_memory_bytes"] = built.memory_bytes;
+      record.field_description = field->describe();
+      selector = registry.create<GoalSelector>(pipeline.goal_selector.plugin, pipeline.goal_selector.params);
+      planner = registry.create<GlobalPlanner>(local.plugin, local.params);
+    } catch (const std::exception& e) {
+      record.status = "setup_failed";
+      record.message = e.what();
+      return;
+    }
+    const Scenario& s = scenario.scenario;
+    GoalQuery query;
+    query.position = s.start;
+    query.path = &s.path;
+    query.window = Aabb::from_centre(s.start, pipeline.local_window_size);
+    query.field = field.get();
+    LocalGoal goal;
+    GlobalPlanResult result;
+    double expansions = 0.0, cells = 0.0;
+    for (int i = -spec.warmup; i < spec.repetitions; ++i) {
+      const double cpu_begin = thread_cpu_ms();
+      const auto begin = std::chrono::steady_clock::now();
+      goal = selector->select(query);
+      if (goal.found) {
+        GlobalPlanRequest request;
+        request.start = s.start;
+        request.goal = goal.goal;
+        request.field = field.get();
+        request.bounds = query.window;
+        result = planner->plan(request);
+      }
+      if (i < 0) continue;
+      record.loop_times_ms.push_back(ms_since(begin));
+      record.cpu_times_ms.push_back(thread_cpu_ms() - cpu_begin);
+      expansions += static_cast<double>(result.expansions);
+      cells += static_cast<double>(result.grid_cells);
+    }
+    record.metrics["plans"] = spec.repetitions;
+    bench::store_timing(record.loop_times_ms, "loop", record);
+    RunRecord cpu;
+    bench::store_timing(record.cpu_times_ms, "cpu", cpu);
+    record.metrics["cpu_median_ms"] = cpu.metrics["cpu_median_ms"];
+    record.metrics["main_iterations"] = expansions / spec.repetitions;  // search expansions
+    record.metrics["field_points"] = cells / spec.repetitions;          // grid cells sampled
+    if (!goal.found) {
+      record.status = goal.status;
+      record.message = goal.message;
+      return;
+    }
+    record.status = result.status == GlobalPlanStatus::kFound ? "ok" : to_string(result.status);
+    record.message = result.message;
+    if (result.status != GlobalPlanStatus::kFound) return;
+    record.metrics["planned_min_clearance_m"] = result.min_clearance_m;
+
+    const std::vector<TrajectorySample> samples = polyline_samples(result.path.waypoints, spec.samples);
+    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal.goal, s.world, *field, spec);
+    bench::store(quality, record);
+    // A polyline has no time law: no velocity, acceleration or jerk to report.
+    for (const char* name : {"jerk_integral", "max_velocity", "max_acceleration", "dynamic_violations"}) {
+      record.metrics[name] = std::numeric_limits<double>::quiet_NaN();
+    }
+    for (const TrajectorySample& t : polyline_samples(result.path.waypoints, std::min(spec.samples, 101))) {
+      record.trajectory.push_back(t.position);
+    }
+    record.success = quality.collisions == 0;
+    if (!record.success) record.status = "in_collision_ground_truth";
+  }
+
+  // `count` points evenly spaced by arc length along a polyline (positions only).
+  static std::vector<TrajectorySample> polyline_samples(const std::vector<Vec3>& points, int count) {
+    std::vector<double> at(points.size(), 0.0);
+    for (std::size_t i = 1; i < points.size(); ++i) at[i] = at[i - 1] + (points[i] - points[i - 1]).norm();
+    std::vector<TrajectorySample> samples(static_cast<std::size_t>(count));
+    std::size_t segment = 0;
+    for (int k = 0; k < count; ++k) {
+      const double s = at.back() * k / (count - 1);
+      while (segment + 2 < points.size() && at[segment + 1] < s) ++segment;
+      const double length = points.size() > 1 ? at[segment + 1] - at[segment] : 0.0;
+      const double u = length > 0.0 ? std::clamp((s - at[segment]) / length, 0.0, 1.0) : 0.0;
+      TrajectorySample& t = samples[static_cast<std::size_t>(k)];
+      t.tau = static_cast<double>(k) / (count - 1);
+      t.position = points.size() > 1 ? points[segment] + u * (points[segment + 1] - points[segment]) : points.front();
+    }
+    return samples;
+  }
+
   struct BuiltField {
     std::shared_ptr<FieldSource> source;
     FieldPtr field;
@@ -130,8 +236,10 @@ class PlanMode final : public BenchMode {
         pose.position = position;
         const SensorScan scan = lidar.capture(scenario.scenario.world, pose);
         updater->integrate(scan.cloud, scan.sensor);
+        // Lock-step, as a simulated flight: each scan is mapped (a neural field trained on it)
+        // before the next arrives, so an online learner gets one round per scan.
+        updater->wait_until_current();
       }
-      updater->wait_until_current();  // includes a neural field's training
       built.map_update_ms = ms_since(begin);
     }
     built.field = built.source->snapshot();

@@ -109,6 +109,46 @@ std::string cell_text(const std::string& text) {
   return out;
 }
 
+// For every entry whose configurations differ in one grid axis: the median loop time at each
+// value and its ratio to the first value's (e.g. the window sweep's growth factors).
+std::string growth_section(const BenchResults& r) {
+  const BenchSpec& spec = r.spec;
+  std::string md;
+  for (const BenchScenario& scenario : spec.scenarios) {
+    std::string table;
+    std::vector<std::string> groups;
+    for (const BenchConfiguration& c : spec.configurations) {
+      if (c.axes.size() == 1 && std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
+    }
+    for (const std::string& group : groups) {
+      std::string line, axis;
+      double first = kNan;
+      int values = 0;
+      for (const BenchConfiguration& c : spec.configurations) {
+        if (c.group != group || c.axes.size() != 1) continue;
+        axis = c.axes[0].first;
+        Cell cell;
+        for (const RunRecord& row : r.rows) {
+          if (row.configuration == c.label && row.scenario == scenario.label) cell.add(row);
+        }
+        const double median = cell.loop("median"), cpu = cell.loop("median", true);
+        if (values == 0) first = cpu;
+        line += " " + cell_text(c.axes[0].second) + ": " + fmt(median, "%.3f") + " ms wall, " + fmt(cpu, "%.3f") +
+                " ms CPU (x" + fmt(cpu / first, "%.2f") + ");";
+        ++values;
+      }
+      if (values >= 2) table += "| " + cell_text(group) + " | " + cell_text(axis) + " |" + line.substr(0, line.size() - 1) + " |\n";
+    }
+    if (!table.empty()) {
+      md += "### " + scenario.label + ": loop time along each grid axis\n\n"
+            "Median per plan at each value; the factor is the CPU-time median's ratio to the first value's.\n\n"
+            "| configuration | axis | values |\n|---|---|---|\n" + table + "\n";
+    }
+  }
+  if (!md.empty()) md = "## Loop time along each grid axis\n\n" + md;
+  return md;
+}
+
 }  // namespace
 
 std::string summary_markdown(const BenchResults& r) {
@@ -212,6 +252,8 @@ std::string summary_markdown(const BenchResults& r) {
           " samples of the planned trajectory (a failed plan's attempted trajectory), means over runs; min over runs.\n\n";
     md += details + "\n";
   }
+
+  md += growth_section(r);
 
   std::string failed;
   for (const RunRecord& row : r.rows) {

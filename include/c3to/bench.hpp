@@ -24,6 +24,10 @@
 //         stages[1].costs[1].sigma: 1.5 # {...}, quote keys holding '[': {"stages[1].x": 1})
 //       variants:                       # optional: named override sets (one configuration each)
 //         - {label: voxel, set: {field: {plugin: voxel_esdf_field, params: {...}}}}
+//       local_planner: {plugin: astar, params: {resolution: 0.2}}   # optional: a global_planner
+//                                       # class plans in the window instead of the stages (the
+//                                       # paper's grid baselines); metrics as for a trajectory,
+//                                       # without velocity, acceleration and jerk (a polyline)
 //       grid:                           # optional: every combination of the listed values
 //         stages[0].solver.params.max_iterations: [50, 30]            # axis named by its path, or
 //         iter_main: {key: stages[1].solver.params.max_iterations, values: [50, 30, 10]}
@@ -59,6 +63,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,11 +72,15 @@ namespace c3to {
 /// One pipeline configuration of the matrix.
 struct BenchConfiguration {
   std::string label;                          ///< unique within the bench
+  std::string group;                          ///< the label without its grid axes (entry + variant)
   std::string pipeline_text;                  ///< the full pipeline YAML after overrides (provenance)
   std::string origin;                         ///< where it came from: "bench.yaml:12:5 (base.yaml + overrides)"
   std::vector<std::pair<std::string, std::string>> axes;  ///< grid axis name -> value, in grid order
   std::map<std::string, std::string> overrides;           ///< key path -> value (YAML flow text)
   PipelineConfig pipeline;                    ///< parsed and validated
+  /// A global_planner class (grid A*, Lazy Theta*) that replaces the pipeline's stages: it plans
+  /// from the start to the pipeline's local goal inside the local window, on the same field.
+  std::optional<ComponentConfig> local_planner;
 };
 
 /// One scenario of the matrix.

@@ -209,6 +209,32 @@ TEST_F(BenchCli, OneRowRerunsAloneWithTheSameResult) {
   expect_same_deterministic(read_json(*full_ / "results.json")["rows"][6], rows[0]);
 }
 
+TEST(BenchCliGrid, GridPlannersRunInTheWindowAsBaselines) {
+  const fs::path dir = fresh_dir("grid");
+  const auto outcome = c3to_cli::run("bench " C3TO_SOURCE_DIR "/tests/bench/data/grid_baseline.yaml --no-plots --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json results = read_json(dir / "results.json");
+  const json& rows = results["rows"];
+  ASSERT_EQ(rows.size(), 4u);
+  const json& optimiser = rows[0];
+  ASSERT_EQ(optimiser["status"], "ok") << optimiser["message"];
+  for (int i = 1; i < 4; ++i) {
+    const json& row = rows[i];
+    EXPECT_EQ(row["status"], "ok") << row["configuration"] << ": " << row["message"];
+    EXPECT_TRUE(row["success"].get<bool>());
+    // The same local goal as the optimiser's, reached around the pole: longer than the chord.
+    EXPECT_NEAR(row["trajectory"].back()[0].get<double>(), optimiser["trajectory"].back()[0].get<double>(), 0.05);
+    EXPECT_GT(row["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);  // robot_radius
+    EXPECT_GT(row["metrics"]["path_length_m"].get<double>(), 3.0);
+    EXPECT_TRUE(row["metrics"]["max_velocity"].is_null());  // a polyline has no time law
+    EXPECT_GT(row["metrics"]["field_points"].get<double>(), 1000.0);  // the window's grid cells
+  }
+  // The grid grows with the window's volume: 8 x the cells for twice the edges.
+  EXPECT_NEAR(rows[2]["metrics"]["field_points"].get<double>() / rows[1]["metrics"]["field_points"].get<double>(), 8.0, 1.0);
+  EXPECT_NE(fs::exists(dir / "summary.md") ? read_text(dir / "summary.md").find("loop time along each grid axis") : std::string::npos,
+            std::string::npos);
+}
+
 TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
   struct Case {
     const char* from;
