@@ -1,56 +1,26 @@
-# The same planner (Ceres, 50/50/5, sigma 1.5) on every field plugin, each built from the same 5
-# simulated LiDAR scans (the exact field needs none), on S1 and S2.
+# The same planner (Ceres, 50/50/5, sigma 1.5) flying closed loops (c3to::fly, lock-step, 10 Hz
+# LiDAR, replanning every 0.5 s) on each field: the exact field (no mapping), a voxel ESDF, an
+# OctoMap EDT and the paper's design, a SIREN trained online from a voxel-ESDF teacher; S1 and S2
+# with their unmapped obstacles, two seeds (the LiDAR noise and the training draws).
 #   c3to bench examples/bench/fields_ab.yaml --out out/fields_ab
-# The SIREN rows say what evaluates the network: "fused" is the plugin's own float32 forward +
-# backward pass (the widest SIMD kernels the CPU runs: the field column names AVX-512 or AVX2),
-# "autograd" one batched libtorch forward + autograd call per query (the fair libtorch
-# baseline), "autograd_pointwise" one libtorch forward + backward per point, the way the
-# authors' code did it (robotics-upo/Heuristic_path_planners,
-# include/local_planner_optimizer/ceres_constraint_4_cont_dist_to_obstacle_segment.hpp,
-# CeresESDFUpdate::PrepareForEvaluation: the per-point loop, kept there commented out beside
-# the batched call that replaced it). The three share one trained network per scenario.
+# The pipelines are the flight examples (examples/pipelines/flight_*.yaml: the SIREN is the
+# small 3 x 64 network trained with a few steps per scan, so that a flight takes minutes on
+# 2 cores). A mesh field needs a mesh of the scenario: these worlds are primitives, so the mesh
+# row is absent here (mesh_field plans on examples/worlds/building.obj in the simulation tests).
+# Single plans on every field, and the SIREN's four evaluators: siren_evaluators.yaml.
 name: fields_ab
 description: >-
-  One planner on the exact field, a voxel ESDF, an OctoMap EDT and a SIREN (fused AVX-512 / AVX2
-  kernels, batched libtorch autograd, per-point libtorch autograd), S1 and S2.
-repetitions: 10
+  Closed-loop flights of one planner on the exact field, a voxel ESDF, an OctoMap EDT and a SIREN
+  taught by a voxel ESDF, S1 and S2, seeds 1 and 2.
+mode: fly
+seeds: [1, 2]
+flight: {max_time_s: 40}
+dynamic_limits: {max_velocity: 2.0, max_acceleration: 3.0}
 pipelines:
-  - file: ../pipelines/ceres.yaml
-    label: analytic (exact)
-  - base: ../pipelines/ceres.yaml
-    label: voxel_esdf 10 cm
-    set:
-      field:
-        plugin: voxel_esdf_field
-        params: {voxel_size: 0.1, free_ray_radius_voxels: 0.3, max_range: 20.0,
-                 bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
-  - base: ../pipelines/ceres.yaml
-    label: octomap 10 cm
-    set:
-      field:
-        plugin: octomap_field
-        params: {resolution: 0.1, max_distance: 2.0, max_range: 20.0,
-                 bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
-  - base: ../pipelines/ceres.yaml
-    label: siren
-    set:
-      field:
-        plugin: siren_field
-        params: {bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], max_range: 15.0, rays: 150,
-                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1}
-        teacher:
-          plugin: voxel_esdf_field
-          params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,
-                   bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
-    variants:
-      - {label: "fused AVX-512", set: {field.params.evaluator: fused, field.params.fused_kernel: avx512}}
-      - {label: "fused AVX2", set: {field.params.evaluator: fused, field.params.fused_kernel: avx2}}
-      - {label: "libtorch batched autograd", set: {field.params.evaluator: autograd}}
-      - {label: "libtorch point-by-point autograd (authors' path)", set: {field.params.evaluator: autograd_pointwise}}
+  - {file: ../pipelines/ceres.yaml, label: analytic (exact)}
+  - {file: ../pipelines/flight_voxel.yaml, label: voxel_esdf}
+  - {file: ../pipelines/flight_octomap.yaml, label: octomap}
+  - {file: ../pipelines/flight_siren_voxel.yaml, label: siren (voxel teacher)}
 scenarios:
-  - file: ../scenarios/s1_corridor_one_obstacle.yaml
-    label: S1
-    scans: [[-1.0, 0.0, 1.5], [0.0, 0.0, 1.5], [1.2, -1.0, 1.5], [2.5, -0.9, 1.5], [4.0, 0.0, 1.5]]
-  - file: ../scenarios/s2_corridor_obstacles.yaml
-    label: S2
-    scans: [[-1.0, 0.0, 1.5], [0.0, 0.0, 1.5], [1.2, -1.0, 1.5], [2.5, -0.9, 1.5], [4.0, 0.0, 1.5]]
+  - {file: ../scenarios/s1_corridor_one_obstacle.yaml, label: S1}
+  - {file: ../scenarios/s2_corridor_obstacles.yaml, label: S2}

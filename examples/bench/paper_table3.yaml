@@ -15,13 +15,13 @@ repetitions: 20
 pipelines:
   - base: ../pipelines/ceres.yaml
     label: C-3TO
-    set: &siren
+    set: &siren_field
       stages[1].costs[1].sigma: 1.5
       stages[1].costs[1].samples: 5
       field:
         plugin: siren_field
         params: {bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], max_range: 15.0, rays: 150,
-                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1, evaluator: fused}
+                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, epochs_initial: 20, threads: 1, evaluator: fused}
         teacher:
           plugin: voxel_esdf_field
           params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,
@@ -32,11 +32,11 @@ pipelines:
       - {label: "30/30/5", set: {"stages[0].solver.params.max_iterations": 30, "stages[1].solver.params.max_iterations": 30}}
   - base: ../pipelines/ceres.yaml
     label: cost-aware A*
-    set: *siren
+    set: *siren_field
     local_planner: {plugin: astar, params: {resolution: 0.2}}
   - base: ../pipelines/ceres.yaml
     label: cost-aware Lazy Theta*
-    set: *siren
+    set: *siren_field
     local_planner: {plugin: lazy_theta_star, params: {resolution: 0.2}}
 scenarios:
   - file: ../scenarios/s1_corridor_one_obstacle.yaml

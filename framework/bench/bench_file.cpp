@@ -5,6 +5,7 @@
 #include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/world.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,12 @@ std::string read_text(const std::string& path) {
 std::string resolve(const fs::path& base, const std::string& path) {
   const fs::path p(path);
   return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
+std::string file_stem_of(const std::string& label) {
+  std::string stem;
+  for (char c : label) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  return stem;
 }
 
 // A value as written, for labels and provenance: scalars bare, the rest in flow style.
@@ -272,6 +279,25 @@ LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const s
   return o;
 }
 
+// A generated scenario (`generator:`) with its seed replaced; its world is written to a file so
+// that fields reading `${scenario}` (the exact field) see the generated world.
+BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, const std::string& file,
+                                 const std::string& label, const std::string& bench_name) {
+  YAML::Node copy = YAML::Clone(root);
+  copy["generator"]["seed"] = seed;
+  YAML::Emitter out;
+  out << copy;
+  BenchScenario s;
+  s.scenario = parse_scenario(out.c_str(), file + " (generator seed " + std::to_string(seed) + ")",
+                              fs::path(file).parent_path().string());
+  s.label = label + " seed=" + std::to_string(seed);
+  const fs::path dir = fs::temp_directory_path() / "c3to_bench_worlds" / file_stem_of(bench_name);
+  fs::create_directories(dir);
+  s.file = (dir / (file_stem_of(s.label) + ".world.yaml")).string();
+  save_world_file(s.scenario.world, s.file);
+  return s;
+}
+
 void read_scenarios(const YAML::Node& list, const std::string& file, const fs::path& dir, BenchSpec& spec) {
   if (!list.IsSequence() || list.size() == 0) {
     throw Error(yaml::where(file, list) + ": 'scenarios' must be a non-empty list of scenario entries");
@@ -280,29 +306,55 @@ void read_scenarios(const YAML::Node& list, const std::string& file, const fs::p
     const YAML::Node entry = list[i];
     const std::string context = "scenarios[" + std::to_string(i) + "]";
     yaml::require_map(entry, file, context);
-    yaml::reject_unknown_keys(entry, {"file", "label", "scans", "lidar"}, file, context);
-    BenchScenario s;
+    yaml::reject_unknown_keys(entry, {"file", "label", "scans", "lidar", "seeds"}, file, context);
     const YAML::Node file_node = yaml::child(entry, "file", file, context, true);
-    s.file = resolve(dir, yaml::read_string(file_node, file, context + ".file"));
+    const std::string scenario_file = resolve(dir, yaml::read_string(file_node, file, context + ".file"));
+    std::vector<BenchScenario> family;
     try {
-      s.scenario = load_scenario(s.file);
-    } catch (const Error& e) {
-      throw Error(yaml::where(file, file_node) + ": " + context + ": " + e.what());
-    }
-    s.label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label") : s.scenario.name;
-    if (const YAML::Node scans = entry["scans"]) {
-      if (!scans.IsSequence()) throw Error(yaml::where(file, scans) + ": '" + context + ".scans' must be a list of positions [x, y, z]");
-      for (std::size_t k = 0; k < scans.size(); ++k) {
-        s.scans.push_back(yaml::read_vec3(scans[k], file, context + ".scans[" + std::to_string(k) + "]"));
+      if (const YAML::Node seeds = entry["seeds"]) {
+        const YAML::Node root = yaml::load_file(scenario_file);
+        if (!root.IsMap() || !root["generator"]) {
+          throw Error(yaml::where(file, seeds) + ": '" + context + ".seeds' needs a generated scenario (a 'generator:' entry), and " +
+                      scenario_file + " has none");
+        }
+        if (!seeds.IsSequence() || seeds.size() == 0) throw Error(yaml::where(file, seeds) + ": '" + context + ".seeds' must be a non-empty list of integers >= 0");
+        const std::string label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label")
+                                                 : root["name"] ? root["name"].Scalar() : fs::path(scenario_file).stem().string();
+        for (std::size_t k = 0; k < seeds.size(); ++k) {
+          unsigned long long seed = 0;
+          if (!seeds[k].IsScalar() || !YAML::convert<unsigned long long>::decode(seeds[k], seed)) {
+            throw Error(yaml::where(file, seeds[k]) + ": '" + context + ".seeds[" + std::to_string(k) + "]' must be an integer >= 0");
+          }
+          family.push_back(generated_scenario(root, seed, scenario_file, label, spec.name));
+        }
+      } else {
+        BenchScenario s;
+        s.file = scenario_file;
+        s.scenario = load_scenario(s.file);
+        s.label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label") : s.scenario.name;
+        family.push_back(std::move(s));
       }
-    } else {
-      s.scans.push_back(s.scenario.start);
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      if (what.rfind(file, 0) == 0) throw;
+      throw Error(yaml::where(file, file_node) + ": " + context + ": " + what);
     }
-    s.lidar = read_lidar(entry["lidar"], file, context + ".lidar");
-    for (const BenchScenario& other : spec.scenarios) {
-      if (other.label == s.label) throw Error(yaml::where(file, entry) + ": scenario label '" + s.label + "' is used twice");
+    for (BenchScenario& s : family) {
+      if (const YAML::Node scans = entry["scans"]) {
+        if (!scans.IsSequence()) throw Error(yaml::where(file, scans) + ": '" + context + ".scans' must be a list of positions [x, y, z]");
+        for (std::size_t k = 0; k < scans.size(); ++k) {
+          s.scans.push_back(yaml::read_vec3(scans[k], file, context + ".scans[" + std::to_string(k) + "]"));
+        }
+      } else {
+        s.scans.push_back(s.scenario.start);
+      }
+      s.lidar = read_lidar(entry["lidar"], file, context + ".lidar");
+      s.lidar_given = static_cast<bool>(entry["lidar"]);
+      for (const BenchScenario& other : spec.scenarios) {
+        if (other.label == s.label) throw Error(yaml::where(file, entry) + ": scenario label '" + s.label + "' is used twice");
+      }
+      spec.scenarios.push_back(std::move(s));
     }
-    spec.scenarios.push_back(std::move(s));
   }
 }
 
@@ -363,7 +415,7 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   const fs::path dir = fs::absolute(path).parent_path();
   yaml::require_map(root, path, "");
   yaml::reject_unknown_keys(root, {"name", "description", "mode", "repetitions", "warmup", "seeds", "samples",
-                                   "nominal_speed", "dynamic_limits", "pipelines", "scenarios", "paper"},
+                                   "nominal_speed", "dynamic_limits", "flight", "pipelines", "scenarios", "paper"},
                             path, "");
   spec.name = yaml::read_string(yaml::child(root, "name", path, "", true), path, "name");
   if (root["description"]) spec.description = yaml::read_string(root["description"], path, "description");
@@ -404,6 +456,19 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     yaml::reject_unknown_keys(limits, {"max_velocity", "max_acceleration"}, path, "dynamic_limits");
     if (limits["max_velocity"]) spec.max_velocity = yaml::read_double(limits["max_velocity"], path, "dynamic_limits.max_velocity");
     if (limits["max_acceleration"]) spec.max_acceleration = yaml::read_double(limits["max_acceleration"], path, "dynamic_limits.max_acceleration");
+  }
+  if (const YAML::Node flight = root["flight"]) {
+    yaml::require_map(flight, path, "flight");
+    yaml::reject_unknown_keys(flight, {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz"}, path, "flight");
+    auto positive = [&](const char* key, double& value) {
+      if (!flight[key]) return;
+      value = yaml::read_double(flight[key], path, std::string("flight.") + key);
+      if (value <= 0.0) throw Error(yaml::where(path, flight[key]) + ": 'flight." + key + "' must be > 0");
+    };
+    positive("max_time_s", spec.flight_max_time_s);
+    positive("replanning_period_s", spec.flight_replanning_period_s);
+    positive("step_s", spec.flight_step_s);
+    positive("lidar_rate_hz", spec.flight_lidar_rate_hz);
   }
   read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
   read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);

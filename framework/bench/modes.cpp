@@ -7,6 +7,7 @@ namespace c3to {
 std::map<std::string, BenchModeFactory>& bench_modes() {
   static std::map<std::string, BenchModeFactory> modes = {
       {"plan", make_plan_mode},
+      {"fly", make_fly_mode},
   };
   return modes;
 }

@@ -7,8 +7,9 @@
 //
 //   name: paper_table2                  # required
 //   description: one line               # optional
-//   mode: plan                          # plan (default): repeated warm plans on one field
-//                                       # (further modes register themselves, see bench_modes())
+//   mode: plan                          # plan (default): repeated warm plans on one field;
+//                                       # fly: one closed-loop flight per run (c3to/flight.hpp)
+//   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10}  # fly
 //   repetitions: 20                     # timed plans per run (default 20; the paper averages 20)
 //   warmup: 1                           # untimed plans before them (default 1)
 //   seeds: [1]                          # one run per seed per cell (default [1])
@@ -36,6 +37,8 @@
 //   scenarios:
 //     - file: ../scenarios/s1_corridor_one_obstacle.yaml
 //       label: S1                       # default: the scenario's name
+//       seeds: [1, 2, 3]                # a generated scenario (`generator:`): one scenario per
+//                                       # generator seed, labelled "<label> seed=N"
 //       scans: [[x, y, z], ...]         # sensor positions whose simulated LiDAR scans build the
 //                                       # map of fields with a MapUpdater (default: the start)
 //       lidar: {channels: 32, horizontal_samples: 720, vertical_fov_min_deg: -45,
@@ -88,8 +91,9 @@ struct BenchScenario {
   std::string label;
   std::string file;                 ///< absolute path (substituted for ${scenario})
   Scenario scenario;
-  std::vector<Vec3> scans;          ///< sensor positions of the mapping scans
+  std::vector<Vec3> scans;          ///< sensor positions of the mapping scans (plan mode)
   LidarOptions lidar;               ///< the simulated LiDAR of the mapping scans
+  bool lidar_given = false;         ///< the bench file set `lidar:` (fly mode uses it then)
 };
 
 /// A published figure row (the paper's tables), shown in a labelled column beside ours.
@@ -121,6 +125,11 @@ struct BenchSpec {
   double nominal_speed = 1.0;
   double max_velocity = 3.0;          ///< m/s: samples above count as dynamic violations
   double max_acceleration = 5.0;      ///< m/s^2
+  /// fly mode: `flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10}`
+  double flight_max_time_s = 60.0;
+  double flight_replanning_period_s = 0.5;
+  double flight_step_s = 0.02;
+  double flight_lidar_rate_hz = 10.0;
   std::vector<std::string> axis_names;        ///< union of the grid axes, in first-seen order
   std::vector<BenchConfiguration> configurations;
   std::vector<BenchScenario> scenarios;
