@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -222,8 +223,10 @@ TEST(BenchCliGrid, GridPlannersRunInTheWindowAsBaselines) {
     const json& row = rows[i];
     EXPECT_EQ(row["status"], "ok") << row["configuration"] << ": " << row["message"];
     EXPECT_TRUE(row["success"].get<bool>());
-    // The same local goal as the optimiser's, reached around the pole: longer than the chord.
-    EXPECT_NEAR(row["trajectory"].back()[0].get<double>(), optimiser["trajectory"].back()[0].get<double>(), 0.05);
+    // In the same window, the same local goal as the optimiser's (the 12 m window's is further).
+    if (i != 2) {
+      EXPECT_NEAR(row["trajectory"].back()[0].get<double>(), optimiser["trajectory"].back()[0].get<double>(), 0.05);
+    }
     EXPECT_GT(row["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);  // robot_radius
     EXPECT_GT(row["metrics"]["path_length_m"].get<double>(), 3.0);
     EXPECT_TRUE(row["metrics"]["max_velocity"].is_null());  // a polyline has no time law
@@ -233,6 +236,35 @@ TEST(BenchCliGrid, GridPlannersRunInTheWindowAsBaselines) {
   EXPECT_NEAR(rows[2]["metrics"]["field_points"].get<double>() / rows[1]["metrics"]["field_points"].get<double>(), 8.0, 1.0);
   EXPECT_NE(fs::exists(dir / "summary.md") ? read_text(dir / "summary.md").find("loop time along each grid axis") : std::string::npos,
             std::string::npos);
+}
+
+TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
+  const fs::path dir = fresh_dir("fly");
+  const auto outcome = c3to_cli::run("bench " C3TO_SOURCE_DIR "/tests/bench/data/fly.yaml --no-plots --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json results = read_json(dir / "results.json");
+  const json& rows = results["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1]["scenario"], "forest seed=1");
+  EXPECT_EQ(rows[2]["scenario"], "forest seed=2");
+  // Two seeds, two forests.
+  EXPECT_NE(results["bench"]["scenarios"][1]["world"], results["bench"]["scenarios"][2]["world"]);
+  const std::vector<std::string> statuses = {"reached_goal", "collision", "time_limit", "no_progress", "oscillation"};
+  for (const json& row : rows) {
+    EXPECT_EQ(row["mode"], "fly");
+    EXPECT_NE(std::find(statuses.begin(), statuses.end(), row["status"].get<std::string>()), statuses.end()) << row["status"];
+    EXPECT_GT(row["metrics"]["plans"].get<double>(), 5.0);
+    EXPECT_EQ(row["loop_times_ms"].size(), static_cast<std::size_t>(row["metrics"]["plans"].get<double>()));
+    EXPECT_GT(row["metrics"]["flight_time_s"].get<double>(), 5.0);
+    EXPECT_EQ(row["success"].get<bool>(), row["status"] == "reached_goal");
+  }
+  // S1 on the exact field: the flight reaches the end of the 10 m path without collision.
+  const json& s1 = rows[0];
+  EXPECT_EQ(s1["status"], "reached_goal") << s1["message"];
+  EXPECT_EQ(s1["metrics"]["collisions"].get<double>(), 0.0);
+  EXPECT_GT(s1["metrics"]["path_length_m"].get<double>(), 9.0);
+  EXPECT_LT(s1["metrics"]["goal_error_m"].get<double>(), 0.3);
+  EXPECT_GT(s1["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);
 }
 
 TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
