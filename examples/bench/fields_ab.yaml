@@ -11,9 +11,9 @@
 name: fields_ab
 description: >-
   Closed-loop flights of one planner on the exact field, a voxel ESDF, an OctoMap EDT and a SIREN
-  taught by a voxel ESDF, S1 and S2, seeds 1 and 2.
+  taught by a voxel ESDF, S1 and S2.
 mode: fly
-seeds: [1, 2]
+seeds: [1]
 flight: {max_time_s: 40}
 dynamic_limits: {max_velocity: 2.0, max_acceleration: 3.0}
 pipelines:

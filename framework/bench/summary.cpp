@@ -191,8 +191,8 @@ std::string summary_markdown(const BenchResults& r) {
     header += " success | loop mean ms | loop min ms | loop max ms | loop median ms | loop p95 ms | CPU median ms |";
     rule += "---|---|---|---|---|---|---|";
     if (paper) {
-      header += " paper loop mean / min / max ms | paper / ours (mean) |";
-      rule += "---|---|";
+      header += " paper loop mean / min / max ms | paper / ours (wall mean) | paper / ours (CPU median) |";
+      rule += "---|---|---|";
     }
     header += " clearance mean m | clearance min m |";
     rule += "---|---|";
@@ -228,9 +228,10 @@ std::string summary_markdown(const BenchResults& r) {
       if (paper) {
         if (published) {
           line += " " + fmt(published->loop_ms[0], "%.0f") + " / " + fmt(published->loop_ms[1], "%.0f") + " / " +
-                  fmt(published->loop_ms[2], "%.0f") + " | " + fmt(published->loop_ms[0] / cell.loop("mean"), "%.0fx") + " |";
+                  fmt(published->loop_ms[2], "%.0f") + " | " + fmt(published->loop_ms[0] / cell.loop("mean"), "%.0fx") + " | " +
+                  fmt(published->loop_ms[0] / cell.loop("median", true), "%.0fx") + " |";
         } else {
-          line += " – | – |";
+          line += " – | – | – |";
         }
       }
       line += " " + fmt(cell.mean(cell.clearance_mean)) + " | " + fmt(cell.clearance_min) + " |";
