@@ -1,7 +1,7 @@
 # The same planner (Ceres, 50/50/5, sigma 1.5) flying closed loops (c3to::fly, lock-step, 10 Hz
 # LiDAR, replanning every 0.5 s) on each field: the exact field (no mapping), a voxel ESDF, an
 # OctoMap EDT and the paper's design, a SIREN trained online from a voxel-ESDF teacher; S1 and S2
-# with their unmapped obstacles, two seeds (the LiDAR noise and the training draws).
+# with their unmapped obstacles (more seeds: `seeds: [1, 2, ...]`, the LiDAR noise and training draws).
 #   c3to bench examples/bench/fields_ab.yaml --out out/fields_ab
 # The pipelines are the flight examples (examples/pipelines/flight_*.yaml: the SIREN is the
 # small 3 x 64 network trained with a few steps per scan, so that a flight takes minutes on
