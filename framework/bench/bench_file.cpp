@@ -82,8 +82,11 @@ std::vector<Axis> read_grid(const YAML::Node& grid, const std::string& file, con
   for (const auto& entry : grid) {
     Axis axis;
     axis.name = entry.first.as<std::string>();
-    axis.key = entry.first;
-    YAML::Node values = entry.second;
+    axis.key.reset(entry.first);
+    // reset(), not assignment: assigning to a YAML::Node overwrites the node it refers to (here
+    // the bench file's own tree, which an alias may share with another grid).
+    YAML::Node values;
+    values.reset(entry.second);
     if (values.IsMap()) {
       yaml::reject_unknown_keys(values, {"key", "values"}, file, context + "." + axis.name);
       const YAML::Node key = yaml::child(values, "key", file, context + "." + axis.name, true);
@@ -95,8 +98,8 @@ std::vector<Axis> read_grid(const YAML::Node& grid, const std::string& file, con
       } else {
         axis.paths.push_back(yaml::read_string(key, file, context + "." + axis.name + ".key"));
       }
-      axis.key = key;
-      values = yaml::child(values, "values", file, context + "." + axis.name, true);
+      axis.key.reset(key);
+      values.reset(yaml::child(values, "values", file, context + "." + axis.name, true));
     } else {
       axis.paths.push_back(axis.name);
     }
