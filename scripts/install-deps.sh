@@ -13,6 +13,8 @@ packages=(
   libbz2-dev zlib1g-dev liblzf-dev
   python3-matplotlib
   clang libclang-rt-14-dev
+  python3-matplotlib ompl-demos
+  slurm-wlm munge parallel
 )
 
 missing=()

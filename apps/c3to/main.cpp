@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add(add_fly_command);
   add(add_map_command);
   add(add_info_command);
+  add(add_bench_command);
 
   try {
     app.parse(argc, argv);
