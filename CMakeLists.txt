@@ -64,7 +64,7 @@ endif()
 # Package config, so that third-party plugins can find_package(c3to).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/c3to DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES cmake/C3toPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
+install(FILES cmake/C3toPlugin.cmake cmake/c3to_plugin.map DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 install(EXPORT c3toTargets NAMESPACE c3to:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to)
 configure_package_config_file(cmake/c3toConfig.cmake.in ${CMAKE_BINARY_DIR}/c3toConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/c3to

@@ -91,7 +91,7 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
       config.plugin_paths.push_back((p.is_absolute() ? p : base / p).lexically_normal().string());
     }
   }
-  registry.load_search_path(config.plugin_paths);
+  registry.index_search_path(config.plugin_paths);
   register_builtin_classes(registry);
 
   config.field = read_component(root, "field", "field", file, "", registry, {"plugin", "params", "teacher"});

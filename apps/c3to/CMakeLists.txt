@@ -6,7 +6,7 @@ target_link_libraries(c3to PRIVATE c3to_framework CLI11::CLI11 spdlog::spdlog nl
 find_package(octomap REQUIRED)
 target_include_directories(c3to PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(c3to PRIVATE ${OCTOMAP_LIBRARIES})
-install(TARGETS c3to RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS c3to EXPORT c3toTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `c3to plan` without --pipeline/--scenario plans the example S1 scenario with the example Ceres
 # pipeline, compiled into the binary (re-generated when either file changes).

@@ -64,7 +64,7 @@ void set_param(Params& params, const ParamSchema& schema, const std::string& ass
 
 int run_map(const MapOptions& o, const GlobalOptions& global) {
   PluginRegistry registry;
-  registry.load_search_path(global.plugin_paths);
+  registry.index_search_path(global.plugin_paths);
   const ClassEntry* entry = registry.find(o.field);
   if (entry == nullptr || std::string(entry->info.kind) != "field") {
     throw Error(registry.unknown_class_message("field", o.field));

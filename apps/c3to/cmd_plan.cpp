@@ -96,7 +96,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   std::filesystem::create_directories(out);
 
   PluginRegistry registry;
-  registry.load_search_path(global.plugin_paths);
+  registry.index_search_path(global.plugin_paths);
   register_builtin_classes(registry);
 
   Scenario scenario;

@@ -86,8 +86,15 @@ nlohmann::json to_json(const PluginRegistry& registry) {
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand("plugins", "List every plugin class, its kind and its parameters");
   auto json = std::make_shared<bool>(false);
+  auto manifest_of = std::make_shared<std::string>();
   cmd->add_flag("--json", *json, "print JSON instead of text");
-  return [&options, json]() {
+  cmd->add_option("--write-manifest", *manifest_of,
+                  "load only this plugin file, check it, and write its manifest next to it (c3to_add_plugin runs this)");
+  return [&options, json, manifest_of]() {
+    if (!manifest_of->empty()) {
+      PluginRegistry::write_manifest(*manifest_of);
+      return kOk;
+    }
     PluginRegistry registry;
     registry.load_search_path(options.plugin_paths);
     register_builtin_classes(registry);

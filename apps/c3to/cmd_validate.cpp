@@ -14,7 +14,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("pipeline", *path, "pipeline YAML file")->required();
   return [&options, path]() {
     PluginRegistry registry;
-    registry.load_search_path(options.plugin_paths);
+    registry.index_search_path(options.plugin_paths);
     const PipelineConfig config = load_pipeline(*path, registry);
     std::cout << *path << ": valid (field " << config.field.plugin << ", trajectory " << config.trajectory.plugin
               << ", goal selector " << config.goal_selector.plugin << ", " << config.stages.size() << " stages)\n";

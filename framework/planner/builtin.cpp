@@ -26,7 +26,7 @@ PluginRegistry& default_registry() {
   // Never destroyed: plugin objects may outlive any scope, and plugins are never unloaded.
   static PluginRegistry* registry = [] {
     auto* r = new PluginRegistry;
-    r->load_search_path();
+    r->index_search_path();
     register_builtin_classes(*r);
     return r;
   }();

@@ -20,36 +20,55 @@ struct ClassEntry {
 
 /// Holds every loaded plugin. Plugins are never unloaded (objects they created may outlive any
 /// scope the registry can see), so a registry is cheap to keep for the whole process.
+///
+/// Two ways to fill it. load_file / load_directory / load_search_path dlopen every plugin now and
+/// fail on the first bad one (`c3to plugins` checks everything this way). index_search_path reads
+/// each plugin's manifest (`c3to_<name>.manifest`, written next to the `.so` at build time by
+/// c3to_add_plugin from the plugin's descriptor) and dlopens a plugin only when one of its classes
+/// is first looked up, so a pipeline loads only what it names; a plugin without a manifest is
+/// loaded at once, and a broken plugin is a warning until one of its classes is asked for.
+/// All methods are thread-safe.
 class PluginRegistry {
  public:
-  PluginRegistry() = default;
+  PluginRegistry();
+  ~PluginRegistry();
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
   /// Loads one plugin file. Throws c3to::Error naming the file for: a missing or unreadable
   /// file, a dlopen failure (e.g. an undefined symbol), no c3to_plugin_descriptor symbol, an ABI
-  /// version or build tag different from the host's, a malformed class table, and a class name
-  /// already registered by another plugin (naming both files). Loading the same path twice is a
-  /// no-op.
+  /// version or build tag different from the host's, a malformed class table, a class name
+  /// already registered by another plugin (naming both files), and a manifest that does not
+  /// match the descriptor. Loading the same path twice is a no-op.
   void load_file(const std::string& path);
-  /// Loads every `*.so` in `directory`, in name order, except file names already loaded from an
-  /// earlier directory (earlier directories of a search path shadow later ones). A missing
-  /// directory is skipped; any bad file is an error as in load_file().
+  /// Loads every `*.so` in `directory`, in name order, except file names already seen in an
+  /// earlier directory (earlier directories of a search path shadow later ones; a warning names
+  /// both). A missing directory is skipped; any bad file is an error as in load_file().
   void load_directory(const std::string& directory);
-  /// Loads the directories of `search_path()` in order.
+  /// Loads the directories of `search_path(extra_directories)` in order, as load_directory().
+  /// A missing directory among `extra_directories` is a warning.
   void load_search_path(const std::vector<std::string>& extra_directories = {});
+  /// Indexes the directories of `search_path(extra_directories)` without loading plugins that
+  /// have a manifest (see the class comment). Never throws for a bad plugin: it is logged as a
+  /// warning and named by unknown_class_message(); find() of one of its classes throws.
+  /// Directories already indexed or loaded are skipped.
+  void index_search_path(const std::vector<std::string>& extra_directories = {});
+  /// Loads every indexed plugin not loaded yet; throws c3to::Error listing every plugin that
+  /// could not be loaded or claims a class another plugin claims.
+  void load_all();
 
   /// Registers classes compiled into the host (the framework's own cost terms).
   void add_builtin(const ClassInfo* classes, std::size_t count);
 
-  /// The class named `name`, or null.
+  /// The class named `name`, or null. Loads the indexed plugin providing it on first use; throws
+  /// c3to::Error when that plugin cannot be loaded or two indexed plugins provide the name.
   const ClassEntry* find(const std::string& name) const;
-  /// All classes, sorted by kind then name.
+  /// The loaded classes (call load_all() first for every class), sorted by kind then name.
   std::vector<const ClassEntry*> classes() const;
-  /// Names of the classes of one kind.
+  /// Names of the classes of one kind, loaded or indexed.
   std::vector<std::string> names_of_kind(const std::string& kind) const;
   /// Files loaded so far, in load order.
-  const std::vector<std::string>& files() const { return files_; }
+  std::vector<std::string> files() const;
 
   /// Creates an object of class `name`, which must be of Interface's kind. `params` must have
   /// been validated against the class's schema. Throws c3to::Error for an unknown name (with a
@@ -60,7 +79,8 @@ class PluginRegistry {
         static_cast<Interface*>(create_raw(InterfaceKind<Interface>::value, name, params)));
   }
 
-  /// The error text for an unknown class of `kind`, e.g. "unknown solver 'cerse'; did you mean 'ceres'? (known: ...)".
+  /// The error text for an unknown class of `kind`, e.g. "unknown solver 'cerse'; did you mean
+  /// 'ceres'? (known: ...)", followed by the plugins that failed to load, if any.
   std::string unknown_class_message(const std::string& kind, const std::string& name) const;
 
   /// The search path: `extra` (pipeline plugin_paths), then $C3TO_PLUGIN_PATH (colon-separated),
@@ -68,13 +88,18 @@ class PluginRegistry {
   /// installed tree share this layout), then <install prefix>/lib/c3to/plugins.
   static std::vector<std::string> search_path(const std::vector<std::string>& extra = {});
 
- private:
-  void* create_raw(const std::string& kind, const std::string& name, const Params& params) const;
-  void add_class(const ClassInfo& info, const std::string& plugin_name, const std::string& file);
+  /// The manifest file of a plugin file: `dir/c3to_x.so` -> `dir/c3to_x.manifest`.
+  static std::string manifest_path(const std::string& plugin_file);
+  /// Loads `plugin_file` (as load_file) and writes its manifest: the plugin name and every
+  /// class's name and kind. c3to_add_plugin runs this after linking (`c3to plugins
+  /// --write-manifest FILE`).
+  static void write_manifest(const std::string& plugin_file);
 
-  std::vector<ClassEntry> entries_;
-  std::vector<std::string> files_;
-  std::vector<std::string> file_names_;
+ private:
+  struct Impl;
+  void* create_raw(const std::string& kind, const std::string& name, const Params& params) const;
+
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace c3to

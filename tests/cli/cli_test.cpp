@@ -55,4 +55,15 @@ TEST(Cli, ABrokenPluginOnThePluginPathIsReportedByName) {
   EXPECT_NE(result.output.find("c3to_broken.so"), std::string::npos) << result.output;
 }
 
+TEST(Cli, ABrokenPluginAPipelineDoesNotNameIsAWarningForValidateAndPlan) {
+  const std::string dir = testing::TempDir() + "/broken_plugins_unused";
+  std::system(("mkdir -p " + dir).c_str());
+  write("broken_plugins_unused/c3to_broken.so", "not an ELF file");
+  const Outcome validate = run("--plugin-path " + dir + " validate " C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml");
+  EXPECT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("c3to_broken.so"), std::string::npos) << validate.output;
+  const Outcome plan = run("--plugin-path " + dir + " plan --out " + testing::TempDir() + "/broken_unused_plan");
+  EXPECT_EQ(plan.exit_code, 0) << plan.output;
+}
+
 }  // namespace

@@ -13,7 +13,7 @@ test_plugin(wrong_build_tag wrong_build_tag.cpp)
 # Left with an undefined symbol on purpose: dlopen(RTLD_NOW) must refuse it.
 test_plugin(missing_symbol missing_symbol.cpp)
 
-c3to_add_test(plugin_abi_test SOURCES loader_test.cpp LIBRARIES c3to_framework)
+c3to_add_test(plugin_abi_test SOURCES loader_test.cpp LIBRARIES c3to_framework spdlog::spdlog)
 add_dependencies(plugin_abi_test good_plugin duplicate_class no_descriptor wrong_abi wrong_build_tag missing_symbol
                  c3to_plugin_analytic_field c3to_plugin_quintic_polynomial)
 target_compile_definitions(plugin_abi_test PRIVATE C3TO_TEST_PLUGIN_DIR="${test_plugin_dir}")

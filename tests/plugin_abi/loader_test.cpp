@@ -2,8 +2,13 @@
 #include "c3to/plugin_registry.hpp"
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace c3to {
@@ -95,6 +100,121 @@ TEST(PluginLoader, RejectsAnUndefinedSymbolAtLoadTime) {
   EXPECT_NE(message.find("missing_symbol.so"), std::string::npos) << message;
   EXPECT_NE(message.find("c3to_test_function_that_does_not_exist"), std::string::npos) << message;
   EXPECT_EQ(registry.find("test_broken"), nullptr);
+}
+
+// A fresh plugin directory in the test's temporary directory.
+std::string make_dir(const std::string& name) {
+  const std::string dir = std::filesystem::path(testing::TempDir() + "/" + name).lexically_normal().string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Copies the good test plugin into `dir` as `file`, with a manifest listing `classes` (YAML).
+void install_good_plugin(const std::string& dir, const std::string& file, const std::string& classes) {
+  std::filesystem::copy_file(kDir + "/good_plugin.so", dir + "/" + file);
+  std::ofstream(PluginRegistry::manifest_path(dir + "/" + file)) << "plugin: good_plugin\nclasses: " << classes << "\n";
+}
+
+const std::string kGoodClasses = "[{name: test_last_waypoint, kind: goal_selector}]";
+
+// Captures what the framework logs at warn level and above while it lives.
+class LogCapture {
+ public:
+  LogCapture() : previous_(spdlog::default_logger()) {
+    auto logger = std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(text_));
+    logger->set_level(spdlog::level::warn);
+    spdlog::set_default_logger(logger);
+  }
+  ~LogCapture() { spdlog::set_default_logger(previous_); }
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::ostringstream text_;
+  std::shared_ptr<spdlog::logger> previous_;
+};
+
+TEST(PluginIndex, APluginWithAManifestIsLoadedOnlyWhenOneOfItsClassesIsLookedUp) {
+  const std::string dir = make_dir("index_lazy");
+  install_good_plugin(dir, "c3to_good.so", kGoodClasses);
+  PluginRegistry registry;
+  registry.index_search_path({dir});
+  EXPECT_TRUE(registry.files().empty());
+  const std::vector<std::string> selectors = registry.names_of_kind("goal_selector");
+  EXPECT_NE(std::find(selectors.begin(), selectors.end(), "test_last_waypoint"), selectors.end());
+  ASSERT_NE(registry.find("test_last_waypoint"), nullptr);
+  ASSERT_EQ(registry.files().size(), 1u);
+  EXPECT_NE(registry.files()[0].find("c3to_good.so"), std::string::npos);
+}
+
+TEST(PluginIndex, AManifestThatDoesNotMatchTheDescriptorIsRejectedAtLoad) {
+  const std::string dir = make_dir("index_stale");
+  install_good_plugin(dir, "c3to_good.so", "[{name: test_renamed, kind: goal_selector}]");
+  PluginRegistry registry;
+  registry.index_search_path({dir});
+  const std::string message = error_of([&] { registry.find("test_renamed"); });
+  EXPECT_NE(message.find("c3to_good.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("stale"), std::string::npos) << message;
+  EXPECT_NE(message.find("test_last_waypoint"), std::string::npos) << message;
+}
+
+TEST(PluginIndex, ABrokenUnrelatedPluginIsAWarningAndNamedWhenAClassIsMissing) {
+  const std::string dir = make_dir("index_broken");
+  install_good_plugin(dir, "c3to_good.so", kGoodClasses);
+  std::ofstream(dir + "/c3to_broken.so") << "not an ELF file";
+  PluginRegistry registry;
+  LogCapture log;
+  registry.index_search_path({dir});
+  EXPECT_NE(log.text().find("c3to_broken.so"), std::string::npos) << log.text();
+  EXPECT_NE(registry.find("test_last_waypoint"), nullptr);
+  const std::string message = registry.unknown_class_message("field", "broken_field");
+  EXPECT_NE(message.find("c3to_broken.so"), std::string::npos) << message;
+  // Loading everything (what `c3to plugins` does) still fails on it.
+  PluginRegistry strict;
+  EXPECT_NE(error_of([&] { strict.load_search_path({dir}); }).find("c3to_broken.so"), std::string::npos);
+}
+
+TEST(PluginIndex, TwoManifestsClaimingOneClassNameBothFiles) {
+  const std::string dir = make_dir("index_duplicate");
+  install_good_plugin(dir, "c3to_first.so", kGoodClasses);
+  install_good_plugin(dir, "c3to_second.so", kGoodClasses);
+  PluginRegistry registry;
+  registry.index_search_path({dir});
+  const std::string message = error_of([&] { registry.find("test_last_waypoint"); });
+  EXPECT_NE(message.find("c3to_first.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("c3to_second.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("provided by both"), std::string::npos) << message;
+}
+
+TEST(PluginIndex, AShadowedFileNameAndAMissingDirectoryAreWarnings) {
+  const std::string first = make_dir("index_shadow_a");
+  const std::string second = make_dir("index_shadow_b");
+  install_good_plugin(first, "c3to_good.so", kGoodClasses);
+  install_good_plugin(second, "c3to_good.so", kGoodClasses);
+  PluginRegistry registry;
+  LogCapture log;
+  registry.index_search_path({first, second, first + "/no_such_directory"});
+  EXPECT_NE(log.text().find("shadowed"), std::string::npos) << log.text();
+  EXPECT_NE(log.text().find(second + "/c3to_good.so"), std::string::npos) << log.text();
+  EXPECT_NE(log.text().find("no_such_directory does not exist"), std::string::npos) << log.text();
+  ASSERT_NE(registry.find("test_last_waypoint"), nullptr);
+  EXPECT_NE(registry.find("test_last_waypoint")->file.find(first), std::string::npos);
+}
+
+TEST(PluginIndex, EveryPluginOfTheBuildTreeHasAManifestSoIndexingLoadsNone) {
+  std::size_t plugins = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kPlugins)) {
+    if (entry.path().extension() != ".so") continue;
+    ++plugins;
+    EXPECT_TRUE(std::filesystem::exists(PluginRegistry::manifest_path(entry.path().string()))) << entry.path();
+  }
+  EXPECT_GT(plugins, 0u);
+  PluginRegistry registry;
+  registry.index_search_path();
+  EXPECT_TRUE(registry.files().empty());
+  ASSERT_NE(registry.find("analytic_field"), nullptr);
+  ASSERT_EQ(registry.files().size(), 1u);
+  EXPECT_NE(registry.files()[0].find("c3to_analytic_field.so"), std::string::npos);
 }
 
 TEST(PluginLoader, RejectsTwoPluginsClaimingTheSameClassNamingBothFiles) {
