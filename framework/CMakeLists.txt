@@ -9,6 +9,9 @@ target_include_directories(c3to_api PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_api PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+# The public headers use C++17 (std::variant, std::optional, inline variables): a consumer that
+# does not ask for C++17 itself still compiles them.
+target_compile_features(c3to_api PUBLIC cxx_std_17)
 set_target_properties(c3to_api PROPERTIES OUTPUT_NAME c3to_api EXPORT_NAME api VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(c3to::api ALIAS c3to_api)
 install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -19,7 +22,9 @@ file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 list(FILTER framework_sources EXCLUDE REGEX "/framework/api/")
 add_library(c3to_framework SHARED ${framework_sources})
 target_include_directories(c3to_framework PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_framework PUBLIC c3to_api PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
 # io/: point clouds (bzip2, LZF for PCD binary_compressed) and meshes (Assimp).
 find_package(BZip2 REQUIRED)
@@ -28,4 +33,8 @@ find_library(C3TO_LZF_LIBRARY lzf REQUIRED)
 target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_LZF_LIBRARY})
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
-install(TARGETS c3to_framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Exported as c3to::framework: the code behind the installed host headers (plugin_registry.hpp,
+# pipeline.hpp, planner.hpp, scenario.hpp, io.hpp, sensor_sim.hpp, ...), for programs that embed c3to.
+set_target_properties(c3to_framework PROPERTIES EXPORT_NAME framework VERSION ${PROJECT_VERSION} SOVERSION 0)
+add_library(c3to::framework ALIAS c3to_framework)
+install(TARGETS c3to_framework EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

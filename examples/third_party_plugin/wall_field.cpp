@@ -1,5 +1,8 @@
-// A complete third-party field plugin: an infinite vertical wall x = position, solid for x > position.
+// A complete third-party plugin: a field (an infinite vertical wall x = position, solid for
+// x > position), a goal selector (next_waypoint.cpp) and a cost term (altitude_hold.cpp).
 #include <c3to/plugin.hpp>
+
+#include "example_classes.hpp"
 
 #include <sstream>
 
@@ -41,4 +44,9 @@ class WallSource final : public c3to::FieldSource {
 
 }  // namespace
 
-C3TO_PLUGIN("wall_field", c3to::make_class<c3to::FieldSource, WallSource>("wall_field", "A vertical wall (example plugin)"))
+C3TO_PLUGIN("wall_field",
+            c3to::make_class<c3to::FieldSource, WallSource>("wall_field", "A vertical wall (example plugin)"),
+            c3to::make_class<c3to::GoalSelector, example::NextWaypoint>(
+                "next_waypoint", "The waypoint `lookahead` places past the nearest (example plugin)"),
+            c3to::make_class<c3to::CostTerm, example::AltitudeHold>(
+                "altitude_hold", "Hold a height above the start (example plugin)"))
