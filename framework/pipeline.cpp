@@ -115,6 +115,7 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
   for (std::size_t i = 0; i < stages.size(); ++i) {
     config.stages.push_back(read_stage(stages[i], file, "stages[" + std::to_string(i) + "]", registry));
   }
+  substitute(config, "pipeline_dir", base.lexically_normal().string());
   return config;
 }
 
@@ -140,10 +141,27 @@ PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& o
   return read_pipeline(yaml::load_text(yaml_text, origin), origin, std::filesystem::current_path(), registry);
 }
 
+namespace {
+// A constructor's error prefixed with the pipeline entry that configured it (file:line:column).
+std::unique_ptr<FieldSource> construct(const ComponentConfig& c, const PluginRegistry& registry) {
+  try {
+    return registry.create<FieldSource>(c.plugin, c.params);
+  } catch (const Error& e) {
+    throw Error(c.where + ": field '" + c.plugin + "': " + e.what());
+  } catch (const std::exception& e) {
+    throw Error(c.where + ": field '" + c.plugin + "' failed to construct: " + e.what());
+  }
+}
+}  // namespace
+
 std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry) {
-  std::shared_ptr<FieldSource> field = registry.create<FieldSource>(config.field.plugin, config.field.params);
+  std::shared_ptr<FieldSource> field = construct(config.field, registry);
   if (config.field_teacher) {
-    field->set_teacher(registry.create<FieldSource>(config.field_teacher->plugin, config.field_teacher->params));
+    try {
+      field->set_teacher(construct(*config.field_teacher, registry));
+    } catch (const Error& e) {
+      throw Error(config.field_teacher->where + ": " + e.what());
+    }
   }
   return field;
 }

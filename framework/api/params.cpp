@@ -44,7 +44,7 @@ std::string ParamSpec::expectation() const {
     case ParamType::kInt: text = "an int"; break;
     case ParamType::kDouble: text = "a finite double"; break;
     case ParamType::kString:
-      if (choices.empty()) return "a string";
+      if (choices.empty()) return is_path ? "a file path (relative to the file that names it)" : "a string";
       text = "one of:";
       for (std::size_t i = 0; i < choices.size(); ++i) text += (i ? ", " : " ") + choices[i];
       return text;
@@ -107,6 +107,11 @@ ParamSpec& ParamSchema::real(const std::string& name, double default_value, cons
 }
 ParamSpec& ParamSchema::text(const std::string& name, const std::string& default_value, const std::string& doc) {
   return add(ParamSpec{name, ParamType::kString, default_value, doc, {}, {}, {}});
+}
+ParamSpec& ParamSchema::path(const std::string& name, const std::string& default_value, const std::string& doc) {
+  ParamSpec& spec = text(name, default_value, doc);
+  spec.is_path = true;
+  return spec;
 }
 ParamSpec& ParamSchema::vec3(const std::string& name, const Vec3& default_value, const std::string& doc) {
   return add(ParamSpec{name, ParamType::kVec3,

@@ -3,6 +3,8 @@
 #include "c3to/error.hpp"
 
 #include <cmath>
+#include <map>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -23,9 +25,33 @@ std::string key_text(const std::string& context) { return context.empty() ? "the
 }
 }  // namespace
 
+namespace {
+// yaml-cpp keeps both entries of a repeated key and lookups return the first: a second
+// `trajectory:` would be silently ignored. Reject it, naming both lines.
+void reject_duplicate_keys(const YAML::Node& node, const std::string& origin) {
+  if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& entry : node) {
+      if (entry.first.IsScalar()) {
+        const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first.Mark());
+        if (!inserted) {
+          throw Error(where(origin, entry.first) + ": duplicate key '" + entry.first.Scalar() + "' (first at line " +
+                      std::to_string(first->second.line + 1) + "); each key may appear once");
+        }
+      }
+      reject_duplicate_keys(entry.second, origin);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) reject_duplicate_keys(item, origin);
+  }
+}
+}  // namespace
+
 YAML::Node load_text(const std::string& text, const std::string& origin) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    reject_duplicate_keys(root, origin);
+    return root;
   } catch (const YAML::ParserException& e) {
     throw Error(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": malformed YAML: " + e.msg);
@@ -133,6 +159,18 @@ ParamValue read_param(const YAML::Node& node, const ParamSpec& spec, const std::
   return value;
 }
 
+namespace {
+// A relative path parameter names a file next to the YAML file that holds it. Text that is not
+// a file on disk ("<embedded ...>") leaves the path relative to the working directory.
+std::string resolve_path(const std::string& value, const std::string& file) {
+  namespace fs = std::filesystem;
+  if (value.empty() || value.rfind("${", 0) == 0 || fs::path(value).is_absolute()) return value;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return value;
+  return (fs::absolute(file, ec).parent_path() / value).lexically_normal().string();
+}
+}  // namespace
+
 Params read_params(const YAML::Node& map, const ParamSchema& schema, const std::string& file,
                    const std::string& context, const std::vector<std::string>& skip) {
   Params params = Params::defaults(schema, where(file, map) + " (" + context + ")");
@@ -149,7 +187,9 @@ Params read_params(const YAML::Node& map, const ParamSchema& schema, const std::
       if (schema.specs().empty()) message += " (this class takes no parameters)";
       fail(file, entry.first, message);
     }
-    params.set(key, read_param(entry.second, *spec, file, context));
+    ParamValue value = read_param(entry.second, *spec, file, context);
+    if (spec->is_path) value = resolve_path(std::get<std::string>(value), file);
+    params.set(key, std::move(value));
   }
   return params;
 }

@@ -3,6 +3,7 @@
 #include "c3to/error.hpp"
 
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -62,7 +63,13 @@ bool StageProblem::prepare(const Eigen::VectorXd& x, bool with_jacobians) {
   }
   points_.colwise() += origin_;
   const auto begin = std::chrono::steady_clock::now();
-  field_->evaluate(points_, samples_, with_jacobians);
+  try {
+    field_->evaluate(points_, samples_, with_jacobians);
+  } catch (const Error& e) {
+    throw Error("field '" + field_->describe() + "' failed in evaluate: " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("field '" + field_->describe() + "' threw in evaluate: " + e.what());
+  }
   stats_.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   ++stats_.calls;
   stats_.points += num_points_;
@@ -87,7 +94,14 @@ bool StageProblem::ensure_prepared(const Eigen::VectorXd& x, bool with_jacobians
 void StageProblem::evaluate_term(int index, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> residuals,
                                  Eigen::MatrixXd* jacobian) {
   if (jacobian) jacobian->resize(sizes_[index], num_parameters_);
-  terms_[index].term->evaluate(x, views_[index], residuals, jacobian);
+  try {
+    terms_[index].term->evaluate(x, views_[index], residuals, jacobian);
+  } catch (const Error& e) {
+    throw Error("cost term '" + terms_[index].name + "' failed in evaluate: " + e.what());
+  } catch (const std::exception& e) {
+    // Not the user's input: still an internal error, but one that names the plugin class.
+    throw std::runtime_error("cost term '" + terms_[index].name + "' threw in evaluate: " + e.what());
+  }
   const double w = root_weights_[index];
   if (w != 1.0) {
     residuals *= w;

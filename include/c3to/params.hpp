@@ -38,6 +38,10 @@ struct ParamSpec {
   std::optional<double> min_value;   ///< no lower bound when empty
   std::optional<double> max_value;   ///< no upper bound when empty
   std::vector<std::string> choices;  ///< kString only; empty means any text
+  /// kString only (declared with ParamSchema::path): a file path. A relative value is resolved
+  /// against the directory of the file that names it (the pipeline); a value starting with
+  /// `${` (a placeholder such as ${scenario} or ${pipeline_dir}) is left for substitution.
+  bool is_path = false;
 
   ParamSpec& min(double v) { min_value = v; return *this; }
   ParamSpec& max(double v) { max_value = v; return *this; }
@@ -58,6 +62,8 @@ class ParamSchema {
   ParamSpec& integer(const std::string& name, std::int64_t default_value, const std::string& doc);
   ParamSpec& real(const std::string& name, double default_value, const std::string& doc);
   ParamSpec& text(const std::string& name, const std::string& default_value, const std::string& doc);
+  /// A file path (a kString with ParamSpec::is_path); empty by default means "none".
+  ParamSpec& path(const std::string& name, const std::string& default_value, const std::string& doc);
   ParamSpec& vec3(const std::string& name, const Vec3& default_value, const std::string& doc);
   ParamSpec& reals(const std::string& name, std::vector<double> default_value, const std::string& doc);
 

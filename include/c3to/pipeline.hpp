@@ -14,8 +14,14 @@
 //         - {term: NAME, weight: W, constraint: false, <term parameters>...}
 //
 // `weight` (default 1, > 0) multiplies the term's squared residuals; `constraint: true` makes the
-// term an equality constraint h(x) = 0 for solvers that support them. String parameters may
-// contain ${scenario}, replaced by the scenario file's path when a scenario is planned.
+// term an equality constraint h(x) = 0 for solvers that support them. `term`, `weight` and
+// `constraint` are reserved: no cost term may declare a parameter of those names (the loader
+// refuses one that does). The term's own parameters are written inline in the same entry.
+// String parameters may contain ${scenario}, replaced by the scenario file's path when a
+// scenario is planned, and ${pipeline_dir}, replaced by the pipeline file's directory when it is
+// read. A relative value of a path parameter (ParamSchema::path: world_file, mesh_file,
+// map_file, model, ...) is resolved against the pipeline file's directory. A key given twice in
+// one map is an error naming both lines.
 // Every name is checked against the loaded plugins and every parameter against its class's
 // schema; errors give file:line:column, the key, what was expected and the closest known name.
 
@@ -68,7 +74,8 @@ PipelineConfig load_pipeline(const std::string& path, PluginRegistry& registry);
 /// the current directory.
 PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& origin, PluginRegistry& registry);
 
-/// Creates the pipeline's field source (and its teacher, handed over with set_teacher).
+/// Creates the pipeline's field source (and its teacher, handed over with set_teacher). A
+/// constructor's error is rethrown as c3to::Error prefixed with the entry's file:line:column.
 std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry);
 
 /// Replaces ${name} in every string parameter of the pipeline.

@@ -54,7 +54,7 @@ class AnalyticField final : public c3to::DistanceField {
 class AnalyticFieldSource final : public c3to::FieldSource {
  public:
   static void declare(c3to::ParamSchema& s) {
-    s.text("world_file", "",
+    s.path("world_file", "",
            "YAML file with a 'world:' list of primitives (a scenario file works); use ${scenario} for the planned scenario");
     s.text("world", "", "the same list as inline YAML text, used when world_file is empty");
     s.vec3("bounds_min", c3to::Vec3::Zero(), "lower corner of the field's bounds; with bounds_max = bounds_min, the primitives' bounds");

@@ -122,7 +122,7 @@ class MeshField final : public DistanceField {
 class MeshFieldSource final : public FieldSource {
  public:
   static void declare(ParamSchema& s) {
-    s.text("mesh_file", "", "triangle mesh (OBJ, STL, PLY, DAE/COLLADA, OFF, or any format Assimp reads); required");
+    s.path("mesh_file", "", "triangle mesh (OBJ, STL, PLY, DAE/COLLADA, OFF, or any format Assimp reads); required");
     s.real("scale", 1.0, "multiplies the file's coordinates first (e.g. 0.0254 for inches; COLLADA <unit> is applied already)")
         .min(1e-9);
     s.vec3("rotation_rpy_deg", Vec3::Zero(), "roll, pitch, yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)), applied after scale");

@@ -47,7 +47,7 @@ std::size_t edt_library_bytes(const Eigen::Vector3i& n) {
 class OctomapFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) {
-    s.text("map_file", "", "OctoMap to load (.bt or .ot); empty starts an empty map at 'resolution'");
+    s.path("map_file", "", "OctoMap to load (.bt or .ot); empty starts an empty map at 'resolution'");
     s.real("resolution", 0.1, "voxel size in metres of a new map (a loaded map keeps its own)").range(0.005, 10.0);
     s.vec3("bounds_min", Vec3::Zero(), "lower corner of the EDT box; with bounds_max = bounds_min the box follows the map");
     s.vec3("bounds_max", Vec3::Zero(), "upper corner of the EDT box");

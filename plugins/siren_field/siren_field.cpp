@@ -38,7 +38,7 @@ Evaluator parse_evaluator(const std::string& name) {
 class SirenFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) {
-    s.text("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
+    s.path("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
     s.text("fused_kernel", "auto", "kernels of the fused path: auto (the widest the CPU runs), avx512, avx2 (+ FMA), portable (Eigen)")
         .one_of({"auto", "avx512", "avx2", "portable"});
     s.text("evaluator", "auto", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
@@ -68,7 +68,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     s.real("surface_noise", 0.1, "standard deviation (m) of the jitter of near-surface samples").min(0.0);
     s.real("max_range", 100.0, "cloud points farther than this from the sensor are rejected (m)").min(0.0);
     s.integer("surface_memory", 200000, "cloud points kept for near-surface sampling (reservoir)").range(1, 100000000);
-    s.text("snapshot_file", "", "TorchScript .pt written atomically after every training round; empty: none");
+    s.path("snapshot_file", "", "TorchScript .pt written atomically after every training round; empty: none");
   }
 
   explicit SirenFieldSource(const Params& p) : origin_(p.origin()) {

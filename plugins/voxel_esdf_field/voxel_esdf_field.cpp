@@ -72,7 +72,7 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
     s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the mapped region");
     s.integer("max_memory_mb", 2048, "memory cap of the map; points needing new blocks beyond it are skipped and counted")
         .range(1, 1 << 20);
-    s.text("map_file", "", "a map written by save() to start from (its voxel size, block size and truncation win)");
+    s.path("map_file", "", "a map written by save() to start from (its voxel size, block size and truncation win)");
   }
 
   explicit VoxelEsdfFieldSource(const c3to::Params& p) : map_(config_from(p), p.origin()) {

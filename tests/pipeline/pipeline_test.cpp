@@ -1,8 +1,11 @@
 #include "c3to/error.hpp"
 #include "c3to/pipeline.hpp"
+#include "c3to/plugin.hpp"
+#include "c3to/scenario.hpp"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace c3to {
@@ -174,6 +177,82 @@ TEST(Pipeline, AFieldTeacherIsReadAndAFieldWithoutTeacherSupportRefusesIt) {
   ASSERT_TRUE(config.field_teacher.has_value());
   EXPECT_EQ(config.field_teacher->plugin, "analytic_field");
   EXPECT_THROW(create_field(config, registry), Error);
+}
+
+TEST(Pipeline, ADuplicateKeyIsRejectedNamingBothLines) {
+  const std::string message = error_of(kValid + "trajectory: {plugin: quintic_polynomial}\n");
+  EXPECT_NE(message.find("duplicate key 'trajectory'"), std::string::npos) << message;
+  EXPECT_NE(message.find("first at line 3"), std::string::npos) << message;
+  EXPECT_NE(message.find("p.yaml:15:"), std::string::npos) << message;
+}
+
+TEST(Pipeline, ADuplicateKeyInAScenarioIsRejected) {
+  try {
+    parse_scenario("name: s\nstart: [0, 0, 0]\nstart: [1, 0, 0]\nglobal_path: [[0, 0, 0]]\nworld: []\n", "s.yaml");
+    FAIL() << "expected c3to::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:3:1: duplicate key 'start' (first at line 2)"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A pipeline and its world file in a fresh directory; returns the pipeline's path.
+std::string pipeline_with_world_file(const std::string& name, const std::string& world_file_value) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "world.yaml") << "world: [{type: sphere, centre: [0, 0, 0], radius: 1}]\n";
+  const std::string path = (dir / "pipeline.yaml").string();
+  std::ofstream(path) << variant("params: {world: \"world: [{type: sphere, centre: [0, 0, 0], radius: 1}]\"}",
+                                 "params: {world_file: \"" + world_file_value + "\"}");
+  return path;
+}
+
+TEST(Pipeline, PathParametersResolveAgainstThePipelineFile) {
+  const std::string path = pipeline_with_world_file("relative_world", "world.yaml");
+  PluginRegistry registry;
+  const PipelineConfig config = load_pipeline(path, registry);
+  EXPECT_EQ(config.field.params.text("world_file"),
+            (std::filesystem::path(path).parent_path() / "world.yaml").lexically_normal().string());
+  EXPECT_NE(create_field(config, registry)->snapshot(), nullptr);  // whatever the working directory
+}
+
+TEST(Pipeline, PipelineDirIsSubstituted) {
+  const std::string path = pipeline_with_world_file("pipeline_dir", "${pipeline_dir}/world.yaml");
+  PluginRegistry registry;
+  const PipelineConfig config = load_pipeline(path, registry);
+  EXPECT_EQ(config.field.params.text("world_file"),
+            (std::filesystem::absolute(path).parent_path() / "world.yaml").lexically_normal().string());
+}
+
+TEST(Pipeline, AConstructorErrorCarriesThePipelineLocation) {
+  const std::string path = pipeline_with_world_file("missing_world", "no_such_world.yaml");
+  PluginRegistry registry;
+  const PipelineConfig config = load_pipeline(path, registry);
+  try {
+    create_field(config, registry);
+    FAIL() << "expected c3to::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no_such_world.yaml"), std::string::npos) << e.what();
+  }
+}
+
+// A cost term declaring a key the pipeline reads itself.
+struct TermWithWeight {
+  static void declare(ParamSchema& s) { s.real("weight", 1.0, "can never be set"); }
+  explicit TermWithWeight(const Params&) {}
+};
+
+TEST(Pipeline, ACostTermMayNotDeclareAReservedKey) {
+  const ClassInfo info{"cost_term", "term_with_weight", "test", &TermWithWeight::declare,
+                       [](const Params&) -> void* { return nullptr; }};
+  PluginRegistry registry;
+  try {
+    registry.add_builtin(&info, 1);
+    FAIL() << "expected c3to::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'weight', a key the pipeline reserves"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
