@@ -17,3 +17,7 @@ c3to_add_test(plugin_abi_test SOURCES loader_test.cpp LIBRARIES c3to_framework s
 add_dependencies(plugin_abi_test good_plugin duplicate_class no_descriptor wrong_abi wrong_build_tag missing_symbol
                  c3to_plugin_analytic_field c3to_plugin_quintic_polynomial)
 target_compile_definitions(plugin_abi_test PRIVATE C3TO_TEST_PLUGIN_DIR="${test_plugin_dir}")
+
+# Every plugin of the build tree exports exactly one dynamic symbol, its entry point.
+add_test(NAME plugin_abi.plugins_export_only_their_entry_point
+         COMMAND bash -c "set -e; n=0; for f in '${C3TO_PLUGIN_OUTPUT_DIR}'/*.so; do n=$((n+1)); s=$(nm -D --defined-only \"$f\" | awk '{print $3}'); [ \"$s\" = c3to_plugin_descriptor ] || { echo \"$f exports: $s\"; exit 1; }; done; [ $n -gt 0 ]")
