@@ -12,6 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,8 +27,24 @@ namespace {
 struct PlanOptions {
   std::string pipeline, scenario, out = "out/plan";
   int samples = 101;
+  int repeat = 0;
   double speed = 1.0;
 };
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+// Warm planning: the same plan `repeat` more times on the same field; median and 95th percentile
+// of the loop time (nearest-rank).
+void print_warm_timings(Planner& planner, const Scenario& scenario, const DistanceField& field, int repeat) {
+  std::vector<double> loop_ms;
+  for (int i = 0; i < repeat; ++i) loop_ms.push_back(planner.plan(scenario.start, scenario.path, field).loop_time_ms);
+  std::sort(loop_ms.begin(), loop_ms.end());
+  const auto rank = [&](double q) { return loop_ms[static_cast<std::size_t>(std::ceil(q * loop_ms.size())) - 1]; };
+  std::printf("\nWarm plans (%d after the first)\n%-28s%.3f ms\n%-28s%.3f ms\n%-28s%.3f ms\n", repeat, "Median loop time",
+              rank(0.5), "p95 loop time", rank(0.95), "Min loop time", loop_ms.front());
+}
 
 nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -93,7 +112,12 @@ std::string trajectory_csv(const std::vector<TrajectorySample>& samples) {
 
 int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const std::filesystem::path out = o.out;
-  std::filesystem::create_directories(out);
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+    throw Error("--out " + o.out + ": exists and is not a directory");
+  }
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw Error("--out " + o.out + ": cannot create the directory: " + ec.message());
 
   PluginRegistry registry;
   registry.index_search_path(global.plugin_paths);
@@ -114,8 +138,10 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
                                              : load_pipeline(o.pipeline, registry);
   substitute(config, "scenario", scenario_file);
 
+  const auto field_begin = std::chrono::steady_clock::now();
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
   const FieldPtr field = source->snapshot();
+  const double field_build_ms = elapsed_ms(field_begin);
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot yet");
   PlannerOptions planner_options;
   planner_options.nominal_speed = o.speed;
@@ -131,12 +157,14 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
             << "Pipeline                    " << config.source << "\n"
             << result.report();
+  std::printf("%-28s%.3f ms (creating the field source and its first snapshot)\n", "Field build", field_build_ms);
   std::printf("\nGround truth (%d samples)\n", o.samples);
   std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", metrics.min_clearance_m, "Mean clearance",
               metrics.mean_clearance_m, "Path length", metrics.path_length_m);
   if (result.goal.found) std::printf("%-28s%.4f m\n", "Goal error", metrics.goal_error_m);
   std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", metrics.max_velocity,
               "Max acceleration", metrics.max_acceleration, "Jerk integral", metrics.jerk_integral);
+  if (o.repeat > 0) print_warm_timings(planner, scenario, *field, o.repeat);
   std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());
   return result.success ? kOk : kJobFailed;
 }
@@ -153,8 +181,11 @@ Command add_plan_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--samples", o->samples, "trajectory samples written and measured")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();
+  cmd->add_option("--repeat", o->repeat, "plan this many more times on the same field and print warm loop times (median, p95)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   cmd->add_option("--speed", o->speed, "nominal speed in m/s that sets the time scale t = tau * T")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   return [&options, o]() { return run_plan(options, *o); };
 }

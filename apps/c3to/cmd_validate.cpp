@@ -1,25 +1,79 @@
-// `c3to validate PIPELINE.yaml`: checks a pipeline against the loaded plugins' schemas.
+// `c3to validate PIPELINE.yaml [--scenario S] [--schema-only]`: checks a pipeline the way `plan`
+// uses it. By default it builds every component (the field opens its files and checks them, the
+// planner creates the trajectory, goal selector, cost terms and solvers); with a scenario it also
+// plans once, which is where a solver refuses a constraint it cannot handle. --schema-only stops
+// after the schema check.
 
 #include "commands.hpp"
 
+#include "c3to/error.hpp"
 #include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 namespace c3to::app {
 
-Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("validate", "Check a pipeline file; exit 0 when valid, 2 with the first error");
-  auto path = std::make_shared<std::string>();
-  cmd->add_option("pipeline", *path, "pipeline YAML file")->required();
-  return [&options, path]() {
-    PluginRegistry registry;
-    registry.index_search_path(options.plugin_paths);
-    const PipelineConfig config = load_pipeline(*path, registry);
-    std::cout << *path << ": valid (field " << config.field.plugin << ", trajectory " << config.trajectory.plugin
-              << ", goal selector " << config.goal_selector.plugin << ", " << config.stages.size() << " stages)\n";
+namespace {
+
+struct ValidateOptions {
+  std::string pipeline, scenario;
+  bool schema_only = false;
+};
+
+// True when a string parameter of the component still holds `placeholder`.
+bool names(const ComponentConfig& c, const std::string& placeholder) {
+  for (const auto& [name, value] : c.params.values()) {
+    if (const auto* text = std::get_if<std::string>(&value); text && text->find(placeholder) != std::string::npos) return true;
+  }
+  return false;
+}
+
+int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
+  PluginRegistry registry;
+  registry.index_search_path(global.plugin_paths);
+  PipelineConfig config = load_pipeline(o.pipeline, registry);
+  std::cout << o.pipeline << ": schema valid (field " << config.field.plugin << ", trajectory "
+            << config.trajectory.plugin << ", goal selector " << config.goal_selector.plugin << ", "
+            << config.stages.size() << " stages)\n";
+  if (o.schema_only) return kOk;
+
+  Scenario scenario;
+  if (!o.scenario.empty()) {
+    scenario = load_scenario(o.scenario);
+    substitute(config, "scenario", std::filesystem::absolute(o.scenario).string());
+  }
+  Planner planner(config, registry);
+  std::cout << o.pipeline << ": trajectory, goal selector, cost terms and solvers built\n";
+  const bool needs_scenario = names(config.field, "${scenario}") ||
+                              (config.field_teacher && names(*config.field_teacher, "${scenario}"));
+  if (needs_scenario) {
+    std::cout << o.pipeline << ": the field names ${scenario}; pass --scenario to build it and plan once\n";
     return kOk;
-  };
+  }
+  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  std::cout << o.pipeline << ": field built (" << (source->snapshot() ? source->snapshot()->describe() : "no snapshot yet")
+            << ")\n";
+  if (o.scenario.empty()) return kOk;
+  const FieldPtr field = source->snapshot();
+  if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot to plan on");
+  const PlanResult result = planner.plan(scenario.start, scenario.path, *field);
+  std::cout << o.pipeline << ": planned once on " << o.scenario << ": " << to_string(result.status) << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand(
+      "validate", "Check a pipeline as plan uses it (builds every component); exit 0 when valid, 2 with the first error");
+  auto o = std::make_shared<ValidateOptions>();
+  cmd->add_option("pipeline", o->pipeline, "pipeline YAML file")->required();
+  cmd->add_option("--scenario", o->scenario, "scenario YAML: substitutes ${scenario}, builds the field and plans once");
+  cmd->add_flag("--schema-only", o->schema_only, "only check names, keys and parameter types (no files are opened)");
+  return [&options, o]() { return run_validate(options, *o); };
 }
 
 }  // namespace c3to::app

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,6 +21,21 @@ struct GlobalOptions {
 };
 
 using Command = std::function<int()>;
+
+/// A CLI11 check that the value is a finite number > 0, saying so in words (CLI11's own
+/// PositiveNumber prints the range up to DBL_MAX as a 309-digit number).
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
+          return "expected a finite number greater than 0, got '" + text + "'";
+        }
+        return "";
+      },
+      "NUMBER > 0");
+}
 
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);

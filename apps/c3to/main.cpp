@@ -3,13 +3,44 @@
 #include "commands.hpp"
 
 #include "c3to/error.hpp"
+#include "c3to/params.hpp"
 #include "c3to/version.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The first word that is neither an option nor an option's value, when it names no subcommand:
+// "unknown command 'plna'; did you mean 'plan'?". Empty when the command line names a known one.
+std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--log-level" || word == "--plugin-path") {
+      ++i;  // its value
+      continue;
+    }
+    if (word.rfind("-", 0) == 0) continue;
+    if (std::find(names.begin(), names.end(), word) != names.end()) return "";
+    std::string message = "unknown command '" + word + "'";
+    const std::string suggestion = c3to::closest_name(word, names);
+    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    return message + " (commands: " + known + ")";
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace c3to::app;
@@ -35,6 +66,13 @@ int main(int argc, char** argv) {
   add(add_plan_command);
   add(add_map_command);
   add(add_info_command);
+
+  // An unknown subcommand is an error with a suggestion, also when --help follows it (CLI11
+  // would otherwise print the main help and exit 0).
+  if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty()) {
+    std::cerr << "error: " << problem << "\n";
+    return kBadInput;
+  }
 
   try {
     app.parse(argc, argv);

@@ -46,6 +46,56 @@ TEST(Cli, UnknownSubcommandsAndOptionsAreBadInput) {
   EXPECT_EQ(run("--log-level loud plugins").exit_code, 2);
 }
 
+TEST(Cli, AnUnknownSubcommandSuggestsTheNearestAlsoWithHelp) {
+  const Outcome typo = run("plna");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.output.find("unknown command 'plna'; did you mean 'plan'?"), std::string::npos) << typo.output;
+  const Outcome help = run("--log-level warn plna --help");
+  EXPECT_EQ(help.exit_code, 2) << help.output;
+  EXPECT_NE(help.output.find("did you mean 'plan'?"), std::string::npos) << help.output;
+}
+
+TEST(Cli, ARangeErrorIsInWords) {
+  const Outcome result = run("plan --speed 0");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("expected a finite number greater than 0, got '0'"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("179769313486231570"), std::string::npos) << result.output;
+}
+
+TEST(Cli, OutNamingAnExistingFileIsBadInput) {
+  const std::string file = write("not_a_directory", "x");
+  const Outcome result = run("plan --out " + file);
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("exists and is not a directory"), std::string::npos) << result.output;
+}
+
+TEST(Cli, ValidateBuildsTheFieldAndSchemaOnlyDoesNot) {
+  const std::string path = write("inverted_bounds.yaml", R"(field:
+  plugin: analytic_field
+  params: {world: "world: [{type: sphere, centre: [0, 0, 0], radius: 1}]", bounds_min: [1, 1, 1], bounds_max: [0, 0, 0]}
+trajectory: {plugin: quintic_polynomial}
+goal_selector: {plugin: furthest_safe_waypoint}
+stages:
+  - name: s
+    solver: {plugin: ceres}
+    costs: [{term: goal}]
+)");
+  const Outcome built = run("validate " + path);
+  EXPECT_EQ(built.exit_code, 2) << built.output;
+  EXPECT_NE(built.output.find("bounds_min must be <= bounds_max"), std::string::npos) << built.output;
+  EXPECT_NE(built.output.find("inverted_bounds.yaml:2:"), std::string::npos) << built.output;
+  EXPECT_EQ(run("validate --schema-only " + path).exit_code, 0);
+}
+
+TEST(Cli, PlanRepeatPrintsWarmTimingsAndTheFieldBuildTime) {
+  const Outcome result = run("plan --repeat 5 --out " + testing::TempDir() + "/plan_repeat");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("Warm plans (5 after the first)"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("Median loop time"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("p95 loop time"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("Field build"), std::string::npos) << result.output;
+}
+
 TEST(Cli, ABrokenPluginOnThePluginPathIsReportedByName) {
   const std::string dir = testing::TempDir() + "/broken_plugins";
   std::system(("mkdir -p " + dir).c_str());
