@@ -43,6 +43,7 @@ function(c3to_add_plugin name)
                              $<TARGET_FILE:${tool}> plugins --write-manifest $<TARGET_FILE:${target}>
                      COMMENT "Checking c3to_${name} and writing its manifest" VERBATIM)
   add_dependencies(${target} ${tool})
+  set_property(GLOBAL APPEND PROPERTY C3TO_PLUGIN_TARGETS ${target})
   if(DEFINED C3TO_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${C3TO_PLUGIN_OUTPUT_DIR})
   endif()

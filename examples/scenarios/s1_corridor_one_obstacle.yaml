@@ -1,5 +1,5 @@
 name: s1_corridor_one_obstacle
-description: A 7 m wide corridor with a floor; one panel stands across the straight global path (the paper's S1 idea).
+description: A 7 m wide corridor with a floor; one pole (a vertical cylinder) stands on the straight global path (the paper's S1 idea).
 start: [0.0, 0.0, 1.5]
 global_path: [[0.0, 0.0, 1.5], [0.5, 0.0, 1.5], [1.0, 0.0, 1.5], [1.5, 0.0, 1.5], [2.0, 0.0, 1.5],
               [2.5, 0.0, 1.5], [3.0, 0.0, 1.5], [3.5, 0.0, 1.5], [4.0, 0.0, 1.5], [5.0, 0.0, 1.5],

@@ -2,3 +2,12 @@ c3to_add_test(cli_test SOURCES cli_test.cpp plan_cli_test.cpp LIBRARIES nlohmann
 add_dependencies(cli_test c3to c3to_plugin_analytic_field c3to_plugin_quintic_polynomial c3to_plugin_ceres_solver
                  c3to_plugin_goal_selectors)
 target_compile_definitions(cli_test PRIVATE C3TO_EXE="$<TARGET_FILE:c3to>")
+
+# docs/pipeline_reference.md is `c3to plugins --markdown` over every plugin c3to ships (siren_field
+# included, so the check runs in builds with the neural field).
+if(C3TO_WITH_TORCH)
+  get_property(all_plugins GLOBAL PROPERTY C3TO_PLUGIN_TARGETS)
+  add_dependencies(cli_test ${all_plugins})
+  add_test(NAME cli.pipeline_reference_is_current
+           COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/docs/pipeline_reference.md' <(C3TO_PLUGIN_PATH= '$<TARGET_FILE:c3to>' plugins --markdown) || { echo 'docs/pipeline_reference.md is stale: regenerate it with build/bin/c3to plugins --markdown > docs/pipeline_reference.md'; exit 1; }")
+endif()
