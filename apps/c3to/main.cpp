@@ -40,6 +40,24 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return "";
 }
 
+// Control characters in a message (e.g. from a file's contents quoted by a plugin) are written
+// as \xNN so that they cannot drive the terminal; newlines and tabs stay.
+std::string printable(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\n' && c != '\t') || byte == 0x7f) {
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,10 +107,10 @@ int main(int argc, char** argv) {
     try {
       return command();
     } catch (const c3to::Error& e) {
-      std::cerr << "error: " << e.what() << "\n";
+      std::cerr << "error: " << printable(e.what()) << "\n";
       return kBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "internal error: " << e.what() << "\n";
+      std::cerr << "internal error: " << printable(e.what()) << "\n";
       return kInternal;
     }
   }

@@ -80,8 +80,21 @@ inline bool parse_uint64(std::string_view token, std::uint64_t& value) {
 
 /// Quotes a token for a message, cutting it short when long (fuzzed input has huge tokens).
 inline std::string quoted(std::string_view token) {
+  // Bytes of a junk file must not reach the terminal raw (escape sequences, binary): anything
+  // but printable ASCII is written as \xNN.
   constexpr std::size_t kMax = 40;
-  std::string s = "'" + std::string(token.substr(0, kMax));
+  static const char* const kHex = "0123456789abcdef";
+  std::string s = "'";
+  for (const char c : token.substr(0, kMax)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      s += c;
+    } else {
+      s += "\\x";
+      s += kHex[byte >> 4];
+      s += kHex[byte & 0xf];
+    }
+  }
   if (token.size() > kMax) s += "...";
   return s + "'";
 }

@@ -62,6 +62,15 @@ TEST(Cli, ARangeErrorIsInWords) {
   EXPECT_EQ(result.output.find("179769313486231570"), std::string::npos) << result.output;
 }
 
+TEST(Cli, TheBytesOfAJunkInputAreNotEchoedRaw) {
+  const std::string path = write("junk.xyz", std::string("\x1b[31m\x01\x02 2 3\n", 11));
+  const Outcome result = run("info " + path);
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(result.output.find('\x1b'), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find('\x01'), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("\\x1b[31m\\x01\\x02"), std::string::npos) << result.output;
+}
+
 TEST(Cli, OutNamingAnExistingFileIsBadInput) {
   const std::string file = write("not_a_directory", "x");
   const Outcome result = run("plan --out " + file);
