@@ -3,6 +3,8 @@
 
 #include "term_support.hpp"
 
+#include "c3to/jacobian_check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +58,43 @@ TEST_P(TermJacobian, MatchesFiniteDifferences) {
     EXPECT_LT((J - fd).cwiseAbs().maxCoeff(), 1e-6 * scale) << GetParam().label << " trial " << trial << "\nJ\n"
                                                               << J << "\nFD\n" << fd;
   }
+}
+
+// The helper plugin authors get (c3to/jacobian_check.hpp) agrees on every built-in term.
+TEST_P(TermJacobian, ThePublicJacobianCheckPassesIt) {
+  const auto trajectory = test::quintic();
+  test::RecordingField field(test::sphere_world());
+  const auto t = term(GetParam().name, GetParam().params);
+  const PlanningContext context = test::context(*trajectory);
+  t->setup(context);
+  Eigen::VectorXd x = trajectory->straight_line(Vec3(3.0, 0.1, -0.2));
+  x += Eigen::VectorXd::Constant(x.size(), 0.05);
+  const JacobianCheck check = check_jacobian(*t, x, &field, context.origin_world);
+  EXPECT_LT(check.max_error, 1e-6) << GetParam().label << " at (" << check.worst_row << ", " << check.worst_col << ")";
+  EXPECT_EQ(check.analytic.cols(), 15);
+}
+
+// A term whose Jacobian is wrong by a factor 2 on parameter 3: r = x_3^2, claimed dr/dx_3 = x_3.
+class WrongJacobian final : public CostTerm {
+ public:
+  void setup(const PlanningContext&) override {}
+  int num_residuals() const override { return 1; }
+  void evaluate(const Eigen::VectorXd& x, const FieldView&, Eigen::Ref<Eigen::VectorXd> r,
+                Eigen::MatrixXd* jacobian) const override {
+    r[0] = x[3] * x[3];
+    if (jacobian) {
+      jacobian->setZero();
+      (*jacobian)(0, 3) = x[3];
+    }
+  }
+};
+
+TEST(JacobianCheck, FindsTheWrongEntry) {
+  const WrongJacobian t;
+  const JacobianCheck check = check_jacobian(t, Eigen::VectorXd::Constant(15, 2.0));
+  EXPECT_NEAR(check.max_error, 2.0 / 4.0, 1e-6);  // |2 - 4| / max(1, 4)
+  EXPECT_EQ(check.worst_row, 0);
+  EXPECT_EQ(check.worst_col, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(
