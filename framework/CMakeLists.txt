@@ -12,6 +12,9 @@ target_include_directories(c3to_api PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_api PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+# The public headers use C++17 (std::variant, std::optional, inline variables): a consumer that
+# does not ask for C++17 itself still compiles them.
+target_compile_features(c3to_api PUBLIC cxx_std_17)
 set_target_properties(c3to_api PROPERTIES OUTPUT_NAME c3to_api EXPORT_NAME api VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(c3to::api ALIAS c3to_api)
 install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -39,7 +42,9 @@ target_link_libraries(c3to_framework PRIVATE embree ${OCTOMAP_LIBRARIES})
 target_include_directories(c3to_framework PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
-set_target_properties(c3to_framework PROPERTIES EXPORT_NAME framework)
+# Exported as c3to::framework: the code behind the installed host headers (plugin_registry.hpp,
+# pipeline.hpp, planner.hpp, scenario.hpp, io.hpp, sensor_sim.hpp, ...), for programs that embed c3to.
+set_target_properties(c3to_framework PROPERTIES EXPORT_NAME framework VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(c3to::framework ALIAS c3to_framework)
 install(TARGETS c3to_framework EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

@@ -3,13 +3,62 @@
 #include "commands.hpp"
 
 #include "c3to/error.hpp"
+#include "c3to/params.hpp"
 #include "c3to/version.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The first word that is neither an option nor an option's value, when it names no subcommand:
+// "unknown command 'plna'; did you mean 'plan'?". Empty when the command line names a known one.
+std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--log-level" || word == "--plugin-path") {
+      ++i;  // its value
+      continue;
+    }
+    if (word.rfind("-", 0) == 0) continue;
+    if (std::find(names.begin(), names.end(), word) != names.end()) return "";
+    std::string message = "unknown command '" + word + "'";
+    const std::string suggestion = c3to::closest_name(word, names);
+    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    return message + " (commands: " + known + ")";
+  }
+  return "";
+}
+
+// Control characters in a message (e.g. from a file's contents quoted by a plugin) are written
+// as \xNN so that they cannot drive the terminal; newlines and tabs stay.
+std::string printable(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\n' && c != '\t') || byte == 0x7f) {
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace c3to::app;
@@ -38,6 +87,13 @@ int main(int argc, char** argv) {
   add(add_info_command);
   add(add_bench_command);
 
+  // An unknown subcommand is an error with a suggestion, also when --help follows it (CLI11
+  // would otherwise print the main help and exit 0).
+  if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty()) {
+    std::cerr << "error: " << problem << "\n";
+    return kBadInput;
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,10 +109,10 @@ int main(int argc, char** argv) {
     try {
       return command();
     } catch (const c3to::Error& e) {
-      std::cerr << "error: " << e.what() << "\n";
+      std::cerr << "error: " << printable(e.what()) << "\n";
       return kBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "internal error: " << e.what() << "\n";
+      std::cerr << "internal error: " << printable(e.what()) << "\n";
       return kInternal;
     }
   }

@@ -38,7 +38,7 @@ Evaluator parse_evaluator(const std::string& name) {
 class SirenFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) {
-    s.text("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
+    s.path("model", "", "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
     s.text("fused_kernel", "auto", "kernels of the fused path: auto (the widest the CPU runs), avx512, avx2 (+ FMA), portable (Eigen)")
         .one_of({"auto", "avx512", "avx2", "portable"});
     s.text("evaluator", "auto", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
