@@ -16,7 +16,7 @@ NextWaypoint::NextWaypoint(const c3to::Params& p) : lookahead_(static_cast<std::
 c3to::LocalGoal NextWaypoint::select(const c3to::GoalQuery& q) const {
   c3to::LocalGoal goal;
   if (q.path == nullptr || q.path->waypoints.empty()) {
-    goal.status = "invalid_path";
+    goal.status = c3to::GoalStatus::kInvalidPath;
     goal.message = "the global path is empty";
     return goal;
   }
@@ -26,7 +26,7 @@ c3to::LocalGoal NextWaypoint::select(const c3to::GoalQuery& q) const {
     if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
   }
   if (!q.window.contains(w[nearest])) {
-    goal.status = "no_waypoint_in_window";
+    goal.status = c3to::GoalStatus::kNoWaypointInWindow;
     goal.message = "the nearest waypoint is outside the local window";
     return goal;
   }
@@ -35,7 +35,7 @@ c3to::LocalGoal NextWaypoint::select(const c3to::GoalQuery& q) const {
   goal.found = true;
   goal.goal = w[chosen];
   goal.waypoint_index = static_cast<int>(chosen);
-  goal.status = "ok";
+  goal.status = c3to::GoalStatus::kOk;
   goal.message = "waypoint " + std::to_string(chosen);
   return goal;
 }
