@@ -5,6 +5,10 @@ endif()
 find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+# The fused trainer's products: whichever libblas.so.3 Debian's alternatives pick (the one
+# libtorch uses too; scripts/install-deps.sh installs OpenBLAS).
+set(BLA_VENDOR Generic)  # libblas.so alone: the alternatives decide which BLAS it is
+find_package(BLAS REQUIRED)
 
 # The plugin's core as a static library, so that the benchmarks can time the trainer directly.
 # Only torch_model.cpp and siren_trainer.cpp include libtorch headers (they compile slowly).
@@ -14,10 +18,13 @@ add_library(c3to_siren_core STATIC
   avx512_kernels.cpp
   siren_snapshot.cpp
   training_samples.cpp
+  blas_info.cpp
+  adamw.cpp
+  fused_trainer.cpp
   torch_model.cpp
   siren_trainer.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF)
+target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
 # The only files built for AVX2 + FMA and for AVX-512F: intrinsics, SLEEF's C functions and
 # internal templates (see simd_kernels.hpp); the rest of the plugin stays at the build's baseline
 # and picks a kernel table at run time.

@@ -31,6 +31,12 @@ struct SimdKernels {
 bool avx2_available();
 bool avx512_available();
 
+enum class FusedKernel;
+
+/// The table `kernel` asks for: null for kPortable (or kAuto on a CPU without AVX2 + FMA).
+/// Throws c3to::Error when the CPU lacks the instruction set asked for.
+const SimdKernels* select_kernels(FusedKernel kernel);
+
 extern const SimdKernels kAvx2Kernels;    // avx2_kernels.cpp
 extern const SimdKernels kAvx512Kernels;  // avx512_kernels.cpp
 

@@ -1,9 +1,12 @@
 #include "siren_trainer.hpp"
 
+#include "blas_info.hpp"
 #include "torch_eigen.hpp"
 
 #include <torch/autograd.h>
 #include <torch/optim/adamw.h>
+
+#include <algorithm>
 
 namespace c3to::siren {
 
@@ -20,7 +23,10 @@ struct SirenTrainer::Impl {
   std::vector<at::Tensor> weights, biases;
   at::Tensor offset, scale;
   TrainingOptions options;
+  std::vector<at::Tensor> parameters;
   std::unique_ptr<torch::optim::AdamW> optimizer;
+
+  StepLoss accumulate(const TrainingSet& set);
 
   at::Tensor forward(const at::Tensor& x) const {
     at::Tensor h = (x - offset) * scale;
@@ -36,7 +42,7 @@ struct SirenTrainer::Impl {
 SirenTrainer::SirenTrainer(const SirenWeights& initial, const TrainingOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->layout = initial;
   impl_->options = options;
-  std::vector<at::Tensor> parameters;
+  std::vector<at::Tensor>& parameters = impl_->parameters;
   for (std::size_t k = 0; k < initial.weights.size(); ++k) {
     impl_->weights.push_back(tensor_from_matrix(initial.weights[k]).requires_grad_(true));
     impl_->biases.push_back(tensor_from_vector(initial.biases[k]).requires_grad_(true));
@@ -51,38 +57,71 @@ SirenTrainer::SirenTrainer(const SirenWeights& initial, const TrainingOptions& o
 
 SirenTrainer::~SirenTrainer() = default;
 
-StepLoss SirenTrainer::step(const TrainingSet& set) {
+// Forward, loss and backward over the set in passes of chunk_samples, each pass's gradient added
+// to the parameters' .grad (every term is a sum over samples divided by the set's counts, so the
+// passes add up to the whole set's loss and gradient).
+StepLoss SirenTrainer::Impl::accumulate(const TrainingSet& set) {
   torch::AutoGradMode grad_mode(true);
-  const TrainingOptions& o = impl_->options;
-  const Eigen::Index n_exact = set.exact_points.cols();
-  const Eigen::Index n_bound = set.bound_points.cols();
-  at::Tensor x = torch::cat({points_tensor(set.exact_points), points_tensor(set.bound_points)}, 0).requires_grad_(true);
-  const at::Tensor f = impl_->forward(x);
+  const TrainingOptions& o = options;
+  const int64_t n_exact = set.exact_points.cols();
+  const int64_t n_bound = set.bound_points.cols();
+  const int64_t n = n_exact + n_bound;
+  const at::Tensor points = torch::cat({points_tensor(set.exact_points), points_tensor(set.bound_points)}, 0);
+  const at::Tensor targets = torch::cat({tensor_from_vector(set.exact_targets), tensor_from_vector(set.bounds)}, 0);
+  const int64_t chunk = o.chunk_samples > 0 ? o.chunk_samples : std::max<int64_t>(n, 1);
   StepLoss loss;
-  at::Tensor total = torch::zeros({}, torch::kFloat32);
-  if (n_exact > 0) {
-    const at::Tensor l1 = (f.slice(0, 0, n_exact) - tensor_from_vector(set.exact_targets)).abs().mean();
-    total = total + o.l1_weight * l1;
-    loss.l1 = l1.item<double>();
+  for (auto& p : parameters) p.mutable_grad() = at::Tensor();
+  for (int64_t begin = 0; begin < n; begin += chunk) {
+    const int64_t end = std::min(n, begin + chunk);
+    const at::Tensor x = points.slice(0, begin, end).clone().requires_grad_(true);
+    const at::Tensor f = forward(x);
+    at::Tensor total = torch::zeros({}, torch::kFloat32);
+    const int64_t exact_end = std::min(end, n_exact) - begin;  // exact samples of this pass: [0, exact_end)
+    if (exact_end > 0) {
+      const at::Tensor l1 = (f.slice(0, 0, exact_end) - targets.slice(0, begin, begin + exact_end)).abs().sum() /
+                            static_cast<double>(n_exact);
+      total = total + o.l1_weight * l1;
+      loss.l1 += l1.item<double>();
+    }
+    if (o.eikonal_weight > 0.0) {
+      const at::Tensor g = torch::autograd::grad({f.sum()}, {x}, {}, /*retain_graph=*/true, /*create_graph=*/true)[0];
+      const at::Tensor eikonal = (g.norm(2, 1) - 1.0).abs().sum() / static_cast<double>(n);
+      total = total + o.eikonal_weight * eikonal;
+      loss.eikonal += eikonal.item<double>();
+    }
+    const int64_t bound_begin = std::max<int64_t>(exact_end, 0);
+    if (o.free_space_weight > 0.0 && bound_begin < end - begin) {
+      const at::Tensor fb = f.slice(0, bound_begin, end - begin);
+      const at::Tensor b = targets.slice(0, begin + bound_begin, end);
+      const at::Tensor free_space = (torch::relu(fb - b) + torch::relu(-fb)).sum() / static_cast<double>(n_bound);
+      total = total + o.free_space_weight * free_space;
+      loss.free_space += free_space.item<double>();
+    }
+    total.backward();
+    loss.total += total.item<double>();
   }
-  if (o.eikonal_weight > 0.0) {
-    const at::Tensor g = torch::autograd::grad({f.sum()}, {x}, {}, /*retain_graph=*/true, /*create_graph=*/true)[0];
-    const at::Tensor eikonal = (g.norm(2, 1) - 1.0).abs().mean();
-    total = total + o.eikonal_weight * eikonal;
-    loss.eikonal = eikonal.item<double>();
-  }
-  if (o.free_space_weight > 0.0 && n_bound > 0) {
-    const at::Tensor fb = f.slice(0, n_exact, n_exact + n_bound);
-    const at::Tensor free_space = (torch::relu(fb - tensor_from_vector(set.bounds)) + torch::relu(-fb)).mean();
-    total = total + o.free_space_weight * free_space;
-    loss.free_space = free_space.item<double>();
-  }
-  impl_->optimizer->zero_grad();
-  total.backward();
-  impl_->optimizer->step();
-  loss.total = total.item<double>();
   return loss;
 }
+
+StepLoss SirenTrainer::step(const TrainingSet& set) {
+  const StepLoss loss = impl_->accumulate(set);
+  impl_->optimizer->step();
+  return loss;
+}
+
+StepLoss SirenTrainer::gradients(const TrainingSet& set, SirenWeights& gradient) {
+  const StepLoss loss = impl_->accumulate(set);
+  gradient = impl_->layout;
+  for (std::size_t k = 0; k < impl_->weights.size(); ++k) {
+    const at::Tensor& gw = impl_->weights[k].grad();
+    const at::Tensor& gb = impl_->biases[k].grad();
+    gradient.weights[k] = gw.defined() ? matrix_from_tensor(gw) : Eigen::MatrixXf::Zero(impl_->layout.weights[k].rows(), impl_->layout.weights[k].cols());
+    gradient.biases[k] = gb.defined() ? vector_from_tensor(gb) : Eigen::VectorXf::Zero(impl_->layout.biases[k].size());
+  }
+  return loss;
+}
+
+std::string SirenTrainer::describe() const { return "libtorch autograd on " + blas_description(); }
 
 SirenWeights SirenTrainer::weights() const {
   SirenWeights w = impl_->layout;

@@ -1,6 +1,7 @@
 #pragma once
-// AdamW training of a SIREN on distance samples (libtorch autograd; the torch headers stay in
-// siren_trainer.cpp).
+// AdamW training of a SIREN on distance samples: the interface, and its libtorch autograd
+// implementation (the torch headers stay in siren_trainer.cpp). The fused implementation, with
+// hand-derived gradients on BLAS products, is in fused_trainer.hpp.
 //
 // Loss per step, averaged over the batch:
 //   l1_weight      * mean |f(x_i) - d_i|                     over samples with an exact target
@@ -11,6 +12,7 @@
 #include "siren_weights.hpp"
 
 #include <memory>
+#include <string>
 
 namespace c3to::siren {
 
@@ -20,6 +22,10 @@ struct TrainingOptions {
   double l1_weight = 5.0;
   double eikonal_weight = 2.0;
   double free_space_weight = 0.0;
+  /// Samples per pass; a step over more samples accumulates the gradients of several passes
+  /// (the same loss and gradient, less memory: the double backward's intermediates of 36 000
+  /// samples are far beyond the caches). 0: the whole set in one pass.
+  int chunk_samples = 0;
 };
 
 /// Samples of one training round (points in metres).
@@ -39,17 +45,33 @@ struct StepLoss {
   double free_space = 0.0;
 };
 
-class SirenTrainer {
+/// One network under training. Call from one thread at a time.
+class Trainer {
+ public:
+  virtual ~Trainer() = default;
+  /// One AdamW step over the whole set.
+  virtual StepLoss step(const TrainingSet& set) = 0;
+  /// The loss and its gradient with respect to every weight and bias (in `gradient`, shaped like
+  /// the weights), without changing the network.
+  virtual StepLoss gradients(const TrainingSet& set, SirenWeights& gradient) = 0;
+  /// The current weights (a copy, for a snapshot).
+  virtual SirenWeights weights() const = 0;
+  /// E.g. "libtorch autograd" or "fused AVX-512 on OpenBLAS 0.3.21 ...".
+  virtual std::string describe() const = 0;
+};
+
+/// The libtorch autograd trainer (the reference the fused one is tested against).
+class SirenTrainer final : public Trainer {
  public:
   SirenTrainer(const SirenWeights& initial, const TrainingOptions& options);
-  ~SirenTrainer();
+  ~SirenTrainer() override;
   SirenTrainer(const SirenTrainer&) = delete;
   SirenTrainer& operator=(const SirenTrainer&) = delete;
 
-  /// One AdamW step over the whole set. Call from one thread at a time.
-  StepLoss step(const TrainingSet& set);
-  /// The current weights (a copy, for a snapshot).
-  SirenWeights weights() const;
+  StepLoss step(const TrainingSet& set) override;
+  StepLoss gradients(const TrainingSet& set, SirenWeights& gradient) override;
+  SirenWeights weights() const override;
+  std::string describe() const override;
 
  private:
   struct Impl;

@@ -74,17 +74,7 @@ void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::V
 FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(weights)) {
   const std::string shapes = w_.check_shapes();
   if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);
-  if (kernel == FusedKernel::kAvx512 && !avx512_available()) {
-    throw Error("siren_field: fused_kernel avx512 needs a CPU with AVX-512F; use auto, avx2 or portable");
-  }
-  if (kernel == FusedKernel::kAvx2 && !avx2_available()) {
-    throw Error("siren_field: fused_kernel avx2 needs a CPU with AVX2 and FMA; use auto or portable");
-  }
-  if (kernel == FusedKernel::kAvx512 || (kernel == FusedKernel::kAuto && avx512_available())) {
-    simd_ = &kAvx512Kernels;
-  } else if (kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available())) {
-    simd_ = &kAvx2Kernels;
-  }
+  simd_ = select_kernels(kernel);
   auto packed = [this](const Eigen::MatrixXf& a) {
     std::vector<float> p;
     if (simd_ && a.rows() % simd_->rows_multiple == 0) {
@@ -121,6 +111,18 @@ float* grow(std::vector<float>& v, Eigen::Index size) {
 
 bool avx2_available() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
 bool avx512_available() { return __builtin_cpu_supports("avx512f"); }
+
+const SimdKernels* select_kernels(FusedKernel kernel) {
+  if (kernel == FusedKernel::kAvx512 && !avx512_available()) {
+    throw Error("siren_field: fused_kernel avx512 needs a CPU with AVX-512F; use auto, avx2 or portable");
+  }
+  if (kernel == FusedKernel::kAvx2 && !avx2_available()) {
+    throw Error("siren_field: fused_kernel avx2 needs a CPU with AVX2 and FMA; use auto or portable");
+  }
+  if (kernel == FusedKernel::kAvx512 || (kernel == FusedKernel::kAuto && avx512_available())) return &kAvx512Kernels;
+  if (kernel == FusedKernel::kAvx2 || (kernel == FusedKernel::kAuto && avx2_available())) return &kAvx2Kernels;
+  return nullptr;
+}
 
 const char* FusedSiren::kernel_name() const { return simd_ ? simd_->name : "portable"; }
 

@@ -5,3 +5,8 @@ c3to_add_test(siren_field_test
   SOURCES siren_evaluation_test.cpp siren_model_file_test.cpp siren_training_test.cpp
   LIBRARIES c3to_framework Threads::Threads)
 add_dependencies(siren_field_test c3to_plugin_siren_field c3to_plugin_analytic_field c3to_plugin_voxel_esdf_field)
+
+# The trainers' numerics, directly on the plugin's core.
+c3to_add_test(siren_trainer_test
+  SOURCES siren_trainer_test.cpp
+  LIBRARIES c3to_siren_core)
