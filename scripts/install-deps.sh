@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libceres-dev libnlopt-cxx-dev
   libtorch-dev python3-torch
+  libopenblas0-pthread  # the BLAS behind libblas.so.3 (libtorch's and the SIREN trainer's products); else ATLAS or netlib
   liboctomap-dev libdynamicedt3d-dev libfcl-dev libassimp-dev libnanoflann-dev libembree-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsleef-dev

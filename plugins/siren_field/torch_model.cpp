@@ -1,5 +1,6 @@
 #include "torch_model.hpp"
 
+#include "blas_info.hpp"
 #include "torch_eigen.hpp"
 
 #include <c3to/error.hpp>
@@ -88,6 +89,7 @@ std::string siren_source(std::size_t sine_layers) {
 
 void set_torch_threads(int threads) {
   at::set_num_threads(threads);
+  set_blas_threads(threads);  // OpenBLAS keeps its own pool, one thread per core unless told
 }
 
 TorchModel TorchModel::load(const std::string& path) {

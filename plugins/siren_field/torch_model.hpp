@@ -48,7 +48,7 @@ class TorchModel {
   std::string origin_;
 };
 
-/// Limits libtorch's intra-op threads (a process-wide setting).
+/// Limits libtorch's intra-op threads and the BLAS's threads (process-wide settings).
 void set_torch_threads(int threads);
 
 }  // namespace c3to::siren
