@@ -22,7 +22,12 @@ add_library(c3to_siren_core STATIC
   adamw.cpp
   fused_trainer.cpp
   torch_model.cpp
-  siren_trainer.cpp)
+  siren_trainer.cpp
+  siren_config.cpp
+  initial_snapshot.cpp
+  sample_source.cpp
+  training_worker.cpp
+  snapshot_publisher.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
 # The only files built for AVX2 + FMA and for AVX-512F: intrinsics, SLEEF's C functions and

@@ -37,6 +37,8 @@ std::string SirenSnapshot::describe() const {
   if (content_.evaluator == Evaluator::kFused) s << " (" << content_.siren->kernel_name() << ")";
   s << ", revision " << content_.revision;
   if (!content_.label.empty()) s << ", " << content_.label;
+  if (!content_.trainer.empty()) s << " by the " << content_.trainer << " trainer";
+  if (!content_.stale.empty()) s << ", STALE (" << content_.stale << ")";
   s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
   return s.str();
 }

@@ -28,6 +28,8 @@ struct SnapshotContent {
   bool observed_everywhere = false;  ///< a loaded model: everything inside bounds is observed
   std::uint64_t revision = 0;
   std::string label;           ///< for describe(), e.g. "trained 12 rounds"
+  std::string trainer;         ///< for describe(): the trainer and BLAS that made it; empty: none
+  std::string stale;           ///< empty, or why training stopped updating this network
 };
 
 /// Unknown-space policy: points inside bounds but outside the observed box, and points outside

@@ -1,0 +1,54 @@
+#include "sample_source.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace c3to::siren {
+
+SampleSource::SampleSource(const RaySampleOptions& rays, const TeacherSampleOptions& teacher,
+                           std::size_t surface_memory, double recent_surface_fraction, std::uint64_t seed)
+    : rays_(rays), teacher_(teacher), surface_memory_(surface_memory), recent_fraction_(recent_surface_fraction),
+      rng_(seed + 0x9e3779b97f4a7c15ULL) {}
+
+void SampleSource::add_scan(const Scan& scan) {
+  observed_.extend(scan.sensor.position);
+  for (const Vec3& p : scan.hits) {
+    observed_.extend(p);
+    ++surface_seen_;
+    if (surface_.size() < surface_memory_) {
+      surface_.push_back(p);
+    } else {
+      std::uniform_int_distribution<std::size_t> slot(0, surface_seen_ - 1);
+      const std::size_t k = slot(rng_);
+      if (k < surface_memory_) surface_[k] = p;
+    }
+  }
+}
+
+TrainingSet SampleSource::draw(const std::deque<Scan>& scans, const DistanceField* teacher) {
+  TrainingSet set;
+  RaySampleOptions per_scan = rays_;
+  per_scan.rays = std::max(1, rays_.rays / std::max(1, static_cast<int>(scans.size())));
+  for (const Scan& scan : scans) add_ray_samples(scan.hits, scan.sensor.position, per_scan, rng_, set);
+  if (!teacher) return set;
+  Aabb region = observed_;
+  const Aabb tb = teacher->bounds();
+  if (!tb.empty()) region = Aabb{region.min.cwiseMax(tb.min), region.max.cwiseMin(tb.max)};
+  TeacherSampleOptions all = teacher_;
+  const int recent = static_cast<int>(std::lround(recent_fraction_ * teacher_.surface_samples));
+  std::vector<Vec3> latest;
+  if (recent > 0) {
+    for (const Scan& scan : scans) latest.insert(latest.end(), scan.hits.begin(), scan.hits.end());
+  }
+  if (!latest.empty()) {
+    TeacherSampleOptions focus = teacher_;
+    focus.surface_samples = recent;
+    focus.free_samples = 0;
+    add_teacher_samples(*teacher, region, latest, focus, rng_, set);
+    all.surface_samples -= recent;
+  }
+  add_teacher_samples(*teacher, region, surface_, all, rng_, set);
+  return set;
+}
+
+}  // namespace c3to::siren
