@@ -1,11 +1,12 @@
 #pragma once
 // Helpers of the siren_field tests and benchmarks: the plugin registry, parameter overrides, a test
-// world and a sphere-tracing LiDAR that scans it.
+// world and scans of it by the framework's simulated LiDAR.
 
 #include <c3to/builtin.hpp>
 #include <c3to/distance_field.hpp>
 #include <c3to/pipeline.hpp>
 #include <c3to/plugin_registry.hpp>
+#include <c3to/sensor_sim.hpp>
 #include <c3to/world.hpp>
 
 #include <cmath>
@@ -69,29 +70,22 @@ inline const char* kWorldYaml = R"(world:
 inline const c3to::Vec3 kBoundsMin(-6.0, -6.0, -0.5);
 inline const c3to::Vec3 kBoundsMax(6.0, 6.0, 3.5);
 
-/// A spinning LiDAR at `origin`: `azimuths` x `elevations` rays over +-`half_fov_deg` elevation,
-/// sphere-traced against `world` up to `max_range`; returns the hits.
+/// A scan of `world` from `origin` (identity orientation) by the framework's simulated LiDAR:
+/// `azimuths` rays per ring, `elevations` rings over +-`half_fov_deg`, exact ray casting up to
+/// `max_range`, no noise.
 inline c3to::PointCloud scan(const c3to::World& world, const c3to::Vec3& origin, int azimuths, int elevations,
                              double half_fov_deg = 30.0, double max_range = 20.0) {
-  c3to::PointCloud cloud;
-  const double pi = 3.14159265358979323846;
-  for (int a = 0; a < azimuths; ++a) {
-    for (int e = 0; e < elevations; ++e) {
-      const double az = 2.0 * pi * (a + 0.5) / azimuths;
-      const double el = (-half_fov_deg + 2.0 * half_fov_deg * (e + 0.5) / elevations) * pi / 180.0;
-      const c3to::Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      double t = 0.0;
-      for (int step = 0; step < 256 && t < max_range; ++step) {
-        const double d = world.distance(origin + t * dir);
-        if (d < 1e-4) {
-          cloud.points.push_back(origin + t * dir);
-          break;
-        }
-        t += d;
-      }
-    }
-  }
-  return cloud;
+  c3to::LidarOptions o;
+  o.channels = elevations;
+  o.horizontal_samples = azimuths;
+  o.vertical_fov_min_deg = -half_fov_deg;
+  o.vertical_fov_max_deg = half_fov_deg;
+  o.min_range = 0.0;
+  o.max_range = max_range;
+  c3to::Lidar lidar(o);
+  c3to::Pose pose;
+  pose.position = origin;
+  return lidar.capture(world, pose).cloud;
 }
 
 }  // namespace siren_test

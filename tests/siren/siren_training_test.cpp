@@ -83,8 +83,9 @@ TEST(SirenTraining, ErrorFallsOnAnAnalyticWorld) {
   const double after = mean_absolute_error(*trained, points);
   std::printf("MAE within 2 m of surfaces: %.3f m untrained, %.3f m after %zu scans\n", before, after,
               sensor_path().size());
-  EXPECT_LT(after, 0.5 * before);
-  EXPECT_LT(after, 0.25);
+  // Measured (fused trainer, scans by c3to::Lidar): 0.99 m -> 0.051 m.
+  EXPECT_LT(after, 0.15 * before);
+  EXPECT_LT(after, 0.10);
   EXPECT_EQ(trained->revision(), 1 + sensor_path().size());
   c3to::FieldSamples s;
   field->snapshot()->evaluate(points, s, false);
@@ -122,8 +123,9 @@ TEST(SirenTraining, VoxelTeacherReducesTheError) {
   std::printf("voxel teacher: MAE at %d observed points within 2 m of surfaces: teacher %.3f m; network %.3f m "
               "untrained, %.3f m after %zu scans\n",
               n, mean_absolute_error(*twin->snapshot(), points), before, after, sensor_path().size());
-  EXPECT_LT(after, 0.3 * before);
-  EXPECT_LT(after, 0.15);
+  // Measured: 0.86 m -> 0.091 m (the 20 cm teacher itself: 0.040 m).
+  EXPECT_LT(after, 0.15 * before);
+  EXPECT_LT(after, 0.13);
 }
 
 TEST(SirenTraining, SameSeedSameNetwork) {
@@ -172,9 +174,10 @@ TEST(SirenTraining, LocalSamplesAloneTrainWithoutTeacher) {
   train_lock_step(*field);
   const double after = normal_agreement(*field->snapshot(), near);
   std::printf("near-surface mean cos(gradient, normal) from rays only: %.3f -> %.3f\n", before, after);
+  // Measured: 0.11 -> 0.67.
   EXPECT_LT(before, 0.3);
-  EXPECT_GT(after, 0.5);
-  EXPECT_GT(after, before + 0.3);
+  EXPECT_GT(after, 0.6);
+  EXPECT_GT(after, before + 0.4);
 }
 
 class SnapshotHandOver : public ::testing::TestWithParam<std::string> {};
@@ -256,6 +259,56 @@ TEST_P(SnapshotHandOver, WhileQueryingAndTraining) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Evaluators, SnapshotHandOver, ::testing::Values("fused", "autograd"));
+
+// A teacher whose first integrate() fails (a full disk, a driver error): the round fails.
+class FlakyTeacher final : public c3to::FieldSource, public c3to::MapUpdater {
+ public:
+  FlakyTeacher() : inner_(analytic_teacher()) {}
+  c3to::FieldPtr snapshot() const override { return inner_->snapshot(); }
+  c3to::MapUpdater* map_updater() override { return this; }
+  c3to::IntegrationReport integrate(const c3to::PointCloud&, const c3to::Pose&) override {
+    if (calls_++ == 0) throw c3to::Error("teacher: disk full");
+    return {};
+  }
+
+ private:
+  std::shared_ptr<c3to::FieldSource> inner_;
+  int calls_ = 0;  // only the training thread calls integrate()
+};
+
+TEST(SirenTraining, AFailedRoundIsReportedOnceAndTheLastGoodSnapshotServesMarkedStale) {
+  auto field = make_field("siren_field", small_training());
+  field->set_teacher(std::make_shared<FlakyTeacher>());
+  const c3to::FieldPtr untrained = field->snapshot();
+  c3to::Pose pose;
+  pose.position = sensor_path()[0];
+  field->map_updater()->integrate(siren_test::scan(world(), pose.position, 48, 12), pose);
+  try {
+    field->map_updater()->wait_until_current();
+    FAIL() << "the failed round was not reported";
+  } catch (const c3to::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("training failed: teacher: disk full"), std::string::npos) << e.what();
+  }
+  const c3to::FieldPtr stale = field->snapshot();
+  EXPECT_EQ(stale->revision(), untrained->revision());
+  EXPECT_NE(stale->describe().find("STALE"), std::string::npos) << stale->describe();
+  EXPECT_NE(stale->describe().find("disk full"), std::string::npos) << stale->describe();
+  const c3to::Points points = evaluation_points();
+  c3to::FieldSamples a, b;
+  untrained->evaluate(points, a, true);
+  stale->evaluate(points, b, true);
+  EXPECT_EQ((a.distance - b.distance).cwiseAbs().maxCoeff(), 0.0);  // the same network serves
+  EXPECT_NO_THROW(field->map_updater()->wait_until_current());       // reported once, not forever
+
+  // The next scan trains again (the teacher works now) and the snapshot is fresh.
+  pose.position = sensor_path()[1];
+  EXPECT_NO_THROW(field->map_updater()->integrate(siren_test::scan(world(), pose.position, 48, 12), pose));
+  EXPECT_NO_THROW(field->map_updater()->wait_until_current());
+  const c3to::FieldPtr fresh = field->snapshot();
+  EXPECT_EQ(fresh->revision(), untrained->revision() + 1);
+  EXPECT_EQ(fresh->describe().find("STALE"), std::string::npos) << fresh->describe();
+  EXPECT_LT(mean_absolute_error(*fresh, points), mean_absolute_error(*untrained, points));
+}
 
 TEST(SirenTraining, BadInputToIntegrate) {
   auto field = make_field("siren_field", small_training());
