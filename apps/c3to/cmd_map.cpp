@@ -19,6 +19,7 @@ struct MapOptions {
   std::string field = "octomap_field";
   std::vector<double> sensor;          ///< x y z, repeatable in threes
   std::vector<std::string> params;     ///< key=value
+  std::string teacher;                 ///< PLUGIN[:key=value,key=value...]; empty: none
   double mesh_spacing = 0.0;           ///< 0: the field's resolution parameter, else 0.05 m
 };
 
@@ -28,14 +29,15 @@ bool is_mesh(const std::string& path) {
 }
 
 /// Parses "key=value" against the class's schema: numbers, booleans, [x,y,z] lists or text.
-void set_param(Params& params, const ParamSchema& schema, const std::string& assignment) {
+void set_param(Params& params, const ParamSchema& schema, const std::string& assignment,
+               const std::string& flag = "--param") {
   const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos) throw Error("--param '" + assignment + "': expected key=value");
+  if (eq == std::string::npos) throw Error(flag + " '" + assignment + "': expected key=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   const ParamSpec* spec = schema.find(key);
   if (spec == nullptr) {
     const std::string hint = schema.closest(key);
-    throw Error("--param: unknown parameter '" + key + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    throw Error(flag + ": unknown parameter '" + key + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
   }
   ParamValue value;
   std::istringstream in(text);
@@ -55,11 +57,46 @@ void set_param(Params& params, const ParamSchema& schema, const std::string& ass
     }
   }
   if (!in && (spec->type == ParamType::kInt || spec->type == ParamType::kDouble)) {
-    throw Error("--param " + key + ": '" + text + "' is not " + spec->expectation());
+    throw Error(flag + " " + key + ": '" + text + "' is not " + spec->expectation());
   }
   const std::string problem = spec->check(value);
-  if (!problem.empty()) throw Error("--param " + key + ": expected " + problem);
+  if (!problem.empty()) throw Error(flag + " " + key + ": expected " + problem);
   params.set(key, value);
+}
+
+/// `--teacher PLUGIN[:key=value,...]` (commas inside [...] belong to the value): the field the
+/// mapped field learns from (FieldSource::set_teacher), fed the same clouds. Its bounds_min /
+/// bounds_max default to the mapped field's.
+std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const std::string& spec,
+                                          const Params& field_params) {
+  const std::size_t colon = spec.find(':');
+  const std::string name = spec.substr(0, colon);
+  const ClassEntry* entry = registry.find(name);
+  if (entry == nullptr || std::string(entry->info.kind) != "field") {
+    throw Error("--teacher: " + registry.unknown_class_message("field", name));
+  }
+  Params params = Params::defaults(entry->schema, "c3to map --teacher " + name);
+  for (const char* key : {"bounds_min", "bounds_max"}) {
+    if (entry->schema.find(key) != nullptr && field_params.has(key)) {
+      const Vec3 v = field_params.vec3(key);
+      params.set(key, std::vector<double>{v.x(), v.y(), v.z()});
+    }
+  }
+  std::vector<std::string> assignments;
+  int depth = 0;
+  std::string current;
+  for (char c : colon == std::string::npos ? std::string() : spec.substr(colon + 1)) {
+    depth += c == '[' ? 1 : c == ']' ? -1 : 0;
+    if (c == ',' && depth == 0) {
+      assignments.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) assignments.push_back(current);
+  for (const std::string& a : assignments) set_param(params, entry->schema, a, "--teacher " + name);
+  return registry.create<FieldSource>(name, params);
 }
 
 int run_map(const MapOptions& o, const GlobalOptions& global) {
@@ -98,6 +135,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   std::shared_ptr<FieldSource> source = registry.create<FieldSource>(o.field, params);
   MapUpdater* updater = source->map_updater();
   if (updater == nullptr) throw Error("field '" + o.field + "' has no map updater: it cannot build a map from data");
+  if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params));
   for (const Vec3& s : sensors) {
     Pose pose;
     pose.position = s;
@@ -124,6 +162,9 @@ Command add_map_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--sensor", o->sensor, "sensor position x y z for ray casting (repeat for several); default: the cloud's centre")
       ->expected(3, 3 * 64);
   cmd->add_option("--param", o->params, "field parameter key=value (repeatable), e.g. resolution=0.05 or bounds_min=[0,0,0]");
+  cmd->add_option("--teacher", o->teacher,
+                  "field the mapped field learns from, fed the same clouds: PLUGIN[:key=value,...], e.g. "
+                  "voxel_esdf_field:voxel_size=0.05 (siren_field; bounds default to the field's)");
   cmd->add_option("--mesh-spacing", o->mesh_spacing, "surface sample spacing for a mesh input (default: half the resolution)");
   return [o, &options]() { return run_map(*o, options); };
 }

@@ -10,3 +10,8 @@ add_dependencies(siren_field_test c3to_plugin_siren_field c3to_plugin_analytic_f
 c3to_add_test(siren_trainer_test
   SOURCES siren_trainer_test.cpp siren_parts_test.cpp
   LIBRARIES c3to_siren_core c3to_framework Threads::Threads)
+
+# `c3to map --teacher` end to end.
+c3to_add_test(siren_map_cli_test SOURCES siren_map_cli_test.cpp LIBRARIES c3to_framework)
+add_dependencies(siren_map_cli_test c3to c3to_plugin_siren_field c3to_plugin_voxel_esdf_field)
+target_compile_definitions(siren_map_cli_test PRIVATE C3TO_EXE="$<TARGET_FILE:c3to>")
