@@ -15,3 +15,10 @@ target_include_directories(siren_accuracy_benchmark PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(siren_accuracy_benchmark PRIVATE ${siren_bench_defs})
 target_link_libraries(siren_accuracy_benchmark PRIVATE c3to_framework benchmark::benchmark)
 add_dependencies(siren_accuracy_benchmark c3to_plugin_siren_field c3to_plugin_analytic_field c3to_plugin_voxel_esdf_field)
+
+add_executable(siren_online_benchmark siren_online_benchmark.cpp)
+target_include_directories(siren_online_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/siren)
+target_compile_definitions(siren_online_benchmark PRIVATE ${siren_bench_defs} C3TO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(siren_online_benchmark PRIVATE c3to_framework benchmark::benchmark Threads::Threads)
+add_dependencies(siren_online_benchmark c3to_plugin_siren_field c3to_plugin_voxel_esdf_field c3to_plugin_ceres_solver
+                 c3to_plugin_goal_selectors c3to_plugin_quintic_polynomial c3to_plugin_analytic_field)

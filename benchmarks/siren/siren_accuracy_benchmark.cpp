@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <random>
 
 namespace {
@@ -64,23 +65,38 @@ std::map<std::string, c3to::ParamValue> siren_params(const c3to::Aabb& box, std:
           {"surface_samples", samples / 6},       {"free_samples", samples / 2}};
 }
 
-// Integrates the scans one per round, printing the error curve; counters of the last round.
+double process_cpu_s() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Integrates the scans one per round, printing the error curve; counters of the last round and
+// of the last round within 30 s of training CPU time. Training time is wall clock and, because
+// the machine may be shared, the process's CPU time while it waits for the training thread
+// (the training thread's and the teacher's work).
 void train_rounds(benchmark::State& state, c3to::FieldSource& field, const std::vector<Scan>& scans, const Probe& probe) {
-  double training_s = 0.0, mae = 0.0, near_mae = 0.0;
-  std::printf("# round  training_s  mae_2m  mae_0.5m   (%lld probe points)\n", static_cast<long long>(probe.points.cols()));
+  double training_s = 0.0, cpu_s = 0.0, mae = 0.0, near_mae = 0.0, mae_30s = -1.0;
+  std::printf("# round  training_s  cpu_s  mae_2m  mae_0.5m   (%lld probe points)\n",
+              static_cast<long long>(probe.points.cols()));
   int round = 0;
   for (const Scan& scan : scans) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_s();
     field.map_updater()->integrate(scan.cloud, scan.pose);
     field.map_updater()->wait_until_current();
+    cpu_s += process_cpu_s() - cpu_start;
     training_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     mae = mean_absolute_error(*field.snapshot(), probe, &near_mae);
-    std::printf("%d %.1f %.4f %.4f\n", ++round, training_s, mae, near_mae);
+    if (cpu_s <= 30.0) mae_30s = mae;
+    std::printf("%d %.1f %.1f %.4f %.4f\n", ++round, training_s, cpu_s, mae, near_mae);
     std::fflush(stdout);
   }
   state.counters["mae_2m_m"] = mae;
   state.counters["mae_0.5m_m"] = near_mae;
+  state.counters["mae_2m_at_30cpu_s_m"] = mae_30s;
   state.counters["training_s"] = training_s;
+  state.counters["training_cpu_s"] = cpu_s;
 }
 
 const c3to::World& test_world() {
@@ -181,15 +197,24 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
   const double teacher_mae = mean_absolute_error(*teacher_map, probe, &teacher_near);
   std::printf("# teacher (voxel_esdf_field 5 cm, all scans): mae_2m %.4f mae_0.5m %.4f\n", teacher_mae, teacher_near);
   for (auto _ : state) {
-    auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", siren_params(box, state.range(0))),
+    auto params = siren_params(box, state.range(0));
+    params["trainer"] = std::string(state.range(2) == 0 ? "fused" : "libtorch");
+    params["hidden_layers"] = state.range(3);
+    params["hidden_width"] = state.range(4);
+    auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", params),
                                                      siren_test::component("voxel_esdf_field", voxel));
     train_rounds(state, *field, scans, probe);
   }
   state.counters["teacher_mae_2m_m"] = teacher_mae;
 }
+// trainer 0: fused, 1: libtorch; then the network's layers and width.
 BENCHMARK(BM_OnlineAccuracyVoxelTeacher)
-    ->Args({4000, 30})
-    ->ArgNames({"samples_per_round", "scans"})
+    ->Args({4000, 30, 0, 4, 256})
+    ->Args({4000, 30, 1, 4, 256})
+    ->Args({4000, 30, 0, 3, 128})
+    ->Args({4000, 30, 0, 4, 128})
+    ->Args({8000, 30, 0, 4, 256})
+    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
