@@ -34,6 +34,12 @@ double process_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+double thread_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 double wall_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -163,18 +169,22 @@ void BM_PlanningWhileTraining(benchmark::State& state) {
   field->map_updater()->wait_until_current();
   c3to::Planner planner(pipeline, siren_test::registry());
   const int plans = static_cast<int>(state.range(0));
-  auto plan_times = [&] {
+  // Wall-clock and this thread's CPU milliseconds per plan.
+  auto plan_times = [&](std::vector<double>& cpu_ms) {
     std::vector<double> ms;
     for (int i = 0; i < plans; ++i) {
       const auto begin = std::chrono::steady_clock::now();
+      const double cpu_begin = thread_cpu_ms();
       const c3to::PlanResult r = planner.plan(scenario.start, scenario.path, *field->snapshot());
       benchmark::DoNotOptimize(r.parameters.data());
+      cpu_ms.push_back(thread_cpu_ms() - cpu_begin);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
     }
     return ms;
   };
   for (auto _ : state) {
-    const std::vector<double> idle = plan_times();
+    std::vector<double> idle_cpu, busy_cpu;
+    const std::vector<double> idle = plan_times(idle_cpu);
     std::atomic<bool> done{false};
     std::atomic<int> rounds{0};
     std::thread feeder([&] {  // waits on the training thread, which does the work
@@ -185,7 +195,7 @@ void BM_PlanningWhileTraining(benchmark::State& state) {
         ++rounds;
       }
     });
-    const std::vector<double> busy = plan_times();
+    const std::vector<double> busy = plan_times(busy_cpu);
     done = true;
     feeder.join();
     state.counters["idle_p50_ms"] = percentile(idle, 0.5);
@@ -193,6 +203,8 @@ void BM_PlanningWhileTraining(benchmark::State& state) {
     state.counters["training_p50_ms"] = percentile(busy, 0.5);
     state.counters["training_p95_ms"] = percentile(busy, 0.95);
     state.counters["p95_ratio"] = percentile(busy, 0.95) / percentile(idle, 0.95);
+    state.counters["idle_cpu_p95_ms"] = percentile(idle_cpu, 0.95);
+    state.counters["training_cpu_p95_ms"] = percentile(busy_cpu, 0.95);
     state.counters["rounds_during"] = rounds.load();
   }
 }
