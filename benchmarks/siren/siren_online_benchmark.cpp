@@ -79,11 +79,13 @@ double face_error(const c3to::DistanceField& field, const c3to::Points& face) {
   return s.distance.cwiseAbs().mean();
 }
 
-// Arguments: layers, width, samples per step (~), recent_surface_fraction in percent.
+// Arguments: layers, width, samples per step (~), recent_surface_fraction in percent, AdamW
+// steps per round after the 4 initial rounds (50 steps each) that map the world before.
 void BM_NewObstacle(benchmark::State& state) {
   const int layers = static_cast<int>(state.range(0)), width = static_cast<int>(state.range(1));
   const std::int64_t samples = state.range(2);
   const double recent = 0.01 * static_cast<double>(state.range(3));
+  const std::int64_t epochs = state.range(4);
   const c3to::World before = c3to::parse_world(siren_test::kWorldYaml, "test world");
   const c3to::World after = c3to::parse_world(std::string(siren_test::kWorldYaml) + kPillar, "test world + pillar");
   c3to::Lidar lidar(lidar_options());
@@ -104,7 +106,9 @@ void BM_NewObstacle(benchmark::State& state) {
                                               {"points_per_ray", std::int64_t{10}},
                                               {"surface_samples", samples / 4},
                                               {"free_samples", samples / 4},
-                                              {"recent_surface_fraction", recent}}),
+                                              {"recent_surface_fraction", recent},
+                                              {"initial_updates", std::int64_t{4}},
+                                              {"epochs", epochs}}),
         siren_test::component("voxel_esdf_field", voxel));
     c3to::Pose pose;
     for (const c3to::Vec3& p : path) {  // the map before the pillar appears
@@ -112,8 +116,9 @@ void BM_NewObstacle(benchmark::State& state) {
       field->map_updater()->integrate(lidar.capture(before, pose).cloud, pose);
       field->map_updater()->wait_until_current();
     }
-    std::printf("# %dx%d, ~%lld samples/step, recent %.2f: before the pillar, mean |f| on its face %.3f m\n", layers,
-                width, static_cast<long long>(samples), recent, face_error(*field->snapshot(), face));
+    std::printf("# %dx%d, ~%lld samples/step, recent %.2f, %lld steps per round: before the pillar, mean |f| on its "
+                "face %.3f m\n", layers, width, static_cast<long long>(samples), recent, static_cast<long long>(epochs),
+                face_error(*field->snapshot(), face));
     std::printf("# round  cpu_s  wall_s  face_error_m\n");
     const double cpu0 = process_cpu_s(), wall0 = wall_s();
     double seen_cpu = -1.0, seen_wall = -1.0, error = 0.0;
@@ -136,11 +141,13 @@ void BM_NewObstacle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NewObstacle)
-    ->Args({4, 256, 8000, 0})
-    ->Args({4, 256, 8000, 50})
-    ->Args({3, 128, 8000, 50})
-    ->Args({4, 128, 8000, 50})
-    ->ArgNames({"layers", "width", "samples", "recent_pct"})
+    ->Args({4, 256, 8000, 0, 10})
+    ->Args({4, 256, 8000, 50, 10})
+    ->Args({4, 256, 8000, 0, 3})
+    ->Args({4, 256, 8000, 50, 3})
+    ->Args({3, 128, 8000, 50, 3})
+    ->Args({4, 128, 8000, 50, 3})
+    ->ArgNames({"layers", "width", "samples", "recent_pct", "steps"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
