@@ -201,20 +201,23 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
     params["trainer"] = std::string(state.range(2) == 0 ? "fused" : "libtorch");
     params["hidden_layers"] = state.range(3);
     params["hidden_width"] = state.range(4);
+    params["initial_updates"] = state.range(5);
     auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", params),
                                                      siren_test::component("voxel_esdf_field", voxel));
     train_rounds(state, *field, scans, probe);
   }
   state.counters["teacher_mae_2m_m"] = teacher_mae;
 }
-// trainer 0: fused, 1: libtorch; then the network's layers and width.
+// trainer 0: fused, 1: libtorch; the network's layers and width; rounds of 50 steps before the
+// rounds of 10 (initial_updates).
 BENCHMARK(BM_OnlineAccuracyVoxelTeacher)
-    ->Args({4000, 30, 0, 4, 256})
-    ->Args({4000, 30, 1, 4, 256})
-    ->Args({4000, 30, 0, 3, 128})
-    ->Args({4000, 30, 0, 4, 128})
-    ->Args({8000, 30, 0, 4, 256})
-    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width"})
+    ->Args({4000, 30, 0, 4, 256, 5})
+    ->Args({4000, 30, 1, 4, 256, 5})
+    ->Args({4000, 30, 0, 3, 128, 5})
+    ->Args({4000, 30, 0, 4, 128, 5})
+    ->Args({4000, 30, 0, 4, 256, 1})
+    ->Args({8000, 30, 0, 4, 256, 1})
+    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width", "initial"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
