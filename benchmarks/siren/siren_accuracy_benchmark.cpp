@@ -174,8 +174,11 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
   // The probe: free-space points within 2 m of a surface that a twin of the teacher, fed all the
   // scans, reports as observed (the region any teacher could teach).
   const auto twin = siren_test::make_field("voxel_esdf_field", voxel);
+  const double twin_cpu = process_cpu_s();
   for (const Scan& s : scans) twin->map_updater()->integrate(s.cloud, s.pose);
   twin->map_updater()->wait_until_current();
+  // What the teacher alone costs per scan (the training thread pays it too, before each round).
+  std::printf("# teacher integration: %.2f s CPU per scan\n", (process_cpu_s() - twin_cpu) / static_cast<double>(scans.size()));
   const c3to::FieldPtr teacher_map = twin->snapshot();
   Probe probe;
   std::mt19937_64 rng(7);
