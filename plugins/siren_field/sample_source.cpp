@@ -25,26 +25,33 @@ void SampleSource::add_scan(const Scan& scan) {
   }
 }
 
-TrainingSet SampleSource::draw(const std::deque<Scan>& scans, const DistanceField* teacher) {
+void SampleSource::begin_round(const std::deque<Scan>& scans) {
+  round_.clear();
+  round_origins_.clear();
+  round_hits_.clear();
+  for (const Scan& scan : scans) {
+    round_.emplace_back(scan.hits);
+    round_origins_.push_back(scan.sensor.position);
+    if (recent_fraction_ > 0.0) round_hits_.insert(round_hits_.end(), scan.hits.begin(), scan.hits.end());
+  }
+}
+
+TrainingSet SampleSource::draw(const DistanceField* teacher) {
   TrainingSet set;
   RaySampleOptions per_scan = rays_;
-  per_scan.rays = std::max(1, rays_.rays / std::max(1, static_cast<int>(scans.size())));
-  for (const Scan& scan : scans) add_ray_samples(scan.hits, scan.sensor.position, per_scan, rng_, set);
+  per_scan.rays = std::max(1, rays_.rays / std::max(1, static_cast<int>(round_.size())));
+  for (std::size_t i = 0; i < round_.size(); ++i) add_ray_samples(round_[i], round_origins_[i], per_scan, rng_, set);
   if (!teacher) return set;
   Aabb region = observed_;
   const Aabb tb = teacher->bounds();
   if (!tb.empty()) region = Aabb{region.min.cwiseMax(tb.min), region.max.cwiseMin(tb.max)};
   TeacherSampleOptions all = teacher_;
   const int recent = static_cast<int>(std::lround(recent_fraction_ * teacher_.surface_samples));
-  std::vector<Vec3> latest;
-  if (recent > 0) {
-    for (const Scan& scan : scans) latest.insert(latest.end(), scan.hits.begin(), scan.hits.end());
-  }
-  if (!latest.empty()) {
+  if (recent > 0 && !round_hits_.empty()) {
     TeacherSampleOptions focus = teacher_;
     focus.surface_samples = recent;
     focus.free_samples = 0;
-    add_teacher_samples(*teacher, region, latest, focus, rng_, set);
+    add_teacher_samples(*teacher, region, round_hits_, focus, rng_, set);
     all.surface_samples -= recent;
   }
   add_teacher_samples(*teacher, region, surface_, all, rng_, set);

@@ -32,9 +32,12 @@ class SampleSource {
   /// (uniform reservoir sampling once the memory is full).
   void add_scan(const Scan& scan);
 
-  /// The samples of one step: `rays` rays shared among `scans` and, with a teacher, global
-  /// samples over the observed box clipped to the teacher's bounds.
-  TrainingSet draw(const std::deque<Scan>& scans, const DistanceField* teacher);
+  /// Makes `scans` the round's: their kd-trees are built here, once for all steps of the round.
+  void begin_round(const std::deque<Scan>& scans);
+
+  /// The samples of one step: `rays` rays shared among the round's scans and, with a teacher,
+  /// global samples over the observed box clipped to the teacher's bounds.
+  TrainingSet draw(const DistanceField* teacher);
 
   const Aabb& observed() const { return observed_; }
   std::size_t surface_points() const { return surface_.size(); }
@@ -48,6 +51,9 @@ class SampleSource {
   Aabb observed_;
   std::vector<Vec3> surface_;
   std::size_t surface_seen_ = 0;
+  std::vector<ScanPoints> round_;       // this round's scans
+  std::vector<Vec3> round_origins_;     // their sensor positions
+  std::vector<Vec3> round_hits_;        // all their hits, for the focused surface samples
 };
 
 }  // namespace c3to::siren

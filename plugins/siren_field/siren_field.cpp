@@ -132,11 +132,12 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       if (teacher_updater) teacher_updater->wait_until_current();
       teacher_field = teacher->snapshot();
     }
+    samples_.begin_round(scans);
     Trainer& t = trainer();
     // Every step draws fresh samples (as iSDF and HIO-SDF do), so a round does not overfit one set.
     const std::int64_t epochs = rounds_ < config_.initial_updates ? config_.epochs_initial : config_.epochs;
     for (std::int64_t e = 0; e < epochs && !worker_.stopping(); ++e) {
-      const TrainingSet set = samples_.draw(scans, teacher_field.get());
+      const TrainingSet set = samples_.draw(teacher_field.get());
       if (set.size() == 0) break;
       const StepLoss loss = t.step(set);
       if (!std::isfinite(loss.total)) {

@@ -39,11 +39,33 @@ struct Appender {
 
 }  // namespace
 
-void add_ray_samples(const std::vector<Vec3>& hits, const Vec3& origin, const RaySampleOptions& options,
-                     std::mt19937_64& rng, TrainingSet& set) {
+struct ScanPoints::Impl {
+  std::vector<Vec3> hits;
+  CloudAdaptor adaptor{hits};
+  std::unique_ptr<KdTree> tree;
+};
+
+ScanPoints::ScanPoints(std::vector<Vec3> hits) : impl_(std::make_unique<Impl>()) {
+  impl_->hits = std::move(hits);
+  if (!impl_->hits.empty()) {
+    impl_->tree = std::make_unique<KdTree>(3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  }
+}
+ScanPoints::~ScanPoints() = default;
+ScanPoints::ScanPoints(ScanPoints&&) noexcept = default;
+const std::vector<Vec3>& ScanPoints::hits() const { return impl_->hits; }
+
+double ScanPoints::nearest_distance(const Vec3& p) const {
+  std::size_t nearest = 0;
+  double squared = 0.0;
+  impl_->tree->knnSearch(p.data(), 1, &nearest, &squared);
+  return std::sqrt(squared);
+}
+
+void add_ray_samples(const ScanPoints& scan, const Vec3& origin, const RaySampleOptions& options, std::mt19937_64& rng,
+                     TrainingSet& set) {
+  const std::vector<Vec3>& hits = scan.hits();
   if (hits.empty()) return;
-  const CloudAdaptor adaptor{hits};
-  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::size_t> chosen(hits.size());
   std::iota(chosen.begin(), chosen.end(), std::size_t{0});
   const auto rays = std::min(chosen.size(), static_cast<std::size_t>(options.rays));
@@ -64,10 +86,7 @@ void add_ray_samples(const std::vector<Vec3>& hits, const Vec3& origin, const Ra
     for (int j = 0; j < options.points_per_ray; ++j) {
       const double t = length * (j + unit(rng)) / options.points_per_ray;
       const Vec3 p = origin + t * direction;
-      std::size_t nearest = 0;
-      double squared = 0.0;
-      tree.knnSearch(p.data(), 1, &nearest, &squared);
-      const double distance = std::sqrt(squared);
+      const double distance = scan.nearest_distance(p);
       if (t > depth) {
         exact.add(p, -std::min(distance, t - depth));
       } else if (distance <= options.truncation) {

@@ -8,6 +8,7 @@
 
 #include <c3to/distance_field.hpp>
 
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -20,11 +21,27 @@ struct RaySampleOptions {
   double truncation = 0.2;    ///< targets above this become free-space bounds, not exact targets
 };
 
-/// Appends samples along rays from `origin` to points of `hits`: the target is the distance
-/// to the nearest point of `hits`, negative behind the hit. Samples whose target exceeds the
+/// The points of one scan and a kd-tree over them (nanoflann), built once per scan and queried
+/// by every step of a round.
+class ScanPoints {
+ public:
+  explicit ScanPoints(std::vector<Vec3> hits);
+  ~ScanPoints();
+  ScanPoints(ScanPoints&&) noexcept;
+  const std::vector<Vec3>& hits() const;
+  /// Distance from `p` to the nearest hit (hits must not be empty).
+  double nearest_distance(const Vec3& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Appends samples along rays from `origin` to points of `scan`: the target is the distance
+/// to the nearest point of the scan, negative behind the hit. Samples whose target exceeds the
 /// truncation are appended as free-space bounds instead.
-void add_ray_samples(const std::vector<Vec3>& hits, const Vec3& origin, const RaySampleOptions& options,
-                     std::mt19937_64& rng, TrainingSet& set);
+void add_ray_samples(const ScanPoints& scan, const Vec3& origin, const RaySampleOptions& options, std::mt19937_64& rng,
+                     TrainingSet& set);
 
 struct TeacherSampleOptions {
   int surface_samples = 4000;   ///< cloud points jittered by surface_noise

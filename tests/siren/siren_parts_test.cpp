@@ -108,7 +108,8 @@ TEST(SampleSource, RaySamplesAndTeacherSamplesInTheObservedRegion) {
   const Scan scan = scan_of(hits, {0.0, 0.0, 1.5});
   source.add_scan(scan);
   const PlaneTeacher plane;
-  const TrainingSet set = source.draw({scan}, &plane);
+  source.begin_round({scan});
+  const TrainingSet set = source.draw(&plane);
   // 20 rays x 5 samples from the rays; 100 + 300 from the teacher (all observed).
   EXPECT_EQ(set.size(), 20 * 5 + 400);
   const c3to::Aabb region = source.observed();
@@ -121,7 +122,7 @@ TEST(SampleSource, RaySamplesAndTeacherSamplesInTheObservedRegion) {
   }
   EXPECT_EQ(inside_teacher_targets, 300);
   // Without a teacher only the rays.
-  EXPECT_EQ(source.draw({scan}, nullptr).size(), 100);
+  EXPECT_EQ(source.draw(nullptr).size(), 100);
 }
 
 TEST(TrainingWorker, RoundsSeeEveryScanAndAFailureIsReportedOnceWithItsCause) {
