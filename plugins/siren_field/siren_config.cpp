@@ -21,7 +21,7 @@ void declare_siren_params(ParamSchema& s) {
   s.text("trainer", "fused", "training step: fused (hand-derived gradients on BLAS products, passes of pass_samples) or libtorch (autograd; the reference)")
       .one_of({"fused", "libtorch"});
   s.integer("pass_samples", 0, "samples per forward/backward pass of a step, gradients accumulated over the passes; 0: 512 (fused) or the whole set (libtorch)")
-      .range(0, 10000000);
+      .range(0, 100000);  // the fused trainer's buffers hold ~20 x width floats per sample of a pass
   s.real("learning_rate", 4e-4, "AdamW learning rate").min(0.0);
   s.real("weight_decay", 0.012, "AdamW weight decay").min(0.0);
   s.real("l1_weight", 5.0, "weight of the L1 term on exact distance samples").min(0.0);
