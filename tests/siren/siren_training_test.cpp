@@ -282,13 +282,22 @@ TEST(SirenTraining, AFailedRoundIsReportedOnceAndTheLastGoodSnapshotServesMarked
   const c3to::FieldPtr untrained = field->snapshot();
   c3to::Pose pose;
   pose.position = sensor_path()[0];
-  field->map_updater()->integrate(siren_test::scan(world(), pose.position, 48, 12), pose);
-  try {
-    field->map_updater()->wait_until_current();
-    FAIL() << "the failed round was not reported";
-  } catch (const c3to::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("training failed: teacher: disk full"), std::string::npos) << e.what();
+  // The failure is reported by whichever call comes first after it: this integrate() when the
+  // round already failed (a fast training thread), else wait_until_current().
+  int reports = 0;
+  for (int call = 0; call < 2; ++call) {
+    try {
+      if (call == 0) {
+        field->map_updater()->integrate(siren_test::scan(world(), pose.position, 48, 12), pose);
+      } else {
+        field->map_updater()->wait_until_current();
+      }
+    } catch (const c3to::Error& e) {
+      ++reports;
+      EXPECT_NE(std::string(e.what()).find("training failed: teacher: disk full"), std::string::npos) << e.what();
+    }
   }
+  EXPECT_EQ(reports, 1) << "the failed round must be reported exactly once";
   const c3to::FieldPtr stale = field->snapshot();
   EXPECT_EQ(stale->revision(), untrained->revision());
   EXPECT_NE(stale->describe().find("STALE"), std::string::npos) << stale->describe();
