@@ -165,7 +165,7 @@ class PlanMode final : public BenchMode {
     record.metrics["main_iterations"] = expansions / spec.repetitions;  // search expansions
     record.metrics["field_points"] = cells / spec.repetitions;          // grid cells sampled
     if (!goal.found) {
-      record.status = goal.status;
+      record.status = to_string(goal.status);
       record.message = goal.message;
       return;
     }

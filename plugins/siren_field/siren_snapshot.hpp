@@ -37,6 +37,8 @@ struct SnapshotContent {
   double unknown_distance = 0.0;     ///< under UnknownSpace::kFixed
   std::uint64_t revision = 0;
   std::string label;           ///< for describe(), e.g. "trained 12 rounds"
+  std::string trainer;         ///< for describe(): the trainer and BLAS that made it; empty: none
+  std::string stale;           ///< empty, or why training stopped updating this network
 };
 
 /// Points inside bounds but outside the observed box get status kUnknown, points outside bounds
