@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,8 +22,9 @@ using nlohmann::json;
 
 const std::string kTiny = C3TO_SOURCE_DIR "/tests/bench/data/tiny.yaml";
 
+// ctest runs every test in its own process, several at once: each process gets its own folders.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("c3to_bench_" + name);
+  const fs::path dir = fs::path(testing::TempDir()) / ("c3to_bench_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir;
 }
@@ -44,7 +47,7 @@ std::string tiny_variant(const std::string& name, const std::string& from, const
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const fs::path path = fs::path(C3TO_BUILD_DIR) / "tests_bench" / "data" / name;
+  const fs::path path = fs::path(C3TO_BUILD_DIR) / "tests_bench" / "data" / (std::to_string(getpid()) + "_" + name);
   fs::create_directories(path.parent_path());
   std::string relocated = text;
   // The copy lives in the build tree: point its relative paths at the source tree.

@@ -47,7 +47,7 @@ grep -q "\"file\": \"$prefix/lib/c3to/plugins/c3to_wall_field.so\"" <<<"$out" ||
 cat >"$work/pipeline.yaml" <<'YAML'
 field: {plugin: analytic_field, params: {world_file: "${scenario}"}}
 trajectory: {plugin: quintic_polynomial}
-goal_selector: {plugin: next_waypoint, params: {lookahead: 4}}
+goal_selector: {plugin: next_waypoint, params: {lookahead: 6}}   # waypoint 6, past the pole
 stages:
   - name: initial
     solver: {plugin: ceres}
