@@ -97,23 +97,37 @@ void MeshGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, 
   }
 }
 
-bool MeshGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
-  if (scene_->inside(origin)) {
+namespace {
+
+// Rays into a scene of solids (meshes and boxes alike): a ray starting inside one hits at once.
+bool cast_ray_into(const EmbreeScene& scene, const Vec3& origin, const Vec3& direction, double max_range, double* range) {
+  if (scene.inside(origin)) {
     *range = 0.0;
     return true;
   }
-  const double t = scene_->intersect(origin, direction, max_range);
+  const double t = scene.intersect(origin, direction, max_range);
   if (!(t <= max_range)) return false;
   *range = t;
   return true;
 }
 
-void MeshGroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
-  if (scene_->inside(origin)) {
+void cast_rays_into(const EmbreeScene& scene, const Vec3& origin, const Points& directions, double max_range,
+                    Eigen::VectorXd& ranges) {
+  if (scene.inside(origin)) {
     ranges.setZero(directions.cols());
     return;
   }
-  scene_->intersect_many(origin, directions, max_range, ranges);
+  scene.intersect_many(origin, directions, max_range, ranges);
+}
+
+}  // namespace
+
+bool MeshGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
+  return cast_ray_into(*scene_, origin, direction, max_range, range);
+}
+
+void MeshGroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
+  cast_rays_into(*scene_, origin, directions, max_range, ranges);
 }
 
 Aabb MeshGroundTruth::bounds() const { return scene_->bounds(); }
@@ -148,22 +162,11 @@ void BoxesGroundTruth::distance(const Points& points, Eigen::VectorXd& distance,
 }
 
 bool BoxesGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
-  if (scene_->inside(origin)) {
-    *range = 0.0;
-    return true;
-  }
-  const double t = scene_->intersect(origin, direction, max_range);
-  if (!(t <= max_range)) return false;
-  *range = t;
-  return true;
+  return cast_ray_into(*scene_, origin, direction, max_range, range);
 }
 
 void BoxesGroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
-  if (scene_->inside(origin)) {
-    ranges.setZero(directions.cols());
-    return;
-  }
-  scene_->intersect_many(origin, directions, max_range, ranges);
+  cast_rays_into(*scene_, origin, directions, max_range, ranges);
 }
 
 Aabb BoxesGroundTruth::bounds() const { return scene_->bounds(); }
