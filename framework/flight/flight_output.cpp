@@ -88,7 +88,7 @@ json plan_json(const FlightPlan& p, int index) {
   for (const TrajectorySample& s : p.samples) samples.push_back({s.t, s.position.x(), s.position.y(), s.position.z()});
   j["samples"] = samples;
   j["local_goal"] = r.goal.found ? vec(r.goal.goal) : json(nullptr);
-  j["goal_status"] = r.goal.status;
+  j["goal_status"] = to_string(r.goal.status);
   json stages = json::array();
   for (const StageResult& s : r.stages) {
     stages.push_back({{"name", s.name},
