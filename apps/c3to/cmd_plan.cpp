@@ -7,10 +7,9 @@
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/plan_output.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -47,110 +46,10 @@ void print_warm_timings(Planner& planner, const Scenario& scenario, const Distan
               rank(0.5), "p95 loop time", rank(0.95), "Min loop time", loop_ms.front());
 }
 
-nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
   if (!out) throw Error(path.string() + ": cannot write");
-}
-
-/// A number, or null when it is not finite (JSON has no NaN).
-nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
-
-nlohmann::json metrics_json(const TrajectoryMetrics& m, bool with_goal) {
-  return {{"min_clearance_m", m.min_clearance_m},
-          {"mean_clearance_m", m.mean_clearance_m},
-          {"path_length_m", m.path_length_m},
-          {"goal_error_m", with_goal ? nlohmann::json(m.goal_error_m) : nlohmann::json(nullptr)}};
-}
-
-nlohmann::json validation_json(const PlanResult& r) {
-  const Validation& v = r.validation;
-  if (v.samples == 0) return nullptr;
-  return {{"samples", v.samples},
-          {"spacing_m", v.spacing_m},
-          {"min_clearance_m", number(v.min_clearance)},
-          {"min_clearance_tau", v.min_clearance_tau},
-          {"min_clearance_position", vec_json(v.min_clearance_position)},
-          {"min_clearance_status", to_string(v.min_clearance_status)},
-          {"unknown_samples", v.unknown_samples},
-          {"unknown_share", number(v.unknown_share)}};
-}
-
-/// The trajectory the last stage produced, when the plan failed and flies the fallback instead:
-/// its planning-field validation is in "validation", its ground truth here.
-struct Attempt {
-  std::vector<std::vector<double>> coefficients;
-  TrajectoryMetrics metrics;
-};
-
-nlohmann::json result_json(const Scenario& scenario, const PipelineConfig& config, const PlanResult& r,
-                           const std::vector<TrajectorySample>& samples, const TrajectoryMetrics& m,
-                           const std::optional<Attempt>& attempt) {
-  nlohmann::json j;
-  j["success"] = r.success;
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  j["scenario"] = scenario.name;
-  j["pipeline"] = config.source;
-  j["start"] = vec_json(r.start);
-  j["coefficients"] = r.coefficients;  // per axis x, y, z: highest order first, constant last
-  j["duration_s"] = r.duration_s;
-  nlohmann::json points = nlohmann::json::array();
-  for (const TrajectorySample& s : samples) points.push_back({s.t, s.position.x(), s.position.y(), s.position.z()});
-  j["samples"] = points;
-  j["local_goal"] = r.goal.found ? vec_json(r.goal.goal) : nlohmann::json(nullptr);
-  j["goal_status"] = to_string(r.goal.status);
-  j["robot_radius_m"] = r.robot_radius;
-  j["start_clearance_m"] = number(r.start_clearance);
-  j["validation"] = validation_json(r);
-  nlohmann::json stages = nlohmann::json::array();
-  for (const StageResult& s : r.stages) {
-    stages.push_back({{"name", s.name},
-                      {"solver", s.summary.solver},
-                      {"iterations", s.summary.iterations},
-                      {"evaluations", s.summary.evaluations},
-                      {"termination", s.summary.termination},
-                      {"cost_initial", number(s.summary.cost_initial)},
-                      {"cost_final", number(s.summary.cost_final)},
-                      {"constraint_violation", s.summary.constraint_violation},
-                      {"time_ms", s.summary.time_ms},
-                      {"field_queries", s.field.calls},
-                      {"non_finite", s.non_finite.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.non_finite)}});
-  }
-  j["stages"] = stages;
-  j["loop_time_ms"] = r.loop_time_ms;
-  j["field_queries"] = r.field.calls;
-  j["field_points"] = r.field.points;
-  j["field_time_ms"] = r.field.time_ms;
-  j["min_clearance_m"] = m.min_clearance_m;
-  j["mean_clearance_m"] = m.mean_clearance_m;
-  j["path_length_m"] = m.path_length_m;
-  j["goal_error_m"] = r.goal.found ? nlohmann::json(m.goal_error_m) : nlohmann::json(nullptr);
-  j["max_velocity"] = m.max_velocity;
-  j["max_acceleration"] = m.max_acceleration;
-  j["jerk_integral"] = m.jerk_integral;
-  if (attempt) {
-    nlohmann::json a = metrics_json(attempt->metrics, r.goal.found);
-    a["coefficients"] = attempt->coefficients;
-    j["attempted"] = a;
-  } else {
-    j["attempted"] = nullptr;
-  }
-  return j;
-}
-
-std::string trajectory_csv(const std::vector<TrajectorySample>& samples) {
-  std::string text = "t,x,y,z,vx,vy,vz,ax,ay,az\n";
-  char line[512];
-  for (const TrajectorySample& s : samples) {
-    std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.t, s.position.x(),
-                  s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), s.acceleration.x(),
-                  s.acceleration.y(), s.acceleration.z());
-    text += line;
-  }
-  return text;
 }
 
 int run_plan(const GlobalOptions& global, const PlanOptions& o) {
@@ -194,13 +93,13 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
   const TrajectoryMetrics metrics = measure(samples, goal, scenario.world);
-  std::optional<Attempt> attempt;
+  std::optional<AttemptedTrajectory> attempt;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
-    attempt = Attempt{planner.trajectory().coefficients(result.attempted_parameters),
-                      measure(planner.sample(result, result.attempted_parameters, o.samples), goal, scenario.world)};
+    attempt = AttemptedTrajectory{
+        planner.trajectory().coefficients(result.attempted_parameters),
+        measure(planner.sample(result, result.attempted_parameters, o.samples), goal, scenario.world)};
   }
-  write_file(out / "result.json", result_json(scenario, config, result, samples, metrics, attempt).dump(2) + "\n");
-  write_file(out / "trajectory.csv", trajectory_csv(samples));
+  write_plan_outputs({scenario.name, config.source, result, samples, metrics, attempt}, out.string());
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
             << "Pipeline                    " << config.source << "\n"

@@ -2,6 +2,7 @@
 
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
+#include "planner/plan_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -16,14 +17,9 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 json stats(const SeriesStats& s) {
   return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}, {"mean", s.mean}, {"count", s.count}};
 }
-
-/// NaN and infinity are not JSON numbers: write them as null.
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 void write(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
@@ -46,8 +42,8 @@ json flight_json(const FlightResult& f) {
   j["plans"] = f.plans;
   j["plans_failed"] = f.plans_failed;
   j["brakes"] = f.brakes;
-  j["min_clearance_m"] = number(f.min_clearance_m);
-  j["mean_clearance_m"] = number(f.mean_clearance_m);
+  j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
+  j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
   j["loop_time_ms"] = stats(f.loop_time_ms);
   j["map_update_ms"] = stats(f.map_update_ms);
   j["training_ms"] = stats(f.training_ms);
@@ -69,52 +65,16 @@ json flight_json(const FlightResult& f) {
 }
 
 json plan_json(const FlightPlan& p, int index) {
-  const PlanResult& r = p.result;
-  json j;
+  json j = plan_result_json(p.result, p.samples);
   j["index"] = index;
   j["t"] = p.t;
-  j["success"] = r.success;
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
   j["braking"] = p.braking;
-  j["start"] = vec(r.start_state.position);
-  j["start_velocity"] = vec(r.start_state.velocity);
-  j["start_acceleration"] = vec(r.start_state.acceleration);
-  j["warm_started"] = r.warm_started;
-  j["time_scale_solves"] = r.time_scale_solves;
-  j["coefficients"] = r.coefficients;
-  j["duration_s"] = r.duration_s;
-  json samples = json::array();
-  for (const TrajectorySample& s : p.samples) samples.push_back({s.t, s.position.x(), s.position.y(), s.position.z()});
-  j["samples"] = samples;
-  j["local_goal"] = r.goal.found ? vec(r.goal.goal) : json(nullptr);
-  j["goal_status"] = to_string(r.goal.status);
-  json stages = json::array();
-  for (const StageResult& s : r.stages) {
-    stages.push_back({{"name", s.name},
-                      {"solver", s.summary.solver},
-                      {"iterations", s.summary.iterations},
-                      {"evaluations", s.summary.evaluations},
-                      {"termination", s.summary.termination},
-                      {"cost_initial", number(s.summary.cost_initial)},
-                      {"cost_final", number(s.summary.cost_final)},
-                      {"time_ms", s.summary.time_ms},
-                      {"field_queries", s.field.calls}});
-  }
-  j["stages"] = stages;
-  j["loop_time_ms"] = r.loop_time_ms;
-  j["field_queries"] = r.field.calls;
-  j["field_points"] = r.field.points;
-  j["field_time_ms"] = r.field.time_ms;
-  j["planning_field_min_clearance_m"] = number(r.min_clearance_planned);
-  j["ground_truth_min_clearance_m"] = number(p.ground_truth_min_clearance_m);
-  j["max_speed"] = number(r.max_speed);
-  j["max_acceleration"] = number(r.max_acceleration);
+  j["ground_truth_min_clearance_m"] = finite_or_null(p.ground_truth_min_clearance_m);
   j["snapshot_age_s"] = p.snapshot_age_s;
   j["field_revision"] = p.field_revision;
   j["velocity_jump"] = p.velocity_jump;
   j["acceleration_jump"] = p.acceleration_jump;
-  j["window"] = {{"min", vec(p.window.min)}, {"max", vec(p.window.max)}};
+  j["window"] = {{"min", vec3_json(p.window.min)}, {"max", vec3_json(p.window.max)}};
   return j;
 }
 
@@ -123,11 +83,11 @@ json world_json(const World& world) {
   for (const Primitive& p : world.primitives()) {
     json e{{"type", p.type_name()}, {"mapped", p.mapped}};
     switch (p.type) {
-      case Primitive::Type::kSphere: e["centre"] = vec(p.centre); e["radius"] = p.radius; break;
-      case Primitive::Type::kBox: e["centre"] = vec(p.centre); e["size"] = vec(p.size); break;
+      case Primitive::Type::kSphere: e["centre"] = vec3_json(p.centre); e["radius"] = p.radius; break;
+      case Primitive::Type::kBox: e["centre"] = vec3_json(p.centre); e["size"] = vec3_json(p.size); break;
       case Primitive::Type::kCylinder:
-        e["centre"] = vec(p.centre); e["radius"] = p.radius; e["height"] = p.height; break;
-      case Primitive::Type::kPlane: e["point"] = vec(p.centre); e["normal"] = vec(p.normal); break;
+        e["centre"] = vec3_json(p.centre); e["radius"] = p.radius; e["height"] = p.height; break;
+      case Primitive::Type::kPlane: e["point"] = vec3_json(p.centre); e["normal"] = vec3_json(p.normal); break;
     }
     list.push_back(e);
   }
@@ -180,8 +140,8 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
     if (!more.is_object()) throw Error("write_flight_outputs: 'extra' is not a JSON object");
     j.update(more);
   }
-  j["goal"] = vec(scenario.path.waypoints.back());
-  j["start"] = vec(scenario.start);
+  j["goal"] = vec3_json(scenario.path.waypoints.back());
+  j["start"] = vec3_json(scenario.start);
   write(dir / "flight.json", j.dump(2) + "\n");
 
   std::string csv = "t,x,y,z,vx,vy,vz,ax,ay,az,clearance,braking,field_status\n";
@@ -203,7 +163,7 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
   json world;
   world["primitives"] = world_json(scenario.world);
   json path = json::array();
-  for (const Vec3& w : scenario.path.waypoints) path.push_back(vec(w));
+  for (const Vec3& w : scenario.path.waypoints) path.push_back(vec3_json(w));
   world["global_path"] = path;
   world["robot_radius"] = scenario.robot_radius;
   write(dir / "world.json", world.dump() + "\n");

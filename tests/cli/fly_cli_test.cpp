@@ -31,7 +31,15 @@ TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
   // One JSON line per plan.
   std::ifstream plans(out + "/plans.jsonl");
   int lines = 0;
-  for (std::string line; std::getline(plans, line); ++lines) EXPECT_TRUE(nlohmann::json::parse(line).contains("status"));
+  for (std::string line; std::getline(plans, line); ++lines) {
+    // Each line carries what `c3to plan` writes of a plan, under the same names.
+    const nlohmann::json plan = nlohmann::json::parse(line);
+    for (const char* key : {"status", "message", "coefficients", "duration_s", "samples", "local_goal", "goal_status",
+                            "robot_radius_m", "validation", "stages", "loop_time_ms", "planning_field_min_clearance_m",
+                            "ground_truth_min_clearance_m"}) {
+      EXPECT_TRUE(plan.contains(key)) << key;
+    }
+  }
   EXPECT_EQ(lines, j["plans"].get<int>());
 }
 

@@ -1,0 +1,36 @@
+// The files of one plan (what `c3to plan` writes): DIR/result.json and DIR/trajectory.csv.
+
+#pragma once
+
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace c3to {
+
+/// The trajectory the last stage produced when the plan failed and the fallback is flown instead:
+/// its planning-field validation is in PlanResult::validation, its ground truth here.
+struct AttemptedTrajectory {
+  std::vector<std::vector<double>> coefficients;  ///< per axis, highest order first
+  TrajectoryMetrics metrics;                      ///< against the scenario's ground truth
+};
+
+/// One plan and what it was measured against.
+struct PlanOutputs {
+  std::string scenario;                            ///< the scenario's name
+  std::string pipeline;                            ///< the pipeline's source (file or embedded name)
+  PlanResult result;
+  std::vector<TrajectorySample> samples;           ///< of the flown trajectory (the fallback on failure)
+  TrajectoryMetrics metrics;                       ///< of `samples` against the ground truth
+  std::optional<AttemptedTrajectory> attempted;    ///< set only on failure, when an attempt exists
+};
+
+/// Writes `directory`/result.json (every PlanResult figure plus the ground-truth metrics, with null
+/// for non-finite numbers) and `directory`/trajectory.csv (t, position, velocity, acceleration per
+/// sample). Creates the directory. Throws c3to::Error naming the file that cannot be written.
+void write_plan_outputs(const PlanOutputs& outputs, const std::string& directory);
+
+}  // namespace c3to
