@@ -183,6 +183,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
 
   const auto field_begin = std::chrono::steady_clock::now();
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  source->set_region_of_interest(Aabb::from_centre(scenario.start, config.local_window_size));
   const FieldPtr field = source->snapshot();
   const double field_build_ms = elapsed_ms(field_begin);
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot yet");

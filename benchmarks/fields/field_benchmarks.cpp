@@ -1,5 +1,5 @@
 // Costs of the OctoMap and mesh fields: geb079 load + EDT build, incremental EDT update after a
-// scan, and query cost per point (batched, with gradients) for octomap_field and mesh_field.
+// scan, the rolling EDT box's move (rebuild around a new window) and its no-move check, and query cost per point (batched, with gradients) for octomap_field and mesh_field.
 //
 //   build/bin/field_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -46,6 +46,34 @@ void BM_Geb079IncrementalUpdate(benchmark::State& state) {
   state.SetLabel(field->snapshot()->describe().substr(field->snapshot()->describe().rfind("last update")));
 }
 BENCHMARK(BM_Geb079IncrementalUpdate)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Geb079RollingBoxMove(benchmark::State& state) {
+  // octomap_field's rolling EDT box on geb079 (0.08 m) serving a 6 x 6 x 3.2 m window with a
+  // 1 m margin: each iteration moves the window 4 m along the corridor, past the box, so the box
+  // is rebuilt (EDT, inside distances, snapshot). range(0) = 1: occupied unknown space.
+  const std::string unknown = state.range(0) ? "occupied" : "free";
+  auto field = test::make_field("octomap_field", "octomap_field", {{"map_file", kGeb079}, {"max_distance", 2.0},
+                                                                   {"unknown_space", unknown}, {"rolling_margin", 1.0}});
+  const Vec3 window(6.0, 6.0, 3.2);
+  int k = 0;
+  for (auto _ : state) {
+    field->set_region_of_interest(Aabb::from_centre(Vec3(k % 2 ? 4.0 : 0.0, -0.1, 1.2), window));
+    ++k;
+  }
+  state.SetLabel("unknown_space " + unknown + "; " + std::to_string(field->memory_bytes() / (1024 * 1024)) + " MiB");
+}
+BENCHMARK(BM_Geb079RollingBoxMove)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(6);
+
+void BM_Geb079RollingBoxInside(benchmark::State& state) {
+  // A region of interest inside the served box: the check alone, nothing rebuilt.
+  auto field = test::make_field("octomap_field", "octomap_field", {{"map_file", kGeb079}, {"max_distance", 2.0},
+                                                                   {"unknown_space", std::string("free")}, {"rolling_margin", 1.0}});
+  const Vec3 window(6.0, 6.0, 3.2);
+  field->set_region_of_interest(Aabb::from_centre(Vec3(0.0, -0.1, 1.2), window));
+  int k = 0;
+  for (auto _ : state) field->set_region_of_interest(Aabb::from_centre(Vec3(0.1 * (k++ % 5), -0.1, 1.2), window));
+}
+BENCHMARK(BM_Geb079RollingBoxInside)->Unit(benchmark::kMicrosecond);
 
 Points random_points(int n, const Aabb& box) {
   std::mt19937 rng(5);

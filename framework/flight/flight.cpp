@@ -150,7 +150,14 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
 
   std::unique_ptr<flight::MappingThread> mapping;
   if (updater && options.realtime) mapping = std::make_unique<flight::MappingThread>(*updater);
-  std::vector<double> map_ms, train_ms, loop_ms, ages;
+  std::vector<double> map_ms, train_ms, loop_ms, ages, region_ms;
+  // The field serves the local window around the vehicle (a rolling EDT box moves with it).
+  auto update_region = [&](const Vec3& position) {
+    const auto begin = Clock::now();
+    source->set_region_of_interest(Aabb::from_centre(position, config.local_window_size));
+    region_ms.push_back(ms_since(begin));
+  };
+  update_region(state.position);
   double last_scan_t = -std::numeric_limits<double>::infinity();
   FieldPtr field = source->snapshot();
 
@@ -165,6 +172,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   for (long k = 0; !finished; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (options.realtime) std::this_thread::sleep_until(wall_begin + std::chrono::duration<double>(t));
+    if (k > 0 && (k % sensor_steps == 0 || k % plan_steps == 0)) update_region(state.position);
 
     // 1. Sense and map: the scan at the vehicle's pose goes to the field's map updater.
     if (updater && k % sensor_steps == 0) {
@@ -337,6 +345,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   r.map_update_ms = SeriesStats::of(map_ms);
   r.training_ms = SeriesStats::of(train_ms);
   r.snapshot_age_s = SeriesStats::of(ages);
+  r.region_update_ms = SeriesStats::of(region_ms);
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
   return r;
 }

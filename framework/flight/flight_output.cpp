@@ -52,6 +52,7 @@ json flight_json(const FlightResult& f) {
   j["map_update_ms"] = stats(f.map_update_ms);
   j["training_ms"] = stats(f.training_ms);
   j["snapshot_age_s"] = stats(f.snapshot_age_s);
+  j["region_update_ms"] = stats(f.region_update_ms);
   j["scans"] = f.scans;
   j["survey_scans"] = f.survey_scans;
   j["max_velocity"] = f.max_velocity;
@@ -159,6 +160,7 @@ std::string FlightResult::summary() const {
       map_update_ms.median, map_update_ms.p95, scans, survey_scans);
   row("training wait median / p95", "%.2f / %.2f ms", training_ms.median, training_ms.p95);
   row("snapshot age median / max", "%.3f / %.3f s", snapshot_age_s.median, snapshot_age_s.max);
+  row("region of interest update p95 / max", "%.2f / %.2f ms", region_update_ms.p95, region_update_ms.max);
   row("max velocity / acceleration", "%.2f m/s / %.2f m/s^2 (limits %.2f / %.2f)", max_velocity, max_acceleration, v_max,
       a_max);
   row("dynamic-limit violations", "%d samples", dynamic_limit_violations);

@@ -134,6 +134,14 @@ class FieldSource {
   virtual void save(const std::string& path) const { throw Error(path + ": this field cannot be saved"); }
   /// Memory the backend holds for its map, in bytes (0 when negligible).
   virtual std::size_t memory_bytes() const { return 0; }
+  /// Tells the source where the next queries will be: the region the planner works in (a
+  /// flight passes the local window around the vehicle before each scan and each plan). A
+  /// source whose distances cover a box smaller than its map (octomap_field with
+  /// `rolling_margin` > 0) moves that box so that the next snapshot serves `region`; this may
+  /// take the time of rebuilding the box, on the calling thread, and is free while `region`
+  /// stays inside the served box. Throws c3to::Error for a non-finite or empty box. Default:
+  /// ignored (sources that serve their whole map).
+  virtual void set_region_of_interest(const Aabb& /*region*/) {}
 };
 
 }  // namespace c3to

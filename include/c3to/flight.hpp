@@ -161,6 +161,9 @@ struct FlightResult {
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
   SeriesStats training_ms;         ///< wait_until_current per scan (the neural field's training)
   SeriesStats snapshot_age_s;      ///< per plan (0 in lock-step)
+  /// FieldSource::set_region_of_interest per call (before each scan and each plan): ~0 unless
+  /// the field moves a rolling box (octomap_field's rolling_margin), then the box's rebuild.
+  SeriesStats region_update_ms;
   int scans = 0;                   ///< in flight (the prior survey's scans not counted)
   int survey_scans = 0;            ///< scans of the prior map before take-off
   double max_velocity = 0.0, max_acceleration = 0.0;  ///< over the flown samples

@@ -8,6 +8,12 @@
 // is an exact separable transform of the obstacle cells recomputed at each publish
 // (inside_distance.hpp). Both saturate at max_distance - resolution / 2. Unknown space and
 // points outside the EDT box follow `unknown_space` (docs/fields.md).
+//
+// The EDT box is bounds_min/bounds_max, the whole map grown by max_distance, or, with
+// rolling_margin > 0, a box that follows the region of interest (set_region_of_interest: a
+// flight's local window around the vehicle). The rolling box is computed over the served region
+// grown by max_distance plus a cell, and only the served region is published, so its values
+// equal those of an EDT over the whole map; its cost grows with the window, not with the map.
 
 #include "edt_grid.hpp"
 #include "inside_distance.hpp"
@@ -74,6 +80,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s.real("clamping_max", 0.971, "upper occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
     s.real("occupancy_threshold", 0.5, "voxels above this probability are occupied").range(0.0, 1.0);
     s.flag("discretize", false, "merge rays ending in the same voxel before ray casting (faster for dense clouds)");
+    s.real("rolling_margin", 0.0,
+           "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
+           "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
+           "the new region when a region leaves it; no snapshot before the first region; excludes bounds_min/bounds_max")
+        .range(0.0, 1000.0);
     s.real("max_edt_memory_mb", 2048.0, "refuse an EDT (and its snapshot copy) needing more memory than this, in MiB").min(1.0);
   }
 
@@ -84,7 +95,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         max_distance_(p.real("max_distance")),
         max_range_(p.real("max_range")),
         discretize_(p.flag("discretize")),
-        memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0) {
+        memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0),
+        rolling_margin_(p.real("rolling_margin")) {
     const auto start = Clock::now();
     if (!p.text("map_file").empty()) {
       tree_ = load_octree(p.text("map_file"));
@@ -101,6 +113,14 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     tree_->setClampingThresMax(p.real("clamping_max"));
     tree_->setOccupancyThres(p.real("occupancy_threshold"));
     fixed_bounds_ = Aabb{p.vec3("bounds_min"), p.vec3("bounds_max")};
+    if (rolling()) {
+      if (fixed_bounds_.min != fixed_bounds_.max) {
+        throw Error(origin_ + ": rolling_margin > 0 makes the EDT box follow the region of interest; remove "
+                              "bounds_min/bounds_max or set rolling_margin: 0");
+      }
+      fixed_bounds_ = Aabb{};
+      return;  // no EDT until the first region of interest
+    }
     if (fixed_bounds_.min == fixed_bounds_.max) {
       fixed_bounds_ = Aabb{};  // follow the map
       if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
@@ -144,7 +164,9 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       report.time_ms = ms_since(start);
       return report;
     }
-    if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
+    if (rolling()) {
+      if (edt_) update_edt();  // changes outside the box wait in the octree for the box's next move
+    } else if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
       update_edt();
     } else {
       // The map grew past the box that follows it (or there was none yet): a new EDT, with room
@@ -158,6 +180,31 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   void save(const std::string& path) const override {
     std::lock_guard<std::mutex> lock(map_mutex_);
     save_octree(*tree_, path);
+  }
+
+  void set_region_of_interest(const Aabb& region) override {
+    if (!region.min.allFinite() || !region.max.allFinite() || region.empty()) {
+      std::ostringstream s;
+      s << origin_ << ": region of interest [" << region.min.transpose() << "] .. [" << region.max.transpose()
+        << "] must be a finite box with min <= max";
+      throw Error(s.str());
+    }
+    if (!rolling()) return;
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    const double res = tree_->getResolution();
+    if (edt_) {
+      // The published grid has one cell beyond the served box: there the interpolation is held
+      // constant towards the grid's faces, inside it interpolates between exact cells.
+      Aabb served = served_.bounds();
+      served.min.array() += res;
+      served.max.array() -= res;
+      if (served.contains(region.min) && served.contains(region.max)) return;
+    }
+    const Vec3 margin = Vec3::Constant(rolling_margin_ + res);
+    // One cell beyond max_distance: a published cell's nearest obstacle (or free cell, inside)
+    // closer than the saturation distance lies in the computed box.
+    const int pad = static_cast<int>(std::ceil(max_distance_ / res)) + 1;
+    rebuild_edt(Aabb{region.min - margin, region.max + margin}, pad);
   }
 
   std::size_t memory_bytes() const override {
@@ -198,12 +245,28 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     return key;
   }
 
-  void rebuild_edt(const Aabb& box) {
+  bool rolling() const { return rolling_margin_ > 0.0; }
+
+  /// `key` moved by `cells` on every axis; throws when that leaves the octree's key range.
+  octomap::OcTreeKey padded(const octomap::OcTreeKey& key, int cells) const {
+    octomap::OcTreeKey out;
+    for (int a = 0; a < 3; ++a) {
+      const int k = int(key[a]) + cells;
+      if (k < 0 || k > 0xFFFF) throw Error(origin_ + ": the rolling EDT box reaches beyond the octree's range");
+      out[a] = static_cast<octomap::key_type>(k);
+    }
+    return out;
+  }
+
+  /// Computes the EDT over `box` grown by `pad` cells on every side and serves `box` (the served
+  /// cells' values do not depend on anything beyond the pad when pad > max_distance).
+  void rebuild_edt(const Aabb& box, int pad = 0) {
     const auto start = Clock::now();
     // The grid holds every voxel that overlaps the box by more than a quarter of its size, so
     // that a box on voxel faces (as a map's own bounds are) gets no extra layer.
     const Vec3 quarter = Vec3::Constant(0.25 * tree_->getResolution());
-    const octomap::OcTreeKey lo = key_of(box.min + quarter, "lower"), hi = key_of(box.max - quarter, "upper");
+    const octomap::OcTreeKey served_lo = key_of(box.min + quarter, "lower"), served_hi = key_of(box.max - quarter, "upper");
+    const octomap::OcTreeKey lo = padded(served_lo, -pad), hi = padded(served_hi, pad);
     EdtGridLayout layout;
     layout.resolution = tree_->getResolution();
     layout.size = Eigen::Vector3i(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1);
@@ -223,6 +286,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     edt_.reset();  // free the old grid before allocating the new one
     layout_ = layout;
     lo_ = lo;
+    pad_ = pad;
+    served_ = layout;
+    served_.first_voxel.array() += pad;
+    served_.size.array() -= 2 * pad;
     edt_ = std::make_unique<DynamicEDTOctomap>(float(max_distance_), tree_.get(), tree_->keyToCoord(lo),
                                                tree_->keyToCoord(hi), policy_ == UnknownPolicy::kOccupied);
     known_.assign(layout_.cells(), 0);
@@ -288,18 +355,40 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       if (blocked[i]) distance[i] = half - std::min(std::sqrt(inside[i]) * float(layout_.resolution), cap);
     }
     inside_ms_ = ms_since(inside_start);
+    std::vector<std::uint8_t> known = known_;
+    if (pad_ > 0) crop_to_served(distance, known);
     ++revision_;
     std::ostringstream s;
     s << "octomap_field: " << source_ << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
-      << " leaves; EDT " << n.x() << " x " << n.y() << " x " << n.z() << " cells over [" << layout_.bounds().min.transpose()
-      << "] .. [" << layout_.bounds().max.transpose() << "], max distance " << max_distance_ << " m, unknown space "
+      << " leaves; EDT " << n.x() << " x " << n.y() << " x " << n.z() << " cells";
+    if (rolling()) {
+      s << " (rolling, margin " << rolling_margin_ << " m) serving " << served_.size.x() << " x " << served_.size.y()
+        << " x " << served_.size.z();
+    }
+    s << " over [" << served_.bounds().min.transpose() << "] .. [" << served_.bounds().max.transpose()
+      << "], max distance " << max_distance_ << " m, unknown space "
       << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed")
       << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
-    auto grid = std::make_shared<const EdtGrid>(layout_, std::move(distance), known_, policy_, unknown_distance_,
+    auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), policy_, unknown_distance_,
                                                 max_distance_, revision_, s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
+  }
+
+  /// Keeps the served cells of full-grid arrays (x fastest, then y, then z).
+  void crop_to_served(std::vector<float>& distance, std::vector<std::uint8_t>& known) const {
+    std::vector<float> d(served_.cells());
+    std::vector<std::uint8_t> k(served_.cells());
+    const Eigen::Vector3i& m = served_.size;
+    for (int z = 0; z < m.z(); ++z)
+      for (int y = 0; y < m.y(); ++y) {
+        const std::size_t from = layout_.index(pad_, y + pad_, z + pad_), to = served_.index(0, y, z);
+        std::copy_n(distance.begin() + std::ptrdiff_t(from), m.x(), d.begin() + std::ptrdiff_t(to));
+        std::copy_n(known.begin() + std::ptrdiff_t(from), m.x(), k.begin() + std::ptrdiff_t(to));
+      }
+    distance = std::move(d);
+    known = std::move(k);
   }
 
   std::string origin_;
@@ -310,13 +399,16 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double max_range_;
   bool discretize_;
   double memory_limit_;
-  Aabb fixed_bounds_;  ///< empty: the EDT box follows the map
+  double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
+  Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
 
   mutable std::mutex map_mutex_;  ///< guards the tree and the EDT
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<DynamicEDTOctomap> edt_;  ///< distance of every cell to the nearest obstacle cell
   EdtGridLayout layout_;
   octomap::OcTreeKey lo_;
+  int pad_ = 0;             ///< cells computed beyond the served box on every side
+  EdtGridLayout served_;    ///< the published cells: layout_ without pad_ cells on each side
   std::vector<std::uint8_t> known_;
   std::uint64_t revision_ = 0;
   double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0, inside_ms_ = 0.0;
