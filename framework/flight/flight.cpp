@@ -116,7 +116,10 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
   Lidar lidar(lidar_options);
-  const World& truth = scenario.world;
+  // The ground truth: the scenario's mesh or OctoMap when it names one, else its primitives.
+  const World& world = scenario.world;
+  const GroundTruth* file_truth = scenario.ground_truth.get();
+  auto clearance = [&](const Vec3& p) { return file_truth ? file_truth->distance(p) : world.distance(p); };
   const Vec3 goal = scenario.path.waypoints.back();
   const double total_path = path_length(scenario.path);
 
@@ -131,7 +134,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
 
   // The prior map, surveyed before take-off (the unmapped obstacles are not in it).
   if (updater && options.prior_survey_spacing_m > 0.0) {
-    const World prior = truth.prior_map();
+    const World prior = world.prior_map();  // a file ground truth is its own prior map
     const std::vector<Vec3>& w = scenario.path.waypoints;
     double since = options.prior_survey_spacing_m;  // the first waypoint is surveyed
     for (std::size_t i = 0; i < w.size(); ++i) {
@@ -141,7 +144,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       Pose sensor;
       sensor.position = w[i] + options.lidar_mount.position;
       sensor.orientation = options.lidar_mount.orientation;
-      const SensorScan scan = lidar.capture(prior, sensor);
+      const SensorScan scan = file_truth ? lidar.capture(*file_truth, sensor) : lidar.capture(prior, sensor);
       updater->integrate(scan.cloud, scan.sensor);
       updater->wait_until_current();
       ++r.survey_scans;
@@ -181,7 +184,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       Pose sensor;
       sensor.position = body.transform(options.lidar_mount.position);
       sensor.orientation = body.orientation * options.lidar_mount.orientation;
-      SensorScan scan = lidar.capture(truth, sensor);
+      SensorScan scan = file_truth ? lidar.capture(*file_truth, sensor) : lidar.capture(world, sensor);
       ++r.scans;
       if (mapping) {
         mapping->submit(std::move(scan), t);
@@ -246,7 +249,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       if (pr.duration_s > 0.0 || pr.success) {
         plan.samples = planner.sample(pr, 41);
         double worst = std::numeric_limits<double>::infinity();
-        for (const TrajectorySample& s : plan.samples) worst = std::min(worst, truth.distance(s.position));
+        for (const TrajectorySample& s : plan.samples) worst = std::min(worst, clearance(s.position));
         plan.ground_truth_min_clearance_m = worst;
       }
       // At the local goal already (or no snapshot): keep the motion, or hold from the start.
@@ -268,7 +271,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
     FlightSample sample;
     sample.t = t;
     sample.state = state;
-    sample.clearance_m = truth.distance(state.position);
+    sample.clearance_m = clearance(state.position);
     sample.braking = motion->braking();
     if (field) {
       FieldSamples at;

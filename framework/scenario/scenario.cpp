@@ -70,7 +70,7 @@ Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::
 Scenario read_scenario(const YAML::Node& root, const std::string& file, const std::filesystem::path& base) {
   yaml::require_map(root, file, "");
   yaml::reject_unknown_keys(root, {"name", "description", "start", "start_velocity", "robot_radius", "goal",
-                                   "global_path", "global_path_file", "world", "generator"},
+                                   "global_path", "global_path_file", "world", "generator", "ground_truth_file"},
                             file, "");
   Scenario s;
   const YAML::Node generator = root["generator"];
@@ -105,6 +105,15 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
     s.path = load_path_csv((p.is_absolute() ? p : base / p).lexically_normal().string());
   } else if (!generator) {
     throw Error(file + ": missing key 'global_path' (or 'global_path_file'): the scenario needs a global path");
+  }
+
+  if (const YAML::Node g = root["ground_truth_file"]) {
+    const std::filesystem::path p = yaml::read_string(g, file, "ground_truth_file");
+    try {
+      s.ground_truth = load_ground_truth((p.is_absolute() ? p : base / p).lexically_normal().string());
+    } catch (const Error& e) {
+      throw Error(yaml::where(file, g) + ": ground_truth_file: " + e.what());
+    }
   }
 
   // The world list itself is read by the world reader (load_world_file / parse_world).

@@ -10,6 +10,10 @@
 //   world:                                # required: primitives as in c3to/world.hpp, the
 //     - {type: sphere, centre: [x, y, z], radius: r}   # ground truth; `mapped: false` leaves
 //                                         #   one out of the prior map (an unmapped obstacle)
+//   ground_truth_file: building.obj       # optional: a mesh (any io::read_mesh format) or an
+//                                         #   OctoMap .bt/.ot (occupied leaves as boxes), relative
+//                                         #   to this file: a flight's ground truth (sensing and
+//                                         #   clearance) instead of `world`, and its prior map
 //   start_velocity: [vx, vy, vz]          # optional (default rest), m/s, for flights
 //   robot_radius: 0.3                     # optional (default 0.3 m): a flight whose ground-truth
 //                                         #   clearance falls below it collided
@@ -25,6 +29,7 @@
 // The loader checks the structure (and reports file:line:column and key); it does not judge the
 // geometry: a start inside an obstacle or a NaN waypoint is the planner's status to report.
 
+#include "c3to/ground_truth.hpp"
 #include "c3to/types.hpp"
 #include "c3to/world.hpp"
 
@@ -42,6 +47,8 @@ struct Scenario {
   double robot_radius = 0.3;           ///< metres, > 0
   GlobalPath path;
   World world;             ///< the ground truth (World::prior_map() is what the prior map knows)
+  /// From `ground_truth_file`: when set, a flight's ground truth instead of `world` (null: none).
+  GroundTruthPtr ground_truth;
 };
 
 /// A seeded random forest: vertical poles (cylinders) on a floor plane at z = 0.

@@ -1,5 +1,5 @@
 find_package(octomap REQUIRED)
-c3to_add_test(octomap_field_test SOURCES octomap_field_test.cpp geb079_test.cpp inside_distance_test.cpp rolling_box_test.cpp
+c3to_add_test(octomap_field_test SOURCES octomap_field_test.cpp geb079_test.cpp inside_distance_test.cpp rolling_box_test.cpp octomap_flight_test.cpp
               ${PROJECT_SOURCE_DIR}/plugins/octomap_field/inside_distance.cpp
               LIBRARIES c3to_framework ${OCTOMAP_LIBRARIES})
 target_include_directories(octomap_field_test PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/plugins/octomap_field)
