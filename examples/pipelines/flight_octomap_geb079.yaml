@@ -19,7 +19,8 @@ goal_selector:
   plugin: furthest_safe_waypoint
   params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.3               # metres: every validation sample needs this much clearance
+robot_radius: 0.27   # metres: the scenario's 0.25 m drone plus 2 cm; the best door clearance is 0.40 m on the
+                     # loaded map and the LiDAR's hits on box faces fill about a voxel more
 unknown_is_free: true
 stages:
   - name: initial
