@@ -225,6 +225,8 @@ class PlanMode final : public BenchMode {
     BuiltField built;
     auto begin = std::chrono::steady_clock::now();
     built.source = create_field(pipeline, registry);
+    // A rolling EDT box serves the window around the start (as `c3to plan` does).
+    built.source->set_region_of_interest(Aabb::from_centre(scenario.scenario.start, pipeline.local_window_size));
     built.setup_ms = ms_since(begin);
     if (MapUpdater* updater = built.source->map_updater()) {
       LidarOptions lidar_options = scenario.lidar;
