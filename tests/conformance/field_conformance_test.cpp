@@ -89,6 +89,19 @@ std::shared_ptr<FieldSource> octomap(const FieldRequest& r) {
 C3TO_FIELD_CONFORMANCE_TESTS(OctomapFieldConformance, octomap, grid_contract(), standard_world())
 namespace {
 
+/// The rolling EDT box (rolling_margin), serving the probed region as a flight's window.
+std::shared_ptr<FieldSource> octomap_rolling(const FieldRequest& r) {
+  auto f = make_field("octomap_field", "octomap_field",
+                      {{"resolution", 0.1}, {"max_distance", 1.0}, {"rolling_margin", 0.5},
+                       {"unknown_space", r.unknown_space}, {"unknown_distance", r.unknown_distance}});
+  f->set_region_of_interest(standard_world().region);
+  c3to::testing::integrate_scans(*f, standard_world().scans);
+  return f;
+}
+}  // namespace
+C3TO_FIELD_CONFORMANCE_TESTS(OctomapRollingFieldConformance, octomap_rolling, grid_contract(), standard_world())
+namespace {
+
 #ifdef C3TO_HAVE_SIREN
 std::shared_ptr<FieldSource> siren(const FieldRequest& r) {
   ParamList p = region_bounds();
