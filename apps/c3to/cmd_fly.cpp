@@ -28,6 +28,7 @@ struct FlyOptions {
   std::uint64_t seed = 1;
   bool realtime = false, plots = true;
   double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0;
+  double prior_survey = -1.0;  // < 0: the pipeline's default (see flight_defaults)
 };
 
 std::string cpu_model() {
@@ -82,6 +83,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   options.replanning_period_s = o.replan;
   options.nominal_speed = o.speed;
   options.lidar_rate_hz = o.lidar_rate;
+  if (o.prior_survey >= 0.0) options.prior_survey_spacing_m = o.prior_survey;
   options.progress = print_progress;
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
                static_cast<unsigned long long>(o.seed));
@@ -139,6 +141,10 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second (each is integrated into the field)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--prior-survey", o->prior_survey,
+                  "metres between the poses from which the prior map (the world without its unmapped obstacles) is "
+                  "scanned into the field before take-off; 0: none (default: none)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");
   return [&options, o]() { return run_fly(options, *o); };
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <variant>
 
 namespace c3to {
 
@@ -107,8 +108,16 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   double braking = options.braking_deceleration;
   if (pipeline_limits(config, r.v_max, r.a_max)) braking = r.a_max;
 
-  // The flight's persistent field: built once, fed by the LiDAR for the whole flight.
-  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  // The flight's persistent field: built once, fed by the LiDAR for the whole flight. A field
+  // with a `seed` (a trained network's initialisation and sampling) takes the flight's, so that
+  // a flight's seed decides everything random in it.
+  PipelineConfig seeded = config;
+  for (ComponentConfig* c : {&seeded.field, seeded.field_teacher ? &*seeded.field_teacher : nullptr}) {
+    if (c && c->params.has("seed") && std::holds_alternative<std::int64_t>(c->params.values().at("seed"))) {
+      c->params.set("seed", static_cast<std::int64_t>(options.seed));
+    }
+  }
+  const std::shared_ptr<FieldSource> source = create_field(seeded, registry);
   MapUpdater* updater = source->map_updater();
   PlannerOptions planner_options;
   planner_options.nominal_speed = options.nominal_speed;
@@ -131,6 +140,10 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
 
   // The prior map, surveyed before take-off (the unmapped obstacles are not in it).
   if (updater && options.prior_survey_spacing_m > 0.0) {
+    const auto survey_begin = Clock::now();
+    LidarOptions survey_options = options.prior_survey_lidar;
+    survey_options.seed = options.seed;
+    Lidar survey_lidar(survey_options);
     const World prior = truth.prior_map();
     const std::vector<Vec3>& w = scenario.path.waypoints;
     double since = options.prior_survey_spacing_m;  // the first waypoint is surveyed
@@ -140,12 +153,12 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       since = 0.0;
       Pose sensor;
       sensor.position = w[i] + options.lidar_mount.position;
-      sensor.orientation = options.lidar_mount.orientation;
-      const SensorScan scan = lidar.capture(prior, sensor);
+      const SensorScan scan = survey_lidar.capture(prior, sensor);
       updater->integrate(scan.cloud, scan.sensor);
       updater->wait_until_current();
       ++r.survey_scans;
     }
+    r.survey_wall_s = std::chrono::duration<double>(Clock::now() - survey_begin).count();
   }
 
   std::unique_ptr<flight::MappingThread> mapping;
@@ -162,9 +175,10 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   r.status = FlightStatus::kTimeLimit;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
 
+  auto pace_begin = wall_begin;  // real time: the simulated clock's wall origin
   for (long k = 0; !finished; ++k) {
     const double t = static_cast<double>(k) * dt;
-    if (options.realtime) std::this_thread::sleep_until(wall_begin + std::chrono::duration<double>(t));
+    if (options.realtime) std::this_thread::sleep_until(pace_begin + std::chrono::duration<double>(t));
 
     // 1. Sense and map: the scan at the vehicle's pose goes to the field's map updater.
     if (updater && k % sensor_steps == 0) {
@@ -177,6 +191,12 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       ++r.scans;
       if (mapping) {
         mapping->submit(std::move(scan), t);
+        if (k == 0) {
+          // Take-off waits for the first map, as a vehicle would: the clock starts once the
+          // field reflects the first scan.
+          mapping->wait_until_completed(t);
+          pace_begin = Clock::now();
+        }
       } else {
         const auto begin = Clock::now();
         updater->integrate(scan.cloud, scan.sensor);
@@ -190,12 +210,14 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
 
     // 2. Plan at the replanning period from the vehicle's state, on the newest snapshot.
     if (k % plan_steps == 0) {
-      field = source->snapshot();
+      // The scan time first: the snapshot taken after it reflects at least that scan.
       if (mapping) last_scan_t = mapping->completed_scan_time();
+      field = source->snapshot();
       FlightPlan plan;
       plan.t = t;
       plan.window = Aabb::from_centre(state.position, config.local_window_size);
-      plan.snapshot_age_s = updater && std::isfinite(last_scan_t) ? t - last_scan_t : 0.0;
+      // Before the field reflects any scan, its snapshot is the map at take-off.
+      plan.snapshot_age_s = !updater ? 0.0 : std::isfinite(last_scan_t) ? t - last_scan_t : t;
       if (field) {
         plan.field_revision = field->revision();
         WarmStart warm;
@@ -238,8 +260,28 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       if (pr.duration_s > 0.0 || pr.success) {
         plan.samples = planner.sample(pr, 41);
         double worst = std::numeric_limits<double>::infinity();
-        for (const TrajectorySample& s : plan.samples) worst = std::min(worst, truth.distance(s.position));
+        Points at(3, static_cast<Eigen::Index>(plan.samples.size()));
+        std::vector<double> true_distance(plan.samples.size());
+        for (std::size_t i = 0; i < plan.samples.size(); ++i) {
+          true_distance[i] = truth.distance(plan.samples[i].position);
+          worst = std::min(worst, true_distance[i]);
+          at.col(static_cast<Eigen::Index>(i)) = plan.samples[i].position;
+        }
         plan.ground_truth_min_clearance_m = worst;
+        if (field) {
+          // How far the planning field is from the truth where this plan goes.
+          FieldSamples read;
+          field->evaluate(at, read, false);
+          double error = 0.0, over = -std::numeric_limits<double>::infinity();
+          for (std::size_t i = 0; i < true_distance.size(); ++i) {
+            const double d = read.distance[static_cast<Eigen::Index>(i)] - true_distance[i];
+            error = std::max(error, std::abs(d));
+            over = std::max(over, d);
+          }
+          plan.field_error_max_m = error;
+          plan.field_overestimate_max_m = over;
+          r.field_overestimate_max_m = std::max(r.field_overestimate_max_m, over);
+        }
       }
       // At the local goal already (or no snapshot): keep the motion, or hold from the start.
       if (!motion) motion = std::make_unique<flight::BrakingMotion>(state, std::vector<Vec3>{}, braking);
@@ -327,6 +369,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
 
   if (mapping) {
     mapping->stop();
+    r.scans_dropped = mapping->dropped();
     map_ms = mapping->integrate_ms();
     train_ms = mapping->wait_ms();
   }

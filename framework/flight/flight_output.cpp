@@ -54,6 +54,8 @@ json flight_json(const FlightResult& f) {
   j["snapshot_age_s"] = stats(f.snapshot_age_s);
   j["scans"] = f.scans;
   j["survey_scans"] = f.survey_scans;
+  j["scans_dropped"] = f.scans_dropped;
+  j["survey_wall_s"] = f.survey_wall_s;
   j["max_velocity"] = f.max_velocity;
   j["max_acceleration"] = f.max_acceleration;
   j["v_max"] = f.v_max;
@@ -64,6 +66,7 @@ json flight_json(const FlightResult& f) {
   j["max_velocity_jump_relative"] = f.max_velocity_jump_relative;
   j["max_acceleration_jump_relative"] = f.max_acceleration_jump_relative;
   j["unknown_share"] = f.unknown_share;
+  j["field_overestimate_max_m"] = f.field_overestimate_max_m;
   j["wall_time_s"] = f.wall_time_s;
   return j;
 }
@@ -108,6 +111,8 @@ json plan_json(const FlightPlan& p, int index) {
   j["field_time_ms"] = r.field.time_ms;
   j["planning_field_min_clearance_m"] = number(r.min_clearance_planned);
   j["ground_truth_min_clearance_m"] = number(p.ground_truth_min_clearance_m);
+  j["field_error_max_m"] = number(p.field_error_max_m);
+  j["field_overestimate_max_m"] = number(p.field_overestimate_max_m);
   j["max_speed"] = number(r.max_speed);
   j["max_acceleration"] = number(r.max_acceleration);
   j["snapshot_age_s"] = p.snapshot_age_s;
@@ -157,13 +162,16 @@ std::string FlightResult::summary() const {
   row("loop time median / p95 / max", "%.2f / %.2f / %.2f ms", loop_time_ms.median, loop_time_ms.p95, loop_time_ms.max);
   row("map update median / p95 (scans)", "%.2f / %.2f ms (%d, %d of the prior map before take-off)",
       map_update_ms.median, map_update_ms.p95, scans, survey_scans);
+  if (survey_scans > 0) row("prior survey (mapping and training)", "%.2f s wall", survey_wall_s);
   row("training wait median / p95", "%.2f / %.2f ms", training_ms.median, training_ms.p95);
   row("snapshot age median / max", "%.3f / %.3f s", snapshot_age_s.median, snapshot_age_s.max);
+  if (scans_dropped > 0) row("scans dropped by the busy mapping thread", "%d", scans_dropped);
   row("max velocity / acceleration", "%.2f m/s / %.2f m/s^2 (limits %.2f / %.2f)", max_velocity, max_acceleration, v_max,
       a_max);
   row("dynamic-limit violations", "%d samples", dynamic_limit_violations);
   row("largest v / a jump between plans", "%.2e m/s / %.2e m/s^2", max_velocity_jump, max_acceleration_jump);
   row("unknown share (flown samples)", "%.3f", unknown_share);
+  row("largest field overestimate along a plan", "%.3f m (field minus ground truth)", field_overestimate_max_m);
   return s.str();
 }
 

@@ -1,5 +1,7 @@
 #include "mapping_thread.hpp"
 
+#include "c3to/error.hpp"
+
 #include <chrono>
 #include <limits>
 
@@ -14,9 +16,10 @@ double ms_since(std::chrono::steady_clock::time_point begin) {
 MappingThread::MappingThread(MapUpdater& updater)
     : updater_(updater), completed_t_(-std::numeric_limits<double>::infinity()), thread_([this] { run(); }) {}
 
-MappingThread::~MappingThread() { stop(); }
+MappingThread::~MappingThread() { join(); }
 
 void MappingThread::submit(SensorScan scan, double t) {
+  rethrow_unreported();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) ++dropped_;
@@ -30,13 +33,35 @@ double MappingThread::completed_scan_time() const {
   return completed_t_;
 }
 
+void MappingThread::wait_until_completed(double t) {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    completed_.wait(lock, [&] { return completed_t_ >= t || !unreported_.empty() || !thread_.joinable(); });
+  }
+  rethrow_unreported();
+}
+
 void MappingThread::stop() {
+  join();
+  rethrow_unreported();
+}
+
+void MappingThread::join() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
   wake_.notify_one();
   if (thread_.joinable()) thread_.join();
+}
+
+void MappingThread::rethrow_unreported() {
+  std::string cause;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cause.swap(unreported_);
+  }
+  if (!cause.empty()) throw Error("mapping thread: " + cause);
 }
 
 std::vector<double> MappingThread::integrate_ms() const {
@@ -64,17 +89,30 @@ void MappingThread::run() {
       job = std::move(*pending_);
       pending_.reset();
     }
-    const auto begin = std::chrono::steady_clock::now();
-    updater_.integrate(job.first.cloud, job.first.sensor);
-    const double integrate = ms_since(begin);
-    const auto wait_begin = std::chrono::steady_clock::now();
-    updater_.wait_until_current();
-    const double wait = ms_since(wait_begin);
-    std::lock_guard<std::mutex> lock(mutex_);
-    integrate_ms_.push_back(integrate);
-    wait_ms_.push_back(wait);
-    completed_t_ = job.second;
-    if (stopping_) return;
+    double integrate = 0.0, wait = 0.0;
+    std::string failed;
+    try {
+      const auto begin = std::chrono::steady_clock::now();
+      updater_.integrate(job.first.cloud, job.first.sensor);
+      integrate = ms_since(begin);
+      const auto wait_begin = std::chrono::steady_clock::now();
+      updater_.wait_until_current();
+      wait = ms_since(wait_begin);
+    } catch (const std::exception& e) {
+      failed = e.what();
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (failed.empty()) {
+      integrate_ms_.push_back(integrate);
+      wait_ms_.push_back(wait);
+      completed_t_ = job.second;
+    } else if (unreported_.empty()) {
+      unreported_ = "the scan of t = " + std::to_string(job.second) + " s: " + failed;
+    }
+    const bool done = stopping_ && !pending_;
+    lock.unlock();
+    completed_.notify_all();
+    if (done) return;
   }
 }
 

@@ -52,6 +52,19 @@ inline LidarOptions default_flight_lidar() {
   return o;
 }
 
+/// The prior survey's default sensor (see FlightOptions::prior_survey_lidar): 32 rings over the
+/// whole sphere (-90 to +90 degrees), 360 azimuth steps, 0.2 - 30 m. A prior map is a complete
+/// map of the known space, floor and ceiling included, unlike the flight LiDAR's +-15 degrees.
+inline LidarOptions default_survey_lidar() {
+  LidarOptions o;
+  o.channels = 32;
+  o.vertical_fov_min_deg = -90.0;
+  o.vertical_fov_max_deg = 90.0;
+  o.horizontal_samples = 360;
+  o.max_range = 30.0;
+  return o;
+}
+
 struct FlightOptions {
   /// Simulated seconds per follower step (default 0.02): the vehicle state and its ground-truth
   /// clearance are recorded at this period. > 0.
@@ -89,9 +102,14 @@ struct FlightOptions {
   /// before take-off: LiDAR scans of it from poses this far apart along the global path go to
   /// the map updater, as a map built on an earlier flight would.
   double prior_survey_spacing_m = 0.0;
+  /// The sensor of the prior survey (default default_survey_lidar(): the whole sphere), mounted
+  /// level at each survey pose. Noise-free unless set; its seed is the flight's.
+  LidarOptions prior_survey_lidar = default_survey_lidar();
   /// Warm start each plan from the unflown part of the previous one (default true).
   bool warm_start = true;
-  /// Seed (default 1): the LiDAR noise and anything random in the flight.
+  /// Seed (default 1): the LiDAR noise and anything random in the flight; it also replaces the
+  /// `seed` parameter of the pipeline's field and teacher when their class has one (siren_field:
+  /// the network's initialisation and its training samples).
   std::uint64_t seed = 1;
   /// Real time (default false): mapping and training on their own thread, paced to wall time.
   bool realtime = false;
@@ -125,7 +143,10 @@ struct FlightPlan {
   double t = 0.0;                 ///< simulated time of the plan
   PlanResult result;
   std::vector<TrajectorySample> samples;  ///< of the planned trajectory (the fallback on failure)
-  double snapshot_age_s = 0.0;    ///< sim time since the scan the field snapshot reflects
+  /// Simulated time since the newest scan the planning snapshot reflects (since take-off before
+  /// the first; 0 for a static field). In lock-step below the scan period; in real time it
+  /// grows with the mapping thread's lag.
+  double snapshot_age_s = 0.0;
   std::uint64_t field_revision = 0;
   double velocity_jump = 0.0;     ///< |v(0) of this plan - the vehicle's v| (successful plans)
   double acceleration_jump = 0.0; ///< the same for the acceleration
@@ -133,6 +154,11 @@ struct FlightPlan {
   bool braking = false;           ///< the plan failed and the vehicle brakes
   /// Ground truth along the planned trajectory: the smallest clearance and its figures.
   double ground_truth_min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  /// The planning field against the ground truth at the same samples: the largest
+  /// |field distance - true distance| and the largest overestimate (field - truth, > 0 means the
+  /// field reads obstacles farther than they are: the unsafe direction).
+  double field_error_max_m = std::numeric_limits<double>::quiet_NaN();
+  double field_overestimate_max_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Median, 95th percentile and maximum of a series (0 when empty).
@@ -160,9 +186,11 @@ struct FlightResult {
   SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
   SeriesStats training_ms;         ///< wait_until_current per scan (the neural field's training)
-  SeriesStats snapshot_age_s;      ///< per plan (0 in lock-step)
+  SeriesStats snapshot_age_s;      ///< per plan (FlightPlan::snapshot_age_s)
+  int scans_dropped = 0;           ///< real time: scans the busy mapping thread never started
   int scans = 0;                   ///< in flight (the prior survey's scans not counted)
   int survey_scans = 0;            ///< scans of the prior map before take-off
+  double survey_wall_s = 0.0;      ///< wall time of the survey (mapping and training included)
   double max_velocity = 0.0, max_acceleration = 0.0;  ///< over the flown samples
   double v_max = 0.0, a_max = 0.0;                     ///< the limits checked
   int dynamic_limit_violations = 0;                    ///< flown samples above v_max or a_max
@@ -171,6 +199,9 @@ struct FlightResult {
   double max_velocity_jump = 0.0, max_acceleration_jump = 0.0;
   double max_velocity_jump_relative = 0.0, max_acceleration_jump_relative = 0.0;
   double unknown_share = 0.0;      ///< flown samples in the planning field's unknown/outside space
+  /// The largest FlightPlan::field_overestimate_max_m over the plans (the planning field reading
+  /// more clearance than the ground truth has along a planned trajectory).
+  double field_overestimate_max_m = 0.0;
   double wall_time_s = 0.0;
 
   std::vector<FlightSample> samples;
