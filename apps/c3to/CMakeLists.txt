@@ -14,8 +14,9 @@ set(EMBEDDED_PIPELINE_FILE ${PROJECT_SOURCE_DIR}/examples/pipelines/ceres.yaml)
 set(EMBEDDED_SCENARIO_FILE ${PROJECT_SOURCE_DIR}/examples/scenarios/s1_corridor_one_obstacle.yaml)
 file(READ ${EMBEDDED_PIPELINE_FILE} EMBEDDED_PIPELINE)
 file(READ ${EMBEDDED_SCENARIO_FILE} EMBEDDED_SCENARIO)
-# `c3to fly` without --pipeline flies the voxel-ESDF flight pipeline (see docs/flight.md).
-set(EMBEDDED_FLIGHT_PIPELINE_FILE ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_voxel.yaml)
+# `c3to fly` without --pipeline flies the paper's design, a SIREN taught by a voxel ESDF (see
+# docs/flight.md).
+set(EMBEDDED_FLIGHT_PIPELINE_FILE ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml)
 file(READ ${EMBEDDED_FLIGHT_PIPELINE_FILE} EMBEDDED_FLIGHT_PIPELINE)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EMBEDDED_PIPELINE_FILE} ${EMBEDDED_SCENARIO_FILE}
              ${EMBEDDED_FLIGHT_PIPELINE_FILE})

@@ -1,7 +1,8 @@
 // `c3to fly`: one closed-loop flight of a scenario with a pipeline; writes DIR/flight.json,
 // flight.csv, plans.jsonl, world.json, report.md and (with matplotlib) PNG plots. Without
-// --pipeline / --scenario it flies the embedded S1 scenario on a voxel ESDF mapped from the
-// simulated LiDAR, planned with Ceres at the paper's settings.
+// --pipeline / --scenario it flies the embedded S1 scenario with the paper's design: a SIREN
+// trained online from a voxel-ESDF teacher, starting from the surveyed prior map, planned with
+// Ceres at the paper's settings.
 
 #include "commands.hpp"
 #include "embedded_examples.hpp"
@@ -23,12 +24,16 @@ namespace c3to::app {
 
 namespace {
 
+// The embedded pipeline's network starts from the prior map, as the paper's does: surveyed
+// every 2 m along the global path before take-off.
+constexpr double kEmbeddedSurveySpacing = 2.0;
+
 struct FlyOptions {
   std::string pipeline, scenario, out = "out/fly";
   std::uint64_t seed = 1;
   bool realtime = false, plots = true;
   double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0;
-  double prior_survey = -1.0;  // < 0: the pipeline's default (see flight_defaults)
+  double prior_survey = -1.0;  // < 0: kEmbeddedSurveySpacing with the embedded pipeline, else none
 };
 
 std::string cpu_model() {
@@ -83,7 +88,9 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   options.replanning_period_s = o.replan;
   options.nominal_speed = o.speed;
   options.lidar_rate_hz = o.lidar_rate;
-  if (o.prior_survey >= 0.0) options.prior_survey_spacing_m = o.prior_survey;
+  options.prior_survey_spacing_m = o.prior_survey >= 0.0 ? o.prior_survey
+                                   : o.pipeline.empty()  ? kEmbeddedSurveySpacing
+                                                         : 0.0;
   options.progress = print_progress;
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
                static_cast<unsigned long long>(o.seed));
@@ -125,7 +132,7 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                                  "flight.csv, plans.jsonl, report.md and plots");
   auto o = std::make_shared<FlyOptions>();
   cmd->add_option("--pipeline", o->pipeline,
-                  "pipeline YAML (default: the embedded examples/pipelines/flight_voxel.yaml)");
+                  "pipeline YAML (default: the embedded examples/pipelines/flight_siren_voxel.yaml)");
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
@@ -143,7 +150,8 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--prior-survey", o->prior_survey,
                   "metres between the poses from which the prior map (the world without its unmapped obstacles) is "
-                  "scanned into the field before take-off; 0: none (default: none)")
+                  "scanned into the field before take-off; 0: none (default: 2 with the embedded pipeline, 0 with "
+                  "--pipeline)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");
   return [&options, o]() { return run_fly(options, *o); };

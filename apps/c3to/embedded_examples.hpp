@@ -8,7 +8,7 @@ extern const char* const kEmbeddedPipeline;       ///< examples/pipelines/ceres.
 extern const char* const kEmbeddedPipelineName;
 extern const char* const kEmbeddedScenario;       ///< examples/scenarios/s1_corridor_one_obstacle.yaml
 extern const char* const kEmbeddedScenarioName;
-extern const char* const kEmbeddedFlightPipeline;  ///< examples/pipelines/flight_voxel.yaml (`c3to fly`)
+extern const char* const kEmbeddedFlightPipeline;  ///< examples/pipelines/flight_siren_voxel.yaml (`c3to fly`)
 extern const char* const kEmbeddedFlightPipelineName;
 
 }  // namespace c3to::app

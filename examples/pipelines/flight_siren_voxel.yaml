@@ -1,12 +1,16 @@
 # The paper's design for a flight (the default of c3to fly): a SIREN trained online in C++ from
 # a voxel-ESDF teacher that integrates the simulated LiDAR, planned with Ceres at the paper's
-# settings. The network and the training budget are small so that a flight of S1 takes under 3
-# minutes on 2 cores: 2 x 64 sine layers, ~1600 samples and 3 AdamW steps per scan (40 for the
-# first 2). Unobserved space reads as free (see flight_voxel.yaml).
+# settings. As the paper's network starts from the prior map, fly it with a prior survey
+# (`c3to fly` does so by default with this embedded pipeline: --prior-survey 2): the first
+# initial_updates rounds, one per survey scan, train epochs_initial steps each before take-off;
+# in flight every scan trains `epochs` steps, half of the near-surface samples around the newest
+# hits (recent_surface_fraction), so that the unmapped obstacle shows within a few scans.
+# 3 x 128 sine layers and ~3100 samples per step keep a flight of S1 to about a minute of CPU.
+# Unobserved space reads as free (see flight_voxel.yaml).
 field:
   plugin: siren_field
-  params: {hidden_layers: 2, hidden_width: 64, epochs_initial: 40, initial_updates: 2, epochs: 3,
-           rays: 100, points_per_ray: 8, surface_samples: 400, free_samples: 400,
+  params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 250, initial_updates: 6, epochs: 15,
+           recent_surface_fraction: 0.5, rays: 150, points_per_ray: 10, surface_samples: 800, free_samples: 800,
            bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the S1/S2 corridor
   teacher:
     plugin: voxel_esdf_field

@@ -15,3 +15,8 @@ c3to_add_test(siren_trainer_test
 c3to_add_test(siren_map_cli_test SOURCES siren_map_cli_test.cpp LIBRARIES c3to_framework)
 add_dependencies(siren_map_cli_test c3to c3to_plugin_siren_field c3to_plugin_voxel_esdf_field)
 target_compile_definitions(siren_map_cli_test PRIVATE C3TO_EXE="$<TARGET_FILE:c3to>")
+
+# The paper's design flown closed-loop (lock-step and real time).
+c3to_add_test(siren_flight_test SOURCES siren_flight_test.cpp LIBRARIES c3to_framework)
+add_dependencies(siren_flight_test c3to_plugin_siren_field c3to_plugin_voxel_esdf_field c3to_plugin_ceres_solver
+                 c3to_plugin_goal_selectors c3to_plugin_quintic_polynomial)
