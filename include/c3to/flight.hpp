@@ -16,8 +16,9 @@
 // Lock-step mode (the default) is deterministic for a seed: sensing, map update, training and
 // planning happen at fixed simulated times, each waiting for the previous step
 // (MapUpdater::wait_until_current). Real-time mode (`realtime`) runs mapping and training on
-// their own thread; the planner takes the newest snapshot without waiting, and each plan
-// records the age of the scan its snapshot reflects.
+// their own thread; take-off waits until the field reflects the first scan, then the planner
+// takes the newest snapshot without waiting, and each plan records the age of the scan its
+// snapshot reflects.
 //
 // The flight builds the field once (create_field) and keeps it for the whole flight: a map is
 // built once per flight, not once per plan.
@@ -111,7 +112,9 @@ struct FlightOptions {
   /// `seed` parameter of the pipeline's field and teacher when their class has one (siren_field:
   /// the network's initialisation and its training samples).
   std::uint64_t seed = 1;
-  /// Real time (default false): mapping and training on their own thread, paced to wall time.
+  /// Real time (default false): mapping and training on their own thread, paced to wall time
+  /// from the moment the field reflects the first scan. A map updater's error is rethrown as
+  /// c3to::Error, as in lock-step.
   bool realtime = false;
   /// Called once per plan, for a progress line (default: none).
   std::function<void(const FlightProgress&)> progress;
