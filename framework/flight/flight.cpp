@@ -22,6 +22,7 @@ const char* to_string(FlightStatus status) {
     case FlightStatus::kNoProgress: return "no_progress";
     case FlightStatus::kOscillation: return "oscillation";
     case FlightStatus::kStartInCollision: return "start_in_collision";
+    case FlightStatus::kDynamicLimits: return "dynamic_limits_exceeded";
   }
   return "?";
 }
@@ -112,6 +113,8 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   MapUpdater* updater = source->map_updater();
   PlannerOptions planner_options;
   planner_options.nominal_speed = options.nominal_speed;
+  planner_options.v_max = r.v_max;  // the flight's limits also bound each plan's time scale
+  planner_options.a_max = r.a_max;
   Planner planner(config, registry, planner_options);
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
@@ -329,6 +332,15 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
     mapping->stop();
     map_ms = mapping->integrate_ms();
     train_ms = mapping->wait_ms();
+  }
+  if (r.status == FlightStatus::kReachedGoal && r.dynamic_limit_violations > 0) {
+    char text[240];
+    std::snprintf(text, sizeof(text),
+                  "reached the goal, but %d flown samples break the dynamic limits (max %.3f m/s, v_max %.3f; "
+                  "max %.3f m/s^2, a_max %.3f)",
+                  r.dynamic_limit_violations, r.max_velocity, r.v_max, r.max_acceleration, r.a_max);
+    r.status = FlightStatus::kDynamicLimits;
+    r.message = text;
   }
   r.success = r.status == FlightStatus::kReachedGoal && r.collisions == 0;
   r.mean_clearance_m = clearance_sum / static_cast<double>(r.samples.size());

@@ -2,6 +2,7 @@
 
 #include "c3to/error.hpp"
 #include "planner/arc_length.hpp"
+#include "planner/time_scale.hpp"
 #include "planner/warm_start.hpp"
 
 #include <algorithm>
@@ -74,6 +75,9 @@ std::string position(const Vec3& p) {
 /// At most this many validation intervals (1 km at 5 cm): a finite but absurd trajectory must not
 /// exhaust memory; Validation::spacing_m then says how far apart the samples really were.
 constexpr int kMaxValidationIntervals = 20000;
+
+/// Solves per plan while its time scale is stretched (Impl::fit).
+constexpr int kMaxTimeScaleSolves = 4;
 
 template <class Interface>
 std::unique_ptr<Interface> create(const PluginRegistry& registry, const std::string& name, const Params& params,
@@ -277,9 +281,11 @@ struct Planner::Impl {
   }
 
   /// The pipeline's stages in order from the straight line (or the warm start); each starts from
-  /// the previous result. The plan's one time scale is set here: T from the chord at the nominal
-  /// speed, raised once (a second solve) when the optimised curve is more than 10 % longer than
-  /// the nominal speed allows, so that a short plan with a detour is not a fast one.
+  /// the previous result. The plan's one time scale is set here: T starts from the chord at the
+  /// nominal speed and is stretched (the plan solved again) while the optimised trajectory's
+  /// mean speed exceeds the nominal speed by more than 10 % or its sampled speed or acceleration
+  /// breaks v_max / a_max, so that a short plan is not a fast one. A fixed start velocity scales
+  /// with T and changes the shape, so the solve that needed the least stretch is kept.
   bool fit(Plan& p) {
     const Vec3 goal_local = p.r.goal.goal - p.start;
     context.origin_world = p.start;
@@ -287,11 +293,14 @@ struct Planner::Impl {
     context.chord_length = collect_waypoints(p);
     p.r.num_waypoints = static_cast<int>(context.waypoints.size());
     const std::vector<Vec3> route = warm_route(p);
-    auto solve = [&](double T) {
+    auto set_time_scale = [&](double T) {
       set_start(p, T);
       p.r.attempted_start = p.r.trajectory_start;
       p.r.duration_s = T;
       context.duration = T;
+    };
+    auto solve = [&](double T) {
+      set_time_scale(T);
       p.r.stages.clear();
       x = trajectory->straight_line(goal_local, 1.0);
       p.r.warm_started = !route.empty() && planner::fit_route(*trajectory, route, goal_local, x);
@@ -299,29 +308,38 @@ struct Planner::Impl {
       arc.build(*trajectory, x);
       return true;
     };
-    const double T1 = std::max(context.chord_length, 1e-6) / options.nominal_speed;
-    p.r.time_scale_solves = 1;
-    if (!solve(T1)) return false;
-    const double speed1 = arc.length() / T1;
-    if (speed1 <= 1.1 * options.nominal_speed) return true;
-    // A fixed start velocity scales with T, so a longer T can make the curve longer still: keep
-    // the second solve only when its mean speed is lower.
-    const Eigen::VectorXd x1 = x;
-    const std::vector<StageResult> stages1 = p.r.stages;
-    const bool warm1 = p.r.warm_started;
-    const double T2 = arc.length() / options.nominal_speed;
-    p.r.time_scale_solves = 2;
-    if (solve(T2) && arc.length() / T2 < speed1) return true;
-    x = x1;
-    p.r.stages = stages1;
-    p.r.warm_started = warm1;
-    p.r.attempted_parameters = x1;
-    p.r.status = PlanStatus::kSolverFailed;  // cleared: the first solve stands
+    const planner::TimeScaleLimits limits{options.nominal_speed, v_max, a_max};
+    double T = std::max(context.chord_length, 1e-6) / std::min(options.nominal_speed, v_max);
+    struct Solved {
+      double T, stretch;
+      Eigen::VectorXd x;
+      std::vector<StageResult> stages;
+      bool warm;
+    };
+    std::vector<Solved> solved;
+    bool last_failed = false;
+    for (int attempt = 0; attempt < kMaxTimeScaleSolves; ++attempt) {
+      p.r.time_scale_solves = attempt + 1;
+      if (!solve(T)) {
+        if (solved.empty()) return false;
+        last_failed = true;  // an earlier solve stands
+        break;
+      }
+      const double stretch = planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T), limits);
+      solved.push_back(Solved{T, stretch, x, p.r.stages, p.r.warm_started});
+      if (stretch <= 1.0) return true;
+      T *= 1.02 * stretch;  // a little beyond: the samples between the profile's may be faster
+    }
+    const auto best = std::min_element(solved.begin(), solved.end(),
+                                       [](const Solved& a, const Solved& b) { return a.stretch < b.stretch; });
+    if (!last_failed && best + 1 == solved.end()) return true;
+    x = best->x;
+    p.r.stages = best->stages;
+    p.r.warm_started = best->warm;
+    p.r.attempted_parameters = best->x;
+    p.r.status = PlanStatus::kSolverFailed;  // cleared: that solve stands
     p.r.message.clear();
-    set_start(p, T1);
-    p.r.attempted_start = p.r.trajectory_start;
-    p.r.duration_s = T1;
-    context.duration = T1;
+    set_time_scale(best->T);
     arc.build(*trajectory, x);
     return true;
   }
@@ -458,6 +476,9 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
   }
   if (!(options.goal_tolerance > 0.0)) throw Error("planner: goal_tolerance must be > 0");
   if (!(options.nominal_speed > 0.0)) throw Error("planner: nominal_speed must be > 0");
+  if (!(options.v_max > 0.0) || !(options.a_max > 0.0)) {
+    throw Error("planner: v_max and a_max must be > 0 (infinite: no limit)");
+  }
   if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
     throw Error(config.source + ": robot_radius must be a finite length >= 0 m");
   }
@@ -478,6 +499,9 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
                                    std::make_unique<StageProblem>(std::move(terms))});
   }
   m.context.trajectory = m.trajectory.get();
+  // The limits of the time scale and of validation: the pipeline's dynamic_limits, else the options'.
+  m.v_max = options.v_max;
+  m.a_max = options.a_max;
   for (const StageConfig& stage : config.stages) {
     for (const CostConfig& cost : stage.costs) {
       if (cost.term != "dynamic_limits") continue;

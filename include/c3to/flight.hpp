@@ -76,7 +76,9 @@ struct FlightOptions {
   /// term (default 3); with one, its a_max is used.
   double braking_deceleration = 3.0;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
-  /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own.
+  /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
+  /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown
+  /// samples break them ends as kDynamicLimits, not a success.
   double v_max = 2.0;
   double a_max = 3.0;
   /// No progress: when the distance to the goal has not shrunk by `stall_progress_m` (default
@@ -106,9 +108,11 @@ enum class FlightStatus {
   kNoProgress,        ///< the distance to the goal stalled while the vehicle hovered
   kOscillation,       ///< the distance to the goal stalled while the vehicle kept moving
   kStartInCollision,  ///< the start's ground-truth clearance is below the robot radius
+  kDynamicLimits,     ///< reached the goal, but flown samples broke v_max or a_max (no success)
 };
 
-/// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision".
+/// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision",
+/// "dynamic_limits_exceeded".
 const char* to_string(FlightStatus status);
 
 /// The vehicle at one follower step.
@@ -143,7 +147,7 @@ struct SeriesStats {
 };
 
 struct FlightResult {
-  bool success = false;            ///< status kReachedGoal and no collision
+  bool success = false;            ///< status kReachedGoal: no collision, no dynamic-limit violation
   FlightStatus status = FlightStatus::kTimeLimit;
   std::string message;
   std::string scenario, pipeline;

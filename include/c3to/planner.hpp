@@ -42,13 +42,19 @@ struct PlannerOptions {
   double validation_spacing = 0.05;
   /// Metres (default 0.05): a plan whose end misses the local goal by more fails.
   double goal_tolerance = 0.05;
-  /// m/s (default 1.0): the one time scale of a plan, t = tau * T. T is set before the stages
-  /// run as the chord length of the waypoint polyline start -> waypoints -> goal divided by this
-  /// speed (the stages' `dynamic_limits` and a fixed start state use this T); when the optimised
-  /// trajectory is longer than the chord, so that its mean speed would exceed this speed by more
-  /// than 10 %, the plan is solved again once with T = arc length / speed, so a short plan with
-  /// a long detour is not a fast one.
+  /// m/s (default 1.0): the one time scale of a plan, t = tau * T. T starts as the chord length
+  /// of the waypoint polyline start -> waypoints -> goal divided by this speed (the stages'
+  /// `dynamic_limits` and a fixed start state use this T); while the optimised trajectory's mean
+  /// speed (arc length / T) exceeds this speed by more than 10 %, or its speed or acceleration
+  /// sampled at 65 taus exceeds v_max / a_max, T is stretched by the factor that fixes it
+  /// (speeds scale with 1 / T, accelerations with 1 / T^2) and the plan solved again, at most 4
+  /// solves; the solve that needed the least stretch is kept. A short plan is not a fast one.
   double nominal_speed = 1.0;
+  /// m/s and m/s^2 (defaults infinite: no limit): the dynamic limits of the time scale and of
+  /// validation when the pipeline has no `dynamic_limits` term (with one, its v_max / a_max).
+  /// A plan whose validation samples break them is kDynamicLimits, not a success.
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
   /// Warm start (default true): plan(state, ..., warm) with a previous plan starts the first
   /// stage from the unflown part of that plan (followed by the straight line to the new goal)
   /// instead of the straight line start -> goal.
@@ -125,7 +131,7 @@ struct PlanResult {
   /// the paper's plan(Vec3). Planner::sample() applies it.
   TrajectoryStart trajectory_start;
   bool warm_started = false;            ///< the first stage began from the previous plan
-  int time_scale_solves = 0;            ///< 1, or 2 when T was raised after the first solve
+  int time_scale_solves = 0;            ///< solves of the stages while T was stretched (1 to 4)
   /// The start constraint of `attempted_parameters` (equal to trajectory_start on success; on
   /// failure trajectory_start is the free hold and this keeps what the stages optimised).
   TrajectoryStart attempted_start;
@@ -150,7 +156,8 @@ struct PlanResult {
   double goal_error_m = std::numeric_limits<double>::quiet_NaN();  ///< |p(1) - goal| (attempted)
   /// Largest speed (m/s) and acceleration (m/s^2) over the validation samples of the attempted
   /// trajectory for the time scale duration_s (NaN when none ran); the limits checked against
-  /// them are the pipeline's dynamic_limits v_max / a_max (infinite without that term).
+  /// them are the pipeline's dynamic_limits v_max / a_max (without that term
+  /// PlannerOptions::v_max / a_max, infinite by default).
   double max_speed = std::numeric_limits<double>::quiet_NaN();
   double max_acceleration = std::numeric_limits<double>::quiet_NaN();
   double v_max = std::numeric_limits<double>::infinity();

@@ -1,0 +1,34 @@
+# A flight on the exact field of the scenario's ground truth (the oracle: no mapping), with the
+# flight pipelines' planner (c3to fly --pipeline ...). It differs from the paper's ceres.yaml in
+# what a closed loop needs: the barrier samples every 0.25 m of arc, and a small jerk_smoothness
+# term. Each plan is flown only for the replanning period (0.5 s) from the vehicle's state; from
+# a slow start the paper's terms pick a trajectory that barely moves at first and sprints at the
+# end, which the time scale must stretch to keep within a_max, so the vehicle crept and stalled.
+# The jerk term spreads the acceleration over the plan and the vehicle makes way in every period.
+field:
+  plugin: analytic_field
+  params: {world_file: "${scenario}"}
+trajectory: {plugin: quintic_polynomial}
+goal_selector:
+  plugin: furthest_safe_waypoint
+  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+local_window: {size: [6.0, 6.0, 3.2]}
+robot_radius: 0.3               # the scenarios' robot: the field is exact
+stages:
+  - name: initial
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50, linear_solver: dense_normal_cholesky}
+    costs:
+      - {term: waypoint_fit, weight: 10}
+      - {term: coefficient_smoothness, weight: 1}
+  - name: main
+    solver:
+      plugin: ceres
+      params: {max_iterations: 50, linear_solver: dense_normal_cholesky}
+    costs:
+      - {term: path_length, weight: 1, samples: 5}
+      - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
+      - {term: coefficient_smoothness, weight: 0.1}
+      - {term: jerk_smoothness, weight: 0.01}   # spreads the acceleration: a plan makes way from a slow start
+      - {term: goal, weight: 10000}

@@ -1,0 +1,27 @@
+#include "planner/time_scale.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace c3to::planner {
+
+SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
+                           int samples) {
+  SpeedProfile p;
+  p.mean_speed = arc_length / T;
+  for (int k = 0; k < samples; ++k) {
+    const double tau = static_cast<double>(k) / (samples - 1);
+    p.max_speed = std::max(p.max_speed, trajectory.derivative(parameters, tau, 1).norm() / T);
+    p.max_acceleration = std::max(p.max_acceleration, trajectory.derivative(parameters, tau, 2).norm() / (T * T));
+  }
+  return p;
+}
+
+double stretch_factor(const SpeedProfile& profile, const TimeScaleLimits& limits) {
+  double f = std::max(1.0, profile.mean_speed / (1.1 * limits.nominal_speed));
+  if (std::isfinite(limits.v_max)) f = std::max(f, profile.max_speed / limits.v_max);
+  if (std::isfinite(limits.a_max)) f = std::max(f, std::sqrt(profile.max_acceleration / limits.a_max));
+  return f;
+}
+
+}  // namespace c3to::planner
