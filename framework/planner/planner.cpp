@@ -310,29 +310,34 @@ struct Planner::Impl {
     };
     const planner::TimeScaleLimits limits{options.nominal_speed, v_max, a_max};
     double T = std::max(context.chord_length, 1e-6) / std::min(options.nominal_speed, v_max);
+    // Each solve is validated: a safe solve is preferred to a less stretched unsafe one (a
+    // longer T lengthens the curve a fixed start velocity draws, which can meet an obstacle).
     struct Solved {
       double T, stretch;
+      bool safe;
       Eigen::VectorXd x;
       std::vector<StageResult> stages;
       bool warm;
     };
     std::vector<Solved> solved;
-    bool last_failed = false;
+    bool current = false;  // x is the last entry of `solved`
     for (int attempt = 0; attempt < kMaxTimeScaleSolves; ++attempt) {
       p.r.time_scale_solves = attempt + 1;
-      if (!solve(T)) {
+      current = solve(T);
+      if (!current) {
         if (solved.empty()) return false;
-        last_failed = true;  // an earlier solve stands
-        break;
+        break;  // an earlier solve stands
       }
+      validate(p);
       const double stretch = planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T), limits);
-      solved.push_back(Solved{T, stretch, x, p.r.stages, p.r.warm_started});
-      if (stretch <= 1.0) return true;
+      solved.push_back(Solved{T, stretch, geometry_passes(p), x, p.r.stages, p.r.warm_started});
+      if (stretch <= 1.0) break;
       T *= 1.02 * stretch;  // a little beyond: the samples between the profile's may be faster
     }
-    const auto best = std::min_element(solved.begin(), solved.end(),
-                                       [](const Solved& a, const Solved& b) { return a.stretch < b.stretch; });
-    if (!last_failed && best + 1 == solved.end()) return true;
+    const auto best = std::min_element(solved.begin(), solved.end(), [](const Solved& a, const Solved& b) {
+      return a.safe != b.safe ? a.safe : a.stretch < b.stretch;
+    });
+    if (current && best + 1 == solved.end()) return true;
     x = best->x;
     p.r.stages = best->stages;
     p.r.warm_started = best->warm;
@@ -342,6 +347,14 @@ struct Planner::Impl {
     set_time_scale(best->T);
     arc.build(*trajectory, x);
     return true;
+  }
+
+  /// The validated trajectory keeps the robot radius, stays in known space (unless unknown is
+  /// free) and reaches the goal: accept()'s checks but the dynamic limits.
+  bool geometry_passes(const Plan& p) const {
+    const Validation& v = p.r.validation;
+    return v.min_clearance >= config.robot_radius && (v.unknown_samples == 0 || config.unknown_is_free) &&
+           p.r.goal_error_m <= options.goal_tolerance;
   }
 
   bool run_stages(Plan& p) {

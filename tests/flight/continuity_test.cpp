@@ -94,6 +94,36 @@ TEST(PlanFromState, ShortPlansAreNotFastOnes) {
   EXPECT_EQ(paper.parameters.size(), 15);
 }
 
+// One time scale within a_max: a short plan from rest to the S1 goal 1.1 m away (below and
+// ahead) at the nominal speed would need more than a_max; with the limits in PlannerOptions the
+// planner stretches T until the sampled speed and acceleration keep within them.
+TEST(PlanFromState, TheTimeScaleIsStretchedToKeepWithinTheLimits) {
+  S1 s;
+  VehicleState state;
+  state.position = Vec3(9.0, 0.0, 2.0);
+  Planner unlimited(s.config, test::registry());
+  const PlanResult fast = unlimited.plan(state, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(fast.success) << fast.report();
+  PlannerOptions options;
+  options.v_max = 2.0;
+  options.a_max = 3.0;
+  ASSERT_GT(fast.max_acceleration, options.a_max) << "the case no longer needs a stretch";
+  Planner limited(s.config, test::registry(), options);
+  const PlanResult r = limited.plan(state, s.scenario.path, *s.source->snapshot());
+  ASSERT_TRUE(r.success) << r.report();
+  EXPECT_GE(r.time_scale_solves, 2);
+  EXPECT_GT(r.duration_s, fast.duration_s);
+  EXPECT_EQ(r.a_max, 3.0);
+  double v = 0.0, a = 0.0;
+  for (const TrajectorySample& x : limited.sample(r, 401)) {
+    v = std::max(v, x.velocity.norm());
+    a = std::max(a, x.acceleration.norm());
+  }
+  EXPECT_LE(v, options.v_max * (1.0 + 1e-6));
+  EXPECT_LE(a, options.a_max * (1.0 + 1e-6));
+  EXPECT_THROW(Planner(s.config, test::registry(), PlannerOptions{0.05, 0.05, 1.0, 0.0}), Error);
+}
+
 // With dynamic_limits in the pipeline, a plan that breaks v_max is not a success.
 TEST(PlanFromState, DynamicLimitsAreValidated) {
   S1 s;

@@ -25,7 +25,7 @@ FlightOptions quick() {
 
 TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   const Scenario scenario = load_scenario(test::kS1);
-  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
   const FlightResult f = fly(config, test::registry(), scenario, quick());
   ASSERT_TRUE(f.success) << f.summary();
   EXPECT_EQ(f.status, FlightStatus::kReachedGoal);
@@ -36,7 +36,10 @@ TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   EXPECT_LE(f.max_velocity_jump_relative, 1e-6);
   EXPECT_LE(f.max_acceleration_jump_relative, 1e-6);
   EXPECT_GT(f.distance_m, 9.0);
-  // The flown samples are within the time limits and end at the goal.
+  // The flown samples keep within v_max and a_max: every plan's time scale respects them.
+  EXPECT_EQ(f.dynamic_limit_violations, 0);
+  EXPECT_LE(f.max_acceleration, f.a_max * (1.0 + 1e-6));
+  // The flown samples end at the goal.
   EXPECT_LT((f.samples.back().state.position - scenario.path.waypoints.back()).norm(), 0.3 + 1e-9);
   // The outputs a person reads.
   const std::string dir = temp_file("s1_analytic");
@@ -44,6 +47,33 @@ TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "world.json", "report.md"}) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / file)) << file;
   }
+}
+
+// S2's unmapped obstacle below the path makes the goal selector step back to a goal 0.7 m
+// ahead: the vehicle must still make way (it used to hover there, every plan `ok`, each barely
+// moving before a sprint at its end), within the dynamic limits.
+TEST(Flight, S2OnTheAnalyticFieldMakesWayPastTheSteppedBackGoal) {
+  const Scenario scenario = load_scenario(test::kS2);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS2);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_EQ(f.dynamic_limit_violations, 0);
+  EXPECT_LE(f.max_velocity, f.v_max * (1.0 + 1e-6));
+}
+
+// A vehicle launched above v_max breaks the limit on its first flown samples: even when it
+// reaches the goal, the flight is not a success and says why.
+TEST(Flight, FlownSamplesAboveTheLimitsAreNoSuccess) {
+  Scenario scenario = load_scenario(test::kS1);
+  scenario.start_velocity = Vec3(-2.5, 0.0, 0.0);  // v_max is 2 m/s; braking backwards, away from the pole
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  EXPECT_FALSE(f.success) << f.summary();
+  EXPECT_GT(f.dynamic_limit_violations, 0);
+  EXPECT_GT(f.max_velocity, f.v_max);
+  EXPECT_EQ(f.status, FlightStatus::kDynamicLimits) << f.summary();
+  EXPECT_NE(f.message.find("break the dynamic limits"), std::string::npos) << f.message;
 }
 
 // The planning field lacks the pole (it holds only the prior map): the vehicle flies into it, and
