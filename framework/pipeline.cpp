@@ -12,7 +12,8 @@ namespace c3to {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",        "trajectory",      "goal_selector",
-                                                "local_window", "robot_radius", "unknown_is_free", "stages"};
+                                                "local_window", "robot_radius", "unknown_is_free", "stages",
+                                                "global_planner"};
 
 bool read_bool(const YAML::Node& node, const std::string& file, const std::string& context) {
   bool value = false;
@@ -105,6 +106,9 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
   }
   config.trajectory = read_component(root, "trajectory", "trajectory", file, "", registry);
   config.goal_selector = read_component(root, "goal_selector", "goal_selector", file, "", registry);
+  if (root["global_planner"]) {
+    config.global_planner = read_component(root, "global_planner", "global_planner", file, "", registry);
+  }
   if (const YAML::Node window = root["local_window"]) {
     yaml::require_map(window, file, "local_window");
     yaml::reject_unknown_keys(window, {"size"}, file, "local_window");
@@ -184,6 +188,7 @@ void substitute(PipelineConfig& config, const std::string& name, const std::stri
     substitute_params(c->params, pattern, value);
   }
   if (config.field_teacher) substitute_params(config.field_teacher->params, pattern, value);
+  if (config.global_planner) substitute_params(config.global_planner->params, pattern, value);
   for (auto& stage : config.stages) {
     substitute_params(stage.solver.params, pattern, value);
     for (auto& cost : stage.costs) substitute_params(cost.params, pattern, value);

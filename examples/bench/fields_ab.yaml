@@ -17,7 +17,7 @@ seeds: [1]
 flight: {max_time_s: 40}
 dynamic_limits: {max_velocity: 2.0, max_acceleration: 3.0}
 pipelines:
-  - {file: ../pipelines/ceres.yaml, label: analytic (exact)}
+  - {file: ../pipelines/flight_analytic.yaml, label: analytic (exact)}
   - {file: ../pipelines/flight_voxel.yaml, label: voxel_esdf}
   - {file: ../pipelines/flight_octomap.yaml, label: octomap}
   - {file: ../pipelines/flight_siren_voxel.yaml, label: siren (voxel teacher)}

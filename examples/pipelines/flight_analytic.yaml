@@ -12,6 +12,11 @@ trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
   params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+# Plans the global path of a goal-only scenario (s1_goal_only.yaml) on the prior map, and again
+# when the map shows it blocked; unused when the scenario gives its path.
+global_planner:
+  plugin: lazy_theta_star
+  params: {resolution: 0.2, robot_radius: 0.3, clearance: 0.2}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.3               # the scenarios' robot: the field is exact
 stages:

@@ -3,6 +3,7 @@
 #include "c3to/flight.hpp"
 
 #include "c3to/error.hpp"
+#include "global_route.hpp"
 #include "mapping_thread.hpp"
 #include "motion.hpp"
 
@@ -23,6 +24,7 @@ const char* to_string(FlightStatus status) {
     case FlightStatus::kOscillation: return "oscillation";
     case FlightStatus::kStartInCollision: return "start_in_collision";
     case FlightStatus::kDynamicLimits: return "dynamic_limits_exceeded";
+    case FlightStatus::kNoGlobalPath: return "no_global_path";
   }
   return "?";
 }
@@ -82,6 +84,7 @@ void check_options(const FlightOptions& o) {
   require(o.braking_deceleration > 0.0, "braking_deceleration must be > 0");
   require(o.v_max > 0.0 && o.a_max > 0.0, "v_max and a_max must be > 0");
   require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
+  require(o.global_planning_margin_m >= 0.0, "global_planning_margin_m must be >= 0");
 }
 
 double path_length(const GlobalPath& path) {
@@ -95,7 +98,9 @@ double path_length(const GlobalPath& path) {
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
   check_options(options);
-  if (scenario.path.waypoints.empty()) throw Error(scenario.source + ": the scenario has no global path to fly");
+  if (scenario.path.waypoints.empty() && !scenario.goal_only) {
+    throw Error(scenario.source + ": the scenario has no global path to fly");
+  }
   const auto wall_begin = Clock::now();
 
   FlightResult r;
@@ -115,13 +120,24 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   planner_options.nominal_speed = options.nominal_speed;
   planner_options.v_max = r.v_max;  // the flight's limits also bound each plan's time scale
   planner_options.a_max = r.a_max;
+  // The vehicle flies each plan until the next one (two periods: margin for a late plan).
+  planner_options.limits_horizon_s = 2.0 * options.replanning_period_s;
   Planner planner(config, registry, planner_options);
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
   Lidar lidar(lidar_options);
   const World& truth = scenario.world;
-  const Vec3 goal = scenario.path.waypoints.back();
-  const double total_path = path_length(scenario.path);
+  // The global path: the scenario's, or planned on the prior map (a goal-only scenario).
+  flight::GlobalRoute route(config, registry, scenario, options.global_planning_margin_m);
+  if (!route.plan_on_prior_map(truth)) {
+    r.status = FlightStatus::kNoGlobalPath;
+    r.message = "no global path on the prior map: " + route.message();
+    r.global_plans = route.plans();
+    r.global_plan_failures = route.failures();
+    return r;
+  }
+  const Vec3 goal = route.path().waypoints.back();
+  const double total_path = path_length(route.path());
 
   const double dt = options.step_s;
   const long sensor_steps = std::max(1L, std::lround(1.0 / (options.lidar_rate_hz * dt)));
@@ -135,7 +151,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   // The prior map, surveyed before take-off (the unmapped obstacles are not in it).
   if (updater && options.prior_survey_spacing_m > 0.0) {
     const World prior = truth.prior_map();
-    const std::vector<Vec3>& w = scenario.path.waypoints;
+    const std::vector<Vec3>& w = route.path().waypoints;
     double since = options.prior_survey_spacing_m;  // the first waypoint is surveyed
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (i > 0) since += (w[i] - w[i - 1]).norm();
@@ -204,7 +220,8 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         WarmStart warm;
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
-        plan.result = planner.plan(state, scenario.path, *field, warm);
+        route.replan_if_blocked(state.position, *field, config.robot_radius);
+        plan.result = planner.plan(state, route.path(), *field, warm);
       } else {
         plan.result.message = "the field has no snapshot yet";
       }
@@ -343,6 +360,9 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
     r.message = text;
   }
   r.success = r.status == FlightStatus::kReachedGoal && r.collisions == 0;
+  r.global_plans = route.plans();
+  r.global_plan_failures = route.failures();
+  r.global_path = route.path();
   r.mean_clearance_m = clearance_sum / static_cast<double>(r.samples.size());
   r.unknown_share = static_cast<double>(unknown_samples) / static_cast<double>(r.samples.size());
   r.loop_time_ms = SeriesStats::of(loop_ms);

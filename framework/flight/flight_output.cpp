@@ -45,6 +45,8 @@ json flight_json(const FlightResult& f) {
   j["distance_m"] = f.distance_m;
   j["plans"] = f.plans;
   j["plans_failed"] = f.plans_failed;
+  j["global_plans"] = f.global_plans;
+  j["global_plan_failures"] = f.global_plan_failures;
   j["brakes"] = f.brakes;
   j["min_clearance_m"] = number(f.min_clearance_m);
   j["mean_clearance_m"] = number(f.mean_clearance_m);
@@ -151,6 +153,7 @@ std::string FlightResult::summary() const {
   row("flight time", "%.2f s (wall %.2f s)", time_s, wall_time_s);
   row("distance flown", "%.2f m", distance_m);
   row("plans / failed / brakes", "%d / %d / %d", plans, plans_failed, brakes);
+  if (global_plans > 0) row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
   row("ground-truth clearance min / mean", "%.3f / %.3f m (robot radius %.2f m)", min_clearance_m, mean_clearance_m,
       robot_radius_m);
   row("collisions", "%d", collisions);
@@ -180,7 +183,7 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
     if (!more.is_object()) throw Error("write_flight_outputs: 'extra' is not a JSON object");
     j.update(more);
   }
-  j["goal"] = vec(scenario.path.waypoints.back());
+  j["goal"] = vec(scenario.goal_only || scenario.path.waypoints.empty() ? scenario.goal : scenario.path.waypoints.back());
   j["start"] = vec(scenario.start);
   write(dir / "flight.json", j.dump(2) + "\n");
 
@@ -203,7 +206,8 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
   json world;
   world["primitives"] = world_json(scenario.world);
   json path = json::array();
-  for (const Vec3& w : scenario.path.waypoints) path.push_back(vec(w));
+  // The path flown: the scenario's, or the last one the global planner made.
+  for (const Vec3& w : (scenario.goal_only ? f.global_path : scenario.path).waypoints) path.push_back(vec(w));
   world["global_path"] = path;
   world["robot_radius"] = scenario.robot_radius;
   write(dir / "world.json", world.dump() + "\n");

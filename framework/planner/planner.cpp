@@ -329,7 +329,7 @@ struct Planner::Impl {
         break;  // an earlier solve stands
       }
       validate(p);
-      const double stretch = planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T), limits);
+      const double stretch = planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T, options.limits_horizon_s), limits);
       solved.push_back(Solved{T, stretch, geometry_passes(p), x, p.r.stages, p.r.warm_started});
       if (stretch <= 1.0) break;
       T *= 1.02 * stretch;  // a little beyond: the samples between the profile's may be faster
@@ -417,7 +417,9 @@ struct Planner::Impl {
     const double T = p.r.duration_s;
     p.r.max_speed = 0.0;
     p.r.max_acceleration = 0.0;
+    const double tau_end = std::min(1.0, options.limits_horizon_s / T);
     for (double tau : taus) {
+      if (tau > tau_end) break;
       const TrajectoryPoint point = trajectory->point(x, tau);
       p.r.max_speed = std::max(p.r.max_speed, point.velocity.norm() / T);
       p.r.max_acceleration = std::max(p.r.max_acceleration, point.acceleration.norm() / (T * T));
@@ -492,6 +494,7 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
   if (!(options.v_max > 0.0) || !(options.a_max > 0.0)) {
     throw Error("planner: v_max and a_max must be > 0 (infinite: no limit)");
   }
+  if (!(options.limits_horizon_s > 0.0)) throw Error("planner: limits_horizon_s must be > 0 (infinite: the whole plan)");
   if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
     throw Error(config.source + ": robot_radius must be a finite length >= 0 m");
   }

@@ -6,11 +6,12 @@
 namespace c3to::planner {
 
 SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
-                           int samples) {
+                           double horizon_s, int samples) {
   SpeedProfile p;
   p.mean_speed = arc_length / T;
+  const double tau_end = std::min(1.0, horizon_s / T);
   for (int k = 0; k < samples; ++k) {
-    const double tau = static_cast<double>(k) / (samples - 1);
+    const double tau = tau_end * static_cast<double>(k) / (samples - 1);
     p.max_speed = std::max(p.max_speed, trajectory.derivative(parameters, tau, 1).norm() / T);
     p.max_acceleration = std::max(p.max_acceleration, trajectory.derivative(parameters, tau, 2).norm() / (T * T));
   }

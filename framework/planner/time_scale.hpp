@@ -19,10 +19,11 @@ struct TimeScaleLimits {
   double a_max = 0.0;
 };
 
-/// Speed and acceleration of `parameters` on time scale T at `samples` evenly spaced taus (both
-/// ends included); `arc_length` in metres gives the mean speed.
+/// Speed and acceleration of `parameters` on time scale T at `samples` evenly spaced taus over
+/// [0, min(1, horizon_s / T)] (both ends included): the part of the plan flown before the next
+/// one; `arc_length` in metres gives the mean speed of the whole plan.
 SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
-                           int samples = 65);
+                           double horizon_s, int samples = 65);
 
 /// The factor f >= 1 by which T must grow for the profile to keep within the limits: speeds
 /// scale with 1 / T and accelerations with 1 / T^2 for a fixed shape, so

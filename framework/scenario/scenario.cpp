@@ -77,9 +77,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   if (generator) {
     if (root["world"]) throw Error(yaml::where(file, root["world"]) + ": give either 'world' or 'generator', not both");
     s = read_generator(root, generator, file);
-  } else if (root["goal"]) {
+  } else if (root["goal"] && (root["global_path"] || root["global_path_file"])) {
     throw Error(yaml::where(file, root["goal"]) +
-                ": 'goal' alone needs a generated world (generator); give a global_path with the world");
+                ": give either 'goal' (the flight plans the global path) or a global path, not both");
   }
   s.source = file;
   s.name = yaml::read_string(yaml::child(root, "name", file, "", true), file, "name");
@@ -103,8 +103,16 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   } else if (path_file) {
     const std::filesystem::path p = yaml::read_string(path_file, file, "global_path_file");
     s.path = load_path_csv((p.is_absolute() ? p : base / p).lexically_normal().string());
+  } else if (!generator && root["goal"]) {
+    s.goal_only = true;
   } else if (!generator) {
-    throw Error(file + ": missing key 'global_path' (or 'global_path_file'): the scenario needs a global path");
+    throw Error(file + ": missing key 'global_path' (or 'global_path_file', or 'goal' for a flight that plans the "
+                "global path): the scenario needs a global path");
+  }
+  if (const YAML::Node g = root["goal"]) {
+    s.goal = yaml::read_vec3(g, file, "goal");
+  } else if (!s.path.waypoints.empty()) {
+    s.goal = s.path.waypoints.back();
   }
 
   // The world list itself is read by the world reader (load_world_file / parse_world).

@@ -91,6 +91,9 @@ struct FlightOptions {
   /// before take-off: LiDAR scans of it from poses this far apart along the global path go to
   /// the map updater, as a map built on an earlier flight would.
   double prior_survey_spacing_m = 0.0;
+  /// Metres (default 3): a goal-only scenario's global path is planned (the pipeline's
+  /// global_planner) over the box around start and goal grown by this much on every side.
+  double global_planning_margin_m = 3.0;
   /// Warm start each plan from the unflown part of the previous one (default true).
   bool warm_start = true;
   /// Seed (default 1): the LiDAR noise and anything random in the flight.
@@ -109,10 +112,11 @@ enum class FlightStatus {
   kOscillation,       ///< the distance to the goal stalled while the vehicle kept moving
   kStartInCollision,  ///< the start's ground-truth clearance is below the robot radius
   kDynamicLimits,     ///< reached the goal, but flown samples broke v_max or a_max (no success)
+  kNoGlobalPath,      ///< a goal-only scenario: the global planner found no path on the prior map
 };
 
 /// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision",
-/// "dynamic_limits_exceeded".
+/// "dynamic_limits_exceeded", "no_global_path".
 const char* to_string(FlightStatus status);
 
 /// The vehicle at one follower step.
@@ -176,6 +180,11 @@ struct FlightResult {
   double max_velocity_jump_relative = 0.0, max_acceleration_jump_relative = 0.0;
   double unknown_share = 0.0;      ///< flown samples in the planning field's unknown/outside space
   double wall_time_s = 0.0;
+  /// A goal-only scenario: global plans made (the first on the prior map, then one each time
+  /// the map showed the rest of the path blocked), those that found no path, and the last path
+  /// (for a scenario with its own path: 0, 0 and that path).
+  int global_plans = 0, global_plan_failures = 0;
+  GlobalPath global_path;
 
   std::vector<FlightSample> samples;
   std::vector<FlightPlan> plan_log;

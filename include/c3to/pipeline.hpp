@@ -65,6 +65,9 @@ struct PipelineConfig {
   std::optional<ComponentConfig> field_teacher;
   ComponentConfig trajectory;
   ComponentConfig goal_selector;
+  /// `global_planner` (optional): plans a flight's global path when the scenario gives only a
+  /// goal, and replans it when the map shows it blocked (plugin kind global_planner).
+  std::optional<ComponentConfig> global_planner;
   Vec3 local_window_size = Vec3(6.0, 6.0, 3.2);
   /// `robot_radius`, metres >= 0 (default 0.3): the radius of a sphere around the vehicle. A plan
   /// succeeds only when the planning field's distance is at least this along the whole

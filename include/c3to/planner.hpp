@@ -46,7 +46,7 @@ struct PlannerOptions {
   /// of the waypoint polyline start -> waypoints -> goal divided by this speed (the stages'
   /// `dynamic_limits` and a fixed start state use this T); while the optimised trajectory's mean
   /// speed (arc length / T) exceeds this speed by more than 10 %, or its speed or acceleration
-  /// sampled at 65 taus exceeds v_max / a_max, T is stretched by the factor that fixes it
+  /// sampled at 65 taus (of the first limits_horizon_s) exceeds v_max / a_max, T is stretched by the factor that fixes it
   /// (speeds scale with 1 / T, accelerations with 1 / T^2) and the plan solved again, at most 4
   /// solves; the solve that needed the least stretch is kept. A short plan is not a fast one.
   double nominal_speed = 1.0;
@@ -55,6 +55,12 @@ struct PlannerOptions {
   /// A plan whose validation samples break them is kDynamicLimits, not a success.
   double v_max = std::numeric_limits<double>::infinity();
   double a_max = std::numeric_limits<double>::infinity();
+  /// Seconds (default infinite: the whole plan): v_max / a_max are checked (for the time scale
+  /// and in validation) on the plan's first limits_horizon_s only. A receding-horizon flight
+  /// flies only the first replanning period of each plan (a failed next plan brakes within
+  /// a_max), so the end of a plan it never flies need not keep the limits; PlanResult's
+  /// max_speed / max_acceleration are then over that part.
+  double limits_horizon_s = std::numeric_limits<double>::infinity();
   /// Warm start (default true): plan(state, ..., warm) with a previous plan starts the first
   /// stage from the unflown part of that plan (followed by the straight line to the new goal)
   /// instead of the straight line start -> goal.

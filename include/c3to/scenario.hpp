@@ -14,6 +14,10 @@
 //   robot_radius: 0.3                     # optional (default 0.3 m): a flight whose ground-truth
 //                                         #   clearance falls below it collided
 //
+// Instead of the global path, only `goal: [x, y, z]`: a flight then plans the global path with
+// the pipeline's `global_planner` on the prior map and replans it when the map shows it blocked
+// (Scenario::goal_only; `c3to plan` needs a path).
+//
 // Instead of `world` (and optionally the path), a generated world:
 //
 //   generator: {type: forest, seed: 1, density: 0.08, pole_radius: [0.15, 0.3],
@@ -40,7 +44,11 @@ struct Scenario {
   Vec3 start = Vec3::Zero();
   Vec3 start_velocity = Vec3::Zero();  ///< m/s, the vehicle's velocity at the start of a flight
   double robot_radius = 0.3;           ///< metres, > 0
-  GlobalPath path;
+  GlobalPath path;         ///< empty when goal_only
+  /// Only a goal was given (no global path): a flight plans the path (FlightOptions, the
+  /// pipeline's global_planner). `goal` is the scenario's goal whenever one was given.
+  bool goal_only = false;
+  Vec3 goal = Vec3::Zero();
   World world;             ///< the ground truth (World::prior_map() is what the prior map knows)
 };
 

@@ -76,6 +76,47 @@ TEST(Flight, FlownSamplesAboveTheLimitsAreNoSuccess) {
   EXPECT_NE(f.message.find("break the dynamic limits"), std::string::npos) << f.message;
 }
 
+// A scenario with only a goal: the global planner plans on the prior map (no pole: a straight
+// path through it), the map (here the exact field) shows the pole on the path, the path is
+// replanned around it and the vehicle reaches the goal.
+TEST(Flight, GoalOnlyScenarioPlansAndReplansTheGlobalPath) {
+  const std::string file = test::example("scenarios/s1_goal_only.yaml");
+  const Scenario scenario = load_scenario(file);
+  ASSERT_TRUE(scenario.goal_only);
+  EXPECT_TRUE(scenario.path.waypoints.empty());
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", file);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.global_plans, 2) << "the prior map's path crosses the pole: it must have been replanned";
+  EXPECT_EQ(f.global_plan_failures, 0);
+  ASSERT_GE(f.global_path.waypoints.size(), 2u);
+  EXPECT_LT((f.global_path.waypoints.back() - scenario.goal).norm(), 1e-9);
+  // The last path keeps the planner's clearance from the pole.
+  for (const Vec3& w : f.global_path.waypoints) EXPECT_GE(scenario.world.distance(w), 0.3) << w.transpose();
+
+  // Without a global_planner in the pipeline a goal-only scenario is an error naming both files.
+  PipelineConfig none = config;
+  none.global_planner.reset();
+  try {
+    fly(none, test::registry(), scenario, quick());
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s1_goal_only.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("global_planner"), std::string::npos) << e.what();
+  }
+  // A goal walled off in the prior map is a status, not an exception.
+  Scenario walled = scenario;
+  Primitive ball;
+  ball.type = Primitive::Type::kSphere;
+  ball.centre = scenario.goal;
+  ball.radius = 1.0;
+  walled.world.add(ball);
+  const FlightResult g = fly(config, test::registry(), walled, quick());
+  EXPECT_FALSE(g.success);
+  EXPECT_EQ(g.status, FlightStatus::kNoGlobalPath) << g.summary();
+}
+
 // The planning field lacks the pole (it holds only the prior map): the vehicle flies into it, and
 // the flight says collision.
 TEST(Flight, HittingAnObstacleIsACollisionNeverASuccess) {

@@ -1,0 +1,117 @@
+#include "global_route.hpp"
+
+#include "c3to/error.hpp"
+#include "c3to/plugin_registry.hpp"
+
+#include <cmath>
+
+namespace c3to::flight {
+namespace {
+
+/// The exact field of a world (the prior map), for the first global plan.
+class WorldField final : public DistanceField {
+ public:
+  explicit WorldField(World world) : world_(std::move(world)) {}
+  Aabb bounds() const override { return world_.bounds(); }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "the prior map (exact)"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index k = 0; k < points.cols(); ++k) {
+      Vec3 gradient;
+      out.distance[k] = world_.distance(points.col(k), with_gradients ? &gradient : nullptr);
+      if (with_gradients) out.gradient.col(k) = gradient;
+      out.status[static_cast<std::size_t>(k)] = PointStatus::kObserved;
+    }
+  }
+
+ private:
+  World world_;
+};
+
+/// The path with waypoints at most `spacing` apart: an any-angle path's segments may be longer
+/// than the local window, and the goal selector picks among waypoints inside it.
+GlobalPath densified(const GlobalPath& path, double spacing) {
+  GlobalPath dense;
+  const std::vector<Vec3>& w = path.waypoints;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((w[i + 1] - w[i]).norm() / spacing)));
+    for (int s = 0; s < steps; ++s) dense.waypoints.push_back(w[i] + (w[i + 1] - w[i]) * (static_cast<double>(s) / steps));
+  }
+  if (!w.empty()) dense.waypoints.push_back(w.back());
+  return dense;
+}
+
+}  // namespace
+
+GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+                         double margin_m)
+    : start_(scenario.start), goal_(scenario.goal) {
+  if (!scenario.goal_only) {
+    path_ = scenario.path;
+    return;
+  }
+  if (!config.global_planner) {
+    throw Error(scenario.source + ": the scenario gives only a goal; the pipeline " + config.source +
+                " needs a 'global_planner' (e.g. {plugin: lazy_theta_star}) to plan the global path");
+  }
+  try {
+    planner_ = registry.create<GlobalPlanner>(config.global_planner->plugin, config.global_planner->params);
+  } catch (const Error& e) {
+    throw Error(config.global_planner->where + ": " + e.what());
+  }
+  bounds_.extend(scenario.start);
+  bounds_.extend(scenario.goal);
+  bounds_.min -= Vec3::Constant(margin_m);
+  bounds_.max += Vec3::Constant(margin_m);
+}
+
+bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
+  GlobalPlanRequest request;
+  request.start = start;
+  request.goal = goal_;
+  request.field = &field;
+  request.bounds = bounds_;
+  const GlobalPlanResult result = planner_->plan(request);
+  ++plans_;
+  message_ = result.message;
+  if (result.status != GlobalPlanStatus::kFound) {
+    ++failures_;
+    return false;
+  }
+  path_ = densified(result.path, 0.5);
+  return true;
+}
+
+bool GlobalRoute::plan_on_prior_map(const World& truth) {
+  if (!planner_) return true;
+  return plan(start_, WorldField(truth.prior_map()));
+}
+
+bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& field, double radius) {
+  if (!planner_ || path_.waypoints.empty()) return false;
+  const std::vector<Vec3>& w = path_.waypoints;
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if ((w[i] - position).squaredNorm() < (w[nearest] - position).squaredNorm()) nearest = i;
+  }
+  // The rest of the path, every 0.1 m.
+  std::vector<Vec3> samples;
+  for (std::size_t i = nearest; i + 1 < w.size(); ++i) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((w[i + 1] - w[i]).norm() / 0.1)));
+    for (int s = 0; s < steps; ++s) samples.push_back(w[i] + (w[i + 1] - w[i]) * (static_cast<double>(s) / steps));
+  }
+  samples.push_back(w.back());
+  Points points(3, static_cast<Eigen::Index>(samples.size()));
+  for (std::size_t k = 0; k < samples.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = samples[k];
+  FieldSamples at;
+  field.evaluate(points, at, false);
+  bool blocked = false;
+  for (std::size_t k = 0; k < samples.size() && !blocked; ++k) {
+    blocked = at.status[k] == PointStatus::kObserved && at.distance[static_cast<Eigen::Index>(k)] < radius;
+  }
+  return blocked && plan(position, field);
+}
+
+}  // namespace c3to::flight

@@ -1,0 +1,48 @@
+#pragma once
+// The flight's global path. A scenario that gives its path is flown along it; a scenario that
+// gives only a goal has the path planned by the pipeline's global_planner, first on the prior
+// map (the ground truth without its unmapped obstacles, as an earlier map would know it), then
+// again on the flight's map whenever the map shows the rest of the path blocked. A planned path
+// is resampled to waypoints at most 0.5 m apart, as the scenarios' paths are.
+
+#include "c3to/global_planner.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/scenario.hpp"
+
+#include <memory>
+#include <string>
+
+namespace c3to::flight {
+
+class GlobalRoute {
+ public:
+  /// Throws c3to::Error when the scenario gives only a goal and the pipeline has no
+  /// global_planner. `margin_m` grows the box around start and goal the planner searches.
+  GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario, double margin_m);
+
+  const GlobalPath& path() const { return path_; }
+  bool planned() const { return planner_ != nullptr; }
+  /// Global plans made (the first on the prior map included) and those that found no path.
+  int plans() const { return plans_; }
+  int failures() const { return failures_; }
+  const std::string& message() const { return message_; }
+
+  /// Plans the first path on the prior map; false (with message()) when there is none.
+  bool plan_on_prior_map(const World& truth);
+  /// When the rest of the path from the waypoint nearest `position` passes closer than `radius`
+  /// to an observed obstacle of `field`, replans from `position` on `field`; a failed replan
+  /// keeps the old path. Returns true when the path changed.
+  bool replan_if_blocked(const Vec3& position, const DistanceField& field, double radius);
+
+ private:
+  bool plan(const Vec3& start, const DistanceField& field);
+
+  GlobalPath path_;
+  std::unique_ptr<GlobalPlanner> planner_;
+  Vec3 start_, goal_;
+  Aabb bounds_;
+  int plans_ = 0, failures_ = 0;
+  std::string message_;
+};
+
+}  // namespace c3to::flight
