@@ -79,6 +79,7 @@ plugin_paths: [dir, ...]                      # optional, relative to this file
 field:         {plugin: NAME, params: {...}}  # optional teacher: {plugin: NAME, params: {...}}
 trajectory:    {plugin: NAME, params: {...}}
 goal_selector: {plugin: NAME, params: {...}}
+global_planner: {plugin: NAME, params: {...}}  # optional: a flight's global path for goal-only scenarios
 local_window:  {size: [6.0, 6.0, 3.2]}
 stages:
   - name: NAME

@@ -11,7 +11,10 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+  # min_clearance: metres beyond robot_radius (a goal needs 0.5 m of field distance); side_search:
+  # an unsafe furthest waypoint is replaced by a safe point up to 1.5 m beside it before the
+  # selector steps back along the path (a stepped-back goal in front of a pole was hovered at)
+  params: {min_clearance: 0.2, side_search: 1.5}
 # Plans the global path of a goal-only scenario (s1_goal_only.yaml) on the prior map, and again
 # when the map shows it blocked; unused when the scenario gives its path.
 global_planner:

@@ -4,12 +4,19 @@
 // along the path; if no waypoint is safe, take the point of largest clearance on the in-window
 // path (sampled every sample_spacing metres) when that clearance exceeds the robot radius. A
 // path that ends at the vehicle is `at_goal`: there is nothing to fly to.
+//
+// With side_search > 0 (beyond the paper) an unsafe furthest waypoint is first looked beside:
+// points across the path (left, right, up, down) every sample_spacing up to side_search metres
+// away; the nearest safe one in the window becomes the goal in its place. Stepping back keeps
+// the goal between the vehicle and the obstacle, so a vehicle that reaches it finds the same
+// unsafe waypoints ahead and hovers; the goal beside the obstacle leads around it.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace {
 
@@ -27,12 +34,17 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
         .min(0.0);
     s.real("min_distance", 0.3, "metres: waypoints closer than this to the vehicle are never chosen").min(0.0);
     s.real("sample_spacing", 0.1, "metres between the path samples of the largest-clearance fallback").min(1e-3);
+    s.real("side_search", 0.0,
+           "metres: an unsafe furthest in-window waypoint is first replaced by the nearest safe point beside it "
+           "(across the path, at most this far); 0 (default, the paper): step back along the path")
+        .min(0.0);
   }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
       : min_clearance_(p.real("min_clearance")),
         min_distance_(p.real("min_distance")),
-        spacing_(p.real("sample_spacing")) {}
+        spacing_(p.real("sample_spacing")),
+        side_search_(p.real("side_search")) {}
 
   LocalGoal select(const c3to::GoalQuery& q) const override {
     if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
@@ -66,6 +78,13 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     q.field->evaluate(points, samples, false);
 
     const double required = q.robot_radius + min_clearance_;
+    if (side_search_ > 0.0 && (w[last] - q.position).norm() >= min_distance_) {
+      const double clearance = samples.distance[static_cast<Eigen::Index>(last - nearest)];
+      if (!usable(samples.status[last - nearest], q) || !(clearance >= required)) {
+        LocalGoal beside = beside_waypoint(q, last, required);
+        if (beside.found) return beside;
+      }
+    }
     bool any_ahead = false;
     for (std::size_t i = last + 1; i-- > nearest;) {
       const auto k = static_cast<std::size_t>(i - nearest);
@@ -163,7 +182,43 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     return goal;
   }
 
-  double min_clearance_, min_distance_, spacing_;
+  /// The nearest safe point across the path from waypoint `i` (not found: none within side_search).
+  LocalGoal beside_waypoint(const c3to::GoalQuery& q, std::size_t i, double required) const {
+    const std::vector<Vec3>& w = q.path->waypoints;
+    const Vec3 along = (i > 0 ? w[i] - w[i - 1] : w[i] - q.position).normalized();
+    Vec3 side = along.cross(Vec3::UnitZ());
+    if (side.norm() < 1e-6) side = Vec3::UnitX();  // a vertical segment
+    side.normalize();
+    const Vec3 up = side.cross(along).normalized();
+    std::vector<Vec3> candidates;
+    for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
+      for (const Vec3& d : {side, Vec3(-side), up, Vec3(-up)}) {
+        const Vec3 c = w[i] + r * d;
+        if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
+      }
+    }
+    LocalGoal goal;
+    if (candidates.empty()) return goal;
+    c3to::Points points(3, static_cast<Eigen::Index>(candidates.size()));
+    for (std::size_t k = 0; k < candidates.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = candidates[k];
+    c3to::FieldSamples field;
+    q.field->evaluate(points, field, false);
+    for (std::size_t k = 0; k < candidates.size(); ++k) {  // nearest first
+      const double d = field.distance[static_cast<Eigen::Index>(k)];
+      if (!usable(field.status[k], q) || !(d >= required)) continue;
+      goal.found = true;
+      goal.goal = candidates[k];
+      goal.waypoint_index = static_cast<int>(i);
+      goal.clearance = d;
+      goal.status = GoalStatus::kOk;
+      goal.message = "waypoint " + std::to_string(i) + " is unsafe; the goal is " +
+                     std::to_string((candidates[k] - w[i]).norm()) + " m beside it";
+      return goal;
+    }
+    return goal;
+  }
+
+  double min_clearance_, min_distance_, spacing_, side_search_;
 };
 
 }  // namespace

@@ -53,6 +53,29 @@ TEST_F(GoalSelectorTest, StepsBackFromAnUnsafeWaypoint) {
   EXPECT_GE(g.clearance, 0.5);
 }
 
+// side_search: the unsafe furthest waypoint (on the pole's axis line, 0.2 m from its surface) is
+// replaced by the nearest safe point beside it, not by a waypoint stepped back along the path.
+TEST_F(GoalSelectorTest, SideSearchLooksBesideAnUnsafeWaypointBeforeSteppingBack) {
+  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+  params.set("side_search", 1.5);
+  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  const Vec3 unsafe(2.0, 0, 1);  // 0.2 m from the pole at (2.5, 0), radius 0.3
+  const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, unsafe});
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kOk);
+  EXPECT_EQ(g.waypoint_index, 2);
+  EXPECT_GE(g.clearance, 0.5);
+  EXPECT_GE(world().distance(g.goal), 0.5 - 1e-9);
+  // The nearest safe point beside it, in sample_spacing (0.1 m) steps: across the path, the
+  // pole's clearance reaches 0.5 m at sqrt(0.8^2 - 0.5^2) = 0.62 m from the axis line.
+  EXPECT_NEAR((g.goal - unsafe).norm(), 0.7, 1e-9);
+  EXPECT_NEAR(g.goal.x(), unsafe.x(), 1e-9);
+  // Off (the default): the paper's step back.
+  selector = test::registry().create<GoalSelector>(
+      "furthest_safe_waypoint", Params::defaults(test::registry().find("furthest_safe_waypoint")->schema));
+  EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, unsafe}).status, GoalStatus::kSteppedBack);
+}
+
 TEST_F(GoalSelectorTest, LargestClearanceWhenNoWaypointIsSafe) {
   // Both waypoints are within 0.2 m of the pole; the path from the vehicle to them is not.
   const LocalGoal g = select(Vec3(1.2, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
