@@ -252,7 +252,9 @@ TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
   EXPECT_EQ(rows[2]["scenario"], "forest seed=2");
   // Two seeds, two forests.
   EXPECT_NE(results["bench"]["scenarios"][1]["world"], results["bench"]["scenarios"][2]["world"]);
-  const std::vector<std::string> statuses = {"reached_goal", "collision", "time_limit", "no_progress", "oscillation"};
+  const std::vector<std::string> statuses = {"reached_goal",      "collision",     "time_limit",
+                                             "no_progress",       "oscillation",   "dynamic_limits_exceeded",
+                                             "no_global_path"};
   for (const json& row : rows) {
     EXPECT_EQ(row["mode"], "fly");
     EXPECT_NE(std::find(statuses.begin(), statuses.end(), row["status"].get<std::string>()), statuses.end()) << row["status"];

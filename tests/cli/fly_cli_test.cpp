@@ -14,7 +14,7 @@ const std::string kExamples = std::string(C3TO_SOURCE_DIR) + "/examples/";
 
 TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
   const std::string out = testing::TempDir() + "/fly_s1";
-  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " +
+  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/flight_analytic.yaml --scenario " +
                                             kExamples + "scenarios/s1_corridor_one_obstacle.yaml --out " + out);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "report.md", "world.json", "world.yaml"}) {

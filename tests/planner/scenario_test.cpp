@@ -58,6 +58,22 @@ TEST(Scenario, BadCsvNamesFileAndLine) {
   EXPECT_THROW(load_path_csv("/nonexistent/path.csv"), Error);
 }
 
+// Only a goal: a flight plans the global path; a goal beside a global path is ambiguous.
+TEST(Scenario, GoalOnlyScenarios) {
+  const std::string world = "world: [{type: sphere, centre: [5, 0, 1], radius: 1}]\n";
+  const Scenario s = parse_scenario("name: t\nstart: [0, 0, 1]\ngoal: [9, 0, 1]\n" + world, "goal_only.yaml");
+  EXPECT_TRUE(s.goal_only);
+  EXPECT_TRUE(s.path.waypoints.empty());
+  EXPECT_EQ(s.goal, Vec3(9, 0, 1));
+  const std::string both = error_of("name: t\nstart: [0, 0, 1]\ngoal: [9, 0, 1]\nglobal_path: [[0, 0, 1]]\n" + world);
+  EXPECT_NE(both.find(":3:"), std::string::npos) << both;
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  EXPECT_NE(error_of("name: t\nstart: [0, 0, 1]\ngoal: [9, x, 1]\n" + world).find("goal"), std::string::npos);
+  // A scenario with its path has its last waypoint as the goal.
+  EXPECT_EQ(parse_scenario("name: t\nstart: [0, 0, 1]\nglobal_path: [[0, 0, 1], [4, 0, 1]]\n" + world, "p.yaml").goal,
+            Vec3(4, 0, 1));
+}
+
 TEST(Scenario, BadFilesNameTheKey) {
   const std::string world = "world: [{type: sphere, centre: [5, 0, 1], radius: 1}]\n";
   EXPECT_NE(error_of("start: [0, 0, 1]\nglobal_path: [[0, 0, 1]]\n" + world).find("'name'"), std::string::npos);
