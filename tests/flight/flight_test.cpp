@@ -161,7 +161,7 @@ TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
   FlightOptions o = quick();
   o.lidar.range_noise_stddev = 0.01;
   o.lidar_rate_hz = 5.0;
-  o.max_time_s = 12.0;
+  o.max_time_s = 20.0;  // the time scale keeps a_max: the detour round the pole takes ~15 s
   const FlightResult a = fly(config, test::registry(), scenario, o);
   ASSERT_TRUE(a.success) << a.summary();
   EXPECT_EQ(a.collisions, 0);
