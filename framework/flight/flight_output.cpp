@@ -41,6 +41,8 @@ json flight_json(const FlightResult& f) {
   j["distance_m"] = f.distance_m;
   j["plans"] = f.plans;
   j["plans_failed"] = f.plans_failed;
+  j["global_plans"] = f.global_plans;
+  j["global_plan_failures"] = f.global_plan_failures;
   j["brakes"] = f.brakes;
   j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
   j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
@@ -117,6 +119,7 @@ std::string FlightResult::summary() const {
   row("flight time", "%.2f s (wall %.2f s)", time_s, wall_time_s);
   row("distance flown", "%.2f m", distance_m);
   row("plans / failed / brakes", "%d / %d / %d", plans, plans_failed, brakes);
+  if (global_plans > 0) row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
   row("ground-truth clearance min / mean", "%.3f / %.3f m (robot radius %.2f m)", min_clearance_m, mean_clearance_m,
       robot_radius_m);
   row("collisions", "%d", collisions);
@@ -150,7 +153,7 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
     if (!more.is_object()) throw Error("write_flight_outputs: 'extra' is not a JSON object");
     j.update(more);
   }
-  j["goal"] = vec3_json(scenario.path.waypoints.back());
+  j["goal"] = vec3_json(scenario.goal_only || scenario.path.waypoints.empty() ? scenario.goal : scenario.path.waypoints.back());
   j["start"] = vec3_json(scenario.start);
   write(dir / "flight.json", j.dump(2) + "\n");
 
@@ -173,7 +176,8 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
   json world;
   world["primitives"] = world_json(scenario.world);
   json path = json::array();
-  for (const Vec3& w : scenario.path.waypoints) path.push_back(vec3_json(w));
+  // The path flown: the scenario's, or the last one the global planner made.
+  for (const Vec3& w : (scenario.goal_only ? f.global_path : scenario.path).waypoints) path.push_back(vec3_json(w));
   world["global_path"] = path;
   world["robot_radius"] = scenario.robot_radius;
   write(dir / "world.json", world.dump() + "\n");

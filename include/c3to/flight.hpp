@@ -90,7 +90,9 @@ struct FlightOptions {
   /// term (default 3); with one, its a_max is used.
   double braking_deceleration = 3.0;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
-  /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own.
+  /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
+  /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown
+  /// samples break them ends as kDynamicLimits, not a success.
   double v_max = 2.0;
   double a_max = 3.0;
   /// No progress: when the distance to the goal has not shrunk by `stall_progress_m` (default
@@ -106,6 +108,9 @@ struct FlightOptions {
   /// The sensor of the prior survey (default default_survey_lidar(): the whole sphere), mounted
   /// level at each survey pose. Noise-free unless set; its seed is the flight's.
   LidarOptions prior_survey_lidar = default_survey_lidar();
+  /// Metres (default 3): a goal-only scenario's global path is planned (the pipeline's
+  /// global_planner) over the box around start and goal grown by this much on every side.
+  double global_planning_margin_m = 3.0;
   /// Warm start each plan from the unflown part of the previous one (default true).
   bool warm_start = true;
   /// Seed (default 1): the LiDAR noise and anything random in the flight; it also replaces the
@@ -127,9 +132,12 @@ enum class FlightStatus {
   kNoProgress,        ///< the distance to the goal stalled while the vehicle hovered
   kOscillation,       ///< the distance to the goal stalled while the vehicle kept moving
   kStartInCollision,  ///< the start's ground-truth clearance is below the robot radius
+  kDynamicLimits,     ///< reached the goal, but flown samples broke v_max or a_max (no success)
+  kNoGlobalPath,      ///< a goal-only scenario: the global planner found no path on the prior map
 };
 
-/// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision".
+/// "reached_goal", "collision", "time_limit", "no_progress", "oscillation", "start_in_collision",
+/// "dynamic_limits_exceeded", "no_global_path".
 const char* to_string(FlightStatus status);
 
 /// The vehicle at one follower step.
@@ -172,7 +180,7 @@ struct SeriesStats {
 };
 
 struct FlightResult {
-  bool success = false;            ///< status kReachedGoal and no collision
+  bool success = false;            ///< status kReachedGoal: no collision, no dynamic-limit violation
   FlightStatus status = FlightStatus::kTimeLimit;
   std::string message;
   std::string scenario, pipeline;
@@ -209,6 +217,11 @@ struct FlightResult {
   /// more clearance than the ground truth has along a planned trajectory).
   double field_overestimate_max_m = 0.0;
   double wall_time_s = 0.0;
+  /// A goal-only scenario: global plans made (the first on the prior map, then one each time
+  /// the map showed the rest of the path blocked), those that found no path, and the last path
+  /// (for a scenario with its own path: 0, 0 and that path).
+  int global_plans = 0, global_plan_failures = 0;
+  GlobalPath global_path;
 
   std::vector<FlightSample> samples;
   std::vector<FlightPlan> plan_log;

@@ -25,7 +25,7 @@ FlightOptions quick() {
 
 TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   const Scenario scenario = load_scenario(test::kS1);
-  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
   const FlightResult f = fly(config, test::registry(), scenario, quick());
   ASSERT_TRUE(f.success) << f.summary();
   EXPECT_EQ(f.status, FlightStatus::kReachedGoal);
@@ -36,7 +36,10 @@ TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   EXPECT_LE(f.max_velocity_jump_relative, 1e-6);
   EXPECT_LE(f.max_acceleration_jump_relative, 1e-6);
   EXPECT_GT(f.distance_m, 9.0);
-  // The flown samples are within the time limits and end at the goal.
+  // The flown samples keep within v_max and a_max: every plan's time scale respects them.
+  EXPECT_EQ(f.dynamic_limit_violations, 0);
+  EXPECT_LE(f.max_acceleration, f.a_max * (1.0 + 1e-6));
+  // The flown samples end at the goal.
   EXPECT_LT((f.samples.back().state.position - scenario.path.waypoints.back()).norm(), 0.3 + 1e-9);
   // The outputs a person reads.
   const std::string dir = temp_file("s1_analytic");
@@ -44,6 +47,74 @@ TEST(Flight, S1OnTheAnalyticFieldReachesTheGoalContinuously) {
   for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "world.json", "report.md"}) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / file)) << file;
   }
+}
+
+// S2's unmapped obstacle below the path makes the goal selector step back to a goal 0.7 m
+// ahead: the vehicle must still make way (it used to hover there, every plan `ok`, each barely
+// moving before a sprint at its end), within the dynamic limits.
+TEST(Flight, S2OnTheAnalyticFieldMakesWayPastTheSteppedBackGoal) {
+  const Scenario scenario = load_scenario(test::kS2);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS2);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_EQ(f.dynamic_limit_violations, 0);
+  EXPECT_LE(f.max_velocity, f.v_max * (1.0 + 1e-6));
+}
+
+// A vehicle launched above v_max breaks the limit on its first flown samples: even when it
+// reaches the goal, the flight is not a success and says why.
+TEST(Flight, FlownSamplesAboveTheLimitsAreNoSuccess) {
+  Scenario scenario = load_scenario(test::kS1);
+  scenario.start_velocity = Vec3(-2.5, 0.0, 0.0);  // v_max is 2 m/s; braking backwards, away from the pole
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  EXPECT_FALSE(f.success) << f.summary();
+  EXPECT_GT(f.dynamic_limit_violations, 0);
+  EXPECT_GT(f.max_velocity, f.v_max);
+  EXPECT_EQ(f.status, FlightStatus::kDynamicLimits) << f.summary();
+  EXPECT_NE(f.message.find("break the dynamic limits"), std::string::npos) << f.message;
+}
+
+// A scenario with only a goal: the global planner plans on the prior map (no pole: a straight
+// path through it), the map (here the exact field) shows the pole on the path, the path is
+// replanned around it and the vehicle reaches the goal.
+TEST(Flight, GoalOnlyScenarioPlansAndReplansTheGlobalPath) {
+  const std::string file = test::example("scenarios/s1_goal_only.yaml");
+  const Scenario scenario = load_scenario(file);
+  ASSERT_TRUE(scenario.goal_only);
+  EXPECT_TRUE(scenario.path.waypoints.empty());
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", file);
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.global_plans, 2) << "the prior map's path crosses the pole: it must have been replanned";
+  EXPECT_EQ(f.global_plan_failures, 0);
+  ASSERT_GE(f.global_path.waypoints.size(), 2u);
+  EXPECT_LT((f.global_path.waypoints.back() - scenario.goal).norm(), 1e-9);
+  // The last path keeps the planner's clearance from the pole.
+  for (const Vec3& w : f.global_path.waypoints) EXPECT_GE(scenario.world.distance(w), 0.3) << w.transpose();
+
+  // Without a global_planner in the pipeline a goal-only scenario is an error naming both files.
+  PipelineConfig none = config;
+  none.global_planner.reset();
+  try {
+    fly(none, test::registry(), scenario, quick());
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s1_goal_only.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("global_planner"), std::string::npos) << e.what();
+  }
+  // A goal walled off in the prior map is a status, not an exception.
+  Scenario walled = scenario;
+  Primitive ball;
+  ball.type = Primitive::Type::kSphere;
+  ball.centre = scenario.goal;
+  ball.radius = 1.0;
+  walled.world.add(ball);
+  const FlightResult g = fly(config, test::registry(), walled, quick());
+  EXPECT_FALSE(g.success);
+  EXPECT_EQ(g.status, FlightStatus::kNoGlobalPath) << g.summary();
 }
 
 // The planning field lacks the pole (it holds only the prior map): the vehicle flies into it, and
@@ -90,7 +161,7 @@ TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
   FlightOptions o = quick();
   o.lidar.range_noise_stddev = 0.01;
   o.lidar_rate_hz = 5.0;
-  o.max_time_s = 12.0;
+  o.max_time_s = 20.0;  // the time scale keeps a_max: the detour round the pole takes ~15 s
   const FlightResult a = fly(config, test::registry(), scenario, o);
   ASSERT_TRUE(a.success) << a.summary();
   EXPECT_EQ(a.collisions, 0);
