@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(C3TO_WITH_TORCH "Build the neural SIREN field plugin (needs libtorch)" ON)
-option(C3TO_WITH_ROS "Build the ROS 1 node" OFF)
+option(C3TO_WITH_ROS "Build the ROS 1 nodes and c3to replay (apps/ros/), when ROS 1 Noetic is found" ON)
 option(C3TO_NATIVE "Compile for this machine's CPU (-march=native); plugins must match the host" OFF)
 option(C3TO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(C3TO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

@@ -16,6 +16,9 @@ packages=(
   clang libclang-rt-14-dev
   python3-matplotlib ompl-demos
   slurm-wlm munge parallel
+  # ROS 1 Noetic as Debian ships it (apps/ros/: the nodes, c3to replay; C3TO_WITH_ROS)
+  ros-core rosbash libroscpp-dev librosbag-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
+  libnav-msgs-dev libvisualization-msgs-dev libtrajectory-msgs-dev libdiagnostic-msgs-dev libtf2-ros-dev
 )
 
 missing=()

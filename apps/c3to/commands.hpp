@@ -44,5 +44,6 @@ Command add_map_command(CLI::App& app, const GlobalOptions& options);
 Command add_info_command(CLI::App& app, const GlobalOptions& options);
 Command add_bench_command(CLI::App& app, const GlobalOptions& options);
 Command add_fly_command(CLI::App& app, const GlobalOptions& options);
+Command add_replay_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace c3to::app

@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   add(add_map_command);
   add(add_info_command);
   add(add_bench_command);
+  add(add_replay_command);
 
   // An unknown subcommand is an error with a suggestion, also when --help follows it (CLI11
   // would otherwise print the main help and exit 0).

@@ -4,7 +4,7 @@
 
 #include "c3to/error.hpp"
 #include "mapping_thread.hpp"
-#include "motion.hpp"
+#include "c3to/flight_motion.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "motion.hpp"
+#include "c3to/flight_motion.hpp"
 
 #include <algorithm>
 #include <cmath>

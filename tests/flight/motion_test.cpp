@@ -1,6 +1,6 @@
 // The braking manoeuvre: decelerates within its limit along the given path and ends at rest.
 
-#include "flight/motion.hpp"
+#include "c3to/flight_motion.hpp"
 
 #include <gtest/gtest.h>
 

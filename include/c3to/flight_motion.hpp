@@ -1,6 +1,8 @@
 #pragma once
-// What the simulated vehicle follows between plans: a planned trajectory (perfect tracking of
-// the planner's curve in time) or a braking manoeuvre. Times are seconds since the motion began.
+// What a vehicle follows between plans: a planned trajectory (perfect tracking of the planner's
+// curve in time) or a braking manoeuvre. Times are seconds since the motion began. The flight
+// (c3to::fly) and the ROS planner node use the same motions, so that a failed plan brakes the
+// same way in simulation and on a robot.
 
 #include "c3to/planner.hpp"
 

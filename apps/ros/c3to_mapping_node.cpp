@@ -1,0 +1,141 @@
+// c3to_mapping_node: the pipeline's field on a ROS 1 graph. Every cloud (with the sensor pose of
+// the odometry nearest its stamp) goes to the field's map updater — a SIREN forwards it to its
+// teacher and trains — and every ~snapshot_period_s, when the field has a new revision, the
+// snapshot is written in the field's own format (FieldSource::save: TorchScript for the SIREN,
+// the voxel map file, an OctoMap .bt), renamed into place, and announced on ~field_updated_topic
+// with its file and revision, for c3to_planner_node (~field: snapshots) to reload. docs/ros.md.
+
+#include "ros_convert.hpp"
+
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/plugin_registry.hpp"
+
+#include <deque>
+#include <filesystem>
+
+namespace c3to::ros1 {
+namespace {
+
+// The file extension of a field class's save() format (~snapshot_extension overrides it).
+std::string default_extension(const std::string& field_class) {
+  if (field_class == "siren_field") return "pt";
+  if (field_class == "octomap_field") return "bt";
+  return "map";
+}
+
+class MappingNode {
+ public:
+  MappingNode(ros::NodeHandle& node, ros::NodeHandle& priv, const PipelineConfig& config, const PluginRegistry& registry)
+      : topics_(NodeTopics::from_params(priv)), field_class_(config.field.plugin), input_(topics_.frame) {
+    source_ = create_field(config, registry);
+    updater_ = source_->map_updater();
+    if (!updater_) throw Error(config.source + ": field " + field_class_ + " takes no sensor data (a static field)");
+    directory_ = param(priv, "snapshot_dir", std::string("c3to_snapshots"));
+    extension_ = param(priv, "snapshot_extension", default_extension(field_class_));
+    period_ = std::max(0.05, param(priv, "snapshot_period_s", 1.0));
+    keep_ = std::max(1, static_cast<int>(param(priv, "keep_snapshots", 3.0)));
+    std::filesystem::create_directories(directory_);
+    cloud_sub_ = node.subscribe(topics_.cloud, 2, &MappingNode::on_cloud, this);
+    odom_sub_ = node.subscribe(topics_.odometry, 50, &MappingNode::on_odometry, this);
+    updated_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>(topics_.field_updated, 10, /*latch=*/true);
+    ROS_INFO("c3to mapping: field %s, snapshots every %.2f s into %s", field_class_.c_str(), period_,
+             std::filesystem::absolute(directory_).c_str());
+  }
+
+  void run() {
+    ros::WallTime next = ros::WallTime::now() + ros::WallDuration(period_);
+    while (ros::ok()) {
+      ros::spinOnce();
+      if (ros::WallTime::now() >= next) {
+        write_snapshot();
+        next = ros::WallTime::now() + ros::WallDuration(period_);
+      }
+      ros::WallDuration(0.002).sleep();
+    }
+  }
+
+ private:
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    PointCloud cloud;
+    Pose sensor;
+    std::size_t non_finite = 0;
+    std::string error;
+    if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
+    if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
+    updater_->integrate(cloud, sensor);
+    last_cloud_ = msg->header.stamp;
+  }
+  void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
+    std::string error;
+    if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
+  }
+
+  void write_snapshot() {
+    const FieldPtr field = source_->snapshot();
+    if (!field || field->revision() == written_revision_ || last_cloud_.isZero()) return;
+    const std::uint64_t revision = field->revision();
+    const std::filesystem::path file =
+        std::filesystem::absolute(directory_) / (field_class_ + "_" + std::to_string(revision) + "." + extension_);
+    // Written under a temporary name and renamed, so that a reader never sees half a file.
+    const std::filesystem::path partial = file.string() + ".partial." + extension_;
+    try {
+      source_->save(partial.string());
+      std::filesystem::rename(partial, file);
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(10.0, "c3to mapping: cannot write the snapshot %s: %s", file.c_str(), e.what());
+      return;
+    }
+    written_revision_ = revision;
+    updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, last_cloud_));
+    written_.push_back(file);
+    while (static_cast<int>(written_.size()) > keep_) {
+      std::error_code ignored;  // a reader may still hold it open; the name goes, the data stays
+      std::filesystem::remove(written_.front(), ignored);
+      written_.pop_front();
+    }
+  }
+
+  NodeTopics topics_;
+  std::string field_class_;
+  StateInput input_;
+  std::shared_ptr<FieldSource> source_;
+  MapUpdater* updater_ = nullptr;
+  std::string directory_, extension_;
+  double period_ = 1.0;
+  int keep_ = 3;
+  std::uint64_t written_revision_ = 0;
+  ros::Time last_cloud_;
+  std::deque<std::filesystem::path> written_;
+  DropLog drops_;
+  ros::Subscriber cloud_sub_, odom_sub_;
+  ros::Publisher updated_pub_;
+};
+
+}  // namespace
+}  // namespace c3to::ros1
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "c3to_mapping");
+  ros::NodeHandle node, priv("~");
+  try {
+    const std::string pipeline = c3to::ros1::required_param(priv, "pipeline");
+    if (pipeline.empty()) return 2;
+    c3to::PluginRegistry registry;
+    std::vector<std::string> plugin_paths;
+    priv.getParam("plugin_paths", plugin_paths);
+    registry.load_search_path(plugin_paths);
+    c3to::register_builtin_classes(registry);
+    const c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
+    c3to::ros1::MappingNode mapping(node, priv, config, registry);
+    mapping.run();
+  } catch (const c3to::Error& e) {
+    ROS_FATAL("c3to mapping: %s", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL("c3to mapping: internal error: %s", e.what());
+    return 3;
+  }
+  return 0;
+}

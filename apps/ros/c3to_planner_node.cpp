@@ -1,0 +1,337 @@
+// c3to_planner_node: the local planner on a ROS 1 graph. It plans at ~rate_hz from the newest
+// odometry (position, velocity; acceleration from ~accel_topic) along the newest global path,
+// with the pipeline's planner, warm-started from the unflown part of its previous plan, and
+// publishes each plan as a MultiDOFJointTrajectory that starts at the odometry's stamp. A failed
+// plan publishes a braking trajectory along the rest of the last safe one (the same braking as
+// `c3to fly`). The field is either the pipeline's own, fed by the clouds (~field: in_process),
+// or the snapshots a c3to_mapping_node writes, reloaded on each "field updated" message
+// (~field: snapshots). docs/ros.md.
+
+#include "ros_convert.hpp"
+
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+#include "c3to/flight_motion.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/plugin_registry.hpp"
+
+#include <std_msgs/ColorRGBA.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+namespace c3to::ros1 {
+namespace {
+
+// The deceleration of a braking manoeuvre: the pipeline's dynamic_limits a_max, else 3 m/s^2
+// (as in c3to fly).
+double braking_deceleration(const PipelineConfig& config) {
+  double a_max = 3.0;
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term == "dynamic_limits") a_max = cost.params.real("a_max");
+    }
+  }
+  return a_max;
+}
+
+std_msgs::ColorRGBA colour(double r, double g, double b, double a = 1.0) {
+  std_msgs::ColorRGBA c;
+  c.r = static_cast<float>(r);
+  c.g = static_cast<float>(g);
+  c.b = static_cast<float>(b);
+  c.a = static_cast<float>(a);
+  return c;
+}
+
+geometry_msgs::Point point(const Vec3& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+class PlannerNode {
+ public:
+  PlannerNode(ros::NodeHandle& node, ros::NodeHandle& priv, PipelineConfig config, PluginRegistry& registry)
+      : topics_(NodeTopics::from_params(priv)),
+        config_(std::move(config)),
+        registry_(registry),
+        input_(topics_.frame),
+        braking_(braking_deceleration(config_)) {
+    PlannerOptions options;
+    options.nominal_speed = param(priv, "nominal_speed", 1.0);
+    planner_ = std::make_unique<Planner>(config_, registry_, options);
+    period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
+    sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
+    const std::string mode = param(priv, "field", std::string("in_process"));
+    if (mode != "in_process" && mode != "snapshots") {
+      throw Error("parameter ~field is '" + mode + "', expected 'in_process' or 'snapshots'");
+    }
+    snapshots_ = mode == "snapshots";
+    snapshot_param_ = param(priv, "snapshot_param", std::string(config_.field.plugin == "siren_field" ? "model" : "map_file"));
+    if (!snapshots_) {
+      source_ = create_field(config_, registry_);
+      cloud_sub_ = node.subscribe(topics_.cloud, 2, &PlannerNode::on_cloud, this);
+    } else {
+      updated_sub_ = node.subscribe(topics_.field_updated, 10, &PlannerNode::on_field_updated, this);
+    }
+    odom_sub_ = node.subscribe(topics_.odometry, 50, &PlannerNode::on_odometry, this);
+    accel_sub_ = node.subscribe(topics_.acceleration, 50, &PlannerNode::on_acceleration, this);
+    path_sub_ = node.subscribe(topics_.path, 2, &PlannerNode::on_path, this);
+    trajectory_pub_ = node.advertise<trajectory_msgs::MultiDOFJointTrajectory>(topics_.trajectory, 10);
+    trajectory_path_pub_ = node.advertise<nav_msgs::Path>(topics_.trajectory + "_path", 10);
+    markers_pub_ = node.advertise<visualization_msgs::MarkerArray>("markers", 10);
+    diagnostics_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    ROS_INFO("c3to planner: pipeline %s, field %s (%s), planning at %.2f Hz in frame '%s'", config_.source.c_str(),
+             config_.field.plugin.c_str(), mode.c_str(), 1.0 / period_, topics_.frame.c_str());
+  }
+
+  void run() {
+    ros::WallTime next = ros::WallTime::now();
+    while (ros::ok()) {
+      ros::spinOnce();
+      if (ros::WallTime::now() >= next) {
+        plan();
+        next += ros::WallDuration(period_);
+        if (ros::WallTime::now() > next) next = ros::WallTime::now();  // a slow plan: no burst
+      }
+      ros::WallDuration(0.002).sleep();
+    }
+  }
+
+ private:
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    PointCloud cloud;
+    Pose sensor;
+    std::size_t non_finite = 0;
+    std::string error;
+    if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
+    if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
+    if (MapUpdater* updater = source_->map_updater()) updater->integrate(cloud, sensor);
+  }
+  void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
+    std::string error;
+    if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
+  }
+  void on_acceleration(const geometry_msgs::AccelStamped::ConstPtr& msg) {
+    std::string error;
+    if (!input_.add_acceleration(*msg, error)) drops_.drop("acceleration", error);
+  }
+  void on_path(const nav_msgs::Path::ConstPtr& msg) {
+    std::string error;
+    GlobalPath path;
+    if (!read_path(*msg, topics_.frame, path, error)) return drops_.drop("global path", error);
+    path_ = std::move(path);
+    have_path_ = true;
+  }
+  void on_field_updated(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+    std::string file, error;
+    std::uint64_t revision = 0;
+    if (!read_field_updated(*msg, file, revision, error)) return drops_.drop("field updated", error);
+    if (source_ && revision <= loaded_revision_) return;
+    PipelineConfig config = config_;
+    config.field_teacher.reset();  // a loaded snapshot is not trained further here
+    config.field.params.set(snapshot_param_, file);
+    try {
+      source_ = create_field(config, registry_);
+      loaded_revision_ = revision;
+      ++reloads_;
+      ROS_INFO("c3to planner: loaded field snapshot %s (revision %llu)", file.c_str(),
+               static_cast<unsigned long long>(revision));
+    } catch (const std::exception& e) {
+      drops_.drop("field updated", std::string("cannot load ") + file + ": " + e.what());
+    }
+  }
+
+  void plan() {
+    VehicleState state;
+    ros::Time stamp;
+    if (!input_.state(state, stamp) || !have_path_) return;
+    const FieldPtr field = source_ ? source_->snapshot() : nullptr;
+    if (!field) {
+      ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
+      return;
+    }
+    WarmStart warm;
+    const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get());
+    if (planned) warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
+    const PlanResult result = planner_->plan(state, path_, *field, warm);
+    ++plans_;
+    last_status_ = to_string(result.status);
+    last_loop_ms_ = result.loop_time_ms;
+    if (result.success && result.status == PlanStatus::kOk && result.duration_s > 0.0) {
+      motion_ = std::make_unique<flight::PlannedMotion>(*planner_, result);
+      motion_stamp_ = stamp;
+      publish(result.duration_s, result, state, *field);
+    } else if (!result.success) {
+      ++failures_;
+      ROS_WARN_THROTTLE(2.0, "c3to planner: plan failed (%s): %s; braking", last_status_.c_str(), result.message.c_str());
+      if (!motion_ || !motion_->braking()) {
+        // Brake along the rest of the last safe trajectory; one braking trajectory stands until
+        // a plan succeeds.
+        std::vector<Vec3> rest;
+        if (planned) rest = planned->remaining_path((stamp - motion_stamp_).toSec(), 0.05);
+        auto brake = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_);
+        const double until = brake->stop_time() + 1.0;
+        motion_ = std::move(brake);
+        motion_stamp_ = stamp;
+        publish(until, result, state, *field);
+      }
+    }  // else at the local goal: the last plan stands
+    publish_diagnostics(field->revision());
+  }
+
+  void publish(double until, const PlanResult& result, const VehicleState& state, const DistanceField& field) {
+    const auto trajectory = make_trajectory(*motion_, until, sample_dt_, topics_.frame, motion_stamp_);
+    trajectory_pub_.publish(trajectory);
+    trajectory_path_pub_.publish(trajectory_path(trajectory));
+    publish_markers(trajectory, result, state, field);
+  }
+
+  void publish_markers(const trajectory_msgs::MultiDOFJointTrajectory& trajectory, const PlanResult& result,
+                       const VehicleState& state, const DistanceField& field) {
+    visualization_msgs::MarkerArray array;
+    visualization_msgs::Marker line;
+    line.header = trajectory.header;
+    line.ns = "trajectory";
+    line.type = visualization_msgs::Marker::LINE_STRIP;
+    line.pose.orientation.w = 1.0;
+    line.scale.x = 0.05;
+    line.color = motion_->braking() ? colour(1, 0.3, 0) : colour(0, 0.6, 1);
+    for (const auto& p : trajectory.points) line.points.push_back(point({p.transforms[0].translation.x,
+                                                                        p.transforms[0].translation.y,
+                                                                        p.transforms[0].translation.z}));
+    array.markers.push_back(line);
+
+    visualization_msgs::Marker window = line;
+    window.ns = "local_window";
+    window.type = visualization_msgs::Marker::CUBE;
+    window.points.clear();
+    window.pose.position = point(state.position);
+    window.scale.x = config_.local_window_size.x();
+    window.scale.y = config_.local_window_size.y();
+    window.scale.z = config_.local_window_size.z();
+    window.color = colour(0.5, 0.5, 0.5, 0.15);
+    array.markers.push_back(window);
+
+    visualization_msgs::Marker goal = window;
+    goal.ns = "local_goal";
+    goal.type = visualization_msgs::Marker::SPHERE;
+    goal.pose.position = point(result.goal.goal);
+    goal.scale.x = goal.scale.y = goal.scale.z = 0.2;
+    goal.color = result.goal.found ? colour(0, 1, 0) : colour(1, 0, 0);
+    array.markers.push_back(goal);
+
+    // The clearance-coloured field slice at the vehicle's height over the local window.
+    visualization_msgs::Marker slice = window;
+    slice.ns = "esdf_slice";
+    slice.type = visualization_msgs::Marker::POINTS;
+    slice.pose = geometry_msgs::Pose();
+    slice.pose.orientation.w = 1.0;
+    slice.scale.x = slice.scale.y = 0.08;
+    const double spacing = 0.2;
+    const int nx = static_cast<int>(config_.local_window_size.x() / spacing);
+    const int ny = static_cast<int>(config_.local_window_size.y() / spacing);
+    Points grid(3, nx * ny);
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < ny; ++j) {
+        grid.col(i * ny + j) = state.position + Vec3((i + 0.5) * spacing - 0.5 * config_.local_window_size.x(),
+                                                     (j + 0.5) * spacing - 0.5 * config_.local_window_size.y(), 0.0);
+      }
+    }
+    FieldSamples samples;
+    field.evaluate(grid, samples, false);
+    for (int k = 0; k < grid.cols(); ++k) {
+      if (samples.status[k] != PointStatus::kObserved) continue;
+      const double c = std::clamp(samples.distance[k] / 2.0, 0.0, 1.0);  // red at 0 m, green from 2 m
+      slice.points.push_back(point(grid.col(k)));
+      slice.colors.push_back(colour(1.0 - c, c, 0.0));
+    }
+    array.markers.push_back(slice);
+    markers_pub_.publish(array);
+  }
+
+  void publish_diagnostics(std::uint64_t revision) {
+    diagnostic_msgs::DiagnosticArray msg;
+    msg.header.stamp = ros::Time::now();
+    diagnostic_msgs::DiagnosticStatus status;
+    status.name = "c3to planner";
+    status.hardware_id = config_.field.plugin;
+    status.level = last_status_ == "ok" || last_status_ == "at_goal" ? diagnostic_msgs::DiagnosticStatus::OK
+                                                                     : diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = last_status_;
+    auto add = [&](const std::string& key, const std::string& value) {
+      diagnostic_msgs::KeyValue kv;
+      kv.key = key;
+      kv.value = value;
+      status.values.push_back(kv);
+    };
+    add("status", last_status_);
+    add("loop_time_ms", std::to_string(last_loop_ms_));
+    add("plans", std::to_string(plans_));
+    add("plans_failed", std::to_string(failures_));
+    add("field_revision", std::to_string(revision));
+    add("snapshot_reloads", std::to_string(reloads_));
+    add("dropped_messages", std::to_string(drops_.total()));
+    for (const auto& [what, count] : drops_.counts()) add("dropped " + what, std::to_string(count));
+    msg.status.push_back(status);
+    diagnostics_pub_.publish(msg);
+  }
+
+  NodeTopics topics_;
+  PipelineConfig config_;
+  PluginRegistry& registry_;
+  StateInput input_;
+  double braking_;
+  std::unique_ptr<Planner> planner_;
+  double period_ = 0.5, sample_dt_ = 0.05;
+  bool snapshots_ = false;
+  std::string snapshot_param_;
+  std::shared_ptr<FieldSource> source_;
+  std::uint64_t loaded_revision_ = 0;
+  long reloads_ = 0, plans_ = 0, failures_ = 0;
+  GlobalPath path_;
+  bool have_path_ = false;
+  std::unique_ptr<flight::Motion> motion_;
+  ros::Time motion_stamp_;
+  std::string last_status_ = "none";
+  double last_loop_ms_ = 0.0;
+  DropLog drops_;
+  ros::Subscriber cloud_sub_, odom_sub_, accel_sub_, path_sub_, updated_sub_;
+  ros::Publisher trajectory_pub_, trajectory_path_pub_, markers_pub_, diagnostics_pub_;
+};
+
+}  // namespace
+}  // namespace c3to::ros1
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "c3to_planner");
+  ros::NodeHandle node, priv("~");
+  try {
+    const std::string pipeline = c3to::ros1::required_param(priv, "pipeline");
+    if (pipeline.empty()) return 2;
+    c3to::PluginRegistry registry;
+    std::vector<std::string> plugin_paths;
+    priv.getParam("plugin_paths", plugin_paths);
+    registry.load_search_path(plugin_paths);
+    c3to::register_builtin_classes(registry);
+    c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
+    // ${scenario} in the pipeline (analytic_field's world) names a world file.
+    const std::string world = c3to::ros1::param(priv, "world", std::string());
+    if (!world.empty()) c3to::substitute(config, "scenario", world);
+    c3to::ros1::PlannerNode planner(node, priv, std::move(config), registry);
+    planner.run();
+  } catch (const c3to::Error& e) {
+    ROS_FATAL("c3to planner: %s", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL("c3to planner: internal error: %s", e.what());
+    return 3;
+  }
+  return 0;
+}
