@@ -3,7 +3,8 @@
 // teacher and trains — and every ~snapshot_period_s, when the field has a new revision, the
 // snapshot is written in the field's own format (FieldSource::save: TorchScript for the SIREN,
 // the voxel map file, an OctoMap .bt), renamed into place, and announced on ~field_updated_topic
-// with its file and revision, for c3to_planner_node (~field: snapshots) to reload. docs/ros.md.
+// with its file and revision, for c3to_planner_node (~field: snapshots) to reload. The map
+// work runs on a worker thread; the main thread only spins. docs/ros.md.
 
 #include "ros_convert.hpp"
 
@@ -12,7 +13,13 @@
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
+#include <condition_variable>
 #include <deque>
+#include <mutex>
+#include <thread>
 #include <filesystem>
 
 namespace c3to::ros1 {
@@ -37,26 +44,43 @@ class MappingNode {
     period_ = std::max(0.05, param(priv, "snapshot_period_s", 1.0));
     keep_ = std::max(1, static_cast<int>(param(priv, "keep_snapshots", 3.0)));
     std::filesystem::create_directories(directory_);
-    cloud_sub_ = node.subscribe(topics_.cloud, 2, &MappingNode::on_cloud, this);
+    cloud_sub_ = node.subscribe(topics_.cloud, 2, &MappingNode::queue_cloud, this);
     odom_sub_ = node.subscribe(topics_.odometry, 50, &MappingNode::on_odometry, this);
     updated_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>(topics_.field_updated, 10, /*latch=*/true);
     ROS_INFO("c3to mapping: field %s, snapshots every %.2f s into %s", field_class_.c_str(), period_,
              std::filesystem::absolute(directory_).c_str());
   }
 
+  /// Spins on this thread; the map work (integration, snapshots) runs on the worker thread, so
+  /// that SIGINT is answered at once whatever the map is doing.
   void run() {
-    ros::WallTime next = ros::WallTime::now() + ros::WallDuration(period_);
+    std::thread worker([this] { work(); });
     while (ros::ok()) {
       ros::spinOnce();
-      if (ros::WallTime::now() >= next) {
-        write_snapshot();
-        next = ros::WallTime::now() + ros::WallDuration(period_);
-      }
+      integrate_clouds();
       ros::WallDuration(0.002).sleep();
     }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    worker.detach();  // main() leaves without waiting for a map operation in progress
   }
 
  private:
+  // Clouds wait until the odometry that arrived with them has been read (the callbacks of one
+  // spin come in arrival order across topics): integrate_clouds() runs after each spin.
+  void queue_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    clouds_.push_back(msg);
+    if (clouds_.size() > 2) clouds_.pop_front();  // behind: the newest count
+  }
+  void integrate_clouds() {
+    while (!clouds_.empty()) {
+      on_cloud(clouds_.front());
+      clouds_.pop_front();
+    }
+  }
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     PointCloud cloud;
     Pose sensor;
@@ -64,8 +88,37 @@ class MappingNode {
     std::string error;
     if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
     if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
-    updater_->integrate(cloud, sensor);
-    last_cloud_ = msg->header.stamp;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      work_.push_back({std::move(cloud), sensor, msg->header.stamp});
+      if (work_.size() > 2) work_.pop_front();  // the map is behind: the newest count
+    }
+    wake_.notify_all();
+  }
+
+  // The worker: integrates queued clouds and writes a snapshot every period.
+  void work() {
+    ros::WallTime next = ros::WallTime::now() + ros::WallDuration(period_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!stop_) {
+      wake_.wait_for(lock, std::chrono::duration<double>(std::max(0.0, (next - ros::WallTime::now()).toSec())),
+                     [this] { return stop_ || !work_.empty(); });
+      if (stop_) return;
+      if (!work_.empty()) {
+        Work w = std::move(work_.front());
+        work_.pop_front();
+        lock.unlock();
+        updater_->integrate(w.cloud, w.sensor);
+        last_cloud_ = w.stamp;
+        lock.lock();
+      }
+      if (ros::WallTime::now() >= next) {
+        lock.unlock();
+        write_snapshot();
+        next = ros::WallTime::now() + ros::WallDuration(period_);
+        lock.lock();
+      }
+    }
   }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     std::string error;
@@ -106,9 +159,19 @@ class MappingNode {
   double period_ = 1.0;
   int keep_ = 3;
   std::uint64_t written_revision_ = 0;
-  ros::Time last_cloud_;
+  ros::Time last_cloud_;  // worker thread only
+  struct Work {
+    PointCloud cloud;
+    Pose sensor;
+    ros::Time stamp;
+  };
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Work> work_;
+  bool stop_ = false;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;
+  std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher updated_pub_;
 };
@@ -130,6 +193,12 @@ int main(int argc, char** argv) {
     const c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
     c3to::ros1::MappingNode mapping(node, priv, config, registry);
     mapping.run();
+    // SIGINT must stop the node within a second; every snapshot written is complete (renamed
+    // into place), and freeing a large map takes long on a loaded machine: after unregistering
+    // from the master it leaves without running the destructors.
+    ros::shutdown();
+    std::fflush(nullptr);
+    std::_Exit(0);
   } catch (const c3to::Error& e) {
     ROS_FATAL("c3to mapping: %s", e.what());
     return 2;

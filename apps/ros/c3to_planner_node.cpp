@@ -20,8 +20,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <functional>
 #include <memory>
+#include <mutex>
+#include <thread>
+#include <utility>
 
 namespace c3to::ros1 {
 namespace {
@@ -55,6 +63,91 @@ geometry_msgs::Point point(const Vec3& v) {
   return p;
 }
 
+// Loads field snapshots on its own thread, so that planning goes on (on the previous snapshot)
+// while a file is read and its field built. Only the newest requested revision is loaded.
+class SnapshotLoader {
+ public:
+  using Create = std::function<std::shared_ptr<FieldSource>(const std::string& file)>;
+  explicit SnapshotLoader(Create create) : create_(std::move(create)), thread_([this] { loop(); }) {}
+  ~SnapshotLoader() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  /// Asks for `file` (ignored unless newer than what is loaded or asked for).
+  void request(const std::string& file, std::uint64_t revision) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (revision <= std::max(requested_revision_, loaded_revision_)) return;
+      requested_ = file;
+      requested_revision_ = revision;
+    }
+    wake_.notify_all();
+  }
+  /// The newest loaded source (null before the first), how many loads succeeded, the last error.
+  std::shared_ptr<FieldSource> current() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return loaded_;
+  }
+  long loads() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return loads_;
+  }
+  std::uint64_t loaded_revision() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return loaded_revision_;
+  }
+
+  std::string take_error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(error_, std::string());
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stop_ || !requested_.empty(); });
+      if (stop_) return;
+      const std::string file = std::exchange(requested_, std::string());
+      const std::uint64_t revision = requested_revision_;
+      lock.unlock();
+      std::shared_ptr<FieldSource> source;
+      std::string error;
+      const auto begin = std::chrono::steady_clock::now();
+      try {
+        source = create_(file);
+      } catch (const std::exception& e) {
+        error = std::string("cannot load ") + file + ": " + e.what();
+      }
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+      lock.lock();
+      if (source) {
+        loaded_ = std::move(source);
+        loaded_revision_ = revision;
+        ++loads_;
+        ROS_INFO("c3to planner: loaded field snapshot %s (revision %llu) in %.0f ms", file.c_str(),
+                 static_cast<unsigned long long>(revision), ms);
+      } else {
+        error_ = error;
+      }
+    }
+  }
+
+  Create create_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string requested_, error_;
+  std::uint64_t requested_revision_ = 0, loaded_revision_ = 0;
+  std::shared_ptr<FieldSource> loaded_;
+  long loads_ = 0;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts after the members it uses
+};
+
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& node, ros::NodeHandle& priv, PipelineConfig config, PluginRegistry& registry)
@@ -76,8 +169,14 @@ class PlannerNode {
     snapshot_param_ = param(priv, "snapshot_param", std::string(config_.field.plugin == "siren_field" ? "model" : "map_file"));
     if (!snapshots_) {
       source_ = create_field(config_, registry_);
-      cloud_sub_ = node.subscribe(topics_.cloud, 2, &PlannerNode::on_cloud, this);
+      cloud_sub_ = node.subscribe(topics_.cloud, 2, &PlannerNode::queue_cloud, this);
     } else {
+      loader_ = std::make_unique<SnapshotLoader>([this](const std::string& file) {
+        PipelineConfig config = config_;
+        config.field_teacher.reset();  // a loaded snapshot is not trained further here
+        config.field.params.set(snapshot_param_, file);
+        return create_field(config, registry_);
+      });
       updated_sub_ = node.subscribe(topics_.field_updated, 10, &PlannerNode::on_field_updated, this);
     }
     odom_sub_ = node.subscribe(topics_.odometry, 50, &PlannerNode::on_odometry, this);
@@ -95,6 +194,7 @@ class PlannerNode {
     ros::WallTime next = ros::WallTime::now();
     while (ros::ok()) {
       ros::spinOnce();
+      integrate_clouds();
       if (ros::WallTime::now() >= next) {
         plan();
         next += ros::WallDuration(period_);
@@ -105,6 +205,18 @@ class PlannerNode {
   }
 
  private:
+  // Clouds wait until the odometry that arrived with them has been read (the callbacks of one
+  // spin come in arrival order across topics): integrate_clouds() runs after each spin.
+  void queue_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    clouds_.push_back(msg);
+    if (clouds_.size() > 2) clouds_.pop_front();  // behind: the newest count
+  }
+  void integrate_clouds() {
+    while (!clouds_.empty()) {
+      on_cloud(clouds_.front());
+      clouds_.pop_front();
+    }
+  }
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     PointCloud cloud;
     Pose sensor;
@@ -133,25 +245,17 @@ class PlannerNode {
     std::string file, error;
     std::uint64_t revision = 0;
     if (!read_field_updated(*msg, file, revision, error)) return drops_.drop("field updated", error);
-    if (source_ && revision <= loaded_revision_) return;
-    PipelineConfig config = config_;
-    config.field_teacher.reset();  // a loaded snapshot is not trained further here
-    config.field.params.set(snapshot_param_, file);
-    try {
-      source_ = create_field(config, registry_);
-      loaded_revision_ = revision;
-      ++reloads_;
-      ROS_INFO("c3to planner: loaded field snapshot %s (revision %llu)", file.c_str(),
-               static_cast<unsigned long long>(revision));
-    } catch (const std::exception& e) {
-      drops_.drop("field updated", std::string("cannot load ") + file + ": " + e.what());
-    }
+    loader_->request(file, revision);
   }
 
   void plan() {
     VehicleState state;
     ros::Time stamp;
     if (!input_.state(state, stamp) || !have_path_) return;
+    if (loader_) {
+      source_ = loader_->current();
+      if (const std::string error = loader_->take_error(); !error.empty()) drops_.drop("field updated", error);
+    }
     const FieldPtr field = source_ ? source_->snapshot() : nullptr;
     if (!field) {
       ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
@@ -276,7 +380,8 @@ class PlannerNode {
     add("plans", std::to_string(plans_));
     add("plans_failed", std::to_string(failures_));
     add("field_revision", std::to_string(revision));
-    add("snapshot_reloads", std::to_string(reloads_));
+    add("snapshot_reloads", std::to_string(loader_ ? loader_->loads() : 0));
+    if (loader_) add("snapshot_revision", std::to_string(loader_->loaded_revision()));
     add("dropped_messages", std::to_string(drops_.total()));
     for (const auto& [what, count] : drops_.counts()) add("dropped " + what, std::to_string(count));
     msg.status.push_back(status);
@@ -293,8 +398,8 @@ class PlannerNode {
   bool snapshots_ = false;
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
-  std::uint64_t loaded_revision_ = 0;
-  long reloads_ = 0, plans_ = 0, failures_ = 0;
+  std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
+  long plans_ = 0, failures_ = 0;
   GlobalPath path_;
   bool have_path_ = false;
   std::unique_ptr<flight::Motion> motion_;
@@ -302,6 +407,7 @@ class PlannerNode {
   std::string last_status_ = "none";
   double last_loop_ms_ = 0.0;
   DropLog drops_;
+  std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
   ros::Subscriber cloud_sub_, odom_sub_, accel_sub_, path_sub_, updated_sub_;
   ros::Publisher trajectory_pub_, trajectory_path_pub_, markers_pub_, diagnostics_pub_;
 };
@@ -326,6 +432,12 @@ int main(int argc, char** argv) {
     if (!world.empty()) c3to::substitute(config, "scenario", world);
     c3to::ros1::PlannerNode planner(node, priv, std::move(config), registry);
     planner.run();
+    // SIGINT must stop the node within a second. It holds nothing to flush, but a snapshot load
+    // cannot be interrupted and freeing a large map takes long on a loaded machine: after
+    // unregistering from the master it leaves without running the destructors.
+    ros::shutdown();
+    std::fflush(nullptr);
+    std::_Exit(0);
   } catch (const c3to::Error& e) {
     ROS_FATAL("c3to planner: %s", e.what());
     return 2;

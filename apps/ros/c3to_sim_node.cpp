@@ -151,6 +151,8 @@ class SimNode {
     j["max_velocity_jump"] = max_jump_[1];
     j["max_acceleration_jump"] = max_jump_[2];
     j["min_trajectory_clearance_m"] = std::isfinite(min_trajectory_clearance_) ? min_trajectory_clearance_ : -1.0;
+    j["min_first_second_clearance_m"] =
+        std::isfinite(min_first_second_clearance_) ? min_first_second_clearance_ : -1.0;
     j["min_vehicle_clearance_m"] = min_vehicle_clearance_;
     j["collision_steps"] = collisions_;
     j["planner"] = planner_diagnostics_;
@@ -197,8 +199,12 @@ class SimNode {
       max_jump_[1] = std::max(max_jump_[1], (after.velocity - before.velocity).norm());
       max_jump_[2] = std::max(max_jump_[2], (after.acceleration - before.acceleration).norm());
     }
-    for (const VehicleState& s : next.states) {
-      min_trajectory_clearance_ = std::min(min_trajectory_clearance_, scenario_.world.distance(s.position));
+    // The whole trajectory may cross an obstacle the map has not seen yet (it is replanned long
+    // before); the part flown before the next plan (its first second) must never.
+    for (std::size_t i = 0; i < next.states.size(); ++i) {
+      const double clearance = scenario_.world.distance(next.states[i].position);
+      min_trajectory_clearance_ = std::min(min_trajectory_clearance_, clearance);
+      if (next.t[i] <= 1.0) min_first_second_clearance_ = std::min(min_first_second_clearance_, clearance);
     }
     trajectory_ = std::move(next);
   }
@@ -223,7 +229,7 @@ class SimNode {
   ros::Time first_trajectory_, last_trajectory_;
   double first_trajectory_s_ = -1.0, max_gap_s_ = 0.0, time_s_ = 0.0;
   double max_jump_[3] = {0.0, 0.0, 0.0};
-  double min_trajectory_clearance_ = kInf, min_vehicle_clearance_ = kInf;
+  double min_trajectory_clearance_ = kInf, min_first_second_clearance_ = kInf, min_vehicle_clearance_ = kInf;
   long trajectories_ = 0, rejected_ = 0, collisions_ = 0;
   bool reached_goal_ = false;
   nlohmann::json planner_diagnostics_ = nlohmann::json::object();

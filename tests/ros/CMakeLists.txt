@@ -1,0 +1,18 @@
+# The ROS 1 nodes and c3to replay (apps/ros/), when they are built (C3TO_WITH_ROS and ROS found).
+if(NOT TARGET c3to_planner_node)
+  return()
+endif()
+
+# The conversions and checks of ROS messages, without a ROS graph.
+c3to_add_test(ros_convert_test SOURCES ros_convert_test.cpp LIBRARIES c3to_ros)
+
+# A real ROS graph: roscore on a free port, the nodes as processes, the simulated vehicle.
+set(ros_programs c3to c3to_planner_node c3to_mapping_node c3to_sim_node c3to_replay c3to_plugin_voxel_esdf_field
+                 c3to_plugin_ceres_solver c3to_plugin_quintic_polynomial c3to_plugin_goal_selectors c3to_plugin_octomap_field)
+add_dependencies(ros_convert_test ${ros_programs})
+foreach(mode flight malformed)
+  add_test(NAME ros.graph_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh ${mode} ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_${mode})
+  set_tests_properties(ros.graph_${mode} PROPERTIES TIMEOUT 240)
+endforeach()
