@@ -51,21 +51,16 @@ class MappingNode {
              std::filesystem::absolute(directory_).c_str());
   }
 
-  /// Spins on this thread; the map work (integration, snapshots) runs on the worker thread, so
-  /// that SIGINT is answered at once whatever the map is doing.
+  /// Spins on this thread; the map work (integration, snapshots) runs on the worker's, so that
+  /// SIGINT is answered at once whatever the map is doing.
   void run() {
-    std::thread worker([this] { work(); });
+    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this] { write_snapshot(); });
     while (ros::ok()) {
       ros::spinOnce();
       integrate_clouds();
       ros::WallDuration(0.002).sleep();
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    worker.detach();  // main() leaves without waiting for a map operation in progress
+    worker_->detach();  // main() leaves without waiting for a map operation in progress
   }
 
  private:
@@ -88,38 +83,10 @@ class MappingNode {
     std::string error;
     if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
     if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      work_.push_back({std::move(cloud), sensor, msg->header.stamp});
-      if (work_.size() > 2) work_.pop_front();  // the map is behind: the newest count
-    }
-    wake_.notify_all();
+    last_cloud_s_ = msg->header.stamp.toSec();
+    worker_->submit(std::move(cloud), sensor);
   }
 
-  // The worker: integrates queued clouds and writes a snapshot every period.
-  void work() {
-    ros::WallTime next = ros::WallTime::now() + ros::WallDuration(period_);
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (!stop_) {
-      wake_.wait_for(lock, std::chrono::duration<double>(std::max(0.0, (next - ros::WallTime::now()).toSec())),
-                     [this] { return stop_ || !work_.empty(); });
-      if (stop_) return;
-      if (!work_.empty()) {
-        Work w = std::move(work_.front());
-        work_.pop_front();
-        lock.unlock();
-        updater_->integrate(w.cloud, w.sensor);
-        last_cloud_ = w.stamp;
-        lock.lock();
-      }
-      if (ros::WallTime::now() >= next) {
-        lock.unlock();
-        write_snapshot();
-        next = ros::WallTime::now() + ros::WallDuration(period_);
-        lock.lock();
-      }
-    }
-  }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     std::string error;
     if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
@@ -127,7 +94,7 @@ class MappingNode {
 
   void write_snapshot() {
     const FieldPtr field = source_->snapshot();
-    if (!field || field->revision() == written_revision_ || last_cloud_.isZero()) return;
+    if (!field || field->revision() == written_revision_ || worker_->integrated() == 0) return;
     const std::uint64_t revision = field->revision();
     const std::filesystem::path file =
         std::filesystem::absolute(directory_) / (field_class_ + "_" + std::to_string(revision) + "." + extension_);
@@ -141,7 +108,7 @@ class MappingNode {
       return;
     }
     written_revision_ = revision;
-    updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, last_cloud_));
+    updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, ros::Time(last_cloud_s_.load())));
     written_.push_back(file);
     while (static_cast<int>(written_.size()) > keep_) {
       std::error_code ignored;  // a reader may still hold it open; the name goes, the data stays
@@ -159,16 +126,8 @@ class MappingNode {
   double period_ = 1.0;
   int keep_ = 3;
   std::uint64_t written_revision_ = 0;
-  ros::Time last_cloud_;  // worker thread only
-  struct Work {
-    PointCloud cloud;
-    Pose sensor;
-    ros::Time stamp;
-  };
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::deque<Work> work_;
-  bool stop_ = false;
+  std::atomic<double> last_cloud_s_{0.0};  // the newest cloud's stamp, for the notice
+  std::unique_ptr<MapWorker> worker_;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;

@@ -169,6 +169,7 @@ class PlannerNode {
     snapshot_param_ = param(priv, "snapshot_param", std::string(config_.field.plugin == "siren_field" ? "model" : "map_file"));
     if (!snapshots_) {
       source_ = create_field(config_, registry_);
+      if (MapUpdater* updater = source_->map_updater()) worker_ = std::make_unique<MapWorker>(*updater);
       cloud_sub_ = node.subscribe(topics_.cloud, 2, &PlannerNode::queue_cloud, this);
     } else {
       loader_ = std::make_unique<SnapshotLoader>([this](const std::string& file) {
@@ -190,6 +191,7 @@ class PlannerNode {
              config_.field.plugin.c_str(), mode.c_str(), 1.0 / period_, topics_.frame.c_str());
   }
 
+  /// Spins and plans on this thread; the map (in process) integrates on the worker's.
   void run() {
     ros::WallTime next = ros::WallTime::now();
     while (ros::ok()) {
@@ -202,6 +204,7 @@ class PlannerNode {
       }
       ros::WallDuration(0.002).sleep();
     }
+    if (worker_) worker_->detach();  // main() leaves without waiting for a map operation
   }
 
  private:
@@ -224,7 +227,7 @@ class PlannerNode {
     std::string error;
     if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
     if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
-    if (MapUpdater* updater = source_->map_updater()) updater->integrate(cloud, sensor);
+    if (worker_) worker_->submit(std::move(cloud), sensor);
   }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     std::string error;
@@ -399,6 +402,7 @@ class PlannerNode {
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
+  std::unique_ptr<MapWorker> worker_;       // ~field: in_process, a field that maps
   long plans_ = 0, failures_ = 0;
   GlobalPath path_;
   bool have_path_ = false;

@@ -111,26 +111,29 @@ class SimNode {
     at_start.position = scenario_.start;
     publish(odom_pub_, topics_.odometry, make_odometry(at_start, topics_.frame, "base_link", now));
     ros::WallDuration(0.2).sleep();
+    // One at a time, so that no subscriber queue drops one of them.
+    auto paced = [this](ros::Publisher& publisher, const std::string& topic, const auto& msg) {
+      publish(publisher, topic, msg);
+      ros::WallDuration(0.1).sleep();
+    };
     for (int repeat = 0; repeat < 2; ++repeat) {  // twice: each problem must be logged once
       const ros::Time stamp = ros::Time::now();
       sensor_msgs::PointCloud2 no_z = make_cloud({scenario_.start + Vec3(2, 0, 0)}, topics_.frame, now);
       no_z.fields.pop_back();
-      publish(cloud_pub_, topics_.cloud, no_z);
-      publish(cloud_pub_, topics_.cloud, make_cloud({}, topics_.frame, now));
+      paced(cloud_pub_, topics_.cloud, no_z);
+      paced(cloud_pub_, topics_.cloud, make_cloud({}, topics_.frame, now));
       const double nan = std::numeric_limits<double>::quiet_NaN();
-      publish(cloud_pub_, topics_.cloud, make_cloud({Vec3(nan, 0, 0), Vec3(0, nan, 1)}, topics_.frame, now));
-      publish(cloud_pub_, topics_.cloud, make_cloud({scenario_.start + Vec3(2, 0, 0)}, "elsewhere", now));
-      publish(path_pub_, topics_.path, make_path(scenario_.path.waypoints, "elsewhere", stamp));
+      paced(cloud_pub_, topics_.cloud, make_cloud({Vec3(nan, 0, 0), Vec3(0, nan, 1)}, topics_.frame, now));
+      paced(cloud_pub_, topics_.cloud, make_cloud({scenario_.start + Vec3(2, 0, 0)}, "elsewhere", now));
+      paced(path_pub_, topics_.path, make_path(scenario_.path.waypoints, "elsewhere", stamp));
       nav_msgs::Path mixed = make_path(scenario_.path.waypoints, topics_.frame, stamp);
       mixed.poses.back().header.frame_id = "elsewhere";
-      publish(path_pub_, topics_.path, mixed);
-      publish(odom_pub_, topics_.odometry,
+      paced(path_pub_, topics_.path, mixed);
+      paced(odom_pub_, topics_.odometry,
               make_odometry(at_start, topics_.frame, "base_link", now - ros::Duration(1.0)));  // out of order
       VehicleState bad = at_start;
       bad.velocity.x() = nan;
-      publish(odom_pub_, topics_.odometry, make_odometry(bad, topics_.frame, "base_link", stamp));
-      ros::spinOnce();
-      ros::WallDuration(0.3).sleep();
+      paced(odom_pub_, topics_.odometry, make_odometry(bad, topics_.frame, "base_link", stamp));
     }
     // Then good messages: the planner must still plan.
     fly();

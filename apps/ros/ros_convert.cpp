@@ -3,6 +3,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cctype>
 #include <cstring>
@@ -325,6 +326,66 @@ bool StateInput::state(VehicleState& state, ros::Time& stamp) const {
   state.acceleration = acceleration_stamp_.isZero() || age > 0.2 || age < -0.2 ? Vec3::Zero() : acceleration_;
   stamp = s.stamp;
   return true;
+}
+
+MapWorker::MapWorker(MapUpdater& updater, double period_s, std::function<void()> every_period)
+    : updater_(updater), period_s_(period_s), every_period_(std::move(every_period)), thread_([this] { loop(); }) {}
+
+MapWorker::~MapWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void MapWorker::detach() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.detach();
+}
+
+void MapWorker::submit(PointCloud cloud, const Pose& sensor) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    work_.push_back({std::move(cloud), sensor});
+    if (work_.size() > 2) work_.pop_front();  // the map is behind: the newest count
+  }
+  wake_.notify_all();
+}
+
+void MapWorker::loop() {
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
+  auto next = Clock::now() + period;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    const auto ready = [this] { return stop_ || !work_.empty(); };
+    if (every_period_ && period_s_ > 0.0) {
+      wake_.wait_until(lock, next, ready);
+    } else {
+      wake_.wait(lock, ready);
+    }
+    if (stop_) return;
+    if (!work_.empty()) {
+      Work w = std::move(work_.front());
+      work_.pop_front();
+      lock.unlock();
+      updater_.integrate(w.cloud, w.sensor);
+      ++integrated_;
+      lock.lock();
+    }
+    if (every_period_ && period_s_ > 0.0 && Clock::now() >= next) {
+      lock.unlock();
+      every_period_();
+      next = Clock::now() + period;
+      lock.lock();
+    }
+  }
 }
 
 trajectory_msgs::MultiDOFJointTrajectory make_trajectory(const flight::Motion& motion, double until, double dt,

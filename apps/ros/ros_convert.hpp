@@ -3,6 +3,7 @@
 // it receives. A check that fails returns false and says why in `error` (the node logs it,
 // throttled, and drops the message); nothing here throws for a bad message.
 
+#include "c3to/distance_field.hpp"
 #include "c3to/flight_motion.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/types.hpp"
@@ -16,7 +17,12 @@
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
+#include <condition_variable>
 #include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <map>
 #include <string>
 #include <vector>
@@ -110,6 +116,38 @@ class StateInput {
   std::deque<Stamped> odometry_;  // the last few seconds, oldest first
   Vec3 acceleration_ = Vec3::Zero();
   ros::Time acceleration_stamp_;
+};
+
+/// Integrates clouds into a field's map updater on its own thread (the newest two wait, older
+/// ones are dropped when the map falls behind), and calls `every_period` on that thread every
+/// `period_s` seconds (0: never). A node's main thread only spins and so answers SIGINT at once;
+/// the destructor waits for the operation in progress, detach() does not.
+class MapWorker {
+ public:
+  MapWorker(MapUpdater& updater, double period_s = 0.0, std::function<void()> every_period = {});
+  ~MapWorker();
+  void submit(PointCloud cloud, const Pose& sensor);
+  /// Stops the thread after its current operation without waiting for it (for a process that
+  /// exits next).
+  void detach();
+  /// Clouds integrated so far.
+  long integrated() const { return integrated_; }
+
+ private:
+  void loop();
+  struct Work {
+    PointCloud cloud;
+    Pose sensor;
+  };
+  MapUpdater& updater_;
+  double period_s_;
+  std::function<void()> every_period_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Work> work_;
+  bool stop_ = false;
+  std::atomic<long> integrated_{0};
+  std::thread thread_;  // last: starts after the members it uses
 };
 
 /// A trajectory message of `motion` sampled every `dt` seconds from 0 to `until` (both

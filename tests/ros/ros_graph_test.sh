@@ -107,7 +107,7 @@ check(replay["success"] and fly["success"], "both must reach the goal")
 check(replay["collisions"] == 0 and fly["collisions"] == 0, "both must be collision-free")
 check(replay["plans"] >= 5 and replay["plans_failed"] <= 0.2 * replay["plans"], "the replay's plans mostly succeed")
 check(abs(replay["distance_m"] - fly["distance_m"]) <= 0.25 * fly["distance_m"], "flown distances within 25 %")
-check(replay["min_clearance_m"] >= fly["robot_radius_m"] if "robot_radius_m" in fly else True, "replay clearance")
+check(abs(replay["min_clearance_m"] - fly["min_clearance_m"]) <= 0.3, "ground-truth minimum clearances within 0.3 m")
 for p in problems: print("FAIL:", p)
 sys.exit(1 if problems else 0)
 EOF
