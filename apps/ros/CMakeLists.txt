@@ -50,3 +50,5 @@ foreach(program c3to_planner_node c3to_mapping_node c3to_sim_node c3to_replay)
   install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/c3to)
+# roslaunch finds programs by package: bin/ is package "c3to" (ROS_PACKAGE_PATH=<build>/bin).
+configure_file(package.xml.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/package.xml @ONLY)
