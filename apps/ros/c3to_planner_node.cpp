@@ -283,6 +283,12 @@ class PlannerNode {
         // a plan succeeds.
         std::vector<Vec3> rest;
         if (planned) rest = planned->remaining_path((stamp - motion_stamp_).toSec(), 0.05);
+        // The odometry is near, not exactly on, the planned curve: start the path at the
+        // vehicle, without a stub towards the curve whose direction would be arbitrary.
+        if (!rest.empty()) {
+          rest.front() = state.position;
+          while (rest.size() > 1 && (rest[1] - state.position).norm() < 0.01) rest.erase(rest.begin() + 1);
+        }
         auto brake = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_);
         const double until = brake->stop_time() + 1.0;
         motion_ = std::move(brake);

@@ -51,7 +51,7 @@ scenario=$source/examples/scenarios/s1_corridor_one_obstacle.yaml
 # OctoMap: its .bt snapshots round-trip exactly. (With voxel_esdf_field's map files the planner
 # on reloaded snapshots passed the S1 pole at 0.17 m where the live map kept 0.9 m.)
 pipeline=${C3TO_ROS_TEST_PIPELINE:-$source/examples/pipelines/flight_octomap.yaml}
-lidar_rate=5  # scans per second, here and in `c3to fly`: half the default keeps the test short
+lidar_rate=2  # scans per second, here and in `c3to fly` (the default is 10): each one costs replay and fly a map update
 
 if [ "$mode" = flight ]; then
   "$bin/c3to_mapping_node" _pipeline:="$pipeline" _snapshot_dir:="$work/snapshots" _snapshot_period_s:=1.0 \
@@ -92,8 +92,10 @@ sys.exit(1 if problems else 0)
 EOF
   [ -s flight.bag ] || fail "no bag was written"
   # The recorded flight through the same pipeline, offline, against `c3to fly` of the scenario.
+  echo "replay begins $(date +%T)"
   "$bin/c3to" replay flight.bag --pipeline "$pipeline" --scenario "$scenario" --out replay > replay.log 2>&1 ||
     fail "c3to replay failed"
+  echo "fly begins $(date +%T)"
   "$bin/c3to" fly --pipeline "$pipeline" --scenario "$scenario" --out fly --no-plots --lidar-rate "$lidar_rate" > fly.log 2>&1 || fail "c3to fly failed"
   $py - replay/flight.json fly/flight.json <<'EOF' || fail "the replay against c3to fly"
 import json, sys
@@ -135,9 +137,12 @@ s = json.load(open(sys.argv[1]))
 p = s["planner"]
 problems = []
 if s["trajectories"] < 1: problems.append("no trajectory after the malformed messages")
+# Each malformed message was sent twice. (Under load the planner may also drop a good cloud
+# whose odometry it has not read yet: at least, for clouds.)
 expected = {"dropped cloud": 8, "dropped global path": 4, "dropped odometry": 4}
 for key, n in expected.items():
-    if int(p.get(key, "0")) != n: problems.append(f"diagnostics '{key}' = {p.get(key)}, expected {n}")
+    got = int(p.get(key, "0"))
+    if got < n or (key != "dropped cloud" and got != n): problems.append(f"diagnostics '{key}' = {got}, expected {n}")
 for x in problems: print("FAIL:", x)
 sys.exit(1 if problems else 0)
 EOF
