@@ -48,8 +48,8 @@ stop_within_a_second() {
 }
 
 scenario=$source/examples/scenarios/s1_corridor_one_obstacle.yaml
-# OctoMap: its .bt snapshots round-trip exactly. (With voxel_esdf_field's map files the planner
-# on reloaded snapshots passed the S1 pole at 0.17 m where the live map kept 0.9 m.)
+# OctoMap (with voxel_esdf_field's map files the planner on reloaded snapshots passed the S1
+# pole at 0.17 m where the live map kept 0.9 m: docs/ros.md, known limits).
 pipeline=${C3TO_ROS_TEST_PIPELINE:-$source/examples/pipelines/flight_octomap.yaml}
 lidar_rate=2  # scans per second, here and in `c3to fly` (the default is 10): each one costs replay and fly a map update
 
