@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <variant>
 
 namespace c3to {
 
@@ -20,6 +22,28 @@ bool read_bool(const YAML::Node& node, const std::string& file, const std::strin
     throw Error(yaml::where(file, node) + ": '" + context + "' must be true or false");
   }
   return value;
+}
+
+// A box given as bounds_min / bounds_max (every field's convention) must not be inverted; both
+// equal means "no box" (e.g. follow the map), so only min > max on some axis is an error.
+void check_bounds_order(const Params& params, const YAML::Node& node, const std::string& file, const std::string& here) {
+  if (!params.has("bounds_min") || !params.has("bounds_max")) return;
+  const ParamValue& lo = params.values().at("bounds_min");
+  const ParamValue& hi = params.values().at("bounds_max");
+  if (!std::holds_alternative<std::vector<double>>(lo) || !std::holds_alternative<std::vector<double>>(hi)) return;
+  const auto& a = std::get<std::vector<double>>(lo);
+  const auto& b = std::get<std::vector<double>>(hi);
+  if (a.size() != 3 || b.size() != 3) return;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (a[axis] > b[axis]) {
+      const YAML::Node at = node && node["bounds_min"] ? node["bounds_min"] : node;
+      std::ostringstream s;
+      s << (at ? yaml::where(file, at) : file) << ": " << here << ": bounds_min [" << a[0] << ", " << a[1] << ", "
+        << a[2] << "] is above bounds_max [" << b[0] << ", " << b[1] << ", " << b[2] << "] on the "
+        << char('x' + axis) << " axis; expected bounds_min <= bounds_max on every axis";
+      throw Error(s.str());
+    }
+  }
 }
 
 ComponentConfig read_component(const YAML::Node& root, const std::string& key, const std::string& kind,
@@ -41,6 +65,7 @@ ComponentConfig read_component(const YAML::Node& root, const std::string& key, c
     throw Error(yaml::where(file, plugin) + ": " + here + ".plugin: " + message);
   }
   config.params = yaml::read_params(node["params"], entry->schema, file, here + ".params");
+  check_bounds_order(config.params, node["params"], file, here + ".params");
   return config;
 }
 

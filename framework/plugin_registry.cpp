@@ -290,6 +290,25 @@ void PluginRegistry::index_search_path(const std::vector<std::string>& extra_dir
   for (std::size_t i = 0; i < path.size(); ++i) impl_->visit(path[i], true, i < extra_directories.size());
 }
 
+void PluginRegistry::load_all() {
+  std::lock_guard<std::recursive_mutex> lock(impl_->mutex);
+  std::vector<std::string> failures = impl_->problems;  // those indexing could not load
+  std::vector<std::string> pending;
+  for (const auto& [file, manifest] : impl_->pending) pending.push_back(file);
+  for (const std::string& file : pending) {
+    try {
+      impl_->load(file);
+    } catch (const Error& e) {
+      failures.push_back(e.what());
+    }
+  }
+  for (const auto& [name, message] : impl_->duplicates) failures.push_back(message);
+  if (failures.empty()) return;
+  std::string text = std::to_string(failures.size()) + (failures.size() == 1 ? " plugin problem" : " plugin problems");
+  for (const std::string& f : failures) text += "\n  " + f;
+  throw Error(text);
+}
+
 void PluginRegistry::add_builtin(const ClassInfo* classes, std::size_t count) {
   std::lock_guard<std::recursive_mutex> lock(impl_->mutex);
   for (std::size_t i = 0; i < count; ++i) {

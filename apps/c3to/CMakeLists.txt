@@ -2,10 +2,6 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(c3to main.cpp ${command_sources})
 target_link_libraries(c3to PRIVATE c3to_framework CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
-# `c3to info` reads OctoMap files itself (no plugin needed to inspect one).
-find_package(octomap REQUIRED)
-target_include_directories(c3to PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(c3to PRIVATE ${OCTOMAP_LIBRARIES})
 install(TARGETS c3to EXPORT c3toTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `c3to plan` without --pipeline/--scenario plans the example S1 scenario with the example Ceres

@@ -1,14 +1,15 @@
-// `c3to info FILE`: what a map, cloud, mesh or path file holds.
+// `c3to info FILE`: what a map, model, cloud, mesh or path file holds. Paths, clouds and meshes
+// are c3to's own io formats; every other extension goes to the plugins' file inspectors
+// (c3to/file_inspector.hpp), so that a map is read by the backend that owns its format.
 
 #include "commands.hpp"
 
 #include "c3to/error.hpp"
+#include "c3to/file_inspector.hpp"
 #include "c3to/io.hpp"
+#include "c3to/plugin_registry.hpp"
 
-#include <octomap/AbstractOcTree.h>
-#include <octomap/OcTree.h>
-
-#include <fstream>
+#include <algorithm>
 #include <iostream>
 
 namespace c3to::app {
@@ -19,80 +20,107 @@ void print_box(const Aabb& b) {
             << ")\n";
 }
 
-void info_octree(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open");
-  std::unique_ptr<octomap::AbstractOcTree> tree;
-  if (io::format_extension(path) == ".bt") {
-    auto t = std::make_unique<octomap::OcTree>(0.1);
-    if (!t->readBinary(in)) throw Error(path + ": not a readable OctoMap binary file");
-    tree = std::move(t);
+void print_mesh(const std::string& path, const io::TriangleMesh& m) {
+  std::cout << path << ": mesh\n  vertices " << m.vertices.size() << " (" << m.unused_vertices()
+            << " used by no triangle), triangles " << m.triangles.size() << " (" << m.degenerate_triangles()
+            << " degenerate)\n";
+  print_box(m.bounds());
+}
+
+bool is_cloud_extension(const std::string& ext) {
+  return ext == ".pcd" || ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".asc" || ext == ".pts" || ext == ".ply";
+}
+
+bool is_mesh_extension(const std::string& ext) {
+  return ext == ".obj" || ext == ".stl" || ext == ".dae" || ext == ".off" || ext == ".fbx" || ext == ".3ds" ||
+         ext == ".gltf" || ext == ".glb";
+}
+
+/// The plugins' file inspector for `ext`, or null; `known` collects every inspector's extensions.
+std::unique_ptr<FileInspector> find_inspector(const PluginRegistry& registry, const std::string& ext,
+                                              std::vector<std::string>& known) {
+  for (const std::string& name : registry.names_of_kind(InterfaceKind<FileInspector>::value)) {
+    auto inspector = registry.create<FileInspector>(name, Params{});
+    const std::vector<std::string> extensions = inspector->extensions();
+    if (std::find(extensions.begin(), extensions.end(), ext) != extensions.end()) return inspector;
+    known.insert(known.end(), extensions.begin(), extensions.end());
+  }
+  return nullptr;
+}
+
+void info_by_plugin(const std::string& path, const std::string& ext, const GlobalOptions& global) {
+  PluginRegistry registry;
+  registry.index_search_path(global.plugin_paths);
+  std::vector<std::string> known;
+  const std::unique_ptr<FileInspector> inspector = find_inspector(registry, ext, known);
+  if (!inspector) {
+    // Assimp reads many more mesh formats than the common ones listed.
+    try {
+      print_mesh(path, io::read_mesh(path));
+      return;
+    } catch (const Error& e) {
+      std::string list = ".csv .yaml (paths), .pcd .ply .xyz .txt .dat .asc .pts (clouds), .obj .stl .dae .off .fbx "
+                         ".3ds .gltf .glb and Assimp's other meshes;";
+      for (const std::string& x : known) list += " " + x;
+      throw Error(path + ": no reader for the extension '" + ext + "' (c3to info reads " + list +
+                  " from the plugins); as a mesh: " + e.what());
+    }
+  }
+  const FileInfo info = inspector->inspect(path);
+  std::cout << path << ": " << info.format << "\n";
+  for (const FileFact& fact : info.facts) std::cout << "  " << fact.name << "  " << fact.value << "\n";
+  if (!info.bounds.empty()) print_box(info.bounds);
+}
+
+int run_info(const std::string& path, const GlobalOptions& global) {
+  const std::string ext = io::format_extension(path);
+  if (ext == ".csv" || ext == ".yaml" || ext == ".yml") {
+    const GlobalPath p = io::read_global_path(path);
+    Aabb box;
+    double length = 0.0;
+    for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+      box.extend(p.waypoints[i]);
+      if (i > 0) length += (p.waypoints[i] - p.waypoints[i - 1]).norm();
+    }
+    std::cout << path << ": global path\n  waypoints " << p.waypoints.size() << ", length " << length << " m\n";
+    print_box(box);
+  } else if (is_cloud_extension(ext)) {
+    PointCloud c;
+    try {
+      c = io::read_point_cloud(path);
+    } catch (const Error&) {
+      if (ext != ".ply") throw;
+      c.points.clear();  // a PLY without a point layout may still be a mesh
+    }
+    if (ext == ".ply" && c.empty()) {
+      print_mesh(path, io::read_mesh(path));
+      return kOk;
+    }
+    Aabb box;
+    std::size_t finite = 0;
+    for (const Vec3& p : c.points)
+      if (p.allFinite()) box.extend(p), ++finite;
+    std::cout << path << ": point cloud\n  points " << c.size() << " (" << c.size() - finite << " non-finite), "
+              << (c.intensities.empty() ? "no intensity" : "with intensity") << "\n";
+    print_box(box);
+  } else if (is_mesh_extension(ext)) {
+    print_mesh(path, io::read_mesh(path));
   } else {
-    tree.reset(octomap::AbstractOcTree::read(in));
-    if (!tree) throw Error(path + ": not a readable OctoMap file (unknown tree type or corrupt header)");
+    info_by_plugin(path, ext, global);
   }
-  double x0, y0, z0, x1, y1, z1;
-  tree->getMetricMin(x0, y0, z0);
-  tree->getMetricMax(x1, y1, z1);
-  std::cout << path << ": OctoMap " << tree->getTreeType() << "\n  resolution " << tree->getResolution() << " m\n  nodes "
-            << tree->size() << ", memory " << tree->memoryUsage() / (1024.0 * 1024.0) << " MiB\n";
-  if (auto* occ = dynamic_cast<octomap::OcTree*>(tree.get())) {
-    std::size_t occupied = 0, free = 0;
-    for (auto it = occ->begin_leafs(), end = occ->end_leafs(); it != end; ++it) (occ->isNodeOccupied(*it) ? occupied : free)++;
-    std::cout << "  leaves " << occupied + free << " (" << occupied << " occupied, " << free << " free)\n";
-  }
-  print_box(Aabb{Vec3(x0, y0, z0), Vec3(x1, y1, z1)});
+  return kOk;
 }
 
 }  // namespace
 
-Command add_info_command(CLI::App& app, const GlobalOptions&) {
-  auto* cmd = app.add_subcommand("info", "Print what a map, point cloud, mesh or path file holds");
+Command add_info_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand("info", "Print what a map, model, point cloud, mesh or path file holds");
   auto path = std::make_shared<std::string>();
-  cmd->add_option("file", *path, ".bt/.ot map, point cloud, mesh, or .csv/.yaml path")->required();
-  return [path]() {
-    const std::string ext = io::format_extension(*path);
-    if (ext == ".bt" || ext == ".ot") {
-      info_octree(*path);
-    } else if (ext == ".csv" || ext == ".yaml" || ext == ".yml") {
-      const GlobalPath p = io::read_global_path(*path);
-      Aabb box;
-      double length = 0.0;
-      for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
-        box.extend(p.waypoints[i]);
-        if (i > 0) length += (p.waypoints[i] - p.waypoints[i - 1]).norm();
-      }
-      std::cout << *path << ": global path\n  waypoints " << p.waypoints.size() << ", length " << length << " m\n";
-      print_box(box);
-    } else if (ext == ".pcd" || ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".asc" || ext == ".pts" ||
-               ext == ".ply") {
-      PointCloud c;
-      try {
-        c = io::read_point_cloud(*path);
-      } catch (const Error&) {
-        if (ext != ".ply") throw;
-        c.points.clear();  // a PLY without a point layout may still be a mesh
-      }
-      if (ext == ".ply" && c.empty()) {
-        const io::TriangleMesh m = io::read_mesh(*path);
-        std::cout << *path << ": mesh\n  vertices " << m.vertices.size() << ", triangles " << m.triangles.size() << "\n";
-        print_box(m.bounds());
-        return kOk;
-      }
-      Aabb box;
-      std::size_t finite = 0;
-      for (const Vec3& p : c.points)
-        if (p.allFinite()) box.extend(p), ++finite;
-      std::cout << *path << ": point cloud\n  points " << c.size() << " (" << c.size() - finite << " non-finite), "
-                << (c.intensities.empty() ? "no intensity" : "with intensity") << "\n";
-      print_box(box);
-    } else {
-      const io::TriangleMesh m = io::read_mesh(*path);
-      std::cout << *path << ": mesh\n  vertices " << m.vertices.size() << ", triangles " << m.triangles.size() << "\n";
-      print_box(m.bounds());
-    }
-    return kOk;
-  };
+  cmd->add_option("file", *path,
+                  "a map or model read by its plugin (.bt/.ot OctoMap, .c3vox voxel map, .pt SIREN), a point cloud, "
+                  "a mesh, or a .csv/.yaml path")
+      ->required();
+  return [path, &options]() { return run_info(*path, options); };
 }
 
 }  // namespace c3to::app

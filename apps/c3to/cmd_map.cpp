@@ -4,10 +4,13 @@
 #include "commands.hpp"
 
 #include "c3to/error.hpp"
+#include "c3to/file_inspector.hpp"
 #include "c3to/io.hpp"
 #include "c3to/plugin_registry.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace c3to::app {
@@ -21,7 +24,56 @@ struct MapOptions {
   std::vector<std::string> params;     ///< key=value
   std::string teacher;                 ///< PLUGIN[:key=value,key=value...]; empty: none
   double mesh_spacing = 0.0;           ///< 0: the field's resolution parameter, else 0.05 m
+  double min_range = 0.0;              ///< metres from the sensor; closer returns are dropped
+  double max_range = 0.0;              ///< metres from the sensor; 0: no limit
 };
+
+/// Coordinates beyond this (metres) are no measurement (e.g. 1e300 from a broken driver).
+constexpr double kAbsurdCoordinate = 1e6;
+
+/// What the input check dropped before any field saw the cloud, so that every field is fed and
+/// counted the same way.
+struct CloudCheck {
+  std::size_t non_finite = 0, absurd = 0, at_origin = 0, too_close = 0, too_far = 0;
+};
+
+/// Drops non-finite points, coordinates beyond kAbsurdCoordinate, returns at exactly (0, 0, 0)
+/// (the "no return" marker of many drivers) and returns closer than min_range or farther than
+/// max_range (when > 0) from `sensor`.
+PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_range, double max_range, CloudCheck& c) {
+  PointCloud out;
+  out.points.reserve(in.size());
+  const bool with_intensity = in.intensities.size() == in.size() && !in.intensities.empty();
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Vec3& p = in.points[i];
+    if (!p.allFinite()) {
+      ++c.non_finite;
+    } else if (p.cwiseAbs().maxCoeff() > kAbsurdCoordinate) {
+      ++c.absurd;
+    } else if (p == Vec3::Zero()) {
+      ++c.at_origin;
+    } else if ((p - sensor).norm() < min_range) {
+      ++c.too_close;
+    } else if (max_range > 0.0 && (p - sensor).norm() > max_range) {
+      ++c.too_far;
+    } else {
+      out.points.push_back(p);
+      if (with_intensity) out.intensities.push_back(in.intensities[i]);
+    }
+  }
+  return out;
+}
+
+/// The extensions the field's own plugin reads back (its file inspector's), or none when the
+/// plugin offers no inspector.
+std::vector<std::string> map_extensions(const PluginRegistry& registry, const ClassEntry& field) {
+  for (const std::string& name : registry.names_of_kind(InterfaceKind<FileInspector>::value)) {
+    const ClassEntry* entry = registry.find(name);
+    if (entry == nullptr || entry->plugin_name != field.plugin_name) continue;
+    return registry.create<FileInspector>(name, Params{})->extensions();
+  }
+  return {};
+}
 
 bool is_mesh(const std::string& path) {
   const std::string ext = io::format_extension(path);
@@ -108,9 +160,23 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   }
   Params params = Params::defaults(entry->schema, "c3to map --param");
   for (const std::string& p : o.params) set_param(params, entry->schema, p);
+  // A wrong output name is refused before any work, not after integrating.
+  if (const std::vector<std::string> extensions = map_extensions(registry, *entry); !extensions.empty()) {
+    const std::string ext = io::format_extension(o.output);
+    if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
+      std::string list;
+      for (const std::string& e : extensions) list += (list.empty() ? "" : ", ") + e;
+      throw Error("-o " + o.output + ": " + o.field + " writes " + list + " files, not '" + ext + "'");
+    }
+  }
+  if (o.max_range > 0.0 && o.max_range <= o.min_range) {
+    throw Error("--max-range " + std::to_string(o.max_range) + " must be greater than --min-range " +
+                std::to_string(o.min_range));
+  }
 
   PointCloud cloud;
   Aabb extent;
+  std::optional<Pose> viewpoint;
   if (is_mesh(o.input)) {
     const io::TriangleMesh mesh = io::read_mesh(o.input);
     const double spacing = o.mesh_spacing > 0 ? o.mesh_spacing
@@ -121,16 +187,23 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
     std::cerr << o.input << ": " << mesh.triangles.size() << " triangles sampled into " << cloud.size()
               << " points at " << spacing << " m\n";
   } else {
-    cloud = io::read_point_cloud(o.input);
+    cloud = io::read_point_cloud(o.input, &viewpoint);
   }
   for (const Vec3& p : cloud.points)
-    if (p.allFinite()) extent.extend(p);
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() <= kAbsurdCoordinate) extent.extend(p);
   if (extent.empty()) throw Error(o.input + ": no finite points to map");
 
   std::vector<Vec3> sensors;
   if (o.sensor.size() % 3 != 0) throw Error("--sensor takes x y z (three numbers per sensor position)");
   for (std::size_t i = 0; i < o.sensor.size(); i += 3) sensors.emplace_back(o.sensor[i], o.sensor[i + 1], o.sensor[i + 2]);
-  if (sensors.empty()) sensors.push_back(extent.centre());
+  if (sensors.empty() && viewpoint) {
+    sensors.push_back(viewpoint->position);
+    std::cerr << o.input << ": rays cast from the PCD VIEWPOINT [" << viewpoint->position.transpose() << "]\n";
+  } else if (sensors.empty()) {
+    sensors.push_back(extent.centre());
+    std::cerr << o.input << ": no --sensor and no PCD VIEWPOINT: rays cast from the cloud's centre ["
+              << extent.centre().transpose() << "]\n";
+  }
 
   std::shared_ptr<FieldSource> source = registry.create<FieldSource>(o.field, params);
   MapUpdater* updater = source->map_updater();
@@ -139,9 +212,16 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   for (const Vec3& s : sensors) {
     Pose pose;
     pose.position = s;
-    const IntegrationReport r = updater->integrate(cloud, pose);
-    std::cerr << "integrated " << r.points_used << " points from [" << s.transpose() << "] in " << r.time_ms << " ms ("
-              << r.points_rejected_non_finite << " non-finite, " << r.points_rejected_range << " beyond range)\n";
+    CloudCheck c;
+    const PointCloud checked = check_cloud(cloud, s, o.min_range, o.max_range, c);
+    const IntegrationReport r = updater->integrate(checked, pose);
+    std::cerr << "integrated " << r.points_used << " of " << cloud.size() << " points from [" << s.transpose()
+              << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
+              << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0), " << c.too_close << " closer than --min-range "
+              << o.min_range << " m, " << c.too_far << " farther than --max-range"
+              << (o.max_range > 0 ? " " + std::to_string(o.max_range) + " m" : " (none)") << "; the field dropped "
+              << r.points_rejected_non_finite + r.points_rejected_range + r.points_rejected_capacity
+              << " more (its own range limits, memory cap)\n";
   }
   updater->wait_until_current();
   source->save(o.output);
@@ -159,13 +239,20 @@ Command add_map_command(CLI::App& app, const GlobalOptions& options) {
       ->required();
   cmd->add_option("-o,--output", o->output, "map file to write, in the plugin's format (octomap_field: .bt or .ot)")->required();
   cmd->add_option("--field", o->field, "field plugin class with a map updater")->capture_default_str();
-  cmd->add_option("--sensor", o->sensor, "sensor position x y z for ray casting (repeat for several); default: the cloud's centre")
+  cmd->add_option("--sensor", o->sensor,
+                  "sensor position x y z for ray casting (repeat for several); default: a PCD's VIEWPOINT, else the "
+                  "cloud's centre")
       ->expected(3, 3 * 64);
   cmd->add_option("--param", o->params, "field parameter key=value (repeatable), e.g. resolution=0.05 or bounds_min=[0,0,0]");
   cmd->add_option("--teacher", o->teacher,
                   "field the mapped field learns from, fed the same clouds: PLUGIN[:key=value,...], e.g. "
                   "voxel_esdf_field:voxel_size=0.05 (siren_field; bounds default to the field's)");
   cmd->add_option("--mesh-spacing", o->mesh_spacing, "surface sample spacing for a mesh input (default: half the resolution)");
+  cmd->add_option("--min-range", o->min_range, "drop returns closer than this to the sensor, metres")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--max-range", o->max_range, "drop returns farther than this from the sensor, metres (default: no limit)")
+      ->check(positive_number());
   return [o, &options]() { return run_map(*o, options); };
 }
 

@@ -42,6 +42,8 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options);
 Command add_plan_command(CLI::App& app, const GlobalOptions& options);
 Command add_map_command(CLI::App& app, const GlobalOptions& options);
 Command add_info_command(CLI::App& app, const GlobalOptions& options);
+Command add_probe_command(CLI::App& app, const GlobalOptions& options);
+Command add_scan_command(CLI::App& app, const GlobalOptions& options);
 Command add_bench_command(CLI::App& app, const GlobalOptions& options);
 Command add_fly_command(CLI::App& app, const GlobalOptions& options);
 

@@ -85,6 +85,8 @@ int main(int argc, char** argv) {
   add(add_fly_command);
   add(add_map_command);
   add(add_info_command);
+  add(add_probe_command);
+  add(add_scan_command);
   add(add_bench_command);
 
   // An unknown subcommand is an error with a suggestion, also when --help follows it (CLI11

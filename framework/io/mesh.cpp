@@ -8,14 +8,38 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace c3to::io {
 
 Aabb TriangleMesh::bounds() const {
   Aabb box;
-  for (const Vec3& v : vertices) box.extend(v);
+  for (const Eigen::Vector3i& t : triangles)
+    for (int corner = 0; corner < 3; ++corner) box.extend(vertices[static_cast<std::size_t>(t[corner])]);
   return box;
+}
+
+std::size_t TriangleMesh::degenerate_triangles() const {
+  std::size_t count = 0;
+  for (const Eigen::Vector3i& t : triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++count;
+      continue;
+    }
+    const Vec3 &a = vertices[static_cast<std::size_t>(t[0])], &b = vertices[static_cast<std::size_t>(t[1])],
+               &c = vertices[static_cast<std::size_t>(t[2])];
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!((b - a).cross(c - a).norm() > 1e-12 * longest)) ++count;
+  }
+  return count;
+}
+
+std::size_t TriangleMesh::unused_vertices() const {
+  std::vector<bool> used(vertices.size(), false);
+  for (const Eigen::Vector3i& t : triangles)
+    for (int corner = 0; corner < 3; ++corner) used[static_cast<std::size_t>(t[corner])] = true;
+  return static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
 }
 
 TriangleMesh read_mesh(const std::string& path) {

@@ -9,8 +9,11 @@
 
 #include <liblzf/lzf.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
+#include <optional>
 #include <limits>
 #include <sstream>
 
@@ -90,7 +93,24 @@ class PcdParser {
         if (t.size() != 2) fail_line("HEIGHT needs one value");
         height = read_count(t[1], "HEIGHT");
       } else if (key == "VIEWPOINT") {
-        continue;  // the sensor pose; clouds are taken as already in the world frame
+        // The pose the cloud was taken from: c3to takes the points as already in the world
+        // frame and the translation as the sensor position rays are cast from.
+        if (t.size() != 8) fail_line("VIEWPOINT needs 7 numbers tx ty tz qw qx qy qz, found " + std::to_string(t.size() - 1));
+        double v[7];
+        for (int i = 0; i < 7; ++i) {
+          if (!detail::parse_double(t[i + 1], v[i]) || !std::isfinite(v[i])) {
+            fail_line("VIEWPOINT value " + std::to_string(i + 1) + " must be a finite number, found " + quoted(t[i + 1]));
+          }
+        }
+        Pose pose;
+        pose.position = Vec3(v[0], v[1], v[2]);
+        pose.orientation = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+        if (std::abs(pose.orientation.norm() - 1.0) > 1e-3) {
+          fail_line("VIEWPOINT's quaternion qw qx qy qz must have unit length, found norm " +
+                    std::to_string(pose.orientation.norm()));
+        }
+        pose.orientation.normalize();
+        viewpoint_ = pose;
       } else if (key == "POINTS") {
         if (t.size() != 2) fail_line("POINTS needs one value");
         points = read_count(t[1], "POINTS");
@@ -284,13 +304,27 @@ class PcdParser {
   detail::LineReader lines_;
   PcdHeader header_;
   std::vector<const char*> bytes_of_field_;
+
+ public:
+  std::optional<Pose> viewpoint_;  ///< the VIEWPOINT line, when the header has one
 };
 
 }  // namespace
 
 PointCloud parse_pcd(std::string_view bytes, const std::string& origin) { return PcdParser(bytes, origin).parse(); }
 
+PointCloud parse_pcd(std::string_view bytes, const std::string& origin, std::optional<Pose>* viewpoint) {
+  PcdParser parser(bytes, origin);
+  PointCloud cloud = parser.parse();
+  if (viewpoint != nullptr) *viewpoint = parser.viewpoint_;
+  return cloud;
+}
+
 void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding) {
+  write_pcd(path, cloud, encoding, Pose{});
+}
+
+void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding, const Pose& viewpoint) {
   const bool with_intensity = detail::has_intensities(path, cloud);
   const std::size_t n = cloud.size();
   const int fields = with_intensity ? 4 : 3;
@@ -298,7 +332,10 @@ void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding enc
   out << "# .PCD v0.7 - Point Cloud Data file format (written by c3to)\nVERSION 0.7\n"
       << (with_intensity ? "FIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
                          : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n")
-      << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA "
+      << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT " << std::setprecision(9) << viewpoint.position.x() << ' '
+      << viewpoint.position.y() << ' ' << viewpoint.position.z() << ' ' << viewpoint.orientation.w() << ' '
+      << viewpoint.orientation.x() << ' ' << viewpoint.orientation.y() << ' ' << viewpoint.orientation.z()
+      << "\nPOINTS " << n << "\nDATA "
       << (encoding == PcdEncoding::kAscii ? "ascii" : encoding == PcdEncoding::kBinary ? "binary" : "binary_compressed")
       << "\n";
   const auto value = [&](std::size_t i, int f) {

@@ -41,7 +41,10 @@ PointCloud parse_xyz(std::string_view text, const std::string& origin) {
   return cloud;
 }
 
-PointCloud read_point_cloud(const std::string& path) {
+PointCloud read_point_cloud(const std::string& path) { return read_point_cloud(path, nullptr); }
+
+PointCloud read_point_cloud(const std::string& path, std::optional<Pose>* viewpoint) {
+  if (viewpoint != nullptr) *viewpoint = std::nullopt;
   const std::string ext = format_extension(path);
   const bool pcd = ext == ".pcd", ply = ext == ".ply";
   const bool text = ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".asc" || ext == ".pts";
@@ -51,7 +54,7 @@ PointCloud read_point_cloud(const std::string& path) {
   }
   std::string bytes = read_file_bytes(path);
   if (detail::ends_with_nocase(path, ".bz2")) bytes = decompress_bz2(bytes, path);
-  if (pcd) return parse_pcd(bytes, path);
+  if (pcd) return parse_pcd(bytes, path, viewpoint);
   if (ply) return parse_ply(bytes, path);
   return parse_xyz(bytes, path);
 }

@@ -2,7 +2,10 @@
 // The classes compiled into the framework itself: the built-in cost terms.
 //
 //   waypoint_fit            f01: p(tau_i) - w_i for every in-window waypoint (3 residuals each)
-//   coefficient_smoothness  f02/f13: the regularised parameters (Trajectory::regularised_parameters)
+//   coefficient_smoothness  f02/f13: the regularised parameters c (Trajectory::regularised_parameters);
+//                           norm: l2 (default) squares them, norm: l1 is the paper's sum of |c|,
+//                           smoothed as sqrt(c^2 + eps^2) - eps (l1_epsilon eps, default 1e-3 m;
+//                           residual c / sqrt(sqrt(c^2 + eps^2) + eps), smooth through c = 0)
 //   path_length             f11: squared chords over `samples` subdivisions, or the true arc length
 //   esdf_barrier            f12: w/(n-1) sum_j exp(-alpha (o_j - sigma)) over tau_j = j/n, j = 1..n-1
 //   goal                    f14: p(1) - goal

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,9 +35,16 @@ namespace c3to::io {
 /// and any of these followed by .bz2 (decompressed first, e.g. OctoMap's scan.dat.bz2).
 /// Throws c3to::Error for an unknown extension, an unreadable file or malformed content.
 PointCloud read_point_cloud(const std::string& path);
+/// The same, and `viewpoint` receives the PCD header's VIEWPOINT (tx ty tz qw qx qy qz: the pose
+/// the cloud was taken from, whose translation is the sensor position) when the file is a PCD
+/// with a VIEWPOINT line, else std::nullopt. The points are returned as stored: c3to takes
+/// them as already in the world frame. A VIEWPOINT with a non-finite value or a quaternion
+/// that is not of unit length (within 1e-3) is an error naming the line.
+PointCloud read_point_cloud(const std::string& path, std::optional<Pose>* viewpoint);
 
 /// The format parsers on bytes already in memory; `origin` names the source in messages.
 PointCloud parse_pcd(std::string_view bytes, const std::string& origin);
+PointCloud parse_pcd(std::string_view bytes, const std::string& origin, std::optional<Pose>* viewpoint);
 PointCloud parse_ply(std::string_view bytes, const std::string& origin);
 PointCloud parse_xyz(std::string_view text, const std::string& origin);
 
@@ -55,6 +63,8 @@ enum class PlyEncoding { kAscii, kBinaryLittleEndian, kBinaryBigEndian };
 /// ASCII, which prints 9 significant digits so that float32 values survive a round trip).
 /// Throw c3to::Error naming the file when it cannot be written.
 void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding);
+/// The same with `viewpoint` in the header's VIEWPOINT (the other overload writes the identity).
+void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding, const Pose& viewpoint);
 void write_ply(const std::string& path, const PointCloud& cloud, PlyEncoding encoding);
 /// Text x y z [intensity] with 17 significant digits (exact for doubles); a path ending in .bz2
 /// is compressed.
@@ -82,7 +92,14 @@ GlobalPath parse_path_yaml(const std::string& text, const std::string& origin);
 struct TriangleMesh {
   std::vector<Vec3> vertices;
   std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices
+  /// The box of the triangles' vertices. Vertices no triangle uses (the points and lines a
+  /// scene file may also hold) do not count: they are no surface.
   Aabb bounds() const;
+  /// Triangles with no area: a repeated vertex index, or a cross product of two edges no
+  /// larger than 1e-12 times the squared longest edge (collinear or coincident corners).
+  std::size_t degenerate_triangles() const;
+  /// Vertices no triangle uses.
+  std::size_t unused_vertices() const;
 };
 
 /// Reads OBJ, STL, PLY, DAE (COLLADA), OFF and the other formats Assimp knows. Throws

@@ -18,6 +18,7 @@
 
 #include "c3to/cost_term.hpp"
 #include "c3to/distance_field.hpp"
+#include "c3to/file_inspector.hpp"
 #include "c3to/global_planner.hpp"
 #include "c3to/goal_selector.hpp"
 #include "c3to/optimizer.hpp"
@@ -56,6 +57,7 @@ template <> struct InterfaceKind<Optimizer> { static constexpr const char* value
 template <> struct InterfaceKind<CostTerm> { static constexpr const char* value = "cost_term"; };
 template <> struct InterfaceKind<GoalSelector> { static constexpr const char* value = "goal_selector"; };
 template <> struct InterfaceKind<GlobalPlanner> { static constexpr const char* value = "global_planner"; };
+template <> struct InterfaceKind<FileInspector> { static constexpr const char* value = "file_inspector"; };
 
 /// One class a plugin offers.
 struct ClassInfo {

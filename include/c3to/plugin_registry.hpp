@@ -53,8 +53,9 @@ class PluginRegistry {
   /// warning and named by unknown_class_message(); find() of one of its classes throws.
   /// Directories already indexed or loaded are skipped.
   void index_search_path(const std::vector<std::string>& extra_directories = {});
-  /// Loads every indexed plugin not loaded yet; throws c3to::Error listing every plugin that
-  /// could not be loaded or claims a class another plugin claims.
+  /// Loads every indexed plugin not loaded yet (`c3to plugins` checks everything this way);
+  /// throws c3to::Error listing, one a line, every plugin that could not be loaded (now or when
+  /// indexed) and every class claimed by two plugins. The plugins that loaded stay usable.
   void load_all();
 
   /// Registers classes compiled into the host (the framework's own cost terms).

@@ -12,6 +12,7 @@
 #include "edt_grid.hpp"
 #include "inside_distance.hpp"
 #include "octree_file.hpp"
+#include "octree_inspector.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -68,6 +69,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         .one_of({"occupied", "free", "fixed"});
     s.real("unknown_distance", 0.0, "distance reported in unknown space and outside the box when unknown_space is fixed");
     s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
+    s.real("min_range", 0.0, "integrate() drops returns closer than this to the sensor (metres), counted as out of range")
+        .range(0.0, 1e6);
     s.real("prob_hit", 0.7, "occupancy probability of a ray end point (OctoMap's default)").range(0.5, 1.0);
     s.real("prob_miss", 0.4, "occupancy probability of a voxel a ray passes (OctoMap's default)").range(0.0, 0.5);
     s.real("clamping_min", 0.1192, "lower occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
@@ -83,6 +86,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         unknown_distance_(p.real("unknown_distance")),
         max_distance_(p.real("max_distance")),
         max_range_(p.real("max_range")),
+        min_range_(p.real("min_range")),
         discretize_(p.flag("discretize")),
         memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0) {
     const auto start = Clock::now();
@@ -132,6 +136,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     for (const Vec3& point : cloud.points) {
       if (!point.allFinite()) {
         ++report.points_rejected_non_finite;
+        continue;
+      }
+      if ((point - sensor.position).norm() < min_range_) {
+        ++report.points_rejected_range;
         continue;
       }
       if (max_range_ >= 0.0 && (point - sensor.position).norm() > max_range_) ++report.points_rejected_range;
@@ -308,6 +316,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double unknown_distance_;
   double max_distance_;
   double max_range_;
+  double min_range_;
   bool discretize_;
   double memory_limit_;
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map
@@ -331,4 +340,5 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
 C3TO_PLUGIN("octomap_field",
             c3to::make_class<c3to::FieldSource, c3to::octomap_field::OctomapFieldSource>(
-                "octomap_field", "OctoMap OcTree with signed DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"))
+                "octomap_field", "OctoMap OcTree with signed DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"),
+            c3to::octomap_field::octree_inspector_class())

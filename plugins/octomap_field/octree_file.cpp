@@ -4,10 +4,14 @@
 
 #include <octomap/AbstractOcTree.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -100,6 +104,39 @@ void check_node_data(const std::string& path, bool binary) {
   if (pos != bytes.size()) throw Error(path + ": corrupt " + what + " (bytes left after the tree's data)");
 }
 
+/// While alive, what is written to the process's stderr goes to a temporary file that is
+/// discarded: the OctoMap library prints progress ("Reading binary octree type OcTree",
+/// " done.") to stderr from its readers and writers, with no way to turn it off, and every
+/// failure it can report is reported by the checks here instead.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    std::cerr.flush();
+    sink_ = std::tmpfile();
+    if (sink_ != nullptr) saved_ = dup(STDERR_FILENO);
+    if (saved_ >= 0 && dup2(fileno(sink_), STDERR_FILENO) < 0) {
+      close(saved_);
+      saved_ = -1;
+    }
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    std::cerr.flush();
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+    if (sink_ != nullptr) std::fclose(sink_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  std::FILE* sink_ = nullptr;
+  int saved_ = -1;
+};
+
 }  // namespace
 
 std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
@@ -115,7 +152,12 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     check_node_data(path, true);
     in.seekg(0);
     auto tree = std::make_unique<octomap::OcTree>(0.1);
-    if (!tree->readBinary(in)) {
+    bool read = false;
+    {
+      QuietStderr quiet;
+      read = tree->readBinary(in);
+    }
+    if (!read) {
       throw Error(path + ": truncated or corrupt .bt file (OctoMap could not read its header, or fewer nodes than "
                   "its 'size' line states)");
     }
@@ -141,7 +183,11 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     }
     check_node_data(path, false);
     in.seekg(0);
-    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
+    std::unique_ptr<octomap::AbstractOcTree> tree;
+    {
+      QuietStderr quiet;
+      tree.reset(octomap::AbstractOcTree::read(in));
+    }
     auto* octree = dynamic_cast<octomap::OcTree*>(tree.get());
     if (octree == nullptr) throw Error(path + ": corrupt .ot file (OctoMap could not read its header)");
     check_complete(in, path, ".ot file");
@@ -156,7 +202,11 @@ void save_octree(const octomap::OcTree& tree, const std::string& path) {
   if (ext != ".bt" && ext != ".ot") throw Error(path + ": octomap_field saves .bt or .ot files, not '" + ext + "'");
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-  const bool ok = ext == ".bt" ? tree.writeBinaryConst(out) : tree.write(out);
+  bool ok = false;
+  {
+    QuietStderr quiet;
+    ok = ext == ".bt" ? tree.writeBinaryConst(out) : tree.write(out);
+  }
   out.close();
   if (!ok || !out) throw Error(path + ": writing the OctoMap failed");
 }

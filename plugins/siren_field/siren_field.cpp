@@ -7,6 +7,7 @@
 
 #include "fused_trainer.hpp"
 #include "initial_snapshot.hpp"
+#include "model_inspector.hpp"
 #include "sample_source.hpp"
 #include "siren_config.hpp"
 #include "snapshot_publisher.hpp"
@@ -189,4 +190,5 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
 C3TO_PLUGIN("siren_field",
             c3to::make_class<c3to::FieldSource, SirenFieldSource>(
-                "siren_field", "Neural SIREN distance field: online training from LiDAR + teacher, any TorchScript model"))
+                "siren_field", "Neural SIREN distance field: online training from LiDAR + teacher, any TorchScript model"),
+            c3to::siren::model_inspector_class())

@@ -5,4 +5,4 @@ target_link_libraries(voxel_esdf_core PUBLIC c3to_api)
 target_include_directories(voxel_esdf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(voxel_esdf_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-c3to_add_plugin(voxel_esdf_field SOURCES voxel_esdf_field.cpp LIBRARIES voxel_esdf_core)
+c3to_add_plugin(voxel_esdf_field SOURCES voxel_esdf_field.cpp map_file_inspector.cpp LIBRARIES voxel_esdf_core)

@@ -6,6 +6,7 @@
 // Snapshots are copy-on-write per block: after each integrate() the blocks that changed are
 // copied into new immutable arrays, the others are shared with the previous snapshot.
 
+#include "map_file_inspector.hpp"
 #include "voxel_esdf_map.hpp"
 
 #include <c3to/error.hpp>
@@ -115,4 +116,5 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
 C3TO_PLUGIN("voxel_esdf_field",
             c3to::make_class<c3to::FieldSource, VoxelEsdfFieldSource>(
                 "voxel_esdf_field",
-                "TSDF + incremental Euclidean ESDF on a block-hashed voxel grid (Voxfield-style), trilinear queries"))
+                "TSDF + incremental Euclidean ESDF on a block-hashed voxel grid (Voxfield-style), trilinear queries"),
+            c3to::voxel::map_file_inspector_class())

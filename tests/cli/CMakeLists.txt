@@ -11,3 +11,13 @@ if(C3TO_WITH_TORCH)
   add_test(NAME cli.pipeline_reference_is_current
            COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/docs/pipeline_reference.md' <(C3TO_PLUGIN_PATH= '$<TARGET_FILE:c3to>' plugins --markdown) || { echo 'docs/pipeline_reference.md is stale: regenerate it with build/bin/c3to plugins --markdown > docs/pipeline_reference.md'; exit 1; }")
 endif()
+
+# `c3to info` / `probe` / `scan` / `map` on the field plugins' own formats.
+c3to_add_test(map_tools_cli_test SOURCES map_tools_cli_test.cpp LIBRARIES c3to_framework)
+add_dependencies(map_tools_cli_test c3to c3to_plugin_octomap_field c3to_plugin_voxel_esdf_field c3to_plugin_analytic_field
+                 c3to_plugin_quintic_polynomial c3to_plugin_ceres_solver c3to_plugin_goal_selectors)
+target_compile_definitions(map_tools_cli_test PRIVATE C3TO_EXE="$<TARGET_FILE:c3to>")
+if(TARGET c3to_plugin_siren_field)
+  add_dependencies(map_tools_cli_test c3to_plugin_siren_field)
+  target_compile_definitions(map_tools_cli_test PRIVATE C3TO_TEST_SIREN)
+endif()

@@ -74,6 +74,23 @@ TEST_P(TermJacobian, ThePublicJacobianCheckPassesIt) {
   EXPECT_EQ(check.analytic.cols(), 15);
 }
 
+// norm l1 is smooth where |c| is not: its Jacobian matches finite differences also at c = 0 and
+// where c is of the order of eps, in the curved part of the approximation.
+TEST(CoefficientSmoothnessL1, TheJacobianHoldsAtZeroAndNearEpsilon) {
+  const auto trajectory = test::quintic();
+  const auto t = term("coefficient_smoothness", {{"norm", std::string("l1")}, {"l1_epsilon", 1e-3}});
+  const PlanningContext context = test::context(*trajectory);
+  t->setup(context);
+  Eigen::VectorXd x = trajectory->straight_line(Vec3(3.0, 0.1, -0.2));
+  const std::vector<int> regularised = trajectory->regularised_parameters();
+  const double values[] = {0.0, 1e-3, -1e-3, 3e-4, -2.5e-3, 1e-2};
+  for (std::size_t k = 0; k < regularised.size(); ++k) x[regularised[k]] = values[k % 6];
+  const JacobianCheck check = check_jacobian(*t, x, nullptr, context.origin_world, 1e-7);
+  EXPECT_LT(check.max_error, 1e-6) << "at (" << check.worst_row << ", " << check.worst_col << ")";
+  // At c = 0 the slope is 1 / sqrt(2 eps): finite.
+  EXPECT_NEAR(check.analytic(0, regularised[0]), 1.0 / std::sqrt(2e-3), 1e-9);
+}
+
 // A term whose Jacobian is wrong by a factor 2 on parameter 3: r = x_3^2, claimed dr/dx_3 = x_3.
 class WrongJacobian final : public CostTerm {
  public:
@@ -101,6 +118,9 @@ INSTANTIATE_TEST_SUITE_P(
     BuiltinTerms, TermJacobian,
     ::testing::Values(Case{"waypoint_fit", "waypoint_fit", {}},
                       Case{"coefficient_smoothness", "coefficient_smoothness", {}},
+                      Case{"coefficient_smoothness_l1", "coefficient_smoothness", {{"norm", std::string("l1")}}},
+                      Case{"coefficient_smoothness_l1_tight", "coefficient_smoothness",
+                           {{"norm", std::string("l1")}, {"l1_epsilon", 1e-6}}},
                       Case{"path_length_chords", "path_length", {}},
                       Case{"path_length_arc", "path_length", {{"mode", std::string("arc_length")}, {"samples", std::int64_t{8}}}},
                       Case{"esdf_barrier", "esdf_barrier", {{"samples", std::int64_t{12}}}},
@@ -212,6 +232,18 @@ TEST_F(TermValue, WaypointGoalAndSmoothness) {
   for (int i : trajectory->regularised_parameters()) smooth += x[i] * x[i];
   EXPECT_NEAR(term_cost("coefficient_smoothness", {}, 0.1, x, c, field), 0.1 * smooth, 1e-12);
   EXPECT_EQ(trajectory->regularised_parameters().size(), 12u);  // orders >= 2 of 3 quintics
+
+  // norm l1: the paper's sum of absolute values, smoothed: sum (sqrt(c^2 + eps^2) - eps).
+  for (const double eps : {1e-3, 1e-6}) {
+    double l1 = 0.0, smoothed = 0.0;
+    for (int i : trajectory->regularised_parameters()) {
+      l1 += std::abs(x[i]);
+      smoothed += std::sqrt(x[i] * x[i] + eps * eps) - eps;
+    }
+    const double cost = term_cost("coefficient_smoothness", {{"norm", std::string("l1")}, {"l1_epsilon", eps}}, 0.1, x, c, field);
+    EXPECT_NEAR(cost, 0.1 * smoothed, 1e-12 * std::max(1.0, smoothed));
+    EXPECT_NEAR(cost, 0.1 * l1, 0.1 * 12 * eps);  // within eps per coefficient of the paper's sum
+  }
 }
 
 TEST_F(TermValue, JerkIntegralIsExactForAQuintic) {

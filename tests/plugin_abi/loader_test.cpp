@@ -174,6 +174,32 @@ TEST(PluginIndex, ABrokenUnrelatedPluginIsAWarningAndNamedWhenAClassIsMissing) {
   EXPECT_NE(error_of([&] { strict.load_search_path({dir}); }).find("c3to_broken.so"), std::string::npos);
 }
 
+TEST(PluginIndex, LoadAllLoadsEveryIndexedPluginAndListsEveryProblem) {
+  const std::string dir = make_dir("index_load_all");
+  install_good_plugin(dir, "c3to_good.so", kGoodClasses);
+  std::ofstream(dir + "/c3to_broken.so") << "not an ELF file";
+  std::ofstream(dir + "/c3to_empty.so") << "";
+  PluginRegistry registry;
+  registry.index_search_path({dir});
+  EXPECT_TRUE(registry.files().empty());  // the good plugin has a manifest: not loaded yet
+  const std::string message = error_of([&] { registry.load_all(); });
+  EXPECT_NE(message.find("2 plugin problems"), std::string::npos) << message;
+  EXPECT_NE(message.find("c3to_broken.so"), std::string::npos) << message;
+  EXPECT_NE(message.find("c3to_empty.so"), std::string::npos) << message;
+  // The good one was loaded all the same and its classes are listed.
+  ASSERT_EQ(registry.files().size(), 1u);
+  bool listed = false;
+  for (const ClassEntry* entry : registry.classes()) listed |= std::string(entry->info.name) == "test_last_waypoint";
+  EXPECT_TRUE(listed);
+
+  const std::string clean = make_dir("index_load_all_clean");
+  install_good_plugin(clean, "c3to_good.so", kGoodClasses);
+  PluginRegistry fine;
+  fine.index_search_path({clean});
+  EXPECT_NO_THROW(fine.load_all());
+  EXPECT_EQ(fine.files().size(), 1u);
+}
+
 TEST(PluginIndex, TwoManifestsClaimingOneClassNameBothFiles) {
   const std::string dir = make_dir("index_duplicate");
   install_good_plugin(dir, "c3to_first.so", kGoodClasses);

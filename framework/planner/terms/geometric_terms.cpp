@@ -31,8 +31,18 @@ void WaypointFit::evaluate(const Eigen::VectorXd& x, const FieldView&, Eigen::Re
   }
 }
 
-void CoefficientSmoothness::declare(ParamSchema&) {}
-CoefficientSmoothness::CoefficientSmoothness(const Params&) {}
+void CoefficientSmoothness::declare(ParamSchema& s) {
+  s.text("norm", "l2",
+         "l2: the sum of squared coefficients (c3to's default, a plain least-squares residual); l1: the paper's sum "
+         "of absolute values, smoothed as sum (sqrt(c^2 + eps^2) - eps) (the Charbonnier / pseudo-Huber form: |c| - eps "
+         "for |c| >> eps, c^2 / (2 eps) near 0, so its residual and Jacobian stay finite and smooth at c = 0)")
+      .one_of({"l2", "l1"});
+  s.real("l1_epsilon", 1e-3, "eps of norm l1, in the coefficients' units (metres); smaller is closer to |c| but stiffer")
+      .range(1e-9, 1e3);
+}
+
+CoefficientSmoothness::CoefficientSmoothness(const Params& p)
+    : l1_(p.text("norm") == "l1"), epsilon_(p.real("l1_epsilon")) {}
 
 void CoefficientSmoothness::setup(const PlanningContext& context) {
   indices_ = context.trajectory->regularised_parameters();
@@ -42,8 +52,20 @@ void CoefficientSmoothness::evaluate(const Eigen::VectorXd& x, const FieldView&,
                                      Eigen::MatrixXd* jacobian) const {
   if (jacobian) jacobian->setZero();
   for (std::size_t k = 0; k < indices_.size(); ++k) {
-    r[static_cast<Eigen::Index>(k)] = x[indices_[k]];
-    if (jacobian) (*jacobian)(static_cast<Eigen::Index>(k), indices_[k]) = 1.0;
+    const double c = x[indices_[k]];
+    const auto row = static_cast<Eigen::Index>(k);
+    if (!l1_) {
+      r[row] = c;
+      if (jacobian) (*jacobian)(row, indices_[k]) = 1.0;
+      continue;
+    }
+    // r = c / sqrt(s + eps), s = sqrt(c^2 + eps^2), so r^2 = c^2 / (s + eps) = s - eps: the
+    // smoothed |c|, written without the cancellation of s - eps and with the sign of c, which
+    // keeps r smooth through 0 (an unsigned sqrt(s - eps) would have a kink there).
+    const double root = std::sqrt(c * c + epsilon_ * epsilon_);
+    const double scale = 1.0 / std::sqrt(root + epsilon_);
+    r[row] = c * scale;
+    if (jacobian) (*jacobian)(row, indices_[k]) = scale * (1.0 - c * c / (2.0 * root * (root + epsilon_)));
   }
 }
 

@@ -42,6 +42,8 @@ class CoefficientSmoothness final : public CostTerm {
                 Eigen::MatrixXd* jacobian) const override;
 
  private:
+  bool l1_ = false;       // norm: l1 (smoothed, see declare) instead of l2
+  double epsilon_ = 1e-3;
   std::vector<int> indices_;
 };
 

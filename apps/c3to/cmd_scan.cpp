@@ -1,0 +1,116 @@
+// `c3to scan`: a simulated LiDAR revolution or depth image of a scenario's ground truth (or of a
+// world, mesh or OctoMap file), written as a point cloud, so that a user can build a voxel,
+// OctoMap or SIREN map of a scenario with `c3to map` without writing code.
+
+#include "commands.hpp"
+
+#include "c3to/error.hpp"
+#include "c3to/ground_truth.hpp"
+#include "c3to/io.hpp"
+#include "c3to/scenario.hpp"
+#include "c3to/sensor_sim.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace c3to::app {
+namespace {
+
+struct ScanOptions {
+  std::string scenario, world, sensor = "lidar", pose, output;
+  double max_range = 0.0;  ///< 0: the sensor's default
+  double noise = 0.0;
+  std::uint64_t seed = 1;
+};
+
+/// "x,y,z[,yaw]": metres, yaw in degrees about +z (0 looks along +x).
+Pose parse_pose(const std::string& text) {
+  std::vector<double> values;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(v)) {
+      throw Error("--pose '" + text + "': expected x,y,z[,yaw] (finite numbers: metres, yaw in degrees), got '" +
+                  item + "'");
+    }
+    values.push_back(v);
+  }
+  if (values.size() != 3 && values.size() != 4) {
+    throw Error("--pose '" + text + "': expected x,y,z[,yaw] (3 or 4 numbers), got " + std::to_string(values.size()));
+  }
+  Pose pose;
+  pose.position = Vec3(values[0], values[1], values[2]);
+  if (values.size() == 4) pose.orientation = Eigen::AngleAxisd(values[3] * M_PI / 180.0, Vec3::UnitZ());
+  return pose;
+}
+
+int run_scan(const ScanOptions& o) {
+  if (o.scenario.empty() == o.world.empty()) throw Error("scan: give exactly one of --scenario S.yaml or --world FILE");
+  const std::string ext = io::format_extension(o.output);
+  if (ext != ".ply" && ext != ".pcd" && ext != ".xyz") {
+    throw Error("-o " + o.output + ": expected a .ply, .pcd or .xyz file name, got '" + ext + "'");
+  }
+  const Pose pose = parse_pose(o.pose);
+  GroundTruthPtr truth;
+  if (!o.scenario.empty()) {
+    // The whole ground truth, unmapped obstacles included: what a sensor in that world sees.
+    truth = std::make_shared<AnalyticGroundTruth>(load_scenario(o.scenario).world);
+  } else {
+    truth = load_ground_truth(o.world);
+  }
+  SensorScan scan;
+  if (o.sensor == "lidar") {
+    LidarOptions options;
+    if (o.max_range > 0.0) options.max_range = o.max_range;
+    options.range_noise_stddev = o.noise;
+    options.seed = o.seed;
+    scan = Lidar(options).capture(*truth, pose);
+  } else {
+    DepthCameraOptions options;
+    if (o.max_range > 0.0) options.max_range = o.max_range;
+    options.range_noise_stddev = o.noise;
+    options.seed = o.seed;
+    scan = DepthCamera(options).capture(*truth, pose);
+  }
+  if (ext == ".ply") {
+    io::write_ply(o.output, scan.cloud, io::PlyEncoding::kBinaryLittleEndian);
+  } else if (ext == ".pcd") {
+    io::write_pcd(o.output, scan.cloud, io::PcdEncoding::kBinary, scan.sensor);
+  } else {
+    io::write_xyz(o.output, scan.cloud);
+  }
+  const Vec3& s = scan.sensor.position;
+  std::cout << truth->describe() << "\n"
+            << o.sensor << " at [" << s.transpose() << "]: " << scan.rays << " rays, " << scan.cloud.size()
+            << " points, " << scan.misses << " misses\nwrote " << o.output << "\nmap it with: c3to map " << o.output
+            << " -o MAP --sensor " << s.x() << " " << s.y() << " " << s.z()
+            << (ext == ".pcd" ? "  (or without --sensor: the PCD's VIEWPOINT holds the pose)" : "") << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+Command add_scan_command(CLI::App& app, const GlobalOptions&) {
+  auto* cmd = app.add_subcommand("scan", "Simulate a LiDAR or depth camera in a scenario's ground truth; write the cloud");
+  auto o = std::make_shared<ScanOptions>();
+  cmd->add_option("--scenario", o->scenario, "scenario YAML whose world (unmapped obstacles included) is scanned");
+  cmd->add_option("--world", o->world, "a world YAML, mesh (.obj .stl .dae ...) or OctoMap (.bt .ot) to scan instead");
+  cmd->add_option("--sensor", o->sensor, "lidar (a VLP-16: 16 rings, +-15 deg, 1800 steps) or depth (320 x 240, 90 deg)")
+      ->check(CLI::IsMember({"lidar", "depth"}))
+      ->capture_default_str();
+  cmd->add_option("--pose", o->pose, "sensor pose x,y,z[,yaw]: metres, yaw in degrees about +z (0 looks along +x)")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "cloud to write: .ply (binary), .pcd (binary, VIEWPOINT = the pose) or .xyz")
+      ->required();
+  cmd->add_option("--max-range", o->max_range, "metres (default: the sensor's, 100 m LiDAR, 10 m depth)")
+      ->check(positive_number());
+  cmd->add_option("--noise", o->noise, "Gaussian range noise, 1 sigma in metres")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the noise")->capture_default_str();
+  return [o]() { return run_scan(*o); };
+}
+
+}  // namespace c3to::app
