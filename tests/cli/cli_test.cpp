@@ -79,9 +79,10 @@ TEST(Cli, OutNamingAnExistingFileIsBadInput) {
 }
 
 TEST(Cli, ValidateBuildsTheFieldAndSchemaOnlyDoesNot) {
-  const std::string path = write("inverted_bounds.yaml", R"(field:
+  // A world the field's constructor refuses; the schema cannot see inside the string.
+  const std::string path = write("bad_world.yaml", R"(field:
   plugin: analytic_field
-  params: {world: "world: [{type: sphere, centre: [0, 0, 0], radius: 1}]", bounds_min: [1, 1, 1], bounds_max: [0, 0, 0]}
+  params: {world: "world: [{type: sphere, centre: [0, 0, 0], radius: -1}]"}
 trajectory: {plugin: quintic_polynomial}
 goal_selector: {plugin: furthest_safe_waypoint}
 stages:
@@ -91,8 +92,8 @@ stages:
 )");
   const Outcome built = run("validate " + path);
   EXPECT_EQ(built.exit_code, 2) << built.output;
-  EXPECT_NE(built.output.find("bounds_min must be <= bounds_max"), std::string::npos) << built.output;
-  EXPECT_NE(built.output.find("inverted_bounds.yaml:2:"), std::string::npos) << built.output;
+  EXPECT_NE(built.output.find("'world[0].radius' must be > 0, got -1"), std::string::npos) << built.output;
+  EXPECT_NE(built.output.find("bad_world.yaml:2:"), std::string::npos) << built.output;
   EXPECT_EQ(run("validate --schema-only " + path).exit_code, 0);
 }
 

@@ -186,8 +186,11 @@ TEST(PluginIndex, LoadAllLoadsEveryIndexedPluginAndListsEveryProblem) {
   EXPECT_NE(message.find("2 plugin problems"), std::string::npos) << message;
   EXPECT_NE(message.find("c3to_broken.so"), std::string::npos) << message;
   EXPECT_NE(message.find("c3to_empty.so"), std::string::npos) << message;
-  // The good one was loaded all the same and its classes are listed.
-  ASSERT_EQ(registry.files().size(), 1u);
+  // The good one was loaded all the same (with the default search path's plugins) and its
+  // classes are listed.
+  const std::vector<std::string> files = registry.files();
+  EXPECT_EQ(std::count_if(files.begin(), files.end(),
+                          [&](const std::string& f) { return f.rfind(dir, 0) == 0; }), 1);
   bool listed = false;
   for (const ClassEntry* entry : registry.classes()) listed |= std::string(entry->info.name) == "test_last_waypoint";
   EXPECT_TRUE(listed);
@@ -197,7 +200,7 @@ TEST(PluginIndex, LoadAllLoadsEveryIndexedPluginAndListsEveryProblem) {
   PluginRegistry fine;
   fine.index_search_path({clean});
   EXPECT_NO_THROW(fine.load_all());
-  EXPECT_EQ(fine.files().size(), 1u);
+  EXPECT_NE(fine.find("test_last_waypoint"), nullptr);
 }
 
 TEST(PluginIndex, TwoManifestsClaimingOneClassNameBothFiles) {
