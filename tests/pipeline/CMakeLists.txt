@@ -7,3 +7,7 @@ add_dependencies(pipeline_test pipeline_test_classes c3to_plugin_analytic_field 
 target_compile_definitions(pipeline_test PRIVATE C3TO_PIPELINE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins/pipeline")
 
 c3to_add_test(params_test SOURCES params_test.cpp LIBRARIES c3to_framework)
+
+c3to_add_test(pipeline_builder_test SOURCES pipeline_builder_test.cpp LIBRARIES c3to_framework)
+add_dependencies(pipeline_builder_test c3to_plugin_analytic_field c3to_plugin_quintic_polynomial c3to_plugin_ceres_solver
+                 c3to_plugin_goal_selectors)
