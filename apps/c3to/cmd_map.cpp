@@ -28,6 +28,12 @@ struct MapOptions {
   double max_range = 0.0;              ///< metres from the sensor; 0: no limit
 };
 
+std::string number_text(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
 /// Coordinates beyond this (metres) are no measurement (e.g. 1e300 from a broken driver).
 constexpr double kAbsurdCoordinate = 1e6;
 
@@ -170,8 +176,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
     }
   }
   if (o.max_range > 0.0 && o.max_range <= o.min_range) {
-    throw Error("--max-range " + std::to_string(o.max_range) + " must be greater than --min-range " +
-                std::to_string(o.min_range));
+    throw Error("--max-range " + number_text(o.max_range) + " must be greater than --min-range " + number_text(o.min_range));
   }
 
   PointCloud cloud;
@@ -219,7 +224,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
               << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
               << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0), " << c.too_close << " closer than --min-range "
               << o.min_range << " m, " << c.too_far << " farther than --max-range"
-              << (o.max_range > 0 ? " " + std::to_string(o.max_range) + " m" : " (none)") << "; the field dropped "
+              << (o.max_range > 0 ? " " + number_text(o.max_range) + " m" : " (none)") << "; the field dropped "
               << r.points_rejected_non_finite + r.points_rejected_range + r.points_rejected_capacity
               << " more (its own range limits, memory cap)\n";
   }

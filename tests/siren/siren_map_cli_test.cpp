@@ -128,7 +128,7 @@ TEST(SirenMapCli, BadTeachersAreClearErrors) {
   EXPECT_NE(no_value.output.find("expected key=value"), std::string::npos) << no_value.output;
   // A field that takes no teacher says so.
   const CommandResult voxel = run("map " + scan_file() + " -o " + testing::TempDir() +
-                        "siren_map_cli_voxel.esdf --field voxel_esdf_field --param bounds_min=[-6,-6,-0.5]"
+                        "siren_map_cli_voxel.c3vox --field voxel_esdf_field --param bounds_min=[-6,-6,-0.5]"
                         " --param bounds_max=[6,6,3.5] --teacher voxel_esdf_field");
   EXPECT_NE(voxel.status, 0) << voxel.output;
   EXPECT_NE(voxel.output.find("takes no teacher"), std::string::npos) << voxel.output;
