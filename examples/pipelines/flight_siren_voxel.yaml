@@ -38,4 +38,5 @@ stages:
       - {term: path_length, weight: 1, samples: 5}
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
       - {term: coefficient_smoothness, weight: 0.1}
+      - {term: jerk_smoothness, weight: 0.01}   # spreads the acceleration: a plan makes way from a slow start (as in flight_analytic.yaml)
       - {term: goal, weight: 10000}
