@@ -44,7 +44,7 @@ class MappingNode {
     period_ = std::max(0.05, param(priv, "snapshot_period_s", 1.0));
     keep_ = std::max(1, static_cast<int>(param(priv, "keep_snapshots", 3.0)));
     std::filesystem::create_directories(directory_);
-    cloud_sub_ = node.subscribe(topics_.cloud, 2, &MappingNode::queue_cloud, this);
+    cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
     odom_sub_ = node.subscribe(topics_.odometry, 50, &MappingNode::on_odometry, this);
     updated_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>(topics_.field_updated, 10, /*latch=*/true);
     ROS_INFO("c3to mapping: field %s, snapshots every %.2f s into %s", field_class_.c_str(), period_,
@@ -64,27 +64,11 @@ class MappingNode {
   }
 
  private:
-  // Clouds wait until the odometry that arrived with them has been read (the callbacks of one
-  // spin come in arrival order across topics): integrate_clouds() runs after each spin.
-  void queue_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    clouds_.push_back(msg);
-    if (clouds_.size() > 2) clouds_.pop_front();  // behind: the newest count
-  }
   void integrate_clouds() {
-    while (!clouds_.empty()) {
-      on_cloud(clouds_.front());
-      clouds_.pop_front();
-    }
-  }
-  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    PointCloud cloud;
-    Pose sensor;
-    std::size_t non_finite = 0;
-    std::string error;
-    if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
-    if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
-    last_cloud_s_ = msg->header.stamp.toSec();
-    worker_->submit(std::move(cloud), sensor);
+    clouds_.read_all(input_, drops_, [this](const ros::Time& stamp, PointCloud&& cloud, const Pose& sensor) {
+      last_cloud_s_ = stamp.toSec();
+      worker_->submit(std::move(cloud), sensor);
+    });
   }
 
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -130,7 +114,7 @@ class MappingNode {
   std::unique_ptr<MapWorker> worker_;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;
-  std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
+  CloudQueue clouds_;
   ros::Subscriber cloud_sub_, odom_sub_;
   ros::Publisher updated_pub_;
 };

@@ -170,7 +170,7 @@ class PlannerNode {
     if (!snapshots_) {
       source_ = create_field(config_, registry_);
       if (MapUpdater* updater = source_->map_updater()) worker_ = std::make_unique<MapWorker>(*updater);
-      cloud_sub_ = node.subscribe(topics_.cloud, 2, &PlannerNode::queue_cloud, this);
+      cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
     } else {
       loader_ = std::make_unique<SnapshotLoader>([this](const std::string& file) {
         PipelineConfig config = config_;
@@ -208,26 +208,10 @@ class PlannerNode {
   }
 
  private:
-  // Clouds wait until the odometry that arrived with them has been read (the callbacks of one
-  // spin come in arrival order across topics): integrate_clouds() runs after each spin.
-  void queue_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    clouds_.push_back(msg);
-    if (clouds_.size() > 2) clouds_.pop_front();  // behind: the newest count
-  }
   void integrate_clouds() {
-    while (!clouds_.empty()) {
-      on_cloud(clouds_.front());
-      clouds_.pop_front();
-    }
-  }
-  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    PointCloud cloud;
-    Pose sensor;
-    std::size_t non_finite = 0;
-    std::string error;
-    if (!input_.cloud(*msg, cloud, sensor, non_finite, error)) return drops_.drop("cloud", error);
-    if (non_finite > 0) drops_.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
-    if (worker_) worker_->submit(std::move(cloud), sensor);
+    clouds_.read_all(input_, drops_, [this](const ros::Time&, PointCloud&& cloud, const Pose& sensor) {
+      if (worker_) worker_->submit(std::move(cloud), sensor);
+    });
   }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     std::string error;
@@ -417,7 +401,7 @@ class PlannerNode {
   std::string last_status_ = "none";
   double last_loop_ms_ = 0.0;
   DropLog drops_;
-  std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
+  CloudQueue clouds_;
   ros::Subscriber cloud_sub_, odom_sub_, accel_sub_, path_sub_, updated_sub_;
   ros::Publisher trajectory_pub_, trajectory_path_pub_, markers_pub_, diagnostics_pub_;
 };

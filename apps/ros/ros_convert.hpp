@@ -118,6 +118,39 @@ class StateInput {
   ros::Time acceleration_stamp_;
 };
 
+/// Clouds wait until the odometry that arrived with them has been read (the callbacks of one spin
+/// come in arrival order across topics): push() from the cloud callback, read_all() after each
+/// spin. The newest two wait; a node that falls behind maps the newest.
+class CloudQueue {
+ public:
+  void push(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    clouds_.push_back(msg);
+    if (clouds_.size() > 2) clouds_.pop_front();
+  }
+  /// Each waiting cloud in order, put into the world frame by `input` and handed to
+  /// submit(stamp, cloud, sensor); a cloud that cannot be read, and the non-finite points of one
+  /// that can (they are dropped from it), are reported to `drops`.
+  void read_all(const StateInput& input, DropLog& drops,
+                const std::function<void(const ros::Time&, PointCloud&&, const Pose&)>& submit) {
+    for (; !clouds_.empty(); clouds_.pop_front()) {
+      const sensor_msgs::PointCloud2& msg = *clouds_.front();
+      PointCloud cloud;
+      Pose sensor;
+      std::size_t non_finite = 0;
+      std::string error;
+      if (!input.cloud(msg, cloud, sensor, non_finite, error)) {
+        drops.drop("cloud", error);
+        continue;
+      }
+      if (non_finite > 0) drops.drop("non-finite cloud points", std::to_string(non_finite) + " NaN or infinite points");
+      submit(msg.header.stamp, std::move(cloud), sensor);
+    }
+  }
+
+ private:
+  std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
+};
+
 /// Integrates clouds into a field's map updater on its own thread (the newest two wait, older
 /// ones are dropped when the map falls behind), and calls `every_period` on that thread every
 /// `period_s` seconds (0: never). A node's main thread only spins and so answers SIGINT at once;
