@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <unistd.h>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -26,7 +27,8 @@ struct CommandResult {
 };
 
 CommandResult run(const std::string& arguments) {
-  const std::string log = testing::TempDir() + "siren_map_cli.log";
+  // ctest runs each test in its own process, several at once: one log per process.
+  const std::string log = testing::TempDir() + "siren_map_cli_" + std::to_string(::getpid()) + ".log";
   const std::string command = std::string(C3TO_EXE) + " " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream in(log);
@@ -37,7 +39,7 @@ CommandResult run(const std::string& arguments) {
 
 const std::string& scan_file() {
   static const std::string file = [] {
-    const std::string f = testing::TempDir() + "siren_map_cli_scan.ply";
+    const std::string f = testing::TempDir() + "siren_map_cli_scan_" + std::to_string(::getpid()) + ".ply";
     c3to::io::write_ply(f, siren_test::scan(world(), {0.0, 0.0, 1.5}, 180, 16),
                         c3to::io::PlyEncoding::kBinaryLittleEndian);
     return f;
