@@ -33,7 +33,9 @@ if(C3TO_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(C3TO_SANITIZE)
-  add_compile_options(-fsanitize=${C3TO_SANITIZE} -fno-omit-frame-pointer -g)
+  # -O1 -g1 (after the build type's flags, so they win): line tables for the reports and the
+  # usual sanitizer optimisation level, which compile far faster than -O3 with full debug info.
+  add_compile_options(-fsanitize=${C3TO_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${C3TO_SANITIZE})
 endif()
 

@@ -185,3 +185,57 @@ TEST(Esdf, ARotatingLidarScanMapsTheRoom) {
 }
 
 }  // namespace
+
+namespace {
+
+// A vehicle's LiDAR flying past a pole, as in a flight. A planner process that reloads the mapping
+// process's snapshots rebuilds the ESDF from the saved TSDF; it must observe the same voxels and
+// read the same distances within the incremental ESDF's own tolerances: sites that moved less
+// than site_update_voxels are not re-propagated, and the 26-neighbour propagation's result
+// depends on the order sites arrive in (both well under a voxel).
+TEST(Esdf, MapRebuiltFromItsSavedFileEqualsTheIncrementalOne) {
+  const World world = room_with({box(Vec3(2.0, 0.1, 1.5), Vec3(0.3, 0.3, 3.0))}, 6.0, 3.0);
+  Config config = coarse_config(0.1);
+  config.esdf_max_distance = 2.0;
+  VoxelEsdfMap live(config);
+  LidarOptions o;
+  o.channels = 16;
+  o.horizontal_samples = 900;
+  Lidar lidar(o);
+  for (int k = 0; k < 12; ++k) {
+    Pose pose;
+    pose.position = Vec3(-3.0 + 0.5 * k, 0.2 * std::sin(0.7 * k), 1.2);
+    const SensorScan s = lidar.capture(world, pose);
+    live.integrate(s.cloud, s.sensor);
+  }
+  const std::string path = ::testing::TempDir() + "esdf_rebuilt_equals_incremental.c3vox";
+  live.save(path);
+  VoxelEsdfMap loaded(config);
+  loaded.load(path);
+  std::remove(path.c_str());
+
+  auto a = live.snapshot();
+  auto b = loaded.snapshot();
+  std::size_t compared = 0, observed_differently = 0, over_half_voxel = 0;
+  double worst = 0;
+  live.grid().for_each_block([&](const Block* blk) {
+    for (int i = 0; i < live.grid().voxels_per_block(); ++i) {
+      const Index3 v = live.grid().voxel_coords(*blk, i);
+      float da = 0, db = 0;
+      const bool ka = a->voxel_value(v, &da);
+      const bool kb = b->voxel_value(v, &db);
+      if (ka != kb) ++observed_differently;
+      if (!ka || !kb) continue;
+      ++compared;
+      const double diff = std::abs(da - db);
+      worst = std::max(worst, diff);
+      if (diff > 0.5 * config.voxel_size) ++over_half_voxel;
+    }
+  });
+  EXPECT_GT(compared, 100000u);
+  EXPECT_EQ(observed_differently, 0u);
+  EXPECT_LT(worst, config.voxel_size);
+  EXPECT_LT(over_half_voxel, compared / 500) << "of " << compared;  // under 0.2 %
+}
+
+}  // namespace
