@@ -161,6 +161,7 @@ class PlannerNode {
     planner_ = std::make_unique<Planner>(config_, registry_, options);
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
+    tracking_tolerance_ = std::max(0.0, param(priv, "tracking_tolerance_m", 0.2));
     const std::string mode = param(priv, "field", std::string("in_process"));
     if (mode != "in_process" && mode != "snapshots") {
       throw Error("parameter ~field is '" + mode + "', expected 'in_process' or 'snapshots'");
@@ -250,7 +251,15 @@ class PlannerNode {
     }
     WarmStart warm;
     const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get());
-    if (planned) warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
+    if (planned) {
+      warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
+      // While the vehicle tracks the last plan, the next one starts from that plan's state at the
+      // odometry's stamp, so consecutive trajectories join in position, velocity and acceleration
+      // whatever the latency of the odometry and of the acceleration topic; a vehicle that has
+      // left the plan is replanned from its odometry.
+      const VehicleState expected = planned->at(warm.elapsed_s);
+      if ((expected.position - state.position).norm() <= tracking_tolerance_) state = expected;
+    }
     const PlanResult result = planner_->plan(state, path_, *field, warm);
     ++plans_;
     last_status_ = to_string(result.status);
@@ -397,6 +406,7 @@ class PlannerNode {
   GlobalPath path_;
   bool have_path_ = false;
   std::unique_ptr<flight::Motion> motion_;
+  double tracking_tolerance_ = 0.2;
   ros::Time motion_stamp_;
   std::string last_status_ = "none";
   double last_loop_ms_ = 0.0;

@@ -16,3 +16,9 @@ foreach(mode flight malformed)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_${mode})
   set_tests_properties(ros.graph_${mode} PROPERTIES TIMEOUT 240)
 endforeach()
+# The same flight on voxel ESDF snapshots (the planner rebuilds the ESDF from each map file).
+add_test(NAME ros.graph_flight_voxel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_voxel
+                 ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_voxel.yaml)
+set_tests_properties(ros.graph_flight_voxel PROPERTIES TIMEOUT 240)

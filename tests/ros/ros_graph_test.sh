@@ -2,7 +2,8 @@
 # The ROS nodes on a real ROS graph: a roscore on a free local port, the nodes as separate
 # processes and the simulated vehicle (c3to_sim_node) flying a shipped scenario.
 #
-#   ros_graph_test.sh flight     BIN SOURCE WORK   two processes (mapping + planner on snapshots):
+#   ros_graph_test.sh flight     BIN SOURCE WORK [PIPELINE]
+#                                                 two processes (mapping + planner on snapshots):
 #                                                 trajectories arrive, are continuous, collision-free
 #                                                 against the ground truth, a snapshot was reloaded;
 #                                                 the recorded bag replayed by `c3to replay` agrees
@@ -12,6 +13,7 @@
 #                                                 SIGINT stops it in 1 s
 set -euo pipefail
 mode=$1 bin=$2 source=$3 work=$4
+pipeline=${5:-$source/examples/pipelines/flight_octomap.yaml}
 rm -rf "$work" && mkdir -p "$work"
 cd "$work"
 py=/usr/bin/python3
@@ -48,9 +50,6 @@ stop_within_a_second() {
 }
 
 scenario=$source/examples/scenarios/s1_corridor_one_obstacle.yaml
-# OctoMap (with voxel_esdf_field's map files the planner on reloaded snapshots passed the S1
-# pole at 0.17 m where the live map kept 0.9 m: docs/ros.md, known limits).
-pipeline=${C3TO_ROS_TEST_PIPELINE:-$source/examples/pipelines/flight_octomap.yaml}
 lidar_rate=2  # scans per second, here and in `c3to fly` (the default is 10): each one costs replay and fly a map update
 
 if [ "$mode" = flight ]; then
