@@ -75,8 +75,7 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
     throw Error("--shard '" + o.shard + "': expected K/N with 1 <= K <= N, e.g. 2/4");
   }
   PluginRegistry registry;
-  registry.load_search_path(global.plugin_paths);
-  register_builtin_classes(registry);
+  open_plugins(registry, global.plugin_paths);
   const BenchSpec spec = load_bench(o.bench, registry);
 
   BenchOptions options;

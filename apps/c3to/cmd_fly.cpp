@@ -68,8 +68,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   std::filesystem::create_directories(out);
   PluginRegistry registry;
-  registry.load_search_path(global.plugin_paths);
-  register_builtin_classes(registry);
+  open_plugins(registry, global.plugin_paths);
 
   const Scenario scenario = o.scenario.empty() ? parse_scenario(kEmbeddedScenario, kEmbeddedScenarioName)
                                                : load_scenario(o.scenario);

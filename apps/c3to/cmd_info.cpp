@@ -7,6 +7,7 @@
 #include "c3to/error.hpp"
 #include "c3to/file_inspector.hpp"
 #include "c3to/io.hpp"
+#include "c3to/builtin.hpp"
 #include "c3to/plugin_registry.hpp"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ std::unique_ptr<FileInspector> find_inspector(const PluginRegistry& registry, co
 
 void info_by_plugin(const std::string& path, const std::string& ext, const GlobalOptions& global) {
   PluginRegistry registry;
-  registry.index_search_path(global.plugin_paths);
+  open_plugins(registry, global.plugin_paths);
   std::vector<std::string> known;
   const std::unique_ptr<FileInspector> inspector = find_inspector(registry, ext, known);
   if (!inspector) {

@@ -6,6 +6,7 @@
 #include "c3to/error.hpp"
 #include "c3to/file_inspector.hpp"
 #include "c3to/io.hpp"
+#include "c3to/builtin.hpp"
 #include "c3to/plugin_registry.hpp"
 
 #include <algorithm>
@@ -159,7 +160,7 @@ std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const 
 
 int run_map(const MapOptions& o, const GlobalOptions& global) {
   PluginRegistry registry;
-  registry.index_search_path(global.plugin_paths);
+  open_plugins(registry, global.plugin_paths);
   const ClassEntry* entry = registry.find(o.field);
   if (entry == nullptr || std::string(entry->info.kind) != "field") {
     throw Error(registry.unknown_class_message("field", o.field));

@@ -62,8 +62,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   if (ec) throw Error("--out " + o.out + ": cannot create the directory: " + ec.message());
 
   PluginRegistry registry;
-  registry.index_search_path(global.plugin_paths);
-  register_builtin_classes(registry);
+  open_plugins(registry, global.plugin_paths);
 
   Scenario scenario;
   std::string scenario_file;

@@ -159,9 +159,8 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options) {
       return kOk;
     }
     PluginRegistry registry;
-    registry.index_search_path(options.plugin_paths);
+    open_plugins(registry, options.plugin_paths);
     registry.load_all();  // every plugin loaded and checked; every problem listed, not only the first
-    register_builtin_classes(registry);
     if (*markdown) {
       print_markdown(registry);
     } else if (*json) {

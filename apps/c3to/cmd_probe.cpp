@@ -143,8 +143,7 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   if (modes != 1) throw Error("probe: give exactly one of --points CSV, --line X0 Y0 Z0 X1 Y1 Z1, --slice AXIS=VALUE");
 
   PluginRegistry registry;
-  registry.index_search_path(global.plugin_paths);
-  register_builtin_classes(registry);
+  open_plugins(registry, global.plugin_paths);
   PipelineConfig config = load_pipeline(o.pipeline, registry);
   if (!o.scenario.empty()) substitute(config, "scenario", std::filesystem::absolute(o.scenario).string());
   const std::shared_ptr<FieldSource> source = create_field(config, registry);

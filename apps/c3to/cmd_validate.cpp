@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 
+#include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
@@ -33,7 +34,7 @@ bool names(const ComponentConfig& c, const std::string& placeholder) {
 
 int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
   PluginRegistry registry;
-  registry.index_search_path(global.plugin_paths);
+  open_plugins(registry, global.plugin_paths);
   PipelineConfig config = load_pipeline(o.pipeline, registry);
   std::cout << o.pipeline << ": schema valid (field " << config.field.plugin << ", trajectory "
             << config.trajectory.plugin << ", goal selector " << config.goal_selector.plugin << ", "

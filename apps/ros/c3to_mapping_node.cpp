@@ -131,8 +131,7 @@ int main(int argc, char** argv) {
     c3to::PluginRegistry registry;
     std::vector<std::string> plugin_paths;
     priv.getParam("plugin_paths", plugin_paths);
-    registry.load_search_path(plugin_paths);
-    c3to::register_builtin_classes(registry);
+    c3to::open_plugins(registry, plugin_paths);
     const c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
     c3to::ros1::MappingNode mapping(node, priv, config, registry);
     mapping.run();

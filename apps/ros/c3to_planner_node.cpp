@@ -428,8 +428,7 @@ int main(int argc, char** argv) {
     c3to::PluginRegistry registry;
     std::vector<std::string> plugin_paths;
     priv.getParam("plugin_paths", plugin_paths);
-    registry.load_search_path(plugin_paths);
-    c3to::register_builtin_classes(registry);
+    c3to::open_plugins(registry, plugin_paths);
     c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
     // ${scenario} in the pipeline (analytic_field's world) names a world file.
     const std::string world = c3to::ros1::param(priv, "world", std::string());

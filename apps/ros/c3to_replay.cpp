@@ -235,8 +235,7 @@ int run(const ReplayOptions& o) {
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   std::filesystem::create_directories(out);
   PluginRegistry registry;
-  registry.load_search_path(o.plugin_paths);
-  register_builtin_classes(registry);
+  open_plugins(registry, o.plugin_paths);
   PipelineConfig config = load_pipeline(o.pipeline, registry);
   const bool ground_truth = !o.scenario.empty();
   Scenario scenario;

@@ -22,12 +22,16 @@ void register_builtin_classes(PluginRegistry& registry) {
   registry.add_builtin(classes, sizeof(classes) / sizeof(classes[0]));
 }
 
+void open_plugins(PluginRegistry& registry, const std::vector<std::string>& extra_directories) {
+  registry.index_search_path(extra_directories);
+  register_builtin_classes(registry);
+}
+
 PluginRegistry& default_registry() {
   // Never destroyed: plugin objects may outlive any scope, and plugins are never unloaded.
   static PluginRegistry* registry = [] {
     auto* r = new PluginRegistry;
-    r->index_search_path();
-    register_builtin_classes(*r);
+    open_plugins(*r);
     return r;
   }();
   return *registry;

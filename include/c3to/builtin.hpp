@@ -16,12 +16,21 @@
 
 #include "c3to/plugin_registry.hpp"
 
+#include <string>
+#include <vector>
+
 namespace c3to {
 
 /// Registers the built-in classes into `registry`. Idempotent: a registry that already holds
 /// them is left unchanged. load_pipeline and parse_pipeline call it, so that pipelines can name
 /// the built-in terms without any plugin.
 void register_builtin_classes(PluginRegistry& registry);
+
+/// How every c3to program fills its registry: indexes the plugins of
+/// PluginRegistry::search_path(extra_directories) (each plugin is loaded when one of its classes
+/// is first asked for, so a pipeline loads only what it names and a broken unrelated plugin is a
+/// warning) and registers the built-in classes.
+void open_plugins(PluginRegistry& registry, const std::vector<std::string>& extra_directories = {});
 
 /// A process-wide registry with the plugins of the default search path (see
 /// PluginRegistry::search_path) and the built-in classes, loaded on first use (thread-safe).

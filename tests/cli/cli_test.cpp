@@ -115,7 +115,7 @@ TEST(Cli, ABrokenPluginOnThePluginPathIsReportedByName) {
   EXPECT_NE(result.output.find("c3to_broken.so"), std::string::npos) << result.output;
 }
 
-TEST(Cli, ABrokenPluginAPipelineDoesNotNameIsAWarningForValidateAndPlan) {
+TEST(Cli, ABrokenPluginAPipelineDoesNotNameIsAWarningForValidatePlanAndFly) {
   const std::string dir = testing::TempDir() + "/broken_plugins_unused";
   std::system(("mkdir -p " + dir).c_str());
   write("broken_plugins_unused/c3to_broken.so", "not an ELF file");
@@ -124,6 +124,11 @@ TEST(Cli, ABrokenPluginAPipelineDoesNotNameIsAWarningForValidateAndPlan) {
   EXPECT_NE(validate.output.find("c3to_broken.so"), std::string::npos) << validate.output;
   const Outcome plan = run("--plugin-path " + dir + " plan --out " + testing::TempDir() + "/broken_unused_plan");
   EXPECT_EQ(plan.exit_code, 0) << plan.output;
+  const Outcome fly = run("--plugin-path " + dir + " fly --no-plots --pipeline " C3TO_SOURCE_DIR
+                          "/examples/pipelines/flight_analytic.yaml --scenario " C3TO_SOURCE_DIR
+                          "/examples/scenarios/s1_corridor_one_obstacle.yaml --out " + testing::TempDir() + "/broken_unused_fly");
+  EXPECT_EQ(fly.exit_code, 0) << fly.output;
+  EXPECT_NE(fly.output.find("c3to_broken.so"), std::string::npos) << fly.output;
 }
 
 }  // namespace
