@@ -215,6 +215,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   MapUpdater* updater = source->map_updater();
   if (updater == nullptr) throw Error("field '" + o.field + "' has no map updater: it cannot build a map from data");
   if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params));
+  updater->set_publishing(false);  // the map is saved, not queried: no distance transform for it
   for (const Vec3& s : sensors) {
     Pose pose;
     pose.position = s;
@@ -226,13 +227,15 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
               << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0), " << c.too_close << " closer than --min-range "
               << o.min_range << " m, " << c.too_far << " farther than --max-range"
               << (o.max_range > 0 ? " " + number_text(o.max_range) + " m" : " (none)") << "; the field dropped "
-              << r.points_rejected_non_finite + r.points_rejected_range + r.points_rejected_capacity
-              << " more (its own range limits, memory cap)\n";
+              << r.points_rejected_too_close << " closer than its minimum range, " << r.points_rejected_too_far
+              << " beyond its maximum range, " << r.points_rejected_outside_bounds << " outside its bounds, "
+              << r.points_rejected_non_finite << " non-finite and " << r.points_rejected_capacity
+              << " over its memory cap\n";
   }
   updater->wait_until_current();
   source->save(o.output);
-  if (const FieldPtr snap = source->snapshot()) std::cout << snap->describe() << "\n";
-  std::cout << "saved " << o.output << " (" << source->memory_bytes() / (1024.0 * 1024.0) << " MiB in memory)\n";
+  std::cout << "saved " << o.output << " (" << source->memory_bytes() / (1024.0 * 1024.0)
+            << " MiB in memory; `c3to info " << o.output << "` describes it)\n";
   return kOk;
 }
 

@@ -2,8 +2,8 @@
 # with distances from DynamicEDT3D (octomap_field). Plan one local step with
 #   c3to plan --pipeline examples/pipelines/octomap_geb079.yaml \
 #             --scenario examples/scenarios/geb079_corridor.yaml --out out/geb079
-# The whole corridor, replanning as the vehicle advances, is the test
-# Geb079.FliesTheCorridorRecedingHorizon (tests/octomap/geb079_test.cpp).
+# The whole corridor flown closed-loop on this map is the test
+# Geb079.FliesTheCorridorClosedLoopOnTheLoadedMap (tests/octomap/geb079_test.cpp).
 #
 # The corridor is about 2.2 m wide (about 1.1 m clearance on the centre line), and at x = 11.4
 # obstacles 1 m apart (a door frame, by their look) leave 0.40 m clearance at best.

@@ -216,13 +216,12 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
         } else {
           YAML::Node root = YAML::Clone(base_root);
           absolute_plugin_paths(root, fs::path(pipeline_file).parent_path());
-          registry.load_search_path({});
           for (const Override& o : overrides) {
             // The classes a base names must be known before paths below them are checked.
             if (root["plugin_paths"]) {
               std::vector<std::string> paths;
               for (const auto& p : root["plugin_paths"]) paths.push_back(p.Scalar());
-              registry.load_search_path(paths);
+              registry.index_search_path(paths);
             }
             bench::apply_override(root, o.path, o.key, o.value, file, registry);
             config.overrides[o.path] = value_text(o.value);
@@ -415,7 +414,9 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   spec.source = path;
   spec.text = read_text(path);
   const YAML::Node root = yaml::load_text(spec.text, path);
-  const fs::path dir = fs::absolute(path).parent_path();
+  // Relative to the working directory when the bench file is named so: the outputs then name the
+  // pipelines and scenarios as the user would (examples/pipelines/ceres.yaml), not by machine path.
+  const fs::path dir = fs::path(path).parent_path();
   yaml::require_map(root, path, "");
   yaml::reject_unknown_keys(root, {"name", "description", "mode", "repetitions", "warmup", "seeds", "samples",
                                    "nominal_speed", "dynamic_limits", "flight", "pipelines", "scenarios", "paper"},

@@ -83,7 +83,9 @@ using FieldPtr = std::shared_ptr<const DistanceField>;
 struct IntegrationReport {
   std::size_t points_used = 0;
   std::size_t points_rejected_non_finite = 0;
-  std::size_t points_rejected_range = 0;
+  std::size_t points_rejected_too_close = 0;       ///< closer to the sensor than the field's minimum range
+  std::size_t points_rejected_too_far = 0;         ///< farther than the field's maximum range
+  std::size_t points_rejected_outside_bounds = 0;  ///< outside the field's mapped region (bounds)
   std::size_t points_rejected_capacity = 0;  ///< skipped because the map reached its memory cap
   double time_ms = 0.0;
 };
@@ -113,6 +115,11 @@ class MapUpdater {
   /// return quickly and must not call integrate() or wait_until_current(). Backends that
   /// publish no notifications ignore it (default).
   virtual void set_snapshot_listener(SnapshotListener /*listener*/) {}
+  /// Turns snapshot publishing off or on (default: on). While off, integrate() only updates the
+  /// map and publishes nothing, so that a map built only to be saved (`c3to map`) does not pay
+  /// for a distance transform nobody queries; turning it back on publishes the current map.
+  /// Backends whose snapshots come cheaply with the map ignore it (default).
+  virtual void set_publishing(bool /*on*/) {}
 };
 
 /// What a `field` plugin class creates: the source of the newest field snapshot.

@@ -159,30 +159,24 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         continue;
       }
       if ((point - sensor.position).norm() < min_range_) {
-        ++report.points_rejected_range;
+        ++report.points_rejected_too_close;
         continue;
       }
-      if (max_range_ >= 0.0 && (point - sensor.position).norm() > max_range_) ++report.points_rejected_range;
+      if (max_range_ >= 0.0 && (point - sensor.position).norm() > max_range_) ++report.points_rejected_too_far;
       else ++report.points_used;
       scan.push_back(to_octomap(point));
     }
     std::lock_guard<std::mutex> lock(map_mutex_);
     tree_->insertPointCloud(scan, to_octomap(sensor.position), max_range_, false, discretize_);
-    if (tree_->size() == 0) {  // nothing mapped yet, so no box to follow
-      report.time_ms = ms_since(start);
-      return report;
-    }
-    if (rolling()) {
-      if (edt_) update_edt();  // changes outside the box wait in the octree for the box's next move
-    } else if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
-      update_edt();
-    } else {
-      // The map grew past the box that follows it (or there was none yet): a new EDT, with room
-      // to grow by max_distance before the next rebuild.
-      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_);
-    }
+    if (publishing_ && tree_->size() > 0) refresh_edt();  // an empty map has no box to follow
     report.time_ms = ms_since(start);
     return report;
+  }
+
+  void set_publishing(bool on) override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    if (on && !publishing_ && tree_->size() > 0) refresh_edt();
+    publishing_ = on;
   }
 
   void save(const std::string& path) const override {
@@ -236,6 +230,19 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   /// Whether the grid holds `box` (up to a quarter cell, as rebuild_edt() rounds).
+  /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
+  void refresh_edt() {
+    if (rolling()) {
+      if (edt_) update_edt();  // changes outside the box wait in the octree for the box's next move
+    } else if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
+      update_edt();
+    } else {
+      // The map grew past the box that follows it (or there was none yet): a new EDT, with room
+      // to grow by max_distance before the next rebuild.
+      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_);
+    }
+  }
+
   bool grid_covers(const Aabb& box) const {
     Aabb grid = layout_.bounds();
     grid.min.array() -= 0.25 * layout_.resolution;
@@ -411,7 +418,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
 
-  mutable std::mutex map_mutex_;  ///< guards the tree and the EDT
+  mutable std::mutex map_mutex_;  ///< guards the tree, the EDT and publishing_
+  bool publishing_ = true;  ///< off: integrate() updates the tree only (MapUpdater::set_publishing)
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<DynamicEDTOctomap> edt_;  ///< distance of every cell to the nearest obstacle cell
   EdtGridLayout layout_;

@@ -84,7 +84,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       if (!p.allFinite()) {
         ++report.points_rejected_non_finite;
       } else if ((p - sensor.position).norm() > config_.max_range) {
-        ++report.points_rejected_range;
+        ++report.points_rejected_too_far;
       } else {
         scan.hits.push_back(p);
       }

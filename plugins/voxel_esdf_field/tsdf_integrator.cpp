@@ -39,8 +39,12 @@ void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, Tsdf
       continue;
     }
     const double range = (p - origin).norm();
-    if (range < config_.min_range || range > config_.max_range || range <= 0.0) {
-      ++result.points_out_of_range;
+    if (range < config_.min_range || range <= 0.0) {
+      ++result.points_too_close;
+      continue;
+    }
+    if (range > config_.max_range) {
+      ++result.points_too_far;
       continue;
     }
     use[k] = 1;
@@ -151,7 +155,7 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
     t1 = std::min(t1, tb);
   }
   if (t0 >= t1) {
-    ++result.points_out_of_range;
+    ++result.points_outside_bounds;
     return false;
   }
   // Traverse from the far end of the band back towards the sensor (any order would do: the

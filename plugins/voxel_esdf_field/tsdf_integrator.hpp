@@ -20,7 +20,9 @@ namespace c3to::voxel {
 struct TsdfFrameResult {
   std::size_t points_used = 0;
   std::size_t points_non_finite = 0;
-  std::size_t points_out_of_range = 0;  ///< closer than min_range, beyond max_range or outside the bounds
+  std::size_t points_too_close = 0;       ///< closer than min_range (or at the sensor)
+  std::size_t points_too_far = 0;         ///< beyond max_range
+  std::size_t points_outside_bounds = 0;  ///< rays that miss the bounds
   std::size_t points_over_capacity = 0; ///< rays cut short because the memory cap was reached
   std::size_t grazing_updates = 0;      ///< voxel updates rejected for a grazing ray
   std::vector<Block*> touched;          ///< blocks whose TSDF changed

@@ -51,7 +51,9 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   report.tsdf_cpu_ms = cpu_esdf - cpu_start;
   report.integration.points_used = frame.points_used;
   report.integration.points_rejected_non_finite = frame.points_non_finite;
-  report.integration.points_rejected_range = frame.points_out_of_range;
+  report.integration.points_rejected_too_close = frame.points_too_close;
+  report.integration.points_rejected_too_far = frame.points_too_far;
+  report.integration.points_rejected_outside_bounds = frame.points_outside_bounds;
   report.integration.points_rejected_capacity = frame.points_over_capacity;
   report.grazing_updates = frame.grazing_updates;
   report.blocks_created = frame.created.size();

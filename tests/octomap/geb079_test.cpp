@@ -1,13 +1,12 @@
 // The real-data check: the Freiburg building 079 corridor that Debian's liboctomap-dev ships
 // (0.08 m, about 39 x 15 x 3 m). Loads it into octomap_field, checks clearance along the
-// corridor, flies the corridor end to end with the planner replanning as it goes (the example
-// pipeline and scenario users run with `c3to plan`), integrates a scan and updates the EDT
-// incrementally.
+// corridor, flies the corridor end to end closed-loop (c3to::fly) with the example pipeline users
+// run with `c3to plan`, integrates a scan and updates the EDT incrementally.
 
 #include "plugin_fixture.hpp"
-#include "receding_horizon.hpp"
 
 #include <c3to/builtin.hpp>
+#include <c3to/flight.hpp>
 #include <c3to/io.hpp>
 #include <c3to/pipeline.hpp>
 #include <c3to/planner.hpp>
@@ -26,6 +25,7 @@ const char* kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
 
 const std::string kScenario = std::string(C3TO_SOURCE_DIR) + "/examples/scenarios/geb079_corridor.yaml";
 const std::string kPipeline = std::string(C3TO_SOURCE_DIR) + "/examples/pipelines/octomap_geb079.yaml";
+const std::string kFlightScenario = std::string(C3TO_SOURCE_DIR) + "/examples/scenarios/geb079_flight.yaml";
 
 /// Waypoints every 0.5 m along the corridor's centre line (y = -0.1 m, 1.2 m above the floor at
 /// z = -0.04), from its west end (x = -5) to its east end (x = 27): the example scenario's path.
@@ -73,65 +73,36 @@ TEST(Geb079, LoadsAndHasClearanceAlongTheCorridor) {
   }
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-TEST(Geb079, FliesTheCorridorRecedingHorizon) {
+// The corridor end to end in the framework's closed loop (c3to::fly: plan from the vehicle's
+// state, follow, replan every 0.5 s) on the loaded map: the LiDAR is slowed to one scan at
+// take-off, so the planning field stays the loaded OctoMap (with its whole-map EDT), and the
+// ground truth is the map's occupied leaves. The closed loop with the LiDAR's scans going into
+// the map is `c3to fly` with flight_octomap_geb079.yaml (docs/flight_results.md).
+TEST(Geb079, FliesTheCorridorClosedLoopOnTheLoadedMap) {
   ASSERT_TRUE(std::filesystem::exists(kGeb079)) << kGeb079 << " is missing: scripts/install-deps.sh installs liboctomap-dev";
   PluginRegistry registry;
-  registry.load_search_path();
-  register_builtin_classes(registry);
+  open_plugins(registry);
   const PipelineConfig config = load_pipeline(kPipeline, registry);
-  const Scenario scenario = load_scenario(kScenario);
-  const std::shared_ptr<FieldSource> source = create_field(config, registry);
-  const FieldPtr field = source->snapshot();
-  ASSERT_NE(field, nullptr);
-  Planner planner(config, registry);
-
-  const test::Flight flight = test::fly_receding_horizon(planner, scenario.start, scenario.path, *field);
-  ASSERT_TRUE(flight.arrived) << flight.stop_reason << "\nstopped at " << flight.end.transpose();
-  EXPECT_EQ(flight.failures, 0);
-  EXPECT_GT(flight.end.x(), 26.8);
-
-  // Clearance along the flown path, on the EDT the planner used (interpolated, 0.08 m voxels).
-  Points flown(3, static_cast<Eigen::Index>(flight.flown.size()));
-  for (std::size_t i = 0; i < flight.flown.size(); ++i) flown.col(static_cast<Eigen::Index>(i)) = flight.flown[i];
-  FieldSamples s;
-  field->evaluate(flown, s, false);
-  Eigen::Index tightest = 0;
-  const double min_clearance = s.distance.minCoeff(&tightest);
-  const double mean_clearance = s.distance.mean();
-  const double length = [&] {
-    double l = 0.0;
-    for (Eigen::Index i = 1; i < flown.cols(); ++i) l += (flown.col(i) - flown.col(i - 1)).norm();
-    return l;
-  }();
-  const double unknown = std::count(s.status.begin(), s.status.end(), PointStatus::kUnknown);
-  const double loop_median = median(flight.loop_time_ms);
-  const auto slowest = std::max_element(flight.loop_time_ms.begin(), flight.loop_time_ms.end());
-  const double loop_max = *slowest;
-  std::printf("geb079 flight: %d plans (%d failed), %.1f m flown from x = %.1f to x = %.2f\n", flight.plans,
-              flight.failures, length, scenario.start.x(), flight.end.x());
-  std::printf("geb079 flight: loop time median %.2f ms, max %.2f ms (plan %ld)\n", loop_median, loop_max,
-              long(slowest - flight.loop_time_ms.begin()) + 1);
-  std::printf("geb079 flight: EDT clearance min %.3f m (at [%.2f %.2f %.2f]), mean %.3f m over %ld samples, %.0f%% unknown\n",
-              min_clearance, flown(0, tightest), flown(1, tightest), flown(2, tightest), mean_clearance, long(flown.cols()),
-              100.0 * unknown / flown.cols());
-  RecordProperty("plans", flight.plans);
-  RecordProperty("loop_time_median_ms", std::to_string(loop_median));
-  RecordProperty("loop_time_max_ms", std::to_string(loop_max));
-  RecordProperty("clearance_min_m", std::to_string(min_clearance));
-  RecordProperty("clearance_mean_m", std::to_string(mean_clearance));
-
-  // At x = 11.4 obstacles 1 m apart over the whole height (a door frame, by its look) narrow
-  // the 2.2 m corridor; the best clearance there is 0.40 m on this EDT: the flight must pass it (and everything else) with more than 0.3 m,
-  // which a small drone of 0.25 m radius needs with a voxel's margin.
-  EXPECT_GT(min_clearance, 0.3);
-  EXPECT_GT(mean_clearance, 0.8);
-  EXPECT_LT(length, 1.2 * (scenario.path.waypoints.back() - scenario.start).norm());
+  const Scenario scenario = load_scenario(kFlightScenario);
+  FlightOptions options;
+  options.lidar_rate_hz = 1e-3;
+  options.max_time_s = 80.0;
+  const FlightResult f = fly(config, registry, scenario, options);
+  std::printf("geb079 flight: %s\n", f.summary().c_str());
+  RecordProperty("plans", f.plans);
+  RecordProperty("loop_time_median_ms", std::to_string(f.loop_time_ms.median));
+  RecordProperty("loop_time_max_ms", std::to_string(f.loop_time_ms.max));
+  RecordProperty("clearance_min_m", std::to_string(f.min_clearance_m));
+  RecordProperty("clearance_mean_m", std::to_string(f.mean_clearance_m));
+  ASSERT_EQ(f.status, FlightStatus::kReachedGoal) << f.message;
+  EXPECT_TRUE(f.success);
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_LE(f.scans, 1);
+  // The door at x = 11.4 leaves 0.40 m on the loaded map's EDT; the ground truth (the leaves as
+  // boxes) must keep the scenario's 0.25 m robot clear everywhere.
+  EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
+  EXPECT_GT(f.mean_clearance_m, 0.8);
+  EXPECT_LT(f.distance_m, 1.2 * (scenario.path.waypoints.back() - scenario.start).norm());
 }
 
 TEST(Geb079, IntegratesTheShippedScanIncrementally) {
@@ -144,7 +115,7 @@ TEST(Geb079, IntegratesTheShippedScanIncrementally) {
   const std::uint64_t before = field->snapshot()->revision();
   // scan.dat is a scan taken in the corridor with the sensor at the origin.
   const IntegrationReport r = field->map_updater()->integrate(scan, Pose{});
-  std::printf("geb079: integrated %zu points (%zu beyond range) in %.0f ms\n%s\n", r.points_used, r.points_rejected_range,
+  std::printf("geb079: integrated %zu points (%zu beyond range) in %.0f ms\n%s\n", r.points_used, r.points_rejected_too_far,
               r.time_ms, field->snapshot()->describe().c_str());
   EXPECT_GT(field->snapshot()->revision(), before);
   EXPECT_GT(r.points_used, 50000u);

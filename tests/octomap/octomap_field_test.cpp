@@ -240,12 +240,13 @@ TEST(OctomapField, PointsOnVoxelFacesHaveTheStatusOctoMapGivesThem) {
 
 TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
   auto field = make_field("octomap_field", "octomap_field",
-                          {{"bounds_min", vec(-1, -1, -1)}, {"bounds_max", vec(1, 1, 1)}, {"max_range", 5.0}});
+                          {{"bounds_min", vec(-1, -1, -1)}, {"bounds_max", vec(1, 1, 1)}, {"max_range", 5.0}, {"min_range", 0.2}});
   PointCloud cloud;
-  cloud.points = {Vec3(0.5, 0, 0), Vec3(10, 0, 0), Vec3(0, std::numeric_limits<double>::infinity(), 0)};
+  cloud.points = {Vec3(0.5, 0, 0), Vec3(10, 0, 0), Vec3(0, std::numeric_limits<double>::infinity(), 0), Vec3(0.1, 0, 0)};
   const IntegrationReport r = field->map_updater()->integrate(cloud, Pose{});
   EXPECT_EQ(r.points_used, 1u);
-  EXPECT_EQ(r.points_rejected_range, 1u);
+  EXPECT_EQ(r.points_rejected_too_far, 1u);
+  EXPECT_EQ(r.points_rejected_too_close, 1u);
   EXPECT_EQ(r.points_rejected_non_finite, 1u);
   Pose bad;
   bad.orientation.coeffs() << 0, 0, 0, 2;
@@ -262,6 +263,26 @@ TEST(OctomapField, FollowsAGrowingMapWhenNoBoundsAreGiven) {
   field->map_updater()->integrate(wall(6.0), Pose{});
   EXPECT_TRUE(field->snapshot()->bounds().contains(Vec3(6.0, 0, 0)));
   EXPECT_NEAR(field->snapshot()->distance(Vec3(5.5, 0, 1)), 0.5, kRes);
+}
+
+TEST(OctomapField, WithPublishingOffOnlyTheTreeIsUpdatedUntilItIsTurnedOn) {
+  test::TempDir dir;
+  auto field = make_field("octomap_field", "octomap_field", {{"max_distance", 1.0}});
+  MapUpdater* updater = field->map_updater();
+  updater->set_publishing(false);
+  updater->integrate(wall(2.0), Pose{});
+  EXPECT_EQ(field->snapshot(), nullptr);  // no EDT was built
+  const std::size_t tree_only = field->memory_bytes();
+  field->save(dir.file("wall.bt"));  // what `c3to map` does
+  EXPECT_GT(std::filesystem::file_size(dir.file("wall.bt")), 100u);
+  updater->set_publishing(true);
+  ASSERT_NE(field->snapshot(), nullptr);
+  EXPECT_GT(field->memory_bytes(), tree_only);
+  EXPECT_NEAR(field->snapshot()->distance(Vec3(1.5, 0, 1)), 0.5, kRes);
+  const FieldSamples reloaded =
+      query(*make_field("octomap_field", "octomap_field", {{"max_distance", 1.0}, {"map_file", dir.file("wall.bt")}}),
+            Points(Vec3(1.5, 0, 1)));
+  EXPECT_NEAR(reloaded.distance[0], 0.5, kRes);
 }
 
 TEST(OctomapField, RefusesAnEdtOverTheMemoryLimit) {

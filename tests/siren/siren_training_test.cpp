@@ -329,7 +329,7 @@ TEST(SirenTraining, BadInputToIntegrate) {
   const auto report = field->map_updater()->integrate(cloud, c3to::Pose{});
   EXPECT_EQ(report.points_used, 1u);
   EXPECT_EQ(report.points_rejected_non_finite, 1u);
-  EXPECT_EQ(report.points_rejected_range, 1u);
+  EXPECT_EQ(report.points_rejected_too_far, 1u);
   field->map_updater()->wait_until_current();
   EXPECT_THROW(field->set_teacher(nullptr), c3to::Error);
 }

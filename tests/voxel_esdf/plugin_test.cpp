@@ -105,7 +105,8 @@ TEST(VoxelEsdfPlugin, BadPointsAreSkippedAndCounted) {
   const IntegrationReport r = field->map_updater()->integrate(cloud, pose);
   EXPECT_EQ(r.points_used, 1u);
   EXPECT_EQ(r.points_rejected_non_finite, 2u);
-  EXPECT_EQ(r.points_rejected_range, 2u);
+  EXPECT_EQ(r.points_rejected_too_far, 1u);    // 50 m away
+  EXPECT_EQ(r.points_rejected_too_close, 1u);  // 2 cm from the sensor
   // An empty cloud is a no-op.
   const IntegrationReport empty = field->map_updater()->integrate(PointCloud{}, pose);
   EXPECT_EQ(empty.points_used, 0u);
