@@ -51,6 +51,7 @@ include(C3toFieldConformance)
 include(C3toSubdirectories)
 
 add_subdirectory(framework)
+add_subdirectory(libs)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 

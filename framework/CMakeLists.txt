@@ -35,11 +35,9 @@ find_package(assimp REQUIRED)
 find_library(C3TO_LZF_LIBRARY lzf REQUIRED)
 target_link_libraries(c3to_framework PRIVATE BZip2::BZip2 assimp::assimp ${C3TO_LZF_LIBRARY})
 # sim/: ground truths (Embree for rays and closest-point queries on meshes and boxes; OctoMap
-# files as ground truth).
+# files as ground truth, read by libs/octree_io).
 find_package(embree 3 REQUIRED)
-find_package(octomap REQUIRED)
-target_link_libraries(c3to_framework PRIVATE embree ${OCTOMAP_LIBRARIES})
-target_include_directories(c3to_framework PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(c3to_framework PRIVATE embree c3to_octree_io)
 target_compile_definitions(c3to_framework PRIVATE
   C3TO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${C3TO_INSTALL_PLUGIN_DIR}")
 # Exported as c3to::framework: the code behind the installed host headers (plugin_registry.hpp,

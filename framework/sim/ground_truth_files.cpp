@@ -4,8 +4,7 @@
 #include "c3to/ground_truth.hpp"
 #include "c3to/io.hpp"
 
-#include <octomap/AbstractOcTree.h>
-#include <octomap/OcTree.h>
+#include "octree_io/octree_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -17,26 +16,6 @@ namespace {
 void require_readable(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the ground-truth file");
-}
-
-std::unique_ptr<octomap::OcTree> read_octree(const std::string& path) {
-  require_readable(path);
-  const std::string ext = io::format_extension(path);
-  if (ext == ".bt") {
-    auto tree = std::make_unique<octomap::OcTree>(0.1);
-    // OctoMap only prints a warning and returns false for a bad file; say which file.
-    if (!tree->readBinary(path)) throw Error(path + ": not a readable OctoMap binary (.bt) file");
-    return tree;
-  }
-  if (ext == ".ot") {
-    std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(path));
-    if (!any) throw Error(path + ": not a readable OctoMap (.ot) file");
-    auto* tree = dynamic_cast<octomap::OcTree*>(any.get());
-    if (!tree) throw Error(path + ": the OctoMap holds a " + any->getTreeType() + ", expected an OcTree");
-    any.release();
-    return std::unique_ptr<octomap::OcTree>(tree);
-  }
-  throw Error(path + ": an OctoMap ground truth must be .bt or .ot, got '" + ext + "'");
 }
 
 }  // namespace
@@ -52,7 +31,8 @@ GroundTruthPtr load_mesh_ground_truth(const std::string& path, const MeshPlaceme
 }
 
 GroundTruthPtr load_octomap_ground_truth(const std::string& path) {
-  const std::unique_ptr<octomap::OcTree> tree = read_octree(path);
+  require_readable(path);
+  const std::unique_ptr<octomap::OcTree> tree = octree_io::load_octree(path);
   std::vector<Aabb> boxes;
   for (auto it = tree->begin_leafs(); it != tree->end_leafs(); ++it) {
     if (!tree->isNodeOccupied(*it)) continue;

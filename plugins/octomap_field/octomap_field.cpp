@@ -17,7 +17,7 @@
 
 #include "edt_grid.hpp"
 #include "inside_distance.hpp"
-#include "octree_file.hpp"
+#include "octree_io/octree_file.hpp"
 #include "octree_inspector.hpp"
 
 #include <c3to/error.hpp>
@@ -103,7 +103,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         rolling_margin_(p.real("rolling_margin")) {
     const auto start = Clock::now();
     if (!p.text("map_file").empty()) {
-      tree_ = load_octree(p.text("map_file"));
+      tree_ = octree_io::load_octree(p.text("map_file"));
       source_ = p.text("map_file");
     } else {
       tree_ = std::make_unique<octomap::OcTree>(p.real("resolution"));
@@ -181,7 +181,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   void save(const std::string& path) const override {
     std::lock_guard<std::mutex> lock(map_mutex_);
-    save_octree(*tree_, path);
+    octree_io::save_octree(*tree_, path);
   }
 
   void set_region_of_interest(const Aabb& region) override {

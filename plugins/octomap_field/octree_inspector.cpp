@@ -1,6 +1,6 @@
 #include "octree_inspector.hpp"
 
-#include "octree_file.hpp"
+#include "octree_io/octree_file.hpp"
 
 #include <cstdio>
 
@@ -21,7 +21,7 @@ class OctreeInspector final : public FileInspector {
   std::vector<std::string> extensions() const override { return {".bt", ".ot"}; }
 
   FileInfo inspect(const std::string& path) const override {
-    const std::unique_ptr<octomap::OcTree> tree = load_octree(path);
+    const std::unique_ptr<octomap::OcTree> tree = octree_io::load_octree(path);
     std::size_t occupied = 0, free = 0;
     for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
       (tree->isNodeOccupied(*it) ? occupied : free)++;

@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <cmath>
 #include <random>
 
@@ -258,6 +261,15 @@ TEST(GroundTruthFiles, BadFilesAreClearErrorsNamingTheFile) {
   empty.updateNode(octomap::point3d(0, 0, 0), false);
   ASSERT_TRUE(empty.writeBinary(empty_bt));
   EXPECT_NE(message(empty_bt).find("no occupied"), std::string::npos) << message(empty_bt);
+  // A truncated OctoMap (OctoMap's own reader recurses into the missing bytes): a clear error.
+  octomap::OcTree row(0.1);
+  for (int i = 0; i < 50; ++i) row.updateNode(octomap::point3d(0.05f + 0.1f * i, 0.05f, 0.05f), true);
+  const std::string whole_bt = dir.file("whole.bt");
+  ASSERT_TRUE(row.writeBinary(whole_bt));
+  std::ifstream in(whole_bt, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string truncated_bt = dir.write("truncated.bt", bytes.substr(0, bytes.size() - 7));
+  EXPECT_NE(message(truncated_bt).find("truncated or corrupt .bt"), std::string::npos) << message(truncated_bt);
   const std::string bad_obj = dir.write("bad.obj", "this is not a mesh\n");
   EXPECT_NE(message(bad_obj).find(bad_obj), std::string::npos) << message(bad_obj);
   const std::string empty_world = dir.write("w.yaml", "world: []\n");

@@ -16,7 +16,7 @@
 #include <iterator>
 #include <sstream>
 
-namespace c3to::octomap_field {
+namespace c3to::octree_io {
 namespace {
 
 std::string extension(const std::string& path) {
@@ -177,9 +177,9 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
       std::unique_ptr<octomap::AbstractOcTree> other(octomap::AbstractOcTree::createTree(id, 0.1));
       if (!other) {
         throw Error(path + ": cannot read tree type '" + id +
-                    "' (unknown to the OctoMap library, or a corrupt header; octomap_field reads OcTree)");
+                    "' (unknown to the OctoMap library, or a corrupt header; c3to reads OcTree)");
       }
-      throw Error(path + ": tree type '" + id + "' is not supported (octomap_field reads OcTree)");
+      throw Error(path + ": tree type '" + id + "' is not supported (c3to reads OcTree)");
     }
     check_node_data(path, false);
     in.seekg(0);
@@ -211,4 +211,4 @@ void save_octree(const octomap::OcTree& tree, const std::string& path) {
   if (!ok || !out) throw Error(path + ": writing the OctoMap failed");
 }
 
-}  // namespace c3to::octomap_field
+}  // namespace c3to::octree_io
