@@ -35,7 +35,8 @@ endif()
 if(C3TO_SANITIZE)
   # -O1 -g1 (after the build type's flags, so they win): line tables for the reports and the
   # usual sanitizer optimisation level, which compile far faster than -O3 with full debug info.
-  add_compile_options(-fsanitize=${C3TO_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
+  # -fno-sanitize-recover: a UBSan report aborts the test instead of scrolling past a green one.
+  add_compile_options(-fsanitize=${C3TO_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${C3TO_SANITIZE})
 endif()
 
