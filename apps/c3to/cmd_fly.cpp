@@ -32,7 +32,7 @@ struct FlyOptions {
   std::string pipeline, scenario, out = "out/fly";
   std::uint64_t seed = 1;
   bool realtime = false, plots = true;
-  double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0;
+  double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0, lidar_noise = 0.0;
   double prior_survey = -1.0;  // < 0: kEmbeddedSurveySpacing with the embedded pipeline, else none
 };
 
@@ -87,6 +87,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   options.replanning_period_s = o.replan;
   options.nominal_speed = o.speed;
   options.lidar_rate_hz = o.lidar_rate;
+  options.lidar.range_noise_stddev = o.lidar_noise;
   options.prior_survey_spacing_m = o.prior_survey >= 0.0 ? o.prior_survey
                                    : o.pipeline.empty()  ? kEmbeddedSurveySpacing
                                                          : 0.0;
@@ -135,7 +136,7 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the sensor noise and the field's training")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")->capture_default_str();
   cmd->add_flag("--realtime", o->realtime, "mapping and training on their own thread, paced to wall time");
   cmd->add_option("--max-time", o->max_time, "simulated time limit in seconds")
       ->check(CLI::PositiveNumber)
@@ -146,6 +147,10 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second (each is integrated into the field)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--lidar-noise", o->lidar_noise,
+                  "metres, the standard deviation of the LiDAR's Gaussian range noise (a VLP-16: about 0.03)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--prior-survey", o->prior_survey,
                   "metres between the poses from which the prior map (the world without its unmapped obstacles) is "

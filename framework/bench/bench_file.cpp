@@ -5,6 +5,7 @@
 #include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/flight.hpp"
 #include "c3to/world.hpp"
 
 #include <filesystem>
@@ -254,13 +255,18 @@ void read_pipelines(const YAML::Node& list, const std::string& file, const fs::p
   }
 }
 
-LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const std::string& context) {
+/// Plan mode's mapping LiDAR; fly mode starts from the flight's own (FlightOptions::lidar).
+LidarOptions plan_mode_lidar() {
   LidarOptions o;
   o.channels = 32;
   o.horizontal_samples = 720;
   o.vertical_fov_min_deg = -45.0;
   o.vertical_fov_max_deg = 30.0;
   o.max_range = 20.0;
+  return o;
+}
+
+LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const std::string& context, LidarOptions o) {
   if (!node) return o;
   yaml::require_map(node, file, context);
   yaml::reject_unknown_keys(node, {"channels", "horizontal_samples", "vertical_fov_min_deg", "vertical_fov_max_deg",
@@ -350,7 +356,8 @@ void read_scenarios(const YAML::Node& list, const std::string& file, const fs::p
       } else {
         s.scans.push_back(s.scenario.start);
       }
-      s.lidar = read_lidar(entry["lidar"], file, context + ".lidar");
+      s.lidar = read_lidar(entry["lidar"], file, context + ".lidar",
+                           spec.mode == "fly" ? default_flight_lidar() : plan_mode_lidar());
       s.lidar_given = static_cast<bool>(entry["lidar"]);
       for (const BenchScenario& other : spec.scenarios) {
         if (other.label == s.label) throw Error(yaml::where(file, entry) + ": scenario label '" + s.label + "' is used twice");

@@ -43,6 +43,10 @@
 //                                       # map of fields with a MapUpdater (default: the start)
 //       lidar: {channels: 32, horizontal_samples: 720, vertical_fov_min_deg: -45,
 //               vertical_fov_max_deg: 30, max_range: 20, range_noise_stddev: 0}
+//                                       # the defaults shown are plan mode's; in fly mode the keys
+//                                       # given change the flight's LiDAR (default_flight_lidar():
+//                                       # 16 rings, +-15 deg, 360 steps, 30 m, no noise), e.g.
+//                                       # {range_noise_stddev: 0.03} for seeds that differ
 //   paper:                              # optional: published figures shown beside ours
 //     source: "C-3TO, Table II"
 //     hardware: "AMD Ryzen 7 7735HS CPU 3.20 GHz, 32 GB RAM"
