@@ -216,6 +216,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   if (updater == nullptr) throw Error("field '" + o.field + "' has no map updater: it cannot build a map from data");
   if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params));
   updater->set_publishing(false);  // the map is saved, not queried: no distance transform for it
+  const FieldPtr before = source->snapshot();
   for (const Vec3& s : sensors) {
     Pose pose;
     pose.position = s;
@@ -234,6 +235,10 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   }
   updater->wait_until_current();
   source->save(o.output);
+  // A field that publishes anyway (the SIREN's training rounds) describes what it saved.
+  if (const FieldPtr after = source->snapshot(); after && (!before || after->revision() != before->revision())) {
+    std::cout << after->describe() << "\n";
+  }
   std::cout << "saved " << o.output << " (" << source->memory_bytes() / (1024.0 * 1024.0)
             << " MiB in memory; `c3to info " << o.output << "` describes it)\n";
   return kOk;
