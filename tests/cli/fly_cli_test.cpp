@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace {
 
@@ -52,6 +53,26 @@ TEST(FlyCli, BadScenarioNamesFileLineAndKey) {
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("bad_flight.yaml:3:"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("start_velocity"), std::string::npos) << o.output;
+}
+
+TEST(FlyCli, LidarNoiseIsDrawnFromTheSeed) {
+  const auto flight_csv = [](const std::string& args, const std::string& name) {
+    const std::string out = testing::TempDir() + "/fly_noise_" + name;
+    const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --max-time 1.5 --pipeline " + kExamples +
+                                              "pipelines/flight_voxel.yaml --scenario " + kExamples +
+                                              "scenarios/s1_corridor_one_obstacle.yaml " + args + " --out " + out);
+    EXPECT_NE(o.exit_code, 2) << o.output;  // a time limit, not bad input
+    std::ifstream in(out + "/flight.csv");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string a = flight_csv("--lidar-noise 0.03 --seed 1", "a");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(flight_csv("--lidar-noise 0.03 --seed 1", "b"), a);
+  EXPECT_NE(flight_csv("--lidar-noise 0.03 --seed 2", "c"), a);
+  EXPECT_NE(flight_csv("--seed 1", "d"), a);
+  const c3to_cli::Outcome bad = c3to_cli::run("fly --lidar-noise -1 --out " + testing::TempDir() + "/fly_noise_bad");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--lidar-noise"), std::string::npos) << bad.output;
 }
 
 }  // namespace
