@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# Usage: third_party_plugin.sh BUILD_DIR EXAMPLE_DIR GENERATOR SOURCE_DIR
+# Usage: third_party_plugin.sh BUILD_DIR EXAMPLE_DIR GENERATOR SOURCE_DIR [SANITIZERS]
 # Installs c3to into a scratch (non-default) prefix, builds examples/third_party_plugin and its
 # field conformance test against the installed package with find_package(c3to), installs it,
 # plans with its classes through the installed c3to without any --plugin-path, and runs the
 # conformance test. Also builds a program against c3to::framework.
 set -euo pipefail
-build_dir=$1 example=$2 generator=$3 source_dir=$4
+build_dir=$1 example=$2 generator=$3 source_dir=$4 sanitizers=${5:-}
+# A sanitizer build's libraries need the sanitizer runtime in whatever links them: the example
+# and the embedding program are built with the same -fsanitize as c3to.
+san_flags=() san_cxx=""
+if [ -n "$sanitizers" ]; then
+  san_cxx=" -fsanitize=$sanitizers"
+  san_flags=(-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$sanitizers -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$sanitizers
+             -DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=$sanitizers)
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -14,7 +22,7 @@ cmake --install "$build_dir" --prefix "$prefix" >/dev/null
 
 # -std=c++14 in the flags: c3to::api must bring C++17 itself (an interface compile feature).
 cmake -S "$example" -B "$work/build" -G "$generator" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_FLAGS=-std=c++14 >/dev/null
+      "-DCMAKE_CXX_FLAGS=-std=c++14$san_cxx" "${san_flags[@]}" >/dev/null
 cmake --build "$work/build" >/dev/null || fail "the example does not build against $prefix"
 plugin=$(find "$work/build" -name c3to_wall_field.so | head -n 1)
 [ -n "$plugin" ] || fail "the example did not produce c3to_wall_field.so"
@@ -70,7 +78,7 @@ grep -q '"goal_status": "ok"' "$work/plan/result.json" || fail "next_waypoint di
 
 # A program embedding c3to links c3to::framework for the installed io.hpp and sensor_sim.hpp.
 cmake -S "$source_dir/tests/install/embedding" -B "$work/embedding" -G "$generator" -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_BUILD_TYPE=Release >/dev/null
+      -DCMAKE_BUILD_TYPE=Release ${san_cxx:+"-DCMAKE_CXX_FLAGS=$san_cxx"} "${san_flags[@]}" >/dev/null
 cmake --build "$work/embedding" >/dev/null || fail "a program using c3to::framework does not build"
 "$work/embedding/scan_to_ply" "$work/scan.ply" || fail "the embedding program failed"
 
