@@ -27,7 +27,8 @@ done
   echo "Rerun one: \`build/bin/c3to bench examples/bench/<bench>.yaml --out DIR\`."
   echo
   for name in "${names[@]}"; do
-    sed -e 's/^#/##/' "out/results/$name/summary.md"
+    # Headings one level down; the pipelines' YAML comments inside code blocks stay as they are.
+    awk '/^```/ { code = !code } !code && /^#/ { $0 = "#" $0 } { print }' "out/results/$name/summary.md"
     echo
   done
 } > docs/results.md
