@@ -125,28 +125,12 @@ class MappingNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "c3to_mapping");
   ros::NodeHandle node, priv("~");
-  try {
-    const std::string pipeline = c3to::ros1::required_param(priv, "pipeline");
-    if (pipeline.empty()) return 2;
+  return c3to::ros1::run_node("c3to mapping", [&] {
     c3to::PluginRegistry registry;
-    std::vector<std::string> plugin_paths;
-    priv.getParam("plugin_paths", plugin_paths);
-    c3to::open_plugins(registry, plugin_paths);
-    const c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
+    c3to::PipelineConfig config;
+    if (!c3to::ros1::load_node_pipeline(priv, registry, config)) return 2;
     c3to::ros1::MappingNode mapping(node, priv, config, registry);
     mapping.run();
-    // SIGINT must stop the node within a second; every snapshot written is complete (renamed
-    // into place), and freeing a large map takes long on a loaded machine: after unregistering
-    // from the master it leaves without running the destructors.
-    ros::shutdown();
-    std::fflush(nullptr);
-    std::_Exit(0);
-  } catch (const c3to::Error& e) {
-    ROS_FATAL("c3to mapping: %s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("c3to mapping: internal error: %s", e.what());
-    return 3;
-  }
-  return 0;
+    c3to::ros1::leave_now();  // every snapshot written is complete (renamed into place)
+  });
 }

@@ -422,31 +422,15 @@ class PlannerNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "c3to_planner");
   ros::NodeHandle node, priv("~");
-  try {
-    const std::string pipeline = c3to::ros1::required_param(priv, "pipeline");
-    if (pipeline.empty()) return 2;
+  return c3to::ros1::run_node("c3to planner", [&] {
     c3to::PluginRegistry registry;
-    std::vector<std::string> plugin_paths;
-    priv.getParam("plugin_paths", plugin_paths);
-    c3to::open_plugins(registry, plugin_paths);
-    c3to::PipelineConfig config = c3to::load_pipeline(pipeline, registry);
+    c3to::PipelineConfig config;
+    if (!c3to::ros1::load_node_pipeline(priv, registry, config)) return 2;
     // ${scenario} in the pipeline (analytic_field's world) names a world file.
     const std::string world = c3to::ros1::param(priv, "world", std::string());
     if (!world.empty()) c3to::substitute(config, "scenario", world);
     c3to::ros1::PlannerNode planner(node, priv, std::move(config), registry);
     planner.run();
-    // SIGINT must stop the node within a second. It holds nothing to flush, but a snapshot load
-    // cannot be interrupted and freeing a large map takes long on a loaded machine: after
-    // unregistering from the master it leaves without running the destructors.
-    ros::shutdown();
-    std::fflush(nullptr);
-    std::_Exit(0);
-  } catch (const c3to::Error& e) {
-    ROS_FATAL("c3to planner: %s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("c3to planner: internal error: %s", e.what());
-    return 3;
-  }
-  return 0;
+    c3to::ros1::leave_now();  // it holds nothing to flush
+  });
 }

@@ -246,7 +246,7 @@ class SimNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "c3to_sim");
   ros::NodeHandle node, priv("~");
-  try {
+  return c3to::ros1::run_node("c3to sim", [&] {
     const std::string scenario_file = c3to::ros1::required_param(priv, "scenario");
     if (scenario_file.empty()) return 2;
     const std::string mode = c3to::ros1::param(priv, "mode", std::string("fly"));
@@ -262,12 +262,6 @@ int main(int argc, char** argv) {
     if (mode == "fly") sim.fly(); else sim.malformed();
     sim.close();
     sim.write_summary(mode);
-  } catch (const c3to::Error& e) {
-    ROS_FATAL("c3to sim: %s", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("c3to sim: internal error: %s", e.what());
-    return 3;
-  }
-  return 0;
+    return 0;
+  });
 }

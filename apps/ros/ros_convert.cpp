@@ -1,11 +1,16 @@
 #include "ros_convert.hpp"
 
+#include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace c3to::ros1 {
@@ -57,6 +62,34 @@ std::string required_param(const ros::NodeHandle& node, const std::string& name)
     return "";
   }
   return value;
+}
+
+int run_node(const char* name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const Error& e) {
+    ROS_FATAL("%s: %s", name, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: internal error: %s", name, e.what());
+    return 3;
+  }
+}
+
+bool load_node_pipeline(const ros::NodeHandle& private_node, PluginRegistry& registry, PipelineConfig& config) {
+  const std::string pipeline = required_param(private_node, "pipeline");
+  if (pipeline.empty()) return false;
+  std::vector<std::string> plugin_paths;
+  private_node.getParam("plugin_paths", plugin_paths);
+  open_plugins(registry, plugin_paths);
+  config = load_pipeline(pipeline, registry);
+  return true;
+}
+
+void leave_now() {
+  ros::shutdown();
+  std::fflush(nullptr);
+  std::_Exit(0);
 }
 
 NodeTopics NodeTopics::from_params(const ros::NodeHandle& n) {

@@ -5,6 +5,8 @@
 
 #include "c3to/distance_field.hpp"
 #include "c3to/flight_motion.hpp"
+#include "c3to/pipeline.hpp"
+#include "c3to/plugin_registry.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/types.hpp"
 
@@ -47,6 +49,18 @@ std::string param(const ros::NodeHandle& node, const std::string& name, const st
 double param(const ros::NodeHandle& node, const std::string& name, double fallback);
 /// A required string parameter: empty (and an error logged) when it is missing.
 std::string required_param(const ros::NodeHandle& node, const std::string& name);
+
+/// A node's main body: its exit status, or 2 after logging a c3to::Error as fatal, 3 after any
+/// other exception (an internal error). `name` prefixes the log line ("c3to planner").
+int run_node(const char* name, const std::function<int()>& body);
+/// Loads ~pipeline into `config`, its classes found on ~plugin_paths and the default search path
+/// (open_plugins). False, with an error logged, when ~pipeline is not set; throws c3to::Error
+/// for a bad pipeline.
+bool load_node_pipeline(const ros::NodeHandle& private_node, PluginRegistry& registry, PipelineConfig& config);
+/// Unregisters from the master and leaves with status 0 without running destructors: SIGINT must
+/// stop a node within a second, and freeing a large map (or waiting out a snapshot load, which
+/// cannot be interrupted) takes longer on a loaded machine.
+[[noreturn]] void leave_now();
 
 /// Counts dropped messages per kind of message and logs each kind of problem once (the reason
 /// without its digits: a later stamp is the same problem), then at most once every 10 s.
