@@ -251,13 +251,14 @@ class PlannerNode {
     }
     WarmStart warm;
     const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get());
-    if (planned) {
-      warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
-      // While the vehicle tracks the last plan, the next one starts from that plan's state at the
-      // odometry's stamp, so consecutive trajectories join in position, velocity and acceleration
-      // whatever the latency of the odometry and of the acceleration topic; a vehicle that has
-      // left the plan is replanned from its odometry.
-      const VehicleState expected = planned->at(warm.elapsed_s);
+    if (planned) warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
+    if (motion_) {
+      // While the vehicle tracks the trajectory it was sent (a plan or a braking manoeuvre), the
+      // next one starts from that trajectory's state at the odometry's stamp, so consecutive
+      // trajectories join in position, velocity and acceleration whatever the latency of the
+      // odometry and of the acceleration topic; a vehicle that has left it is replanned from its
+      // odometry.
+      const VehicleState expected = motion_->at((stamp - motion_stamp_).toSec());
       if ((expected.position - state.position).norm() <= tracking_tolerance_) state = expected;
     }
     const PlanResult result = planner_->plan(state, path_, *field, warm);
