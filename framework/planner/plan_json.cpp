@@ -21,7 +21,9 @@ json validation_json(const Validation& v) {
           {"min_clearance_position", vec3_json(v.min_clearance_position)},
           {"min_clearance_status", to_string(v.min_clearance_status)},
           {"unknown_samples", v.unknown_samples},
-          {"unknown_share", finite_or_null(v.unknown_share)}};
+          {"unknown_share", finite_or_null(v.unknown_share)},
+          {"clearance_met", v.clearance_met},
+          {"first_short_tau", v.first_short_tau}};
 }
 
 json stage_json(const StageResult& s) {
@@ -59,6 +61,7 @@ json plan_result_json(const PlanResult& r, const std::vector<TrajectorySample>& 
   j["goal_status"] = to_string(r.goal.status);
   j["robot_radius_m"] = r.robot_radius;
   j["start_clearance_m"] = finite_or_null(r.start_clearance);
+  j["escape"] = r.escape;
   j["validation"] = validation_json(r.validation);
   json stages = json::array();
   for (const StageResult& s : r.stages) stages.push_back(stage_json(s));

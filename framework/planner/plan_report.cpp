@@ -33,7 +33,8 @@ std::string PlanResult::report() const {
   s << "\nc3to plan report\n----------------\n";
   s << format("%-28s%s (%s)\n", "Status", to_string(status), success ? "success" : "FAILED");
   s << format("%-28s%s\n", "Message", message.c_str());
-  s << format("%-28s%s, clearance %.3f m\n", "Start", vec(start).c_str(), start_clearance);
+  s << format("%-28s%s, clearance %.3f m%s\n", "Start", vec(start).c_str(), start_clearance,
+              escape ? " (within the robot radius: an escape)" : "");
   s << format("%-28s%.3f m\n", "Robot radius", robot_radius);
   if (goal.found) {
     s << format("%-28s%s  %s, waypoint %d, clearance %.3f m\n", "Local goal", vec(goal.goal).c_str(),

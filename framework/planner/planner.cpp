@@ -186,7 +186,8 @@ struct Planner::Impl {
   }
 
   /// The start is finite, in known space (unless unknown is free) and at least robot_radius
-  /// from obstacles: otherwise no trajectory from it can pass validation.
+  /// from obstacles, or outside them for an escape: otherwise no trajectory from it can pass
+  /// validation.
   bool check_start(Plan& p) {
     if (!p.start.allFinite()) return fail(p.r, PlanStatus::kInvalidStart, "the start position is not finite");
     if (p.fixed_start && !(p.state.velocity.allFinite() && p.state.acceleration.allFinite())) {
@@ -203,6 +204,11 @@ struct Planner::Impl {
                       (samples.status[0] == PointStatus::kOutside ? "space outside the field's bounds" : "unknown space") +
                       " (field status " + to_string(samples.status[0]) + ", distance read " + metres(d) +
                       "); set unknown_is_free: true in the pipeline to plan from it anyway");
+    }
+    // Within the robot radius but outside obstacles: an escape (see PlannerOptions::escape).
+    if (options.escape && d > 0.0 && d < config.robot_radius) {
+      p.r.escape = true;
+      return true;
     }
     if (!(d >= config.robot_radius)) {
       return fail(p.r, PlanStatus::kStartInCollision,
@@ -349,11 +355,11 @@ struct Planner::Impl {
     return true;
   }
 
-  /// The validated trajectory keeps the robot radius, stays in known space (unless unknown is
+  /// The validated trajectory keeps the clearance (Validation::clearance_met), stays in known space (unless unknown is
   /// free) and reaches the goal: accept()'s checks but the dynamic limits.
   bool geometry_passes(const Plan& p) const {
     const Validation& v = p.r.validation;
-    return v.min_clearance >= config.robot_radius && (v.unknown_samples == 0 || config.unknown_is_free) &&
+    return v.clearance_met && (v.unknown_samples == 0 || config.unknown_is_free) &&
            p.r.goal_error_m <= options.goal_tolerance;
   }
 
@@ -434,6 +440,23 @@ struct Planner::Impl {
         ++v.unknown_samples;
       }
     }
+    // Every sample keeps robot_radius; an escape's samples before the first that reaches it
+    // may be closer, but not closer than the start (less the tolerance).
+    v.clearance_met = n > 0;
+    bool outside_radius = !p.r.escape;
+    const double escape_floor = p.r.start_clearance - options.escape_tolerance;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double d = samples.distance[k];
+      if (d >= config.robot_radius) {
+        outside_radius = true;
+        continue;
+      }
+      if (outside_radius || !(d >= escape_floor)) {
+        v.clearance_met = false;
+        v.first_short_tau = taus[static_cast<std::size_t>(k)];
+        break;
+      }
+    }
     v.min_clearance = samples.distance[worst];
     v.min_clearance_tau = taus[static_cast<std::size_t>(worst)];
     v.min_clearance_position = points.col(worst);
@@ -451,7 +474,14 @@ struct Planner::Impl {
     const std::string where = " at tau " + std::to_string(v.min_clearance_tau) + " (world " +
                               position(v.min_clearance_position) + ")";
     const std::string ended = "; last stage ended by " + last_termination(p.r) + ": hold position";
-    if (!(v.min_clearance >= config.robot_radius)) {
+    if (!v.clearance_met && p.r.escape) {
+      return fail(p.r, PlanStatus::kInCollision,
+                  "the escape from a start " + metres(p.r.start_clearance) + " from an obstacle (robot radius " +
+                      metres(config.robot_radius) + ") comes closer than the start, or back within the radius, at tau " +
+                      std::to_string(v.first_short_tau) + "; the closest sample is " + metres(v.min_clearance) + where +
+                      ended);
+    }
+    if (!v.clearance_met) {
       return fail(p.r, PlanStatus::kInCollision,
                   v.min_clearance < 0.0 || !std::isfinite(v.min_clearance)
                       ? "the optimised trajectory enters an obstacle (field distance " + metres(v.min_clearance) + where +
@@ -495,6 +525,9 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
     throw Error("planner: v_max and a_max must be > 0 (infinite: no limit)");
   }
   if (!(options.limits_horizon_s > 0.0)) throw Error("planner: limits_horizon_s must be > 0 (infinite: the whole plan)");
+  if (!(options.escape_tolerance >= 0.0) || !std::isfinite(options.escape_tolerance)) {
+    throw Error("planner: escape_tolerance must be a finite length >= 0 m");
+  }
   if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
     throw Error(config.source + ": robot_radius must be a finite length >= 0 m");
   }

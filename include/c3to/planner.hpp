@@ -65,6 +65,16 @@ struct PlannerOptions {
   /// stage from the unflown part of that plan (followed by the straight line to the new goal)
   /// instead of the straight line start -> goal.
   bool warm_start = true;
+  /// Escape (default true): a start closer to obstacles than the pipeline's robot_radius but
+  /// outside them (field distance d0 with 0 < d0 < robot_radius; where a braking manoeuvre can
+  /// leave the vehicle) is planned from instead of failing kStartInCollision on every plan. The
+  /// plan is flagged PlanResult::escape and validated by the escape rule (Validation::
+  /// clearance_met): the samples before the first one that reaches robot_radius may be closer
+  /// than it but none closer than d0 - escape_tolerance; from that sample on every sample keeps
+  /// robot_radius. false: such a start is kStartInCollision (the paper's check).
+  bool escape = true;
+  /// Metres (default 0.01, >= 0): how much closer than the start an escape may come.
+  double escape_tolerance = 0.01;
 };
 
 struct PlanResult;
@@ -81,7 +91,8 @@ enum class PlanStatus {
   kInvalidStart,        ///< the start is not finite
   kStartUnknown,        ///< the field reports the start as unknown or outside its bounds
                         ///< (and the pipeline's unknown_is_free is false)
-  kStartInCollision,    ///< the field distance at the start is below the robot radius
+  kStartInCollision,    ///< the field distance at the start is <= 0 (inside an obstacle), or
+                        ///< below the robot radius with PlannerOptions::escape off
   kInvalidPath,         ///< empty path or a non-finite waypoint
   kNoWaypointInWindow,  ///< the waypoint nearest the vehicle lies outside the local window
   kNoSafeGoal,          ///< no point of the in-window path is a safe goal in known space
@@ -89,6 +100,7 @@ enum class PlanStatus {
                         ///< names the stage and the term)
   kSolverFailed,        ///< a stage returned non-finite parameters
   kInCollision,         ///< a validation sample is closer than the robot radius to an obstacle
+                        ///< (an escape: breaks the escape rule, Validation::clearance_met)
   kEntersUnknown,       ///< a validation sample lies in unknown space or outside the field
                         ///< (and the pipeline's unknown_is_free is false)
   kGoalNotReached,      ///< the optimised trajectory ends further than goal_tolerance from the goal
@@ -121,6 +133,11 @@ struct Validation {
   int unknown_samples = 0;              ///< samples whose status is kUnknown or kOutside
   double unknown_share = std::numeric_limits<double>::quiet_NaN();  ///< unknown_samples / samples
   double first_unknown_tau = -1.0;      ///< tau of the first of them, -1 when none
+  /// Whether the samples keep the clearance the plan needs: robot_radius at every sample, or for
+  /// an escape (PlanResult::escape) the escape rule of PlannerOptions::escape. first_short_tau:
+  /// the tau of the first sample that breaks it (-1 when none).
+  bool clearance_met = false;
+  double first_short_tau = -1.0;
 };
 
 /// One plan. Positions are in the world frame unless said otherwise.
@@ -131,6 +148,9 @@ struct PlanResult {
 
   Vec3 start = Vec3::Zero();
   double start_clearance = std::numeric_limits<double>::quiet_NaN();  ///< field distance at the start
+  /// The start lay within robot_radius (0 < start_clearance < robot_radius) and was planned from
+  /// as an escape (PlannerOptions::escape).
+  bool escape = false;
   double robot_radius = 0.0;            ///< the pipeline's robot_radius used for this plan
   VehicleState start_state;             ///< the state planned from (position = start)
   /// The start constraint of `parameters` (tau units): fixed for plan(VehicleState), free for

@@ -164,12 +164,48 @@ TEST(PlannerSafety, AStartInUnknownSpaceIsNotAStartInCollision) {
             PlanStatus::kStartUnknown);
 }
 
-TEST(PlannerSafety, AStartCloserThanTheRobotRadiusIsInCollision) {
+TEST(PlannerSafety, AStartCloserThanTheRobotRadiusIsInCollisionWithoutEscape) {
   const StatusField field(World({pole(0.0, 0.5, 0.3)}));  // 0.2 m from the start
-  const PlanResult r = Planner(ceres(false), test::registry()).plan(kStart, line_path(3.0), field);
+  PlannerOptions no_escape;
+  no_escape.escape = false;
+  const PlanResult r = Planner(ceres(false), test::registry(), no_escape).plan(kStart, line_path(3.0), field);
   EXPECT_EQ(r.status, PlanStatus::kStartInCollision) << r.report();
   EXPECT_NE(r.message.find("robot radius"), std::string::npos) << r.message;
   EXPECT_NEAR(r.start_clearance, 0.2, 1e-9);
+  EXPECT_FALSE(r.escape);
+}
+
+TEST(PlannerSafety, AStartWithinTheRobotRadiusEscapesWhenTheTrajectoryMovesAway) {
+  // 0.2 m from the pole's side: the straight line along x only gains clearance.
+  const StatusField field(World({pole(0.0, 0.5, 0.3)}));
+  const PlanResult r = Planner(ceres(true), test::registry()).plan(kStart, line_path(3.0), field);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_TRUE(r.escape);
+  EXPECT_TRUE(r.validation.clearance_met);
+  EXPECT_NEAR(r.validation.min_clearance, 0.2, 1e-6);
+  EXPECT_NE(r.report().find("an escape"), std::string::npos);
+  // Inside the pole there is no escape.
+  const StatusField inside(World({pole(0.0, 0.2, 0.3)}));
+  EXPECT_EQ(Planner(ceres(true), test::registry()).plan(kStart, line_path(3.0), inside).status,
+            PlanStatus::kStartInCollision);
+}
+
+TEST(PlannerSafety, AnEscapeThatComesCloserThanTheStartIsInCollision) {
+  // 0.273 m from a pole whose side the straight line then passes 5 cm away.
+  const StatusField field(World({pole(0.5, 0.45, 0.4)}));
+  const PlanResult r = Planner(ceres(true), test::registry()).plan(kStart, line_path(3.0), field);
+  EXPECT_TRUE(r.escape);
+  EXPECT_EQ(r.status, PlanStatus::kInCollision) << r.report();
+  EXPECT_FALSE(r.validation.clearance_met);
+  EXPECT_GT(r.validation.first_short_tau, 0.0);
+  EXPECT_NE(r.message.find("escape"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.parameters.isZero());
+  // And one that leaves the radius and comes back within it: the pole ahead on the line.
+  const StatusField two(World({pole(0.0, 0.5, 0.3), pole(2.0, 0.45, 0.3)}));
+  const PlanResult back = Planner(ceres(true), test::registry()).plan(kStart, line_path(3.0), two);
+  EXPECT_TRUE(back.escape);
+  EXPECT_EQ(back.status, PlanStatus::kInCollision) << back.report();
+  EXPECT_GT(back.validation.first_short_tau, 0.3);
 }
 
 TEST(PlannerSafety, APathWhoseOnlyPointIsTheStartIsAtGoal) {
