@@ -1,10 +1,10 @@
 # A flight on an OctoMap built online from the simulated LiDAR, with its DynamicEDT3D distance
 # field over a fixed box that holds the S1/S2 corridor (c3to fly --pipeline ...). Unobserved
-# space reads as free (see flight_voxel.yaml).
+# space reads as free less a 0.5 m margin (see flight_voxel.yaml).
 field:
   plugin: octomap_field
   params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
-           max_range: 10.0, discretize: true}
+           unknown_margin: 0.5, max_range: 10.0, discretize: true}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -12,13 +12,15 @@ Aabb EdtGridLayout::bounds() const {
 }
 
 EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-                 double unknown_distance, double max_distance, std::uint64_t revision, std::string description)
+                 double unknown_distance, double unknown_margin, double max_distance, std::uint64_t revision,
+                 std::string description)
     : layout_(layout),
       bounds_(layout.bounds()),
       distance_(std::move(distance)),
       known_(std::move(known)),
       policy_(policy),
       unknown_distance_(unknown_distance),
+      unknown_margin_(unknown_margin),
       max_distance_(max_distance),
       revision_(revision),
       description_(std::move(description)) {}
@@ -37,7 +39,7 @@ double EdtGrid::outside_distance(const Vec3& p, Vec3* gradient) const {
       if (d > 0.0) *gradient = back / d;
       return -half - d;
     }
-    case UnknownPolicy::kFree: return max_distance_ - half;
+    case UnknownPolicy::kFree: return max_distance_ - half - unknown_margin_;
     case UnknownPolicy::kFixed: return unknown_distance_;
   }
   return -half;
@@ -78,11 +80,16 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
       out.distance[i] = unknown_distance_;
       continue;
     }
+    // Under kFree unknown corners read less the margin, corner by corner: continuous across the
+    // border between observed and unseen cells.
+    const double margin = policy_ == UnknownPolicy::kFree ? unknown_margin_ : 0.0;
     double v[2][2][2];
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
-        for (int c = 0; c < 2; ++c)
-          v[a][b][c] = distance_[layout_.index(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2])];
+        for (int c = 0; c < 2; ++c) {
+          const std::size_t k = layout_.index(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2]);
+          v[a][b][c] = distance_[k] - (known_[k] ? 0.0 : margin);
+        }
     // Interpolate along x, then y, then z; the gradient is the exact derivative of this
     // trilinear polynomial (zero along an axis where the position was held constant).
     double vx[2][2], dvx[2][2];

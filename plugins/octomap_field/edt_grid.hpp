@@ -16,7 +16,8 @@ namespace c3to::octomap_field {
 enum class UnknownPolicy {
   kOccupied,  ///< unknown cells are obstacles of the signed EDT (<= -h there); outside: -h minus
               ///< the distance to the grid, gradient towards the grid
-  kFree,      ///< unknown cells are free in the EDT; outside: max_distance - h, zero gradient
+  kFree,      ///< unknown cells are free in the EDT, less `unknown_margin` (0: their distance to the
+              ///< observed obstacles); outside: max_distance - h - unknown_margin, zero gradient
   kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
 };
 
@@ -43,7 +44,8 @@ struct EdtGridLayout {
 class EdtGrid final : public DistanceField {
  public:
   EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-          double unknown_distance, double max_distance, std::uint64_t revision, std::string description);
+          double unknown_distance, double unknown_margin, double max_distance, std::uint64_t revision,
+          std::string description);
 
   Aabb bounds() const override { return bounds_; }
   std::uint64_t revision() const override { return revision_; }
@@ -63,6 +65,7 @@ class EdtGrid final : public DistanceField {
   std::vector<std::uint8_t> known_;
   UnknownPolicy policy_;
   double unknown_distance_;
+  double unknown_margin_;
   double max_distance_;
   std::uint64_t revision_;
   std::string description_;

@@ -74,6 +74,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
            "gradient, also outside); status unknown or outside either way")
         .one_of({"occupied", "free", "fixed"});
     s.real("unknown_distance", 0.0, "distance reported in unknown space and outside the box when unknown_space is fixed");
+    s.real("unknown_margin", 0.0,
+           "under unknown_space: free, metres subtracted from unobserved voxels' distance (outside the box too): observed "
+           "obstacles are taken to reach this far into unseen space (a pole's top above the LiDAR's rings)")
+        .min(0.0);
     s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
     s.real("min_range", 0.0, "integrate() drops returns closer than this to the sensor (metres), counted as out of range")
         .range(0.0, 1e6);
@@ -95,6 +99,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       : origin_(p.origin()),
         policy_(parse_policy(p.text("unknown_space"))),
         unknown_distance_(p.real("unknown_distance")),
+        unknown_margin_(p.real("unknown_margin")),
         max_distance_(p.real("max_distance")),
         max_range_(p.real("max_range")),
         min_range_(p.real("min_range")),
@@ -111,6 +116,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     }
     load_ms_ = ms_since(start);
     if (p.real("clamping_min") >= p.real("clamping_max")) throw Error(origin_ + ": clamping_min must be < clamping_max");
+    if (!(unknown_margin_ < max_distance_)) {
+      throw Error(origin_ + ": 'unknown_margin' must be < max_distance (" + std::to_string(max_distance_) + " m); got " +
+                  std::to_string(unknown_margin_));
+    }
     tree_->setProbHit(p.real("prob_hit"));
     tree_->setProbMiss(p.real("prob_miss"));
     tree_->setClampingThresMin(p.real("clamping_min"));
@@ -382,11 +391,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     }
     s << " over [" << served_.bounds().min.transpose() << "] .. [" << served_.bounds().max.transpose()
       << "], max distance " << max_distance_ << " m, unknown space "
-      << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed")
-      << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
+      << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed");
+    if (policy_ == UnknownPolicy::kFree && unknown_margin_ > 0.0) s << " less a " << unknown_margin_ << " m margin";
+    s << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
     auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), policy_, unknown_distance_,
-                                                max_distance_, revision_, s.str());
+                                                unknown_margin_, max_distance_, revision_, s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
   }
@@ -410,6 +420,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   std::string source_;
   UnknownPolicy policy_;
   double unknown_distance_;
+  double unknown_margin_;
   double max_distance_;
   double max_range_;
   double min_range_;

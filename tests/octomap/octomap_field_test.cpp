@@ -157,6 +157,28 @@ TEST(OctomapField, UnknownSpaceFollowsThePolicyAndIsReported) {
   EXPECT_GT(free.distance[1], 1.0);
   // Known points far from the unknown region agree between the free and fixed policies.
   EXPECT_EQ(free.distance[2], fixed.distance[2]);
+
+  // unknown_margin: unknown cells (and outside points) read that much less under free, observed
+  // cells as before; blended corner by corner, so that the field stays continuous at x = 3.
+  test::ParamList margin_params = common;
+  margin_params.push_back({"unknown_space", std::string("free")});
+  margin_params.push_back({"unknown_margin", 0.4});
+  auto with_margin = make_field("octomap_field", "octomap_field", margin_params);
+  const FieldSamples m = query(*with_margin, p);
+  EXPECT_NEAR(m.distance[0], free.distance[0] - 0.4, 1e-6);
+  EXPECT_NEAR(m.distance[3], free.distance[3] - 0.4, 1e-6);
+  EXPECT_EQ(m.distance[1], free.distance[1]);
+  EXPECT_EQ(m.distance[2], free.distance[2]);
+  EXPECT_NE(with_margin->snapshot()->describe().find("less a 0.4 m margin"), std::string::npos);
+  double previous = with_margin->snapshot()->distance(Vec3(2.7, 0.5, 3.5));
+  for (double x = 2.71; x < 3.3; x += 0.01) {
+    const double d = with_margin->snapshot()->distance(Vec3(x, 0.5, 3.5));
+    EXPECT_LE(std::abs(d - previous), 0.01 * (1.0 + 0.4 / kRes) + 1e-9) << x;
+    previous = d;
+  }
+  margin_params.back() = {"unknown_margin", 2.0};  // not below max_distance
+  EXPECT_THAT([&] { make_field("octomap_field", "octomap_field", margin_params); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("'unknown_margin' must be < max_distance")));
 }
 
 /// A wall of points at x = wall_x, 0.03 m apart.
