@@ -470,7 +470,8 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   }
   if (const YAML::Node flight = root["flight"]) {
     yaml::require_map(flight, path, "flight");
-    yaml::reject_unknown_keys(flight, {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz"}, path, "flight");
+    yaml::reject_unknown_keys(flight, {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m"},
+                              path, "flight");
     auto positive = [&](const char* key, double& value) {
       if (!flight[key]) return;
       value = yaml::read_double(flight[key], path, std::string("flight.") + key);
@@ -480,6 +481,12 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     positive("replanning_period_s", spec.flight_replanning_period_s);
     positive("step_s", spec.flight_step_s);
     positive("lidar_rate_hz", spec.flight_lidar_rate_hz);
+    if (flight["prior_survey_m"]) {
+      spec.flight_prior_survey_m = yaml::read_double(flight["prior_survey_m"], path, "flight.prior_survey_m");
+      if (spec.flight_prior_survey_m < 0.0) {
+        throw Error(yaml::where(path, flight["prior_survey_m"]) + ": 'flight.prior_survey_m' must be >= 0 (0: no survey)");
+      }
+    }
   }
   read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
   read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);

@@ -32,6 +32,7 @@ class FlyMode final : public BenchMode {
     options.replanning_period_s = spec.flight_replanning_period_s;
     options.step_s = spec.flight_step_s;
     options.lidar_rate_hz = spec.flight_lidar_rate_hz;
+    options.prior_survey_spacing_m = spec.flight_prior_survey_m;
     options.v_max = spec.max_velocity;
     options.a_max = spec.max_acceleration;
     if (scenario.lidar_given) options.lidar = scenario.lidar;
@@ -70,6 +71,7 @@ class FlyMode final : public BenchMode {
     m["flight_time_s"] = f.time_s;
     m["plans_failed"] = f.plans_failed;
     m["brakes"] = f.brakes;
+    m["survey_scans"] = f.survey_scans;
     if (!f.samples.empty()) {
       const Vec3 goal = scenario.scenario.path.waypoints.empty() ? f.samples.back().state.position
                                                                  : scenario.scenario.path.waypoints.back();

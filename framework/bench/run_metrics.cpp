@@ -14,7 +14,8 @@ const std::vector<std::string>& bench_metric_names() {
       "max_velocity",   "max_acceleration",      "dynamic_violations", "collisions",
       "field_error_mean_m", "field_error_max_m", "field_unobserved_samples", "planned_min_clearance_m",
       "main_iterations", "field_points",         "map_update_ms",      "field_setup_ms",
-      "field_memory_bytes", "flight_time_s",      "plans_failed",       "brakes"};
+      "field_memory_bytes", "flight_time_s",      "plans_failed",       "brakes",
+      "survey_scans"};
   return names;
 }
 

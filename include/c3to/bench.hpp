@@ -9,7 +9,8 @@
 //   description: one line               # optional
 //   mode: plan                          # plan (default): repeated warm plans on one field;
 //                                       # fly: one closed-loop flight per run (c3to/flight.hpp)
-//   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10}  # fly
+//   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
+//            prior_survey_m: 0}      # metres between prior-map survey poses (0: none; FlightOptions)
 //   repetitions: 20                     # timed plans per run (default 20; the paper averages 20)
 //   warmup: 1                           # untimed plans before them (default 1)
 //   seeds: [1]                          # one run per seed per cell (default [1])
@@ -129,11 +130,13 @@ struct BenchSpec {
   double nominal_speed = 1.0;
   double max_velocity = 3.0;          ///< m/s: samples above count as dynamic violations
   double max_acceleration = 5.0;      ///< m/s^2
-  /// fly mode: `flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10}`
+  /// fly mode: `flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,
+  /// prior_survey_m: 0}` (the last is FlightOptions::prior_survey_spacing_m, 0: no survey)
   double flight_max_time_s = 60.0;
   double flight_replanning_period_s = 0.5;
   double flight_step_s = 0.02;
   double flight_lidar_rate_hz = 10.0;
+  double flight_prior_survey_m = 0.0;
   std::vector<std::string> axis_names;        ///< union of the grid axes, in first-seen order
   std::vector<BenchConfiguration> configurations;
   std::vector<BenchScenario> scenarios;

@@ -272,6 +272,28 @@ TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
   EXPECT_GT(s1["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);
 }
 
+TEST(BenchCliFly, APriorSurveyIsScannedBeforeTakeOffAndANegativeSpacingIsAnError) {
+  const fs::path dir = fresh_dir("fly_survey");
+  fs::create_directories(dir);
+  const fs::path file = dir / "survey.yaml";
+  auto write = [&](const std::string& spacing) {
+    std::ofstream(file) << "name: survey\nmode: fly\nflight: {max_time_s: 0.5, prior_survey_m: " << spacing
+                        << "}\npipelines:\n  - {file: " C3TO_SOURCE_DIR "/examples/pipelines/flight_voxel.yaml}\n"
+                        << "scenarios:\n  - {file: " C3TO_SOURCE_DIR "/examples/scenarios/s1_corridor_one_obstacle.yaml}\n";
+  };
+  write("4");
+  const auto outcome = c3to_cli::run("bench " + file.string() + " --no-plots --out " + (dir / "out").string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json rows = read_json(dir / "out" / "results.json")["rows"];
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["metrics"]["survey_scans"].get<double>(), 4.0);  // x = 0, 4, 8 and the path's end
+  write("-1");
+  const auto bad = c3to_cli::run("bench " + file.string() + " --no-plots --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("'flight.prior_survey_m' must be >= 0"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find(file.string() + ":"), std::string::npos) << bad.output;
+}
+
 TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
   struct Case {
     const char* from;
