@@ -6,8 +6,8 @@
 // path that ends at the vehicle is `at_goal`: there is nothing to fly to.
 //
 // With side_search > 0 (beyond the paper) an unsafe furthest waypoint is first looked beside:
-// points across the path (left, right, up, down) every sample_spacing up to side_search metres
-// away; the nearest safe one in the window becomes the goal in its place. Stepping back keeps
+// points across the path every sample_spacing up to side_search metres away, left and right
+// first, then up and down; the first safe one in the window becomes the goal in its place. Stepping back keeps
 // the goal between the vehicle and the obstacle, so a vehicle that reaches it finds the same
 // unsafe waypoints ahead and hovers; the goal beside the obstacle leads around it.
 
@@ -36,7 +36,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     s.real("sample_spacing", 0.1, "metres between the path samples of the largest-clearance fallback").min(1e-3);
     s.real("side_search", 0.0,
            "metres: an unsafe furthest in-window waypoint is first replaced by the nearest safe point beside it "
-           "(across the path, at most this far); 0 (default, the paper): step back along the path")
+           "(across the path, at most this far; left or right before up or down); 0 (default, the paper): step back "
+           "along the path")
         .min(0.0);
   }
 
@@ -190,11 +191,15 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     if (side.norm() < 1e-6) side = Vec3::UnitX();  // a vertical segment
     side.normalize();
     const Vec3 up = side.cross(along).normalized();
+    // Beside first (left and right, nearest first), then above and below: a LiDAR's rings see
+    // beside the vehicle, and a way over an obstacle leads into space they have not seen.
     std::vector<Vec3> candidates;
-    for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
-      for (const Vec3& d : {side, Vec3(-side), up, Vec3(-up)}) {
-        const Vec3 c = w[i] + r * d;
-        if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
+    for (const std::pair<Vec3, Vec3>& axis : {std::make_pair(side, Vec3(-side)), std::make_pair(up, Vec3(-up))}) {
+      for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
+        for (const Vec3& d : {axis.first, axis.second}) {
+          const Vec3 c = w[i] + r * d;
+          if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
+        }
       }
     }
     LocalGoal goal;

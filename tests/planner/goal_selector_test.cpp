@@ -76,6 +76,40 @@ TEST_F(GoalSelectorTest, SideSearchLooksBesideAnUnsafeWaypointBeforeSteppingBack
   EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, unsafe}).status, GoalStatus::kSteppedBack);
 }
 
+// Over a low box (S2's) the way up is nearer (0.2 m) than the way round (1.4 m), but the
+// side search takes the way round: the LiDAR's rings see beside the vehicle, not above it.
+TEST_F(GoalSelectorTest, SideSearchLooksLeftAndRightBeforeUpAndDown) {
+  Primitive box;
+  box.type = Primitive::Type::kBox;
+  box.centre = Vec3(2.5, 0, 0.6);
+  box.size = Vec3(0.6, 2.0, 1.2);
+  const World low_box({box});
+  test::RecordingField box_field(low_box);
+  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+  params.set("side_search", 1.5);
+  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  path.waypoints = {{0, 0, 1.5}, {1, 0, 1.5}, {2.5, 0, 1.5}};  // the last 0.3 m above the box
+  GoalQuery q;
+  q.position = Vec3(0, 0, 1.5);
+  q.path = &path;
+  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
+  q.field = &box_field;
+  q.robot_radius = robot_radius;
+  const LocalGoal g = selector->select(q);
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.waypoint_index, 2);
+  EXPECT_NEAR(g.goal.z(), 1.5, 1e-9);
+  EXPECT_NEAR(std::abs(g.goal.y()), 1.4, 1e-9);  // sqrt((1.4 - 1)^2 + 0.3^2) = 0.5 m from the box
+  EXPECT_GE(low_box.distance(g.goal), 0.5 - 1e-9);
+  // With no way round within side_search, the way up.
+  params.set("side_search", 1.0);
+  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  const LocalGoal up = selector->select(q);
+  ASSERT_TRUE(up.found) << up.message;
+  EXPECT_NEAR(up.goal.z(), 1.7, 1e-9);
+  EXPECT_NEAR(up.goal.y(), 0.0, 1e-9);
+}
+
 TEST_F(GoalSelectorTest, LargestClearanceWhenNoWaypointIsSafe) {
   // Both waypoints are within 0.2 m of the pole; the path from the vehicle to them is not.
   const LocalGoal g = select(Vec3(1.2, 0, 1), {{2.0, 0, 1}, {2.5, 0.4, 1}});
