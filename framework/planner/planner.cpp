@@ -355,8 +355,8 @@ struct Planner::Impl {
     return true;
   }
 
-  /// The validated trajectory keeps the clearance (Validation::clearance_met), stays in known space (unless unknown is
-  /// free) and reaches the goal: accept()'s checks but the dynamic limits.
+  /// The validated trajectory keeps the clearance (Validation::clearance_met), stays in known
+  /// space (unless unknown is free) and reaches the goal: accept()'s checks but the dynamic limits.
   bool geometry_passes(const Plan& p) const {
     const Validation& v = p.r.validation;
     return v.clearance_met && (v.unknown_samples == 0 || config.unknown_is_free) &&
