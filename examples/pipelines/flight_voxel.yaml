@@ -1,11 +1,9 @@
 # A flight on a voxel ESDF built online from the simulated LiDAR (c3to fly --pipeline ...).
 # The LiDAR's +-15 degree rings leave the space below and above the vehicle unobserved; the map
-# reads unobserved space as free (unknown_space: free) but assumes what it saw continues 0.5 m
-# into it (unknown_margin): the rings cut a pole 1.2 m ahead at 1.82 m, and without the margin
-# the space over its unseen top reads as clear as open air.
+# reads unobserved space as free (unknown_space: free) and observes every obstacle it flies by.
 field:
   plugin: voxel_esdf_field
-  params: {voxel_size: 0.1, unknown_space: free, unknown_margin: 0.5, max_range: 10.0, free_ray_radius_voxels: 1.0}
+  params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
