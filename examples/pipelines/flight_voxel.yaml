@@ -7,11 +7,7 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs 0.5 m of field distance); side_search:
-  # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
-  # 2 m away, instead of stepping back behind the obstacle (S2's low box: 8 of 8 noisy OctoMap
-  # flights reached the goal with it, 15 of 20 without)
-  params: {min_clearance: 0.2, side_search: 2.0}
+  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
@@ -31,5 +27,4 @@ stages:
       - {term: path_length, weight: 1, samples: 5}
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
       - {term: coefficient_smoothness, weight: 0.1}
-      - {term: jerk_smoothness, weight: 0.01}   # spreads the acceleration: a plan makes way from a slow start (as in flight_analytic.yaml)
       - {term: goal, weight: 10000}
