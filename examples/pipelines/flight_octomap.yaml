@@ -1,6 +1,6 @@
 # A flight on an OctoMap built online from the simulated LiDAR, with its DynamicEDT3D distance
 # field over a fixed box that holds the S1/S2 corridor (c3to fly --pipeline ...). Unobserved
-# space reads as free less a 0.5 m margin (see flight_voxel.yaml).
+# space reads as free, less a 0.5 m margin next to what was seen (unknown_margin, docs/fields.md).
 field:
   plugin: octomap_field
   params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
