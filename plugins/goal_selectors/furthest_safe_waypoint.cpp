@@ -7,9 +7,10 @@
 //
 // With side_search > 0 (beyond the paper) an unsafe furthest waypoint is first looked beside:
 // points across the path every sample_spacing up to side_search metres away, left and right
-// first, then up and down; the first safe one in the window becomes the goal in its place. Stepping back keeps
-// the goal between the vehicle and the obstacle, so a vehicle that reaches it finds the same
-// unsafe waypoints ahead and hovers; the goal beside the obstacle leads around it.
+// first, then up and down; the first safe one in the window becomes the goal in its place.
+// Stepping back keeps the goal between the vehicle and the obstacle, so a vehicle that reaches
+// it finds the same unsafe waypoints ahead and hovers; the goal beside the obstacle leads
+// around it.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -194,10 +195,9 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     // Beside first (left and right, nearest first), then above and below: a LiDAR's rings see
     // beside the vehicle, and a way over an obstacle leads into space they have not seen.
     std::vector<Vec3> candidates;
-    for (const std::pair<Vec3, Vec3>& axis : {std::make_pair(side, Vec3(-side)), std::make_pair(up, Vec3(-up))}) {
+    for (const Vec3& axis : {side, up}) {
       for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
-        for (const Vec3& d : {axis.first, axis.second}) {
-          const Vec3 c = w[i] + r * d;
+        for (const Vec3& c : {Vec3(w[i] + r * axis), Vec3(w[i] - r * axis)}) {
           if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
         }
       }

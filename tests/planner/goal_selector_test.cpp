@@ -21,15 +21,21 @@ class GoalSelectorTest : public ::testing::Test {
     pole.height = 4;
     return World({pole});
   }
-  LocalGoal select(const Vec3& position, const std::vector<Vec3>& waypoints) {
+  /// Selects on `on` (default: the pole field).
+  LocalGoal select(const Vec3& position, const std::vector<Vec3>& waypoints, const DistanceField* on = nullptr) {
     path.waypoints = waypoints;
     GoalQuery q;
     q.position = position;
     q.path = &path;
     q.window = Aabb::from_centre(position, Vec3(6, 6, 3.2));
-    q.field = &field;
+    q.field = on ? on : &field;
     q.robot_radius = robot_radius;
     return selector->select(q);
+  }
+  void use_side_search(double metres) {
+    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+    params.set("side_search", metres);
+    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
   }
 
   test::RecordingField field;
@@ -56,9 +62,7 @@ TEST_F(GoalSelectorTest, StepsBackFromAnUnsafeWaypoint) {
 // side_search: the unsafe furthest waypoint (on the pole's axis line, 0.2 m from its surface) is
 // replaced by the nearest safe point beside it, not by a waypoint stepped back along the path.
 TEST_F(GoalSelectorTest, SideSearchLooksBesideAnUnsafeWaypointBeforeSteppingBack) {
-  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-  params.set("side_search", 1.5);
-  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  use_side_search(1.5);
   const Vec3 unsafe(2.0, 0, 1);  // 0.2 m from the pole at (2.5, 0), radius 0.3
   const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, unsafe});
   ASSERT_TRUE(g.found) << g.message;
@@ -85,26 +89,17 @@ TEST_F(GoalSelectorTest, SideSearchLooksLeftAndRightBeforeUpAndDown) {
   box.size = Vec3(0.6, 2.0, 1.2);
   const World low_box({box});
   test::RecordingField box_field(low_box);
-  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-  params.set("side_search", 1.5);
-  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
-  path.waypoints = {{0, 0, 1.5}, {1, 0, 1.5}, {2.5, 0, 1.5}};  // the last 0.3 m above the box
-  GoalQuery q;
-  q.position = Vec3(0, 0, 1.5);
-  q.path = &path;
-  q.window = Aabb::from_centre(q.position, Vec3(6, 6, 3.2));
-  q.field = &box_field;
-  q.robot_radius = robot_radius;
-  const LocalGoal g = selector->select(q);
+  use_side_search(1.5);
+  const std::vector<Vec3> over_the_box = {{0, 0, 1.5}, {1, 0, 1.5}, {2.5, 0, 1.5}};  // the last 0.3 m above it
+  const LocalGoal g = select(Vec3(0, 0, 1.5), over_the_box, &box_field);
   ASSERT_TRUE(g.found) << g.message;
   EXPECT_EQ(g.waypoint_index, 2);
   EXPECT_NEAR(g.goal.z(), 1.5, 1e-9);
   EXPECT_NEAR(std::abs(g.goal.y()), 1.4, 1e-9);  // sqrt((1.4 - 1)^2 + 0.3^2) = 0.5 m from the box
   EXPECT_GE(low_box.distance(g.goal), 0.5 - 1e-9);
   // With no way round within side_search, the way up.
-  params.set("side_search", 1.0);
-  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
-  const LocalGoal up = selector->select(q);
+  use_side_search(1.0);
+  const LocalGoal up = select(Vec3(0, 0, 1.5), over_the_box, &box_field);
   ASSERT_TRUE(up.found) << up.message;
   EXPECT_NEAR(up.goal.z(), 1.7, 1e-9);
   EXPECT_NEAR(up.goal.y(), 0.0, 1e-9);
