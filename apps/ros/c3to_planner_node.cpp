@@ -158,6 +158,7 @@ class PlannerNode {
         braking_(braking_deceleration(config_)) {
     PlannerOptions options;
     options.nominal_speed = param(priv, "nominal_speed", 1.0);
+    options.detour_to_via = true;  // a receding horizon: as c3to fly
     planner_ = std::make_unique<Planner>(config_, registry_, options);
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));

@@ -52,6 +52,10 @@ json plan_result_json(const PlanResult& r, const std::vector<TrajectorySample>& 
   j["start_acceleration"] = vec3_json(r.start_state.acceleration);
   j["warm_started"] = r.warm_started;
   j["time_scale_solves"] = r.time_scale_solves;
+  j["detour"] = r.detour;
+  j["detours_tried"] = r.detours_tried;
+  j["ends_at_via"] = r.ends_at_via();
+  j["end"] = r.end.allFinite() ? vec3_json(r.end) : json(nullptr);
   j["coefficients"] = r.coefficients;  // per axis x, y, z: highest order first, constant last
   j["duration_s"] = r.duration_s;
   json points = json::array();

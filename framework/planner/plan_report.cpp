@@ -43,6 +43,12 @@ std::string PlanResult::report() const {
     s << format("%-28s none (%s)\n", "Local goal", goal.message.empty() ? "not selected" : to_string(goal.status));
   }
   s << format("%-28s%d\n", "Waypoints fitted", num_waypoints);
+  if (detours_tried > 0) {
+    s << format("%-28s%d tried, %s\n", "Detours", detours_tried,
+                detour == 0 ? "none kept the clearance"
+                : ends_at_via() ? ("the trajectory is detour " + std::to_string(detour) + ", ending at its via point " + vec(end)).c_str()
+                                : ("the trajectory is detour " + std::to_string(detour)).c_str());
+  }
   s << format("%-28s%.3f s\n", "Duration (time scale)", duration_s);
 
   if (!stages.empty()) {

@@ -258,8 +258,8 @@ struct Planner::Impl {
   }
 
   /// The in-window waypoints the trajectory should pass, local frame, ending with the goal, and
-  /// their taus by chord length; returns the chord length.
-  double collect_waypoints(const Plan& p) {
+  /// their taus by chord length.
+  void collect_waypoints(const Plan& p) {
     context.waypoints.clear();
     const std::vector<Vec3>& w = p.path.waypoints;
     const LocalGoal& goal = p.r.goal;
@@ -273,6 +273,25 @@ struct Planner::Impl {
       }
     }
     context.waypoints.push_back(goal.goal - p.start);
+    set_waypoint_taus();
+  }
+
+  /// One solve of the stages for one time scale, validated (fit()).
+  struct Solved {
+    double T, stretch;
+    bool safe;
+    Eigen::VectorXd x;
+    std::vector<StageResult> stages;
+    bool warm;
+    int solves;      // time-scale solves of its series up to this one
+    int detour;      // 0: the plan's waypoints; k: the k-th detour
+    int waypoints;
+    Vec3 goal;       // local frame: the local goal, or a detour's via point
+    Validation validation;
+  };
+
+  /// Chord-length taus of context.waypoints (origin first); returns the chord length.
+  double set_waypoint_taus() {
     context.waypoint_taus.resize(context.waypoints.size());
     double total = 0.0;
     Vec3 previous = Vec3::Zero();
@@ -283,7 +302,86 @@ struct Planner::Impl {
     }
     for (double& tau : context.waypoint_taus) tau /= total;
     context.waypoint_taus.back() = 1.0;
+    context.chord_length = total;
     return total;
+  }
+
+  void set_time_scale(Plan& p, double T) {
+    set_start(p, T);
+    p.r.attempted_start = p.r.trajectory_start;
+    p.r.duration_s = T;
+    context.duration = T;
+  }
+
+  /// The stages for context.waypoints while the time scale is stretched (see fit()): each solve
+  /// is validated and appended to `solved`. Returns whether x holds the last entry (false when
+  /// a solve failed, which ends the series).
+  bool solve_time_scales(Plan& p, const std::vector<Vec3>& route, int detour, std::vector<Solved>& solved) {
+    const Vec3 goal_local = context.goal;
+    const planner::TimeScaleLimits limits{options.nominal_speed, v_max, a_max};
+    double T = std::max(context.chord_length, 1e-6) / std::min(options.nominal_speed, v_max);
+    for (int attempt = 0; attempt < kMaxTimeScaleSolves; ++attempt) {
+      set_time_scale(p, T);
+      p.r.stages.clear();
+      x = trajectory->straight_line(goal_local, 1.0);
+      p.r.warm_started = !route.empty() && planner::fit_route(*trajectory, route, goal_local, x);
+      if (!run_stages(p)) return false;
+      validate(p);
+      const double stretch =
+          planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T, options.limits_horizon_s), limits);
+      solved.push_back(Solved{T, stretch, geometry_passes(p), x, p.r.stages, p.r.warm_started, attempt + 1, detour,
+                              static_cast<int>(context.waypoints.size()), goal_local, p.r.validation});
+      if (stretch <= 1.0) break;
+      T *= 1.02 * stretch;  // a little beyond: the samples between the profile's may be faster
+    }
+    return true;
+  }
+
+  /// Via points for the detours (PlannerOptions::detours), local frame, in order of preference:
+  /// beside the closest sample of `failed`, away from the obstacle (along the field gradient
+  /// less its part along the trajectory), on the far side, then across both.
+  std::vector<Vec3> detour_vias(Plan& p, const Solved& failed) {
+    std::vector<Vec3> vias;
+    const Validation& v = failed.validation;
+    if (!(v.samples > 0) || !v.min_clearance_position.allFinite()) return vias;
+    const Vec3 q = v.min_clearance_position;
+    set_start(p, failed.T);
+    Vec3 tangent = trajectory->derivative(failed.x, v.min_clearance_tau, 1);
+    tangent = tangent.norm() > 1e-9 ? tangent.normalized() : (p.r.goal.goal - p.start).normalized();
+    points.resize(3, 1);
+    points.col(0) = q;
+    p.field.evaluate(points, samples, true);
+    Vec3 away = samples.gradient.col(0) - samples.gradient.col(0).dot(tangent) * tangent;
+    if (!away.allFinite() || away.norm() < 1e-6) away = tangent.cross(Vec3::UnitZ());
+    if (away.norm() < 1e-6) away = tangent.cross(Vec3::UnitX());
+    away.normalize();
+    const Vec3 across = tangent.cross(away).normalized();
+    const Vec3 directions[] = {away, -away, across, -across};
+    const double step = 0.1;
+    const int steps = static_cast<int>(std::ceil(options.detour_max_offset / step));
+    const Aabb window = Aabb::from_centre(p.start, config.local_window_size);
+    const double wanted = config.robot_radius + options.detour_clearance;
+    for (int d = 0; d < std::min(options.detours, 4); ++d) {
+      points.resize(3, steps);
+      for (int k = 0; k < steps; ++k) points.col(k) = q + (k + 1) * step * directions[d];
+      p.field.evaluate(points, samples, false);
+      for (int k = 0; k < steps; ++k) {
+        const bool known = is_known(samples.status[static_cast<std::size_t>(k)]) || config.unknown_is_free;
+        if (!window.contains(points.col(k)) || !known) break;
+        if (samples.distance[k] >= wanted) {
+          vias.push_back(points.col(k) - p.start);
+          break;
+        }
+      }
+    }
+    return vias;
+  }
+
+  /// Where a via point for the failed trajectory's tau goes among waypoints with chord taus `taus`.
+  static std::size_t via_index(const std::vector<double>& taus, double tau) {
+    std::size_t i = 0;
+    while (i + 1 < taus.size() && taus[i] < tau) ++i;
+    return i;
   }
 
   /// The pipeline's stages in order from the straight line (or the warm start); each starts from
@@ -291,58 +389,49 @@ struct Planner::Impl {
   /// nominal speed and is stretched (the plan solved again) while the optimised trajectory's
   /// mean speed exceeds the nominal speed by more than 10 % or its sampled speed or acceleration
   /// breaks v_max / a_max, so that a short plan is not a fast one. A fixed start velocity scales
-  /// with T and changes the shape, so the solve that needed the least stretch is kept.
+  /// with T and changes the shape, so the solve that needed the least stretch is kept. When no
+  /// solve keeps the clearance, the detours (PlannerOptions::detours) are solved the same way
+  /// until one does.
   bool fit(Plan& p) {
-    const Vec3 goal_local = p.r.goal.goal - p.start;
     context.origin_world = p.start;
-    context.goal = goal_local;
-    context.chord_length = collect_waypoints(p);
-    p.r.num_waypoints = static_cast<int>(context.waypoints.size());
+    context.goal = p.r.goal.goal - p.start;
+    collect_waypoints(p);
     const std::vector<Vec3> route = warm_route(p);
-    auto set_time_scale = [&](double T) {
-      set_start(p, T);
-      p.r.attempted_start = p.r.trajectory_start;
-      p.r.duration_s = T;
-      context.duration = T;
-    };
-    auto solve = [&](double T) {
-      set_time_scale(T);
-      p.r.stages.clear();
-      x = trajectory->straight_line(goal_local, 1.0);
-      p.r.warm_started = !route.empty() && planner::fit_route(*trajectory, route, goal_local, x);
-      if (!run_stages(p)) return false;
-      arc.build(*trajectory, x);
-      return true;
-    };
-    const planner::TimeScaleLimits limits{options.nominal_speed, v_max, a_max};
-    double T = std::max(context.chord_length, 1e-6) / std::min(options.nominal_speed, v_max);
     // Each solve is validated: a safe solve is preferred to a less stretched unsafe one (a
     // longer T lengthens the curve a fixed start velocity draws, which can meet an obstacle).
-    struct Solved {
-      double T, stretch;
-      bool safe;
-      Eigen::VectorXd x;
-      std::vector<StageResult> stages;
-      bool warm;
-    };
     std::vector<Solved> solved;
-    bool current = false;  // x is the last entry of `solved`
-    for (int attempt = 0; attempt < kMaxTimeScaleSolves; ++attempt) {
-      p.r.time_scale_solves = attempt + 1;
-      current = solve(T);
-      if (!current) {
-        if (solved.empty()) return false;
-        break;  // an earlier solve stands
+    bool current = solve_time_scales(p, route, 0, solved);
+    if (solved.empty()) return false;
+    const auto safe = [](const Solved& s) { return s.safe; };
+    const auto short_of_clearance = std::find_if(solved.begin(), solved.end(),
+                                                 [](const Solved& s) { return !s.validation.clearance_met; });
+    if (options.detours > 0 && std::none_of(solved.begin(), solved.end(), safe) && short_of_clearance != solved.end()) {
+      const Solved failed = *short_of_clearance;
+      const std::vector<Vec3> waypoints = context.waypoints;
+      const std::size_t at = via_index(context.waypoint_taus, failed.validation.min_clearance_tau);
+      const std::vector<Vec3> vias = detour_vias(p, failed);
+      // Through each via point to the local goal; then, where allowed, to the via point itself.
+      for (int to_via = 0; to_via <= (options.detour_to_via ? 1 : 0); ++to_via) {
+        for (std::size_t k = 0; k < vias.size() && std::none_of(solved.begin(), solved.end(), safe); ++k) {
+          ++p.r.detours_tried;
+          const auto before = waypoints.begin() + static_cast<std::ptrdiff_t>(at);
+          context.waypoints.assign(waypoints.begin(), before);
+          context.waypoints.push_back(vias[k]);
+          if (!to_via) context.waypoints.insert(context.waypoints.end(), before, waypoints.end());
+          context.goal = context.waypoints.back();
+          set_waypoint_taus();
+          current = solve_time_scales(p, {}, static_cast<int>(k) + 1, solved);
+        }
       }
-      validate(p);
-      const double stretch = planner::stretch_factor(planner::speed_profile(*trajectory, x, arc.length(), T, options.limits_horizon_s), limits);
-      solved.push_back(Solved{T, stretch, geometry_passes(p), x, p.r.stages, p.r.warm_started});
-      if (stretch <= 1.0) break;
-      T *= 1.02 * stretch;  // a little beyond: the samples between the profile's may be faster
     }
     const auto best = std::min_element(solved.begin(), solved.end(), [](const Solved& a, const Solved& b) {
       return a.safe != b.safe ? a.safe : a.stretch < b.stretch;
     });
+    p.r.detour = best->detour;
+    p.r.num_waypoints = best->waypoints;
+    p.r.time_scale_solves = best->solves;
+    context.goal = best->goal;
+    p.r.end = p.start + best->goal;
     if (current && best + 1 == solved.end()) return true;
     x = best->x;
     p.r.stages = best->stages;
@@ -350,7 +439,7 @@ struct Planner::Impl {
     p.r.attempted_parameters = best->x;
     p.r.status = PlanStatus::kSolverFailed;  // cleared: that solve stands
     p.r.message.clear();
-    set_time_scale(best->T);
+    set_time_scale(p, best->T);
     arc.build(*trajectory, x);
     return true;
   }
@@ -510,6 +599,10 @@ struct Planner::Impl {
     }
     p.r.status = PlanStatus::kOk;
     p.r.message = std::string("goal ") + to_string(p.r.goal.status) + ": " + p.r.goal.message;
+    if (p.r.ends_at_via()) {
+      p.r.message = "detour " + std::to_string(p.r.detour) + " ends at its via point " + position(p.r.end) +
+                    ", short of the local goal (no trajectory to the goal kept the clearance); " + p.r.message;
+    }
     return true;
   }
 };
@@ -527,6 +620,13 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
   if (!(options.limits_horizon_s > 0.0)) throw Error("planner: limits_horizon_s must be > 0 (infinite: the whole plan)");
   if (!(options.escape_tolerance >= 0.0) || !std::isfinite(options.escape_tolerance)) {
     throw Error("planner: escape_tolerance must be a finite length >= 0 m");
+  }
+  if (options.detours < 0 || options.detours > 4) throw Error("planner: detours must be 0 to 4");
+  if (!(options.detour_clearance >= 0.0) || !std::isfinite(options.detour_clearance)) {
+    throw Error("planner: detour_clearance must be a finite length >= 0 m");
+  }
+  if (!(options.detour_max_offset >= 0.1) || !std::isfinite(options.detour_max_offset)) {
+    throw Error("planner: detour_max_offset must be a finite length >= 0.1 m");
   }
   if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
     throw Error(config.source + ": robot_radius must be a finite length >= 0 m");

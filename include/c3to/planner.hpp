@@ -75,6 +75,29 @@ struct PlannerOptions {
   bool escape = true;
   /// Metres (default 0.01, >= 0): how much closer than the start an escape may come.
   double escape_tolerance = 0.01;
+  /// Detours (default 2, 0 to 4; 0: off, the paper's single solve). When no solve keeps the
+  /// clearance (Validation::clearance_met; the optimiser settled in a local minimum beside an
+  /// obstacle, typically when the straight start runs into it), the plan is solved again with
+  /// the first stage's waypoints bent through a via point beside the failed trajectory's closest
+  /// sample: first on the side the field's gradient points to (away from the obstacle, the
+  /// gradient less its part along the trajectory), then on the far side, then (3 and 4) across
+  /// both. A via point is the first point, marching out from that sample in 0.1 m steps up to
+  /// detour_max_offset, whose field distance is at least robot_radius + detour_clearance; the
+  /// march stops at the local window's border and, unless unknown is free, at unknown space.
+  /// Detours are solved in order until one keeps the clearance (PlanResult::detour); each costs
+  /// about one more solve. A plan that passes needs none, so a successful plan's cost is unchanged.
+  int detours = 2;
+  /// Detour to the via point (default false): when no detour through a via point reaches the
+  /// local goal with the clearance, the detours are solved again ending at their via points (the
+  /// waypoints before it, then the via point as the goal). Such a plan is a success that stops
+  /// short of the local goal (PlanResult::ends_at_via()): in a receding-horizon flight it moves
+  /// the vehicle to where its sensor sees past the obstacle instead of hovering before it (c3to
+  /// fly turns this on); a single plan to a goal keeps it off.
+  bool detour_to_via = false;
+  /// Metres (default 0.3, >= 0): the clearance a detour's via point keeps beyond robot_radius.
+  double detour_clearance = 0.3;
+  /// Metres (default 2.0, >= 0.1): how far from the closest sample a via point may lie.
+  double detour_max_offset = 2.0;
 };
 
 struct PlanResult;
@@ -157,6 +180,14 @@ struct PlanResult {
   /// the paper's plan(Vec3). Planner::sample() applies it.
   TrajectoryStart trajectory_start;
   bool warm_started = false;            ///< the first stage began from the previous plan
+  /// 0: the trajectory fits the plan's own waypoints; k > 0: it came from the k-th detour
+  /// (PlannerOptions::detours). detours_tried: how many detours were solved (0 when none was needed).
+  int detour = 0;
+  int detours_tried = 0;
+  /// Where the trajectory ends, world frame: the local goal, or the via point of a detour that
+  /// ends there (PlannerOptions::detour_to_via). NaN when no stage ran.
+  Vec3 end = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool ends_at_via() const { return detour > 0 && goal.found && (end - goal.goal).norm() > 1e-9; }
   int time_scale_solves = 0;            ///< solves of the stages while T was stretched (1 to 4)
   /// The start constraint of `attempted_parameters` (equal to trajectory_start on success; on
   /// failure trajectory_start is the free hold and this keeps what the stages optimised).
@@ -179,7 +210,7 @@ struct PlanResult {
   /// validation.min_clearance and validation.min_clearance_tau (kept for existing readers).
   double min_clearance_planned = std::numeric_limits<double>::quiet_NaN();
   double min_clearance_tau = 0.0;
-  double goal_error_m = std::numeric_limits<double>::quiet_NaN();  ///< |p(1) - goal| (attempted)
+  double goal_error_m = std::numeric_limits<double>::quiet_NaN();  ///< |p(1) - end| (attempted)
   /// Largest speed (m/s) and acceleration (m/s^2) over the validation samples of the attempted
   /// trajectory for the time scale duration_s (NaN when none ran); the limits checked against
   /// them are the pipeline's dynamic_limits v_max / a_max (without that term

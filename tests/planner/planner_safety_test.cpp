@@ -234,6 +234,72 @@ TEST(PlannerSafety, SuccessfulPlansReportTheirValidation) {
   EXPECT_NE(report.find("Validation samples"), std::string::npos) << report;
 }
 
+// --- Detours ------------------------------------------------------------------------------
+
+TEST(PlannerSafety, ADetourGetsRoundAPoleTheStraightStartRunsInto) {
+  // A pole on the straight line: from the straight start the optimiser stays in the pole (its
+  // barrier gradient points back along the line), a local minimum. The detour bends the first
+  // stage's waypoints through a point beside the pole, and the solve from there goes round.
+  const StatusField field(World({pole(1.5, 0.0, 0.3)}));
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  PlannerOptions single;
+  single.detours = 0;
+  const PlanResult paper = Planner(config, test::registry(), single).plan(kStart, line_path(4.0), field);
+  ASSERT_EQ(paper.status, PlanStatus::kInCollision) << paper.report();
+  EXPECT_LT(paper.validation.min_clearance, 0.0);
+  EXPECT_EQ(paper.detours_tried, 0);
+
+  const PlanResult r = Planner(config, test::registry()).plan(kStart, line_path(4.0), field);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_EQ(r.detour, 1);
+  EXPECT_EQ(r.detours_tried, 1);
+  EXPECT_FALSE(r.ends_at_via());
+  EXPECT_GE(r.validation.min_clearance, config.robot_radius);
+  EXPECT_LT(r.goal_error_m, 0.05);
+  EXPECT_NEAR((r.end - r.goal.goal).norm(), 0.0, 1e-12);
+  EXPECT_EQ(r.num_waypoints, paper.num_waypoints + 1) << "the via point is one more waypoint";
+  EXPECT_NE(r.report().find("Detours"), std::string::npos) << r.report();
+}
+
+TEST(PlannerSafety, ADetourMayEndAtItsViaPointShortOfTheGoalWhenAsked) {
+  // A wall of three poles across the line, planned from rest: no detour through a via point
+  // reaches the goal with the clearance; with detour_to_via the plan ends at the via point.
+  const StatusField field(World({pole(1.5, -0.6, 0.25), pole(1.5, 0.0, 0.25), pole(1.5, 0.6, 0.25)}));
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  VehicleState rest;
+  rest.position = kStart;
+  const PlanResult through = Planner(config, test::registry()).plan(rest, line_path(4.0), field);
+  ASSERT_EQ(through.status, PlanStatus::kInCollision) << through.report();
+  EXPECT_EQ(through.detours_tried, 2);
+  EXPECT_EQ(through.detour, 0);
+  EXPECT_TRUE(through.parameters.isZero()) << "a failed plan holds position";
+
+  PlannerOptions options;
+  options.detour_to_via = true;
+  const PlanResult r = Planner(config, test::registry(), options).plan(rest, line_path(4.0), field);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_TRUE(r.ends_at_via());
+  EXPECT_EQ(r.detour, 1);
+  EXPECT_GE(r.validation.min_clearance, config.robot_radius);
+  EXPECT_GT((r.end - r.goal.goal).norm(), 0.5) << "short of the local goal";
+  EXPECT_LT(r.goal_error_m, 0.05) << "measured to where the trajectory ends";
+  // The via point keeps robot_radius + detour_clearance on the exact field.
+  EXPECT_GE(World({pole(1.5, -0.6, 0.25), pole(1.5, 0.0, 0.25), pole(1.5, 0.6, 0.25)}).distance(r.end),
+            config.robot_radius + options.detour_clearance - 1e-9);
+  EXPECT_NE(r.message.find("short of the local goal"), std::string::npos) << r.message;
+}
+
+TEST(PlannerSafety, DetourOptionsAreChecked) {
+  for (const auto& set : std::vector<void (*)(PlannerOptions&)>{
+           [](PlannerOptions& o) { o.detours = 5; }, [](PlannerOptions& o) { o.detours = -1; },
+           [](PlannerOptions& o) { o.detour_clearance = -0.1; },
+           [](PlannerOptions& o) { o.detour_max_offset = 0.05; }}) {
+    PlannerOptions options;
+    set(options);
+    EXPECT_THROW(Planner(ceres(false), test::registry(), options), Error);
+  }
+}
+
 // --- Numerical failure --------------------------------------------------------------------
 
 class NonFinite : public ::testing::TestWithParam<std::pair<const char*, double>> {};
