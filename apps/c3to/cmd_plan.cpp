@@ -99,7 +99,8 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
         planner.trajectory().coefficients(result.attempted_parameters),
         measure(planner.sample(result, result.attempted_parameters, o.samples), goal, scenario.world)};
   }
-  write_plan_outputs({scenario.name, config.source, result, samples, metrics, attempt}, out.string());
+  const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};
+  write_plan_outputs(outputs, out.string());
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
             << "Pipeline                    " << config.source << "\n"
@@ -116,9 +117,16 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   }
   std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", metrics.max_velocity,
               "Max acceleration", metrics.max_acceleration, "Jerk integral", metrics.jerk_integral);
+  if (outputs.refuted()) {
+    std::printf("\nREFUTED BY THE GROUND TRUTH: the plan succeeded on its planning field, but the trajectory's "
+                "ground-truth clearance is %.3f m, less than the scenario's robot radius %.3f m (%d of %d validation "
+                "samples were unknown or outside the field)\n",
+                metrics.min_clearance_m, scenario.robot_radius, result.validation.unknown_samples,
+                result.validation.samples);
+  }
   if (o.repeat > 0) print_warm_timings(planner, scenario, *field, o.repeat);
   std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());
-  return result.success ? kOk : kJobFailed;
+  return result.success && !outputs.refuted() ? kOk : kJobFailed;
 }
 
 }  // namespace

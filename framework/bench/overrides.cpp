@@ -105,8 +105,21 @@ void apply_override(YAML::Node& root, const std::string& path, const YAML::Node&
 
     switch (holds) {
       case Holds::kRoot:
-        check_key(seg.key, {"plugin_paths", "field", "trajectory", "goal_selector", "local_window", "stages"}, at, context);
-        if (seg.key == "field" || seg.key == "trajectory" || seg.key == "goal_selector") {
+        check_key(seg.key,
+                  {"plugin_paths", "field", "trajectory", "goal_selector", "local_window", "robot_radius",
+                   "unknown_is_free", "stages"},
+                  at, context);
+        if (seg.key == "robot_radius" || seg.key == "unknown_is_free") {
+          if (!last || seg.index) throw Error(at + ": '" + here + "' is a value; the path cannot go below it");
+          if (seg.key == "robot_radius" && !(yaml::read_double(value, file, here) >= 0.0)) {
+            throw Error(yaml::where(file, value) + ": '" + here + "' must be a length >= 0 m");
+          }
+          bool b = false;
+          if (seg.key == "unknown_is_free" && (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))) {
+            throw Error(yaml::where(file, value) + ": '" + here + "' must be true or false");
+          }
+          leaf_checked = true;
+        } else if (seg.key == "field" || seg.key == "trajectory" || seg.key == "goal_selector") {
           next = Holds::kComponent;
           next_kind = seg.key;
         } else if (seg.key == "local_window") {

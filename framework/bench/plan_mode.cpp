@@ -93,7 +93,8 @@ class PlanMode final : public BenchMode {
     if (!last.success && measured.attempted_parameters.size()) measured.parameters = measured.attempted_parameters;
     const Vec3 goal = last.goal.found ? last.goal.goal : last.start;
     const std::vector<TrajectorySample> samples = planner->sample(measured, spec.samples);
-    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal, world, *field, spec);
+    bench::TrajectoryQuality quality =
+        bench::measure_trajectory(samples, goal, world, scenario.scenario.robot_radius, *field, spec);
     bench::store(quality, record);
     const std::vector<TrajectorySample> view = planner->sample(measured, std::min(spec.samples, 101));
     for (const TrajectorySample& t : view) record.trajectory.push_back(t.position);
@@ -175,7 +176,7 @@ class PlanMode final : public BenchMode {
     record.metrics["planned_min_clearance_m"] = result.min_clearance_m;
 
     const std::vector<TrajectorySample> samples = polyline_samples(result.path.waypoints, spec.samples);
-    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal.goal, s.world, *field, spec);
+    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal.goal, s.world, s.robot_radius, *field, spec);
     bench::store(quality, record);
     // A polyline has no time law: no velocity, acceleration or jerk to report.
     for (const char* name : {"jerk_integral", "max_velocity", "max_acceleration", "dynamic_violations"}) {

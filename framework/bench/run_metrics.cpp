@@ -22,14 +22,15 @@ const std::vector<std::string>& bench_metric_names() {
 namespace bench {
 
 TrajectoryQuality measure_trajectory(const std::vector<TrajectorySample>& samples, const Vec3& goal,
-                                     const World& world, const DistanceField& field, const BenchSpec& spec) {
+                                     const World& world, double robot_radius, const DistanceField& field,
+                                     const BenchSpec& spec) {
   TrajectoryQuality q;
   q.metrics = measure(samples, goal, world);
   bool inside = false;
   Points points(3, static_cast<Eigen::Index>(samples.size()));
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const TrajectorySample& s = samples[i];
-    const bool now_inside = world.distance(s.position) < 0.0;
+    const bool now_inside = !(world.distance(s.position) >= robot_radius);
     if (now_inside && !inside) ++q.collisions;
     inside = now_inside;
     if (s.velocity.norm() > spec.max_velocity || s.acceleration.norm() > spec.max_acceleration) ++q.dynamic_violations;

@@ -9,16 +9,20 @@ namespace c3to::bench {
 
 struct TrajectoryQuality {
   TrajectoryMetrics metrics;
-  int collisions = 0;              ///< entries into the solids along the samples (ground truth)
+  /// Entries within the robot radius of the ground truth's solids along the samples (a flight's
+  /// collision rule: clearance below the scenario's robot_radius).
+  int collisions = 0;
   int dynamic_violations = 0;      ///< samples above the bench's velocity or acceleration limit
   double field_error_mean_m = 0.0; ///< mean |field - truth| over the observed samples
   double field_error_max_m = 0.0;
   int field_unobserved = 0;        ///< samples the field reports as unknown or outside
 };
 
-/// Measures `samples` (world frame) against `world`, and `field` against `world` along them.
+/// Measures `samples` (world frame) against `world` for a vehicle of `robot_radius`, and
+/// `field` against `world` along them.
 TrajectoryQuality measure_trajectory(const std::vector<TrajectorySample>& samples, const Vec3& goal,
-                                     const World& world, const DistanceField& field, const BenchSpec& spec);
+                                     const World& world, double robot_radius, const DistanceField& field,
+                                     const BenchSpec& spec);
 
 /// Writes the quality into record.metrics under the names of bench_metric_names().
 void store(const TrajectoryQuality& quality, RunRecord& record);

@@ -53,6 +53,8 @@ void write_plan_outputs(const PlanOutputs& o, const std::string& directory) {
   j["scenario"] = o.scenario;
   j["pipeline"] = o.pipeline;
   j.update(metrics_json(o.metrics, o.result.goal.found));
+  // The trajectory the result stands for (the hold on failure) keeps the robot radius on the truth.
+  j["ground_truth_safe"] = o.metrics.min_clearance_m >= o.robot_radius;
   if (o.attempted) {
     json a = metrics_json(o.attempted->metrics, o.result.goal.found);
     a["coefficients"] = o.attempted->coefficients;

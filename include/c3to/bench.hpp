@@ -160,7 +160,8 @@ struct RunRecord {
   std::vector<std::pair<std::string, std::string>> axes;
 
   /// "ok" and the planner's statuses (c3to/planner.hpp), "in_collision_ground_truth" when the
-  /// plan is safe on its field but not on the ground truth, "setup_failed" when the
+  /// plan is safe on its field but not on the ground truth (a sample closer to the ground
+  /// truth's solids than the scenario's robot_radius, as a flight's collision), "setup_failed" when the
   /// configuration could not be built for this scenario, "error" for an exception in the run.
   std::string status = "error";
   bool success = false;

@@ -26,10 +26,16 @@ struct PlanOutputs {
   std::vector<TrajectorySample> samples;           ///< of the flown trajectory (the fallback on failure)
   TrajectoryMetrics metrics;                       ///< of `samples` against the ground truth
   std::optional<AttemptedTrajectory> attempted;    ///< set only on failure, when an attempt exists
+  double robot_radius = 0.3;                       ///< the scenario's vehicle, for the ground-truth verdict
+
+  /// The plan succeeded on its planning field, but `samples` come closer to the ground truth's
+  /// obstacles than robot_radius: the ground truth refutes the success.
+  bool refuted() const { return result.success && !(metrics.min_clearance_m >= robot_radius); }
 };
 
-/// Writes `directory`/result.json (every PlanResult figure plus the ground-truth metrics, with null
-/// for non-finite numbers) and `directory`/trajectory.csv (t, position, velocity, acceleration per
+/// Writes `directory`/result.json (every PlanResult figure plus the ground-truth metrics and
+/// "ground_truth_safe": whether `samples` keep robot_radius on the ground truth; null for
+/// non-finite numbers) and `directory`/trajectory.csv (t, position, velocity, acceleration per
 /// sample). Creates the directory. Throws c3to::Error naming the file that cannot be written.
 void write_plan_outputs(const PlanOutputs& outputs, const std::string& directory);
 

@@ -294,6 +294,23 @@ TEST(BenchCliFly, APriorSurveyIsScannedBeforeTakeOffAndANegativeSpacingIsAnError
   EXPECT_NE(bad.output.find(file.string() + ":"), std::string::npos) << bad.output;
 }
 
+TEST(BenchCliPlan, ASuccessOnThePlanningFieldWithinTheScenariosRobotRadiusIsACollision) {
+  // A point-robot pipeline (robot_radius 0 by override) passes S1's pole 0.12 m away: a success
+  // on its field, a collision for the scenario's 0.3 m robot, as a flight would count it.
+  const fs::path dir = fresh_dir("point_robot");
+  const auto outcome =
+      c3to_cli::run("bench " C3TO_SOURCE_DIR "/tests/bench/data/point_robot.yaml --no-plots --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json results = read_json(dir / "results.json");
+  const json& row = results["rows"][0];
+  EXPECT_EQ(row["status"], "in_collision_ground_truth");
+  EXPECT_FALSE(row["success"].get<bool>());
+  EXPECT_EQ(row["metrics"]["collisions"].get<double>(), 1.0);
+  EXPECT_GT(row["metrics"]["gt_min_clearance_m"].get<double>(), 0.0) << "outside the pole, within the radius";
+  EXPECT_LT(row["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);
+  EXPECT_GE(row["metrics"]["planned_min_clearance_m"].get<double>(), 0.0) << "safe for a point on its field";
+}
+
 TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
   struct Case {
     const char* from;
@@ -307,6 +324,8 @@ TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
       {"stages[1].costs[1].sigma", "stages[1].costs[1].sigmaa", "did you mean 'sigma'?"},
       {"values: [30, 10]", "values: [30, -10]", "max_iterations"},
       {"field.params.world_file: /nonexistent/world.yaml", "field.plugin: analytic_feld", "did you mean 'analytic_field'?"},
+      {"field.params.world_file: /nonexistent/world.yaml", "robot_radius: -0.1", "'robot_radius' must be a length >= 0 m"},
+      {"field.params.world_file: /nonexistent/world.yaml", "unknown_is_free: maybe", "'unknown_is_free' must be true or false"},
   };
   for (const Case& c : cases) {
     const std::string file = tiny_variant("bad.yaml", c.from, c.to);

@@ -96,6 +96,24 @@ TEST(PlanCli, PlanWithFiles) {
   const nlohmann::json j = read_json(out / "result.json");
   EXPECT_EQ(j["scenario"], "s2_corridor_obstacles");
   EXPECT_EQ(j["samples"].size(), 51u);
+  EXPECT_EQ(j["ground_truth_safe"], true);
+}
+
+TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
+  // The voxel flight pipeline with no map yet: every point is unseen, which it reads as free, so
+  // the plan straight through S1's pole succeeds on its field. The ground truth refutes it.
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_refuted";
+  std::string output;
+  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/flight_voxel.yaml --scenario " + kExamples +
+                    "scenarios/s1_corridor_one_obstacle.yaml --out " + out.string(),
+                &output),
+            1)
+      << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_EQ(j["status"], "ok") << "the planning field's verdict stays as it was";
+  EXPECT_EQ(j["ground_truth_safe"], false);
+  EXPECT_LT(j["min_clearance_m"].get<double>(), 0.3);
+  EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
 }
 
 TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
