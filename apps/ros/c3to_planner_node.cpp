@@ -11,6 +11,7 @@
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/flight.hpp"
 #include "c3to/flight_motion.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
@@ -159,6 +160,8 @@ class PlannerNode {
     PlannerOptions options;
     options.nominal_speed = param(priv, "nominal_speed", 1.0);
     options.detour_to_via = true;  // a receding horizon: as c3to fly
+    braking_jerk_ = param(priv, "braking_jerk", FlightOptions{}.braking_jerk);
+    if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
     planner_ = std::make_unique<Planner>(config_, registry_, options);
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
@@ -284,7 +287,7 @@ class PlannerNode {
           rest.front() = state.position;
           while (rest.size() > 1 && (rest[1] - state.position).norm() < 0.01) rest.erase(rest.begin() + 1);
         }
-        auto brake = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_);
+        auto brake = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_, braking_jerk_);
         const double until = brake->stop_time() + 1.0;
         motion_ = std::move(brake);
         motion_stamp_ = stamp;
@@ -397,6 +400,7 @@ class PlannerNode {
   PluginRegistry& registry_;
   StateInput input_;
   double braking_;
+  double braking_jerk_;
   std::unique_ptr<Planner> planner_;
   double period_ = 0.5, sample_dt_ = 0.05;
   bool snapshots_ = false;

@@ -83,6 +83,7 @@ void check_options(const FlightOptions& o) {
   require(o.goal_tolerance_m > 0.0, "goal_tolerance_m must be > 0");
   require(o.lidar_rate_hz > 0.0, "lidar_rate_hz must be > 0");
   require(o.braking_deceleration > 0.0, "braking_deceleration must be > 0");
+  require(o.braking_jerk > 0.0, "braking_jerk must be > 0 (infinite: no jerk limit)");
   require(o.v_max > 0.0 && o.a_max > 0.0, "v_max and a_max must be > 0");
   require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
   require(o.global_planning_margin_m >= 0.0, "global_planning_margin_m must be >= 0");
@@ -285,7 +286,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
           const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
           std::vector<Vec3> path;
           if (planned) path = planned->remaining_path(t - motion_begin, 0.05);
-          motion = std::make_unique<flight::BrakingMotion>(state, std::move(path), braking);
+          motion = std::make_unique<flight::BrakingMotion>(state, std::move(path), braking, options.braking_jerk);
           motion_begin = t;
           ++r.brakes;
         }
@@ -318,7 +319,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         }
       }
       // At the local goal already (or no snapshot): keep the motion, or hold from the start.
-      if (!motion) motion = std::make_unique<flight::BrakingMotion>(state, std::vector<Vec3>{}, braking);
+      if (!motion) motion = std::make_unique<flight::BrakingMotion>(state, std::vector<Vec3>{}, braking, options.braking_jerk);
       r.plan_log.push_back(std::move(plan));
       if (options.progress) {
         FlightProgress progress;
@@ -392,7 +393,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
     const double next_t = static_cast<double>(k + 1) * dt;
     if (next_t - motion_begin > motion->duration()) {
       const double end = motion->duration();
-      motion = std::make_unique<flight::BrakingMotion>(motion->at(end), std::vector<Vec3>{}, braking);
+      motion = std::make_unique<flight::BrakingMotion>(motion->at(end), std::vector<Vec3>{}, braking, options.braking_jerk);
       motion_begin += end;
       ++r.brakes;
     }

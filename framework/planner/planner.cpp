@@ -338,8 +338,8 @@ struct Planner::Impl {
   }
 
   /// Via points for the detours (PlannerOptions::detours), local frame, in order of preference:
-  /// beside the closest sample of `failed`, away from the obstacle (along the field gradient
-  /// less its part along the trajectory), on the far side, then across both.
+  /// beside the closest sample of `failed`, level across the trajectory on the side away from
+  /// the obstacle (the field gradient's side), on the far side, then above or below (away first).
   std::vector<Vec3> detour_vias(Plan& p, const Solved& failed) {
     std::vector<Vec3> vias;
     const Validation& v = failed.validation;
@@ -351,12 +351,16 @@ struct Planner::Impl {
     points.resize(3, 1);
     points.col(0) = q;
     p.field.evaluate(points, samples, true);
-    Vec3 away = samples.gradient.col(0) - samples.gradient.col(0).dot(tangent) * tangent;
-    if (!away.allFinite() || away.norm() < 1e-6) away = tangent.cross(Vec3::UnitZ());
-    if (away.norm() < 1e-6) away = tangent.cross(Vec3::UnitX());
-    away.normalize();
-    const Vec3 across = tangent.cross(away).normalized();
-    const Vec3 directions[] = {away, -away, across, -across};
+    // Level sides first: a LiDAR's rings see beside the vehicle, seldom above or below it (as
+    // the goal selector's side search).
+    Vec3 side = tangent.cross(Vec3::UnitZ());
+    if (side.norm() < 1e-6) side = tangent.cross(Vec3::UnitX());
+    side.normalize();
+    Vec3 up = side.cross(tangent).normalized();
+    const Vec3 gradient = samples.gradient.col(0).allFinite() ? Vec3(samples.gradient.col(0)) : Vec3::Zero();
+    if (gradient.dot(side) < 0.0) side = -side;
+    if (gradient.dot(up) < 0.0) up = -up;
+    const Vec3 directions[] = {side, -side, up, -up};
     const double step = 0.1;
     const int steps = static_cast<int>(std::ceil(options.detour_max_offset / step));
     const Aabb window = Aabb::from_centre(p.start, config.local_window_size);

@@ -89,6 +89,10 @@ struct FlightOptions {
   /// Deceleration of a braking manoeuvre in m/s^2 when the pipeline has no `dynamic_limits`
   /// term (default 3); with one, its a_max is used.
   double braking_deceleration = 3.0;
+  /// m/s^3 (default 30, > 0; infinite: the deceleration steps on at once): how fast a braking
+  /// manoeuvre's acceleration changes from the vehicle's to -deceleration and back to 0 at rest
+  /// (flight::BrakingMotion), so that braking begins and ends without an acceleration step.
+  double braking_jerk = 30.0;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
   /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown

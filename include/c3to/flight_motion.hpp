@@ -6,6 +6,7 @@
 
 #include "c3to/planner.hpp"
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -37,26 +38,39 @@ class PlannedMotion final : public Motion {
   PlanResult result_;
 };
 
-/// Decelerates at `deceleration` from the state's speed to rest, along `path` (a polyline that
-/// starts at the state's position, e.g. the rest of the last safe trajectory) and beyond its
-/// end along its last direction; with no path, straight along the velocity. A vehicle at rest
-/// holds its position.
+/// Decelerates from the state's speed to rest, along `path` (a polyline that starts at the
+/// state's position, e.g. the rest of the last safe trajectory) and beyond its end along its
+/// last direction; with no path, straight along the velocity (at rest: along the acceleration).
+/// The acceleration along the path starts from the state's (its part along the velocity, at
+/// least -deceleration), changes at most at `jerk` (m/s^3) to -deceleration, holds it, and
+/// returns to 0 as the vehicle comes to rest, so that it has no step when braking begins or
+/// ends (a stop too short for the full deceleration peaks lower; an infinite jerk steps to
+/// -deceleration at once). A vehicle at rest with no acceleration holds its position.
 class BrakingMotion final : public Motion {
  public:
-  BrakingMotion(const VehicleState& state, std::vector<Vec3> path, double deceleration);
+  BrakingMotion(const VehicleState& state, std::vector<Vec3> path, double deceleration,
+                double jerk = std::numeric_limits<double>::infinity());
   VehicleState at(double t) const override;
   double duration() const override;
   bool braking() const override { return true; }
   double stop_time() const { return stop_time_; }
 
  private:
+  /// One phase of constant jerk along the path, from its start time on.
+  struct Phase {
+    double begin, jerk, s, v, a;  // start time, jerk, arc length, speed and acceleration at begin
+  };
+  /// Appends `phase` lasting `duration` (nothing when <= 0), sets stop_time_ to its end and
+  /// returns the state there (as a phase beginning at that time, with the same jerk).
+  Phase add_phase_from(const Phase& phase, double duration);
   /// Position and unit tangent at arc length s along the path (extended straight beyond it).
   void along(double s, Vec3& position, Vec3& tangent) const;
 
   std::vector<Vec3> path_;
   std::vector<double> arc_;  // cumulative arc length of path_
   Vec3 direction_ = Vec3::UnitX();
-  double speed_ = 0.0, deceleration_ = 1.0, stop_time_ = 0.0;
+  std::vector<Phase> phases_;  // the last one ends at stop_time_ at rest
+  double stop_time_ = 0.0;
 };
 
 }  // namespace c3to::flight

@@ -79,9 +79,9 @@ struct PlannerOptions {
   /// clearance (Validation::clearance_met; the optimiser settled in a local minimum beside an
   /// obstacle, typically when the straight start runs into it), the plan is solved again with
   /// the first stage's waypoints bent through a via point beside the failed trajectory's closest
-  /// sample: first on the side the field's gradient points to (away from the obstacle, the
-  /// gradient less its part along the trajectory), then on the far side, then (3 and 4) across
-  /// both. A via point is the first point, marching out from that sample in 0.1 m steps up to
+  /// sample: first level across the trajectory on the side the field's gradient points to (away
+  /// from the obstacle), then on the far side, then (3 and 4) above or below it, away first
+  /// (level first: a LiDAR's rings see beside the vehicle, seldom above or below it). A via point is the first point, marching out from that sample in 0.1 m steps up to
   /// detour_max_offset, whose field distance is at least robot_radius + detour_clearance; the
   /// march stops at the local window's border and, unless unknown is free, at unknown space.
   /// Detours are solved in order until one keeps the clearance (PlanResult::detour); each costs

@@ -147,8 +147,10 @@ TEST(Flight, FailedPlansBrake) {
   EXPECT_EQ(f.brakes, 1);
   EXPECT_LE(f.max_acceleration, o.braking_deceleration + 1e-9);
   EXPECT_EQ(f.samples.back().state.velocity, Vec3::Zero());
-  // Braking distance v^2 / (2 a) from the start along +x.
-  EXPECT_NEAR(f.samples.back().state.position.x(), 1.0 / (2.0 * o.braking_deceleration), 1e-9);
+  // Braking distance from the start along +x: v^2 / (2 a) of the constant deceleration, plus
+  // v a / (2 j) for the jerk-limited ramps on and off (from a level start, reaching a).
+  EXPECT_NEAR(f.samples.back().state.position.x(),
+              1.0 / (2.0 * o.braking_deceleration) + o.braking_deceleration / (2.0 * o.braking_jerk), 1e-9);
 }
 
 // The voxel ESDF built from the LiDAR in flight discovers the unmapped pole; two flights with the
