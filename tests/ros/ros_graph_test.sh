@@ -77,8 +77,9 @@ def check(ok, what):
 check(s["trajectories"] >= 5, f"only {s['trajectories']} trajectories arrived")
 check(0 <= s["first_trajectory_s"] <= 20, f"the first trajectory came after {s['first_trajectory_s']} s (bound 20 s)")
 check(s["max_trajectory_gap_s"] <= 5, f"{s['max_trajectory_gap_s']} s between two trajectories (bound 5 s)")
-# A switch to a braking manoeuvre steps the acceleration to the braking deceleration by design,
-# so only position and velocity are bounded (every switch counts, braking ones too).
+# A switch to a braking manoeuvre keeps the acceleration along the path (jerk-limited) but not
+# its part across it (the plan's curvature), so only position and velocity are bounded (every
+# switch counts, braking ones too).
 check(s["max_position_jump_m"] <= 0.05, f"a position jump of {s['max_position_jump_m']} m between plans")
 check(s["max_velocity_jump"] <= 0.3, f"a velocity jump of {s['max_velocity_jump']} m/s between plans")
 r = s["robot_radius_m"]
