@@ -159,7 +159,6 @@ class PlannerNode {
         braking_(braking_deceleration(config_)) {
     PlannerOptions options;
     options.nominal_speed = param(priv, "nominal_speed", 1.0);
-    options.detour_to_via = true;  // a receding horizon: as c3to fly
     braking_jerk_ = param(priv, "braking_jerk", FlightOptions{}.braking_jerk);
     if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
     planner_ = std::make_unique<Planner>(config_, registry_, options);

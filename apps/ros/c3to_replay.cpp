@@ -62,7 +62,6 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
   MapUpdater* updater = source->map_updater();
   PlannerOptions planner_options;
   planner_options.nominal_speed = o.speed;
-  planner_options.detour_to_via = true;  // a receding horizon: as c3to fly
   Planner planner(config, registry, planner_options);
 
   FlightResult r;

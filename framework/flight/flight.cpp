@@ -132,8 +132,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   planner_options.a_max = r.a_max;
   // The vehicle flies each plan until the next one (two periods: margin for a late plan).
   planner_options.limits_horizon_s = 2.0 * options.replanning_period_s;
-  // A plan that stops at a detour's via point still moves the vehicle to where it sees more.
-  planner_options.detour_to_via = true;
+  planner_options.detour_to_via = options.detour_to_via;
   Planner planner(config, registry, planner_options);
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;

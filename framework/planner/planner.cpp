@@ -365,13 +365,24 @@ struct Planner::Impl {
     const int steps = static_cast<int>(std::ceil(options.detour_max_offset / step));
     const Aabb window = Aabb::from_centre(p.start, config.local_window_size);
     const double wanted = config.robot_radius + options.detour_clearance;
+    // From a via point the path must stay in reach: the local window around it (90 %, a margin
+    // for the way there) holds the path's waypoint nearest to it, else the next plan has none.
+    const std::vector<Vec3>& path = p.path.waypoints;
+    const auto keeps_path_in_window = [&](const Vec3& via) {
+      if (path.empty()) return true;
+      const Vec3* nearest = &path.front();
+      for (const Vec3& w : path) {
+        if ((w - via).squaredNorm() < (*nearest - via).squaredNorm()) nearest = &w;
+      }
+      return Aabb::from_centre(via, 0.9 * config.local_window_size).contains(*nearest);
+    };
     for (int d = 0; d < std::min(options.detours, 4); ++d) {
       points.resize(3, steps);
       for (int k = 0; k < steps; ++k) points.col(k) = q + (k + 1) * step * directions[d];
       p.field.evaluate(points, samples, false);
       for (int k = 0; k < steps; ++k) {
         const bool known = is_known(samples.status[static_cast<std::size_t>(k)]) || config.unknown_is_free;
-        if (!window.contains(points.col(k)) || !known) break;
+        if (!window.contains(points.col(k)) || !known || !keeps_path_in_window(points.col(k))) break;
         if (samples.distance[k] >= wanted) {
           vias.push_back(points.col(k) - p.start);
           break;
@@ -406,6 +417,7 @@ struct Planner::Impl {
     std::vector<Solved> solved;
     bool current = solve_time_scales(p, route, 0, solved);
     if (solved.empty()) return false;
+    const std::size_t own = solved.size();  // the solves of the plan's own waypoints
     const auto safe = [](const Solved& s) { return s.safe; };
     const auto short_of_clearance = std::find_if(solved.begin(), solved.end(),
                                                  [](const Solved& s) { return !s.validation.clearance_met; });
@@ -428,9 +440,13 @@ struct Planner::Impl {
         }
       }
     }
-    const auto best = std::min_element(solved.begin(), solved.end(), [](const Solved& a, const Solved& b) {
-      return a.safe != b.safe ? a.safe : a.stretch < b.stretch;
-    });
+    // The safe solve that needed the least stretch; with none safe, the plan's own attempt (a
+    // failed detour is not what the plan reports).
+    const bool any_safe = std::any_of(solved.begin(), solved.end(), safe);
+    const auto best = std::min_element(solved.begin(), any_safe ? solved.end() : solved.begin() + static_cast<std::ptrdiff_t>(own),
+                                       [](const Solved& a, const Solved& b) {
+                                         return a.safe != b.safe ? a.safe : a.stretch < b.stretch;
+                                       });
     p.r.detour = best->detour;
     p.r.num_waypoints = best->waypoints;
     p.r.time_scale_solves = best->solves;

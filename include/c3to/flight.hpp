@@ -93,6 +93,11 @@ struct FlightOptions {
   /// manoeuvre's acceleration changes from the vehicle's to -deceleration and back to 0 at rest
   /// (flight::BrakingMotion), so that braking begins and ends without an acceleration step.
   double braking_jerk = 30.0;
+  /// Let a plan end at a detour's via point short of the local goal (PlannerOptions::
+  /// detour_to_via; default false). On a noisy forest it took a vehicle that hovered before two
+  /// poles round them, but on S1/S2 it sent vehicles up to via points over unseen pole tops and
+  /// out of the local window (docs/flight_results.md), so flights leave it off.
+  bool detour_to_via = false;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
   /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown

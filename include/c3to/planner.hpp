@@ -83,16 +83,18 @@ struct PlannerOptions {
   /// from the obstacle), then on the far side, then (3 and 4) above or below it, away first
   /// (level first: a LiDAR's rings see beside the vehicle, seldom above or below it). A via point is the first point, marching out from that sample in 0.1 m steps up to
   /// detour_max_offset, whose field distance is at least robot_radius + detour_clearance; the
-  /// march stops at the local window's border and, unless unknown is free, at unknown space.
+  /// march stops at the local window's border, where a local window around the point (90 % of
+  /// its size) would no longer hold the path's waypoint nearest to it (the next plan would have
+  /// none) and, unless unknown is free, at unknown space.
   /// Detours are solved in order until one keeps the clearance (PlanResult::detour); each costs
   /// about one more solve. A plan that passes needs none, so a successful plan's cost is unchanged.
   int detours = 2;
   /// Detour to the via point (default false): when no detour through a via point reaches the
   /// local goal with the clearance, the detours are solved again ending at their via points (the
   /// waypoints before it, then the via point as the goal). Such a plan is a success that stops
-  /// short of the local goal (PlanResult::ends_at_via()): in a receding-horizon flight it moves
-  /// the vehicle to where its sensor sees past the obstacle instead of hovering before it (c3to
-  /// fly turns this on); a single plan to a goal keeps it off.
+  /// short of the local goal (PlanResult::ends_at_via()): in a receding-horizon flight it can
+  /// move the vehicle to where its sensor sees past the obstacle instead of hovering before it
+  /// (FlightOptions::detour_to_via, off by default: see there).
   bool detour_to_via = false;
   /// Metres (default 0.3, >= 0): the clearance a detour's via point keeps beyond robot_radius.
   double detour_clearance = 0.3;
