@@ -17,14 +17,6 @@ const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",        
                                                 "local_window", "robot_radius", "unknown_is_free", "stages",
                                                 "global_planner"};
 
-bool read_bool(const YAML::Node& node, const std::string& file, const std::string& context) {
-  bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-    throw Error(yaml::where(file, node) + ": '" + context + "' must be true or false");
-  }
-  return value;
-}
-
 // A box given as bounds_min / bounds_max (every field's convention) must not be inverted; both
 // equal means "no box" (e.g. follow the map), so only min > max on some axis is an error.
 void check_bounds_order(const Params& params, const YAML::Node& node, const std::string& file, const std::string& here) {
@@ -87,7 +79,7 @@ CostConfig read_cost(const YAML::Node& node, const std::string& file, const std:
     cost.weight = yaml::read_double(w, file, context + ".weight");
     if (cost.weight <= 0.0) throw Error(yaml::where(file, w) + ": '" + context + ".weight' must be > 0, got " + w.Scalar());
   }
-  if (const YAML::Node c = node["constraint"]) cost.constraint = read_bool(c, file, context + ".constraint");
+  if (const YAML::Node c = node["constraint"]) cost.constraint = yaml::read_bool(c, file, context + ".constraint");
   cost.params = yaml::read_params(node, entry->schema, file, context, {"term", "weight", "constraint"});
   return cost;
 }
@@ -148,7 +140,7 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
       throw Error(yaml::where(file, radius) + ": 'robot_radius' must be a length in metres >= 0, got " + radius.Scalar());
     }
   }
-  if (const YAML::Node free = root["unknown_is_free"]) config.unknown_is_free = read_bool(free, file, "unknown_is_free");
+  if (const YAML::Node free = root["unknown_is_free"]) config.unknown_is_free = yaml::read_bool(free, file, "unknown_is_free");
   const YAML::Node stages = yaml::child(root, "stages", file, "", true);
   if (!stages.IsSequence() || stages.size() == 0) {
     throw Error(yaml::where(file, stages) + ": 'stages' must be a non-empty list of stages");

@@ -100,6 +100,12 @@ double read_double(const YAML::Node& node, const std::string& file, const std::s
   return value;
 }
 
+bool read_bool(const YAML::Node& node, const std::string& file, const std::string& context) {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) fail(file, node, "'" + context + "' must be true or false");
+  return value;
+}
+
 std::string read_string(const YAML::Node& node, const std::string& file, const std::string& context) {
   if (!node.IsScalar()) fail(file, node, "'" + context + "' must be a string");
   return node.Scalar();

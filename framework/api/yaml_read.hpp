@@ -30,6 +30,7 @@ YAML::Node child(const YAML::Node& map, const std::string& key, const std::strin
                  const std::string& context, bool required);
 
 double read_double(const YAML::Node& node, const std::string& file, const std::string& context);
+bool read_bool(const YAML::Node& node, const std::string& file, const std::string& context);
 std::string read_string(const YAML::Node& node, const std::string& file, const std::string& context);
 Vec3 read_vec3(const YAML::Node& node, const std::string& file, const std::string& context);
 

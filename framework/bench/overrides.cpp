@@ -114,10 +114,7 @@ void apply_override(YAML::Node& root, const std::string& path, const YAML::Node&
           if (seg.key == "robot_radius" && !(yaml::read_double(value, file, here) >= 0.0)) {
             throw Error(yaml::where(file, value) + ": '" + here + "' must be a length >= 0 m");
           }
-          bool b = false;
-          if (seg.key == "unknown_is_free" && (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))) {
-            throw Error(yaml::where(file, value) + ": '" + here + "' must be true or false");
-          }
+          if (seg.key == "unknown_is_free") yaml::read_bool(value, file, here);
           leaf_checked = true;
         } else if (seg.key == "field" || seg.key == "trajectory" || seg.key == "goal_selector") {
           next = Holds::kComponent;
@@ -159,10 +156,7 @@ void apply_override(YAML::Node& root, const std::string& path, const YAML::Node&
         } else if (seg.key == "weight") {
           if (yaml::read_double(value, file, here) <= 0.0) throw Error(yaml::where(file, value) + ": '" + here + "' must be > 0");
         } else if (seg.key == "constraint") {
-          bool b = false;
-          if (!value.IsScalar() || !YAML::convert<bool>::decode(value, b)) {
-            throw Error(yaml::where(file, value) + ": '" + here + "' must be true or false");
-          }
+          yaml::read_bool(value, file, here);
         } else {
           yaml::read_param(value, *entry.schema.find(seg.key), file, context);
         }

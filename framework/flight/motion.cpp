@@ -43,11 +43,10 @@ BrakingMotion::BrakingMotion(const VehicleState& state, std::vector<Vec3> path, 
 
   // The speed profile along the path: phases of constant jerk that end at rest.
   const double d = deceleration;
-  double a0 = smooth ? std::max(state.acceleration.dot(direction_), -d) : -d;
+  const double a0 = smooth ? std::max(state.acceleration.dot(direction_), -d) : -d;
   if (v0 <= 1e-9 && a0 <= 0.0) return;  // at rest: hold
   if (!smooth) {
-    phases_.push_back({0.0, 0.0, 0.0, v0, a0});
-    stop_time_ = v0 / d;
+    add_phase_from({0.0, 0.0, 0.0, v0, a0}, v0 / d);
     return;
   }
   // With the peak deceleration p: a0 -> -p at -jerk, hold, -p -> 0 at +jerk loses

@@ -290,8 +290,8 @@ struct Planner::Impl {
     Validation validation;
   };
 
-  /// Chord-length taus of context.waypoints (origin first); returns the chord length.
-  double set_waypoint_taus() {
+  /// Chord-length taus of context.waypoints (origin first) and context.chord_length.
+  void set_waypoint_taus() {
     context.waypoint_taus.resize(context.waypoints.size());
     double total = 0.0;
     Vec3 previous = Vec3::Zero();
@@ -303,7 +303,6 @@ struct Planner::Impl {
     for (double& tau : context.waypoint_taus) tau /= total;
     context.waypoint_taus.back() = 1.0;
     context.chord_length = total;
-    return total;
   }
 
   void set_time_scale(Plan& p, double T) {
