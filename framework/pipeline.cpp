@@ -187,16 +187,22 @@ std::unique_ptr<FieldSource> construct(const ComponentConfig& c, const PluginReg
 }
 }  // namespace
 
-std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry) {
-  std::shared_ptr<FieldSource> field = construct(config.field, registry);
+FieldAndTeacher create_field_and_teacher(const PipelineConfig& config, const PluginRegistry& registry) {
+  FieldAndTeacher built;
+  built.field = construct(config.field, registry);
   if (config.field_teacher) {
     try {
-      field->set_teacher(construct(*config.field_teacher, registry));
+      built.teacher = construct(*config.field_teacher, registry);
+      built.field->set_teacher(built.teacher);
     } catch (const Error& e) {
       throw Error(config.field_teacher->where + ": " + e.what());
     }
   }
-  return field;
+  return built;
+}
+
+std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry) {
+  return create_field_and_teacher(config, registry).field;
 }
 
 void substitute(PipelineConfig& config, const std::string& name, const std::string& value) {

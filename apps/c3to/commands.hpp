@@ -46,6 +46,7 @@ Command add_probe_command(CLI::App& app, const GlobalOptions& options);
 Command add_scan_command(CLI::App& app, const GlobalOptions& options);
 Command add_bench_command(CLI::App& app, const GlobalOptions& options);
 Command add_fly_command(CLI::App& app, const GlobalOptions& options);
+Command add_survey_command(CLI::App& app, const GlobalOptions& options);
 Command add_replay_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace c3to::app

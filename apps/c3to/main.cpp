@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   add(add_validate_command);
   add(add_plan_command);
   add(add_fly_command);
+  add(add_survey_command);
   add(add_map_command);
   add(add_info_command);
   add(add_probe_command);

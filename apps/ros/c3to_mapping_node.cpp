@@ -21,6 +21,7 @@
 #include <mutex>
 #include <thread>
 #include <filesystem>
+#include <variant>
 
 namespace c3to::ros1 {
 namespace {
@@ -29,7 +30,7 @@ namespace {
 std::string default_extension(const std::string& field_class) {
   if (field_class == "siren_field") return "pt";
   if (field_class == "octomap_field") return "bt";
-  return "map";
+  return "c3vox";
 }
 
 class MappingNode {
@@ -39,6 +40,10 @@ class MappingNode {
     source_ = create_field(config, registry);
     updater_ = source_->map_updater();
     if (!updater_) throw Error(config.source + ": field " + field_class_ + " takes no sensor data (a static field)");
+    const std::string start_param = snapshot_param(priv, field_class_);
+    const Params& params = config.field.params;
+    starts_from_file_ = params.has(start_param) && std::holds_alternative<std::string>(params.values().at(start_param)) &&
+                        !params.text(start_param).empty();
     directory_ = param(priv, "snapshot_dir", std::string("c3to_snapshots"));
     extension_ = param(priv, "snapshot_extension", default_extension(field_class_));
     period_ = std::max(0.05, param(priv, "snapshot_period_s", 1.0));
@@ -78,7 +83,8 @@ class MappingNode {
 
   void write_snapshot() {
     const FieldPtr field = source_->snapshot();
-    if (!field || field->revision() == written_revision_ || worker_->integrated() == 0) return;
+    // A new map holds nothing before its first cloud; one started from a file (a prior map) does.
+    if (!field || field->revision() == written_revision_ || (worker_->integrated() == 0 && !starts_from_file_)) return;
     const std::uint64_t revision = field->revision();
     const std::filesystem::path file =
         std::filesystem::absolute(directory_) / (field_class_ + "_" + std::to_string(revision) + "." + extension_);
@@ -109,6 +115,7 @@ class MappingNode {
   std::string directory_, extension_;
   double period_ = 1.0;
   int keep_ = 3;
+  bool starts_from_file_ = false;
   std::uint64_t written_revision_ = 0;
   std::atomic<double> last_cloud_s_{0.0};  // the newest cloud's stamp, for the notice
   std::unique_ptr<MapWorker> worker_;

@@ -35,18 +35,6 @@
 namespace c3to::ros1 {
 namespace {
 
-// The deceleration of a braking manoeuvre: the pipeline's dynamic_limits a_max, else 3 m/s^2
-// (as in c3to fly).
-double braking_deceleration(const PipelineConfig& config) {
-  double a_max = 3.0;
-  for (const StageConfig& stage : config.stages) {
-    for (const CostConfig& cost : stage.costs) {
-      if (cost.term == "dynamic_limits") a_max = cost.params.real("a_max");
-    }
-  }
-  return a_max;
-}
-
 std_msgs::ColorRGBA colour(double r, double g, double b, double a = 1.0) {
   std_msgs::ColorRGBA c;
   c.r = static_cast<float>(r);
@@ -155,14 +143,22 @@ class PlannerNode {
       : topics_(NodeTopics::from_params(priv)),
         config_(std::move(config)),
         registry_(registry),
-        input_(topics_.frame),
-        braking_(braking_deceleration(config_)) {
+        input_(topics_.frame) {
+    const FlightOptions flight;
+    braking_jerk_ = param(priv, "braking_jerk", flight.braking_jerk);
+    if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
+    period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
+    // As in c3to fly: the plans' time scale keeps the pipeline's dynamic_limits (else 2 m/s and
+    // 3 m/s^2) on what is flown before the next plan, and braking decelerates at that a_max.
+    double v_max = flight.v_max;
+    braking_ = flight.a_max;
+    pipeline_dynamic_limits(config_, v_max, braking_);
     PlannerOptions options;
     options.nominal_speed = param(priv, "nominal_speed", 1.0);
-    braking_jerk_ = param(priv, "braking_jerk", FlightOptions{}.braking_jerk);
-    if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
+    options.v_max = v_max;
+    options.a_max = braking_;
+    options.limits_horizon_s = 2.0 * period_;
     planner_ = std::make_unique<Planner>(config_, registry_, options);
-    period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
     tracking_tolerance_ = std::max(0.0, param(priv, "tracking_tolerance_m", 0.2));
     const std::string mode = param(priv, "field", std::string("in_process"));
@@ -170,7 +166,7 @@ class PlannerNode {
       throw Error("parameter ~field is '" + mode + "', expected 'in_process' or 'snapshots'");
     }
     snapshots_ = mode == "snapshots";
-    snapshot_param_ = param(priv, "snapshot_param", std::string(config_.field.plugin == "siren_field" ? "model" : "map_file"));
+    snapshot_param_ = snapshot_param(priv, config_.field.plugin);
     if (!snapshots_) {
       source_ = create_field(config_, registry_);
       if (MapUpdater* updater = source_->map_updater()) worker_ = std::make_unique<MapWorker>(*updater);
@@ -398,7 +394,7 @@ class PlannerNode {
   PipelineConfig config_;
   PluginRegistry& registry_;
   StateInput input_;
-  double braking_;
+  double braking_ = 3.0;  // m/s^2
   double braking_jerk_;
   std::unique_ptr<Planner> planner_;
   double period_ = 0.5, sample_dt_ = 0.05;

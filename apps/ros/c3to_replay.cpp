@@ -60,22 +60,20 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
   const auto wall_begin = Clock::now();
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
   MapUpdater* updater = source->map_updater();
-  PlannerOptions planner_options;
-  planner_options.nominal_speed = o.speed;
-  Planner planner(config, registry, planner_options);
-
   FlightResult r;
   r.pipeline = config.source;
   r.robot_radius_m = ground_truth ? scenario.robot_radius : config.robot_radius;
-  r.v_max = 2.0;
-  r.a_max = 3.0;
-  for (const StageConfig& stage : config.stages) {
-    for (const CostConfig& cost : stage.costs) {
-      if (cost.term != "dynamic_limits") continue;
-      r.v_max = cost.params.real("v_max");
-      r.a_max = cost.params.real("a_max");
-    }
-  }
+  const FlightOptions flight_defaults;
+  r.v_max = flight_defaults.v_max;
+  r.a_max = flight_defaults.a_max;
+  pipeline_dynamic_limits(config, r.v_max, r.a_max);
+  // The plans' time scale is bounded as in c3to fly: on what is flown before the next plan.
+  PlannerOptions planner_options;
+  planner_options.nominal_speed = o.speed;
+  planner_options.v_max = r.v_max;
+  planner_options.a_max = r.a_max;
+  planner_options.limits_horizon_s = 2.0 * o.replan;
+  Planner planner(config, registry, planner_options);
   StateInput input(o.frame);
   DropLog drops;
   GlobalPath path = scenario.path;

@@ -86,6 +86,10 @@ bool load_node_pipeline(const ros::NodeHandle& private_node, PluginRegistry& reg
   return true;
 }
 
+std::string snapshot_param(const ros::NodeHandle& private_node, const std::string& field_class) {
+  return param(private_node, "snapshot_param", std::string(field_class == "siren_field" ? "model" : "map_file"));
+}
+
 void leave_now() {
   ros::shutdown();
   std::fflush(nullptr);

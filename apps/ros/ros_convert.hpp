@@ -57,6 +57,10 @@ int run_node(const char* name, const std::function<int()>& body);
 /// (open_plugins). False, with an error logged, when ~pipeline is not set; throws c3to::Error
 /// for a bad pipeline.
 bool load_node_pipeline(const ros::NodeHandle& private_node, PluginRegistry& registry, PipelineConfig& config);
+/// The field parameter that names a file the field starts from (~snapshot_param; default `model`
+/// for siren_field, else `map_file`): the planner gives it each snapshot to load, and a mapping
+/// node whose pipeline sets it (a prior map from `c3to survey`) publishes that map at once.
+std::string snapshot_param(const ros::NodeHandle& private_node, const std::string& field_class);
 /// Unregisters from the master and leaves with status 0 without running destructors: SIGINT must
 /// stop a node within a second, and freeing a large map (or waiting out a snapshot load, which
 /// cannot be interrupted) takes longer on a loaded machine.

@@ -58,20 +58,6 @@ double ms_since(Clock::time_point begin) {
   return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
 }
 
-/// The pipeline's dynamic_limits (the last one configured), if any.
-bool pipeline_limits(const PipelineConfig& config, double& v_max, double& a_max) {
-  bool found = false;
-  for (const StageConfig& stage : config.stages) {
-    for (const CostConfig& cost : stage.costs) {
-      if (cost.term != "dynamic_limits") continue;
-      v_max = cost.params.real("v_max");
-      a_max = cost.params.real("a_max");
-      found = true;
-    }
-  }
-  return found;
-}
-
 void check_options(const FlightOptions& o) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw Error(std::string("flight options: ") + what);
@@ -97,6 +83,19 @@ double path_length(const GlobalPath& path) {
 
 }  // namespace
 
+bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max) {
+  bool found = false;
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term != "dynamic_limits") continue;
+      v_max = cost.params.real("v_max");
+      a_max = cost.params.real("a_max");
+      found = true;
+    }
+  }
+  return found;
+}
+
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
   check_options(options);
@@ -113,7 +112,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   r.v_max = options.v_max;
   r.a_max = options.a_max;
   double braking = options.braking_deceleration;
-  if (pipeline_limits(config, r.v_max, r.a_max)) braking = r.a_max;
+  if (pipeline_dynamic_limits(config, r.v_max, r.a_max)) braking = r.a_max;
 
   // The flight's persistent field: built once, fed by the LiDAR for the whole flight. A field
   // with a `seed` (a trained network's initialisation and sampling) takes the flight's, so that
@@ -165,24 +164,10 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   // The prior map, surveyed before take-off (the unmapped obstacles are not in it).
   if (updater && options.prior_survey_spacing_m > 0.0) {
     const auto survey_begin = Clock::now();
-    LidarOptions survey_options = options.prior_survey_lidar;
-    survey_options.seed = options.seed;
-    Lidar survey_lidar(survey_options);
-    const World prior = world.prior_map();  // a file ground truth is its own prior map
-    const std::vector<Vec3>& w = route.path().waypoints;
-    double since = options.prior_survey_spacing_m;  // the first waypoint is surveyed
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      if (i > 0) since += (w[i] - w[i - 1]).norm();
-      if (since < options.prior_survey_spacing_m && i + 1 < w.size()) continue;
-      since = 0.0;
-      Pose sensor;
-      sensor.position = w[i] + options.lidar_mount.position;
-      sensor.orientation = options.lidar_mount.orientation;
-      const SensorScan scan = file_truth ? survey_lidar.capture(*file_truth, sensor) : survey_lidar.capture(prior, sensor);
-      updater->integrate(scan.cloud, scan.sensor);
-      updater->wait_until_current();
-      ++r.survey_scans;
-    }
+    LidarOptions survey_lidar = options.prior_survey_lidar;
+    survey_lidar.seed = options.seed;
+    r.survey_scans = survey_prior_map(*updater, scenario, route.path().waypoints, options.prior_survey_spacing_m,
+                                      survey_lidar, options.lidar_mount);
     r.survey_wall_s = std::chrono::duration<double>(Clock::now() - survey_begin).count();
   }
 

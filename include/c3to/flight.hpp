@@ -239,12 +239,28 @@ struct FlightResult {
   std::string summary() const;
 };
 
+/// The v_max / a_max of the pipeline's `dynamic_limits` term (the last one configured) into
+/// v_max / a_max; false, leaving them as they are, when the pipeline has none. A flight, the ROS
+/// planner node and `c3to replay` bound their plans' time scale and braking with these (else
+/// with FlightOptions' v_max / a_max).
+bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max);
+
 /// Flies `scenario` with `config` (whose classes `registry` holds). `${scenario}` in the
 /// pipeline's string parameters must already be substituted. Throws c3to::Error for bad
 /// options or a component that cannot be created; everything that happens in flight is a
 /// status.
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options = {});
+
+/// The prior survey of fly() (FlightOptions::prior_survey_spacing_m), on its own: scans of what
+/// the scenario's prior map knows (World::prior_map(), or its ground-truth file, which is its
+/// own prior map) with `lidar` mounted at `mount` on the waypoints, one every `spacing_m`
+/// metres of path (the first and the last included), each integrated and waited for. Returns the
+/// number of scans. `c3to survey` saves the field it builds, so that a field can start from the
+/// prior map outside a flight (a ROS mapping node, `c3to replay`). Throws c3to::Error for
+/// spacing_m <= 0 or no waypoints.
+int survey_prior_map(MapUpdater& updater, const Scenario& scenario, const std::vector<Vec3>& waypoints,
+                     double spacing_m, const LidarOptions& lidar, const Pose& mount = Pose());
 
 /// Writes a flight's files into `directory` (created when missing):
 ///   flight.json   every figure of FlightResult (no per-sample arrays) plus `extra`'s keys

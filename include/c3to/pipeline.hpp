@@ -92,6 +92,15 @@ PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& o
 /// constructor's error is rethrown as c3to::Error prefixed with the entry's file:line:column.
 std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const PluginRegistry& registry);
 
+/// The field source and its teacher (null when the pipeline has none), for a caller that also
+/// needs the teacher itself (`c3to survey` saves both).
+struct FieldAndTeacher {
+  std::shared_ptr<FieldSource> field;
+  std::shared_ptr<FieldSource> teacher;
+};
+/// As create_field(), keeping the teacher.
+FieldAndTeacher create_field_and_teacher(const PipelineConfig& config, const PluginRegistry& registry);
+
 /// Replaces ${name} in every string parameter of the pipeline.
 void substitute(PipelineConfig& config, const std::string& name, const std::string& value);
 

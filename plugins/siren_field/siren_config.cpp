@@ -28,7 +28,7 @@ void declare_siren_params(ParamSchema& s) {
   s.real("eikonal_weight", 2.0, "weight of the eikonal term mean | |grad f| - 1 |").min(0.0);
   s.real("free_space_weight", 0.0, "weight of iSDF's free-space bound term on ray samples beyond the truncation; 0 = off").min(0.0);
   s.integer("epochs_initial", 50, "AdamW steps per update during the first initial_updates updates").range(1, 100000);
-  s.integer("initial_updates", 5, "updates trained with epochs_initial").min(0);
+  s.integer("initial_updates", 5, "first updates of a new network trained with epochs_initial (none for a loaded model)").min(0);
   s.integer("epochs", 10, "AdamW steps per later update").range(1, 100000);
   s.integer("rays", 1000, "LiDAR rays sampled per cloud").range(0, 10000000);
   s.integer("points_per_ray", 20, "samples per ray, stratified over the ray plus ray_extension").range(1, 10000);

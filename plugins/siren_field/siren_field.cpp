@@ -136,7 +136,9 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     samples_.begin_round(scans);
     Trainer& t = trainer();
     // Every step draws fresh samples (as iSDF and HIO-SDF do), so a round does not overfit one set.
-    const std::int64_t epochs = rounds_ < config_.initial_updates ? config_.epochs_initial : config_.epochs;
+    // A loaded model is trained already (a prior map's network): only a new one gets the long rounds.
+    const bool initial = config_.model.empty() && rounds_ < config_.initial_updates;
+    const std::int64_t epochs = initial ? config_.epochs_initial : config_.epochs;
     for (std::int64_t e = 0; e < epochs && !worker_.stopping(); ++e) {
       const TrainingSet set = samples_.draw(teacher_field.get());
       if (set.size() == 0) break;

@@ -321,3 +321,63 @@ TEST(ValidateCli, InvertedBoundsAreRefusedWithTheirLocation) {
 }
 
 }  // namespace
+
+// `c3to survey` saves the map the prior survey of `c3to fly` builds, for a field that starts from
+// it (a pipeline's map_file or model).
+TEST(SurveyCli, SurveysThePriorMapAlongThePathAndSavesWhatAFieldCanStartFrom) {
+  c3to::test::TempDir dir;
+  const std::string examples = std::string(C3TO_SOURCE_DIR) + "/examples/";
+  const std::string map = dir.file("prior.c3vox");
+  const auto surveyed = run("survey --pipeline " + examples + "pipelines/flight_voxel.yaml --scenario " + examples +
+                            "scenarios/s1_corridor_one_obstacle.yaml --spacing 4 -o " + map);
+  ASSERT_EQ(surveyed.exit_code, 0) << surveyed.output;
+  // S1's path is 10 m long: poses at 0, 4 and 8 m and its end.
+  EXPECT_NE(surveyed.output.find("4 scans every 4 m"), std::string::npos) << surveyed.output;
+  const auto info = run("info " + map);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("observed voxels"), std::string::npos) << info.output;
+
+  // A field started from it knows the floor below the survey poses (0 and 4 m along the path).
+  const std::string pipeline = dir.file("from_prior.yaml");
+  std::ofstream(pipeline) << "field: {plugin: voxel_esdf_field, params: {voxel_size: 0.1, unknown_space: free, map_file: "
+                          << map << "}}\ntrajectory: {plugin: quintic_polynomial}\n"
+                          << "goal_selector: {plugin: furthest_safe_waypoint}\n"
+                          << "stages:\n  - name: fit\n    solver: {plugin: ceres}\n    costs: [{term: waypoint_fit, weight: 1}]\n";
+  const std::string points = dir.file("points.csv");
+  std::ofstream(points) << "x,y,z\n4.0,0.0,0.5\n0.0,0.0,0.8\n";
+  const std::string csv = dir.file("probe.csv");
+  const auto probed = run("probe --pipeline " + pipeline + " --points " + points + " -o " + csv);
+  ASSERT_EQ(probed.exit_code, 0) << probed.output;
+  std::ifstream rows(csv);
+  std::string line;
+  std::vector<double> distances;
+  while (std::getline(rows, line)) {
+    double x, y, z, d;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &x, &y, &z, &d) == 4 && line.find(",observed") != std::string::npos)
+      distances.push_back(d);
+  }
+  ASSERT_EQ(distances.size(), 2u) << "both points observed:\n" << probed.output;
+  EXPECT_NEAR(distances[0], 0.5, 0.1);
+  EXPECT_NEAR(distances[1], 0.8, 0.1);
+}
+
+TEST(SurveyCli, WhatCannotBeSurveyedIsRefusedWithItsReason) {
+  const std::string examples = std::string(C3TO_SOURCE_DIR) + "/examples/";
+  const std::string s1 = examples + "scenarios/s1_corridor_one_obstacle.yaml";
+  const auto no_teacher = run("survey --pipeline " + examples + "pipelines/flight_voxel.yaml --scenario " + s1 +
+                              " -o x.c3vox --teacher-output t.c3vox");
+  EXPECT_EQ(no_teacher.exit_code, 2) << no_teacher.output;
+  EXPECT_NE(no_teacher.output.find("flight_voxel.yaml gives its field no teacher"), std::string::npos)
+      << no_teacher.output;
+  const auto static_field =
+      run("survey --pipeline " + examples + "pipelines/ceres.yaml --scenario " + s1 + " -o x.c3vox");
+  EXPECT_EQ(static_field.exit_code, 2) << static_field.output;
+  EXPECT_NE(static_field.output.find("takes no sensor data"), std::string::npos) << static_field.output;
+  const auto goal_only = run("survey --pipeline " + examples + "pipelines/flight_voxel.yaml --scenario " + examples +
+                             "scenarios/s1_goal_only.yaml -o x.c3vox");
+  EXPECT_EQ(goal_only.exit_code, 2) << goal_only.output;
+  EXPECT_NE(goal_only.output.find("needs a global path"), std::string::npos) << goal_only.output;
+  const auto spacing = run("survey --pipeline " + examples + "pipelines/flight_voxel.yaml --scenario " + s1 +
+                           " -o x.c3vox --spacing 0");
+  EXPECT_EQ(spacing.exit_code, 2) << spacing.output;
+}

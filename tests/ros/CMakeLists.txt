@@ -22,3 +22,14 @@ add_test(NAME ros.graph_flight_voxel
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_voxel
                  ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_voxel.yaml)
 set_tests_properties(ros.graph_flight_voxel PROPERTIES TIMEOUT 240)
+if(NOT TARGET c3to_plugin_siren_field)
+  return()
+endif()
+# The paper's layout: the SIREN trained in the mapping node (from the surveyed prior map, with its
+# voxel teacher), reloaded from TorchScript by the planner.
+add_test(NAME ros.graph_flight_siren
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_siren
+                 ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml prior)
+set_tests_properties(ros.graph_flight_siren PROPERTIES TIMEOUT 480)
+add_dependencies(ros_convert_test c3to_plugin_siren_field)

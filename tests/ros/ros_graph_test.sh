@@ -2,18 +2,23 @@
 # The ROS nodes on a real ROS graph: a roscore on a free local port, the nodes as separate
 # processes and the simulated vehicle (c3to_sim_node) flying a shipped scenario.
 #
-#   ros_graph_test.sh flight     BIN SOURCE WORK [PIPELINE]
+#   ros_graph_test.sh flight     BIN SOURCE WORK [PIPELINE [prior]]
 #                                                 two processes (mapping + planner on snapshots):
 #                                                 trajectories arrive, are continuous, collision-free
 #                                                 against the ground truth, a snapshot was reloaded;
 #                                                 the recorded bag replayed by `c3to replay` agrees
-#                                                 with `c3to fly`; SIGINT stops both nodes in 1 s
+#                                                 with `c3to fly`; SIGINT stops both nodes in 1 s.
+#                                                 With `prior` (a SIREN with a voxel teacher) the
+#                                                 field starts from the scenario's prior map, as
+#                                                 the paper's does (`c3to survey`; `c3to fly
+#                                                 --prior-survey` alike)
 #   ros_graph_test.sh malformed  BIN SOURCE WORK   one process: every kind of malformed message is
 #                                                 logged once and dropped, the planner keeps planning,
 #                                                 SIGINT stops it in 1 s
 set -euo pipefail
 mode=$1 bin=$2 source=$3 work=$4
 pipeline=${5:-$source/examples/pipelines/flight_octomap.yaml}
+prior=${6:-}
 rm -rf "$work" && mkdir -p "$work"
 cd "$work"
 py=/usr/bin/python3
@@ -53,6 +58,23 @@ scenario=$source/examples/scenarios/s1_corridor_one_obstacle.yaml
 lidar_rate=2  # scans per second, here and in `c3to fly` (the default is 10): each one costs replay and fly a map update
 
 if [ "$mode" = flight ]; then
+  fly_pipeline=$pipeline fly_survey=0
+  if [ "$prior" = prior ]; then
+    # The prior map surveyed into the field and its teacher (a SIREN's TorchScript, its voxel
+    # teacher's map), and a pipeline that starts from them.
+    survey_spacing=2
+    "$bin/c3to" survey --pipeline "$pipeline" --scenario "$scenario" --spacing $survey_spacing -o "$work/prior_field.pt" \
+      --teacher-output "$work/prior_teacher.c3vox" > survey.log 2>&1 || fail "c3to survey failed"
+    $py - "$pipeline" "$work" <<'EOF' || fail "cannot write the prior's pipeline"
+import sys, yaml
+pipeline, work = sys.argv[1:3]
+p = yaml.safe_load(open(pipeline))
+p["field"]["params"]["model"] = f"{work}/prior_field.pt"
+p["field"]["teacher"].setdefault("params", {})["map_file"] = f"{work}/prior_teacher.c3vox"
+yaml.safe_dump(p, open(f"{work}/prior_pipeline.yaml", "w"))
+EOF
+    pipeline=$work/prior_pipeline.yaml fly_survey=$survey_spacing
+  fi
   "$bin/c3to_mapping_node" _pipeline:="$pipeline" _snapshot_dir:="$work/snapshots" _snapshot_period_s:=1.0 \
     > mapping.log 2>&1 &
   mapping=$!
@@ -98,7 +120,8 @@ EOF
   "$bin/c3to" replay flight.bag --pipeline "$pipeline" --scenario "$scenario" --out replay > replay.log 2>&1 ||
     fail "c3to replay failed"
   echo "fly begins $(date +%T)"
-  "$bin/c3to" fly --pipeline "$pipeline" --scenario "$scenario" --out fly --no-plots --lidar-rate "$lidar_rate" > fly.log 2>&1 || fail "c3to fly failed"
+  "$bin/c3to" fly --pipeline "$fly_pipeline" --scenario "$scenario" --out fly --no-plots --lidar-rate "$lidar_rate" \
+    --prior-survey "$fly_survey" > fly.log 2>&1 || fail "c3to fly failed"
   $py - replay/flight.json fly/flight.json <<'EOF' || fail "the replay against c3to fly"
 import json, sys
 replay, fly = (json.load(open(f)) for f in sys.argv[1:3])
