@@ -59,7 +59,8 @@ class MappingNode {
   /// Spins on this thread; the map work (integration, snapshots) runs on the worker's, so that
   /// SIGINT is answered at once whatever the map is doing.
   void run() {
-    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this] { write_snapshot(); });
+    // The worker's thread calls write_snapshot: it must not read worker_, which this thread sets.
+    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this](long integrated) { write_snapshot(integrated); });
     while (ros::ok()) {
       ros::spinOnce();
       integrate_clouds();
@@ -81,10 +82,10 @@ class MappingNode {
     if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
   }
 
-  void write_snapshot() {
+  void write_snapshot(long integrated) {
     const FieldPtr field = source_->snapshot();
     // A new map holds nothing before its first cloud; one started from a file (a prior map) does.
-    if (!field || field->revision() == written_revision_ || (worker_->integrated() == 0 && !starts_from_file_)) return;
+    if (!field || field->revision() == written_revision_ || (integrated == 0 && !starts_from_file_)) return;
     const std::uint64_t revision = field->revision();
     const std::filesystem::path file =
         std::filesystem::absolute(directory_) / (field_class_ + "_" + std::to_string(revision) + "." + extension_);

@@ -365,7 +365,7 @@ bool StateInput::state(VehicleState& state, ros::Time& stamp) const {
   return true;
 }
 
-MapWorker::MapWorker(MapUpdater& updater, double period_s, std::function<void()> every_period)
+MapWorker::MapWorker(MapUpdater& updater, double period_s, PeriodicWork every_period)
     : updater_(updater), period_s_(period_s), every_period_(std::move(every_period)), thread_([this] { loop(); }) {}
 
 MapWorker::~MapWorker() {
@@ -418,7 +418,7 @@ void MapWorker::loop() {
     }
     if (every_period_ && period_s_ > 0.0 && Clock::now() >= next) {
       lock.unlock();
-      every_period_();
+      every_period_(integrated_);
       next = Clock::now() + period;
       lock.lock();
     }

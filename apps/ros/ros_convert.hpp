@@ -171,18 +171,18 @@ class CloudQueue {
 
 /// Integrates clouds into a field's map updater on its own thread (the newest two wait, older
 /// ones are dropped when the map falls behind), and calls `every_period` on that thread every
-/// `period_s` seconds (0: never). A node's main thread only spins and so answers SIGINT at once;
-/// the destructor waits for the operation in progress, detach() does not.
+/// `period_s` seconds (0: never) with the number of clouds integrated so far. A node's main
+/// thread only spins and so answers SIGINT at once; the destructor waits for the operation in
+/// progress, detach() does not.
 class MapWorker {
  public:
-  MapWorker(MapUpdater& updater, double period_s = 0.0, std::function<void()> every_period = {});
+  using PeriodicWork = std::function<void(long integrated)>;
+  MapWorker(MapUpdater& updater, double period_s = 0.0, PeriodicWork every_period = {});
   ~MapWorker();
   void submit(PointCloud cloud, const Pose& sensor);
   /// Stops the thread after its current operation without waiting for it (for a process that
   /// exits next).
   void detach();
-  /// Clouds integrated so far.
-  long integrated() const { return integrated_; }
 
  private:
   void loop();
@@ -192,7 +192,7 @@ class MapWorker {
   };
   MapUpdater& updater_;
   double period_s_;
-  std::function<void()> every_period_;
+  PeriodicWork every_period_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Work> work_;

@@ -235,18 +235,23 @@ class CountingUpdater final : public MapUpdater {
 TEST(RosConvert, MapWorkerIntegratesOnItsThreadAndCallsThePeriodic) {
   CountingUpdater updater;
   std::atomic<int> periodic{0};
+  std::atomic<long> integrated_seen{0};
   {
-    MapWorker worker(updater, 0.01, [&] { ++periodic; });
+    MapWorker worker(updater, 0.01, [&](long integrated) {
+      ++periodic;
+      integrated_seen = integrated;
+    });
     PointCloud cloud;
     cloud.points.assign(3, Vec3::Zero());
     worker.submit(cloud, Pose());
-    for (int i = 0; i < 500 && (updater.calls < 1 || periodic < 2); ++i) {
+    for (int i = 0; i < 500 && (integrated_seen < 1 || periodic < 2); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }  // the destructor joins
   EXPECT_EQ(updater.calls, 1);
   EXPECT_EQ(updater.points, 3);
   EXPECT_GE(periodic, 2);
+  EXPECT_EQ(integrated_seen, 1) << "the periodic work is told how many clouds were integrated";
 }
 
 }  // namespace
