@@ -60,7 +60,9 @@ class MappingNode {
   /// SIGINT is answered at once whatever the map is doing.
   void run() {
     // The worker's thread calls write_snapshot: it must not read worker_, which this thread sets.
-    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this](long integrated) { write_snapshot(integrated); });
+    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this](long integrated, double newest_stamp_s) {
+      write_snapshot(integrated, newest_stamp_s);
+    });
     while (ros::ok()) {
       ros::spinOnce();
       integrate_clouds();
@@ -72,8 +74,7 @@ class MappingNode {
  private:
   void integrate_clouds() {
     clouds_.read_all(input_, drops_, [this](const ros::Time& stamp, PointCloud&& cloud, const Pose& sensor) {
-      last_cloud_s_ = stamp.toSec();
-      worker_->submit(std::move(cloud), sensor);
+      worker_->submit(std::move(cloud), sensor, stamp.toSec());
     });
   }
 
@@ -82,7 +83,8 @@ class MappingNode {
     if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
   }
 
-  void write_snapshot(long integrated) {
+  // On the worker's thread, between map updates: the field reflects exactly the clouds integrated.
+  void write_snapshot(long integrated, double newest_stamp_s) {
     const FieldPtr field = source_->snapshot();
     // A new map holds nothing before its first cloud; one started from a file (a prior map) does.
     if (!field || field->revision() == written_revision_ || (integrated == 0 && !starts_from_file_)) return;
@@ -99,7 +101,7 @@ class MappingNode {
       return;
     }
     written_revision_ = revision;
-    updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, ros::Time(last_cloud_s_.load())));
+    updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, ros::Time(newest_stamp_s)));
     written_.push_back(file);
     while (static_cast<int>(written_.size()) > keep_) {
       std::error_code ignored;  // a reader may still hold it open; the name goes, the data stays
@@ -118,7 +120,6 @@ class MappingNode {
   int keep_ = 3;
   bool starts_from_file_ = false;
   std::uint64_t written_revision_ = 0;
-  std::atomic<double> last_cloud_s_{0.0};  // the newest cloud's stamp, for the notice
   std::unique_ptr<MapWorker> worker_;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;

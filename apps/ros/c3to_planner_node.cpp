@@ -67,12 +67,13 @@ class SnapshotLoader {
     thread_.join();
   }
   /// Asks for `file` (ignored unless newer than what is loaded or asked for).
-  void request(const std::string& file, std::uint64_t revision) {
+  void request(const std::string& file, std::uint64_t revision, double stamp_s) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (revision <= std::max(requested_revision_, loaded_revision_)) return;
       requested_ = file;
       requested_revision_ = revision;
+      requested_stamp_ = stamp_s;
     }
     wake_.notify_all();
   }
@@ -89,6 +90,11 @@ class SnapshotLoader {
     std::lock_guard<std::mutex> lock(mutex_);
     return loaded_revision_;
   }
+  /// The stamp (seconds) of the newest scan the loaded snapshot reflects; 0 for none.
+  double loaded_stamp() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return loaded_stamp_;
+  }
 
   std::string take_error() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -103,6 +109,7 @@ class SnapshotLoader {
       if (stop_) return;
       const std::string file = std::exchange(requested_, std::string());
       const std::uint64_t revision = requested_revision_;
+      const double stamp_s = requested_stamp_;
       lock.unlock();
       std::shared_ptr<FieldSource> source;
       std::string error;
@@ -117,6 +124,7 @@ class SnapshotLoader {
       if (source) {
         loaded_ = std::move(source);
         loaded_revision_ = revision;
+        loaded_stamp_ = stamp_s;
         ++loads_;
         ROS_INFO("c3to planner: loaded field snapshot %s (revision %llu) in %.0f ms", file.c_str(),
                  static_cast<unsigned long long>(revision), ms);
@@ -131,6 +139,7 @@ class SnapshotLoader {
   std::condition_variable wake_;
   std::string requested_, error_;
   std::uint64_t requested_revision_ = 0, loaded_revision_ = 0;
+  double requested_stamp_ = 0.0, loaded_stamp_ = 0.0;
   std::shared_ptr<FieldSource> loaded_;
   long loads_ = 0;
   bool stop_ = false;
@@ -161,6 +170,8 @@ class PlannerNode {
     planner_ = std::make_unique<Planner>(config_, registry_, options);
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
     tracking_tolerance_ = std::max(0.0, param(priv, "tracking_tolerance_m", 0.2));
+    max_snapshot_age_ = param(priv, "max_snapshot_age_s", 3.0);
+    if (!(max_snapshot_age_ > 0.0)) throw Error("parameter ~max_snapshot_age_s must be > 0 s (.inf: no limit)");
     const std::string mode = param(priv, "field", std::string("in_process"));
     if (mode != "in_process" && mode != "snapshots") {
       throw Error("parameter ~field is '" + mode + "', expected 'in_process' or 'snapshots'");
@@ -209,8 +220,8 @@ class PlannerNode {
 
  private:
   void integrate_clouds() {
-    clouds_.read_all(input_, drops_, [this](const ros::Time&, PointCloud&& cloud, const Pose& sensor) {
-      if (worker_) worker_->submit(std::move(cloud), sensor);
+    clouds_.read_all(input_, drops_, [this](const ros::Time& stamp, PointCloud&& cloud, const Pose& sensor) {
+      if (worker_) worker_->submit(std::move(cloud), sensor, stamp.toSec());
     });
   }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -232,7 +243,7 @@ class PlannerNode {
     std::string file, error;
     std::uint64_t revision = 0;
     if (!read_field_updated(*msg, file, revision, error)) return drops_.drop("field updated", error);
-    loader_->request(file, revision);
+    loader_->request(file, revision, msg->header.stamp.toSec());
   }
 
   void plan() {
@@ -248,9 +259,6 @@ class PlannerNode {
       ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
       return;
     }
-    WarmStart warm;
-    const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get());
-    if (planned) warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
     if (motion_) {
       // While the vehicle tracks the trajectory it was sent (a plan or a braking manoeuvre), the
       // next one starts from that trajectory's state at the odometry's stamp, so consecutive
@@ -259,6 +267,26 @@ class PlannerNode {
       // odometry.
       const VehicleState expected = motion_->at((stamp - motion_stamp_).toSec());
       if ((expected.position - state.position).norm() <= tracking_tolerance_) state = expected;
+    }
+    // A map that lags the sensor may lack what the vehicle is about to meet.
+    const double age = snapshot_age(stamp);
+    if (age > max_snapshot_age_) {
+      last_status_ = "stale_field";
+      if (!motion_) {
+        ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for a field snapshot that reflects a scan of the last %g s",
+                          max_snapshot_age_);
+      } else {
+        ++stale_;
+        ROS_WARN_THROTTLE(2.0, "c3to planner: the field snapshot reflects no scan of the last %g s (~max_snapshot_age_s); braking",
+                          max_snapshot_age_);
+        brake(state, stamp, PlanResult(), *field);
+      }
+      publish_diagnostics(field->revision());
+      return;
+    }
+    WarmStart warm;
+    if (const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get())) {
+      warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
     }
     const PlanResult result = planner_->plan(state, path_, *field, warm);
     ++plans_;
@@ -271,25 +299,37 @@ class PlannerNode {
     } else if (!result.success) {
       ++failures_;
       ROS_WARN_THROTTLE(2.0, "c3to planner: plan failed (%s): %s; braking", last_status_.c_str(), result.message.c_str());
-      if (!motion_ || !motion_->braking()) {
-        // Brake along the rest of the last safe trajectory; one braking trajectory stands until
-        // a plan succeeds.
-        std::vector<Vec3> rest;
-        if (planned) rest = planned->remaining_path((stamp - motion_stamp_).toSec(), 0.05);
-        // The odometry is near, not exactly on, the planned curve: start the path at the
-        // vehicle, without a stub towards the curve whose direction would be arbitrary.
-        if (!rest.empty()) {
-          rest.front() = state.position;
-          while (rest.size() > 1 && (rest[1] - state.position).norm() < 0.01) rest.erase(rest.begin() + 1);
-        }
-        auto brake = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_, braking_jerk_);
-        const double until = brake->stop_time() + 1.0;
-        motion_ = std::move(brake);
-        motion_stamp_ = stamp;
-        publish(until, result, state, *field);
-      }
+      brake(state, stamp, result, *field);
     }  // else at the local goal: the last plan stands
     publish_diagnostics(field->revision());
+  }
+
+  /// Seconds from the newest scan the field reflects to `now` (0 for a field that takes no scans).
+  double snapshot_age(const ros::Time& now) const {
+    if (loader_) return now.toSec() - loader_->loaded_stamp();
+    if (worker_) return now.toSec() - worker_->reflected_stamp();
+    return 0.0;
+  }
+
+  /// Brakes along the rest of the last safe trajectory; one braking trajectory stands until a
+  /// plan succeeds.
+  void brake(const VehicleState& state, const ros::Time& stamp, const PlanResult& result, const DistanceField& field) {
+    if (motion_ && motion_->braking()) return;
+    std::vector<Vec3> rest;
+    if (const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get())) {
+      rest = planned->remaining_path((stamp - motion_stamp_).toSec(), 0.05);
+    }
+    // The odometry is near, not exactly on, the planned curve: start the path at the vehicle,
+    // without a stub towards the curve whose direction would be arbitrary.
+    if (!rest.empty()) {
+      rest.front() = state.position;
+      while (rest.size() > 1 && (rest[1] - state.position).norm() < 0.01) rest.erase(rest.begin() + 1);
+    }
+    auto braking = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_, braking_jerk_);
+    const double until = braking->stop_time() + 1.0;
+    motion_ = std::move(braking);
+    motion_stamp_ = stamp;
+    publish(until, result, state, field);
   }
 
   void publish(double until, const PlanResult& result, const VehicleState& state, const DistanceField& field) {
@@ -381,6 +421,7 @@ class PlannerNode {
     add("loop_time_ms", std::to_string(last_loop_ms_));
     add("plans", std::to_string(plans_));
     add("plans_failed", std::to_string(failures_));
+    add("stale_field", std::to_string(stale_));
     add("field_revision", std::to_string(revision));
     add("snapshot_reloads", std::to_string(loader_ ? loader_->loads() : 0));
     if (loader_) add("snapshot_revision", std::to_string(loader_->loaded_revision()));
@@ -408,6 +449,8 @@ class PlannerNode {
   bool have_path_ = false;
   std::unique_ptr<flight::Motion> motion_;
   double tracking_tolerance_ = 0.2;
+  double max_snapshot_age_ = 3.0;
+  long stale_ = 0;  // plans not made on a stale field (braking instead)
   ros::Time motion_stamp_;
   std::string last_status_ = "none";
   double last_loop_ms_ = 0.0;

@@ -386,10 +386,10 @@ void MapWorker::detach() {
   thread_.detach();
 }
 
-void MapWorker::submit(PointCloud cloud, const Pose& sensor) {
+void MapWorker::submit(PointCloud cloud, const Pose& sensor, double stamp_s) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    work_.push_back({std::move(cloud), sensor});
+    work_.push_back({std::move(cloud), sensor, stamp_s});
     if (work_.size() > 2) work_.pop_front();  // the map is behind: the newest count
   }
   wake_.notify_all();
@@ -412,13 +412,20 @@ void MapWorker::loop() {
       Work w = std::move(work_.front());
       work_.pop_front();
       lock.unlock();
-      updater_.integrate(w.cloud, w.sensor);
-      ++integrated_;
+      try {
+        updater_.integrate(w.cloud, w.sensor);
+        updater_.wait_until_current();
+        ++integrated_;
+        reflected_stamp_ = w.stamp_s;
+      } catch (const std::exception& e) {
+        // The field keeps its last good snapshot (a SIREN whose round failed marks it stale).
+        ROS_ERROR_THROTTLE(10.0, "c3to: the map update failed: %s", e.what());
+      }
       lock.lock();
     }
     if (every_period_ && period_s_ > 0.0 && Clock::now() >= next) {
       lock.unlock();
-      every_period_(integrated_);
+      every_period_(integrated_, reflected_stamp_);
       next = Clock::now() + period;
       lock.lock();
     }

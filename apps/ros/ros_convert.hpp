@@ -170,16 +170,19 @@ class CloudQueue {
 };
 
 /// Integrates clouds into a field's map updater on its own thread (the newest two wait, older
-/// ones are dropped when the map falls behind), and calls `every_period` on that thread every
-/// `period_s` seconds (0: never) with the number of clouds integrated so far. A node's main
-/// thread only spins and so answers SIGINT at once; the destructor waits for the operation in
-/// progress, detach() does not.
+/// ones are dropped when the map falls behind), each until the field reflects it
+/// (MapUpdater::wait_until_current: a SIREN's training round), and calls `every_period` on that
+/// thread every `period_s` seconds (0: never) with the number of clouds integrated so far and
+/// the stamp of the newest (0 before the first). A node's main thread only spins and so answers
+/// SIGINT at once; the destructor waits for the operation in progress, detach() does not.
 class MapWorker {
  public:
-  using PeriodicWork = std::function<void(long integrated)>;
+  using PeriodicWork = std::function<void(long integrated, double newest_stamp_s)>;
   MapWorker(MapUpdater& updater, double period_s = 0.0, PeriodicWork every_period = {});
   ~MapWorker();
-  void submit(PointCloud cloud, const Pose& sensor);
+  void submit(PointCloud cloud, const Pose& sensor, double stamp_s);
+  /// The stamp (seconds) of the newest cloud the field reflects; 0 before the first.
+  double reflected_stamp() const { return reflected_stamp_; }
   /// Stops the thread after its current operation without waiting for it (for a process that
   /// exits next).
   void detach();
@@ -189,6 +192,7 @@ class MapWorker {
   struct Work {
     PointCloud cloud;
     Pose sensor;
+    double stamp_s;
   };
   MapUpdater& updater_;
   double period_s_;
@@ -198,6 +202,7 @@ class MapWorker {
   std::deque<Work> work_;
   bool stop_ = false;
   std::atomic<long> integrated_{0};
+  std::atomic<double> reflected_stamp_{0.0};
   std::thread thread_;  // last: starts after the members it uses
 };
 

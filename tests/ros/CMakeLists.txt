@@ -10,7 +10,7 @@ c3to_add_test(ros_convert_test SOURCES ros_convert_test.cpp LIBRARIES c3to_ros)
 set(ros_programs c3to c3to_planner_node c3to_mapping_node c3to_sim_node c3to_replay c3to_plugin_voxel_esdf_field
                  c3to_plugin_ceres_solver c3to_plugin_quintic_polynomial c3to_plugin_goal_selectors c3to_plugin_octomap_field)
 add_dependencies(ros_convert_test ${ros_programs})
-foreach(mode flight malformed)
+foreach(mode flight malformed stale)
   add_test(NAME ros.graph_${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh ${mode} ${CMAKE_BINARY_DIR}/bin
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_${mode})

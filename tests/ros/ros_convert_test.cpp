@@ -229,21 +229,25 @@ class CountingUpdater final : public MapUpdater {
     ++calls;
     return {};
   }
-  std::atomic<long> calls{0}, points{0};
+  void wait_until_current() override { waits = calls.load(); }
+  std::atomic<long> calls{0}, points{0}, waits{0};
 };
 
 TEST(RosConvert, MapWorkerIntegratesOnItsThreadAndCallsThePeriodic) {
   CountingUpdater updater;
   std::atomic<int> periodic{0};
   std::atomic<long> integrated_seen{0};
+  std::atomic<double> stamp_seen{0.0};
   {
-    MapWorker worker(updater, 0.01, [&](long integrated) {
+    MapWorker worker(updater, 0.01, [&](long integrated, double newest_stamp_s) {
       ++periodic;
       integrated_seen = integrated;
+      stamp_seen = newest_stamp_s;
     });
+    EXPECT_EQ(worker.reflected_stamp(), 0.0);
     PointCloud cloud;
     cloud.points.assign(3, Vec3::Zero());
-    worker.submit(cloud, Pose());
+    worker.submit(cloud, Pose(), 12.5);
     for (int i = 0; i < 500 && (integrated_seen < 1 || periodic < 2); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -252,6 +256,8 @@ TEST(RosConvert, MapWorkerIntegratesOnItsThreadAndCallsThePeriodic) {
   EXPECT_EQ(updater.points, 3);
   EXPECT_GE(periodic, 2);
   EXPECT_EQ(integrated_seen, 1) << "the periodic work is told how many clouds were integrated";
+  EXPECT_EQ(stamp_seen, 12.5) << "and the stamp of the newest";
+  EXPECT_EQ(updater.waits, 1) << "each cloud is waited for until the field reflects it";
 }
 
 }  // namespace

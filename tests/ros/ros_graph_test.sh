@@ -15,6 +15,9 @@
 #   ros_graph_test.sh malformed  BIN SOURCE WORK   one process: every kind of malformed message is
 #                                                 logged once and dropped, the planner keeps planning,
 #                                                 SIGINT stops it in 1 s
+#   ros_graph_test.sh stale      BIN SOURCE WORK   one process, one scan at take-off and no more:
+#                                                 the vehicle flies, then brakes once the map is
+#                                                 older than ~max_snapshot_age_s
 set -euo pipefail
 mode=$1 bin=$2 source=$3 work=$4
 pipeline=${5:-$source/examples/pipelines/flight_octomap.yaml}
@@ -172,7 +175,32 @@ for x in problems: print("FAIL:", x)
 sys.exit(1 if problems else 0)
 EOF
   echo "PASS: malformed"
+elif [ "$mode" = stale ]; then
+  # One scan at take-off, then none: the map is fresh for 1.5 s, then too old to fly on.
+  "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=in_process _rate_hz:=2.0 _max_snapshot_age_s:=1.5 \
+    > planner.log 2>&1 &
+  planner=$!
+  pids+=($planner)
+  timeout 90 "$bin/c3to_sim_node" _scenario:="$scenario" _summary:="$work/sim.json" _max_time_s:=5 \
+    _lidar_rate_hz:=0.01 > sim.log 2>&1 || fail "c3to_sim_node failed or timed out"
+  stop_within_a_second "$planner" c3to_planner_node
+  cat sim.json
+  grep -qF "the field snapshot reflects no scan of the last 1.5 s (~max_snapshot_age_s); braking" planner.log ||
+    fail "the planner did not say why it brakes"
+  $py - "$work/sim.json" <<'EOF' || fail "the planner on a stale map"
+import json, sys
+s = json.load(open(sys.argv[1]))
+p = s["planner"]
+problems = []
+if s["trajectories"] < 2: problems.append(f"{s['trajectories']} trajectories: expected plans, then a braking one")
+if p.get("status") != "stale_field": problems.append(f"planner status {p.get('status')}, expected stale_field")
+if int(p.get("stale_field", "0")) < 1: problems.append("no plan counted as stale_field")
+if s["reached_goal"] or s["collision_steps"] != 0: problems.append("the vehicle must stop short, collision-free")
+for x in problems: print("FAIL:", x)
+sys.exit(1 if problems else 0)
+EOF
+  echo "PASS: stale"
 else
-  echo "usage: $0 flight|malformed BIN SOURCE WORK" >&2
+  echo "usage: $0 flight|malformed|stale BIN SOURCE WORK" >&2
   exit 2
 fi
