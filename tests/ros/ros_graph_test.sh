@@ -114,6 +114,10 @@ check(s["min_first_second_clearance_m"] >= r, f"a trajectory's first second come
 check(s["collision_steps"] == 0 and s["min_vehicle_clearance_m"] >= r, f"the vehicle came {s['min_vehicle_clearance_m']} m close")
 check(s["reached_goal"], "the vehicle did not reach the goal")
 check(int(s["planner"].get("snapshot_reloads", "0")) >= 1, "the planner reloaded no snapshot")
+stale = int(s["planner"].get("stale_field", "0"))
+if problems and stale:
+    print(f"NOTE: the planner braked {stale} times on a map older than ~max_snapshot_age_s: the mapping "
+          "node (or the snapshot loads) did not keep up with the sensor (a sanitizer build or a loaded machine?)")
 for p in problems: print("FAIL:", p)
 sys.exit(1 if problems else 0)
 EOF
