@@ -201,7 +201,7 @@ class MapWorker {
   std::condition_variable wake_;
   std::deque<Work> work_;
   bool stop_ = false;
-  std::atomic<long> integrated_{0};
+  long integrated_ = 0;  // the worker thread's own count (handed to every_period)
   std::atomic<double> reflected_stamp_{0.0};
   std::thread thread_;  // last: starts after the members it uses
 };
