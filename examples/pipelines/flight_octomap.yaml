@@ -34,3 +34,4 @@ stages:
       - {term: coefficient_smoothness, weight: 0.1}
       - {term: jerk_smoothness, weight: 0.01}   # spreads the acceleration: a plan makes way from a slow start (as in flight_analytic.yaml)
       - {term: goal, weight: 10000}
+      - {term: rest_at_goal, weight: 300}   # the last plans arrive at the path's end at rest (else they circle it)

@@ -40,3 +40,4 @@ stages:
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.0, samples: 5}
       - {term: coefficient_smoothness, weight: 0.1}
       - {term: goal, weight: 10000}
+      - {term: rest_at_goal, weight: 300}   # the last plans arrive at the path's end at rest (else they circle it)

@@ -28,3 +28,4 @@ stages:
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
       - {term: coefficient_smoothness, weight: 0.1}
       - {term: goal, weight: 10000}
+      - {term: rest_at_goal, weight: 300}   # the last plans arrive at the path's end at rest (else they circle it)

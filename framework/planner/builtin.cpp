@@ -16,6 +16,8 @@ void register_builtin_classes(PluginRegistry& registry) {
       make_class<CostTerm, GoalTerm>("goal", "f14: end the trajectory at the local goal"),
       make_class<CostTerm, DynamicLimits>("dynamic_limits",
                                           "velocity and acceleration hinge limits for the time scale t = tau * T"),
+      make_class<CostTerm, RestAtGoal>("rest_at_goal",
+                                       "arrive at the path's last waypoint at rest (end velocity and acceleration)"),
       make_class<CostTerm, JerkSmoothness>("jerk_smoothness", "integral of |p'''(tau)|^2 over [0, 1] (exact quadrature)"),
   };
   if (registry.find(classes[0].name) != nullptr) return;

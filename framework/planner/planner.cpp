@@ -273,6 +273,7 @@ struct Planner::Impl {
       }
     }
     context.waypoints.push_back(goal.goal - p.start);
+    context.goal_is_final = !w.empty() && (goal.goal - w.back()).norm() < 1e-9;
     set_waypoint_taus();
   }
 
@@ -423,6 +424,7 @@ struct Planner::Impl {
     if (options.detours > 0 && std::none_of(solved.begin(), solved.end(), safe) && short_of_clearance != solved.end()) {
       const Solved failed = *short_of_clearance;
       const std::vector<Vec3> waypoints = context.waypoints;
+      const bool goal_is_final = context.goal_is_final;
       const std::size_t at = via_index(context.waypoint_taus, failed.validation.min_clearance_tau);
       const std::vector<Vec3> vias = detour_vias(p, failed);
       // Through each via point to the local goal; then, where allowed, to the via point itself.
@@ -434,6 +436,7 @@ struct Planner::Impl {
           context.waypoints.push_back(vias[k]);
           if (!to_via) context.waypoints.insert(context.waypoints.end(), before, waypoints.end());
           context.goal = context.waypoints.back();
+          context.goal_is_final = goal_is_final && !to_via;
           set_waypoint_taus();
           current = solve_time_scales(p, {}, static_cast<int>(k) + 1, solved);
         }

@@ -11,6 +11,9 @@
 //   goal                    f14: p(1) - goal
 //   dynamic_limits          beyond the paper: velocity and acceleration hinges for a time scale
 //   jerk_smoothness         beyond the paper: the integral of |p'''(tau)|^2 over [0, 1]
+//   rest_at_goal            beyond the paper: p'(1) / T and p''(1) / T^2 when the local goal is the
+//                           path's last waypoint (PlanningContext::goal_is_final), so that a flight's
+//                           last plans arrive at rest instead of circling the goal; nothing otherwise
 //
 // Each term's parameters are documented in its schema (`c3to plugins` prints them).
 

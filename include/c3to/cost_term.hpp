@@ -30,6 +30,9 @@ struct PlanningContext {
   /// The plan's time scale T in seconds (t = tau * T), set once per solve by the planner; terms
   /// that need time units (dynamic_limits) read it here, so every part of a plan uses one T.
   double duration = 1.0;
+  /// true when the local goal is the path's last waypoint (the end of the mission), not a point
+  /// on the way; set by the planner for each solve. rest_at_goal acts only then.
+  bool goal_is_final = false;
 };
 
 /// Field samples for one term's points, in the order the term asked for them. `gradient` holds

@@ -129,7 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"goal", "goal", {}},
                       Case{"dynamic_limits_active", "dynamic_limits", {{"v_max", 0.01}, {"a_max", 0.01}}},
                       Case{"dynamic_limits_inactive", "dynamic_limits", {{"v_max", 1e3}, {"a_max", 1e3}}},
-                      Case{"jerk_smoothness", "jerk_smoothness", {}}),
+                      Case{"jerk_smoothness", "jerk_smoothness", {}},
+                      Case{"rest_at_goal", "rest_at_goal", {}}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.label; });
 
 /// cost of a single term with weight w at x.
@@ -256,6 +257,19 @@ TEST_F(TermValue, JerkIntegralIsExactForAQuintic) {
   }
   integral /= 3.0 * n;
   EXPECT_NEAR(term_cost("jerk_smoothness", {}, 1.0, x, c, field), integral, 1e-8 * integral);
+}
+
+TEST_F(TermValue, RestAtGoalIsTheEndVelocityAndAccelerationOnlyAtTheFinalGoal) {
+  const double T = 2.5;
+  c.duration = T;
+  const double expected = p(1.0, 1).squaredNorm() / (T * T) + p(1.0, 2).squaredNorm() / std::pow(T, 4);
+  ASSERT_GT(expected, 1e-3);
+  EXPECT_NEAR(term_cost("rest_at_goal", {}, 2.0, x, c, field), 2.0 * expected, 1e-12 * expected);
+  c.goal_is_final = false;  // a local goal on the way: the vehicle flies on through it
+  auto t = term("rest_at_goal");
+  t->setup(c);
+  EXPECT_EQ(t->num_residuals(), 0);
+  EXPECT_EQ(term_cost("rest_at_goal", {}, 2.0, x, c, field), 0.0);
 }
 
 TEST_F(TermValue, DynamicLimitsHinge) {

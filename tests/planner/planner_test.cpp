@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -116,6 +117,36 @@ TEST(Planner, ReusedPlannerGivesTheSameResult) {
   const PlanResult b = planner.plan(scenario.start, scenario.path, *field->snapshot());
   ASSERT_TRUE(a.success);
   EXPECT_EQ(a.parameters, b.parameters);
+}
+
+// A vehicle passing close by the goal at speed, as at the end of a flight: the flight pipeline's
+// rest_at_goal term brings it to rest at the goal; without the term the plan ends there with
+// speed, and a vehicle that replans from such plans circles the goal.
+TEST(Planner, TheLastPlanOfAFlightArrivesAtRest) {
+  const Scenario scenario = load_scenario(test::kS1);
+  const Vec3 goal = scenario.path.waypoints.back();
+  VehicleState state;
+  state.position = goal + Vec3(-0.6, 0.4, 0.2);
+  state.velocity = Vec3(1.0, 0.2, 0.0);
+  auto end_state = [&](PipelineConfig config) {
+    const auto field = create_field(config, test::registry());
+    Planner planner(config, test::registry());
+    const PlanResult r = planner.plan(state, scenario.path, *field->snapshot());
+    EXPECT_TRUE(r.success) << r.report();
+    EXPECT_LT((r.end - goal).norm(), 1e-9) << "the local goal is the path's last waypoint";
+    return planner.sample(r, 2).back();
+  };
+  PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
+  const TrajectorySample at_rest = end_state(config);
+  EXPECT_LT((at_rest.position - goal).norm(), 0.01);
+  EXPECT_LT(at_rest.velocity.norm(), 0.05);
+  EXPECT_LT(at_rest.acceleration.norm(), 0.1);
+
+  std::vector<CostConfig>& main = config.stages.back().costs;
+  const auto rest = std::find_if(main.begin(), main.end(), [](const CostConfig& c) { return c.term == "rest_at_goal"; });
+  ASSERT_NE(rest, main.end()) << "flight_analytic.yaml has no rest_at_goal term";
+  main.erase(rest);
+  EXPECT_GT(end_state(config).velocity.norm(), 0.3);
 }
 
 // --- Bad input and failure ---------------------------------------------------------------

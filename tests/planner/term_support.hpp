@@ -58,7 +58,7 @@ inline std::unique_ptr<CostTerm> term(const std::string& name, const std::vector
   return registry().create<CostTerm>(name, p);
 }
 
-/// A context around origin (10, 5, 2) with three waypoints ending at the goal.
+/// A context around origin (10, 5, 2) with three waypoints ending at the goal, the path's last.
 inline PlanningContext context(const Trajectory& trajectory) {
   PlanningContext c;
   c.trajectory = &trajectory;
@@ -66,6 +66,7 @@ inline PlanningContext context(const Trajectory& trajectory) {
   c.waypoints = {Vec3(1.0, 0.2, 0.1), Vec3(2.0, -0.3, 0.2), Vec3(3.0, 0.1, -0.2)};
   c.waypoint_taus = {0.3, 0.65, 1.0};
   c.goal = c.waypoints.back();
+  c.goal_is_final = true;  // rest_at_goal acts
   return c;
 }
 

@@ -42,6 +42,26 @@ void DynamicLimits::evaluate(const Eigen::VectorXd& x, const FieldView&, Eigen::
   }
 }
 
+void RestAtGoal::declare(ParamSchema&) {}
+RestAtGoal::RestAtGoal(const Params&) {}
+
+void RestAtGoal::setup(const PlanningContext& context) {
+  trajectory_ = context.trajectory;
+  active_ = context.goal_is_final;
+  duration_ = std::max(context.duration, 1e-6);
+}
+
+void RestAtGoal::evaluate(const Eigen::VectorXd& x, const FieldView&, Eigen::Ref<Eigen::VectorXd> r,
+                          Eigen::MatrixXd* jacobian) const {
+  if (!active_) return;
+  const double scale[2] = {1.0 / duration_, 1.0 / (duration_ * duration_)};
+  for (int order = 1; order <= 2; ++order) {
+    const Eigen::Index row = 3 * (order - 1);
+    r.segment<3>(row) = scale[order - 1] * trajectory_->derivative(x, 1.0, order, jacobian ? &scratch_ : nullptr);
+    if (jacobian) jacobian->middleRows<3>(row) = scale[order - 1] * scratch_;
+  }
+}
+
 void JerkSmoothness::declare(ParamSchema& s) {
   s.integer("nodes", 3, "Gauss-Legendre nodes; exact for polynomial trajectories of degree <= nodes + 3").range(1, 100);
 }

@@ -125,6 +125,26 @@ class DynamicLimits final : public CostTerm {
   mutable Eigen::Matrix3Xd scratch_;
 };
 
+/// Arrive at the final goal at rest: residuals p'(1) / T and p''(1) / T^2 (velocity in m/s and
+/// acceleration in m/s^2 at the end) when PlanningContext::goal_is_final, none otherwise. Without
+/// it the last plans of a flight end at the goal with speed, each is flown for one replanning
+/// period, and the vehicle can circle the goal.
+class RestAtGoal final : public CostTerm {
+ public:
+  static void declare(ParamSchema& schema);
+  explicit RestAtGoal(const Params& params);
+  void setup(const PlanningContext& context) override;
+  int num_residuals() const override { return active_ ? 6 : 0; }
+  void evaluate(const Eigen::VectorXd& x, const FieldView& field, Eigen::Ref<Eigen::VectorXd> r,
+                Eigen::MatrixXd* jacobian) const override;
+
+ private:
+  bool active_ = false;
+  double duration_ = 1.0;
+  const Trajectory* trajectory_ = nullptr;
+  mutable Eigen::Matrix3Xd scratch_;
+};
+
 /// The jerk integral over tau in [0, 1], by Gauss-Legendre quadrature (3 nodes are exact for a
 /// quintic): residuals sqrt(w_k) p'''(tau_k).
 class JerkSmoothness final : public CostTerm {
