@@ -14,7 +14,8 @@ field:
            bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the S1/S2 corridor
   teacher:
     plugin: voxel_esdf_field
-    params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0}
+    params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0,
+             bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the network's box
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -1,13 +1,21 @@
 # A flight on a voxel ESDF built online from the simulated LiDAR (c3to fly --pipeline ...).
 # The LiDAR's +-15 degree rings leave the space below and above the vehicle unobserved; the map
-# reads unobserved space as free (unknown_space: free) and observes every obstacle it flies by.
+# reads unobserved space as free (unknown_space: free) but assumes what it saw continues 0.5 m
+# into it (unknown_margin: the rings cut a pole 1.2 m ahead at 1.82 m, and without the margin the
+# space over its unseen top reads as clear as open air), and no unseen point reads more than 1 m
+# (unknown_max_distance: else unseen space far from what was seen reads clearer than the seen
+# corridor and draws the optimiser into it). docs/fields.md.
 field:
   plugin: voxel_esdf_field
-  params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0}
+  params: {voxel_size: 0.1, unknown_space: free, unknown_margin: 0.5, unknown_max_distance: 1.0, max_range: 10.0,
+           free_ray_radius_voxels: 1.0}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+  # min_clearance: metres beyond robot_radius (a goal needs 0.6 m of field distance); side_search:
+  # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
+  # 2 m away, instead of stepping back behind the obstacle (as flight_octomap.yaml)
+  params: {min_clearance: 0.2, side_search: 2.0}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
@@ -27,5 +35,6 @@ stages:
       - {term: path_length, weight: 1, samples: 5}
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, spacing: 0.25}   # by arc length: no pole between samples
       - {term: coefficient_smoothness, weight: 0.1}
+      - {term: jerk_smoothness, weight: 0.01}   # spreads the acceleration: a plan makes way from a slow start (as in flight_analytic.yaml)
       - {term: goal, weight: 10000}
       - {term: rest_at_goal, weight: 300}   # the last plans arrive at the path's end at rest (else they circle it)

@@ -32,6 +32,9 @@ void Config::validate(const std::string& origin) const {
   check(site_update_voxels >= 0.0 && site_update_voxels <= 1.0, origin, "site_update_voxels", "in [0, 1]",
         site_update_voxels);
   check(std::isfinite(unknown_distance), origin, "unknown_distance", "finite", unknown_distance);
+  check(unknown_margin >= 0.0 && unknown_margin < esdf_max_distance, origin, "unknown_margin",
+        "in [0, esdf_max_distance)", unknown_margin);
+  check(unknown_max_distance > 0.0, origin, "unknown_max_distance", "> 0", unknown_max_distance);
   check(max_memory_mb >= 1, origin, "max_memory_mb", ">= 1", static_cast<double>(max_memory_mb));
   // Voxel coordinates are stored as int16: the map may span at most +-kMaxVoxelCoord voxels.
   if (!bounds.empty()) {

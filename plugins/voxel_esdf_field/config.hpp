@@ -4,7 +4,9 @@
 
 #include <c3to/types.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <string>
 
 namespace c3to::voxel {
@@ -29,6 +31,13 @@ struct Config {
   double site_update_voxels = 0.1;    ///< a site moving less than this (voxels) is not re-propagated
   UnknownPolicy unknown_space = UnknownPolicy::kOccupied;
   double unknown_distance = 0.2;      ///< metres, the value of unknown space under kFixed
+  /// metres; under kFree an unobserved voxel reads its ESDF distance to the observed surfaces
+  /// minus this (unallocated space: esdf_max_distance minus this): what was seen is assumed to
+  /// reach this far into the space nobody has seen (the top of a pole the LiDAR's rings cut).
+  double unknown_margin = 0.0;
+  /// metres, > 0; under kFree no unobserved voxel reads more than this: unseen space never reads
+  /// clearer than seen space this close to an obstacle (infinite: no ceiling).
+  double unknown_max_distance = std::numeric_limits<double>::infinity();
   Aabb bounds;                        ///< map region; empty: unbounded
   std::size_t max_memory_mb = 2048;   ///< the grid never allocates beyond this
 
@@ -37,7 +46,7 @@ struct Config {
   double unknown_value() const {
     switch (unknown_space) {
       case UnknownPolicy::kOccupied: return -voxel_size;
-      case UnknownPolicy::kFree: return esdf_max_distance;
+      case UnknownPolicy::kFree: return std::min(esdf_max_distance - unknown_margin, unknown_max_distance);
       case UnknownPolicy::kFixed: return unknown_distance;
     }
     return -voxel_size;

@@ -1,5 +1,6 @@
 #include "snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace c3to::voxel {
@@ -20,12 +21,12 @@ std::shared_ptr<const SnapshotBlock> make_snapshot_block(const Block& block, dou
 }
 
 EsdfSnapshot::EsdfSnapshot(SnapshotBlocks blocks, double voxel_size, int block_size, Aabb bounds,
-                           double unknown_value, std::uint64_t revision, std::string description)
+                           UnknownReading unknown, std::uint64_t revision, std::string description)
     : blocks_(std::move(blocks)),
       voxel_size_(voxel_size),
       inv_voxel_(1.0 / voxel_size),
       bounds_(bounds),
-      unknown_value_(unknown_value),
+      unknown_(unknown),
       revision_(revision),
       description_(std::move(description)) {
   shift_ = 0;
@@ -61,15 +62,19 @@ void EsdfSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool 
         *value = cached->distance[i];
         return true;
       }
+      if (unknown_.from_esdf) {
+        *value = std::min(cached->distance[i] - unknown_.margin, unknown_.ceiling);
+        return false;
+      }
     }
-    *value = unknown_value_;
+    *value = unknown_.value;
     return false;
   };
 
   for (Eigen::Index q = 0; q < points.cols(); ++q) {
     const Vec3 p = points.col(q);
     if (!p.allFinite() || !bounds_.contains(p)) {
-      out.distance[q] = unknown_value_;
+      out.distance[q] = unknown_.value;
       out.status[q] = PointStatus::kOutside;
       if (with_gradients) out.gradient.col(q).setZero();
       continue;

@@ -9,6 +9,7 @@
 
 #include <c3to/distance_field.hpp>
 
+#include <limits>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -22,12 +23,22 @@ struct SnapshotBlock {
 
 using SnapshotBlocks = std::unordered_map<std::uint64_t, std::shared_ptr<const SnapshotBlock>, KeyHash>;
 
+/// What unobserved voxel centres read: unallocated ones (and points outside the bounds) read
+/// `value`; unobserved voxels of allocated blocks read their ESDF distance minus `margin` when
+/// `from_esdf` (unknown_space: free), at most `ceiling`, else `value` too.
+struct UnknownReading {
+  double value = 0.0;
+  bool from_esdf = false;
+  double margin = 0.0;
+  double ceiling = std::numeric_limits<double>::infinity();
+};
+
 /// Trilinear interpolation of the voxel-centre ESDF values. A query reads its 8 surrounding
-/// voxel centres; corners that are unknown (unobserved or unallocated) take the unknown-policy
-/// value and make the status kUnknown. The gradient is the exact gradient of this interpolant.
+/// voxel centres; corners that are unknown (unobserved or unallocated) read as `UnknownReading`
+/// says and make the status kUnknown. The gradient is the exact gradient of this interpolant.
 class EsdfSnapshot final : public DistanceField {
  public:
-  EsdfSnapshot(SnapshotBlocks blocks, double voxel_size, int block_size, Aabb bounds, double unknown_value,
+  EsdfSnapshot(SnapshotBlocks blocks, double voxel_size, int block_size, Aabb bounds, UnknownReading unknown,
                std::uint64_t revision, std::string description);
 
   Aabb bounds() const override { return bounds_; }
@@ -47,7 +58,7 @@ class EsdfSnapshot final : public DistanceField {
   int shift_;
   int mask_;
   Aabb bounds_;
-  double unknown_value_;
+  UnknownReading unknown_;
   std::uint64_t revision_;
   std::string description_;
 };

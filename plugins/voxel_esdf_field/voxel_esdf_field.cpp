@@ -34,6 +34,9 @@ Config config_from(const c3to::Params& p) {
   c.site_update_voxels = p.real("site_update_voxels");
   c.unknown_space = c3to::voxel::parse_unknown_space(p.text("unknown_space"), p.origin());
   c.unknown_distance = p.real("unknown_distance");
+  c.unknown_margin = p.real("unknown_margin");
+  // 0: no ceiling; a negative value reaches Config::validate and its error.
+  if (p.real("unknown_max_distance") != 0.0) c.unknown_max_distance = p.real("unknown_max_distance");
   const c3to::Vec3 lo = p.vec3("bounds_min"), hi = p.vec3("bounds_max");
   if (lo != hi) {
     if ((lo.array() > hi.array()).any()) throw c3to::Error(p.origin() + ": 'bounds_min' must be <= 'bounds_max' on every axis");
@@ -66,9 +69,15 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
     s.real("site_update_voxels", 0.1, "a surface point moving less than this (voxels) between scans is not re-propagated")
         .range(0.0, 1.0);
     s.text("unknown_space", "occupied",
-           "value of unobserved space (status unknown): occupied (-voxel_size), free (+esdf_max_distance) or fixed (unknown_distance)")
+           "value of unobserved space (status unknown): occupied (-voxel_size), free (its distance to the observed surfaces, up to esdf_max_distance, minus unknown_margin) or fixed (unknown_distance)")
         .one_of({"occupied", "free", "fixed"});
     s.real("unknown_distance", 0.2, "distance of unobserved space under unknown_space: fixed (metres)");
+    s.real("unknown_margin", 0.0,
+           "under unknown_space: free, metres subtracted from unobserved space's distance: observed obstacles are taken to reach this far into unseen space (a pole's top above the LiDAR's rings)")
+        .min(0.0);
+    s.real("unknown_max_distance", 0.0,
+           "under unknown_space: free, no unobserved point reads more than this (metres), so that unseen space never reads clearer than seen space this close to an obstacle; 0: no ceiling")
+        .min(0.0);
     s.vec3("bounds_min", c3to::Vec3::Zero(), "lower corner of the mapped region; equal to bounds_max: unbounded");
     s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the mapped region");
     s.integer("max_memory_mb", 2048, "memory cap of the map; points needing new blocks beyond it are skipped and counted")

@@ -56,6 +56,7 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   report.integration.points_rejected_outside_bounds = frame.points_outside_bounds;
   report.integration.points_rejected_capacity = frame.points_over_capacity;
   report.grazing_updates = frame.grazing_updates;
+  allocate_around_surfaces(frame.touched, frame.created);
   report.blocks_created = frame.created.size();
 
   const auto t_esdf = std::chrono::steady_clock::now();
@@ -70,6 +71,30 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   report.publish_cpu_ms = thread_cpu_ms() - cpu_publish;
   report.integration.time_ms = ms_since(t_start);
   return report;
+}
+
+void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, std::vector<Block*>& created) {
+  if (config_.unknown_space != UnknownPolicy::kFree) return;
+  const float band = static_cast<float>(config_.truncation());
+  const double block_metres = grid_.block_size() * grid_.voxel_size();
+  const std::size_t max_blocks = tsdf_->max_blocks();
+  auto holds_surface = [&](const Block& b) {
+    for (const TsdfVoxel& t : b.tsdf)
+      if (t.weight > 0.0f && t.distance < band) return true;
+    return false;
+  };
+  for (Block* b : blocks) {
+    if (!holds_surface(*b)) continue;
+    for (int n = 0; n < 27; ++n) {
+      if (b->neighbours[n] || grid_.num_blocks() >= max_blocks) continue;
+      const Index3 key = b->key + Index3(n / 9 - 1, (n / 3) % 3 - 1, n % 3 - 1);
+      if (!config_.bounds.empty()) {
+        const Vec3 lo = key.cast<double>() * block_metres, hi = lo + Vec3::Constant(block_metres);
+        if ((lo.array() > config_.bounds.max.array()).any() || (hi.array() < config_.bounds.min.array()).any()) continue;
+      }
+      created.push_back(grid_.get_or_create(key));
+    }
+  }
 }
 
 void VoxelEsdfMap::publish() {
@@ -91,10 +116,16 @@ void VoxelEsdfMap::publish() {
   std::ostringstream d;
   d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << grid_.num_blocks() << " blocks of "
     << grid_.block_size() << "^3, " << (config_.non_projective ? "non-projective" : "projective")
-    << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_space)
-    << ", revision " << revision_;
-  snapshot_ = std::make_shared<EsdfSnapshot>(published_, config_.voxel_size, config_.block_size, box,
-                                             config_.unknown_value(), revision_, d.str());
+    << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_space);
+  if (config_.unknown_space == UnknownPolicy::kFree && config_.unknown_margin > 0.0)
+    d << " less a " << config_.unknown_margin << " m margin";
+  if (config_.unknown_space == UnknownPolicy::kFree && std::isfinite(config_.unknown_max_distance))
+    d << " and at most " << config_.unknown_max_distance << " m";
+  d << ", revision " << revision_;
+  const UnknownReading unknown{config_.unknown_value(), config_.unknown_space == UnknownPolicy::kFree,
+                               config_.unknown_margin, config_.unknown_max_distance};
+  snapshot_ = std::make_shared<EsdfSnapshot>(published_, config_.voxel_size, config_.block_size, box, unknown,
+                                             revision_, d.str());
 }
 
 std::size_t VoxelEsdfMap::memory_bytes() const {
@@ -114,6 +145,9 @@ void VoxelEsdfMap::load(const std::string& path) {
   tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
   esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
   published_.clear();
+  std::vector<Block*> loaded_blocks, created;
+  grid_.for_each_block([&](Block* b) { loaded_blocks.push_back(b); });
+  allocate_around_surfaces(loaded_blocks, created);
   esdf_->rebuild();
   publish();
 }

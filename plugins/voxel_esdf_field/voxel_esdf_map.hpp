@@ -56,6 +56,12 @@ class VoxelEsdfMap {
   void publish();
 
  private:
+  /// Under unknown_space: free, unobserved voxels read their ESDF distance, which exists only in
+  /// allocated blocks: allocates the missing neighbours of every block of `blocks` holding a
+  /// surface, so that the ESDF reaches at least one block into unseen space around it (within
+  /// the memory cap and the bounds). Appends the new blocks to `created`.
+  void allocate_around_surfaces(const std::vector<Block*>& blocks, std::vector<Block*>& created);
+
   Config config_;
   VoxelGrid grid_;
   std::unique_ptr<TsdfIntegrator> tsdf_;  // hold references to config_ and grid_

@@ -135,6 +135,19 @@ TEST(VoxelEsdfPlugin, BadPosesAndParametersAreClearErrors) {
   EXPECT_THROW(voxel::VoxelEsdfMap{c}, Error);
   EXPECT_THROW(plugin.make({{"unknown_space", std::string("maybe")}}), Error);
   EXPECT_THROW(plugin.make({{"bounds_min", std::vector<double>{1, 1, 1}}}), Error);
+  try {
+    plugin.make({{"unknown_space", std::string("free")}, {"unknown_margin", 2.5}});  // esdf_max_distance is 2
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown_margin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("esdf_max_distance"), std::string::npos) << e.what();
+  }
+  try {
+    plugin.make({{"unknown_space", std::string("free")}, {"unknown_max_distance", -0.5}});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown_max_distance"), std::string::npos) << e.what();
+  }
   // A map that would not fit in int16 voxel coordinates.
   EXPECT_THROW(plugin.make({{"voxel_size", 0.01}, {"bounds_min", std::vector<double>{-1e3, 0, 0}},
                             {"bounds_max", std::vector<double>{1e3, 1, 1}}}),
