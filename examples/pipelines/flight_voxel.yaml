@@ -7,7 +7,7 @@
 # corridor and draws the optimiser into it). docs/fields.md.
 field:
   plugin: voxel_esdf_field
-  params: {voxel_size: 0.1, unknown_space: free, unknown_margin: 0.5, unknown_max_distance: 1.0, max_range: 10.0,
+  params: {voxel_size: 0.1, unknown_space: free, unknown_margin: 0.4, unknown_max_distance: 1.0, max_range: 10.0,
            free_ray_radius_voxels: 1.0}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:

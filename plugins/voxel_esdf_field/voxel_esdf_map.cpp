@@ -4,6 +4,7 @@
 
 #include <c3to/error.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -83,17 +84,26 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
       if (t.weight > 0.0f && t.distance < band) return true;
     return false;
   };
+  // Enough rings of blocks that the ESDF reaches, around every surface, the distance at which
+  // unseen space reads its ceiling: beyond the allocated blocks unseen space reads the ceiling
+  // (or esdf_max_distance less the margin), and a ring too thin for that would let the reading
+  // jump up at its edge, a gradient into unseen space (over a pole's unseen top).
+  const double reach = std::min(config_.esdf_max_distance, config_.unknown_max_distance + config_.unknown_margin);
+  const int rings = std::max(1, static_cast<int>(std::ceil(reach / block_metres - 1e-9)));
   for (Block* b : blocks) {
     if (!holds_surface(*b)) continue;
-    for (int n = 0; n < 27; ++n) {
-      if (b->neighbours[n] || grid_.num_blocks() >= max_blocks) continue;
-      const Index3 key = b->key + Index3(n / 9 - 1, (n / 3) % 3 - 1, n % 3 - 1);
-      if (!config_.bounds.empty()) {
-        const Vec3 lo = key.cast<double>() * block_metres, hi = lo + Vec3::Constant(block_metres);
-        if ((lo.array() > config_.bounds.max.array()).any() || (hi.array() < config_.bounds.min.array()).any()) continue;
-      }
-      created.push_back(grid_.get_or_create(key));
-    }
+    for (int dx = -rings; dx <= rings; ++dx)
+      for (int dy = -rings; dy <= rings; ++dy)
+        for (int dz = -rings; dz <= rings; ++dz) {
+          if (grid_.num_blocks() >= max_blocks) return;
+          const Index3 key = b->key + Index3(dx, dy, dz);
+          if (grid_.find(key)) continue;
+          if (!config_.bounds.empty()) {
+            const Vec3 lo = key.cast<double>() * block_metres, hi = lo + Vec3::Constant(block_metres);
+            if ((lo.array() > config_.bounds.max.array()).any() || (hi.array() < config_.bounds.min.array()).any()) continue;
+          }
+          created.push_back(grid_.get_or_create(key));
+        }
   }
 }
 

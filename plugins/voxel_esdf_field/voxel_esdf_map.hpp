@@ -57,9 +57,10 @@ class VoxelEsdfMap {
 
  private:
   /// Under unknown_space: free, unobserved voxels read their ESDF distance, which exists only in
-  /// allocated blocks: allocates the missing neighbours of every block of `blocks` holding a
-  /// surface, so that the ESDF reaches at least one block into unseen space around it (within
-  /// the memory cap and the bounds). Appends the new blocks to `created`.
+  /// allocated blocks: allocates the missing blocks around every block of `blocks` holding a
+  /// surface, as many rings as it takes for the ESDF to reach unknown_max_distance +
+  /// unknown_margin (at most esdf_max_distance) into unseen space, at least one (within the
+  /// memory cap and the bounds). Appends the new blocks to `created`.
   void allocate_around_surfaces(const std::vector<Block*>& blocks, std::vector<Block*>& created);
 
   Config config_;

@@ -239,3 +239,59 @@ TEST(Esdf, MapRebuiltFromItsSavedFileEqualsTheIncrementalOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same flight with the flight pipeline's unseen-space reading: what unobserved space reads
+// (distance to the seen surfaces less the margin, capped) must not change when the planner
+// reloads the map from its file either.
+TEST(Esdf, UnseenSpaceReadsTheSameAfterTheMapIsReloaded) {
+  const World world = room_with({box(Vec3(2.0, 0.1, 1.5), Vec3(0.3, 0.3, 3.0))}, 6.0, 3.0);
+  Config config = coarse_config(0.1);
+  config.esdf_max_distance = 2.0;
+  config.unknown_space = UnknownPolicy::kFree;
+  config.unknown_margin = 0.5;
+  config.unknown_max_distance = 1.0;
+  VoxelEsdfMap live(config);
+  LidarOptions o;
+  o.channels = 16;
+  o.horizontal_samples = 360;
+  Lidar lidar(o);
+  for (int k = 0; k < 3; ++k) {
+    Pose pose;
+    pose.position = Vec3(0.2 * k, 0.0, 1.5);
+    const SensorScan s = lidar.capture(world, pose);
+    live.integrate(s.cloud, s.sensor);
+  }
+  const std::string path = ::testing::TempDir() + "esdf_unseen_reloaded.c3vox";
+  live.save(path);
+  VoxelEsdfMap loaded(config);
+  loaded.load(path);
+  std::remove(path.c_str());
+
+  std::vector<Vec3> grid;
+  for (double x = 0.0; x <= 4.0; x += 0.05)
+    for (double y = -1.0; y <= 1.0; y += 0.05)
+      for (double z = 0.5; z <= 3.5; z += 0.05) grid.emplace_back(x, y, z);
+  Points probes(3, static_cast<Eigen::Index>(grid.size()));
+  for (std::size_t i = 0; i < grid.size(); ++i) probes.col(static_cast<Eigen::Index>(i)) = grid[i];
+  FieldSamples a, b;
+  live.snapshot()->evaluate(probes, a, true);
+  loaded.snapshot()->evaluate(probes, b, true);
+  std::size_t differ = 0, status_differ = 0;
+  double worst = 0;
+  Vec3 worst_at = Vec3::Zero();
+  for (Eigen::Index q = 0; q < probes.cols(); ++q) {
+    if (a.status[q] != b.status[q]) ++status_differ;
+    const double d = std::abs(a.distance[q] - b.distance[q]);
+    if (d > 0.05) ++differ;
+    if (d > worst) {
+      worst = d;
+      worst_at = probes.col(q);
+    }
+  }
+  EXPECT_EQ(status_differ, 0u);
+  EXPECT_LT(differ, grid.size() / 500) << "of " << grid.size() << "; worst " << worst << " m at " << worst_at.transpose();
+}
+
+}  // namespace
