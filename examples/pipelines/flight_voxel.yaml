@@ -1,6 +1,6 @@
 # A flight on a voxel ESDF built online from the simulated LiDAR (c3to fly --pipeline ...).
 # The LiDAR's +-15 degree rings leave the space below and above the vehicle unobserved; the map
-# reads unobserved space as free (unknown_space: free) but assumes what it saw continues 0.5 m
+# reads unobserved space as free (unknown_space: free) but assumes what it saw continues 0.4 m
 # into it (unknown_margin: the rings cut a pole 1.2 m ahead at 1.82 m, and without the margin the
 # space over its unseen top reads as clear as open air), and no unseen point reads more than 1 m
 # (unknown_max_distance: else unseen space far from what was seen reads clearer than the seen

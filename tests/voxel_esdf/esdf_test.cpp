@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -292,6 +293,62 @@ TEST(Esdf, UnseenSpaceReadsTheSameAfterTheMapIsReloaded) {
   }
   EXPECT_EQ(status_differ, 0u);
   EXPECT_LT(differ, grid.size() / 500) << "of " << grid.size() << "; worst " << worst << " m at " << worst_at.transpose();
+}
+
+}  // namespace
+
+namespace {
+
+// One scan of a pole from 1.2 m, as at a flight's start: the rings see its face up to ~1.8 m.
+// Over the pole, above every ring, unseen space reads its distance to the seen face less the
+// margin, up to the ceiling, so it changes like a distance: between grid neighbours 5 cm apart
+// by at most 5 cm (a little more for the trilinear blend). With the ESDF grown a single ring of
+// 0.8 m blocks, the reading stepped up to the ceiling at the ring's edge (854 steps of up to
+// 0.11 m here): a gradient into unseen space that drew plans over the pole's unseen top.
+TEST(Esdf, UnseenSpaceAroundAHalfSeenPoleChangesLikeADistance) {
+  const World world = room_with({box(Vec3(1.5, 0.15, 2.0), Vec3(0.6, 0.6, 4.0))}, 8.0, 5.0);
+  Config config = coarse_config(0.1);
+  config.esdf_max_distance = 2.0;
+  config.unknown_space = UnknownPolicy::kFree;
+  config.unknown_margin = 0.5;
+  config.unknown_max_distance = 1.0;
+  VoxelEsdfMap map(config);
+  LidarOptions o;
+  o.channels = 16;
+  o.horizontal_samples = 360;
+  Lidar lidar(o);
+  Pose pose;
+  pose.position = Vec3(0.0, 0.0, 1.5);
+  const SensorScan s = lidar.capture(world, pose);
+  map.integrate(s.cloud, s.sensor);
+
+  const double step = 0.05;
+  const int n = 31;  // x 0.5 .. 2, y -0.75 .. 0.75, z 2.6 .. 4.1: over the pole, above every ring
+  Points grid(3, n * n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) grid.col((i * n + j) * n + k) = Vec3(0.5 + step * i, -0.75 + step * j, 2.6 + step * k);
+  FieldSamples out;
+  map.snapshot()->evaluate(grid, out, false);
+  auto index = [&](int i, int j, int k) { return (i * n + j) * n + k; };
+  auto unseen = [&](int q) { return out.status[q] == PointStatus::kUnknown; };
+  int unknown = 0, jumps = 0;
+  double worst = 0.0;
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j)
+      for (int k = 0; k + 1 < n; ++k) {
+        const int q = index(i, j, k);
+        if (!unseen(q)) continue;
+        ++unknown;
+        for (const int r : {index(i + 1, j, k), index(i, j + 1, k), index(i, j, k + 1)}) {
+          if (!unseen(r)) continue;
+          const double change = std::abs(out.distance[r] - out.distance[q]);
+          worst = std::max(worst, change);
+          jumps += change > 1.5 * step;
+        }
+      }
+  EXPECT_GT(unknown, (n - 1) * (n - 1) * (n - 1) * 9 / 10);
+  EXPECT_EQ(jumps, 0) << "largest change between neighbours " << worst << " m";
 }
 
 }  // namespace
