@@ -73,6 +73,7 @@ void check_options(const FlightOptions& o) {
   require(o.v_max > 0.0 && o.a_max > 0.0, "v_max and a_max must be > 0");
   require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
   require(o.global_planning_margin_m >= 0.0, "global_planning_margin_m must be >= 0");
+  require(o.detour_to_via_when_stuck >= 0, "detour_to_via_when_stuck must be >= 0 (0: never)");
 }
 
 double path_length(const GlobalPath& path) {
@@ -133,6 +134,9 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   planner_options.limits_horizon_s = 2.0 * options.replanning_period_s;
   planner_options.detour_to_via = options.detour_to_via;
   Planner planner(config, registry, planner_options);
+  planner_options.detour_to_via = true;
+  Planner stuck_planner(config, registry, planner_options);  // for a vehicle stuck at rest
+  int failed_in_a_row = 0;
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
   Lidar lidar(lidar_options);
@@ -242,7 +246,10 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
         route.replan_if_blocked(state.position, *field, config.robot_radius);
-        plan.result = planner.plan(state, route.path(), *field, warm);
+        const bool stuck = options.detour_to_via_when_stuck > 0 && failed_in_a_row >= options.detour_to_via_when_stuck &&
+                           state.velocity.norm() < 0.05;
+        if (stuck) ++r.stuck_plans;
+        plan.result = (stuck ? stuck_planner : planner).plan(state, route.path(), *field, warm);
       } else {
         plan.result.message = "the field has no snapshot yet";
       }
@@ -251,6 +258,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       ages.push_back(plan.snapshot_age_s);
       const PlanResult& pr = plan.result;
       if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
+        failed_in_a_row = 0;
         auto next = std::make_unique<flight::PlannedMotion>(planner, pr);
         const VehicleState start = next->at(0.0);
         plan.velocity_jump = (start.velocity - state.velocity).norm();
@@ -265,6 +273,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         motion_begin = t;
       } else if (!pr.success) {
         ++r.plans_failed;
+        ++failed_in_a_row;
         if (!motion || !motion->braking()) {
           // Brake along the rest of the last safe trajectory.
           const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());

@@ -44,6 +44,7 @@ json flight_json(const FlightResult& f) {
   j["global_plans"] = f.global_plans;
   j["global_plan_failures"] = f.global_plan_failures;
   j["brakes"] = f.brakes;
+  j["stuck_plans"] = f.stuck_plans;
   j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
   j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
   j["loop_time_ms"] = stats(f.loop_time_ms);
@@ -119,6 +120,7 @@ std::string FlightResult::summary() const {
   row("flight time", "%.2f s (wall %.2f s)", time_s, wall_time_s);
   row("distance flown", "%.2f m", distance_m);
   row("plans / failed / brakes", "%d / %d / %d", plans, plans_failed, brakes);
+  if (stuck_plans > 0) row("plans for a vehicle stuck at rest (via points allowed)", "%d", stuck_plans);
   if (global_plans > 0) row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
   row("ground-truth clearance min / mean", "%.3f / %.3f m (robot radius %.2f m)", min_clearance_m, mean_clearance_m,
       robot_radius_m);

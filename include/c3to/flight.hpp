@@ -98,6 +98,11 @@ struct FlightOptions {
   /// poles round them, but on S1/S2 it sent vehicles up to via points over unseen pole tops and
   /// out of the local window (docs/flight_results.md), so flights leave it off.
   bool detour_to_via = false;
+  /// A vehicle stuck at rest before an obstacle plans with detour_to_via: when the last
+  /// `detour_to_via_when_stuck` plans (default 2) failed and the vehicle is at rest (below
+  /// 0.05 m/s), the next plan may end at a detour's via point beside the obstacle, from where
+  /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never.
+  int detour_to_via_when_stuck = 2;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
   /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown
@@ -202,6 +207,8 @@ struct FlightResult {
   int plans = 0, plans_failed = 0;
   int brakes = 0;                  ///< braking manoeuvres begun (a failed plan, or a plan that ran
                                    ///< out before the next one)
+  int stuck_plans = 0;             ///< plans made with detour_to_via for a vehicle stuck at rest
+                                   ///< (FlightOptions::detour_to_via_when_stuck)
   double min_clearance_m = 0.0, mean_clearance_m = 0.0;  ///< ground truth over the flown samples
   SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
