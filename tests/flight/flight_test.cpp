@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 namespace c3to {
 namespace {
@@ -151,6 +153,47 @@ TEST(Flight, FailedPlansBrake) {
   // v a / (2 j) for the jerk-limited ramps on and off (from a level start, reaching a).
   EXPECT_NEAR(f.samples.back().state.position.x(),
               1.0 / (2.0 * o.braking_deceleration) + o.braking_deceleration / (2.0 * o.braking_jerk), 1e-9);
+}
+
+// A wall of three poles across the path: no trajectory to the goal beyond it keeps the clearance
+// from rest, so every plan fails and the vehicle waits before the wall. Stuck at rest, it plans
+// to a detour's via point beside the wall (detour_to_via_when_stuck) and gets past.
+TEST(Flight, AVehicleStuckAtRestBeforeAWallPlansToAViaPointBesideIt) {
+  Scenario scenario = load_scenario(test::kS1);
+  std::vector<Primitive> world;  // S1's floor and walls, its pole replaced by the wall of poles
+  for (const Primitive& p : scenario.world.primitives())
+    if (p.type != Primitive::Type::kCylinder) world.push_back(p);
+  for (const double y : {-0.6, 0.0, 0.6}) {
+    Primitive p;
+    p.type = Primitive::Type::kCylinder;
+    p.centre = Vec3(1.5, y, 2.0);
+    p.radius = 0.25;
+    p.height = 4.0;
+    world.push_back(p);
+  }
+  scenario.world = World(world);
+  const std::string world_file = temp_file("wall.yaml");
+  save_world_file(scenario.world, world_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", world_file);
+  auto furthest_x = [](const FlightResult& f) {
+    double x = -1e9;
+    for (const auto& s : f.samples) x = std::max(x, s.state.position.x());
+    return x;
+  };
+  FlightOptions o = quick();
+  o.stall_time_s = 4.0;
+  o.detour_to_via_when_stuck = 0;
+  const FlightResult waits = fly(config, test::registry(), scenario, o);
+  EXPECT_EQ(waits.status, FlightStatus::kNoProgress) << waits.summary();
+  EXPECT_EQ(waits.stuck_plans, 0);
+  EXPECT_LT(furthest_x(waits), 1.0);
+
+  o.detour_to_via_when_stuck = 2;
+  const FlightResult passes = fly(config, test::registry(), scenario, o);
+  EXPECT_GE(passes.stuck_plans, 1) << passes.summary();
+  EXPECT_GT(furthest_x(passes), 2.0) << passes.summary();
+  EXPECT_EQ(passes.collisions, 0);
+  EXPECT_GE(passes.min_clearance_m, scenario.robot_radius);
 }
 
 // The voxel ESDF built from the LiDAR in flight discovers the unmapped pole; two flights with the
