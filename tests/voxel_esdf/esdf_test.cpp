@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -189,6 +191,46 @@ TEST(Esdf, ARotatingLidarScanMapsTheRoom) {
 
 namespace {
 
+/// The flight LiDAR's 16 rings over +-15 degrees, `horizontal_samples` azimuth steps.
+Lidar flight_lidar(int horizontal_samples) {
+  LidarOptions o;
+  o.channels = 16;
+  o.horizontal_samples = horizontal_samples;
+  return Lidar(o);
+}
+
+/// One scan from each sensor position (identity orientation) integrated into `map`.
+void scan_from(VoxelEsdfMap& map, const World& world, Lidar lidar, const std::vector<Vec3>& positions) {
+  for (const Vec3& position : positions) {
+    Pose pose;
+    pose.position = position;
+    const SensorScan s = lidar.capture(world, pose);
+    map.integrate(s.cloud, s.sensor);
+  }
+}
+
+/// The flight voxel pipeline's reading of unseen space: free, its distance to the seen surfaces
+/// less a 0.5 m margin, at most 1 m.
+Config unseen_as_free_config() {
+  Config config = coarse_config(0.1);
+  config.esdf_max_distance = 2.0;
+  config.unknown_space = UnknownPolicy::kFree;
+  config.unknown_margin = 0.5;
+  config.unknown_max_distance = 1.0;
+  return config;
+}
+
+/// `live` saved to a file and loaded into a new map of `config`, as a planner process that
+/// reloads the mapping process's snapshots does.
+std::unique_ptr<VoxelEsdfMap> reloaded(const VoxelEsdfMap& live, const Config& config, const std::string& file_name) {
+  const std::string path = ::testing::TempDir() + file_name;
+  live.save(path);
+  auto loaded = std::make_unique<VoxelEsdfMap>(config);
+  loaded->load(path);
+  std::remove(path.c_str());
+  return loaded;
+}
+
 // A vehicle's LiDAR flying past a pole, as in a flight. A planner process that reloads the mapping
 // process's snapshots rebuilds the ESDF from the saved TSDF; it must observe the same voxels and
 // read the same distances within the incremental ESDF's own tolerances: sites that moved less
@@ -199,24 +241,13 @@ TEST(Esdf, MapRebuiltFromItsSavedFileEqualsTheIncrementalOne) {
   Config config = coarse_config(0.1);
   config.esdf_max_distance = 2.0;
   VoxelEsdfMap live(config);
-  LidarOptions o;
-  o.channels = 16;
-  o.horizontal_samples = 900;
-  Lidar lidar(o);
-  for (int k = 0; k < 12; ++k) {
-    Pose pose;
-    pose.position = Vec3(-3.0 + 0.5 * k, 0.2 * std::sin(0.7 * k), 1.2);
-    const SensorScan s = lidar.capture(world, pose);
-    live.integrate(s.cloud, s.sensor);
-  }
-  const std::string path = ::testing::TempDir() + "esdf_rebuilt_equals_incremental.c3vox";
-  live.save(path);
-  VoxelEsdfMap loaded(config);
-  loaded.load(path);
-  std::remove(path.c_str());
+  std::vector<Vec3> positions;
+  for (int k = 0; k < 12; ++k) positions.emplace_back(-3.0 + 0.5 * k, 0.2 * std::sin(0.7 * k), 1.2);
+  scan_from(live, world, flight_lidar(900), positions);
+  const auto loaded = reloaded(live, config, "esdf_rebuilt_equals_incremental.c3vox");
 
   auto a = live.snapshot();
-  auto b = loaded.snapshot();
+  auto b = loaded->snapshot();
   std::size_t compared = 0, observed_differently = 0, over_half_voxel = 0;
   double worst = 0;
   live.grid().for_each_block([&](const Block* blk) {
@@ -239,36 +270,15 @@ TEST(Esdf, MapRebuiltFromItsSavedFileEqualsTheIncrementalOne) {
   EXPECT_LT(over_half_voxel, compared / 500) << "of " << compared;  // under 0.2 %
 }
 
-}  // namespace
-
-namespace {
-
 // The same flight with the flight pipeline's unseen-space reading: what unobserved space reads
 // (distance to the seen surfaces less the margin, capped) must not change when the planner
 // reloads the map from its file either.
 TEST(Esdf, UnseenSpaceReadsTheSameAfterTheMapIsReloaded) {
   const World world = room_with({box(Vec3(2.0, 0.1, 1.5), Vec3(0.3, 0.3, 3.0))}, 6.0, 3.0);
-  Config config = coarse_config(0.1);
-  config.esdf_max_distance = 2.0;
-  config.unknown_space = UnknownPolicy::kFree;
-  config.unknown_margin = 0.5;
-  config.unknown_max_distance = 1.0;
+  const Config config = unseen_as_free_config();
   VoxelEsdfMap live(config);
-  LidarOptions o;
-  o.channels = 16;
-  o.horizontal_samples = 360;
-  Lidar lidar(o);
-  for (int k = 0; k < 3; ++k) {
-    Pose pose;
-    pose.position = Vec3(0.2 * k, 0.0, 1.5);
-    const SensorScan s = lidar.capture(world, pose);
-    live.integrate(s.cloud, s.sensor);
-  }
-  const std::string path = ::testing::TempDir() + "esdf_unseen_reloaded.c3vox";
-  live.save(path);
-  VoxelEsdfMap loaded(config);
-  loaded.load(path);
-  std::remove(path.c_str());
+  scan_from(live, world, flight_lidar(360), {Vec3(0.0, 0.0, 1.5), Vec3(0.2, 0.0, 1.5), Vec3(0.4, 0.0, 1.5)});
+  const auto loaded = reloaded(live, config, "esdf_unseen_reloaded.c3vox");
 
   std::vector<Vec3> grid;
   for (double x = 0.0; x <= 4.0; x += 0.05)
@@ -278,7 +288,7 @@ TEST(Esdf, UnseenSpaceReadsTheSameAfterTheMapIsReloaded) {
   for (std::size_t i = 0; i < grid.size(); ++i) probes.col(static_cast<Eigen::Index>(i)) = grid[i];
   FieldSamples a, b;
   live.snapshot()->evaluate(probes, a, true);
-  loaded.snapshot()->evaluate(probes, b, true);
+  loaded->snapshot()->evaluate(probes, b, true);
   std::size_t differ = 0, status_differ = 0;
   double worst = 0;
   Vec3 worst_at = Vec3::Zero();
@@ -295,10 +305,6 @@ TEST(Esdf, UnseenSpaceReadsTheSameAfterTheMapIsReloaded) {
   EXPECT_LT(differ, grid.size() / 500) << "of " << grid.size() << "; worst " << worst << " m at " << worst_at.transpose();
 }
 
-}  // namespace
-
-namespace {
-
 // One scan of a pole from 1.2 m, as at a flight's start: the rings see its face up to ~1.8 m.
 // Over the pole, above every ring, unseen space reads its distance to the seen face less the
 // margin, up to the ceiling, so it changes like a distance: between grid neighbours 5 cm apart
@@ -307,20 +313,8 @@ namespace {
 // 0.11 m here): a gradient into unseen space that drew plans over the pole's unseen top.
 TEST(Esdf, UnseenSpaceAroundAHalfSeenPoleChangesLikeADistance) {
   const World world = room_with({box(Vec3(1.5, 0.15, 2.0), Vec3(0.6, 0.6, 4.0))}, 8.0, 5.0);
-  Config config = coarse_config(0.1);
-  config.esdf_max_distance = 2.0;
-  config.unknown_space = UnknownPolicy::kFree;
-  config.unknown_margin = 0.5;
-  config.unknown_max_distance = 1.0;
-  VoxelEsdfMap map(config);
-  LidarOptions o;
-  o.channels = 16;
-  o.horizontal_samples = 360;
-  Lidar lidar(o);
-  Pose pose;
-  pose.position = Vec3(0.0, 0.0, 1.5);
-  const SensorScan s = lidar.capture(world, pose);
-  map.integrate(s.cloud, s.sensor);
+  VoxelEsdfMap map(unseen_as_free_config());
+  scan_from(map, world, flight_lidar(360), {Vec3(0.0, 0.0, 1.5)});
 
   const double step = 0.05;
   const int n = 31;  // x 0.5 .. 2, y -0.75 .. 0.75, z 2.6 .. 4.1: over the pole, above every ring
