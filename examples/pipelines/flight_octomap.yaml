@@ -1,10 +1,12 @@
 # A flight on an OctoMap built online from the simulated LiDAR, with its DynamicEDT3D distance
 # field over a fixed box that holds the S1/S2 corridor (c3to fly --pipeline ...). Unobserved
-# space reads as free, less a 0.5 m margin next to what was seen (unknown_margin, docs/fields.md).
+# space reads as free, less a 0.4 m margin next to what was seen (unknown_margin, docs/fields.md;
+# with 0.5 m the gaps between poles behind a pole's unseen back read too narrow for the 0.4 m
+# planning radius: forests 10 and 16 no_progress).
 field:
   plugin: octomap_field
   params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
-           unknown_margin: 0.5, max_range: 10.0, discretize: true}
+           unknown_margin: 0.4, max_range: 10.0, discretize: true}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
