@@ -49,12 +49,27 @@ def draw_world(ax, world, height):
                                        edgecolor="0.5", linestyle=":"))
 
 
+def draw_ground_truth_slice(ax, world):
+    """A mesh or OctoMap ground truth: its signed distance on a level grid (world.json), solid
+    where it is negative."""
+    cut = world.get("ground_truth_slice")
+    if not cut:
+        return
+    nx, ny, step = cut["nx"], cut["ny"], cut["step"]
+    x = [cut["min"][0] + i * step for i in range(nx)]
+    y = [cut["min"][1] + j * step for j in range(ny)]
+    d = [cut["distance"][j * nx:(j + 1) * nx] for j in range(ny)]
+    ax.contourf(x, y, d, levels=[-1e9, 0.0], colors=["0.55"])
+    ax.contour(x, y, d, levels=[0.0], colors=["0.25"], linewidths=0.8)
+
+
 def top_view(directory, flight, world, plans, rows):
     xs = [float(r["x"]) for r in rows]
     ys = [float(r["y"]) for r in rows]
     height = sum(float(r["z"]) for r in rows) / max(len(rows), 1)
     fig, ax = plt.subplots(figsize=(10, 6))
     draw_world(ax, world, height)
+    draw_ground_truth_slice(ax, world)
     path = world["global_path"]
     ax.plot([w[0] for w in path], [w[1] for w in path], "k--", linewidth=0.8, label="global path")
     for i, plan in enumerate(plans):

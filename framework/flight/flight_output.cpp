@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +105,38 @@ json world_json(const World& world) {
   return list;
 }
 
+/// The ground truth's signed distance on a level grid at the flight's mean height, over the
+/// flown path's box plus `kSliceMargin`: how the plots draw a mesh or an OctoMap ground truth,
+/// which have no primitives to draw. Null without a ground truth file or flown samples.
+json ground_truth_slice(const Scenario& scenario, const FlightResult& f) {
+  if (!scenario.ground_truth || f.samples.empty()) return nullptr;
+  constexpr double kSliceMargin = 4.5;   // metres: the top view's margin around the path
+  constexpr double kMaxCells = 300.0;    // per axis, so that a long flight's slice stays small
+  Eigen::Vector2d lo = f.samples.front().state.position.head<2>(), hi = lo;
+  double height = 0.0;
+  for (const FlightSample& s : f.samples) {
+    lo = lo.cwiseMin(s.state.position.head<2>());
+    hi = hi.cwiseMax(s.state.position.head<2>());
+    height += s.state.position.z();
+  }
+  height /= static_cast<double>(f.samples.size());
+  lo.array() -= kSliceMargin;
+  hi.array() += kSliceMargin;
+  const double step = std::max(0.05, (hi - lo).maxCoeff() / kMaxCells);
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / step)) + 1;
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / step)) + 1;
+  Points points(3, static_cast<Eigen::Index>(nx) * ny);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) points.col(static_cast<Eigen::Index>(j) * nx + i) = Vec3(lo.x() + i * step, lo.y() + j * step, height);
+  }
+  Eigen::VectorXd distance;
+  scenario.ground_truth->distance(points, distance);
+  json values = json::array();
+  for (Eigen::Index k = 0; k < distance.size(); ++k) values.push_back(std::round(distance[k] * 1000.0) / 1000.0);
+  return {{"height", height}, {"min", {lo.x(), lo.y()}}, {"step", step}, {"nx", nx}, {"ny", ny},
+          {"distance", values}, {"source", scenario.ground_truth->describe()}};
+}
+
 }  // namespace
 
 std::string FlightResult::summary() const {
@@ -182,6 +216,7 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
   for (const Vec3& w : (scenario.goal_only ? f.global_path : scenario.path).waypoints) path.push_back(vec3_json(w));
   world["global_path"] = path;
   world["robot_radius"] = scenario.robot_radius;
+  world["ground_truth_slice"] = ground_truth_slice(scenario, f);
   write(dir / "world.json", world.dump() + "\n");
 
   std::ostringstream md;

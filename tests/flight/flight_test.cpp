@@ -6,9 +6,11 @@
 #include "planner_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 namespace c3to {
@@ -235,6 +237,49 @@ TEST(Flight, BadOptionsAreErrors) {
   Scenario empty = scenario;
   empty.path.waypoints.clear();
   EXPECT_THROW(fly(config, test::registry(), empty, FlightOptions{}), Error);
+}
+
+// A mesh ground truth has no primitives to draw: world.json carries its signed distance on a
+// level grid at the flight's height, which the top view draws (walls solid, doors open).
+TEST(Flight, TheOutputsHoldASliceOfAMeshGroundTruthForTheTopView) {
+  Scenario scenario = load_scenario(test::example("scenarios/building_corridor.yaml"));
+  ASSERT_TRUE(scenario.ground_truth);
+  FlightResult f;
+  for (int i = 0; i <= 10; ++i) {
+    FlightSample s;
+    s.t = 0.1 * i;
+    s.state.position = Vec3(1.0 + 0.5 * i, 0.0, 1.2);
+    f.samples.push_back(s);
+  }
+  const std::string dir = temp_file("building_slice");
+  write_flight_outputs(f, scenario, dir);
+  nlohmann::json world;
+  std::ifstream(std::filesystem::path(dir) / "world.json") >> world;
+  const nlohmann::json& cut = world["ground_truth_slice"];
+  ASSERT_TRUE(cut.is_object()) << world.dump().substr(0, 200);
+  EXPECT_NEAR(cut["height"].get<double>(), 1.2, 1e-9);
+  const int nx = cut["nx"], ny = cut["ny"];
+  const double step = cut["step"];
+  const Vec3 lo(cut["min"][0].get<double>(), cut["min"][1].get<double>(), 1.2);
+  ASSERT_EQ(cut["distance"].size(), static_cast<std::size_t>(nx) * ny);
+  // The grid covers the path with the top view's margin, and holds the truth's distances.
+  EXPECT_LE(lo.x(), 1.0 - 4.5 + 1e-9);
+  EXPECT_GE(lo.x() + (nx - 1) * step, 6.0 + 4.5 - 1e-9);
+  int solid = 0, open = 0;
+  for (int j = 0; j < ny; j += 7) {
+    for (int i = 0; i < nx; i += 7) {
+      const double d = cut["distance"][static_cast<std::size_t>(j) * nx + i];
+      EXPECT_NEAR(d, scenario.ground_truth->distance(lo + Vec3(i * step, j * step, 0.0)), 1e-3) << i << ", " << j;
+      (d < 0.0 ? solid : open) += 1;
+    }
+  }
+  EXPECT_GT(solid, 0);
+  EXPECT_GT(open, 0);
+  // A primitive world has nothing to slice: its primitives are drawn.
+  const std::string primitives = temp_file("s1_no_slice");
+  write_flight_outputs(f, load_scenario(test::kS1), primitives);
+  std::ifstream(std::filesystem::path(primitives) / "world.json") >> world;
+  EXPECT_TRUE(world["ground_truth_slice"].is_null());
 }
 
 }  // namespace
