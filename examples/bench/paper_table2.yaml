@@ -6,9 +6,11 @@
 # unmapped obstacle between them" in a building model; ours is S1 (a pole across the straight
 # path in a corridor). The SIREN (4 x 256, the plugin's default network) is trained online from 5
 # simulated LiDAR scans of S1 with a 10 cm voxel ESDF as its teacher (the paper's design), one
-# training round per scan, with ~4700 samples per step instead of the default 17000 and 20
-# steps per round instead of 50 so that training takes a minute or two on a shared 2-core
-# machine; it is built once and shared by every neural-ESDF configuration.
+# training round per scan of the plugin's default 50 steps, with ~4700 samples per step instead
+# of the default 17000 so that training takes under a minute on one core (with 20 steps per
+# round S2's network read the gaps between its obstacles up to 0.68 m off and every C-3TO plan
+# of paper_table3.yaml was refused as in_collision); it is built once and shared by every
+# neural-ESDF configuration.
 name: paper_table2
 description: >-
   Table II of the C-3TO paper: optimiser iterations (iter_ini, iter_main) and neural ESDF samples
@@ -28,7 +30,7 @@ pipelines:
       field:
         plugin: siren_field
         params: {bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], max_range: 15.0, rays: 150,
-                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, epochs_initial: 20, threads: 1, evaluator: fused}
+                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1, evaluator: fused}
         teacher:
           plugin: voxel_esdf_field
           params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,

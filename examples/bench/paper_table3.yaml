@@ -21,7 +21,7 @@ pipelines:
       field:
         plugin: siren_field
         params: {bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], max_range: 15.0, rays: 150,
-                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, epochs_initial: 20, threads: 1, evaluator: fused}
+                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1, evaluator: fused}
         teacher:
           plugin: voxel_esdf_field
           params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,
