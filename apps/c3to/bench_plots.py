@@ -2,7 +2,8 @@
 # output directory and runs it with /usr/bin/python3 (Debian's matplotlib); rerun it by hand as
 #   /usr/bin/python3 DIR/plots.py DIR
 # Writes DIR/plots/: loop_time.png (box plot per configuration), clearance_vs_length.png,
-# success_rate.png and topview_<scenario>.png (every configuration's trajectory on the world).
+# success_rate.png and topview_<scenario>.png (every configuration's trajectory on the world);
+# for an accuracy bench (nothing planned) accuracy.png instead, the field errors per configuration.
 import json
 import math
 import os
@@ -23,6 +24,30 @@ def finite(v):
     return v is not None and math.isfinite(v)
 
 
+def accuracy_plot(bench, rows, out, footer):
+    """MAE, RMSE and p95 |error| of every configuration on every scenario (the default mask)."""
+    cells = [(c["label"], s["label"]) for s in bench["scenarios"] for c in bench["configurations"]]
+    fig, ax = plt.subplots(figsize=(9, max(3.0, 0.45 * len(cells) + 1.5)))
+    for k, (name, colour) in enumerate([("mae", "tab:blue"), ("rmse", "tab:orange"), ("p95", "tab:red")]):
+        values = []
+        for c, s in cells:
+            measured = [r["metrics"]["accuracy_%s_m" % name] for r in rows
+                        if r["configuration"] == c and r["scenario"] == s and finite(r["metrics"]["accuracy_%s_m" % name])]
+            values.append(1e3 * sum(measured) / len(measured) if measured else 0.0)
+        ax.barh([i + 0.27 * (k - 1) for i in range(len(cells))], values, height=0.27, color=colour,
+                label=name.upper() if name != "p95" else "p95 |error|")
+    ax.set_yticks(range(len(cells)))
+    ax.set_yticklabels(["%s | %s" % cell if len(bench["scenarios"]) > 1 else cell[0] for cell in cells])
+    ax.invert_yaxis()
+    ax.set_xlabel("field - exact distance (mm), observed points with 0 <= d < range")
+    ax.set_title("Field accuracy against the ground truth")
+    ax.legend(fontsize=7, loc="best")
+    fig.text(0.01, 0.005, footer, fontsize=6)
+    fig.tight_layout(rect=(0, 0.02, 1, 1))
+    fig.savefig(os.path.join(out, "accuracy.png"), dpi=110)
+    plt.close(fig)
+
+
 def main(directory):
     with open(os.path.join(directory, "results.json")) as f:
         results = json.load(f)
@@ -34,6 +59,9 @@ def main(directory):
     prov = results["provenance"]
     footer = "%s | %s | %s" % (bench["name"], prov["git_revision"], prov["cpu_model"])
     height = max(3.0, 0.32 * len(configs) + 1.5)
+    if bench["mode"] == "accuracy":
+        accuracy_plot(bench, rows, out, footer)
+        return
 
     # Loop time per configuration (all timed plans of every scenario and seed).
     fig, ax = plt.subplots(figsize=(9, height))

@@ -1,6 +1,7 @@
 // load_bench: the bench file reader (format at the top of c3to/bench.hpp).
 
 #include "api/yaml_read.hpp"
+#include "bench/field_accuracy.hpp"
 #include "bench/overrides.hpp"
 #include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
@@ -53,6 +54,15 @@ int read_int(const YAML::Node& node, const std::string& file, const std::string&
                 std::to_string(hi) + "]");
   }
   return static_cast<int>(v);
+}
+
+// map[key] into `value` when the key is given; it must be > 0.
+void read_positive(const YAML::Node& map, const char* key, const std::string& file, const std::string& context,
+                   double& value) {
+  if (!map[key]) return;
+  const std::string name = context + "." + key;
+  value = yaml::read_double(map[key], file, name);
+  if (value <= 0.0) throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be > 0");
 }
 
 struct Override {
@@ -377,6 +387,48 @@ std::vector<double> read_numbers(const YAML::Node& node, const std::string& file
   return v;
 }
 
+void read_accuracy(const YAML::Node& node, const std::string& file, BenchSpec& spec) {
+  if (!node) return;
+  if (spec.mode != "accuracy") {
+    throw Error(yaml::where(file, node) + ": 'accuracy' configures mode: accuracy, and this bench's mode is '" +
+                spec.mode + "'");
+  }
+  yaml::require_map(node, file, "accuracy");
+  yaml::reject_unknown_keys(node, {"resolution", "range", "box_min", "box_max"}, file, "accuracy");
+  read_positive(node, "resolution", file, "accuracy", spec.accuracy_resolution);
+  read_positive(node, "range", file, "accuracy", spec.accuracy_range);
+  if (!node["box_min"] != !node["box_max"]) {
+    throw Error(yaml::where(file, node) + ": 'accuracy' needs both 'box_min' and 'box_max', or neither (the ground truth's bounds)");
+  }
+  if (!node["box_min"]) return;
+  spec.accuracy_box.min = yaml::read_vec3(node["box_min"], file, "accuracy.box_min");
+  spec.accuracy_box.max = yaml::read_vec3(node["box_max"], file, "accuracy.box_max");
+  if (!(spec.accuracy_box.min.array() < spec.accuracy_box.max.array()).all()) {
+    throw Error(yaml::where(file, node["box_max"]) + ": 'accuracy.box_max' must exceed 'accuracy.box_min' on every axis");
+  }
+}
+
+// A grid too large to measure in reasonable time is an error now rather than hours later, and
+// one without a box an error now rather than a row without points.
+void check_accuracy_grids(const YAML::Node& where, const std::string& file, const BenchSpec& spec) {
+  for (const BenchScenario& scenario : spec.scenarios) {
+    const Aabb box = bench::evaluation_box(spec, *bench::scenario_ground_truth(scenario.scenario));
+    if (box.empty()) {
+      throw Error(yaml::where(file, where) + ": scenario '" + scenario.label +
+                  "': its ground truth is empty (no bounds to measure in); give 'accuracy.box_min' and 'accuracy.box_max'");
+    }
+    const bench::EvaluationGrid grid = bench::evaluation_grid(box, spec.accuracy_resolution);
+    const double points = static_cast<double>(grid.nx) * static_cast<double>(grid.ny) * static_cast<double>(grid.nz);
+    if (points <= bench::kMaxAccuracyGridPoints) continue;
+    std::ostringstream message;
+    message << yaml::where(file, where) << ": scenario '" << scenario.label << "': the accuracy grid of the box ["
+            << box.min.transpose() << "] .. [" << box.max.transpose() << "] at " << spec.accuracy_resolution << " m has "
+            << points << " points, more than " << bench::kMaxAccuracyGridPoints
+            << "; give 'accuracy.box_min' and 'accuracy.box_max' or a coarser 'accuracy.resolution'";
+    throw Error(message.str());
+  }
+}
+
 void read_paper(const YAML::Node& node, const std::string& file, BenchSpec& spec) {
   if (!node) return;
   yaml::require_map(node, file, "paper");
@@ -426,7 +478,8 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   const fs::path dir = fs::path(path).parent_path();
   yaml::require_map(root, path, "");
   yaml::reject_unknown_keys(root, {"name", "description", "mode", "repetitions", "warmup", "seeds", "samples",
-                                   "nominal_speed", "dynamic_limits", "flight", "pipelines", "scenarios", "paper"},
+                                   "nominal_speed", "dynamic_limits", "flight", "accuracy", "pipelines", "scenarios",
+                                   "paper"},
                             path, "");
   spec.name = yaml::read_string(yaml::child(root, "name", path, "", true), path, "name");
   if (root["description"]) spec.description = yaml::read_string(root["description"], path, "description");
@@ -472,15 +525,10 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     yaml::require_map(flight, path, "flight");
     yaml::reject_unknown_keys(flight, {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m"},
                               path, "flight");
-    auto positive = [&](const char* key, double& value) {
-      if (!flight[key]) return;
-      value = yaml::read_double(flight[key], path, std::string("flight.") + key);
-      if (value <= 0.0) throw Error(yaml::where(path, flight[key]) + ": 'flight." + key + "' must be > 0");
-    };
-    positive("max_time_s", spec.flight_max_time_s);
-    positive("replanning_period_s", spec.flight_replanning_period_s);
-    positive("step_s", spec.flight_step_s);
-    positive("lidar_rate_hz", spec.flight_lidar_rate_hz);
+    read_positive(flight, "max_time_s", path, "flight", spec.flight_max_time_s);
+    read_positive(flight, "replanning_period_s", path, "flight", spec.flight_replanning_period_s);
+    read_positive(flight, "step_s", path, "flight", spec.flight_step_s);
+    read_positive(flight, "lidar_rate_hz", path, "flight", spec.flight_lidar_rate_hz);
     if (flight["prior_survey_m"]) {
       spec.flight_prior_survey_m = yaml::read_double(flight["prior_survey_m"], path, "flight.prior_survey_m");
       if (spec.flight_prior_survey_m < 0.0) {
@@ -489,7 +537,9 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     }
   }
   read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
+  read_accuracy(root["accuracy"], path, spec);
   read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);
+  if (spec.mode == "accuracy") check_accuracy_grids(root["accuracy"] ? root["accuracy"] : root["mode"], path, spec);
   read_paper(root["paper"], path, spec);
   return spec;
 }

@@ -77,6 +77,9 @@ json results_to_json(const BenchResults& r) {
     configurations.push_back({{"label", c.label}, {"group", c.group}, {"origin", c.origin}, {"axes", pairs(c.axes)},
                               {"overrides", c.overrides}, {"pipeline_text", c.pipeline_text}});
   }
+  bench["accuracy"] = {{"resolution", s.accuracy_resolution}, {"range", s.accuracy_range},
+                       {"box_min", s.accuracy_box.empty() ? json(nullptr) : vec(s.accuracy_box.min)},
+                       {"box_max", s.accuracy_box.empty() ? json(nullptr) : vec(s.accuracy_box.max)}};
   bench["configurations"] = configurations;
   json scenarios = json::array();
   for (const BenchScenario& sc : s.scenarios) {
@@ -139,6 +142,12 @@ BenchResults results_from_json(const json& j, const std::string& origin) {
     s.max_velocity = b.at("max_velocity");
     s.max_acceleration = b.at("max_acceleration");
     s.axis_names = b.at("axis_names").get<std::vector<std::string>>();
+    if (b.contains("accuracy")) {  // results written before the accuracy mode have none
+      const json& a = b.at("accuracy");
+      s.accuracy_resolution = a.at("resolution");
+      s.accuracy_range = a.at("range");
+      if (!a.at("box_min").is_null()) s.accuracy_box = {vec(a.at("box_min")), vec(a.at("box_max"))};
+    }
     for (const json& c : b.at("configurations")) {
       BenchConfiguration config;
       config.label = c.at("label");

@@ -22,9 +22,7 @@ class FlyMode final : public BenchMode {
       record.message = "fly mode flies the pipeline's planner; a local_planner (grid baseline) runs in plan mode only";
       return;
     }
-    PipelineConfig pipeline = configuration.pipeline;
-    substitute(pipeline, "scenario", scenario.file);
-    substitute(pipeline, "seed", std::to_string(seed));
+    const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
     FlightOptions options;
     options.seed = seed;
     options.nominal_speed = spec.nominal_speed;

@@ -17,7 +17,7 @@ const std::vector<std::string>& statuses() {
   static const std::vector<std::string> names = {
       "ok",         "at_goal",       "invalid_start", "start_in_collision", "invalid_path",
       "no_waypoint_in_window", "no_safe_goal", "solver_failed", "in_collision", "goal_not_reached",
-      "in_collision_ground_truth", "setup_failed", "error"};
+      "in_collision_ground_truth", "setup_failed", "no_observed_points", "error"};
   return names;
 }
 

@@ -17,4 +17,15 @@ std::vector<std::pair<std::string, std::string>> ompl_logs(const BenchResults& r
 /// A file-system-safe form of a label ("S1 corridor" -> "S1_corridor").
 std::string file_stem(const std::string& label);
 
+/// summary.md's per-scenario tables of the accuracy mode (accuracy_summary.cpp).
+std::string accuracy_tables(const BenchResults& results);
+
+// The pieces of summary.md's tables.
+/// `v` in printf `format`, or "–" when it is not finite.
+std::string fmt(double v, const char* format = "%.2f");
+/// A row's metric, NaN when absent.
+double metric(const RunRecord& row, const std::string& name);
+/// `text` safe in a Markdown table cell (escaped '|', no line breaks).
+std::string cell_text(const std::string& text);
+
 }  // namespace c3to::bench

@@ -2,6 +2,7 @@
 // field has a MapUpdater), then `warmup` untimed and `repetitions` timed warm plans from the
 // scenario's start, measured against the scenario's exact world.
 
+#include "bench/field_build.hpp"
 #include "bench/modes.hpp"
 #include "bench/run_metrics.hpp"
 #include "c3to/bench.hpp"
@@ -14,12 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <iomanip>
 #include <limits>
-#include <map>
-#include <sstream>
-#include <type_traits>
-#include <variant>
 
 namespace c3to {
 
@@ -31,17 +27,11 @@ double thread_cpu_ms() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-double ms_since(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-}
-
 class PlanMode final : public BenchMode {
  public:
   void run(const BenchSpec& spec, const BenchConfiguration& configuration, const BenchScenario& scenario,
            std::uint64_t seed, PluginRegistry& registry, RunRecord& record) override {
-    PipelineConfig pipeline = configuration.pipeline;
-    substitute(pipeline, "scenario", scenario.file);
-    substitute(pipeline, "seed", std::to_string(seed));
+    const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
     const World& world = scenario.scenario.world;
 
     if (configuration.local_planner) {
@@ -51,12 +41,9 @@ class PlanMode final : public BenchMode {
     std::unique_ptr<Planner> planner;
     FieldPtr field;
     try {
-      const BuiltField& built = field_for(pipeline, scenario, seed, registry);
+      const bench::BuiltField& built = field_for(pipeline, scenario, seed, registry);
       field = built.field;
-      record.metrics["field_setup_ms"] = built.setup_ms;
-      record.metrics["map_update_ms"] = built.map_update_ms;
-      record.metrics["field_memory_bytes"] = built.memory_bytes;
-      record.field_description = field->describe();
+      bench::store(built, record);
       PlannerOptions options;
       options.nominal_speed = spec.nominal_speed;
       planner = std::make_unique<Planner>(pipeline, registry, options);
@@ -118,12 +105,9 @@ class PlanMode final : public BenchMode {
     std::unique_ptr<GoalSelector> selector;
     std::unique_ptr<GlobalPlanner> planner;
     try {
-      const BuiltField& built = field_for(pipeline, scenario, seed, registry);
+      const bench::BuiltField& built = field_for(pipeline, scenario, seed, registry);
       field = built.field;
-      record.metrics["field_setup_ms"] = built.setup_ms;
-      record.metrics["map_update_ms"] = built.map_update_ms;
-      record.metrics["field_memory_bytes"] = built.memory_bytes;
-      record.field_description = field->describe();
+      bench::store(built, record);
       selector = registry.create<GoalSelector>(pipeline.goal_selector.plugin, pipeline.goal_selector.params);
       planner = registry.create<GlobalPlanner>(local.plugin, local.params);
     } catch (const std::exception& e) {
@@ -153,7 +137,7 @@ class PlanMode final : public BenchMode {
         result = planner->plan(request);
       }
       if (i < 0) continue;
-      record.loop_times_ms.push_back(ms_since(begin));
+      record.loop_times_ms.push_back(bench::ms_since(begin));
       record.cpu_times_ms.push_back(thread_cpu_ms() - cpu_begin);
       expansions += static_cast<double>(result.expansions);
       cells += static_cast<double>(result.grid_cells);
@@ -207,68 +191,14 @@ class PlanMode final : public BenchMode {
     return samples;
   }
 
-  struct BuiltField {
-    std::shared_ptr<FieldSource> source;
-    FieldPtr field;
-    double setup_ms = 0.0, map_update_ms = std::numeric_limits<double>::quiet_NaN(), memory_bytes = 0.0;
-  };
-
-  // Configurations that differ only in their planner settings plan on one field: it is built
-  // (mapped, trained) once per field configuration, scenario and seed, and its build times are
-  // reported on every row that uses it.
-  const BuiltField& field_for(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
-                              PluginRegistry& registry) {
-    std::string key = scenario.label + "\n" + std::to_string(seed) + "\n" + component_key(pipeline.field);
-    if (pipeline.field_teacher) key += "\nteacher " + component_key(*pipeline.field_teacher);
-    const auto cached = fields_.find(key);
-    if (cached != fields_.end()) return cached->second;
-
-    BuiltField built;
-    auto begin = std::chrono::steady_clock::now();
-    built.source = create_field(pipeline, registry);
-    // A rolling EDT box serves the window around the start (as `c3to plan` does).
-    built.source->set_region_of_interest(Aabb::from_centre(scenario.scenario.start, pipeline.local_window_size));
-    built.setup_ms = ms_since(begin);
-    if (MapUpdater* updater = built.source->map_updater()) {
-      LidarOptions lidar_options = scenario.lidar;
-      lidar_options.seed = seed;
-      Lidar lidar(lidar_options);
-      begin = std::chrono::steady_clock::now();
-      for (const Vec3& position : scenario.scans) {
-        Pose pose;
-        pose.position = position;
-        const SensorScan scan = lidar.capture(scenario.scenario.world, pose);
-        updater->integrate(scan.cloud, scan.sensor);
-        // Lock-step, as a simulated flight: each scan is mapped (a neural field trained on it)
-        // before the next arrives, so an online learner gets one round per scan.
-        updater->wait_until_current();
-      }
-      built.map_update_ms = ms_since(begin);
-    }
-    built.field = built.source->snapshot();
-    if (!built.field) throw Error("the field '" + pipeline.field.plugin + "' has no snapshot after mapping");
-    built.memory_bytes = static_cast<double>(built.source->memory_bytes());
-    return fields_.emplace(key, std::move(built)).first->second;
+  // A rolling EDT box serves the window around the start (as `c3to plan` does).
+  const bench::BuiltField& field_for(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
+                                     PluginRegistry& registry) {
+    return fields_.get(pipeline, scenario, seed, Aabb::from_centre(scenario.scenario.start, pipeline.local_window_size),
+                       registry);
   }
 
-  static std::string component_key(const ComponentConfig& c) {
-    std::ostringstream key;
-    key << std::setprecision(17) << c.plugin;
-    for (const auto& [name, value] : c.params.values()) {
-      key << " " << name << "=";
-      std::visit([&key](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::vector<double>>) {
-          for (double x : v) key << x << ",";
-        } else {
-          key << v;
-        }
-      }, value);
-    }
-    return key.str();
-  }
-
-  std::map<std::string, BuiltField> fields_;
+  bench::FieldCache fields_;
 };
 
 }  // namespace

@@ -15,7 +15,10 @@ const std::vector<std::string>& bench_metric_names() {
       "field_error_mean_m", "field_error_max_m", "field_unobserved_samples", "planned_min_clearance_m",
       "main_iterations", "field_points",         "map_update_ms",      "field_setup_ms",
       "field_memory_bytes", "flight_time_s",      "plans_failed",       "brakes",
-      "survey_scans"};
+      "survey_scans",   "accuracy_grid_points",  "accuracy_in_range_points",
+      "accuracy_points", "accuracy_mae_m",       "accuracy_rmse_m",    "accuracy_bias_m",
+      "accuracy_p95_m", "accuracy_max_m",        "accuracy_strict_points", "accuracy_strict_mae_m",
+      "accuracy_strict_rmse_m", "accuracy_strict_bias_m", "accuracy_strict_p95_m", "accuracy_strict_max_m"};
   return names;
 }
 

@@ -8,9 +8,21 @@
 //   name: paper_table2                  # required
 //   description: one line               # optional
 //   mode: plan                          # plan (default): repeated warm plans on one field;
-//                                       # fly: one closed-loop flight per run (c3to/flight.hpp)
+//                                       # fly: one closed-loop flight per run (c3to/flight.hpp);
+//                                       # accuracy: the field against the exact ground truth
+//                                       # on a grid (no planning; docs/bench.md)
 //   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
 //            prior_survey_m: 0}      # metres between prior-map survey poses (0: none; FlightOptions)
+//   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
+//              box_min: [x, y, z], box_max: [x, y, z]}
+//                                       # the field is queried at the voxel centres of box_min..
+//                                       # box_max (default: the ground truth's bounds) spaced by
+//                                       # resolution (metres, default 0.05); a point counts where
+//                                       # the field reports it observed and its true distance is
+//                                       # in [0, range) (metres, default 1.8; Voxblox's
+//                                       # simulation_eval rule), and again in a strict mask
+//                                       # where the field's distance is > 0 as well; a grid of
+//                                       # more than 2e8 points is refused
 //   repetitions: 20                     # timed plans per run (default 20; the paper averages 20)
 //   warmup: 1                           # untimed plans before them (default 1)
 //   seeds: [1]                          # one run per seed per cell (default [1])
@@ -41,7 +53,8 @@
 //       seeds: [1, 2, 3]                # a generated scenario (`generator:`): one scenario per
 //                                       # generator seed, labelled "<label> seed=N"
 //       scans: [[x, y, z], ...]         # sensor positions whose simulated LiDAR scans build the
-//                                       # map of fields with a MapUpdater (default: the start)
+//                                       # map of fields with a MapUpdater (default: the start;
+//                                       # plan and accuracy modes)
 //       lidar: {channels: 32, horizontal_samples: 720, vertical_fov_min_deg: -45,
 //               vertical_fov_max_deg: 30, max_range: 20, range_noise_stddev: 0}
 //                                       # the defaults shown are plan mode's; in fly mode the keys
@@ -96,7 +109,7 @@ struct BenchScenario {
   std::string label;
   std::string file;                 ///< absolute path (substituted for ${scenario})
   Scenario scenario;
-  std::vector<Vec3> scans;          ///< sensor positions of the mapping scans (plan mode)
+  std::vector<Vec3> scans;          ///< sensor positions of the mapping scans (plan, accuracy)
   LidarOptions lidar;               ///< the simulated LiDAR of the mapping scans
   bool lidar_given = false;         ///< the bench file set `lidar:` (fly mode uses it then)
 };
@@ -137,6 +150,10 @@ struct BenchSpec {
   double flight_step_s = 0.02;
   double flight_lidar_rate_hz = 10.0;
   double flight_prior_survey_m = 0.0;
+  /// accuracy mode: `accuracy: {resolution: 0.05, range: 1.8, box_min: [...], box_max: [...]}`
+  double accuracy_resolution = 0.05;  ///< metres between the evaluation grid's points
+  double accuracy_range = 1.8;        ///< metres: points whose true distance is in [0, range) count
+  Aabb accuracy_box;                  ///< the evaluation box; empty: the ground truth's bounds
   std::vector<std::string> axis_names;        ///< union of the grid axes, in first-seen order
   std::vector<BenchConfiguration> configurations;
   std::vector<BenchScenario> scenarios;
@@ -162,7 +179,8 @@ struct RunRecord {
   /// "ok" and the planner's statuses (c3to/planner.hpp), "in_collision_ground_truth" when the
   /// plan is safe on its field but not on the ground truth (a sample closer to the ground
   /// truth's solids than the scenario's robot_radius, as a flight's collision), "setup_failed" when the
-  /// configuration could not be built for this scenario, "error" for an exception in the run.
+  /// configuration could not be built for this scenario, "error" for an exception in the run;
+  /// in accuracy mode "ok", or "no_observed_points" when the field observes none of the grid.
   std::string status = "error";
   bool success = false;
   std::string message;

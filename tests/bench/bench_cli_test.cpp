@@ -1,6 +1,6 @@
 // `c3to bench` as a user runs it: every output of a tiny matrix, the OMPL log read by OMPL's own
 // ompl_benchmark_statistics, shard + merge = unsharded, one row rerun alone, override paths
-// validated with file:line:column, and a failing configuration kept as a row.
+// validated with file:line:column, a failing configuration kept as a row, and the accuracy mode.
 
 #include "cli_support.hpp"
 
@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kTiny = C3TO_SOURCE_DIR "/tests/bench/data/tiny.yaml";
+const std::string kAccuracy = C3TO_SOURCE_DIR "/tests/bench/data/accuracy.yaml";
 
 // ctest runs every test in its own process, several at once: each process gets its own folders.
 fs::path fresh_dir(const std::string& name) {
@@ -41,9 +42,10 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
-// A bench file beside the tiny one (so that its relative paths resolve the same way).
-std::string tiny_variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = read_text(kTiny);
+// A copy of a bench file of tests/bench/data/ with `from` replaced by `to`.
+std::string bench_variant(const std::string& name, const std::string& from, const std::string& to,
+                          const std::string& source) {
+  std::string text = read_text(source);
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -81,25 +83,36 @@ void expect_same_deterministic(const json& a, const json& b) {
   EXPECT_EQ(a["loop_times_ms"].size(), b["loop_times_ms"].size());
 }
 
-class BenchCli : public testing::Test {
+// One `c3to bench` run (with plots) shared by the tests of a suite; `Bench` names the bench file
+// and the output folder.
+template <class Bench>
+class SharedBenchRun : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-    full_ = new fs::path(fresh_dir("full"));
-    outcome_ = new c3to_cli::Outcome(c3to_cli::run("bench " + kTiny + " --out " + full_->string()));
+    dir_ = new fs::path(fresh_dir(Bench::folder()));
+    outcome_ = new c3to_cli::Outcome(c3to_cli::run("bench " + Bench::file() + " --out " + dir_->string()));
   }
   static void TearDownTestSuite() {
-    delete full_;
+    delete dir_;
     delete outcome_;
   }
-  static fs::path* full_;
+  static fs::path* dir_;
   static c3to_cli::Outcome* outcome_;
 };
-fs::path* BenchCli::full_ = nullptr;
-c3to_cli::Outcome* BenchCli::outcome_ = nullptr;
+template <class Bench>
+fs::path* SharedBenchRun<Bench>::dir_ = nullptr;
+template <class Bench>
+c3to_cli::Outcome* SharedBenchRun<Bench>::outcome_ = nullptr;
+
+struct TinyBench {
+  static std::string file() { return kTiny; }
+  static std::string folder() { return "full"; }
+};
+using BenchCli = SharedBenchRun<TinyBench>;
 
 TEST_F(BenchCli, WritesEveryOutputOfATinyMatrix) {
   ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
-  const json results = read_json(*full_ / "results.json");
+  const json results = read_json(*dir_ / "results.json");
   ASSERT_EQ(results["rows"].size(), 16u);  // 4 configurations x 2 scenarios x 2 seeds
   EXPECT_EQ(results["bench"]["run_count"], 16);
   for (const char* key : {"git_revision", "cpu_model", "cpu_isa", "build_type", "cxx_flags", "command"}) {
@@ -107,27 +120,27 @@ TEST_F(BenchCli, WritesEveryOutputOfATinyMatrix) {
   }
   for (const json& c : results["bench"]["configurations"]) EXPECT_NE(c["pipeline_text"].get<std::string>().find("stages:"), std::string::npos);
 
-  std::istringstream csv(read_text(*full_ / "results.csv"));
+  std::istringstream csv(read_text(*dir_ / "results.csv"));
   std::string line;
   int lines = 0;
   while (std::getline(csv, line)) ++lines;
   EXPECT_EQ(lines, 17);
 
-  const std::string summary = read_text(*full_ / "summary.md");
+  const std::string summary = read_text(*dir_ / "summary.md");
   for (const char* part : {"## S1", "## S2", "paper loop mean / min / max ms", "AMD Ryzen 7 7735HS", "268 / 184 / 374",
                            "git revision", "Rerun any row alone", "## Runs without success", "## Pipelines"}) {
     EXPECT_NE(summary.find(part), std::string::npos) << part;
   }
-  for (const char* log : {"ompl/S1.log", "ompl/S2.log"}) EXPECT_TRUE(fs::exists(*full_ / log)) << log;
+  for (const char* log : {"ompl/S1.log", "ompl/S2.log"}) EXPECT_TRUE(fs::exists(*dir_ / log)) << log;
   for (const char* png : {"loop_time.png", "clearance_vs_length.png", "success_rate.png", "topview_S1.png", "topview_S2.png"}) {
-    EXPECT_TRUE(is_png(*full_ / "plots" / png)) << png;
+    EXPECT_TRUE(is_png(*dir_ / "plots" / png)) << png;
   }
   EXPECT_NE(outcome_->output.find("ETA"), std::string::npos) << outcome_->output;
 }
 
 TEST_F(BenchCli, AFailingConfigurationIsARowWithItsStatus) {
   ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
-  const json results = read_json(*full_ / "results.json");
+  const json results = read_json(*dir_ / "results.json");
   int broken = 0, ok = 0;
   for (const json& row : results["rows"]) {
     if (row["configuration"] == "broken") {
@@ -147,10 +160,10 @@ TEST_F(BenchCli, AFailingConfigurationIsARowWithItsStatus) {
 
 TEST_F(BenchCli, OmplBenchmarkStatisticsReadsTheLogIntoItsDatabase) {
   ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
-  const fs::path db = *full_ / "benchmark.db";
+  const fs::path db = *dir_ / "benchmark.db";
   fs::remove(db);
-  const std::string command = "/usr/bin/ompl_benchmark_statistics " + (*full_ / "ompl/S1.log").string() + " " +
-                              (*full_ / "ompl/S2.log").string() + " -d " + db.string() + " 2>&1";
+  const std::string command = "/usr/bin/ompl_benchmark_statistics " + (*dir_ / "ompl/S1.log").string() + " " +
+                              (*dir_ / "ompl/S2.log").string() + " -d " + db.string() + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
@@ -185,7 +198,7 @@ TEST_F(BenchCli, ShardsMergedEqualTheUnshardedRun) {
   const fs::path merged = fresh_dir("merged");
   const auto merge = c3to_cli::run("bench merge" + dirs + " --no-plots --out " + merged.string());
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
-  const json a = read_json(*full_ / "results.json")["rows"];
+  const json a = read_json(*dir_ / "results.json")["rows"];
   const json b = read_json(merged / "results.json")["rows"];
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -210,7 +223,7 @@ TEST_F(BenchCli, OneRowRerunsAloneWithTheSameResult) {
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   const json rows = read_json(dir / "results.json")["rows"];
   ASSERT_EQ(rows.size(), 1u);
-  expect_same_deterministic(read_json(*full_ / "results.json")["rows"][6], rows[0]);
+  expect_same_deterministic(read_json(*dir_ / "results.json")["rows"][6], rows[0]);
 }
 
 TEST(BenchCliGrid, GridPlannersRunInTheWindowAsBaselines) {
@@ -311,13 +324,24 @@ TEST(BenchCliPlan, ASuccessOnThePlanningFieldWithinTheScenariosRobotRadiusIsACol
   EXPECT_GE(row["metrics"]["planned_min_clearance_m"].get<double>(), 0.0) << "safe for a point on its field";
 }
 
+// An edit of a bench file that `c3to bench` must refuse, naming the edited file and a line.
+struct BadEdit {
+  const char* from;
+  const char* to;
+  const char* expect;  ///< a part of the message
+};
+
+// `line` empty: any line of the file.
+void expect_refused(const BadEdit& edit, const std::string& source, const std::string& line = "") {
+  const std::string file = bench_variant("bad.yaml", edit.from, edit.to, source);
+  const auto outcome = c3to_cli::run("bench " + file + " --no-plots --out " + fresh_dir("bad").string());
+  EXPECT_EQ(outcome.exit_code, 2) << edit.to << "\n" << outcome.output;
+  EXPECT_NE(outcome.output.find(file + ":" + line), std::string::npos) << edit.to << "\n" << outcome.output;  // file:line:column
+  EXPECT_NE(outcome.output.find(edit.expect), std::string::npos) << edit.to << "\n" << outcome.output;
+}
+
 TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
-  struct Case {
-    const char* from;
-    const char* to;
-    const char* expect;
-  };
-  const Case cases[] = {
+  const BadEdit cases[] = {
       {"stages[1].solver.params.max_iterations", "stages[1].solver.params.max_iteratons", "did you mean 'max_iterations'?"},
       {"stages[1].solver.params.max_iterations", "stages[2].solver.params.max_iterations", "has 2 entries"},
       {"stages[1].solver.params.max_iterations", "stage[1].solver.params.max_iterations", "did you mean 'stages'?"},
@@ -327,13 +351,144 @@ TEST(BenchCliErrors, OverridePathsAreValidatedWithFileLineColumn) {
       {"field.params.world_file: /nonexistent/world.yaml", "robot_radius: -0.1", "'robot_radius' must be a length >= 0 m"},
       {"field.params.world_file: /nonexistent/world.yaml", "unknown_is_free: maybe", "'unknown_is_free' must be true or false"},
   };
-  for (const Case& c : cases) {
-    const std::string file = tiny_variant("bad.yaml", c.from, c.to);
-    const auto outcome = c3to_cli::run("bench " + file + " --no-plots --out " + fresh_dir("bad").string());
-    EXPECT_EQ(outcome.exit_code, 2) << c.to << "\n" << outcome.output;
-    EXPECT_NE(outcome.output.find(file + ":"), std::string::npos) << outcome.output;  // file:line:column
-    EXPECT_NE(outcome.output.find(c.expect), std::string::npos) << c.to << "\n" << outcome.output;
+  for (const BadEdit& edit : cases) expect_refused(edit, kTiny);
+}
+
+// The accuracy mode on the exact field, a coarse voxel ESDF and a broken field.
+struct AccuracyBench {
+  static std::string file() { return kAccuracy; }
+  static std::string folder() { return "accuracy"; }
+};
+using BenchAccuracy = SharedBenchRun<AccuracyBench>;
+
+const json& row(const json& results, const std::string& configuration) {
+  for (const json& r : results["rows"]) {
+    if (r["configuration"] == configuration) return r;
   }
+  ADD_FAILURE() << "no row " << configuration;
+  return results["rows"][0];
+}
+
+TEST_F(BenchAccuracy, WritesEveryOutputWithBothMasks) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*dir_ / "results.json");
+  ASSERT_EQ(results["rows"].size(), 3u);
+  EXPECT_EQ(results["bench"]["mode"], "accuracy");
+  EXPECT_EQ(results["bench"]["accuracy"]["resolution"].get<double>(), 0.2);
+  std::istringstream csv(read_text(*dir_ / "results.csv"));
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"accuracy_points", "accuracy_mae_m", "accuracy_rmse_m", "accuracy_bias_m", "accuracy_p95_m",
+                             "accuracy_max_m", "accuracy_strict_points", "accuracy_strict_mae_m"}) {
+    EXPECT_NE(header.find(std::string(",") + column + ","), std::string::npos) << column;
+  }
+  const std::string summary = read_text(*dir_ / "summary.md");
+  const std::string voxel_points = std::to_string(row(results, "voxel")["metrics"]["accuracy_points"].get<long>());
+  const std::string strict_points = std::to_string(row(results, "voxel")["metrics"]["accuracy_strict_points"].get<long>());
+  for (const std::string& part : {std::string("## sim"), std::string("| mask | points | MAE mm | RMSE mm | bias mm | p95 mm | max mm |"),
+                                  std::string("| voxel | observed, 0 ≤ d < 1.8 m | ") + voxel_points + " |",
+                                  std::string("| voxel | strict: and estimate > 0 | ") + strict_points + " |",
+                                  std::string("git revision"), std::string("## Runs without success"), std::string("## Pipelines")}) {
+    EXPECT_NE(summary.find(part), std::string::npos) << part << "\n" << summary;
+  }
+  EXPECT_EQ(summary.find("loop mean ms"), std::string::npos) << "nothing is planned";
+  EXPECT_TRUE(fs::exists(*dir_ / "ompl/sim.log"));
+  EXPECT_TRUE(is_png(*dir_ / "plots" / "accuracy.png"));
+}
+
+TEST_F(BenchAccuracy, TheExactFieldHasNoErrorAndTheVoxelFieldSome) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*dir_ / "results.json");
+  const json& exact = row(results, "exact")["metrics"];
+  ASSERT_EQ(row(results, "exact")["status"], "ok") << row(results, "exact")["message"];
+  EXPECT_GT(exact["accuracy_points"].get<double>(), 0.0);
+  // The exact field knows every point of its world's bounds (the evaluation box).
+  EXPECT_EQ(exact["accuracy_points"], exact["accuracy_in_range_points"]);
+  EXPECT_LT(exact["accuracy_in_range_points"].get<double>(), exact["accuracy_grid_points"].get<double>());
+  for (const char* name : {"accuracy_mae_m", "accuracy_rmse_m", "accuracy_bias_m", "accuracy_p95_m", "accuracy_max_m",
+                           "accuracy_strict_mae_m", "accuracy_strict_max_m"}) {
+    EXPECT_LT(std::abs(exact[name].get<double>()), 1e-6) << name;
+  }
+  const json& voxel = row(results, "voxel")["metrics"];
+  ASSERT_EQ(row(results, "voxel")["status"], "ok") << row(results, "voxel")["message"];
+  EXPECT_GT(voxel["accuracy_points"].get<double>(), 0.0);
+  EXPECT_LT(voxel["accuracy_points"].get<double>(), voxel["accuracy_in_range_points"].get<double>()) << "two scans see part";
+  const double mae = voxel["accuracy_mae_m"].get<double>();
+  EXPECT_TRUE(std::isfinite(mae) && mae > 0.0) << mae;
+  EXPECT_GE(voxel["accuracy_rmse_m"].get<double>(), mae);
+  EXPECT_GE(voxel["accuracy_max_m"].get<double>(), voxel["accuracy_p95_m"].get<double>());
+  EXPECT_GT(voxel["map_update_ms"].get<double>(), 0.0);
+  EXPECT_GT(voxel["field_memory_bytes"].get<double>(), 0.0);
+  for (const json& r : results["rows"]) {
+    if (!r["success"].get<bool>()) continue;
+    EXPECT_LE(r["metrics"]["accuracy_strict_points"].get<double>(), r["metrics"]["accuracy_points"].get<double>())
+        << r["configuration"];
+  }
+}
+
+TEST_F(BenchAccuracy, AFieldThatCannotBeBuiltIsARow) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*dir_ / "results.json");
+  const json& broken = row(results, "broken");
+  EXPECT_EQ(broken["status"], "setup_failed");
+  EXPECT_FALSE(broken["success"].get<bool>());
+  EXPECT_NE(broken["message"].get<std::string>().find("/nonexistent/world.yaml"), std::string::npos) << broken["message"];
+  EXPECT_TRUE(broken["metrics"]["accuracy_mae_m"].is_null());
+}
+
+TEST_F(BenchAccuracy, ShardsMergedKeepTheEvaluationGrid) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  std::string dirs;
+  for (int k = 1; k <= 2; ++k) {
+    const fs::path dir = fresh_dir("accuracy_shard" + std::to_string(k));
+    const auto shard = c3to_cli::run("bench " + kAccuracy + " --no-plots --shard " + std::to_string(k) + "/2 --out " + dir.string());
+    ASSERT_EQ(shard.exit_code, 0) << shard.output;
+    dirs += " " + dir.string();
+  }
+  const fs::path merged = fresh_dir("accuracy_merged");
+  const auto merge = c3to_cli::run("bench merge" + dirs + " --no-plots --out " + merged.string());
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  auto grid_line = [](const std::string& summary) {
+    const auto at = summary.find("Evaluation grid:");
+    return at == std::string::npos ? std::string() : summary.substr(at, summary.find('\n', at) - at);
+  };
+  const std::string full = grid_line(read_text(*dir_ / "summary.md"));
+  EXPECT_NE(full.find("(-5, -5, -1) .. (5, 5, 6) m at 0.2 m"), std::string::npos) << full;
+  EXPECT_EQ(grid_line(read_text(merged / "summary.md")), full);
+  const json a = read_json(*dir_ / "results.json")["rows"];
+  const json b = read_json(merged / "results.json")["rows"];
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) expect_same_deterministic(a[i], b[i]);
+}
+
+TEST(BenchAccuracyBox, AGivenBoxIsTheGrid) {
+  const std::string file = bench_variant("accuracy_box.yaml", "accuracy: {resolution: 0.2, range: 1.8}",
+                                         "accuracy: {resolution: 0.25, range: 1.0, box_min: [-2, -2, 0.5], box_max: [2, 2, 3.5]}",
+                                         kAccuracy);
+  const fs::path dir = fresh_dir("accuracy_box");
+  const auto outcome = c3to_cli::run("bench " + file + " --no-plots --run 0 --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json exact = read_json(dir / "results.json")["rows"][0]["metrics"];
+  EXPECT_EQ(exact["accuracy_grid_points"].get<double>(), (4.0 / 0.25) * (4.0 / 0.25) * (3.0 / 0.25));
+  EXPECT_GT(exact["accuracy_points"].get<double>(), 0.0);
+  EXPECT_LT(exact["accuracy_max_m"].get<double>(), 1e-6);
+}
+
+TEST(BenchAccuracyErrors, BadAccuracyKeysAndValuesNameFileLineAndKey) {
+  const std::string block = "accuracy: {resolution: 0.2, range: 1.8}";
+  const BadEdit cases[] = {
+      {"resolution: 0.2", "resolutoin: 0.2", "did you mean 'resolution'?"},
+      {"resolution: 0.2", "resolution: -0.2", "'accuracy.resolution' must be > 0"},
+      {"range: 1.8", "range: far", "'accuracy.range' must be a finite number"},
+      {"range: 1.8", "range: 1.8, box_min: [0, 0, 0]", "needs both 'box_min' and 'box_max'"},
+      {"range: 1.8", "range: 1.8, box_min: [0, 0, 0], box_max: [1, 1, 0]", "'accuracy.box_max' must exceed"},
+      {"resolution: 0.2", "resolution: 0.001", "give 'accuracy.box_min' and 'accuracy.box_max' or a coarser"},
+      {"mode: accuracy", "mode: plan", "'accuracy' configures mode: accuracy"},
+  };
+  // Every error is reported in the accuracy block (in a plan bench, at the block it should not have).
+  const std::string text = read_text(kAccuracy);
+  const std::string line = std::to_string(std::count(text.begin(), text.begin() + text.find(block), '\n') + 1);
+  for (const BadEdit& edit : cases) expect_refused(edit, kAccuracy, line + ":");
 }
 
 }  // namespace

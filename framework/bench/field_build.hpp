@@ -1,0 +1,46 @@
+#pragma once
+// A run's field built from the scenario's mapping scans, shared by the modes that query one
+// field per run (plan, accuracy), so that both measure the same field for the same settings.
+
+#include "c3to/bench.hpp"
+#include "c3to/distance_field.hpp"
+#include "c3to/ground_truth.hpp"
+
+#include <chrono>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace c3to::bench {
+
+double ms_since(std::chrono::steady_clock::time_point begin);
+
+struct BuiltField {
+  std::shared_ptr<FieldSource> source;
+  FieldPtr field;
+  double setup_ms = 0.0, map_update_ms = std::numeric_limits<double>::quiet_NaN(), memory_bytes = 0.0;
+};
+
+/// Writes a field's build figures into record.metrics (field_setup_ms, map_update_ms,
+/// field_memory_bytes) and its describe() into record.field_description.
+void store(const BuiltField& built, RunRecord& record);
+
+/// One field per (field configuration with its teacher, scenario, seed): configurations that
+/// differ only in their planner settings query one field, built (mapped, trained) once, and its
+/// build figures are reported on every row that uses it.
+class FieldCache {
+ public:
+  /// The field of `pipeline` (${scenario} and ${seed} already substituted) for `scenario` and `seed`:
+  /// created, told that queries will fall in `region` (FieldSource::set_region_of_interest), then
+  /// fed every scan of scenario.scans in lock-step when it has a MapUpdater. The LiDAR senses
+  /// `truth` when it is non-null, else the scenario's primitives. The region of the first
+  /// request of a key is the one the field was built for. Throws what building the field throws.
+  const BuiltField& get(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
+                        const Aabb& region, PluginRegistry& registry, const GroundTruth* truth = nullptr);
+
+ private:
+  std::map<std::string, BuiltField> fields_;
+};
+
+}  // namespace c3to::bench
