@@ -14,7 +14,7 @@ goal_selector:
   # min_clearance: metres beyond robot_radius (a goal needs 0.5 m of field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point up to 1.5 m beside it before the
   # selector steps back along the path (a stepped-back goal in front of a pole was hovered at)
-  params: {min_clearance: 0.2, side_search: 1.5}
+  params: {min_clearance: 0.2, side_search: 1.5, back_to_path: true}
 # Plans the global path of a goal-only scenario (s1_goal_only.yaml) on the prior map, and again
 # when the map shows it blocked; unused when the scenario gives its path.
 global_planner:

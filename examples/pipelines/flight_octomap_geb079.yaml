@@ -17,7 +17,7 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+  params: {min_clearance: 0.2, back_to_path: true}   # a goal needs 0.5 m of field distance; back_to_path: see flight_octomap.yaml
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.27   # metres: the scenario's 0.25 m drone plus 2 cm. The door at x = 11.4 leaves 0.40 m on the
                      # loaded map; with 0.3 m every plan there failed in flight (0.28-0.30 m at best) once the

@@ -9,7 +9,7 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.2}   # metres beyond robot_radius: a goal needs 0.5 m of field distance
+  params: {min_clearance: 0.2, back_to_path: true}   # a goal needs 0.5 m of field distance; back_to_path: see flight_octomap.yaml
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved

@@ -15,7 +15,7 @@ goal_selector:
   # min_clearance: metres beyond robot_radius (a goal needs 0.6 m of field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
   # 2 m away, instead of stepping back behind the obstacle (as flight_octomap.yaml)
-  params: {min_clearance: 0.2, side_search: 2.0}
+  params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved

@@ -55,7 +55,7 @@ PlanStatus goal_failure_status(GoalStatus status) {
 
 bool is_found(GoalStatus status) {
   return status == GoalStatus::kOk || status == GoalStatus::kSteppedBack || status == GoalStatus::kBestClearance ||
-         status == GoalStatus::kAtGoal;
+         status == GoalStatus::kAtGoal || status == GoalStatus::kBackToPath;
 }
 
 bool is_known(PointStatus status) { return status == PointStatus::kObserved; }

@@ -7,20 +7,21 @@
 
 namespace c3to {
 
-/// The goal selector's answer. The first four are found goals (LocalGoal::found is true), the
+/// The goal selector's answer. The first five are found goals (LocalGoal::found is true), the
 /// rest failures; the planner maps each to a PlanStatus without going through text.
 enum class GoalStatus {
   kOk,                  ///< the furthest in-window waypoint is a safe goal
   kSteppedBack,         ///< the furthest is unsafe: an earlier waypoint is the goal
   kBestClearance,       ///< no waypoint is safe: the path point of largest clearance (waypoint_index -1)
   kAtGoal,              ///< the path ends at the vehicle (nothing to fly to): the goal is the vehicle position
+  kBackToPath,          ///< the path lies outside the local window: the goal is the window's point nearest it
   kInvalidPath,         ///< empty path, a non-finite waypoint or a non-finite position
   kNoWaypointInWindow,  ///< the waypoint nearest the vehicle lies outside the local window
   kNoSafeGoal,          ///< no point of the in-window path has the required clearance in known space
 };
 
-/// "ok", "stepped_back", "best_clearance", "at_goal", "invalid_path", "no_waypoint_in_window",
-/// "no_safe_goal".
+/// "ok", "stepped_back", "best_clearance", "at_goal", "back_to_path", "invalid_path",
+/// "no_waypoint_in_window", "no_safe_goal".
 const char* to_string(GoalStatus status);
 
 struct GoalQuery {
@@ -40,7 +41,7 @@ struct GoalQuery {
 };
 
 struct LocalGoal {
-  bool found = false;                 ///< status is kOk, kSteppedBack, kBestClearance or kAtGoal
+  bool found = false;                 ///< status is kOk, kSteppedBack, kBestClearance, kAtGoal or kBackToPath
   Vec3 goal = Vec3::Zero();           ///< world frame
   int waypoint_index = -1;            ///< index in the path, or -1 for a point between waypoints
   double clearance = 0.0;             ///< field distance at the goal

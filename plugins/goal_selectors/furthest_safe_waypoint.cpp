@@ -11,6 +11,12 @@
 // Stepping back keeps the goal between the vehicle and the obstacle, so a vehicle that reaches
 // it finds the same unsafe waypoints ahead and hovers; the goal beside the obstacle leads
 // around it.
+//
+// With back_to_path (beyond the paper) a vehicle whose nearest waypoint lies outside its local
+// window (carried off the path, e.g. up over an obstacle's unseen top) flies back to the path:
+// the goal is the point of the window, kBackToPathInset inside its faces, nearest that waypoint
+// or, when that is not safe, the next one along the path. Without it such a vehicle has no goal
+// and hovers.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -40,13 +46,19 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
            "(across the path, at most this far; left or right before up or down); 0 (default, the paper): step back "
            "along the path")
         .min(0.0);
+    s.flag("back_to_path", false,
+           "when the waypoint nearest the vehicle lies outside the local window, the goal is the point of the window "
+           "(0.2 m inside its faces) nearest that waypoint, or the next along the path, if safe (status back_to_path); "
+           "false (default, the paper): "
+           "no_waypoint_in_window");
   }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
       : min_clearance_(p.real("min_clearance")),
         min_distance_(p.real("min_distance")),
         spacing_(p.real("sample_spacing")),
-        side_search_(p.real("side_search")) {}
+        side_search_(p.real("side_search")),
+        back_to_path_(p.flag("back_to_path")) {}
 
   LocalGoal select(const c3to::GoalQuery& q) const override {
     if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
@@ -65,7 +77,9 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
         if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
       }
     }
+    const double required = q.robot_radius + min_clearance_;
     if (!q.window.contains(w[nearest])) {
+      if (back_to_path_) return back_to_path(q, nearest, required);
       return failure(GoalStatus::kNoWaypointInWindow, "the waypoint nearest the vehicle (" + std::to_string(nearest) +
                                                           ") is outside the local window");
     }
@@ -79,7 +93,6 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     c3to::FieldSamples samples;
     q.field->evaluate(points, samples, false);
 
-    const double required = q.robot_radius + min_clearance_;
     if (side_search_ > 0.0 && (w[last] - q.position).norm() >= min_distance_) {
       const double clearance = samples.distance[static_cast<Eigen::Index>(last - nearest)];
       if (!usable(samples.status[last - nearest], q) || !(clearance >= required)) {
@@ -119,6 +132,37 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     goal.status = status;
     goal.message = message;
     return goal;
+  }
+
+  /// The waypoint nearest the vehicle, w[nearest], lies outside the window: the goal is the
+  /// point of the shrunk window nearest the first waypoint from w[nearest] on whose point keeps
+  /// `required` (the point below the nearest one can lie over the obstacle that carried the
+  /// vehicle off; one further along leads on past it).
+  LocalGoal back_to_path(const c3to::GoalQuery& q, std::size_t nearest, double required) const {
+    const std::vector<Vec3>& w = q.path->waypoints;
+    const std::string where = "the waypoint nearest the vehicle (" + std::to_string(nearest) + ") is outside the local window";
+    constexpr double kBackToPathInset = 0.2;  // metres: the goal stays inside the window
+    const Vec3 inset = (q.window.size() / 2.0).cwiseMin(Vec3::Constant(kBackToPathInset));
+    const Vec3 lo = q.window.min + inset, hi = q.window.max - inset;
+    c3to::Points targets(3, static_cast<Eigen::Index>(w.size() - nearest));
+    for (std::size_t i = nearest; i < w.size(); ++i) targets.col(static_cast<Eigen::Index>(i - nearest)) = w[i].cwiseMax(lo).cwiseMin(hi);
+    c3to::FieldSamples s;
+    q.field->evaluate(targets, s, false);
+    for (Eigen::Index k = 0; k < targets.cols(); ++k) {
+      const Vec3 target = targets.col(k);
+      if ((target - q.position).norm() < min_distance_ || !usable(s.status[static_cast<std::size_t>(k)], q) ||
+          !(s.distance[k] >= required)) {
+        continue;
+      }
+      LocalGoal goal;
+      goal.found = true;
+      goal.goal = target;
+      goal.clearance = s.distance[k];
+      goal.status = GoalStatus::kBackToPath;
+      goal.message = where + "; back towards waypoint " + std::to_string(nearest + static_cast<std::size_t>(k));
+      return goal;
+    }
+    return failure(GoalStatus::kNoWaypointInWindow, where + "; no way back towards the path from it on is safe");
   }
 
   /// Every waypoint up to the end of the path lies within min_distance of the vehicle: the goal
@@ -224,6 +268,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
   }
 
   double min_clearance_, min_distance_, spacing_, side_search_;
+  bool back_to_path_;
 };
 
 }  // namespace

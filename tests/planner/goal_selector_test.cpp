@@ -37,6 +37,11 @@ class GoalSelectorTest : public ::testing::Test {
     params.set("side_search", metres);
     selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
   }
+  void use_back_to_path() {
+    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+    params.set("back_to_path", true);
+    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  }
 
   test::RecordingField field;
   std::unique_ptr<GoalSelector> selector;
@@ -134,6 +139,37 @@ TEST_F(GoalSelectorTest, InvalidPaths) {
   EXPECT_EQ(select(Vec3(0, 0, 1), {}).status, GoalStatus::kInvalidPath);
   EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, std::nan(""), 1}}).status, GoalStatus::kInvalidPath);
   EXPECT_EQ(select(Vec3(0, 0, 1), {{10, 0, 1}, {11, 0, 1}}).status, GoalStatus::kNoWaypointInWindow);
+}
+
+// A vehicle carried above the path (its window, 3.2 m high, no longer holds a waypoint) flies
+// back towards it with back_to_path: the goal is the window's point nearest the nearest waypoint,
+// 0.2 m inside its faces; without it there is no goal.
+TEST_F(GoalSelectorTest, BackToThePathFromAboveIt) {
+  const std::vector<Vec3> path{{0, -2, 1}, {0, -1, 1}, {1, -1, 1}};
+  const Vec3 above(0, -1, 3.0);  // window z in [1.4, 4.6]: every waypoint is below it
+  EXPECT_EQ(select(above, path).status, GoalStatus::kNoWaypointInWindow);
+  use_back_to_path();
+  const LocalGoal g = select(above, path);
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kBackToPath);
+  EXPECT_EQ(g.waypoint_index, -1);
+  EXPECT_NEAR(g.goal.x(), 0.0, 1e-12);
+  EXPECT_NEAR(g.goal.y(), -1.0, 1e-12);
+  EXPECT_NEAR(g.goal.z(), 1.4 + 0.2, 1e-12);
+  EXPECT_GE(g.clearance, robot_radius + 0.2);
+  EXPECT_STREQ(to_string(g.status), "back_to_path");
+  // A path beyond the pole: every way back ends 0.2 m inside the window, at (2.8, 0, 1), inside
+  // the pole's clearance, so there is still no goal, and the message says why.
+  const LocalGoal blocked = select(Vec3(0, 0, 1), {{3.5, 0, 1}, {4, 0, 1}});
+  EXPECT_FALSE(blocked.found);
+  EXPECT_EQ(blocked.status, GoalStatus::kNoWaypointInWindow);
+  EXPECT_NE(blocked.message.find("no way back"), std::string::npos) << blocked.message;
+  // Above the pole the point below the nearest waypoint is not safe: the next one's is.
+  const LocalGoal on = select(Vec3(2.5, 0, 3.0), {{2.5, 0, 1}, {4.5, 0, 1}});
+  ASSERT_TRUE(on.found) << on.message;
+  EXPECT_EQ(on.status, GoalStatus::kBackToPath);
+  EXPECT_NEAR(on.goal.x(), 4.5, 1e-12);
+  EXPECT_NEAR(on.goal.z(), 1.6, 1e-12);
 }
 
 TEST_F(GoalSelectorTest, ThePathEndingAtTheVehicleIsAtGoal) {
