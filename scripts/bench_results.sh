@@ -2,7 +2,7 @@
 # Writes docs/results.md from `c3to bench` runs (nothing in it is typed by hand): runs each
 # bench below into out/results/<name>/ and concatenates their summary.md, headings one level
 # down, under a short header.
-#   scripts/bench_results.sh [--assemble-only] [BENCH_NAME ...]   (default: paper_table2 paper_table3 paper_table3_exact window_sweep fields_ab)
+#   scripts/bench_results.sh [--assemble-only] [BENCH_NAME ...]   (default: paper_table2 paper_table3 paper_table3_exact window_sweep fields_ab esdf_accuracy)
 # --assemble-only reuses the out/results/<name>/ directories of an earlier run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,7 @@ C3TO=${C3TO:-build/bin/c3to}
 assemble_only=0
 if [ "${1:-}" = "--assemble-only" ]; then assemble_only=1; shift; fi
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(paper_table2 paper_table3 paper_table3_exact window_sweep fields_ab)
+[ ${#names[@]} -gt 0 ] || names=(paper_table2 paper_table3 paper_table3_exact window_sweep fields_ab esdf_accuracy)
 
 for name in "${names[@]}"; do
   if [ $assemble_only = 0 ]; then
