@@ -169,6 +169,10 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
       {"voxel_size", 0.05},
       {"free_ray_radius_voxels", 1.0},  // carve every voxel a ray passes: a LiDAR's rays are sparse
       {"max_range", 20.0},
+      // The ESDF re-propagates a surface point that moved more than this (voxels) between scans:
+      // most of the teacher's cost (0.75 s of CPU per scan at the default 0.1, 0.42 s at 0.5,
+      // its own MAE within 2 m 6.8 -> 10.4 mm, still 5x below the network's goal).
+      {"site_update_voxels", static_cast<double>(state.range(6)) / 100.0},
       {"bounds_min", vec(box.min)},
       {"bounds_max", vec(box.max)}};
   // The probe: free-space points within 2 m of a surface that a twin of the teacher, fed all the
@@ -212,15 +216,19 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
   state.counters["teacher_mae_2m_m"] = teacher_mae;
 }
 // trainer 0: fused, 1: libtorch; the network's layers and width; rounds of 50 steps before the
-// rounds of 10 (initial_updates).
+// rounds of 10 (initial_updates); the teacher's site_update_voxels in hundredths of a voxel (10:
+// the plugin's default 0.1).
 BENCHMARK(BM_OnlineAccuracyVoxelTeacher)
-    ->Args({4000, 30, 0, 4, 256, 5})
-    ->Args({4000, 30, 1, 4, 256, 5})
-    ->Args({4000, 30, 0, 3, 128, 5})
-    ->Args({4000, 30, 0, 4, 128, 5})
-    ->Args({4000, 30, 0, 4, 256, 1})
-    ->Args({8000, 30, 0, 4, 256, 1})
-    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width", "initial"})
+    ->Args({4000, 30, 0, 4, 256, 5, 10})
+    ->Args({4000, 30, 1, 4, 256, 5, 10})
+    ->Args({4000, 30, 0, 3, 128, 5, 10})
+    ->Args({4000, 30, 0, 4, 128, 5, 10})
+    ->Args({4000, 30, 0, 4, 256, 1, 10})
+    ->Args({8000, 30, 0, 4, 256, 1, 10})
+    ->Args({4000, 30, 0, 4, 256, 5, 50})
+    ->Args({4000, 30, 0, 4, 128, 5, 50})
+    ->Args({4000, 30, 0, 3, 128, 5, 50})
+    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width", "initial", "site_update"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
