@@ -215,7 +215,7 @@ void BM_PlanningWhileTraining(benchmark::State& state) {
     state.counters["rounds_during"] = rounds.load();
   }
 }
-BENCHMARK(BM_PlanningWhileTraining)->Arg(60)->ArgNames({"plans"})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PlanningWhileTraining)->Arg(60)->Arg(600)->ArgNames({"plans"})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
