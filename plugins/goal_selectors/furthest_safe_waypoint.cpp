@@ -49,8 +49,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     s.flag("back_to_path", false,
            "when the waypoint nearest the vehicle lies outside the local window, the goal is the point of the window "
            "(0.2 m inside its faces) nearest that waypoint, or the next along the path, if safe (status back_to_path); "
-           "false (default, the paper): "
-           "no_waypoint_in_window");
+           "false (default, the paper): no_waypoint_in_window");
   }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
