@@ -84,8 +84,9 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
   return true;
 }
 
-bool GlobalRoute::plan_on_prior_map(const World& truth) {
+bool GlobalRoute::plan_on_prior_map(const World& truth, const DistanceField* prior_field) {
   if (!planner_) return true;
+  if (prior_field) return plan(start_, *prior_field);
   return plan(start_, WorldField(truth.prior_map()));
 }
 

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 namespace c3to {
@@ -237,6 +239,36 @@ TEST(Flight, BadOptionsAreErrors) {
   Scenario empty = scenario;
   empty.path.waypoints.clear();
   EXPECT_THROW(fly(config, test::registry(), empty, FlightOptions{}), Error);
+}
+
+// A goal-only scenario whose ground truth is a mesh has no primitive prior map: the first global
+// path is planned on the pipeline's field at take-off (here the building's exact mesh field), so
+// it already leads through the room's door and never needs replanning.
+TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnThePipelinesField) {
+  Scenario scenario = load_scenario(test::example("scenarios/building_corridor.yaml"));
+  scenario.goal_only = true;
+  scenario.goal = Vec3(4.0, 3.5, 1.2);  // in the first north room: the straight line meets its wall
+  scenario.path.waypoints.clear();
+  std::ifstream in(test::example("pipelines/flight_analytic.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string field = "  plugin: analytic_field\n  params: {world_file: \"${scenario}\"}";
+  ASSERT_NE(text.find(field), std::string::npos);
+  text.replace(text.find(field), field.size(),
+               "  plugin: mesh_field\n  params: {mesh_file: \"" + test::example("worlds/building.obj") + "\"}");
+  // The room's door is 1.1 m wide: a finer grid and less clearance than the pipeline's corridor settings.
+  const std::string grid = "params: {resolution: 0.2, robot_radius: 0.3, clearance: 0.2}";
+  ASSERT_NE(text.find(grid), std::string::npos);
+  text.replace(text.find(grid), grid.size(), "params: {resolution: 0.1, robot_radius: 0.3, clearance: 0.05}");
+  const PipelineConfig config = parse_pipeline(text, "flight_analytic.yaml with mesh_field", test::registry());
+  FlightOptions o = quick();
+  o.max_time_s = 20.0;
+  const FlightResult f = fly(config, test::registry(), scenario, o);
+  EXPECT_EQ(f.global_plans, 1) << f.summary();
+  EXPECT_EQ(f.global_plan_failures, 0) << f.message;
+  ASSERT_GE(f.global_path.waypoints.size(), 2u);
+  for (const Vec3& w : f.global_path.waypoints) EXPECT_GE(scenario.ground_truth->distance(w), 0.3) << w.transpose();
+  EXPECT_EQ(f.collisions, 0) << f.summary();
+  EXPECT_TRUE(f.success) << f.summary();
 }
 
 // A mesh ground truth has no primitives to draw: world.json carries its signed distance on a
