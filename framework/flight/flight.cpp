@@ -146,21 +146,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   auto clearance = [&](const Vec3& p) { return file_truth ? file_truth->distance(p) : world.distance(p); };
   // The global path: the scenario's, or planned on the prior map (a goal-only scenario).
   flight::GlobalRoute route(config, registry, scenario, options.global_planning_margin_m);
-  // A mesh or OctoMap ground truth has no primitives to make the prior map of: the prior map is
-  // what the pipeline's field holds at take-off (its map_file), over the whole search box (a
-  // rolling EDT box serves just that region until the first plan moves it to the vehicle).
-  FieldPtr prior_field;
-  if (route.planned() && file_truth) {
-    source->set_region_of_interest(route.bounds());
-    prior_field = source->snapshot();
-    if (!prior_field) {
-      r.status = FlightStatus::kNoGlobalPath;
-      r.message = "no global path: the scenario's ground truth is a file, so the prior map is the pipeline's field at "
-                  "take-off, and the field '" + config.field.plugin + "' holds no map then (give it a map_file)";
-      return r;
-    }
-  }
-  if (!route.plan_on_prior_map(world, prior_field.get())) {
+  if (!route.plan_on_prior_map(scenario, *source)) {
     r.status = FlightStatus::kNoGlobalPath;
     r.message = "no global path on the prior map: " + route.message();
     r.global_plans = route.plans();

@@ -84,10 +84,18 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
   return true;
 }
 
-bool GlobalRoute::plan_on_prior_map(const World& truth, const DistanceField* prior_field) {
+bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& source) {
   if (!planner_) return true;
-  if (prior_field) return plan(start_, *prior_field);
-  return plan(start_, WorldField(truth.prior_map()));
+  if (!scenario.ground_truth) return plan(start_, WorldField(scenario.world.prior_map()));
+  // A rolling EDT box serves just this region until the first plan moves it to the vehicle.
+  source.set_region_of_interest(bounds_);
+  const FieldPtr prior = source.snapshot();
+  if (!prior) {
+    message_ = "the scenario's ground truth is a file, so the prior map is the pipeline's field at take-off, and it "
+               "holds no map then (give it a map_file)";
+    return false;
+  }
+  return plan(start_, *prior);
 }
 
 bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& field, double radius) {

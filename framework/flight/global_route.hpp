@@ -27,13 +27,11 @@ class GlobalRoute {
   int failures() const { return failures_; }
   const std::string& message() const { return message_; }
 
-  /// The box the global planner searches (start and goal grown by the margin); empty when the
-  /// scenario gives its path.
-  const Aabb& bounds() const { return bounds_; }
-  /// Plans the first path on the prior map: `prior_field` when given (a mesh or OctoMap ground
-  /// truth has no primitives: its prior map is what the pipeline's field holds at take-off), else
-  /// the exact field of `truth`'s mapped primitives; false (with message()) when there is none.
-  bool plan_on_prior_map(const World& truth, const DistanceField* prior_field = nullptr);
+  /// Plans the first path on the prior map: the exact field of the scenario's mapped primitives,
+  /// or, for a mesh or OctoMap ground truth (no primitives), what the pipeline's field `source`
+  /// holds at take-off over the search box (its map_file); false (with message()) when there is
+  /// no path, or no such map.
+  bool plan_on_prior_map(const Scenario& scenario, FieldSource& source);
   /// When the rest of the path from the waypoint nearest `position` passes closer than `radius`
   /// to an observed obstacle of `field`, replans from `position` on `field`; a failed replan
   /// keeps the old path. Returns true when the path changed.
