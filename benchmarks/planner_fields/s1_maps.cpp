@@ -99,7 +99,7 @@ std::string trained_siren_file(Teacher teacher) {
                            (teacher == Teacher::kAnalytic ? "analytic" : "voxel") + "_v1.pt";
   if (std::filesystem::exists(path)) return path;
   const S1Maps& m = s1_maps();
-  // Defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012, 5 L1 + 2 eikonal, 50 epochs per update
+  // Defaults (4 x 256, omega0 30, AdamW 1e-4 / 0.012, 5 L1 + 2 eikonal, 50 epochs per update
   // for the first 5 updates) except ~4700 samples per step, so that training takes minutes.
   const ComponentConfig siren = component("siren_field", {{"bounds_min", vec(m.map_box.min)},
                                                           {"bounds_max", vec(m.map_box.max)},

@@ -57,7 +57,7 @@ double mean_absolute_error(const c3to::DistanceField& field, const Probe& probe,
 }
 
 // Per-round sample counts scaled from the defaults (36000) to ~`samples` per step, so that a run
-// takes minutes on a CPU; everything else at the defaults (4 x 256, omega0 30, AdamW 4e-4 / 0.012,
+// takes minutes on a CPU; everything else at the defaults (4 x 256, omega0 30, AdamW 1e-4 / 0.012,
 // 50 epochs for 5 updates then 10, 5 L1 + 2 eikonal).
 std::map<std::string, c3to::ParamValue> siren_params(const c3to::Aabb& box, std::int64_t samples) {
   return {{"bounds_min", vec(box.min)},           {"bounds_max", vec(box.max)},
@@ -209,6 +209,8 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
     params["hidden_layers"] = state.range(3);
     params["hidden_width"] = state.range(4);
     params["initial_updates"] = state.range(5);
+    params["learning_rate"] = static_cast<double>(state.range(7)) * 1e-5;
+    params["epochs"] = state.range(8);
     auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", params),
                                                      siren_test::component("voxel_esdf_field", voxel));
     train_rounds(state, *field, scans, probe);
@@ -217,18 +219,22 @@ void BM_OnlineAccuracyVoxelTeacher(benchmark::State& state) {
 }
 // trainer 0: fused, 1: libtorch; the network's layers and width; rounds of 50 steps before the
 // rounds of 10 (initial_updates); the teacher's site_update_voxels in hundredths of a voxel (10:
-// the plugin's default 0.1).
+// the plugin's default 0.1); AdamW's learning rate in 1e-5 (10: the default 1e-4); the steps of
+// a later round (epochs, default 10).
 BENCHMARK(BM_OnlineAccuracyVoxelTeacher)
-    ->Args({4000, 30, 0, 4, 256, 5, 10})
-    ->Args({4000, 30, 1, 4, 256, 5, 10})
-    ->Args({4000, 30, 0, 3, 128, 5, 10})
-    ->Args({4000, 30, 0, 4, 128, 5, 10})
-    ->Args({4000, 30, 0, 4, 256, 1, 10})
-    ->Args({8000, 30, 0, 4, 256, 1, 10})
-    ->Args({4000, 30, 0, 4, 256, 5, 50})
-    ->Args({4000, 30, 0, 4, 128, 5, 50})
-    ->Args({4000, 30, 0, 3, 128, 5, 50})
-    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width", "initial", "site_update"})
+    ->Args({4000, 30, 0, 4, 256, 5, 10, 10, 10})   // the plugin's defaults
+    ->Args({4000, 30, 0, 4, 256, 5, 10, 40, 10})
+    ->Args({4000, 30, 1, 4, 256, 5, 10, 10, 10})   // the libtorch trainer
+    ->Args({4000, 30, 0, 4, 256, 1, 50, 10, 10})   // one initial round, a cheaper teacher
+    ->Args({4000, 30, 0, 4, 256, 1, 50, 40, 10})
+    ->Args({4000, 30, 0, 4, 256, 1, 50, 100, 10})
+    ->Args({4000, 30, 0, 4, 256, 1, 50, 3, 10})
+    ->Args({4000, 30, 0, 3, 128, 5, 10, 10, 10})
+    ->Args({4000, 30, 0, 3, 128, 5, 10, 40, 10})
+    ->Args({4000, 30, 0, 4, 128, 5, 10, 10, 10})
+    ->Args({4000, 30, 0, 4, 128, 5, 10, 40, 10})
+    ->ArgNames({"samples_per_round", "scans", "trainer", "layers", "width", "initial", "site_update",
+                "learning_rate", "epochs"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -2,8 +2,10 @@
 // time while the caller waits), because the machine is shared and the wall clock also counts
 // time spent waiting for a core.
 //   BM_NewObstacle     trained on 4 scans of the test world, then an obstacle appears in front of
-//                      the sensor: training rounds on scans of the changed world until the
-//                      snapshot's mean |f| on the obstacle's visible face is <= 10 cm;
+//                      the sensor, across the path the planner planned before it: training
+//                      rounds on scans of the changed world until the snapshot's mean |f| on the
+//                      obstacle's visible face is <= 10 cm and >= 0.3 m of the planned path's
+//                      clearance error is gone; each round replans on the new snapshot;
 //   BM_PlanningWhileTraining  the planning loop (Planner::plan, the example Ceres pipeline on the
 //                      S1 scenario) on the newest snapshot, idle and while the training thread
 //                      trains round after round: wall-clock p50 / p95 per plan and their ratio.
@@ -22,6 +24,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 #include <thread>
 
 namespace {
@@ -59,13 +62,13 @@ c3to::LidarOptions lidar_options() {
   return o;
 }
 
-// A 0.6 x 0.6 x 2 m pillar 1.5 m in front of the sensor at the origin: its face y = -1.2 faces
-// the sensor.
-const char* kPillar = "  - {type: box, centre: [0.0, -1.5, 1.0], size: [0.6, 0.6, 2.0]}\n";
+// A 1.2 x 0.6 x 2 m pillar 1.5 m in front of the sensor at the origin, across the path planned
+// before it (which bends 0.5 m to +x, away from the sphere): its face y = -1.2 faces the sensor.
+const char* kPillar = "  - {type: box, centre: [0.5, -1.5, 1.0], size: [1.2, 0.6, 2.0]}\n";
 
 c3to::Points pillar_face() {
   c3to::Points p(3, 0);
-  for (double x = -0.25; x <= 0.25; x += 0.05)
+  for (double x = -0.05; x <= 1.05; x += 0.05)
     for (double z = 0.3; z <= 1.8; z += 0.1) {
       p.conservativeResize(3, p.cols() + 1);
       p.col(p.cols() - 1) = c3to::Vec3(x, -1.2, z);
@@ -79,18 +82,50 @@ double face_error(const c3to::DistanceField& field, const c3to::Points& face) {
   return s.distance.cwiseAbs().mean();
 }
 
+// The smallest distance the field reads along the path's points.
+double min_along(const c3to::DistanceField& field, const c3to::Points& path) {
+  c3to::FieldSamples s;
+  field.evaluate(path, s, false);
+  return s.distance.minCoeff();
+}
+
+double min_along(const c3to::World& world, const c3to::Points& path) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < path.cols(); ++i) d = std::min(d, world.distance(path.col(i)));
+  return d;
+}
+
+c3to::Points positions(const std::vector<c3to::TrajectorySample>& samples) {
+  c3to::Points p(3, static_cast<Eigen::Index>(samples.size()));
+  for (std::size_t i = 0; i < samples.size(); ++i) p.col(static_cast<Eigen::Index>(i)) = samples[i].position;
+  return p;
+}
+
+// The example Ceres pipeline (its field is not used: plans take a snapshot).
+c3to::Planner example_planner() {
+  c3to::PipelineConfig pipeline = c3to::load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", siren_test::registry());
+  c3to::substitute(pipeline, "scenario", C3TO_SOURCE_DIR "/examples/scenarios/s1_corridor_one_obstacle.yaml");
+  return c3to::Planner(pipeline, siren_test::registry());
+}
+
 // Arguments: layers, width, samples per step (~), recent_surface_fraction in percent, AdamW
-// steps per round after the 4 initial rounds (50 steps each) that map the world before.
+// steps per round after the 4 initial rounds (50 steps each) that map the world before, AdamW's
+// learning rate in 1e-5.
 void BM_NewObstacle(benchmark::State& state) {
   const int layers = static_cast<int>(state.range(0)), width = static_cast<int>(state.range(1));
   const std::int64_t samples = state.range(2);
   const double recent = 0.01 * static_cast<double>(state.range(3));
   const std::int64_t epochs = state.range(4);
+  const double learning_rate = 1e-5 * static_cast<double>(state.range(5));
   const c3to::World before = c3to::parse_world(siren_test::kWorldYaml, "test world");
   const c3to::World after = c3to::parse_world(std::string(siren_test::kWorldYaml) + kPillar, "test world + pillar");
   c3to::Lidar lidar(lidar_options());
   const std::vector<c3to::Vec3> path = {{0.0, 2.0, 1.5}, {-1.5, 0.5, 1.5}, {1.0, -3.0, 1.5}, {0.0, 0.0, 1.5}};
   const c3to::Points face = pillar_face();
+  c3to::Planner planner = example_planner();
+  const auto exact_before = siren_test::make_field("analytic_field", {{"world", std::string(siren_test::kWorldYaml)},
+                                                                      {"bounds_min", vec(siren_test::kBoundsMin)},
+                                                                      {"bounds_max", vec(siren_test::kBoundsMax)}});
   const std::map<std::string, c3to::ParamValue> voxel = {{"voxel_size", 0.05},
                                                          {"free_ray_radius_voxels", 1.0},
                                                          {"max_range", 20.0},
@@ -108,7 +143,8 @@ void BM_NewObstacle(benchmark::State& state) {
                                               {"free_samples", samples / 4},
                                               {"recent_surface_fraction", recent},
                                               {"initial_updates", std::int64_t{4}},
-                                              {"epochs", epochs}}),
+                                              {"epochs", epochs},
+                                              {"learning_rate", learning_rate}}),
         siren_test::component("voxel_esdf_field", voxel));
     c3to::Pose pose;
     for (const c3to::Vec3& p : path) {  // the map before the pillar appears
@@ -116,20 +152,39 @@ void BM_NewObstacle(benchmark::State& state) {
       field->map_updater()->integrate(lidar.capture(before, pose).cloud, pose);
       field->map_updater()->wait_until_current();
     }
-    std::printf("# %dx%d, ~%lld samples/step, recent %.2f, %lld steps per round: before the pillar, mean |f| on its "
-                "face %.3f m\n", layers, width, static_cast<long long>(samples), recent, static_cast<long long>(epochs),
-                face_error(*field->snapshot(), face));
-    std::printf("# round  cpu_s  wall_s  face_error_m\n");
+    // The plan of the vehicle at the sensor towards the pillar's place, made on the exact map of
+    // the world before it (the same path for every network): straight through where the pillar
+    // will stand. Its clearance error is what the field reads along it minus the changed world's
+    // truth there (inside the pillar).
+    const c3to::Vec3 start(0.0, 0.0, 1.5);
+    c3to::GlobalPath route;
+    for (double y = 0.0; y >= -3.5; y -= 0.5) route.waypoints.emplace_back(0.0, y, 1.5);
+    const c3to::PlanResult planned = planner.plan(start, route, *exact_before->snapshot());
+    const c3to::Points planned_path = positions(planner.sample(planned, 101));
+    const double truth_min = min_along(after, planned_path);
+    const double error_before = min_along(*field->snapshot(), planned_path) - truth_min;
+    std::printf("# %dx%d, ~%lld samples/step, recent %.2f, %lld steps per round, learning rate %g: before the pillar, mean |f| on its "
+                "face %.3f m; the plan made then (%s) has true clearance %.3f m with the pillar, the field reads "
+                "%.3f m more\n", layers, width, static_cast<long long>(samples), recent, static_cast<long long>(epochs),
+                learning_rate, face_error(*field->snapshot(), face), c3to::to_string(planned.status), truth_min, error_before);
+    std::printf("# round  cpu_s  wall_s  face_error_m  path_clearance_error_m  replan  replan_true_clearance_m\n");
     const double cpu0 = process_cpu_s(), wall0 = wall_s();
-    double seen_cpu = -1.0, seen_wall = -1.0, error = 0.0;
-    pose.position = c3to::Vec3(0.0, 0.0, 1.5);
+    double seen_cpu = -1.0, seen_wall = -1.0, error = 0.0, path_error = error_before;
+    pose.position = start;
     for (int round = 1; round <= 8; ++round) {  // the sensor keeps scanning from where it is
       field->map_updater()->integrate(lidar.capture(after, pose).cloud, pose);
       field->map_updater()->wait_until_current();
       const double cpu = process_cpu_s() - cpu0, wall = wall_s() - wall0;
-      error = face_error(*field->snapshot(), face);
-      std::printf("%d %.2f %.2f %.3f\n", round, cpu, wall, error);
-      if (error <= 0.10 && seen_cpu < 0) {
+      const c3to::FieldPtr snapshot = field->snapshot();
+      error = face_error(*snapshot, face);
+      path_error = min_along(*snapshot, planned_path) - truth_min;
+      // What the vehicle would do with this snapshot: replan (ground-truth clearance of the
+      // trajectory it would fly; the hold-position fallback when the plan fails).
+      const c3to::PlanResult replan = planner.plan(start, route, *snapshot);
+      const double replan_clearance = min_along(after, positions(planner.sample(replan, 101)));
+      std::printf("%d %.2f %.2f %.3f %.3f %s %.3f\n", round, cpu, wall, error, path_error,
+                  c3to::to_string(replan.status), replan_clearance);
+      if (error <= 0.10 && error_before - path_error >= 0.3 && seen_cpu < 0) {
         seen_cpu = cpu;
         seen_wall = wall;
         break;
@@ -138,16 +193,21 @@ void BM_NewObstacle(benchmark::State& state) {
     state.counters["seen_cpu_s"] = seen_cpu;
     state.counters["seen_wall_s"] = seen_wall;
     state.counters["face_error_m"] = error;
+    state.counters["path_error_before_m"] = error_before;
+    state.counters["path_error_removed_m"] = error_before - path_error;
   }
 }
 BENCHMARK(BM_NewObstacle)
-    ->Args({4, 256, 8000, 0, 10})
-    ->Args({4, 256, 8000, 50, 10})
-    ->Args({4, 256, 8000, 0, 3})
-    ->Args({4, 256, 8000, 50, 3})
-    ->Args({3, 128, 8000, 50, 3})
-    ->Args({4, 128, 8000, 50, 3})
-    ->ArgNames({"layers", "width", "samples", "recent_pct", "steps"})
+    ->Args({4, 256, 8000, 0, 10, 10})
+    ->Args({4, 256, 8000, 50, 10, 10})
+    ->Args({4, 256, 8000, 0, 10, 40})
+    ->Args({4, 256, 8000, 50, 10, 40})
+    ->Args({4, 256, 8000, 50, 3, 10})
+    ->Args({3, 128, 8000, 50, 10, 10})
+    ->Args({3, 128, 8000, 50, 10, 40})
+    ->Args({4, 128, 8000, 50, 10, 10})
+    ->Args({4, 128, 8000, 50, 10, 40})
+    ->ArgNames({"layers", "width", "samples", "recent_pct", "steps", "learning_rate"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -49,7 +49,7 @@ pipelines:
       # network at paper_table2.yaml's budget trained about as long and read twice the MAE.
       field:
         plugin: siren_field
-        params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 100, initial_updates: 10, rays: 150,
+        params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 100, initial_updates: 10, learning_rate: 4.0e-4, rays: 150,
                  points_per_ray: 10, surface_samples: 800, free_samples: 1600, max_range: 20.0, threads: 1,
                  bounds_min: [-5.0, -5.0, -1.0], bounds_max: [5.0, 5.0, 6.0]}
         teacher:

@@ -7,9 +7,10 @@
 # hits (recent_surface_fraction), so that the unmapped obstacle shows within a few scans.
 # 3 x 128 sine layers and ~3100 samples per step keep a flight of S1 to about a minute of CPU.
 # Unobserved space reads as free (see flight_voxel.yaml).
+# learning_rate 4e-4: the rate these flights were measured with (the default 1e-4 suits 4 x 256).
 field:
   plugin: siren_field
-  params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 250, initial_updates: 6, epochs: 15,
+  params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 250, initial_updates: 6, epochs: 15, learning_rate: 4.0e-4,
            recent_surface_fraction: 0.5, rays: 150, points_per_ray: 10, surface_samples: 800, free_samples: 800,
            bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the S1/S2 corridor
   teacher:

@@ -22,7 +22,7 @@ void declare_siren_params(ParamSchema& s) {
       .one_of({"fused", "libtorch"});
   s.integer("pass_samples", 0, "samples per forward/backward pass of a step, gradients accumulated over the passes; 0: 512 (fused) or the whole set (libtorch)")
       .range(0, 100000);  // the fused trainer's buffers hold ~20 x width floats per sample of a pass
-  s.real("learning_rate", 4e-4, "AdamW learning rate").min(0.0);
+  s.real("learning_rate", 1e-4, "AdamW learning rate (1e-4 suits the default 4 x 256 network; 3 x 128 learns as fast at 4e-4)").min(0.0);
   s.real("weight_decay", 0.012, "AdamW weight decay").min(0.0);
   s.real("l1_weight", 5.0, "weight of the L1 term on exact distance samples").min(0.0);
   s.real("eikonal_weight", 2.0, "weight of the eikonal term mean | |grad f| - 1 |").min(0.0);

@@ -17,7 +17,7 @@
 namespace c3to::siren {
 
 struct TrainingOptions {
-  double learning_rate = 4e-4;
+  double learning_rate = 1e-4;
   double weight_decay = 0.012;
   double l1_weight = 5.0;
   double eikonal_weight = 2.0;

@@ -35,7 +35,7 @@ TEST(SirenConfig, DefaultsAreThePapersNetworkAndTheFusedTrainer) {
   EXPECT_EQ(c.trainer, TrainerKind::kFused);
   EXPECT_EQ(c.training.chunk_samples, 0);
   EXPECT_FALSE(c.bounds_given);
-  EXPECT_DOUBLE_EQ(c.training.learning_rate, 4e-4);
+  EXPECT_DOUBLE_EQ(c.training.learning_rate, 1e-4);
   EXPECT_EQ(c.rays.rays, 1000);
   EXPECT_EQ(c.teacher_samples.free_samples, 12000);
 }
