@@ -45,8 +45,9 @@ pipelines:
     set:
       # A small budget: a 3 x 128 network, one round of epochs_initial steps per scan (all 10 as
       # initial updates), ~3900 samples per step, about 20 s of training on one core (threads 1:
-      # deterministic). Three times the steps took 50 s for 12 % less MAE; the paper's 4 x 256
-      # network at paper_table2.yaml's budget trained about as long and read twice the MAE.
+      # deterministic). Three times the steps took 50 s for 12 % less MAE. Learning rates (one run,
+      # machine shared): this network 137 mm MAE at 4e-4, 152 mm at the default 1e-4; the paper's
+      # 4 x 256 132 mm at 1e-4 (366 mm at 4e-4) after 4x the training (102 s against 24 s).
       field:
         plugin: siren_field
         params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 100, initial_updates: 10, learning_rate: 4.0e-4, rays: 150,
