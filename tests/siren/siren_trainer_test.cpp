@@ -126,8 +126,10 @@ TEST_P(FusedGradients, MatchLibtorchAutograd) {
 TEST_P(FusedGradients, AdamWStepsMatchLibtorch) {
   if (!kernel_runs()) return;
   const SirenWeights w = random_network(2, 32, 5);
-  SirenTrainer reference(w, options_with_every_term(0));
-  FusedTrainer fused(w, options_with_every_term(64), GetParam().kernel);
+  TrainingOptions reference_options = options_with_every_term(0), fused_options = options_with_every_term(64);
+  reference_options.learning_rate = fused_options.learning_rate = 1e-3;  // not the default: moves below are ~lr
+  SirenTrainer reference(w, reference_options);
+  FusedTrainer fused(w, fused_options, GetParam().kernel);
   for (int step = 0; step < 5; ++step) {
     const TrainingSet set = random_set(200, 50, 100 + step);
     reference.step(set);
