@@ -94,9 +94,10 @@ std::shared_ptr<FieldSource> voxel_map(double voxel_size) {
 }
 
 std::string trained_siren_file(Teacher teacher) {
-  // Bump the version when the training below changes, so that stale caches are not reused.
+  // Bump the version when the training below (or the plugin's defaults it uses) changes, so that
+  // stale caches are not reused.
   const std::string path = std::string(C3TO_BUILD_DIR "/cache/planner_fields/siren_s1_4x256_") +
-                           (teacher == Teacher::kAnalytic ? "analytic" : "voxel") + "_v1.pt";
+                           (teacher == Teacher::kAnalytic ? "analytic" : "voxel") + "_v2.pt";
   if (std::filesystem::exists(path)) return path;
   const S1Maps& m = s1_maps();
   // Defaults (4 x 256, omega0 30, AdamW 1e-4 / 0.012, 5 L1 + 2 eikonal, 50 epochs per update
