@@ -6,7 +6,9 @@
 #include "bench/field_build.hpp"
 #include "bench/modes.hpp"
 
+#include <map>
 #include <string>
+#include <vector>
 
 namespace c3to {
 
@@ -38,12 +40,14 @@ class AccuracyMode final : public BenchMode {
       record.message = e.what();
       return;
     }
+    const bench::EvaluationGrid grid = bench::evaluation_grid(box, spec.accuracy_resolution);
     const bench::FieldAccuracy accuracy = bench::measure_field_accuracy(
-        *built->field, *truth, bench::evaluation_grid(box, spec.accuracy_resolution), spec.accuracy_range);
+        *built->field, *truth, grid, spec.accuracy_range, swept_points(scenario, seed, grid));
     record.metrics["accuracy_grid_points"] = static_cast<double>(accuracy.grid_points);
     record.metrics["accuracy_in_range_points"] = static_cast<double>(accuracy.in_range_points);
     store_errors(accuracy.observed, "accuracy_", record);
     store_errors(accuracy.strict, "accuracy_strict_", record);
+    store_errors(accuracy.swept, "accuracy_swept_", record);
     record.success = accuracy.observed.points > 0;
     record.status = record.success ? "ok" : "no_observed_points";
     if (!record.success) {
@@ -53,7 +57,19 @@ class AccuracyMode final : public BenchMode {
   }
 
  private:
+  // The grid points the (scenario, seed)'s mapping rays swept: the same for every configuration.
+  const std::vector<bool>& swept_points(const BenchScenario& scenario, std::uint64_t seed, const bench::EvaluationGrid& grid) {
+    const std::string key = scenario.label + "\n" + std::to_string(seed);
+    auto found = swept_.find(key);
+    if (found == swept_.end()) {
+      const auto scans = bench::mapping_scans(scenario, seed, scenario.scenario.ground_truth.get());
+      found = swept_.emplace(key, bench::ray_swept_points(grid, scans)).first;
+    }
+    return found->second;
+  }
+
   bench::FieldCache fields_;
+  std::map<std::string, std::vector<bool>> swept_;
 };
 
 }  // namespace

@@ -1,5 +1,5 @@
 // summary.md in accuracy mode: per scenario, every configuration's field against the exact
-// ground truth under the default mask and the strict one, beside what the field cost to build.
+// ground truth under the default mask, the strict one and the ray-swept one, beside what the field cost to build.
 
 #include "bench/field_accuracy.hpp"
 #include "bench/outputs.hpp"
@@ -52,6 +52,7 @@ std::string accuracy_tables(const BenchResults& r) {
   const std::string range = fmt(spec.accuracy_range, "%g");
   const std::string observed_mask = "observed, 0 ≤ d < " + range + " m";
   const std::string strict_mask = "strict: and estimate > 0";
+  const std::string swept_mask = "swept by a mapping ray, 0 ≤ d < " + range + " m, any status";
   std::string md;
   for (const BenchScenario& scenario : spec.scenarios) {
     md += "## " + scenario.label + " (" + scenario.scenario.name + ")\n\n";
@@ -77,7 +78,7 @@ std::string accuracy_tables(const BenchResults& r) {
     md += header + " mask | points | MAE mm | RMSE mm | bias mm | p95 mm | max mm | map update ms | memory MiB | statuses | field |\n" +
           rule + "---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchConfiguration& config : spec.configurations) {
-      MaskCell observed, strict;
+      MaskCell observed, strict, swept;
       int runs = 0, mapped = 0;
       double map_update = 0.0, memory = kNan;
       std::string statuses, field;
@@ -86,6 +87,7 @@ std::string accuracy_tables(const BenchResults& r) {
         ++runs;
         observed.add(row, "accuracy_");
         strict.add(row, "accuracy_strict_");
+        swept.add(row, "accuracy_swept_");
         if (std::isfinite(metric(row, "map_update_ms"))) {
           map_update += metric(row, "map_update_ms");
           ++mapped;
@@ -106,11 +108,14 @@ std::string accuracy_tables(const BenchResults& r) {
                                fmt(memory / (1024.0 * 1024.0)) + " | " + statuses + " | " + cell_text(field) + " |\n";
       md += prefix + " " + observed_mask + " |" + observed.columns() + cost;
       md += prefix + " " + strict_mask + " |" + strict.columns() + cost;
+      md += prefix + " " + swept_mask + " |" + swept.columns() + cost;
     }
     md += "\nError = the field's distance − the exact distance d at each grid point. The first mask is Voxblox's "
           "simulation_eval rule: every point the field reports as observed whose d is in [0, " + range +
           ") m, whatever the sign of the estimate; the strict mask keeps of those only the points the field reads "
-          "as free (estimate > 0), which leaves out the surface band a field reads as inside. Bias > 0: the field "
+          "as free (estimate > 0), which leaves out the surface band a field reads as inside. The third mask is the same points for every "
+          "field: those whose voxel a ray of the mapping scans passed through on its way to a hit, whatever the "
+          "field reports there (a field's own \"observed\" may reach far beyond what was seen). Bias > 0: the field "
           "reads farther from obstacles than they are. p95: the 95th percentile of |error| (nearest rank). Over "
           "several seeds: means, and the largest max. Map update: integrating the scans (and training); memory: "
           "the field's map.\n\n";

@@ -8,6 +8,9 @@ namespace c3to::bench {
 
 namespace {
 
+// Grid points per batch of truth and field queries.
+constexpr std::int64_t kChunk = 1 << 16;
+
 // Sums of one mask; |errors| are kept as floats for the percentile (half the memory of a
 // 2e8-point grid, and far finer than the millimetres reported).
 struct Accumulator {
@@ -60,6 +63,28 @@ EvaluationGrid evaluation_grid(const Aabb& box, double resolution) {
   return grid;
 }
 
+std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector<SensorScan>& scans) {
+  std::vector<bool> swept(static_cast<std::size_t>(grid.size()), false);
+  const Vec3 corner = grid.first - Vec3::Constant(0.5 * grid.resolution);
+  const Eigen::Array3d counts(static_cast<double>(grid.nx), static_cast<double>(grid.ny), static_cast<double>(grid.nz));
+  for (const SensorScan& scan : scans) {
+    const Vec3 origin = scan.sensor.position;
+    for (const Vec3& hit : scan.cloud.points) {
+      const double length = (hit - origin).norm();
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * grid.resolution))));
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Array3d cell =
+            ((origin + (hit - origin) * (static_cast<double>(k) / steps) - corner) / grid.resolution).array().floor();
+        if ((cell < 0.0).any() || (cell >= counts).any()) continue;
+        const auto x = static_cast<std::int64_t>(cell.x()), y = static_cast<std::int64_t>(cell.y()),
+                   z = static_cast<std::int64_t>(cell.z());
+        swept[static_cast<std::size_t>(x + grid.nx * (y + grid.ny * z))] = true;
+      }
+    }
+  }
+  return swept;
+}
+
 GroundTruthPtr scenario_ground_truth(const Scenario& scenario) {
   return scenario.ground_truth ? scenario.ground_truth : std::make_shared<AnalyticGroundTruth>(scenario.world);
 }
@@ -69,14 +94,14 @@ Aabb evaluation_box(const BenchSpec& spec, const GroundTruth& truth) {
 }
 
 FieldAccuracy measure_field_accuracy(const DistanceField& field, const GroundTruth& truth, const EvaluationGrid& grid,
-                                     double range) {
+                                     double range, const std::vector<bool>& swept) {
   FieldAccuracy result;
   result.grid_points = grid.size();
-  Accumulator observed, strict;
+  Accumulator observed, strict, swept_errors;
   // In chunks: the truth first, so that the field is queried only where the mask may keep a point.
-  constexpr std::int64_t kChunk = 1 << 16;
   Points points(3, kChunk), in_range(3, kChunk);
   Eigen::VectorXd true_distance, kept_truth(kChunk);
+  std::vector<std::int64_t> kept_index(kChunk);
   FieldSamples estimate;
   for (std::int64_t begin = 0; begin < grid.size(); begin += kChunk) {
     const std::int64_t n = std::min(kChunk, grid.size() - begin);
@@ -89,6 +114,7 @@ FieldAccuracy measure_field_accuracy(const DistanceField& field, const GroundTru
       if (!(true_distance[i] >= 0.0 && true_distance[i] < range)) continue;
       in_range.col(kept) = points.col(i);
       kept_truth[kept] = true_distance[i];
+      kept_index[static_cast<std::size_t>(kept)] = begin + i;
       ++kept;
     }
     result.in_range_points += kept;
@@ -96,14 +122,16 @@ FieldAccuracy measure_field_accuracy(const DistanceField& field, const GroundTru
     in_range.conservativeResize(3, kept);
     field.evaluate(in_range, estimate, false);
     for (Eigen::Index i = 0; i < kept; ++i) {
-      if (estimate.status[static_cast<std::size_t>(i)] != PointStatus::kObserved) continue;
       const double error = estimate.distance[i] - kept_truth[i];
+      if (!swept.empty() && swept[static_cast<std::size_t>(kept_index[static_cast<std::size_t>(i)])]) swept_errors.add(error);
+      if (estimate.status[static_cast<std::size_t>(i)] != PointStatus::kObserved) continue;
       observed.add(error);
       if (estimate.distance[i] > 0.0) strict.add(error);
     }
   }
   result.observed = observed.stats();
   result.strict = strict.stats();
+  result.swept = swept_errors.stats();
   return result;
 }
 

@@ -1,14 +1,18 @@
 #pragma once
 // A distance field against the exact ground truth on a regular grid (the accuracy mode's
 // measurement), after Voxblox's simulation_eval: the points the field reports as observed whose
-// true signed distance is in [0, range), whatever the sign of the estimate.
+// true signed distance is in [0, range), whatever the sign of the estimate; and, so that fields
+// are compared on the same points, the points a mapping ray passed through, whatever each field
+// reports there.
 
 #include "c3to/bench.hpp"
 #include "c3to/distance_field.hpp"
 #include "c3to/ground_truth.hpp"
+#include "c3to/sensor_sim.hpp"
 
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace c3to::bench {
 
@@ -29,6 +33,12 @@ struct EvaluationGrid {
 };
 
 EvaluationGrid evaluation_grid(const Aabb& box, double resolution);
+
+/// Per grid point (EvaluationGrid index): whether a ray of `scans` passed through its voxel on the
+/// way from the sensor to a hit, the hit's voxel included (rays without a hit are not in a
+/// scan's cloud). Sampled every half voxel along each ray. The same for every field built from
+/// those scans, so errors over it compare fields on the same points.
+std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector<SensorScan>& scans);
 /// What the scans see and the field is measured against: the scenario's mesh or OctoMap when
 /// it names one, else its primitives.
 GroundTruthPtr scenario_ground_truth(const Scenario& scenario);
@@ -50,9 +60,11 @@ struct FieldAccuracy {
   std::int64_t in_range_points = 0;  ///< true distance in [0, range), observed or not
   ErrorStats observed;               ///< and observed by the field (the default mask)
   ErrorStats strict;                 ///< and observed with an estimate > 0
+  ErrorStats swept;                  ///< in range and swept by a mapping ray, whatever the field's status
 };
 
+/// `swept`: ray_swept_points of the grid, or empty (then FieldAccuracy::swept stays empty).
 FieldAccuracy measure_field_accuracy(const DistanceField& field, const GroundTruth& truth, const EvaluationGrid& grid,
-                                     double range);
+                                     double range, const std::vector<bool>& swept = {});
 
 }  // namespace c3to::bench

@@ -43,6 +43,19 @@ void store(const BuiltField& built, RunRecord& record) {
   record.field_description = built.field->describe();
 }
 
+std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed, const GroundTruth* truth) {
+  LidarOptions lidar_options = scenario.lidar;
+  lidar_options.seed = seed;
+  Lidar lidar(lidar_options);
+  std::vector<SensorScan> scans;
+  for (const Vec3& position : scenario.scans) {
+    Pose pose;
+    pose.position = position;
+    scans.push_back(truth ? lidar.capture(*truth, pose) : lidar.capture(scenario.scenario.world, pose));
+  }
+  return scans;
+}
+
 const BuiltField& FieldCache::get(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
                                   const Aabb& region, PluginRegistry& registry, const GroundTruth* truth) {
   std::string key = scenario.label + "\n" + std::to_string(seed) + "\n" + component_key(pipeline.field);
@@ -56,14 +69,9 @@ const BuiltField& FieldCache::get(const PipelineConfig& pipeline, const BenchSce
   built.source->set_region_of_interest(region);
   built.setup_ms = ms_since(begin);
   if (MapUpdater* updater = built.source->map_updater()) {
-    LidarOptions lidar_options = scenario.lidar;
-    lidar_options.seed = seed;
-    Lidar lidar(lidar_options);
+    const std::vector<SensorScan> scans = mapping_scans(scenario, seed, truth);
     begin = std::chrono::steady_clock::now();
-    for (const Vec3& position : scenario.scans) {
-      Pose pose;
-      pose.position = position;
-      const SensorScan scan = truth ? lidar.capture(*truth, pose) : lidar.capture(scenario.scenario.world, pose);
+    for (const SensorScan& scan : scans) {
       updater->integrate(scan.cloud, scan.sensor);
       // Lock-step, as a simulated flight: each scan is mapped (a neural field trained on it)
       // before the next arrives, so an online learner gets one round per scan.

@@ -5,12 +5,14 @@
 #include "c3to/bench.hpp"
 #include "c3to/distance_field.hpp"
 #include "c3to/ground_truth.hpp"
+#include "c3to/sensor_sim.hpp"
 
 #include <chrono>
 #include <limits>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace c3to::bench {
 
@@ -21,6 +23,11 @@ struct BuiltField {
   FieldPtr field;
   double setup_ms = 0.0, map_update_ms = std::numeric_limits<double>::quiet_NaN(), memory_bytes = 0.0;
 };
+
+/// The scenario's mapping scans (scenario.scans, identity orientation) by its LiDAR with `seed`:
+/// of `truth` when it is non-null, else of the scenario's primitives. The scans every field of
+/// the (scenario, seed) is built from.
+std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed, const GroundTruth* truth);
 
 /// Writes a field's build figures into record.metrics (field_setup_ms, map_update_ms,
 /// field_memory_bytes) and its describe() into record.field_description.

@@ -18,7 +18,9 @@ const std::vector<std::string>& bench_metric_names() {
       "survey_scans",   "accuracy_grid_points",  "accuracy_in_range_points",
       "accuracy_points", "accuracy_mae_m",       "accuracy_rmse_m",    "accuracy_bias_m",
       "accuracy_p95_m", "accuracy_max_m",        "accuracy_strict_points", "accuracy_strict_mae_m",
-      "accuracy_strict_rmse_m", "accuracy_strict_bias_m", "accuracy_strict_p95_m", "accuracy_strict_max_m"};
+      "accuracy_strict_rmse_m", "accuracy_strict_bias_m", "accuracy_strict_p95_m", "accuracy_strict_max_m",
+      "accuracy_swept_points", "accuracy_swept_mae_m", "accuracy_swept_rmse_m", "accuracy_swept_bias_m",
+      "accuracy_swept_p95_m", "accuracy_swept_max_m"};
   return names;
 }
 

@@ -369,7 +369,7 @@ const json& row(const json& results, const std::string& configuration) {
   return results["rows"][0];
 }
 
-TEST_F(BenchAccuracy, WritesEveryOutputWithBothMasks) {
+TEST_F(BenchAccuracy, WritesEveryOutputWithEveryMask) {
   ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
   const json results = read_json(*dir_ / "results.json");
   ASSERT_EQ(results["rows"].size(), 3u);
@@ -379,15 +379,18 @@ TEST_F(BenchAccuracy, WritesEveryOutputWithBothMasks) {
   std::string header;
   std::getline(csv, header);
   for (const char* column : {"accuracy_points", "accuracy_mae_m", "accuracy_rmse_m", "accuracy_bias_m", "accuracy_p95_m",
-                             "accuracy_max_m", "accuracy_strict_points", "accuracy_strict_mae_m"}) {
+                             "accuracy_max_m", "accuracy_strict_points", "accuracy_strict_mae_m", "accuracy_swept_points",
+                             "accuracy_swept_mae_m"}) {
     EXPECT_NE(header.find(std::string(",") + column + ","), std::string::npos) << column;
   }
   const std::string summary = read_text(*dir_ / "summary.md");
   const std::string voxel_points = std::to_string(row(results, "voxel")["metrics"]["accuracy_points"].get<long>());
   const std::string strict_points = std::to_string(row(results, "voxel")["metrics"]["accuracy_strict_points"].get<long>());
+  const std::string swept_points = std::to_string(row(results, "voxel")["metrics"]["accuracy_swept_points"].get<long>());
   for (const std::string& part : {std::string("## sim"), std::string("| mask | points | MAE mm | RMSE mm | bias mm | p95 mm | max mm |"),
                                   std::string("| voxel | observed, 0 ≤ d < 1.8 m | ") + voxel_points + " |",
                                   std::string("| voxel | strict: and estimate > 0 | ") + strict_points + " |",
+                                  std::string("| voxel | swept by a mapping ray, 0 ≤ d < 1.8 m, any status | ") + swept_points + " |",
                                   std::string("git revision"), std::string("## Runs without success"), std::string("## Pipelines")}) {
     EXPECT_NE(summary.find(part), std::string::npos) << part << "\n" << summary;
   }
@@ -423,6 +426,24 @@ TEST_F(BenchAccuracy, TheExactFieldHasNoErrorAndTheVoxelFieldSome) {
     if (!r["success"].get<bool>()) continue;
     EXPECT_LE(r["metrics"]["accuracy_strict_points"].get<double>(), r["metrics"]["accuracy_points"].get<double>())
         << r["configuration"];
+  }
+}
+
+// The ray-swept mask is a property of the scans, not of the field: every field is measured on the
+// same points there, including those a field does not report as observed.
+TEST_F(BenchAccuracy, TheRaySweptMaskHoldsTheSamePointsForEveryField) {
+  ASSERT_EQ(outcome_->exit_code, 0) << outcome_->output;
+  const json results = read_json(*dir_ / "results.json");
+  const json& exact = row(results, "exact")["metrics"];
+  const json& voxel = row(results, "voxel")["metrics"];
+  const double swept = exact["accuracy_swept_points"].get<double>();
+  EXPECT_GT(swept, 0.0);
+  EXPECT_LT(swept, exact["accuracy_in_range_points"].get<double>()) << "two scans sweep part of the box";
+  EXPECT_EQ(voxel["accuracy_swept_points"].get<double>(), swept);
+  EXPECT_NE(voxel["accuracy_points"].get<double>(), swept) << "the voxel field's own observed set is another one";
+  for (const char* name : {"accuracy_swept_mae_m", "accuracy_swept_max_m"}) {
+    EXPECT_LT(std::abs(exact[name].get<double>()), 1e-6) << name;
+    EXPECT_GT(voxel[name].get<double>(), 0.0) << name;
   }
 }
 
