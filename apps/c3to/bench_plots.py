@@ -25,23 +25,29 @@ def finite(v):
 
 
 def accuracy_plot(bench, rows, out, footer):
-    """MAE, RMSE and p95 |error| of every configuration on every scenario (the default mask)."""
+    """MAE, RMSE and p95 |error| of every configuration on every scenario: on each field's own
+    observed points (the default mask) and on the points a mapping ray swept (the same for all)."""
     cells = [(c["label"], s["label"]) for s in bench["scenarios"] for c in bench["configurations"]]
-    fig, ax = plt.subplots(figsize=(9, max(3.0, 0.45 * len(cells) + 1.5)))
-    for k, (name, colour) in enumerate([("mae", "tab:blue"), ("rmse", "tab:orange"), ("p95", "tab:red")]):
-        values = []
-        for c, s in cells:
-            measured = [r["metrics"]["accuracy_%s_m" % name] for r in rows
-                        if r["configuration"] == c and r["scenario"] == s and finite(r["metrics"]["accuracy_%s_m" % name])]
-            values.append(1e3 * sum(measured) / len(measured) if measured else 0.0)
-        ax.barh([i + 0.27 * (k - 1) for i in range(len(cells))], values, height=0.27, color=colour,
-                label=name.upper() if name != "p95" else "p95 |error|")
-    ax.set_yticks(range(len(cells)))
-    ax.set_yticklabels(["%s | %s" % cell if len(bench["scenarios"]) > 1 else cell[0] for cell in cells])
-    ax.invert_yaxis()
-    ax.set_xlabel("field - exact distance (mm), observed points with 0 <= d < range")
-    ax.set_title("Field accuracy against the ground truth")
-    ax.legend(fontsize=7, loc="best")
+    masks = [("accuracy_", "each field's observed points, 0 <= d < range"),
+             ("accuracy_swept_", "the same points for every field: swept by a mapping ray")]
+    fig, axes = plt.subplots(1, len(masks), figsize=(13, max(3.0, 0.45 * len(cells) + 1.5)), sharey=True)
+    for ax, (prefix, title) in zip(axes, masks):
+        for k, (name, colour) in enumerate([("mae", "tab:blue"), ("rmse", "tab:orange"), ("p95", "tab:red")]):
+            values = []
+            for c, s in cells:
+                key = "%s%s_m" % (prefix, name)
+                measured = [r["metrics"].get(key) for r in rows
+                            if r["configuration"] == c and r["scenario"] == s and finite(r["metrics"].get(key))]
+                values.append(1e3 * sum(measured) / len(measured) if measured else 0.0)
+            ax.barh([i + 0.27 * (k - 1) for i in range(len(cells))], values, height=0.27, color=colour,
+                    label=name.upper() if name != "p95" else "p95 |error|")
+        ax.set_xlabel("|field - exact distance| (mm)")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=7, loc="best")
+    axes[0].set_yticks(range(len(cells)))
+    axes[0].set_yticklabels(["%s | %s" % cell if len(bench["scenarios"]) > 1 else cell[0] for cell in cells])
+    axes[0].invert_yaxis()
+    fig.suptitle("Field accuracy against the ground truth")
     fig.text(0.01, 0.005, footer, fontsize=6)
     fig.tight_layout(rect=(0, 0.02, 1, 1))
     fig.savefig(os.path.join(out, "accuracy.png"), dpi=110)
