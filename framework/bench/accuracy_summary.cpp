@@ -1,5 +1,6 @@
 // summary.md in accuracy mode: per scenario, every configuration's field against the exact
-// ground truth under the default mask, the strict one and the ray-swept one, beside what the field cost to build.
+// ground truth under the default mask, the strict one and the ray-swept one, beside what the
+// field cost to build.
 
 #include "bench/field_accuracy.hpp"
 #include "bench/outputs.hpp"
@@ -113,9 +114,9 @@ std::string accuracy_tables(const BenchResults& r) {
     md += "\nError = the field's distance − the exact distance d at each grid point. The first mask is Voxblox's "
           "simulation_eval rule: every point the field reports as observed whose d is in [0, " + range +
           ") m, whatever the sign of the estimate; the strict mask keeps of those only the points the field reads "
-          "as free (estimate > 0), which leaves out the surface band a field reads as inside. The third mask is the same points for every "
-          "field: those whose voxel a ray of the mapping scans passed through on its way to a hit, whatever the "
-          "field reports there (a field's own \"observed\" may reach far beyond what was seen). Bias > 0: the field "
+          "as free (estimate > 0), which leaves out the surface band a field reads as inside. The third mask is "
+          "the same points for every field: those whose voxel a ray of the mapping scans passed through on its "
+          "way to a hit, whatever the field reports there (a field's own \"observed\" may reach far beyond what was seen). Bias > 0: the field "
           "reads farther from obstacles than they are. p95: the 95th percentile of |error| (nearest rank). Over "
           "several seeds: means, and the largest max. Map update: integrating the scans (and training); memory: "
           "the field's map.\n\n";
