@@ -17,6 +17,7 @@ add_library(c3to_siren_core STATIC
   avx2_kernels.cpp
   avx512_kernels.cpp
   siren_snapshot.cpp
+  observed_cells.cpp
   training_samples.cpp
   blas_info.cpp
   adamw.cpp

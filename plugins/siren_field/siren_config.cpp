@@ -46,6 +46,11 @@ void declare_siren_params(ParamSchema& s) {
          "what the teacher's own unknown_space taught it), occupied (minus the distance to the observed box, gradient "
          "towards it) or fixed (unknown_distance, zero gradient)")
       .one_of({"occupied", "free", "fixed"});
+  s.real("teacher_observed_cell", 0.0,
+         "with a teacher: edge (m) of the cells of the observed box whose status comes from the teacher (a cell is "
+         "observed when the teacher reports its centre observed), so that space no scan reached reads as unknown "
+         "(and as unknown_space says); 0: the whole box of the hits and sensor positions counts as observed")
+      .min(0.0);
   s.real("unknown_distance", 0.0, "distance of unknown and outside points under unknown_space: fixed (metres)");
   s.path("snapshot_file", "", "TorchScript .pt written atomically after every training round; empty: none");
 }
@@ -103,6 +108,7 @@ SirenFieldConfig parse_siren_params(const Params& p) {
                     : unknown == "fixed"  ? UnknownSpace::kFixed
                                           : UnknownSpace::kFree;
   c.unknown_distance = p.real("unknown_distance");
+  c.teacher_observed_cell = p.real("teacher_observed_cell");
   return c;
 }
 

@@ -40,6 +40,7 @@ struct SirenFieldConfig {
   std::string snapshot_file;
   UnknownSpace unknown_space = UnknownSpace::kFree;  ///< what unknown and outside points read
   double unknown_distance = 0.0;                    ///< under UnknownSpace::kFixed
+  double teacher_observed_cell = 0.0;               ///< m; 0: the observed box alone gives the status
 };
 
 void declare_siren_params(ParamSchema& s);

@@ -156,6 +156,9 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     content.evaluator = previous->content().evaluator;
     content.bounds = previous->content().bounds;
     content.observed = samples_.observed();
+    if (teacher_field && config_.teacher_observed_cell > 0.0) {
+      content.observed_cells = ObservedCells::of_teacher(*teacher_field, content.observed, config_.teacher_observed_cell);
+    }
     content.unknown_space = config_.unknown_space;
     content.unknown_distance = config_.unknown_distance;
     content.revision = previous->revision() + 1;

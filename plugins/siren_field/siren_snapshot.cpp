@@ -38,6 +38,10 @@ std::string SirenSnapshot::describe() const {
   s << ", revision " << content_.revision;
   if (!content_.label.empty()) s << ", " << content_.label;
   if (!content_.trainer.empty()) s << " by the " << content_.trainer << " trainer";
+  if (content_.observed_cells) {
+    s << ", " << content_.observed_cells->observed_count() << " of " << content_.observed_cells->size()
+      << " cells of the observed box observed by the teacher";
+  }
   if (!content_.stale.empty()) s << ", STALE (" << content_.stale << ")";
   s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
   return s.str();
@@ -69,7 +73,8 @@ void SirenSnapshot::evaluate_batch(const Points& points, FieldSamples& out, bool
       out.status[k] = PointStatus::kOutside;
     } else if (!content_.bounds.contains(p)) {
       out.status[k] = PointStatus::kOutside;
-    } else if (content_.observed_everywhere || content_.observed.contains(p)) {
+    } else if (content_.observed_everywhere ||
+               (content_.observed.contains(p) && (!content_.observed_cells || content_.observed_cells->observed(p)))) {
       out.status[k] = PointStatus::kObserved;
       continue;
     } else {

@@ -2,6 +2,7 @@
 // One immutable snapshot of the neural field: a network (fused SIREN weights and/or a
 // TorchScript module) plus its bounds and the region observed when it was trained.
 
+#include "observed_cells.hpp"
 #include "siren_weights.hpp"
 #include "torch_model.hpp"
 
@@ -33,6 +34,9 @@ struct SnapshotContent {
   Aabb bounds;                 ///< queries outside get kOutside
   Aabb observed;               ///< inside bounds but outside this box: kUnknown
   bool observed_everywhere = false;  ///< a loaded model: everything inside bounds is observed
+  /// Null, or the cells of `observed` the teacher observed: inside the box but in another cell is
+  /// kUnknown too (teacher_observed_cell).
+  std::shared_ptr<const ObservedCells> observed_cells;
   UnknownSpace unknown_space = UnknownSpace::kFree;
   double unknown_distance = 0.0;     ///< under UnknownSpace::kFixed
   std::uint64_t revision = 0;
@@ -41,7 +45,8 @@ struct SnapshotContent {
   std::string stale;           ///< empty, or why training stopped updating this network
 };
 
-/// Points inside bounds but outside the observed box get status kUnknown, points outside bounds
+/// Points inside bounds but outside the observed box (or, with observed_cells, in a cell the
+/// teacher has not observed) get status kUnknown, points outside bounds
 /// kOutside; both read the value `unknown_space` gives them. Non-finite points get kOutside and
 /// the policy's value without the network (0 under kFree), gradient 0.
 class SirenSnapshot final : public DistanceField {

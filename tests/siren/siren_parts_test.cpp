@@ -169,6 +169,53 @@ SnapshotContent small_content(std::uint64_t revision) {
   return c;
 }
 
+// A teacher that has observed only the half x < 0 of its box.
+class HalfSeenTeacher final : public c3to::DistanceField {
+ public:
+  c3to::Aabb bounds() const override { return {{-1, -1, -1}, {1, 1, 1}}; }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "half seen"; }
+
+ protected:
+  void evaluate_batch(const c3to::Points& p, c3to::FieldSamples& out, bool) const override {
+    for (Eigen::Index i = 0; i < p.cols(); ++i) {
+      out.distance[i] = 1.0;
+      out.status[static_cast<std::size_t>(i)] = p(0, i) < 0.0 ? c3to::PointStatus::kObserved : c3to::PointStatus::kUnknown;
+    }
+  }
+};
+
+// teacher_observed_cell: inside the observed box, the cells the teacher has not observed are
+// unknown and read what unknown_space says; without cells the whole box is observed.
+TEST(ObservedCells, TheTeachersUnobservedCellsOfTheBoxAreUnknown) {
+  EXPECT_DOUBLE_EQ(parse_siren_params(siren_params({})).teacher_observed_cell, 0.0);
+  const HalfSeenTeacher teacher;
+  SnapshotContent content = small_content(1);
+  content.unknown_space = UnknownSpace::kFixed;
+  content.unknown_distance = -0.5;
+  const SirenSnapshot whole_box(content);
+  content.observed_cells = ObservedCells::of_teacher(teacher, content.observed, 0.25);
+  EXPECT_EQ(content.observed_cells->size(), 8 * 8 * 8);
+  EXPECT_EQ(content.observed_cells->observed_count(), 4 * 8 * 8);
+  const SirenSnapshot cells(content);
+  c3to::Points p(3, 3);
+  p.col(0) = c3to::Vec3(-0.6, 0.2, 0.3);  // a cell the teacher observed
+  p.col(1) = c3to::Vec3(0.6, 0.2, 0.3);   // inside the box, in a cell it did not
+  p.col(2) = c3to::Vec3(1.5, 0.2, 0.3);   // outside bounds
+  c3to::FieldSamples a, b;
+  whole_box.evaluate(p, a, false);
+  cells.evaluate(p, b, false);
+  EXPECT_EQ(a.status[1], c3to::PointStatus::kObserved);
+  EXPECT_EQ(b.status[0], c3to::PointStatus::kObserved);
+  EXPECT_DOUBLE_EQ(b.distance[0], a.distance[0]);
+  EXPECT_EQ(b.status[1], c3to::PointStatus::kUnknown);
+  EXPECT_DOUBLE_EQ(b.distance[1], -0.5);
+  EXPECT_EQ(b.status[2], c3to::PointStatus::kOutside);
+  EXPECT_NE(cells.describe().find("256 of 512 cells of the observed box observed by the teacher"), std::string::npos)
+      << cells.describe();
+  EXPECT_THROW(ObservedCells::of_teacher(teacher, content.observed, 1e-4), c3to::Error);  // 8e12 cells
+}
+
 TEST(SnapshotPublisher, PublishWritesTheFileThenNotifiesAndStaleKeepsTheNetwork) {
   const std::string file = testing::TempDir() + "siren_publisher_test.pt";
   std::remove(file.c_str());

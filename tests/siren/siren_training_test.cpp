@@ -128,6 +128,50 @@ TEST(SirenTraining, VoxelTeacherReducesTheError) {
   EXPECT_LT(after, 0.13);
 }
 
+// teacher_observed_cell: the same network (same seeds, same scans) with and without the cells;
+// with them, points of the observed box that the teacher never observed read unknown.
+TEST(SirenTraining, TeacherObservedCellsMarkWhatNoScanReachedAsUnknown) {
+  const std::map<std::string, c3to::ParamValue> voxel = {{"voxel_size", 0.2},
+                                                         {"max_range", 20.0},
+                                                         {"free_ray_radius_voxels", 1.0},
+                                                         {"bounds_min", vec(kBoundsMin)},
+                                                         {"bounds_max", vec(kBoundsMax)}};
+  auto with_cells = small_training();
+  with_cells["teacher_observed_cell"] = 0.1;
+  const auto box_only = siren_test::make_field_with_teacher(siren_test::component("siren_field", small_training()),
+                                                            siren_test::component("voxel_esdf_field", voxel));
+  const auto cells = siren_test::make_field_with_teacher(siren_test::component("siren_field", with_cells),
+                                                         siren_test::component("voxel_esdf_field", voxel));
+  const auto twin = make_field("voxel_esdf_field", voxel);
+  for (auto* f : {box_only.get(), cells.get(), twin.get()}) train_lock_step(*f, 2);
+  const c3to::Points points = evaluation_points();
+  c3to::FieldSamples a, b, t;
+  box_only->snapshot()->evaluate(points, a, false);
+  cells->snapshot()->evaluate(points, b, false);
+  twin->snapshot()->evaluate(points, t, false);
+  int unknown_in_box = 0, observed = 0, observed_by_teacher = 0;
+  for (int i = 0; i < points.cols(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (b.status[k] == c3to::PointStatus::kObserved) {
+      EXPECT_EQ(a.status[k], c3to::PointStatus::kObserved);
+      EXPECT_EQ(a.distance[i], b.distance[i]) << "the same network";
+      ++observed;
+      observed_by_teacher += t.status[k] == c3to::PointStatus::kObserved;
+    } else if (a.status[k] == c3to::PointStatus::kObserved) {
+      ++unknown_in_box;
+    }
+  }
+  std::printf("teacher cells: %d of %lld points observed (%d of them by the teacher), %d in the box but unknown\n",
+              observed, static_cast<long long>(points.cols()), observed_by_teacher, unknown_in_box);
+  EXPECT_GT(observed, 0);
+  EXPECT_GT(unknown_in_box, 0);
+  // A cell's centre stands for the whole cell (half a voxel), and near the teacher's frontier its
+  // status at a point depends on the voxels around it: measured 38 of 43 agree.
+  EXPECT_GT(observed_by_teacher, 0.8 * observed);
+  EXPECT_GT(unknown_in_box, 5 * observed) << "two sparse scans: most of the box of the hits was never observed";
+  EXPECT_NE(cells->snapshot()->describe().find("cells of the observed box observed by the teacher"), std::string::npos);
+}
+
 TEST(SirenTraining, SameSeedSameNetwork) {
   auto a = make_field("siren_field", small_training(5));
   auto b = make_field("siren_field", small_training(5));
