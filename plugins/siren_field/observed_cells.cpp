@@ -47,9 +47,11 @@ std::shared_ptr<const ObservedCells> ObservedCells::of_teacher(const DistanceFie
 bool ObservedCells::observed(const Vec3& p) const {
   if (bits_.empty()) return false;
   const Vec3 q = (p - min_) / cell_;
-  if ((q.array() < 0.0).any()) return false;
-  const auto x = static_cast<std::int64_t>(q.x()), y = static_cast<std::int64_t>(q.y()), z = static_cast<std::int64_t>(q.z());
-  if (x >= nx_ || y >= ny_ || z >= nz_) return false;
+  const Eigen::Array3d counts(static_cast<double>(nx_), static_cast<double>(ny_), static_cast<double>(nz_));
+  if ((q.array() < 0.0).any() || (q.array() > counts).any()) return false;
+  // A point on the box's upper faces belongs to the last cell.
+  auto index = [](double v, std::int64_t n) { return std::min(static_cast<std::int64_t>(v), n - 1); };
+  const std::int64_t x = index(q.x(), nx_), y = index(q.y(), ny_), z = index(q.z(), nz_);
   return bits_[static_cast<std::size_t>(x + nx_ * (y + ny_ * z))] != 0;
 }
 

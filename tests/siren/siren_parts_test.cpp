@@ -213,6 +213,10 @@ TEST(ObservedCells, TheTeachersUnobservedCellsOfTheBoxAreUnknown) {
   EXPECT_EQ(b.status[2], c3to::PointStatus::kOutside);
   EXPECT_NE(cells.describe().find("256 of 512 cells of the observed box observed by the teacher"), std::string::npos)
       << cells.describe();
+  EXPECT_TRUE(content.observed_cells->observed(c3to::Vec3(-1.0, -1.0, -1.0)));  // the box's corners belong to it
+  EXPECT_FALSE(content.observed_cells->observed(c3to::Vec3(1.0, 1.0, 1.0)));   // (x >= 0: not seen)
+  EXPECT_TRUE(content.observed_cells->observed(c3to::Vec3(-0.1, 1.0, 1.0)));
+  EXPECT_FALSE(content.observed_cells->observed(c3to::Vec3(-0.1, 1.01, 1.0)));
   EXPECT_THROW(ObservedCells::of_teacher(teacher, content.observed, 1e-4), c3to::Error);  // 8e12 cells
 }
 
