@@ -92,17 +92,23 @@ TEST(SirenTraining, ErrorFallsOnAnAnalyticWorld) {
   EXPECT_EQ(s.status[0], c3to::PointStatus::kObserved);
 }
 
+// A coarse voxel teacher over the test box; free-space carving from every ray passing a voxel
+// (the scans are sparse).
+std::map<std::string, c3to::ParamValue> voxel_teacher() {
+  return {{"voxel_size", 0.2},
+          {"max_range", 20.0},
+          {"free_ray_radius_voxels", 1.0},
+          {"bounds_min", vec(kBoundsMin)},
+          {"bounds_max", vec(kBoundsMax)}};
+}
+
 // The paper's and HIO-SDF's design: a voxel ESDF, fed the same scans, teaches the network
 // (pipeline `field: {plugin: siren_field, teacher: {plugin: voxel_esdf_field}}`). Coarse voxels;
 // free-space carving from every ray passing a voxel (the scans are sparse). The error is measured
 // where a twin of the teacher, built from the same scans, has observed space: elsewhere (the sky
 // of this open world) no teacher knows anything.
 TEST(SirenTraining, VoxelTeacherReducesTheError) {
-  const std::map<std::string, c3to::ParamValue> voxel = {{"voxel_size", 0.2},
-                                                         {"max_range", 20.0},
-                                                         {"free_ray_radius_voxels", 1.0},
-                                                         {"bounds_min", vec(kBoundsMin)},
-                                                         {"bounds_max", vec(kBoundsMax)}};
+  const std::map<std::string, c3to::ParamValue> voxel = voxel_teacher();
   const auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", small_training()),
                                                          siren_test::component("voxel_esdf_field", voxel));
   const auto twin = make_field("voxel_esdf_field", voxel);
@@ -131,11 +137,7 @@ TEST(SirenTraining, VoxelTeacherReducesTheError) {
 // teacher_observed_cell: the same network (same seeds, same scans) with and without the cells;
 // with them, points of the observed box that the teacher never observed read unknown.
 TEST(SirenTraining, TeacherObservedCellsMarkWhatNoScanReachedAsUnknown) {
-  const std::map<std::string, c3to::ParamValue> voxel = {{"voxel_size", 0.2},
-                                                         {"max_range", 20.0},
-                                                         {"free_ray_radius_voxels", 1.0},
-                                                         {"bounds_min", vec(kBoundsMin)},
-                                                         {"bounds_max", vec(kBoundsMax)}};
+  const std::map<std::string, c3to::ParamValue> voxel = voxel_teacher();
   auto with_cells = small_training();
   with_cells["teacher_observed_cell"] = 0.1;
   const auto box_only = siren_test::make_field_with_teacher(siren_test::component("siren_field", small_training()),
