@@ -49,6 +49,18 @@ Vec3 EvaluationGrid::point(std::int64_t index) const {
   return first + resolution * Vec3(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
 }
 
+std::int64_t EvaluationGrid::index_of(const Vec3& p) const {
+  const Vec3 corner = first - Vec3::Constant(0.5 * resolution);  // the lowest voxel's lower corner
+  const Eigen::Array3d cell = ((p - corner) / resolution).array().floor();
+  if ((cell < 0.0).any() || cell.x() >= static_cast<double>(nx) || cell.y() >= static_cast<double>(ny) ||
+      cell.z() >= static_cast<double>(nz)) {
+    return -1;
+  }
+  const auto x = static_cast<std::int64_t>(cell.x()), y = static_cast<std::int64_t>(cell.y()),
+             z = static_cast<std::int64_t>(cell.z());
+  return x + nx * (y + ny * z);
+}
+
 EvaluationGrid evaluation_grid(const Aabb& box, double resolution) {
   EvaluationGrid grid;
   grid.resolution = resolution;
@@ -65,20 +77,14 @@ EvaluationGrid evaluation_grid(const Aabb& box, double resolution) {
 
 std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector<SensorScan>& scans) {
   std::vector<bool> swept(static_cast<std::size_t>(grid.size()), false);
-  const Vec3 corner = grid.first - Vec3::Constant(0.5 * grid.resolution);
-  const Eigen::Array3d counts(static_cast<double>(grid.nx), static_cast<double>(grid.ny), static_cast<double>(grid.nz));
   for (const SensorScan& scan : scans) {
     const Vec3 origin = scan.sensor.position;
     for (const Vec3& hit : scan.cloud.points) {
       const double length = (hit - origin).norm();
       const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * grid.resolution))));
       for (int k = 0; k <= steps; ++k) {
-        const Eigen::Array3d cell =
-            ((origin + (hit - origin) * (static_cast<double>(k) / steps) - corner) / grid.resolution).array().floor();
-        if ((cell < 0.0).any() || (cell >= counts).any()) continue;
-        const auto x = static_cast<std::int64_t>(cell.x()), y = static_cast<std::int64_t>(cell.y()),
-                   z = static_cast<std::int64_t>(cell.z());
-        swept[static_cast<std::size_t>(x + grid.nx * (y + grid.ny * z))] = true;
+        const std::int64_t index = grid.index_of(origin + (hit - origin) * (static_cast<double>(k) / steps));
+        if (index >= 0) swept[static_cast<std::size_t>(index)] = true;
       }
     }
   }

@@ -30,6 +30,8 @@ struct EvaluationGrid {
   std::int64_t size() const { return nx * ny * nz; }
   /// x varies fastest.
   Vec3 point(std::int64_t index) const;
+  /// The index of the voxel holding `p`, or -1 outside the grid.
+  std::int64_t index_of(const Vec3& p) const;
 };
 
 EvaluationGrid evaluation_grid(const Aabb& box, double resolution);
