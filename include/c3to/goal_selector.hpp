@@ -10,8 +10,11 @@ namespace c3to {
 /// The goal selector's answer. The first five are found goals (LocalGoal::found is true), the
 /// rest failures; the planner maps each to a PlanStatus without going through text.
 enum class GoalStatus {
-  kOk,                  ///< the furthest in-window waypoint is a safe goal
-  kSteppedBack,         ///< the furthest is unsafe: an earlier waypoint is the goal
+  kOk,                  ///< the furthest candidate is a safe goal: the furthest in-window waypoint or, for
+                        ///< furthest_safe_waypoint's window_exit, the point where the path leaves the
+                        ///< window (or, with side_search, a safe point beside the unsafe furthest one)
+  kSteppedBack,         ///< the furthest is unsafe: an earlier waypoint (with window_exit, an earlier
+                        ///< path point, sampled along the segments) is the goal
   kBestClearance,       ///< no waypoint is safe: the path point of largest clearance (waypoint_index -1)
   kAtGoal,              ///< the path ends at the vehicle (nothing to fly to): the goal is the vehicle position
   kBackToPath,          ///< the path lies outside the local window: the goal is the window's point nearest it
@@ -43,7 +46,13 @@ struct GoalQuery {
 struct LocalGoal {
   bool found = false;                 ///< status is kOk, kSteppedBack, kBestClearance, kAtGoal or kBackToPath
   Vec3 goal = Vec3::Zero();           ///< world frame
-  int waypoint_index = -1;            ///< index in the path, or -1 for a point between waypoints
+  /// Where the goal lies along the path: the index of the first waypoint at or after it, so that
+  /// a goal at waypoint i has index i and a goal between waypoints i-1 and i (a point sampled on
+  /// that segment, or the path's exit point from the window on it) has index i. The planner fits
+  /// the path's waypoints from the one nearest the vehicle up to waypoint_index - 1, then the
+  /// goal. -1: the goal is not placed along the path (kBestClearance between waypoints,
+  /// kBackToPath, kAtGoal): only the goal is fitted.
+  int waypoint_index = -1;
   double clearance = 0.0;             ///< field distance at the goal
   GoalStatus status = GoalStatus::kNoSafeGoal;
   std::string message;                ///< human-readable detail

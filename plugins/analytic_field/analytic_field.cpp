@@ -1,5 +1,8 @@
 // analytic_field: exact signed distance to spheres, boxes, cylinders and planes (c3to/world.hpp).
-// The ground truth of tests and scenarios.
+// The ground truth of tests and scenarios. Exact geometry is known everywhere, so by default the
+// field is unbounded: every finite point reads kObserved (a start beside the obstacles, outside
+// their box, is known space). Explicit bounds_min/bounds_max restore a bounded field whose points
+// outside read kOutside (still with the exact distance).
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -17,14 +20,18 @@ using c3to::PointStatus;
 
 class AnalyticField final : public c3to::DistanceField {
  public:
-  AnalyticField(c3to::World world, Aabb bounds) : world_(std::move(world)), bounds_(bounds) {}
+  /// `bounded` false: every finite point is kObserved and `bounds` (the primitives' box) is only
+  /// what bounds() reports, for callers that size grids or slices from it.
+  AnalyticField(c3to::World world, Aabb bounds, bool bounded)
+      : world_(std::move(world)), bounds_(bounds), bounded_(bounded) {}
 
   Aabb bounds() const override { return bounds_; }
   std::uint64_t revision() const override { return 1; }
   std::string describe() const override {
     std::ostringstream s;
-    s << "analytic_field: " << world_.primitives().size() << " primitives, bounds [" << bounds_.min.transpose()
-      << "] .. [" << bounds_.max.transpose() << "]";
+    s << "analytic_field: " << world_.primitives().size() << " primitives, "
+      << (bounded_ ? "bounds [" : "unbounded (primitives' box [") << bounds_.min.transpose() << "] .. ["
+      << bounds_.max.transpose() << (bounded_ ? "]" : "])");
     return s.str();
   }
 
@@ -41,14 +48,15 @@ class AnalyticField final : public c3to::DistanceField {
       c3to::Vec3 g;
       out.distance[i] = world_.distance(p, with_gradients ? &g : nullptr);
       if (with_gradients) out.gradient.col(i) = g;
-      // Exact geometry is known everywhere; outside the bounds the value is still exact.
-      out.status[i] = bounds_.contains(p) ? PointStatus::kObserved : PointStatus::kOutside;
+      // Exact geometry is known everywhere; outside explicit bounds the value is still exact.
+      out.status[i] = !bounded_ || bounds_.contains(p) ? PointStatus::kObserved : PointStatus::kOutside;
     }
   }
 
  private:
   c3to::World world_;
   Aabb bounds_;
+  bool bounded_;
 };
 
 class AnalyticFieldSource final : public c3to::FieldSource {
@@ -57,8 +65,11 @@ class AnalyticFieldSource final : public c3to::FieldSource {
     s.path("world_file", "",
            "YAML file with a 'world:' list of primitives (a scenario file works); use ${scenario} for the planned scenario");
     s.text("world", "", "the same list as inline YAML text, used when world_file is empty");
-    s.vec3("bounds_min", c3to::Vec3::Zero(), "lower corner of the field's bounds; with bounds_max = bounds_min, the primitives' bounds");
-    s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the field's bounds");
+    s.vec3("bounds_min", c3to::Vec3::Zero(),
+           "lower corner of the field's bounds, outside which points read status outside (with the exact distance); "
+           "with bounds_max = bounds_min (the default) the field is unbounded: every finite point reads observed, and "
+           "bounds() reports the primitives' box (planes clipped to +-50 m) for sizing grids and slices");
+    s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the field's bounds (see bounds_min)");
   }
 
   explicit AnalyticFieldSource(const c3to::Params& p) {
@@ -71,12 +82,13 @@ class AnalyticFieldSource final : public c3to::FieldSource {
       throw c3to::Error(p.origin() + ": analytic_field needs 'world_file' or 'world'");
     }
     Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
-    if (bounds.min == bounds.max) {
+    const bool bounded = bounds.min != bounds.max;
+    if (!bounded) {
       bounds = world.bounds();
     } else if (bounds.empty()) {
       throw c3to::Error(p.origin() + ": bounds_min must be <= bounds_max on every axis");
     }
-    field_ = std::make_shared<AnalyticField>(std::move(world), bounds);
+    field_ = std::make_shared<AnalyticField>(std::move(world), bounds, bounded);
   }
 
   c3to::FieldPtr snapshot() const override { return field_; }

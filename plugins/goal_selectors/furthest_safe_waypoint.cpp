@@ -5,7 +5,15 @@
 // path (sampled every sample_spacing metres) when that clearance exceeds the robot radius. A
 // path that ends at the vehicle is `at_goal`: there is nothing to fly to.
 //
-// With side_search > 0 (beyond the paper) an unsafe furthest waypoint is first looked beside:
+// With window_exit (the default, beyond the paper) the path's candidates are not only its
+// in-window waypoints: where the path leaves the window between w[last] and w[last + 1], the
+// furthest candidate is the point of that segment where it leaves the window shrunk by
+// kWindowInset, and stepping back tries the path's points every sample_spacing along its
+// segments, not only its waypoints. A sparse path (two waypoints 10 m apart) then has goals;
+// with the paper's rule its only in-window waypoint is the one at the vehicle, and no plan has a
+// goal. The largest-clearance fallback then also samples the path up to the exit point.
+//
+// With side_search > 0 (beyond the paper) an unsafe furthest candidate is first looked beside:
 // points across the path every sample_spacing up to side_search metres away, left and right
 // first, then up and down; the first safe one in the window becomes the goal in its place.
 // Stepping back keeps the goal between the vehicle and the obstacle, so a vehicle that reaches
@@ -14,14 +22,21 @@
 //
 // With back_to_path (beyond the paper) a vehicle whose nearest waypoint lies outside its local
 // window (carried off the path, e.g. up over an obstacle's unseen top) flies back to the path:
-// the goal is the point of the window, kBackToPathInset inside its faces, nearest that waypoint
+// the goal is the point of the window, kWindowInset inside its faces, nearest that waypoint
 // or, when that is not safe, the next one along the path. Without it such a vehicle has no goal
 // and hovers.
+//
+// waypoint_index (c3to/goal_selector.hpp) is the index of the first waypoint at or after the goal
+// along the path: the planner fits the waypoints from the nearest one up to waypoint_index - 1,
+// then the goal. A goal between w[i - 1] and w[i] (a sample, or the exit point with i = last + 1)
+// has index i.
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -32,6 +47,44 @@ using c3to::LocalGoal;
 using c3to::PointStatus;
 using c3to::Vec3;
 
+/// Metres: goals made from the window's faces (the exit point, back_to_path's) lie this far
+/// inside them (at most half the window), so that the goal and the trajectory's approach to it
+/// stay inside the window, where the planner's field is read, rather than on its face.
+constexpr double kWindowInset = 0.2;
+
+/// The window shrunk by kWindowInset on every side.
+c3to::Aabb inset_window(const c3to::Aabb& window) {
+  const Vec3 inset = (window.size() / 2.0).cwiseMin(Vec3::Constant(kWindowInset));
+  return c3to::Aabb{window.min + inset, window.max - inset};
+}
+
+/// The largest t in (0, 1] with a + t (b - a) inside `box` such that the whole segment a .. that
+/// point after entering the box stays in it (slab clipping); negative when the segment's part
+/// in the box ends at or before a.
+double leaving_parameter(const Vec3& a, const Vec3& b, const c3to::Aabb& box) {
+  double t_in = 0.0, t_out = 1.0;
+  const Vec3 d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (a[k] < box.min[k] || a[k] > box.max[k]) return -1.0;
+      continue;
+    }
+    double t1 = (box.min[k] - a[k]) / d[k], t2 = (box.max[k] - a[k]) / d[k];
+    if (t1 > t2) std::swap(t1, t2);
+    t_in = std::max(t_in, t1);
+    t_out = std::min(t_out, t2);
+  }
+  return t_in <= t_out && t_out > 1e-9 ? t_out : -1.0;
+}
+
+/// One goal candidate on the path: `index` is its waypoint_index (the first waypoint at or after it).
+struct Candidate {
+  Vec3 point;
+  std::size_t index;
+  bool waypoint;  ///< the point is w[index] itself
+  bool exit;      ///< the path's exit point from the (inset) window
+};
+
 class FurthestSafeWaypoint final : public c3to::GoalSelector {
  public:
   static void declare(c3to::ParamSchema& s) {
@@ -40,16 +93,25 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
            "robot_radius + min_clearance")
         .min(0.0);
     s.real("min_distance", 0.3, "metres: waypoints closer than this to the vehicle are never chosen").min(0.0);
-    s.real("sample_spacing", 0.1, "metres between the path samples of the largest-clearance fallback").min(1e-3);
+    s.real("sample_spacing", 0.1,
+           "metres between the path samples of the largest-clearance fallback and, with window_exit, of stepping back "
+           "along the path's segments")
+        .min(1e-3);
     s.real("side_search", 0.0,
            "metres: an unsafe furthest in-window waypoint is first replaced by the nearest safe point beside it "
-           "(across the path, at most this far; left or right before up or down); 0 (default, the paper): step back "
-           "along the path")
+           "(across the path, at most this far; left or right before up or down); with window_exit the furthest "
+           "candidate may be the window exit point, which is looked beside the same way; 0 (default, the paper): "
+           "step back along the path")
         .min(0.0);
     s.flag("back_to_path", false,
            "when the waypoint nearest the vehicle lies outside the local window, the goal is the point of the window "
            "(0.2 m inside its faces) nearest that waypoint, or the next along the path, if safe (status back_to_path); "
            "false (default, the paper): no_waypoint_in_window");
+    s.flag("window_exit", true,
+           "true (default): where the path leaves the local window after its last in-window waypoint, the furthest "
+           "candidate is the point where it crosses the window shrunk by 0.2 m (waypoint_index: the next waypoint), "
+           "and stepping back tries the path's points every sample_spacing, not only its waypoints, so a sparse path "
+           "has goals; false: the paper's furthest in-window waypoint, stepping back by waypoints");
   }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
@@ -57,7 +119,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
         min_distance_(p.real("min_distance")),
         spacing_(p.real("sample_spacing")),
         side_search_(p.real("side_search")),
-        back_to_path_(p.flag("back_to_path")) {}
+        back_to_path_(p.flag("back_to_path")),
+        window_exit_(p.flag("window_exit")) {}
 
   LocalGoal select(const c3to::GoalQuery& q) const override {
     if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
@@ -85,45 +148,86 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     std::size_t last = nearest;
     while (last + 1 < w.size() && q.window.contains(w[last + 1])) ++last;
 
-    // One batched query for every in-window waypoint.
-    const auto count = static_cast<Eigen::Index>(last - nearest + 1);
+    // The candidates in path order; the furthest safe one is the goal. One batched query for all.
+    const std::vector<Candidate> candidates = path_candidates(q, nearest, last);
+    const auto count = static_cast<Eigen::Index>(candidates.size());
     c3to::Points points(3, count);
-    for (Eigen::Index k = 0; k < count; ++k) points.col(k) = w[nearest + k];
+    for (Eigen::Index k = 0; k < count; ++k) points.col(k) = candidates[static_cast<std::size_t>(k)].point;
     c3to::FieldSamples samples;
     q.field->evaluate(points, samples, false);
+    const auto safe = [&](std::size_t k) {
+      return usable(samples.status[k], q) && samples.distance[static_cast<Eigen::Index>(k)] >= required;
+    };
 
-    if (side_search_ > 0.0 && (w[last] - q.position).norm() >= min_distance_) {
-      const double clearance = samples.distance[static_cast<Eigen::Index>(last - nearest)];
-      if (!usable(samples.status[last - nearest], q) || !(clearance >= required)) {
-        LocalGoal beside = beside_waypoint(q, last, required);
-        if (beside.found) return beside;
-      }
+    const Candidate& furthest = candidates.back();
+    if (side_search_ > 0.0 && (furthest.point - q.position).norm() >= min_distance_ && !safe(candidates.size() - 1)) {
+      // Along the path at the furthest candidate: its segment's direction (from the vehicle for
+      // the path's first waypoint).
+      const Vec3 along = furthest.index > 0 ? Vec3(w[furthest.index] - w[furthest.index - 1])
+                                            : Vec3(furthest.point - q.position);
+      LocalGoal beside = beside_point(q, furthest, along, required);
+      if (beside.found) return beside;
     }
     bool any_ahead = false;
-    for (std::size_t i = last + 1; i-- > nearest;) {
-      const auto k = static_cast<std::size_t>(i - nearest);
-      if ((w[i] - q.position).norm() < min_distance_) continue;
+    for (std::size_t k = candidates.size(); k-- > 0;) {
+      const Candidate& c = candidates[k];
+      if ((c.point - q.position).norm() < min_distance_) continue;
       any_ahead = true;
-      const double clearance = samples.distance[static_cast<Eigen::Index>(k)];
-      if (!usable(samples.status[k], q) || !(clearance >= required)) continue;
+      if (!safe(k)) continue;
       LocalGoal goal;
       goal.found = true;
-      goal.goal = w[i];
-      goal.waypoint_index = static_cast<int>(i);
-      goal.clearance = clearance;
-      goal.status = i == last ? GoalStatus::kOk : GoalStatus::kSteppedBack;
-      goal.message = i == last ? "furthest in-window waypoint " + std::to_string(i)
-                               : "waypoint " + std::to_string(last) + " is unsafe; stepped back to waypoint " +
-                                     std::to_string(i);
+      goal.goal = c.point;
+      goal.waypoint_index = static_cast<int>(c.index);
+      goal.clearance = samples.distance[static_cast<Eigen::Index>(k)];
+      const bool is_furthest = k + 1 == candidates.size();
+      goal.status = is_furthest ? GoalStatus::kOk : GoalStatus::kSteppedBack;
+      goal.message = is_furthest ? (c.waypoint ? "furthest in-window " : "furthest candidate: ") + describe(c, w)
+                                 : describe(furthest, w) + " is unsafe; stepped back to " + describe(c, w);
       return goal;
     }
     if (!any_ahead && last + 1 == w.size()) return at_goal(q);
-    return best_clearance(q, nearest, last);
+    return best_clearance(q, nearest, last, furthest.exit ? &furthest.point : nullptr);
   }
 
  private:
   static bool usable(PointStatus status, const c3to::GoalQuery& q) {
     return status == PointStatus::kObserved || q.unknown_is_free;
+  }
+
+  /// The goal candidates from w[nearest] to w[last] in path order. The paper's: the waypoints.
+  /// With window_exit also the points every sample_spacing between them (each with the index of
+  /// the waypoint it precedes) and, when the path leaves the window after w[last], the points up
+  /// to where it leaves the inset window, that exit point last.
+  std::vector<Candidate> path_candidates(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last) const {
+    const std::vector<Vec3>& w = q.path->waypoints;
+    std::vector<Candidate> out;
+    // The points of a..b after a, every sample_spacing (b itself last), preceding waypoint `index`.
+    const auto add_segment = [&](const Vec3& a, const Vec3& b, std::size_t index) {
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_ - 1e-9)));
+      for (int s = 1; s < steps; ++s) out.push_back({a + (b - a) * (static_cast<double>(s) / steps), index, false, false});
+    };
+    for (std::size_t i = nearest; i <= last; ++i) {
+      if (window_exit_ && i > nearest) add_segment(w[i - 1], w[i], i);
+      out.push_back({w[i], i, true, false});
+    }
+    if (window_exit_ && last + 1 < w.size()) {
+      const double t = leaving_parameter(w[last], w[last + 1], inset_window(q.window));
+      if (t > 0.0) {
+        const Vec3 exit = w[last] + t * (w[last + 1] - w[last]);
+        add_segment(w[last], exit, last + 1);
+        out.push_back({exit, last + 1, false, true});
+      }
+    }
+    return out;
+  }
+
+  static std::string describe(const Candidate& c, const std::vector<Vec3>& w) {
+    if (c.waypoint) return "waypoint " + std::to_string(c.index);
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s %.2f m before waypoint %zu",
+                  c.exit ? "the path's exit point from the local window," : "the path point",
+                  (w[c.index] - c.point).norm(), c.index);
+    return text;
   }
 
   static LocalGoal failure(GoalStatus status, const std::string& message) {
@@ -140,9 +244,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
   LocalGoal back_to_path(const c3to::GoalQuery& q, std::size_t nearest, double required) const {
     const std::vector<Vec3>& w = q.path->waypoints;
     const std::string where = "the waypoint nearest the vehicle (" + std::to_string(nearest) + ") is outside the local window";
-    constexpr double kBackToPathInset = 0.2;  // metres: the goal stays inside the window
-    const Vec3 inset = (q.window.size() / 2.0).cwiseMin(Vec3::Constant(kBackToPathInset));
-    const Vec3 lo = q.window.min + inset, hi = q.window.max - inset;
+    const c3to::Aabb inside = inset_window(q.window);
+    const Vec3 lo = inside.min, hi = inside.max;
     c3to::Points targets(3, static_cast<Eigen::Index>(w.size() - nearest));
     for (std::size_t i = nearest; i < w.size(); ++i) targets.col(static_cast<Eigen::Index>(i - nearest)) = w[i].cwiseMax(lo).cwiseMin(hi);
     c3to::FieldSamples s;
@@ -184,17 +287,20 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     return goal;
   }
 
-  /// The largest-clearance point of the polyline vehicle -> w[nearest] -> ... -> w[last].
-  LocalGoal best_clearance(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last) const {
+  /// The largest-clearance point of the polyline vehicle -> w[nearest] -> ... -> w[last] (->
+  /// `exit`, the window exit point, when given).
+  LocalGoal best_clearance(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last, const Vec3* exit) const {
     const std::vector<Vec3>& w = q.path->waypoints;
     std::vector<Vec3> samples;
     Vec3 from = q.position;
-    for (std::size_t i = nearest; i <= last; ++i) {
-      const double length = (w[i] - from).norm();
+    const auto add = [&](const Vec3& to) {
+      const double length = (to - from).norm();
       const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing_)));
-      for (int s = 1; s <= steps; ++s) samples.push_back(from + (w[i] - from) * (static_cast<double>(s) / steps));
-      from = w[i];
-    }
+      for (int s = 1; s <= steps; ++s) samples.push_back(from + (to - from) * (static_cast<double>(s) / steps));
+      from = to;
+    };
+    for (std::size_t i = nearest; i <= last; ++i) add(w[i]);
+    if (exit != nullptr) add(*exit);
     c3to::Points points(3, static_cast<Eigen::Index>(samples.size()));
     for (std::size_t k = 0; k < samples.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = samples[k];
     c3to::FieldSamples field;
@@ -219,28 +325,29 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     goal.goal = samples[best_k];
     goal.clearance = best;
     goal.status = GoalStatus::kBestClearance;
-    goal.message = "no in-window waypoint has " + std::to_string(q.robot_radius + min_clearance_) +
-                   " m clearance; chose the path point of largest clearance";
+    goal.message = std::string("no in-window ") + (window_exit_ ? "path point" : "waypoint") + " has " +
+                   std::to_string(q.robot_radius + min_clearance_) + " m clearance; chose the path point of largest clearance";
     for (std::size_t i = nearest; i <= last; ++i) {
       if (w[i] == goal.goal) goal.waypoint_index = static_cast<int>(i);
     }
     return goal;
   }
 
-  /// The nearest safe point across the path from waypoint `i` (not found: none within side_search).
-  LocalGoal beside_waypoint(const c3to::GoalQuery& q, std::size_t i, double required) const {
-    const std::vector<Vec3>& w = q.path->waypoints;
-    const Vec3 along = (i > 0 ? w[i] - w[i - 1] : w[i] - q.position).normalized();
+  /// The nearest safe point across the path from the furthest candidate `at`, whose path
+  /// direction is `along` (not found: none within side_search).
+  LocalGoal beside_point(const c3to::GoalQuery& q, const Candidate& at, const Vec3& direction, double required) const {
+    const Vec3 along = direction.normalized();
     Vec3 side = along.cross(Vec3::UnitZ());
     if (side.norm() < 1e-6) side = Vec3::UnitX();  // a vertical segment
     side.normalize();
     const Vec3 up = side.cross(along).normalized();
+    const Vec3& centre = at.point;
     // Beside first (left and right, nearest first), then above and below: a LiDAR's rings see
     // beside the vehicle, and a way over an obstacle leads into space they have not seen.
     std::vector<Vec3> candidates;
     for (const Vec3& axis : {side, up}) {
       for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
-        for (const Vec3& c : {Vec3(w[i] + r * axis), Vec3(w[i] - r * axis)}) {
+        for (const Vec3& c : {Vec3(centre + r * axis), Vec3(centre - r * axis)}) {
           if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
         }
       }
@@ -256,18 +363,18 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
       if (!usable(field.status[k], q) || !(d >= required)) continue;
       goal.found = true;
       goal.goal = candidates[k];
-      goal.waypoint_index = static_cast<int>(i);
+      goal.waypoint_index = static_cast<int>(at.index);
       goal.clearance = d;
       goal.status = GoalStatus::kOk;
-      goal.message = "waypoint " + std::to_string(i) + " is unsafe; the goal is " +
-                     std::to_string((candidates[k] - w[i]).norm()) + " m beside it";
+      goal.message = describe(at, q.path->waypoints) + " is unsafe; the goal is " +
+                     std::to_string((candidates[k] - centre).norm()) + " m beside it";
       return goal;
     }
     return goal;
   }
 
   double min_clearance_, min_distance_, spacing_, side_search_;
-  bool back_to_path_;
+  bool back_to_path_, window_exit_;
 };
 
 }  // namespace

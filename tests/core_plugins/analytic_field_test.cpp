@@ -52,23 +52,65 @@ TEST(AnalyticField, BatchedQueriesEqualTheWorldsExactDistanceAndGradient) {
   EXPECT_EQ(plain.distance, samples.distance);
 }
 
-TEST(AnalyticField, StatusIsOutsideBeyondTheBoundsAndForNonFinitePoints) {
+// Exact geometry is known everywhere: without bounds every finite point is observed, however far
+// from the primitives' box, with the exact distance; bounds() is that box, for grids and slices.
+TEST(AnalyticField, WithoutBoundsEveryFinitePointIsObserved) {
   PluginRegistry registry;
   auto source = make_field(registry, "world", "world: [{type: sphere, centre: [0, 0, 0], radius: 1}]");
   const FieldPtr field = source->snapshot();
-  Points points(3, 3);
+  Points points(3, 4);
   points.col(0) = Vec3(0.0, 0.0, 0.5);
+  points.col(1) = Vec3(10.0, 0.0, 0.0);        // 9 m beyond the sphere's box
+  points.col(2) = Vec3(-3000.0, 4000.0, 0.0);  // 5 km away
+  points.col(3) = Vec3(std::nan(""), 0.0, 0.0);
+  FieldSamples samples;
+  field->evaluate(points, samples, true);
+  EXPECT_EQ(samples.status[0], PointStatus::kObserved);
+  EXPECT_DOUBLE_EQ(samples.distance[0], -0.5);
+  EXPECT_EQ(samples.status[1], PointStatus::kObserved);
+  EXPECT_DOUBLE_EQ(samples.distance[1], 9.0);
+  EXPECT_EQ(samples.status[2], PointStatus::kObserved);
+  EXPECT_DOUBLE_EQ(samples.distance[2], 4999.0);
+  EXPECT_NEAR(samples.gradient.col(2).dot(Vec3(-0.6, 0.8, 0.0)), 1.0, 1e-12);
+  EXPECT_EQ(samples.status[3], PointStatus::kOutside);
+  EXPECT_TRUE(std::isfinite(samples.distance[3]));
+  EXPECT_TRUE(samples.gradient.allFinite());
+  EXPECT_EQ(field->bounds().min, Vec3(-1, -1, -1));
+  EXPECT_EQ(field->bounds().max, Vec3(1, 1, 1));
+  EXPECT_NE(field->describe().find("unbounded"), std::string::npos) << field->describe();
+}
+
+TEST(AnalyticField, StatusIsOutsideBeyondExplicitBoundsAndForNonFinitePoints) {
+  PluginRegistry registry;
+  registry.load_search_path();
+  Params params = Params::defaults(registry.find("analytic_field")->schema);
+  params.set("world", std::string("world: [{type: sphere, centre: [0, 0, 0], radius: 1}]"));
+  params.set("bounds_min", std::vector<double>{-2, -2, -2});
+  params.set("bounds_max", std::vector<double>{2, 2, 2});
+  const FieldPtr field = registry.create<FieldSource>("analytic_field", params)->snapshot();
+  Points points(3, 3);
+  points.col(0) = Vec3(0.0, 0.0, 1.5);
   points.col(1) = Vec3(10.0, 0.0, 0.0);
   points.col(2) = Vec3(std::nan(""), 0.0, 0.0);
   FieldSamples samples;
   field->evaluate(points, samples, true);
   EXPECT_EQ(samples.status[0], PointStatus::kObserved);
-  EXPECT_DOUBLE_EQ(samples.distance[0], -0.5);
+  EXPECT_DOUBLE_EQ(samples.distance[0], 0.5);
   EXPECT_EQ(samples.status[1], PointStatus::kOutside);
   EXPECT_DOUBLE_EQ(samples.distance[1], 9.0);  // exact geometry stays exact outside its bounds
   EXPECT_EQ(samples.status[2], PointStatus::kOutside);
   EXPECT_TRUE(std::isfinite(samples.distance[2]));
   EXPECT_TRUE(samples.gradient.allFinite());
+  EXPECT_EQ(field->bounds().max, Vec3(2, 2, 2));
+
+  // Inverted bounds are bad input.
+  params.set("bounds_min", std::vector<double>{3, -2, -2});
+  try {
+    registry.create<FieldSource>("analytic_field", params);
+    FAIL() << "inverted bounds accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bounds_min must be <= bounds_max"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AnalyticField, ReadsAWorldFileAndNamesItInErrors) {

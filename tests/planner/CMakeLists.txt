@@ -16,4 +16,7 @@ endforeach()
 if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/nlopt_solver)
   c3to_add_test(nlopt_planning_test SOURCES nlopt_planning_test.cpp LIBRARIES c3to_framework nlohmann_json::nlohmann_json)
   add_dependencies(nlopt_planning_test c3to c3to_plugin_nlopt_solver ${planner_deps})
+  # Poles in the open and a sparse path with the Ceres and NLopt L-BFGS example pipelines.
+  c3to_add_test(open_field_test SOURCES open_field_test.cpp LIBRARIES c3to_framework)
+  add_dependencies(open_field_test c3to_plugin_nlopt_solver ${planner_deps})
 endif()

@@ -37,6 +37,11 @@ class GoalSelectorTest : public ::testing::Test {
     params.set("side_search", metres);
     selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
   }
+  void use_window_exit(bool on) {
+    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+    params.set("window_exit", on);
+    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  }
   void use_back_to_path() {
     Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
     params.set("back_to_path", true);
@@ -58,10 +63,88 @@ TEST_F(GoalSelectorTest, FurthestWaypointInsideTheWindow) {
 }
 
 TEST_F(GoalSelectorTest, StepsBackFromAnUnsafeWaypoint) {
-  const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0.5, 1}});
+  const std::vector<Vec3> path{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0.5, 1}};
+  // Along the path, every 0.1 m: (1.7, 0) is the last point 0.5 m from the pole (2.5, 0), r 0.3,
+  // on the segment before waypoint 2.
+  const LocalGoal g = select(Vec3(0, 0, 1), path);
   EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
-  EXPECT_EQ(g.waypoint_index, 1);  // (2, 0) has 0.2 m clearance, (2.5, 0.5) 0.2 m
+  EXPECT_EQ(g.waypoint_index, 2);
+  EXPECT_NEAR(g.goal.x(), 1.7, 0.1 + 1e-9);  // 1.7 or, rounded below 0.5 m, 1.6
+  EXPECT_NEAR(g.goal.y(), 0.0, 1e-12);
   EXPECT_GE(g.clearance, 0.5);
+  EXPECT_LT(world().distance(g.goal + Vec3(0.1, 0, 0)), 0.5) << "the furthest safe sample";
+  // The paper's step back by waypoints: (2, 0) has 0.2 m clearance, (2.5, 0.5) 0.2 m.
+  use_window_exit(false);
+  const LocalGoal paper = select(Vec3(0, 0, 1), path);
+  EXPECT_EQ(paper.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(paper.waypoint_index, 1);
+  EXPECT_EQ(paper.goal, Vec3(1, 0, 1));
+}
+
+// A sparse path: two waypoints 10 m apart, the first at the vehicle. Its only in-window waypoint
+// is within min_distance, so the paper's rule has no goal; the point where the path leaves the
+// window (0.2 m inside its face) is one.
+TEST_F(GoalSelectorTest, TheWindowExitPointOfASparsePathIsTheGoal) {
+  const Vec3 start(0, 0, 1);
+  const LocalGoal g = select(start, {{0, 0, 1}, {0, -10, 1}});  // away from the pole
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kOk);
+  EXPECT_EQ(g.waypoint_index, 1);  // between waypoints 0 and 1: the planner fits waypoint 0, then the goal
+  EXPECT_NEAR(g.goal.x(), 0.0, 1e-12);
+  EXPECT_NEAR(g.goal.y(), -2.8, 1e-12);  // the window's face at y = -3, less the 0.2 m inset
+  EXPECT_NEAR(g.goal.z(), 1.0, 1e-12);
+  EXPECT_TRUE(Aabb::from_centre(start, Vec3(6, 6, 3.2)).contains(g.goal));
+  EXPECT_NE(g.message.find("exit"), std::string::npos) << g.message;
+  EXPECT_EQ(field.calls, 1) << "one batched query for every candidate";
+
+  // Diagonally the path leaves through the nearer face: x = 2.8 (the inset x face) before
+  // y = 2.8 (at x = 5.6); the goal lies on the segment and inside the window.
+  const LocalGoal diagonal = select(start, {{0, 0, 1}, {-10, 5, 1}});
+  ASSERT_TRUE(diagonal.found) << diagonal.message;
+  EXPECT_EQ(diagonal.status, GoalStatus::kOk);
+  EXPECT_NEAR(diagonal.goal.x(), -2.8, 1e-12);
+  EXPECT_NEAR(diagonal.goal.y(), 1.4, 1e-12);
+  EXPECT_TRUE(Aabb::from_centre(start, Vec3(6, 6, 3.2)).contains(diagonal.goal));
+
+  // The paper's rule: no goal, as before.
+  use_window_exit(false);
+  const LocalGoal paper = select(start, {{0, 0, 1}, {0, -10, 1}});
+  EXPECT_EQ(paper.status, GoalStatus::kNoSafeGoal);
+  EXPECT_NE(paper.message.find("waypoints 0..0"), std::string::npos) << paper.message;
+}
+
+// The exit point inside the pole's clearance: stepping back goes along the segment, every
+// sample_spacing, to the last point 0.5 m from the pole, not back to the vehicle's waypoint.
+TEST_F(GoalSelectorTest, AnUnsafeExitPointStepsBackAlongTheSegment) {
+  const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {10, 0, 1}});  // exit at (2.8, 0): on the pole's surface
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(g.waypoint_index, 1);
+  EXPECT_NEAR(g.goal.x(), 1.7, 0.1 + 1e-9);  // 2.5 - 0.3 - 0.5, on the 0.1 m samples from waypoint 0
+  EXPECT_GE(world().distance(g.goal), 0.5);
+  EXPECT_LT(world().distance(g.goal + Vec3(0.1, 0, 0)), 0.5) << "the furthest safe sample";
+  // With side_search the unsafe exit point is looked beside first: 0.8 m across the path
+  // (sqrt(0.3^2 + 0.8^2) - 0.3 >= 0.5 m; 0.7 m is not).
+  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+  params.set("side_search", 1.5);
+  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  const LocalGoal beside = select(Vec3(0, 0, 1), {{0, 0, 1}, {10, 0, 1}});
+  ASSERT_TRUE(beside.found) << beside.message;
+  EXPECT_EQ(beside.status, GoalStatus::kOk);
+  EXPECT_EQ(beside.waypoint_index, 1);
+  EXPECT_NEAR(beside.goal.x(), 2.8, 1e-12);
+  EXPECT_NEAR(std::abs(beside.goal.y()), 0.8, 1e-9);
+  EXPECT_GE(world().distance(beside.goal), 0.5 - 1e-9);
+}
+
+// The last in-window waypoint lies between the inset window and the window's face: the segment
+// after it never enters the inset window, so there is no exit point and that waypoint is the goal.
+TEST_F(GoalSelectorTest, NoExitPointBeyondAWaypointInTheWindowsInset) {
+  const LocalGoal g = select(Vec3(0, 0, 1), {{0, 0, 1}, {-2.9, 0, 1}, {-10, 0, 1}});
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kOk);
+  EXPECT_EQ(g.waypoint_index, 1);
+  EXPECT_EQ(g.goal, Vec3(-2.9, 0, 1));
 }
 
 // side_search: the unsafe furthest waypoint (on the pole's axis line, 0.2 m from its surface) is
@@ -189,7 +272,11 @@ TEST_F(GoalSelectorTest, TheRobotRadiusRaisesTheRequiredClearance) {
   robot_radius = 0.4;
   const LocalGoal g = select(Vec3(0, 0, 1), path);
   EXPECT_EQ(g.status, GoalStatus::kSteppedBack);
-  EXPECT_EQ(g.waypoint_index, 1);
+  EXPECT_EQ(g.waypoint_index, 2);  // a point of the segment before waypoint 2
+  EXPECT_GE(g.clearance, 0.6);
+  EXPECT_LT((g.goal - path[2]).norm(), (path[2] - path[1]).norm());
+  use_window_exit(false);
+  EXPECT_EQ(select(Vec3(0, 0, 1), path).waypoint_index, 1);
 }
 
 TEST_F(GoalSelectorTest, UsesTheNearestWaypointItIsGiven) {
@@ -232,9 +319,24 @@ TEST_F(GoalSelectorTest, UnknownWaypointsAreNoGoalsUnlessUnknownIsFree) {
   q.field = &half;
   const LocalGoal known = selector->select(q);
   EXPECT_EQ(known.status, GoalStatus::kSteppedBack);
-  EXPECT_EQ(known.waypoint_index, 1);
+  EXPECT_EQ(known.waypoint_index, 2);  // the last known point before waypoint 2
+  EXPECT_LE(known.goal.x(), 1.2);
+  EXPECT_GT(known.goal.x(), 1.1 - 1e-9);
   q.unknown_is_free = true;
   EXPECT_EQ(selector->select(q).waypoint_index, 3);
+  // A sparse path's exit point in unknown space: back along the segment to known space.
+  path.waypoints = {{0, 0, 1}, {10, 0, 1}};
+  q.unknown_is_free = false;
+  const LocalGoal sparse = selector->select(q);
+  ASSERT_TRUE(sparse.found) << sparse.message;
+  EXPECT_EQ(sparse.status, GoalStatus::kSteppedBack);
+  EXPECT_EQ(sparse.waypoint_index, 1);
+  EXPECT_LE(sparse.goal.x(), 1.2);
+  EXPECT_GT(sparse.goal.x(), 1.1 - 1e-9);
+  // The paper's rule by waypoints.
+  use_window_exit(false);
+  path.waypoints = {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {2.5, 0, 1}};
+  EXPECT_EQ(selector->select(q).waypoint_index, 1);
 }
 
 }  // namespace
