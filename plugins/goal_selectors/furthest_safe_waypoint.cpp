@@ -11,7 +11,10 @@
 // kWindowInset, and stepping back tries the path's points every sample_spacing along its
 // segments, not only its waypoints. A sparse path (two waypoints 10 m apart) then has goals;
 // with the paper's rule its only in-window waypoint is the one at the vehicle, and no plan has a
-// goal. The largest-clearance fallback then also samples the path up to the exit point.
+// goal. The largest-clearance fallback then also samples the path up to the exit point. When
+// the waypoint nearest the vehicle lies outside the window (along a long segment both of its
+// waypoints can), the in-window path starts at the point of a segment next to that waypoint
+// nearest the vehicle, when that point is in the window.
 //
 // With side_search > 0 (beyond the paper) an unsafe furthest candidate is first looked beside:
 // points across the path every sample_spacing up to side_search metres away, left and right
@@ -110,8 +113,10 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     s.flag("window_exit", true,
            "true (default): where the path leaves the local window after its last in-window waypoint, the furthest "
            "candidate is the point where it crosses the window shrunk by 0.2 m (waypoint_index: the next waypoint), "
-           "and stepping back tries the path's points every sample_spacing, not only its waypoints, so a sparse path "
-           "has goals; false: the paper's furthest in-window waypoint, stepping back by waypoints");
+           "and stepping back tries the path's points every sample_spacing, not only its waypoints; when the waypoint "
+           "nearest the vehicle is outside the window, the path starts at the point of a segment next to it nearest "
+           "the vehicle, if in the window; so a sparse path has goals; false: the paper's furthest in-window "
+           "waypoint, stepping back by waypoints");
   }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
@@ -140,16 +145,16 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
       }
     }
     const double required = q.robot_radius + min_clearance_;
-    if (!q.window.contains(w[nearest])) {
+    Run run;
+    if (!in_window_run(q, nearest, run)) {
       if (back_to_path_) return back_to_path(q, nearest, required);
       return failure(GoalStatus::kNoWaypointInWindow, "the waypoint nearest the vehicle (" + std::to_string(nearest) +
-                                                          ") is outside the local window");
+                                                          ") is outside the local window" +
+                                                          (window_exit_ ? ", and so is the path beside it" : ""));
     }
-    std::size_t last = nearest;
-    while (last + 1 < w.size() && q.window.contains(w[last + 1])) ++last;
 
     // The candidates in path order; the furthest safe one is the goal. One batched query for all.
-    const std::vector<Candidate> candidates = path_candidates(q, nearest, last);
+    const std::vector<Candidate> candidates = path_candidates(q, run);
     const auto count = static_cast<Eigen::Index>(candidates.size());
     c3to::Points points(3, count);
     for (Eigen::Index k = 0; k < count; ++k) points.col(k) = candidates[static_cast<std::size_t>(k)].point;
@@ -185,8 +190,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
                                  : describe(furthest, w) + " is unsafe; stepped back to " + describe(c, w);
       return goal;
     }
-    if (!any_ahead && last + 1 == w.size()) return at_goal(q);
-    return best_clearance(q, nearest, last, furthest.exit ? &furthest.point : nullptr);
+    if (!any_ahead && !run.leaves) return at_goal(q);
+    return best_clearance(q, run, furthest.exit ? &furthest.point : nullptr);
   }
 
  private:
@@ -194,28 +199,69 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     return status == PointStatus::kObserved || q.unknown_is_free;
   }
 
-  /// The goal candidates from w[nearest] to w[last] in path order. The paper's: the waypoints.
-  /// With window_exit also the points every sample_spacing between them (each with the index of
-  /// the waypoint it precedes) and, when the path leaves the window after w[last], the points up
-  /// to where it leaves the inset window, that exit point last.
-  std::vector<Candidate> path_candidates(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last) const {
+  /// The path inside the window from the vehicle on: its vertices (waypoints, or first the path
+  /// point beside the vehicle) and whether it goes on to w[next] outside the window.
+  struct Run {
+    std::vector<Candidate> vertices;
+    bool leaves = false;
+    std::size_t next = 0;
+  };
+
+  /// The run from w[nearest] while the waypoints stay in the window. With window_exit, when
+  /// w[nearest] lies outside the window (a sparse path's waypoints can all lie outside it while
+  /// the vehicle flies along a segment between them), the run starts at the point of a segment
+  /// next to w[nearest] nearest the vehicle, if that point is in the window. False: no run.
+  bool in_window_run(const c3to::GoalQuery& q, std::size_t nearest, Run& run) const {
+    const std::vector<Vec3>& w = q.path->waypoints;
+    std::size_t first = nearest;  // the first waypoint of the run after its start point
+    if (q.window.contains(w[nearest])) {
+      run.vertices.push_back({w[nearest], nearest, true, false});
+      first = nearest + 1;
+    } else {
+      if (!window_exit_) return false;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t end : {nearest, nearest + 1}) {  // the segments w[end - 1] .. w[end]
+        if (end == 0 || end >= w.size()) continue;
+        const Vec3 a = w[end - 1], d = w[end] - a;
+        const double t = std::clamp((q.position - a).dot(d) / std::max(d.squaredNorm(), 1e-18), 0.0, 1.0);
+        const Vec3 point = a + t * d;
+        if (!q.window.contains(point) || !((point - q.position).squaredNorm() < best)) continue;
+        best = (point - q.position).squaredNorm();
+        run.vertices.assign(1, Candidate{point, end, false, false});
+        first = end;
+      }
+      if (run.vertices.empty()) return false;
+    }
+    std::size_t i = first;
+    for (; i < w.size() && q.window.contains(w[i]); ++i) run.vertices.push_back({w[i], i, true, false});
+    run.leaves = i < w.size();
+    run.next = i;
+    return true;
+  }
+
+  /// The goal candidates along the run in path order. The paper's: its waypoints. With
+  /// window_exit also the points every sample_spacing between them (each with the index of the
+  /// waypoint it precedes) and, when the path leaves the window, the points up to where it
+  /// leaves the inset window, that exit point last.
+  std::vector<Candidate> path_candidates(const c3to::GoalQuery& q, const Run& run) const {
     const std::vector<Vec3>& w = q.path->waypoints;
     std::vector<Candidate> out;
-    // The points of a..b after a, every sample_spacing (b itself last), preceding waypoint `index`.
+    // The points of a..b after a, every sample_spacing (b itself not), preceding waypoint `index`.
     const auto add_segment = [&](const Vec3& a, const Vec3& b, std::size_t index) {
       const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_ - 1e-9)));
       for (int s = 1; s < steps; ++s) out.push_back({a + (b - a) * (static_cast<double>(s) / steps), index, false, false});
     };
-    for (std::size_t i = nearest; i <= last; ++i) {
-      if (window_exit_ && i > nearest) add_segment(w[i - 1], w[i], i);
-      out.push_back({w[i], i, true, false});
+    for (std::size_t k = 0; k < run.vertices.size(); ++k) {
+      if (window_exit_ && k > 0) add_segment(run.vertices[k - 1].point, run.vertices[k].point, run.vertices[k].index);
+      out.push_back(run.vertices[k]);
     }
-    if (window_exit_ && last + 1 < w.size()) {
-      const double t = leaving_parameter(w[last], w[last + 1], inset_window(q.window));
+    if (window_exit_ && run.leaves) {
+      const Vec3 from = run.vertices.back().point;
+      const double t = leaving_parameter(from, w[run.next], inset_window(q.window));
       if (t > 0.0) {
-        const Vec3 exit = w[last] + t * (w[last + 1] - w[last]);
-        add_segment(w[last], exit, last + 1);
-        out.push_back({exit, last + 1, false, true});
+        const Vec3 exit = from + t * (w[run.next] - from);
+        add_segment(from, exit, run.next);
+        out.push_back({exit, run.next, false, true});
       }
     }
     return out;
@@ -287,10 +333,10 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     return goal;
   }
 
-  /// The largest-clearance point of the polyline vehicle -> w[nearest] -> ... -> w[last] (->
-  /// `exit`, the window exit point, when given).
-  LocalGoal best_clearance(const c3to::GoalQuery& q, std::size_t nearest, std::size_t last, const Vec3* exit) const {
-    const std::vector<Vec3>& w = q.path->waypoints;
+  /// The largest-clearance point of the polyline vehicle -> the run's vertices (w[nearest] ..
+  /// w[last]) (-> `exit`, the window exit point, when given).
+  LocalGoal best_clearance(const c3to::GoalQuery& q, const Run& run, const Vec3* exit) const {
+    const std::size_t nearest = run.vertices.front().index, last = run.vertices.back().index;
     std::vector<Vec3> samples;
     Vec3 from = q.position;
     const auto add = [&](const Vec3& to) {
@@ -299,7 +345,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
       for (int s = 1; s <= steps; ++s) samples.push_back(from + (to - from) * (static_cast<double>(s) / steps));
       from = to;
     };
-    for (std::size_t i = nearest; i <= last; ++i) add(w[i]);
+    for (const Candidate& vertex : run.vertices) add(vertex.point);
     if (exit != nullptr) add(*exit);
     c3to::Points points(3, static_cast<Eigen::Index>(samples.size()));
     for (std::size_t k = 0; k < samples.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = samples[k];
@@ -327,8 +373,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     goal.status = GoalStatus::kBestClearance;
     goal.message = std::string("no in-window ") + (window_exit_ ? "path point" : "waypoint") + " has " +
                    std::to_string(q.robot_radius + min_clearance_) + " m clearance; chose the path point of largest clearance";
-    for (std::size_t i = nearest; i <= last; ++i) {
-      if (w[i] == goal.goal) goal.waypoint_index = static_cast<int>(i);
+    for (const Candidate& vertex : run.vertices) {
+      if (vertex.waypoint && vertex.point == goal.goal) goal.waypoint_index = static_cast<int>(vertex.index);
     }
     return goal;
   }

@@ -113,6 +113,23 @@ TEST_F(GoalSelectorTest, TheWindowExitPointOfASparsePathIsTheGoal) {
   EXPECT_NE(paper.message.find("waypoints 0..0"), std::string::npos) << paper.message;
 }
 
+// Along a sparse path both waypoints can lie outside the window: the path beside the vehicle is
+// in it, and its exit point is the goal.
+TEST_F(GoalSelectorTest, BetweenTwoWaypointsOutsideTheWindowThePathBesideTheVehicleLeadsOn) {
+  const std::vector<Vec3> sparse{{0, 0, 1}, {10, 0, 1}};
+  const Vec3 along(4.0, 0.2, 1);  // the window's x in [1, 7]: neither waypoint is in it
+  const LocalGoal g = select(along, sparse);
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kOk);
+  EXPECT_EQ(g.waypoint_index, 1);
+  EXPECT_NEAR(g.goal.x(), 6.8, 1e-12);
+  EXPECT_NEAR(g.goal.y(), 0.0, 1e-12);
+  // Far beside the path (its nearest point outside the window) there is still none.
+  EXPECT_EQ(select(Vec3(4.0, 3.5, 1), sparse).status, GoalStatus::kNoWaypointInWindow);
+  use_window_exit(false);
+  EXPECT_EQ(select(along, sparse).status, GoalStatus::kNoWaypointInWindow);
+}
+
 // The exit point inside the pole's clearance: stepping back goes along the segment, every
 // sample_spacing, to the last point 0.5 m from the pole, not back to the vehicle's waypoint.
 TEST_F(GoalSelectorTest, AnUnsafeExitPointStepsBackAlongTheSegment) {

@@ -90,6 +90,19 @@ TEST_P(OpenField, AnUnsafeExitPointStepsBackAlongTheSparsePath) {
   EXPECT_GT(p.metrics.min_clearance_m, 0.3) << p.result.report();
 }
 
+// Half way along the first 10 m segment neither waypoint is in the window: the path beside the
+// vehicle leads on to its exit point, past the pole standing on the path.
+TEST_P(OpenField, AlongTheSegmentBetweenWaypointsOutsideTheWindow) {
+  const Vec3 along(4.0, 0, 1.5);
+  const Plan p = plan(config(), along);
+  ASSERT_TRUE(p.result.goal.found) << p.result.report();
+  EXPECT_EQ(p.result.goal.status, GoalStatus::kOk) << p.result.goal.message;
+  EXPECT_EQ(p.result.goal.waypoint_index, 1);
+  EXPECT_NEAR(p.result.goal.goal.x(), 6.8, 1e-9);
+  ASSERT_TRUE(p.result.success) << p.result.report();
+  EXPECT_GT(p.metrics.min_clearance_m, 0.3) << p.result.report();
+}
+
 // The paper's rule on the same path: the only in-window waypoint is the start, so no goal.
 TEST_P(OpenField, ThePapersFurthestInWindowWaypointHasNoGoalOnASparsePath) {
   PipelineConfig paper = config();
