@@ -3,6 +3,7 @@
 #include "api/yaml_read.hpp"
 #include "c3to/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -22,25 +23,90 @@ double read_positive(const YAML::Node& node, const std::string& file, const std:
   return v;
 }
 
-/// `generator: {type: forest, ...}`: the ForestOptions from YAML; start and goal from the root.
+/// A whole number >= `min` (a seed, a count).
+std::uint64_t read_whole(const YAML::Node& n, const std::string& file, const std::string& key, double min = 0.0) {
+  const double v = yaml::read_double(n, file, key);
+  if (!(v >= min) || v != std::floor(v) || v > 1e18) {
+    throw Error(yaml::where(file, n) + ": '" + key + "' must be a whole number >= " + std::to_string(static_cast<long long>(min)) +
+                ", got " + n.Scalar());
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+/// `[min, max]` of two numbers.
+void read_pair(const YAML::Node& n, const std::string& file, const std::string& key, double& lo, double& hi) {
+  if (!n.IsSequence() || n.size() != 2) throw Error(yaml::where(file, n) + ": '" + key + "' must be [min, max] in metres");
+  lo = yaml::read_double(n[0], file, key + "[0]");
+  hi = yaml::read_double(n[1], file, key + "[1]");
+}
+
+/// `generator: {type: indoor, ...}`: the IndoorOptions from YAML, robot_radius from the root.
+Scenario read_indoor(const YAML::Node& root, const YAML::Node& g, const std::string& file) {
+  yaml::reject_unknown_keys(g, {"type", "seed", "rooms", "room_size", "corridor_width", "door_width", "door_height",
+                                "ceiling_height", "low_ceiling_height", "low_ceiling_probability", "overhang_probability",
+                                "furniture_density", "pillar_fraction", "unmapped", "loop_probability",
+                                "room_door_probability", "goal_only", "flight_height", "wall_thickness", "path_spacing"},
+                            file, "generator");
+  for (const char* key : {"start", "goal", "global_path", "global_path_file"}) {
+    if (root[key]) {
+      throw Error(yaml::where(file, root[key]) + ": '" + key + "': the indoor generator places the start and the goal and " +
+                  "writes the global path (goal_only: true for a goal alone); remove '" + key + "'");
+    }
+  }
+  IndoorOptions o;
+  auto number = [&](const char* key, double& value) {
+    if (const YAML::Node n = g[key]) value = yaml::read_double(n, file, std::string("generator.") + key);
+  };
+  auto count = [&](const char* key, int& value) {
+    if (const YAML::Node n = g[key]) value = static_cast<int>(std::min<std::uint64_t>(read_whole(n, file, std::string("generator.") + key), 1000000));
+  };
+  if (const YAML::Node n = g["seed"]) o.seed = read_whole(n, file, "generator.seed");
+  count("rooms", o.rooms);
+  count("unmapped", o.unmapped);
+  if (const YAML::Node n = g["room_size"]) read_pair(n, file, "generator.room_size", o.min_room_size, o.max_room_size);
+  if (const YAML::Node n = g["door_width"]) read_pair(n, file, "generator.door_width", o.min_door_width, o.max_door_width);
+  number("corridor_width", o.corridor_width);
+  number("door_height", o.door_height);
+  number("ceiling_height", o.ceiling_height);
+  number("low_ceiling_height", o.low_ceiling_height);
+  number("low_ceiling_probability", o.low_ceiling_probability);
+  number("overhang_probability", o.overhang_probability);
+  number("furniture_density", o.furniture_density);
+  number("pillar_fraction", o.pillar_fraction);
+  number("loop_probability", o.loop_probability);
+  number("room_door_probability", o.room_door_probability);
+  number("flight_height", o.flight_height);
+  number("wall_thickness", o.wall_thickness);
+  number("path_spacing", o.path_spacing);
+  if (const YAML::Node n = g["goal_only"]) o.goal_only = yaml::read_bool(n, file, "generator.goal_only");
+  if (const YAML::Node n = root["robot_radius"]) o.robot_radius = yaml::read_double(n, file, "robot_radius");
+  try {
+    return generate_indoor(o);
+  } catch (const Error& e) {
+    // The message names its key ("indoor: 'door_width' ..."): point at that key when it was given.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\''), close = what.find('\'', open + 1);
+    const std::string key = open == std::string::npos || close == std::string::npos ? "" : what.substr(open + 1, close - open - 1);
+    const YAML::Node at = key == "robot_radius" ? root[key] : !key.empty() && g[key] ? g[key] : g;
+    throw Error(yaml::where(file, at ? at : g) + ": generator: " + what);
+  }
+}
+
+/// `generator: {type: forest | indoor, ...}`. Forest: the ForestOptions from YAML; start and
+/// goal from the root.
 Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::string& file) {
   yaml::require_map(g, file, "generator");
   const std::string type = yaml::read_string(yaml::child(g, "type", file, "generator", true), file, "generator.type");
+  if (type == "indoor") return read_indoor(root, g, file);
   if (type != "forest") {
-    throw Error(yaml::where(file, g["type"]) + ": 'generator.type' must be 'forest', got '" + type + "'");
+    throw Error(yaml::where(file, g["type"]) + ": 'generator.type' must be 'forest' or 'indoor', got '" + type + "'");
   }
   yaml::reject_unknown_keys(g, {"type", "seed", "density", "pole_radius", "area", "height", "keep_clear", "path_spacing"},
                             file, "generator");
   ForestOptions o;
   o.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
   o.goal = yaml::read_vec3(yaml::child(root, "goal", file, "", true), file, "goal");
-  if (const YAML::Node n = g["seed"]) {
-    const double seed = yaml::read_double(n, file, "generator.seed");
-    if (!(seed >= 0.0) || seed != std::floor(seed)) {
-      throw Error(yaml::where(file, n) + ": 'generator.seed' must be a whole number >= 0, got " + n.Scalar());
-    }
-    o.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (const YAML::Node n = g["seed"]) o.seed = read_whole(n, file, "generator.seed");
   if (const YAML::Node n = g["density"]) o.density = read_positive(n, file, "generator.density");
   if (const YAML::Node n = g["height"]) o.height = read_positive(n, file, "generator.height");
   if (const YAML::Node n = g["keep_clear"]) o.keep_clear = read_positive(n, file, "generator.keep_clear", 0.0, true);
@@ -84,7 +150,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   s.source = file;
   s.name = yaml::read_string(yaml::child(root, "name", file, "", true), file, "name");
   if (const YAML::Node d = root["description"]) s.description = yaml::read_string(d, file, "description");
-  s.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
+  // An indoor generator placed the start (and refused a `start` key).
+  const bool indoor = generator && generator["type"] && generator["type"].IsScalar() && generator["type"].Scalar() == "indoor";
+  if (!indoor) s.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
   if (const YAML::Node v = root["start_velocity"]) s.start_velocity = yaml::read_vec3(v, file, "start_velocity");
   if (const YAML::Node r = root["robot_radius"]) s.robot_radius = read_positive(r, file, "robot_radius");
 

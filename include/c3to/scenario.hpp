@@ -30,6 +30,15 @@
 // makes a seeded random forest of vertical poles (see ForestOptions) with a floor; without a
 // global path the path is the straight line from `start` to `goal: [x, y, z]`.
 //
+//   generator: {type: indoor, seed: 1, rooms: 8, room_size: [3.0, 5.0], door_width: [1.0, 1.4],
+//               furniture_density: 0.1, ceiling_height: 2.8, loop_probability: 0.3, goal_only: false}
+//
+// makes a seeded floor of rooms along a corridor with doors, furniture, pillars, low ceilings and
+// overhangs (see IndoorOptions for every key and its default). The generator places `start` and
+// the goal and writes the global path through the door centres (or, with `goal_only: true`, only
+// the goal), so an indoor scenario gives neither `start`, `goal` nor a global path; the
+// scenario's `robot_radius` is the clearance radius the generator keeps the path clear for.
+//
 // The loader checks the structure (and reports file:line:column and key); it does not judge the
 // geometry: a start inside an obstacle or a NaN waypoint is the planner's status to report.
 
@@ -39,6 +48,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace c3to {
 
@@ -78,6 +88,76 @@ struct ForestOptions {
 /// The forest scenario: floor + poles, the straight path start -> goal. Throws c3to::Error
 /// naming the option for a value out of range.
 Scenario generate_forest(const ForestOptions& options);
+
+/// A seeded generated indoor floor, all boxes and cylinders (c3to/world.hpp). The plan, x east,
+/// y north, z up, metres: a corridor along +x (its centre line y = 0) between a south and a north
+/// row of rooms, ceil(rooms / 2) columns (an odd count leaves the last north place empty); floor
+/// and ceiling slabs, walls `wall_thickness` thick from floor to ceiling with door openings
+/// (`door_height` high, a lintel above). Every room has a door to the corridor or to a
+/// neighbouring room in its row, at least one room has a single door (a dead end), and the
+/// corridor's two ends are dead ends. The mission runs from the centre of a start room to the
+/// centre of a goal room through door centres, straight through each door and turning inside
+/// the rooms and the corridor (90 degrees or more at the corridor's doors). A loop mission (drawn
+/// with `loop_probability`) leaves the start room for the corridor, enters a room two or more
+/// columns along and comes back through a chain of rooms to the start room's neighbour; the
+/// other missions go to the room farthest along the doors. `unmapped` obstacles (pillars and
+/// cabinets with `mapped: false`) stand on the straight line between a room's two path points;
+/// the given path bends round them, the straight line (what a planner on the prior map takes)
+/// crosses them. Furniture (boxes on the floor and floor-to-ceiling pillars), low ceilings and
+/// overhangs (boxes hanging from the ceiling, their undersides above the flight height plus the
+/// clearance) are placed where they keep the clearance from the path. The generator checks every
+/// waypoint keeps robot_radius + 0.2 m of exact distance to the world and removes furniture or
+/// overhangs that would not (a repair; the structure never needs one). The same seed gives the
+/// same world and mission.
+struct IndoorOptions {
+  std::uint64_t seed = 1;          ///< the same seed gives the same floor and mission
+  int rooms = 8;                   ///< rooms, in [2, 40] (a loop mission needs >= 5)
+  double min_room_size = 3.0;      ///< clear room width (x, per column) and depth (y, per row)
+  double max_room_size = 5.0;      ///<   drawn in [min, max] m; min >= 2.5 and >= max_door_width + 0.8
+  double corridor_width = 2.0;     ///< clear width, m, in [2 (robot_radius + 0.2), 10]
+  double min_door_width = 1.0;     ///< door widths drawn in [min, max] m; min >= 0.8 and
+  double max_door_width = 1.4;     ///<   >= 2 (robot_radius + 0.2), so the door centre keeps the clearance
+  double door_height = 2.0;        ///< m, in (flight_height + robot_radius + 0.2, ceiling_height]
+  double ceiling_height = 2.8;     ///< floor to ceiling, m, in [door_height, 10]
+  double low_ceiling_height = 2.2; ///< a low stretch's ceiling, m, in [door_height, ceiling_height]
+  double low_ceiling_probability = 0.25;  ///< per room and for each corridor column, in [0, 1]
+  double overhang_probability = 0.4;      ///< one hanging box per room and corridor column, in [0, 1]
+  double furniture_density = 0.1;  ///< furniture items per square metre of room floor, in [0, 1]
+  double pillar_fraction = 0.3;    ///< the share of furniture items that are pillars, in [0, 1]
+  int unmapped = 2;                ///< unmapped obstacles on the path's rooms (fewer when too few fit), in [0, 20]
+  double loop_probability = 0.3;   ///< the chance of a loop mission, in [0, 1]
+  double room_door_probability = 0.4;  ///< the chance of a door between neighbouring rooms, in [0, 1]
+  bool goal_only = false;          ///< true: the scenario holds only the goal (Scenario::goal_only)
+  double robot_radius = 0.3;       ///< m, in (0, 1]: the path keeps robot_radius + 0.2 m of clearance
+  double flight_height = 1.0;      ///< the path's height, m, >= robot_radius + 0.2
+  double wall_thickness = 0.2;     ///< walls and slabs, m, in (0, 1]
+  double path_spacing = 0.5;       ///< waypoint spacing, m, in (0, 0.5]
+};
+
+/// A door of a generated indoor floor.
+struct IndoorDoor {
+  Vec3 centre = Vec3::Zero();   ///< the opening's centre at the flight height, on the wall's mid-plane
+  Vec3 normal = Vec3::UnitY();  ///< unit, across the wall (+x or +y)
+  double width = 0.0;           ///< m
+  int room_a = -1, room_b = -1; ///< the two spaces it joins: room indices, -1 for the corridor
+};
+
+/// What generate_indoor_layout knows beside the scenario, for tests and plots.
+struct IndoorLayout {
+  Scenario scenario;               ///< as generate_indoor returns it
+  GlobalPath path;                 ///< the given path, also when scenario.goal_only
+  std::vector<IndoorDoor> doors;   ///< every door of the floor
+  std::vector<int> path_doors;     ///< the doors the path passes, in order (indices into doors)
+  bool loop = false;               ///< a loop mission
+  int unmapped = 0;                ///< unmapped obstacles placed
+  int repaired = 0;                ///< furniture or overhangs removed by the clearance repair
+};
+
+/// The indoor scenario (see IndoorOptions). Throws c3to::Error naming the option for a value out
+/// of range.
+Scenario generate_indoor(const IndoorOptions& options);
+/// The same with the floor's doors and the mission's facts.
+IndoorLayout generate_indoor_layout(const IndoorOptions& options);
 
 /// Reads a scenario file. Throws c3to::Error naming the file, line, column and key.
 Scenario load_scenario(const std::string& path);
