@@ -17,6 +17,13 @@ option(C3TO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(C3TO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(C3TO_SANITIZE "" CACHE STRING "Sanitizers for the whole build: '', 'address,undefined' or 'thread'")
 
+# ccache (installed by scripts/install-deps.sh) makes rebuilds in a second build tree, or after a
+# branch switch, cheap on a 2-core machine.
+find_program(C3TO_CCACHE ccache)
+if(C3TO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${C3TO_CCACHE})
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 

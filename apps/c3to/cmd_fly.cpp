@@ -55,12 +55,12 @@ std::string json_string(const std::string& s) {
 }
 
 void print_progress(const FlightProgress& p) {
-  // ETA from the wall time per simulated second so far, against the longer of the time left
-  // by distance (at the nominal 1 m/s) and nothing beyond the time limit.
+  // ETA from the wall time per simulated second so far, against the path left at the nominal
+  // speed, and nothing beyond the time limit.
   const double rate = p.time_s > 0.0 ? p.wall_s / p.time_s : 0.0;
-  const double sim_left = std::min(p.max_time_s - p.time_s, p.distance_to_goal_m / 1.0);
-  std::fprintf(stderr, "\rfly: t %5.1f / %.0f s  %5.2f m to the goal  %3d plans  wall %5.1f s  ETA %4.0f s ", p.time_s,
-               p.max_time_s, p.distance_to_goal_m, p.plans, p.wall_s, std::max(0.0, sim_left * rate));
+  const double sim_left = std::min(p.max_time_s - p.time_s, p.path_left_m / p.nominal_speed);
+  std::fprintf(stderr, "\rfly: t %5.1f / %.0f s  %5.2f m of path left  %3d plans  wall %5.1f s  ETA %4.0f s ", p.time_s,
+               p.max_time_s, p.path_left_m, p.plans, p.wall_s, std::max(0.0, sim_left * rate));
   std::fflush(stderr);
 }
 

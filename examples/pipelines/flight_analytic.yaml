@@ -16,7 +16,8 @@ goal_selector:
   # selector steps back along the path (a stepped-back goal in front of a pole was hovered at)
   params: {min_clearance: 0.2, side_search: 1.5, back_to_path: true}
 # Plans the global path of a goal-only scenario (s1_goal_only.yaml) on the prior map, and again
-# when the map shows it blocked; unused when the scenario gives its path.
+# when the map shows it blocked; a scenario that gives its path keeps it, unless the vehicle is
+# stuck at rest on it (FlightOptions::global_replan_when_stuck).
 global_planner:
   plugin: lazy_theta_star
   params: {resolution: 0.2, robot_radius: 0.3, clearance: 0.2}

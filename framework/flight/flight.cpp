@@ -5,6 +5,8 @@
 #include "c3to/error.hpp"
 #include "global_route.hpp"
 #include "mapping_thread.hpp"
+#include "path_progress.hpp"
+#include "replanner.hpp"
 #include "c3to/flight_motion.hpp"
 
 #include <algorithm>
@@ -74,12 +76,8 @@ void check_options(const FlightOptions& o) {
   require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
   require(o.global_planning_margin_m >= 0.0, "global_planning_margin_m must be >= 0");
   require(o.detour_to_via_when_stuck >= 0, "detour_to_via_when_stuck must be >= 0 (0: never)");
-}
-
-double path_length(const GlobalPath& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.waypoints.size(); ++i) length += (path.waypoints[i] - path.waypoints[i - 1]).norm();
-  return length;
+  require(o.nearer_goal_attempts >= 0 && o.nearer_goal_attempts <= 8, "nearer_goal_attempts must be 0 to 8 (0: never)");
+  require(o.global_replan_when_stuck >= 0, "global_replan_when_stuck must be >= 0 (0: never)");
 }
 
 }  // namespace
@@ -133,10 +131,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   // The vehicle flies each plan until the next one (two periods: margin for a late plan).
   planner_options.limits_horizon_s = 2.0 * options.replanning_period_s;
   planner_options.detour_to_via = options.detour_to_via;
-  Planner planner(config, registry, planner_options);
-  planner_options.detour_to_via = true;
-  Planner stuck_planner(config, registry, planner_options);  // for a vehicle stuck at rest
-  int failed_in_a_row = 0;
+  flight::Replanner replanner(config, registry, planner_options, options);
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
   Lidar lidar(lidar_options);
@@ -154,7 +149,6 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
     return r;
   }
   const Vec3 goal = route.path().waypoints.back();
-  const double total_path = path_length(route.path());
 
   const double dt = options.step_s;
   const long sensor_steps = std::max(1L, std::lround(1.0 / (options.lidar_rate_hz * dt)));
@@ -188,7 +182,13 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   double last_scan_t = -std::numeric_limits<double>::infinity();
   FieldPtr field = source->snapshot();
 
-  double best_distance = (state.position - goal).norm();
+  // Progress is the path length left (a loop's straight-line distance to the goal grows on its
+  // way out), measured against the current global path.
+  flight::PathProgress progress;
+  progress.reset(route.path().waypoints, state.position);
+  int progress_revision = route.revision();
+  Vec3 progress_position = state.position;
+  double best_remaining = progress.remaining();
   double improved_at = 0.0, flown_at_improvement = 0.0;
   double clearance_sum = 0.0;
   int unknown_samples = 0;
@@ -245,11 +245,13 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         WarmStart warm;
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
-        route.replan_if_blocked(state.position, *field, config.robot_radius);
-        const bool stuck = options.detour_to_via_when_stuck > 0 && failed_in_a_row >= options.detour_to_via_when_stuck &&
-                           state.velocity.norm() < 0.05;
-        if (stuck) ++r.stuck_plans;
-        plan.result = (stuck ? stuck_planner : planner).plan(state, route.path(), *field, warm);
+        flight::Replan replan = replanner.plan(state, route, *field, warm);
+        if (replan.stuck) ++r.stuck_plans;
+        plan.nearer_goal_attempts = replan.nearer_goal_attempts;
+        plan.global_replan = replan.global_replan;
+        if (replan.nearer_goal_attempts > 0 && replan.result.success) ++r.nearer_goal_plans;
+        if (replan.global_replan) ++r.stuck_global_replans;
+        plan.result = std::move(replan.result);
       } else {
         plan.result.message = "the field has no snapshot yet";
       }
@@ -258,8 +260,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       ages.push_back(plan.snapshot_age_s);
       const PlanResult& pr = plan.result;
       if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
-        failed_in_a_row = 0;
-        auto next = std::make_unique<flight::PlannedMotion>(planner, pr);
+        auto next = std::make_unique<flight::PlannedMotion>(replanner.planner(), pr);
         const VehicleState start = next->at(0.0);
         plan.velocity_jump = (start.velocity - state.velocity).norm();
         plan.acceleration_jump = (start.acceleration - state.acceleration).norm();
@@ -273,7 +274,6 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         motion_begin = t;
       } else if (!pr.success) {
         ++r.plans_failed;
-        ++failed_in_a_row;
         if (!motion || !motion->braking()) {
           // Brake along the rest of the last safe trajectory.
           const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
@@ -286,7 +286,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         plan.braking = true;
       }
       if (pr.duration_s > 0.0 || pr.success) {
-        plan.samples = planner.sample(pr, 41);
+        plan.samples = replanner.planner().sample(pr, 41);
         double worst = std::numeric_limits<double>::infinity();
         Points at(3, static_cast<Eigen::Index>(plan.samples.size()));
         std::vector<double> true_distance(plan.samples.size());
@@ -315,14 +315,16 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       if (!motion) motion = std::make_unique<flight::BrakingMotion>(state, std::vector<Vec3>{}, braking, options.braking_jerk);
       r.plan_log.push_back(std::move(plan));
       if (options.progress) {
-        FlightProgress progress;
-        progress.time_s = t;
-        progress.max_time_s = options.max_time_s;
-        progress.distance_to_goal_m = (state.position - goal).norm();
-        progress.path_length_m = total_path;
-        progress.plans = r.plans;
-        progress.wall_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
-        options.progress(progress);
+        FlightProgress line;
+        line.time_s = t;
+        line.max_time_s = options.max_time_s;
+        line.distance_to_goal_m = (state.position - goal).norm();
+        line.path_left_m = progress.remaining();
+        line.path_length_m = progress.length();
+        line.nominal_speed = options.nominal_speed;
+        line.plans = r.plans;
+        line.wall_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
+        options.progress(line);
       }
     }
 
@@ -364,16 +366,30 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       r.message = "reached the goal";
       break;
     }
-    if (to_goal < best_distance - options.stall_progress_m) {
-      best_distance = to_goal;
+    if (route.revision() != progress_revision) {
+      // A new global path: progress counts along it from here on.
+      progress.reset(route.path().waypoints, state.position);
+      progress_revision = route.revision();
+      best_remaining = progress.remaining();
+      improved_at = t;
+      flown_at_improvement = r.distance_m;
+    } else {
+      // The projection may move as far as the vehicle flew since the last step, and a little
+      // more for a path that bends away from the vehicle's line.
+      progress.update(state.position, (state.position - progress_position).norm() + 1.0);
+    }
+    progress_position = state.position;
+    if (progress.remaining() < best_remaining - options.stall_progress_m) {
+      best_remaining = progress.remaining();
       improved_at = t;
       flown_at_improvement = r.distance_m;
     } else if (t - improved_at > options.stall_time_s) {
       const double flown = r.distance_m - flown_at_improvement;
       r.status = flown > 4.0 * options.stall_progress_m ? FlightStatus::kOscillation : FlightStatus::kNoProgress;
-      char text[200];
-      std::snprintf(text, sizeof(text), "no progress for %.1f s: %.2f m from the goal, flew %.2f m meanwhile",
-                    options.stall_time_s, to_goal, flown);
+      char text[240];
+      std::snprintf(text, sizeof(text),
+                    "no progress for %.1f s: %.2f m of path left (%.2f m from the goal), flew %.2f m meanwhile",
+                    options.stall_time_s, progress.remaining(), to_goal, flown);
       r.message = text;
       break;
     }

@@ -47,6 +47,8 @@ json flight_json(const FlightResult& f) {
   j["global_plan_failures"] = f.global_plan_failures;
   j["brakes"] = f.brakes;
   j["stuck_plans"] = f.stuck_plans;
+  j["nearer_goal_plans"] = f.nearer_goal_plans;
+  j["stuck_global_replans"] = f.stuck_global_replans;
   j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
   j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
   j["loop_time_ms"] = stats(f.loop_time_ms);
@@ -78,6 +80,8 @@ json plan_json(const FlightPlan& p, int index) {
   j["index"] = index;
   j["t"] = p.t;
   j["braking"] = p.braking;
+  j["nearer_goal_attempts"] = p.nearer_goal_attempts;
+  j["global_replan"] = p.global_replan;
   j["ground_truth_min_clearance_m"] = finite_or_null(p.ground_truth_min_clearance_m);
   j["field_error_max_m"] = finite_or_null(p.field_error_max_m);
   j["field_overestimate_max_m"] = finite_or_null(p.field_overestimate_max_m);
@@ -155,6 +159,8 @@ std::string FlightResult::summary() const {
   row("distance flown", "%.2f m", distance_m);
   row("plans / failed / brakes", "%d / %d / %d", plans, plans_failed, brakes);
   if (stuck_plans > 0) row("plans for a vehicle stuck at rest (via points allowed)", "%d", stuck_plans);
+  if (nearer_goal_plans > 0) row("plans flown to a nearer local goal after a failed one", "%d", nearer_goal_plans);
+  if (stuck_global_replans > 0) row("global paths planned again for a vehicle stuck at rest", "%d", stuck_global_replans);
   if (global_plans > 0) row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
   row("ground-truth clearance min / mean", "%.3f / %.3f m (robot radius %.2f m)", min_clearance_m, mean_clearance_m,
       robot_radius_m);

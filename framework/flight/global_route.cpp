@@ -47,12 +47,13 @@ GlobalPath densified(const GlobalPath& path, double spacing) {
 
 GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                          double margin_m)
-    : start_(scenario.start), goal_(scenario.goal) {
+    : goal_only_(scenario.goal_only), start_(scenario.start), goal_(scenario.goal) {
   if (!scenario.goal_only) {
     path_ = scenario.path;
-    return;
+    if (!path_.waypoints.empty()) goal_ = path_.waypoints.back();
   }
   if (!config.global_planner) {
+    if (!scenario.goal_only) return;
     throw Error(scenario.source + ": the scenario gives only a goal; the pipeline " + config.source +
                 " needs a 'global_planner' (e.g. {plugin: lazy_theta_star}) to plan the global path");
   }
@@ -61,10 +62,12 @@ GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& reg
   } catch (const Error& e) {
     throw Error(config.global_planner->where + ": " + e.what());
   }
-  bounds_.extend(scenario.start);
-  bounds_.extend(scenario.goal);
+  bounds_.extend(start_);
+  bounds_.extend(goal_);
+  for (const Vec3& w : path_.waypoints) bounds_.extend(w);
   bounds_.min -= Vec3::Constant(margin_m);
   bounds_.max += Vec3::Constant(margin_m);
+  margin_m_ = margin_m;
 }
 
 bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
@@ -81,11 +84,12 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
     return false;
   }
   path_ = densified(result.path, 0.5);
+  ++revision_;
   return true;
 }
 
 bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& source) {
-  if (!planner_) return true;
+  if (!goal_only_) return true;
   if (!scenario.ground_truth) return plan(start_, WorldField(scenario.world.prior_map()));
   // A rolling EDT box serves just this region until the first plan moves it to the vehicle.
   source.set_region_of_interest(bounds_);
@@ -99,7 +103,7 @@ bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& sourc
 }
 
 bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& field, double radius) {
-  if (!planner_ || path_.waypoints.empty()) return false;
+  if (!goal_only_ || path_.waypoints.empty()) return false;
   const std::vector<Vec3>& w = path_.waypoints;
   std::size_t nearest = 0;
   for (std::size_t i = 1; i < w.size(); ++i) {
@@ -121,6 +125,13 @@ bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& f
     blocked = at.status[k] == PointStatus::kObserved && at.distance[static_cast<Eigen::Index>(k)] < radius;
   }
   return blocked && plan(position, field);
+}
+
+bool GlobalRoute::replan_from(const Vec3& position, const DistanceField& field) {
+  if (!planner_) return false;
+  bounds_.extend(position - Vec3::Constant(margin_m_));
+  bounds_.extend(position + Vec3::Constant(margin_m_));
+  return plan(position, field);
 }
 
 }  // namespace c3to::flight

@@ -3,7 +3,9 @@
 // gives only a goal has the path planned by the pipeline's global_planner, first on the prior
 // map (the ground truth without its unmapped obstacles, as an earlier map would know it), then
 // again on the flight's map whenever the map shows the rest of the path blocked. A planned path
-// is resampled to waypoints at most 0.5 m apart, as the scenarios' paths are.
+// is resampled to waypoints at most 0.5 m apart, as the scenarios' paths are. A scenario that
+// gives its path keeps it, but a pipeline with a global_planner can replace it on request
+// (replan_from: a vehicle stuck where the given path leads nowhere).
 
 #include "c3to/global_planner.hpp"
 #include "c3to/pipeline.hpp"
@@ -17,15 +19,19 @@ namespace c3to::flight {
 class GlobalRoute {
  public:
   /// Throws c3to::Error when the scenario gives only a goal and the pipeline has no
-  /// global_planner. `margin_m` grows the box around start and goal the planner searches.
+  /// global_planner. `margin_m` grows the box around start, goal (and the given path) the
+  /// planner searches.
   GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario, double margin_m);
 
   const GlobalPath& path() const { return path_; }
-  bool planned() const { return planner_ != nullptr; }
+  /// Whether replan_from can plan: the pipeline has a global_planner.
+  bool can_replan() const { return planner_ != nullptr; }
   /// Global plans made (the first on the prior map included) and those that found no path.
   int plans() const { return plans_; }
   int failures() const { return failures_; }
   const std::string& message() const { return message_; }
+  /// Counts the paths found: changes whenever path() does.
+  int revision() const { return revision_; }
 
   /// Plans the first path on the prior map: the exact field of the scenario's mapped primitives,
   /// or, for a mesh or OctoMap ground truth (no primitives), what the pipeline's field `source`
@@ -36,15 +42,21 @@ class GlobalRoute {
   /// to an observed obstacle of `field`, replans from `position` on `field`; a failed replan
   /// keeps the old path. Returns true when the path changed.
   bool replan_if_blocked(const Vec3& position, const DistanceField& field, double radius);
+  /// Plans the path again from `position` on `field` (the search box grown to hold `position`);
+  /// a failed plan keeps the old path. Returns true when the path changed; false without a
+  /// global_planner.
+  bool replan_from(const Vec3& position, const DistanceField& field);
 
  private:
   bool plan(const Vec3& start, const DistanceField& field);
 
   GlobalPath path_;
   std::unique_ptr<GlobalPlanner> planner_;
+  bool goal_only_ = false;
   Vec3 start_, goal_;
   Aabb bounds_;
-  int plans_ = 0, failures_ = 0;
+  double margin_m_ = 0.0;
+  int plans_ = 0, failures_ = 0, revision_ = 0;
   std::string message_;
 };
 

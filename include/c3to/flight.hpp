@@ -40,7 +40,9 @@ struct FlightProgress {
   double time_s = 0.0;             ///< simulated time
   double max_time_s = 0.0;         ///< the limit
   double distance_to_goal_m = 0.0;
-  double path_length_m = 0.0;      ///< the global path's length, for an ETA by distance
+  double path_left_m = 0.0;        ///< the global path's length left from the vehicle's projection
+  double path_length_m = 0.0;      ///< the current global path's whole length
+  double nominal_speed = 1.0;      ///< m/s, the flight's (FlightOptions::nominal_speed)
   int plans = 0;
   double wall_s = 0.0;             ///< wall time since the flight began
 };
@@ -103,15 +105,31 @@ struct FlightOptions {
   /// 0.05 m/s), the next plan may end at a detour's via point beside the obstacle, from where
   /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never.
   int detour_to_via_when_stuck = 2;
+  /// Nearer local goals (default 2, 0 to 8; 0: never, the paper's one plan): when a plan fails
+  /// in its optimised trajectory (in_collision, enters_unknown, goal_not_reached,
+  /// dynamic_limits_exceeded, solver_failed, non_finite: typically a trajectory that cuts the
+  /// corner before a door), up to this many plans are made again, in the same step, towards
+  /// nearer waypoints of the path: half way to the failed goal (then a quarter ... when more
+  /// attempts are allowed), and the waypoint after the nearest one last. The first that succeeds
+  /// is flown; only when all fail does the vehicle brake. Each attempt costs about one plan.
+  int nearer_goal_attempts = 2;
+  /// A vehicle stuck at rest has its global path planned again from where it is, on the current
+  /// map (the pipeline's global_planner; nothing without one): when the last
+  /// `global_replan_when_stuck` plans (default 4) failed and the vehicle is below 0.05 m/s. Once
+  /// per stop: the vehicle must move (or a plan succeed) before it asks again. 0: never.
+  int global_replan_when_stuck = 4;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
   /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown
   /// samples break them ends as kDynamicLimits, not a success.
   double v_max = 2.0;
   double a_max = 3.0;
-  /// No progress: when the distance to the goal has not shrunk by `stall_progress_m` (default
-  /// 0.25 m) within `stall_time_s` (default 8 s) the flight ends with kNoProgress, or with
-  /// kOscillation when the vehicle flew more than 4 x stall_progress_m in that time.
+  /// No progress: when the global path's length left (from the vehicle's projection onto the
+  /// path, which follows the vehicle along the path: a path that turns away from its goal or
+  /// loops back near its start is progress all the way) has not shrunk by `stall_progress_m`
+  /// (default 0.25 m) within `stall_time_s` (default 8 s) the flight ends with kNoProgress, or
+  /// with kOscillation when the vehicle flew more than 4 x stall_progress_m in that time. A new
+  /// global path (a goal-only flight's replan) restarts the count along it.
   double stall_time_s = 8.0;
   double stall_progress_m = 0.25;
   /// Metres (default 0: off, the map starts empty). When > 0 the prior map
@@ -177,6 +195,10 @@ struct FlightPlan {
   double acceleration_jump = 0.0; ///< the same for the acceleration
   Aabb window;                    ///< the local window, world frame
   bool braking = false;           ///< the plan failed and the vehicle brakes
+  /// Plans made towards nearer local goals after this step's first failed
+  /// (FlightOptions::nearer_goal_attempts); `result` is the one that succeeded, or the first.
+  int nearer_goal_attempts = 0;
+  bool global_replan = false;     ///< the global path was planned again for a vehicle stuck at rest
   /// Ground truth along the planned trajectory: the smallest clearance and its figures.
   double ground_truth_min_clearance_m = std::numeric_limits<double>::quiet_NaN();
   /// The planning field against the ground truth at the same samples: the largest
@@ -209,6 +231,8 @@ struct FlightResult {
                                    ///< out before the next one)
   int stuck_plans = 0;             ///< plans made with detour_to_via for a vehicle stuck at rest
                                    ///< (FlightOptions::detour_to_via_when_stuck)
+  int nearer_goal_plans = 0;       ///< plans flown towards a nearer local goal (nearer_goal_attempts)
+  int stuck_global_replans = 0;    ///< global paths planned again for a vehicle stuck at rest
   double min_clearance_m = 0.0, mean_clearance_m = 0.0;  ///< ground truth over the flown samples
   SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan

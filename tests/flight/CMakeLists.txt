@@ -1,4 +1,4 @@
-c3to_add_test(flight_test SOURCES flight_test.cpp motion_test.cpp continuity_test.cpp mapping_thread_test.cpp
+c3to_add_test(flight_test SOURCES flight_test.cpp motion_test.cpp continuity_test.cpp mapping_thread_test.cpp path_progress_test.cpp
               realtime_test.cpp
               LIBRARIES c3to_framework)
 target_include_directories(flight_test PRIVATE ${PROJECT_SOURCE_DIR}/framework ${PROJECT_SOURCE_DIR}/tests/planner)

@@ -160,8 +160,9 @@ TEST(Flight, FailedPlansBrake) {
 }
 
 // A wall of three poles across the path: no trajectory to the goal beyond it keeps the clearance
-// from rest, so every plan fails and the vehicle waits before the wall. Stuck at rest, it plans
-// to a detour's via point beside the wall (detour_to_via_when_stuck) and gets past.
+// from rest. With the paper's single plan every plan fails and the vehicle waits before the wall.
+// Stuck at rest, it plans to a detour's via point beside the wall (detour_to_via_when_stuck) and
+// gets past; with nearer local goals (the default) it gets past without failing a plan at all.
 TEST(Flight, AVehicleStuckAtRestBeforeAWallPlansToAViaPointBesideIt) {
   Scenario scenario = load_scenario(test::kS1);
   std::vector<Primitive> world;  // S1's floor and walls, its pole replaced by the wall of poles
@@ -187,6 +188,8 @@ TEST(Flight, AVehicleStuckAtRestBeforeAWallPlansToAViaPointBesideIt) {
   FlightOptions o = quick();
   o.stall_time_s = 4.0;
   o.detour_to_via_when_stuck = 0;
+  o.nearer_goal_attempts = 0;
+  o.global_replan_when_stuck = 0;
   const FlightResult waits = fly(config, test::registry(), scenario, o);
   EXPECT_EQ(waits.status, FlightStatus::kNoProgress) << waits.summary();
   EXPECT_EQ(waits.stuck_plans, 0);
@@ -198,6 +201,88 @@ TEST(Flight, AVehicleStuckAtRestBeforeAWallPlansToAViaPointBesideIt) {
   EXPECT_GT(furthest_x(passes), 2.0) << passes.summary();
   EXPECT_EQ(passes.collisions, 0);
   EXPECT_GE(passes.min_clearance_m, scenario.robot_radius);
+
+  const FlightResult nearer = fly(config, test::registry(), scenario, quick());
+  EXPECT_TRUE(nearer.success) << nearer.summary();
+  EXPECT_GE(nearer.nearer_goal_plans, 1) << nearer.summary();
+  EXPECT_EQ(nearer.collisions, 0);
+  EXPECT_GE(nearer.min_clearance_m, scenario.robot_radius);
+}
+
+// A U-turn round the end of a thin wall, 0.5 m from it on either side (robot radius 0.3 m), as
+// in a maze: the in-window path runs on behind the wall, and the trajectory to the goal there
+// cuts the wall's end. Nearer local goals along the path take the vehicle round it.
+TEST(Flight, AUTurnRoundAThinWallIsFlownWithoutCuttingIt) {
+  Scenario scenario = load_scenario(test::kS1);
+  std::vector<Primitive> world;
+  for (const Primitive& p : scenario.world.primitives())
+    if (p.type == Primitive::Type::kPlane) world.push_back(p);
+  Primitive wall;  // along x from x = -2 to 3, 0.1 m thick at y = 0.55
+  wall.type = Primitive::Type::kBox;
+  wall.centre = Vec3(0.5, 0.55, 1.5);
+  wall.size = Vec3(5.0, 0.1, 3.0);
+  world.push_back(wall);
+  scenario.world = World(world);
+  scenario.path.waypoints.clear();
+  auto leg = [&](const Vec3& a, const Vec3& b) {
+    const int n = static_cast<int>(std::ceil((b - a).norm() / 0.5));
+    for (int i = scenario.path.waypoints.empty() ? 0 : 1; i <= n; ++i)
+      scenario.path.waypoints.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  };
+  const double z = 1.5;
+  leg(Vec3(0, 0, z), Vec3(3.5, 0, z));
+  leg(Vec3(3.5, 0, z), Vec3(3.5, 1.1, z));
+  leg(Vec3(3.5, 1.1, z), Vec3(0.0, 1.1, z));
+  scenario.start = scenario.path.waypoints.front();
+  scenario.start_velocity = Vec3::Zero();
+  for (const Vec3& w : scenario.path.waypoints) ASSERT_GE(scenario.world.distance(w), 0.45) << w.transpose();
+  const std::string world_file = temp_file("uturn.yaml");
+  save_world_file(scenario.world, world_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", world_file);
+
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
+  EXPECT_GT(f.distance_m, 7.0);
+  EXPECT_GE(f.nearer_goal_plans, 1) << f.summary();
+  // The paper's single plan: the trajectory to the in-window goal behind the wall cuts its end
+  // at every plan, and the vehicle hovers before it.
+  FlightOptions paper = quick();
+  paper.nearer_goal_attempts = 0;
+  const FlightResult single = fly(config, test::registry(), scenario, paper);
+  EXPECT_EQ(single.status, FlightStatus::kNoProgress) << single.summary();
+  EXPECT_GT(single.plans_failed, 5);
+}
+
+// A mission that loops out and back to near its start: the straight-line distance to the goal
+// grows for longer than the stall time on the way out, which the old rule called oscillation.
+// Progress along the path counts the whole loop as progress.
+TEST(Flight, ALoopMissionIsProgressAllTheWay) {
+  Scenario scenario = load_scenario(test::kS1);
+  std::vector<Primitive> world;
+  for (const Primitive& p : scenario.world.primitives())
+    if (p.type == Primitive::Type::kPlane) world.push_back(p);
+  scenario.world = World(world);
+  scenario.path.waypoints.clear();
+  const double z = 1.5;
+  const std::vector<Vec3> corners{Vec3(0, 0, z), Vec3(12, 0, z), Vec3(12, 3, z), Vec3(1, 3, z)};
+  for (std::size_t c = 0; c + 1 < corners.size(); ++c) {
+    const int n = static_cast<int>(std::ceil((corners[c + 1] - corners[c]).norm() / 0.5));
+    for (int i = c == 0 ? 0 : 1; i <= n; ++i)
+      scenario.path.waypoints.push_back(corners[c] + (corners[c + 1] - corners[c]) * (static_cast<double>(i) / n));
+  }
+  scenario.start = corners.front();
+  scenario.start_velocity = Vec3::Zero();
+  const std::string world_file = temp_file("loop.yaml");
+  save_world_file(scenario.world, world_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", world_file);
+  FlightOptions o = quick();
+  o.max_time_s = 60.0;
+  const FlightResult f = fly(config, test::registry(), scenario, o);
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_GT(f.distance_m, 22.0);
+  EXPECT_GT(f.time_s, o.stall_time_s + 4.0) << "the outbound leg alone must outlast the stall time";
 }
 
 // The voxel ESDF built from the LiDAR in flight discovers the unmapped pole; two flights with the

@@ -1,0 +1,39 @@
+#pragma once
+// Progress along the global path: the path length left from the vehicle's projection onto the
+// path to its end. Unlike the straight-line distance to the goal it shrinks along a path that
+// turns away from the goal or loops back near its start, so a stall rule built on it does not
+// call a vehicle that follows such a path stuck.
+
+#include "c3to/types.hpp"
+
+#include <vector>
+
+namespace c3to::flight {
+
+class PathProgress {
+ public:
+  /// Starts on `path` (at least one waypoint) from `position`: the projection is the path's
+  /// nearest point to it.
+  void reset(const std::vector<Vec3>& path, const Vec3& position);
+
+  /// Moves the projection to the path's point nearest `position` among those no more than
+  /// `reach_m` of arc behind or ahead of the current projection, so that a loop's later leg
+  /// passing near the vehicle is not mistaken for progress (nor its earlier leg for a step
+  /// back). Returns the path length left.
+  double update(const Vec3& position, double reach_m);
+
+  double remaining() const { return length_ - arc_; }
+  double length() const { return length_; }
+  /// Arc length of the projection from the path's start.
+  double arc() const { return arc_; }
+
+ private:
+  /// The nearest point to `position` of the path's arc [from, to]: its arc length.
+  double nearest_arc(const Vec3& position, double from, double to) const;
+
+  std::vector<Vec3> waypoints_;
+  std::vector<double> cumulative_;  // arc length at each waypoint
+  double length_ = 0.0, arc_ = 0.0;
+};
+
+}  // namespace c3to::flight

@@ -1,0 +1,113 @@
+#include "replanner.hpp"
+
+#include <algorithm>
+
+namespace c3to::flight {
+namespace {
+
+PlannerOptions with_detour_to_via(PlannerOptions options) {
+  options.detour_to_via = true;
+  return options;
+}
+
+/// The index of the waypoint nearest `position` (the planner's own rule).
+std::size_t nearest_waypoint(const std::vector<Vec3>& w, const Vec3& position) {
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if ((w[i] - position).squaredNorm() < (w[nearest] - position).squaredNorm()) nearest = i;
+  }
+  return nearest;
+}
+
+constexpr double kAtRestSpeed = 0.05;  // m/s
+
+}  // namespace
+
+Replanner::Replanner(const PipelineConfig& config, const PluginRegistry& registry,
+                     const PlannerOptions& planner_options, const FlightOptions& options)
+    : options_(options),
+      robot_radius_(config.robot_radius),
+      window_size_(config.local_window_size),
+      planner_(config, registry, planner_options),
+      stuck_planner_(config, registry, with_detour_to_via(planner_options)) {}
+
+bool Replanner::trajectory_failed(const PlanResult& result) {
+  switch (result.status) {
+    case PlanStatus::kInCollision:
+    case PlanStatus::kEntersUnknown:
+    case PlanStatus::kGoalNotReached:
+    case PlanStatus::kDynamicLimits:
+    case PlanStatus::kSolverFailed:
+    case PlanStatus::kNonFinite: return result.goal.found;
+    default: return false;
+  }
+}
+
+Replan Replanner::plan(const VehicleState& state, GlobalRoute& route, const DistanceField& field,
+                       const WarmStart& warm) {
+  Replan out;
+  route.replan_if_blocked(state.position, field, robot_radius_);
+  const bool at_rest = state.velocity.norm() < kAtRestSpeed;
+  if (!at_rest) replanned_while_stuck_ = false;
+  // A vehicle at rest whose plans keep failing: the path it is given may lead nowhere from here
+  // (a corner the map now shows closed, a door it cannot pass), so ask once per stop for a new
+  // one from where it is.
+  if (options_.global_replan_when_stuck > 0 && at_rest && !replanned_while_stuck_ &&
+      failed_in_a_row_ >= options_.global_replan_when_stuck && route.can_replan()) {
+    replanned_while_stuck_ = true;
+    out.global_replan = route.replan_from(state.position, field);
+  }
+  out.stuck = options_.detour_to_via_when_stuck > 0 && failed_in_a_row_ >= options_.detour_to_via_when_stuck &&
+              at_rest;
+  Planner& planner = out.stuck ? stuck_planner_ : planner_;
+  out.planner = &planner;
+  out.result = planner.plan(state, route.path(), field, warm);
+  if (!out.result.success && options_.nearer_goal_attempts > 0 && trajectory_failed(out.result)) {
+    out.result = plan_nearer(planner, state, route.path(), field, warm, std::move(out.result),
+                             out.nearer_goal_attempts);
+  }
+  failed_in_a_row_ = out.result.success ? 0 : failed_in_a_row_ + 1;
+  if (out.result.success && out.result.status == PlanStatus::kOk) replanned_while_stuck_ = false;
+  return out;
+}
+
+PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
+                                  const DistanceField& field, const WarmStart& warm, PlanResult failed,
+                                  int& attempts) {
+  const std::vector<Vec3>& w = path.waypoints;
+  const std::size_t nearest = nearest_waypoint(w, state.position);
+  // The failed goal's waypoint; a goal off the waypoints (the in-window path's point of largest
+  // clearance) lies before the end of the in-window run from the nearest waypoint.
+  std::size_t goal = nearest;
+  if (failed.goal.waypoint_index >= 0) {
+    goal = std::min(static_cast<std::size_t>(failed.goal.waypoint_index), w.size() - 1);
+  } else {
+    const Aabb window = Aabb::from_centre(state.position, window_size_);
+    while (goal + 1 < w.size() && window.contains(w[goal + 1])) ++goal;
+  }
+  if (goal <= nearest + 1) return failed;
+  // Furthest first: half way to the failed goal, a quarter of the way ..., and the next waypoint
+  // last; at most nearer_goal_attempts of them, the next waypoint always among them.
+  std::vector<std::size_t> ends;
+  for (std::size_t step = (goal - nearest) / 2; step > 1; step /= 2) ends.push_back(nearest + step);
+  ends.push_back(nearest + 1);
+  const auto limit = static_cast<std::size_t>(options_.nearer_goal_attempts);
+  if (ends.size() > limit) ends.erase(ends.begin() + static_cast<std::ptrdiff_t>(limit - 1), ends.end() - 1);
+
+  GlobalPath nearer;
+  for (std::size_t end : ends) {
+    nearer.waypoints.assign(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+    ++attempts;
+    PlanResult result = planner.plan(state, nearer, field, warm);
+    failed.loop_time_ms += result.loop_time_ms;  // the step's cost is every attempt's
+    if (result.success && result.status == PlanStatus::kOk) {
+      result.message = "nearer local goal, waypoint " + std::to_string(end) + " (waypoint " + std::to_string(goal) +
+                       ": " + to_string(failed.status) + "): " + result.message;
+      result.loop_time_ms = failed.loop_time_ms;
+      return result;
+    }
+  }
+  return failed;
+}
+
+}  // namespace c3to::flight

@@ -1,0 +1,61 @@
+#pragma once
+// The flight loop's replanning policy: one plan from the vehicle's state on the newest
+// snapshot, with the recovery rules that keep a vehicle going where the paper's single plan
+// would hover:
+//   - nearer local goals: when the optimised trajectory fails (it cuts a corner, enters unknown
+//     space, misses its goal), the plan is made again towards nearer points of the path — half
+//     way to the failed goal, then the next waypoint — before the vehicle brakes;
+//   - a vehicle stuck at rest (failed plans in a row, below 0.05 m/s) may end its plan at a
+//     detour's via point beside the obstacle (FlightOptions::detour_to_via_when_stuck), and has
+//     the global path planned again from where it is on the current map
+//     (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
+// The paper's behaviour is one plan and nothing else: nearer_goal_attempts = 0,
+// detour_to_via_when_stuck = 0, global_replan_when_stuck = 0.
+
+#include "c3to/flight.hpp"
+#include "c3to/planner.hpp"
+#include "global_route.hpp"
+
+namespace c3to::flight {
+
+/// What one replanning step did.
+struct Replan {
+  PlanResult result;
+  const Planner* planner = nullptr;  ///< the planner whose trajectory `result` parameterises
+  bool stuck = false;                ///< planned for a vehicle stuck at rest (via points allowed)
+  int nearer_goal_attempts = 0;      ///< plans towards nearer local goals after the first failed
+  bool global_replan = false;        ///< the global path was planned again for the stuck vehicle
+};
+
+class Replanner {
+ public:
+  Replanner(const PipelineConfig& config, const PluginRegistry& registry, const PlannerOptions& planner_options,
+            const FlightOptions& options);
+
+  /// Plans from `state` along `route`'s path on `field` (the route may be replanned first).
+  Replan plan(const VehicleState& state, GlobalRoute& route, const DistanceField& field, const WarmStart& warm);
+
+  /// The main planner (a successful plan's motion samples it: every planner has the same
+  /// trajectory parameterisation).
+  const Planner& planner() const { return planner_; }
+  int failed_in_a_row() const { return failed_in_a_row_; }
+
+ private:
+  /// Whether a plan failed in its trajectory (not before it: start, goal selection), so that a
+  /// nearer goal may pass where the goal selector's did not.
+  static bool trajectory_failed(const PlanResult& result);
+  /// Plans towards nearer points of `path` than `failed`'s goal; returns the first that succeeds
+  /// (or `failed` when none does) and counts the attempts.
+  PlanResult plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
+                         const DistanceField& field, const WarmStart& warm, PlanResult failed, int& attempts);
+
+  FlightOptions options_;
+  double robot_radius_;
+  Vec3 window_size_;
+  Planner planner_;
+  Planner stuck_planner_;  // detour_to_via on
+  int failed_in_a_row_ = 0;
+  bool replanned_while_stuck_ = false;
+};
+
+}  // namespace c3to::flight
