@@ -20,3 +20,6 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/nlopt_solver)
   c3to_add_test(open_field_test SOURCES open_field_test.cpp LIBRARIES c3to_framework)
   add_dependencies(open_field_test c3to_plugin_nlopt_solver ${planner_deps})
 endif()
+
+# The generated indoor floor needs the framework alone.
+c3to_add_test(indoor_scenario_test SOURCES indoor_scenario_test.cpp LIBRARIES c3to_framework)
