@@ -34,6 +34,8 @@ struct FlyOptions {
   bool realtime = false, plots = true;
   double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0, lidar_noise = 0.0;
   double prior_survey = -1.0;  // < 0: kEmbeddedSurveySpacing with the embedded pipeline, else none
+  int nearer_goals = FlightOptions{}.nearer_goal_attempts;
+  int global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
 };
 
 std::string cpu_model() {
@@ -91,6 +93,8 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   options.prior_survey_spacing_m = o.prior_survey >= 0.0 ? o.prior_survey
                                    : o.pipeline.empty()  ? kEmbeddedSurveySpacing
                                                          : 0.0;
+  options.nearer_goal_attempts = o.nearer_goals;
+  options.global_replan_when_stuck = o.global_replan_when_stuck;
   options.progress = print_progress;
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
                static_cast<unsigned long long>(o.seed));
@@ -157,6 +161,16 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                   "scanned into the field before take-off; 0: none (default: 2 with the embedded pipeline, 0 with "
                   "--pipeline)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--nearer-goals", o->nearer_goals,
+                  "plans towards nearer waypoints of the path, in the same step, when a plan's trajectory fails "
+                  "(0: the paper's one plan per step)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  cmd->add_option("--global-replan-when-stuck", o->global_replan_when_stuck,
+                  "failed plans in a row at rest after which the pipeline's global_planner plans the path again "
+                  "from the vehicle (0: never)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");
   return [&options, o]() { return run_fly(options, *o); };
 }

@@ -523,8 +523,22 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   }
   if (const YAML::Node flight = root["flight"]) {
     yaml::require_map(flight, path, "flight");
-    yaml::reject_unknown_keys(flight, {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m"},
+    yaml::reject_unknown_keys(flight,
+                              {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m",
+                               "nearer_goal_attempts", "detour_to_via_when_stuck", "global_replan_when_stuck"},
                               path, "flight");
+    if (flight["nearer_goal_attempts"]) {
+      spec.flight_nearer_goal_attempts =
+          read_int(flight["nearer_goal_attempts"], path, "flight.nearer_goal_attempts", 0, 8);
+    }
+    if (flight["detour_to_via_when_stuck"]) {
+      spec.flight_detour_to_via_when_stuck =
+          read_int(flight["detour_to_via_when_stuck"], path, "flight.detour_to_via_when_stuck", 0, 1000);
+    }
+    if (flight["global_replan_when_stuck"]) {
+      spec.flight_global_replan_when_stuck =
+          read_int(flight["global_replan_when_stuck"], path, "flight.global_replan_when_stuck", 0, 1000);
+    }
     read_positive(flight, "max_time_s", path, "flight", spec.flight_max_time_s);
     read_positive(flight, "replanning_period_s", path, "flight", spec.flight_replanning_period_s);
     read_positive(flight, "step_s", path, "flight", spec.flight_step_s);

@@ -31,6 +31,9 @@ class FlyMode final : public BenchMode {
     options.step_s = spec.flight_step_s;
     options.lidar_rate_hz = spec.flight_lidar_rate_hz;
     options.prior_survey_spacing_m = spec.flight_prior_survey_m;
+    options.nearer_goal_attempts = spec.flight_nearer_goal_attempts;
+    options.detour_to_via_when_stuck = spec.flight_detour_to_via_when_stuck;
+    options.global_replan_when_stuck = spec.flight_global_replan_when_stuck;
     options.v_max = spec.max_velocity;
     options.a_max = spec.max_acceleration;
     if (scenario.lidar_given) options.lidar = scenario.lidar;
@@ -69,6 +72,8 @@ class FlyMode final : public BenchMode {
     m["flight_time_s"] = f.time_s;
     m["plans_failed"] = f.plans_failed;
     m["brakes"] = f.brakes;
+    m["nearer_goal_plans"] = f.nearer_goal_plans;
+    m["stuck_global_replans"] = f.stuck_global_replans;
     m["survey_scans"] = f.survey_scans;
     if (!f.samples.empty()) {
       const Vec3 goal = scenario.scenario.path.waypoints.empty() ? f.samples.back().state.position

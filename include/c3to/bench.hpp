@@ -12,7 +12,8 @@
 //                                       # accuracy: the field against the exact ground truth
 //                                       # on a grid (no planning; docs/bench.md)
 //   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
-//            prior_survey_m: 0}      # metres between prior-map survey poses (0: none; FlightOptions)
+//            prior_survey_m: 0,      # metres between prior-map survey poses (0: none; FlightOptions)
+//            nearer_goal_attempts: 2, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}
 //   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
 //              box_min: [x, y, z], box_max: [x, y, z]}
 //                                       # the field is queried at the voxel centres of box_min..
@@ -74,6 +75,7 @@
 // is read; errors name the bench file, line and column, and the closest known key.
 // A run's string parameters may contain ${scenario} (the scenario file) and ${seed}.
 
+#include "c3to/flight.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
 #include "c3to/scenario.hpp"
@@ -150,6 +152,12 @@ struct BenchSpec {
   double flight_step_s = 0.02;
   double flight_lidar_rate_hz = 10.0;
   double flight_prior_survey_m = 0.0;
+  /// fly mode: the loop's recovery rules, `flight: {nearer_goal_attempts: 2,
+  /// detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}` (FlightOptions' defaults; all 0:
+  /// the paper's single plan per step)
+  int flight_nearer_goal_attempts = FlightOptions{}.nearer_goal_attempts;
+  int flight_detour_to_via_when_stuck = FlightOptions{}.detour_to_via_when_stuck;
+  int flight_global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
   /// accuracy mode: `accuracy: {resolution: 0.05, range: 1.8, box_min: [...], box_max: [...]}`
   double accuracy_resolution = 0.05;  ///< metres between the evaluation grid's points
   double accuracy_range = 1.8;        ///< metres: points whose true distance is in [0, range) count
