@@ -12,7 +12,7 @@ Aabb EdtGridLayout::bounds() const {
 }
 
 EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-                 double unknown_distance, double unknown_margin, double max_distance, std::uint64_t revision,
+                 double unknown_distance, double unknown_margin, double saturated_distance, std::uint64_t revision,
                  std::string description)
     : layout_(layout),
       bounds_(layout.bounds()),
@@ -21,7 +21,7 @@ EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<
       policy_(policy),
       unknown_distance_(unknown_distance),
       unknown_margin_(unknown_margin),
-      max_distance_(max_distance),
+      saturated_distance_(saturated_distance),
       revision_(revision),
       description_(std::move(description)) {}
 
@@ -39,7 +39,7 @@ double EdtGrid::outside_distance(const Vec3& p, Vec3* gradient) const {
       if (d > 0.0) *gradient = back / d;
       return -half - d;
     }
-    case UnknownPolicy::kFree: return max_distance_ - half - unknown_margin_;
+    case UnknownPolicy::kFree: return saturated_distance_ - unknown_margin_;
     case UnknownPolicy::kFixed: return unknown_distance_;
   }
   return -half;

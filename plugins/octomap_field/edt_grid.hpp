@@ -17,7 +17,7 @@ enum class UnknownPolicy {
   kOccupied,  ///< unknown cells are obstacles of the signed EDT (<= -h there); outside: -h minus
               ///< the distance to the grid, gradient towards the grid
   kFree,      ///< unknown cells are free in the EDT, less `unknown_margin` (0: their distance to the
-              ///< observed obstacles); outside: max_distance - h - unknown_margin, zero gradient
+              ///< observed obstacles); outside: the saturated distance - unknown_margin, zero gradient
   kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
 };
 
@@ -43,8 +43,10 @@ struct EdtGridLayout {
 
 class EdtGrid final : public DistanceField {
  public:
+  /// `saturated_distance`: what a free cell far from every obstacle reads (max_distance less the
+  /// free cells' offset: half a voxel at the map's resolution).
   EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-          double unknown_distance, double unknown_margin, double max_distance, std::uint64_t revision,
+          double unknown_distance, double unknown_margin, double saturated_distance, std::uint64_t revision,
           std::string description);
 
   Aabb bounds() const override { return bounds_; }
@@ -66,7 +68,7 @@ class EdtGrid final : public DistanceField {
   UnknownPolicy policy_;
   double unknown_distance_;
   double unknown_margin_;
-  double max_distance_;
+  double saturated_distance_;
   std::uint64_t revision_;
   std::string description_;
 };

@@ -14,17 +14,25 @@
 // flight's local window around the vehicle). The rolling box is computed over the served region
 // grown by max_distance plus a cell, and only the served region is published, so its values
 // equal those of an EDT over the whole map; its cost grows with the window, not with the map.
+//
+// An EDT that would need more than max_edt_memory_mb at the map's resolution is served at the
+// finest coarser octree level that fits (cells of 2^level voxels per side, octree_level.hpp):
+// a cell is an obstacle when any occupied voxel lies in it, free only when all of it was
+// observed free, unknown otherwise; its free distances are lower bounds (see publish()).
 
 #include "edt_grid.hpp"
 #include "inside_distance.hpp"
 #include "octree_io/octree_file.hpp"
 #include "octree_inspector.hpp"
+#include "octree_level.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
-#include <dynamicEDT3D/dynamicEDTOctomap.h>
+#include <dynamicEDT3D/dynamicEDT3D.h>
+#include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -55,6 +63,54 @@ std::size_t edt_library_bytes(const Eigen::Vector3i& n) {
   const std::size_t rows = std::size_t(n.x()) * n.y();
   return cells * (((kCellRecord + 3) / 4) * 4 + sizeof(bool)) + rows * 2 * sizeof(void*) + n.x() * 2 * sizeof(void*);
 }
+
+/// DynamicEDT3D over a grid whose obstacle cells the plugin sets: the octree's voxels, or the
+/// cells of a coarser level (octree_level.hpp). Distances are in cells, between cell centres.
+class CellEdt : private DynamicEDT3D {
+ public:
+  /// `obstacle(i)` says whether cell i (x fastest) is an obstacle; distances saturate near
+  /// `max_distance_cells` (DynamicEDTOctomap's rounding of its maximum distance).
+  template <class IsObstacle>
+  CellEdt(double max_distance_cells, const EdtGridLayout& layout, IsObstacle obstacle)
+      : DynamicEDT3D(int(max_distance_cells + 1) * int(max_distance_cells + 1)) {
+    const Eigen::Vector3i& n = layout.size;
+    initializeEmpty(n.x(), n.y(), n.z(), false);
+    for (int z = 0; z < n.z(); ++z)
+      for (int y = 0; y < n.y(); ++y)
+        for (int x = 0; x < n.x(); ++x) {
+          if (!obstacle(layout.index(x, y, z))) continue;
+          // As DynamicEDTOctomap initialises: an obstacle whose 26 neighbours are all obstacles
+          // is its own nearest obstacle and needs no queueing (most of an unknown-as-occupied
+          // margin). A cell on the grid's faces is always queued.
+          bool surrounded = x > 0 && y > 0 && z > 0 && x < n.x() - 1 && y < n.y() - 1 && z < n.z() - 1;
+          for (int dz = -1; surrounded && dz <= 1; ++dz)
+            for (int dy = -1; surrounded && dy <= 1; ++dy)
+              for (int dx = -1; surrounded && dx <= 1; ++dx)
+                if (!obstacle(layout.index(x + dx, y + dy, z + dz))) surrounded = false;
+          if (surrounded) {
+            dataCell& c = data[x][y][z];
+            c.obstX = x;
+            c.obstY = y;
+            c.obstZ = z;
+            c.sqdist = 0;
+            c.dist = 0.0f;
+            c.queueing = fwProcessed;
+            c.needsRaise = false;
+          } else {
+            setObstacle(x, y, z);
+          }
+        }
+  }
+
+  /// Makes the cell an obstacle or free (it must be the other now).
+  void set(int x, int y, int z, bool obstacle) {
+    if (obstacle) setObstacle(x, y, z);
+    else removeObstacle(x, y, z);
+  }
+  void update() { DynamicEDT3D::update(true); }
+  /// Distance in cells from cell (x, y, z)'s centre to the nearest obstacle cell's centre.
+  float distance(int x, int y, int z) const { return data[x][y][z].dist; }
+};
 
 class OctomapFieldSource final : public FieldSource, public MapUpdater {
  public:
@@ -92,7 +148,13 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
            "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
            "the new region when a region leaves it; no snapshot before the first region; excludes bounds_min/bounds_max")
         .range(0.0, 1000.0);
-    s.real("max_edt_memory_mb", 2048.0, "refuse an EDT (and its snapshot copy) needing more memory than this, in MiB").min(1.0);
+    s.real("max_edt_memory_mb", 2048.0,
+           "MiB an EDT (with its snapshot copies) may use; an EDT over more at the map's resolution is served at "
+           "the finest coarser octree level that fits (cells of 2, 4, 8, ... voxels per side, at most 1024 and no "
+           "larger than max_distance; a warning says which): a cell is an obstacle when any occupied voxel lies "
+           "in it, free only when all of it was observed free, unknown otherwise, and its free distances are "
+           "measured to the obstacle cells' corners (a lower bound); refused when even the coarsest level needs more")
+        .min(1.0);
   }
 
   explicit OctomapFieldSource(const Params& p)
@@ -139,10 +201,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
       // The same margin as a map built from clouds: obstacles at the map's edge are seen from
       // max_distance away, and a point beyond the margin is truly farther than max_distance.
-      rebuild_edt(map_bounds(max_distance_));
+      rebuild_edt(map_bounds(max_distance_), false);
     } else {
       if (fixed_bounds_.empty()) throw Error(origin_ + ": bounds_min must be <= bounds_max on every axis");
-      rebuild_edt(fixed_bounds_);
+      rebuild_edt(fixed_bounds_, false);
     }
   }
 
@@ -202,28 +264,31 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     }
     if (!rolling()) return;
     std::lock_guard<std::mutex> lock(map_mutex_);
-    const double res = tree_->getResolution();
     if (edt_) {
       // The published grid has one cell beyond the served box: there the interpolation is held
       // constant towards the grid's faces, inside it interpolates between exact cells.
       Aabb served = served_.bounds();
-      served.min.array() += res;
-      served.max.array() -= res;
+      served.min.array() += layout_.resolution;
+      served.max.array() -= layout_.resolution;
       if (served.contains(region.min) && served.contains(region.max)) return;
     }
-    const Vec3 margin = Vec3::Constant(rolling_margin_ + res);
-    // One cell beyond max_distance: a published cell's nearest obstacle (or free cell, inside)
-    // closer than the saturation distance lies in the computed box.
-    const int pad = static_cast<int>(std::ceil(max_distance_ / res)) + 1;
-    rebuild_edt(Aabb{region.min - margin, region.max + margin}, pad);
+    rebuild_edt(region, true);
   }
 
   std::size_t memory_bytes() const override {
     std::lock_guard<std::mutex> lock(map_mutex_);
-    return tree_->memoryUsage() + edt_bytes(layout_);
+    return tree_->memoryUsage() + (edt_ ? edt_bytes(layout_, level_) : 0);
   }
 
  private:
+  /// The cells an EDT would compute: `layout` (served cells and pad), at `level` of the octree.
+  struct EdtPlan {
+    int level = 0;
+    EdtGridLayout layout;
+    int pad = 0;            ///< cells computed beyond the served box on every side
+    std::size_t bytes = 0;  ///< edt_bytes(layout, level)
+  };
+
   /// The box of the map's known voxels, grown by `pad` on every side.
   Aabb map_bounds(double pad = 0.0) const {
     double x0, y0, z0, x1, y1, z1;
@@ -232,13 +297,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     return Aabb{Vec3(x0, y0, z0) - Vec3::Constant(pad), Vec3(x1, y1, z1) + Vec3::Constant(pad)};
   }
 
-  /// The library's grid, the inside transform's obstacle flags and squared distances while a
-  /// snapshot is built, and two snapshot copies (the published one, and the next).
-  static std::size_t edt_bytes(const EdtGridLayout& layout) {
-    return edt_library_bytes(layout.size) + layout.cells() * (1 + sizeof(float)) + 2 * layout.cells() * (sizeof(float) + 1);
+  /// The library's grid, the cell states, the inside transform's obstacle flags and squared
+  /// distances while a snapshot is built, two snapshot copies (the published one, and the next)
+  /// and, above level 0, the observed volume per cell while the cells are classified.
+  static std::size_t edt_bytes(const EdtGridLayout& layout, int level) {
+    const std::size_t cells = layout.cells();
+    return edt_library_bytes(layout.size) + cells * sizeof(CellState) + cells * (1 + sizeof(float)) +
+           2 * cells * (sizeof(float) + 1) + (level > 0 ? cells * sizeof(std::uint32_t) : 0);
   }
 
-  /// Whether the grid holds `box` (up to a quarter cell, as rebuild_edt() rounds).
+  static double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
+
   /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
   void refresh_edt() {
     if (rolling()) {
@@ -248,10 +317,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     } else {
       // The map grew past the box that follows it (or there was none yet): a new EDT, with room
       // to grow by max_distance before the next rebuild.
-      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_);
+      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_, false);
     }
   }
 
+  /// Whether the grid holds `box` (up to a quarter cell, as plan_edt() rounds).
   bool grid_covers(const Aabb& box) const {
     Aabb grid = layout_.bounds();
     grid.min.array() -= 0.25 * layout_.resolution;
@@ -271,82 +341,142 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   bool rolling() const { return rolling_margin_ > 0.0; }
 
-  /// `key` moved by `cells` on every axis; throws when that leaves the octree's key range.
-  octomap::OcTreeKey padded(const octomap::OcTreeKey& key, int cells) const {
-    octomap::OcTreeKey out;
-    for (int a = 0; a < 3; ++a) {
-      const int k = int(key[a]) + cells;
-      if (k < 0 || k > 0xFFFF) throw Error(origin_ + ": the rolling EDT box reaches beyond the octree's range");
-      out[a] = static_cast<octomap::key_type>(k);
-    }
-    return out;
+  /// The coarsest level an EDT may use: cells no larger than max_distance (a coarser cell would
+  /// saturate every free distance) and at most kMaxCellLevel.
+  int coarsest_level() const {
+    int level = 0;
+    while (level < kMaxCellLevel && tree_->getResolution() * double(2 << level) <= max_distance_ * (1.0 + 1e-9)) ++level;
+    return level;
   }
 
-  /// Computes the EDT over `box` grown by `pad` cells on every side and serves `box` (the served
-  /// cells' values do not depend on anything beyond the pad when pad > max_distance).
-  void rebuild_edt(const Aabb& box, int pad = 0) {
+  /// The cells of an EDT at `level`. A fixed box (bounds or the map's box) is served as given;
+  /// around a region of interest the served box is the region grown by rolling_margin plus a
+  /// cell, computed with a pad of max_distance plus a cell (a served cell's nearest obstacle, or
+  /// free cell inside, closer than the saturation distance lies in the computed box).
+  EdtPlan plan_edt(const Aabb& box, int level, bool around_region) const {
+    EdtPlan plan;
+    plan.level = level;
+    const int cell = 1 << level;  // voxels per cell and axis
+    const double res = tree_->getResolution() * cell;
+    Aabb served = box;
+    if (around_region) {
+      served.min.array() -= rolling_margin_ + res;
+      served.max.array() += rolling_margin_ + res;
+      plan.pad = static_cast<int>(std::ceil(max_distance_ / res)) + 1;
+    }
+    // The grid holds every cell that overlaps the box by more than a quarter of its size, so
+    // that a box on cell faces (as a map's own bounds are, at level 0) gets no extra layer.
+    const Vec3 quarter = Vec3::Constant(0.25 * res);
+    const octomap::OcTreeKey lo = key_of(served.min + quarter, "lower"), hi = key_of(served.max - quarter, "upper");
+    const int offset = key_offset(*tree_);
+    plan.layout.resolution = res;
+    for (int a = 0; a < 3; ++a) {
+      // Floor division of lattice indices (negative below the origin) by the cell size.
+      auto cell_of = [&](int key) { return int(std::floor(double(key - offset) / cell)); };
+      const int first = cell_of(lo[a]) - plan.pad, last = std::max(cell_of(hi[a]), cell_of(lo[a])) + plan.pad;
+      if (first * cell + offset < 0 || (last + 1) * cell - 1 + offset > 0xFFFF) {
+        throw Error(origin_ + ": the EDT box (with its pad) reaches beyond the octree's range");
+      }
+      plan.layout.first_voxel[a] = first;
+      plan.layout.size[a] = last - first + 1;
+    }
+    plan.bytes = edt_bytes(plan.layout, level);
+    return plan;
+  }
+
+  /// The finest level whose EDT fits max_edt_memory_mb; a clear error when even the coarsest
+  /// does not.
+  EdtPlan choose_plan(const Aabb& box, bool around_region) const {
+    const EdtPlan fine = plan_edt(box, 0, around_region);
+    if (double(fine.bytes) <= memory_limit_) return fine;
+    const int coarsest = coarsest_level();
+    for (int level = 1; level <= coarsest; ++level) {
+      EdtPlan plan = plan_edt(box, level, around_region);
+      if (double(plan.bytes) <= memory_limit_) return plan;
+    }
+    const EdtPlan last = plan_edt(box, coarsest, around_region);
+    std::ostringstream s;
+    s << origin_ << ": map " << source_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose()
+      << "] at " << fine.layout.resolution << " m needs " << fine.layout.size.x() << " x " << fine.layout.size.y()
+      << " x " << fine.layout.size.z() << " cells, about " << std::size_t(mib(double(fine.bytes)))
+      << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_);
+    if (coarsest > 0) {
+      s << ", and so does its coarsest level, " << last.layout.resolution << " m cells (" << (1 << coarsest)
+        << " voxels; cells may not exceed max_distance = " << max_distance_ << " m): " << last.layout.size.x() << " x "
+        << last.layout.size.y() << " x " << last.layout.size.z() << " cells, about "
+        << std::size_t(std::ceil(mib(double(last.bytes)))) << " MiB";
+    }
+    s << "; shrink " << (around_region ? "rolling_margin" : "bounds_min/bounds_max") << " or raise max_edt_memory_mb";
+    throw Error(s.str());
+  }
+
+  /// Computes the EDT over `box` (around_region: the rolling box around a region of interest,
+  /// see plan_edt) at the finest level that fits the memory limit, and publishes it.
+  void rebuild_edt(const Aabb& box, bool around_region) {
     const auto start = Clock::now();
-    // The grid holds every voxel that overlaps the box by more than a quarter of its size, so
-    // that a box on voxel faces (as a map's own bounds are) gets no extra layer.
-    const Vec3 quarter = Vec3::Constant(0.25 * tree_->getResolution());
-    const octomap::OcTreeKey served_lo = key_of(box.min + quarter, "lower"), served_hi = key_of(box.max - quarter, "upper");
-    const octomap::OcTreeKey lo = padded(served_lo, -pad), hi = padded(served_hi, pad);
-    EdtGridLayout layout;
-    layout.resolution = tree_->getResolution();
-    layout.size = Eigen::Vector3i(hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1);
-    // Not through keyToCoord(lo), whose point3d holds floats: the cell faces would sit a float
-    // rounding off OctoMap's voxel faces, and which way a point on a face went would depend on
-    // the compiler (GCC 12 at -O3 drops that rounding on two of the three axes).
-    for (int a = 0; a < 3; ++a) layout.first_voxel[a] = int(lo[a]) - int(tree_->coordToKey(0.0));
-    const std::size_t bytes = edt_bytes(layout);
-    if (double(bytes) > memory_limit_) {
-      std::ostringstream s;
-      s << origin_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose() << "] at "
-        << layout.resolution << " m needs " << layout.size.x() << " x " << layout.size.y() << " x " << layout.size.z()
-        << " cells, about " << bytes / (1024 * 1024) << " MiB, more than max_edt_memory_mb = "
-        << memory_limit_ / (1024.0 * 1024.0) << "; shrink bounds_min/bounds_max or raise the limit";
-      throw Error(s.str());
+    const EdtPlan plan = choose_plan(box, around_region);
+    fine_bytes_ = plan_edt(box, 0, around_region).bytes;
+    if (plan.level > 0 && (plan.level != level_ || edt_builds_ == 0)) {
+      spdlog::warn("{}: map {}: the EDT at the map's {} m would need {:.0f} MiB, more than max_edt_memory_mb = {}; "
+                   "serving it at {} m ({} voxels per cell side, {:.1f} MiB): a cell holding any occupied voxel "
+                   "is an obstacle, one not observed entirely free is unknown",
+                   origin_, source_, tree_->getResolution(), mib(double(fine_bytes_)), mib(memory_limit_),
+                   plan.layout.resolution, 1 << plan.level, mib(double(plan.bytes)));
+    } else if (plan.level == 0 && level_ > 0) {
+      spdlog::info("{}: map {}: the EDT is back at the map's {} m", origin_, source_, tree_->getResolution());
     }
     edt_.reset();  // free the old grid before allocating the new one
-    layout_ = layout;
-    lo_ = lo;
-    pad_ = pad;
-    served_ = layout;
-    served_.first_voxel.array() += pad;
-    served_.size.array() -= 2 * pad;
-    edt_ = std::make_unique<DynamicEDTOctomap>(float(max_distance_), tree_.get(), tree_->keyToCoord(lo),
-                                               tree_->keyToCoord(hi), policy_ == UnknownPolicy::kOccupied);
-    known_.assign(layout_.cells(), 0);
-    for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
-      const int span = 1 << (tree_->getTreeDepth() - it.getDepth());
-      const octomap::OcTreeKey first = it.getIndexKey();
-      mark_known(first, span);
-    }
+    state_.clear();
+    state_.shrink_to_fit();
+    level_ = plan.level;
+    layout_ = plan.layout;
+    pad_ = plan.pad;
+    served_ = layout_;
+    served_.first_voxel.array() += pad_;
+    served_.size.array() -= 2 * pad_;
+    state_ = classify_cells(*tree_, level_, layout_.first_voxel, layout_.size);
+    edt_ = std::make_unique<CellEdt>(max_distance_ / layout_.resolution, layout_,
+                                     [&](std::size_t i) { return is_obstacle(state_[i]); });
+    // The grid was read from the whole tree: from now on only changes matter.
+    tree_->enableChangeDetection(true);
+    tree_->resetChangeDetection();
     edt_->update();
     edt_build_ms_ = ms_since(start);
     ++edt_builds_;
     publish();
   }
 
-  /// Marks the cube of `span` cells from `first` (clipped to the grid) as observed.
-  void mark_known(const octomap::OcTreeKey& first, int span) {
-    const Eigen::Vector3i& n = layout_.size;
-    int from[3], to[3];
-    for (int a = 0; a < 3; ++a) {
-      from[a] = std::max(0, int(first[a]) - int(lo_[a]));
-      to[a] = std::min(n[a], int(first[a]) - int(lo_[a]) + span);
-      if (from[a] >= to[a]) return;
-    }
-    for (int z = from[2]; z < to[2]; ++z)
-      for (int y = from[1]; y < to[1]; ++y)
-        for (int x = from[0]; x < to[0]; ++x) known_[layout_.index(x, y, z)] = 1;
+  /// A cell the EDT measures distances to: occupied, or unknown treated as occupied.
+  bool is_obstacle(CellState s) const {
+    return s == CellState::kOccupied || (s == CellState::kUnknown && policy_ == UnknownPolicy::kOccupied);
   }
 
   void update_edt() {
     const auto start = Clock::now();
-    // The changed keys (new or flipped voxels, at the finest level) are consumed by the EDT's
-    // update: read them first for the known flags. Voxels never become unknown again.
-    for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it) mark_known(it->first, 1);
+    // The changed keys (new or flipped voxels, at the finest level) name the cells to classify
+    // again; voxels never become unknown again.
+    const int cell = 1 << level_, offset = key_offset(*tree_);
+    std::vector<std::size_t> changed;
+    for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it) {
+      int c[3];
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        c[a] = int(std::floor(double(int(it->first[a]) - offset) / cell)) - layout_.first_voxel[a];
+        inside = inside && c[a] >= 0 && c[a] < layout_.size[a];
+      }
+      if (inside) changed.push_back(layout_.index(c[0], c[1], c[2]));
+    }
+    tree_->resetChangeDetection();
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    const Eigen::Vector3i& n = layout_.size;
+    for (const std::size_t i : changed) {
+      const Eigen::Vector3i c(int(i % std::size_t(n.x())), int(i / std::size_t(n.x()) % std::size_t(n.y())),
+                              int(i / (std::size_t(n.x()) * std::size_t(n.y()))));
+      const CellState now = classify_cells(*tree_, level_, layout_.first_voxel + c, Eigen::Vector3i::Ones())[0];
+      if (is_obstacle(now) != is_obstacle(state_[i])) edt_->set(c.x(), c.y(), c.z(), is_obstacle(now));
+      state_[i] = now;
+    }
     edt_->update();
     edt_update_ms_ = ms_since(start);
     publish();
@@ -354,24 +484,25 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   void publish() {
     const Eigen::Vector3i& n = layout_.size;
-    const float half = float(0.5 * layout_.resolution), cap = float(max_distance_);
+    const float res = float(layout_.resolution), half = 0.5f * res, cap = float(max_distance_);
+    // What a free cell reads: its centre's distance to the nearest obstacle cell centre less
+    // free_offset. A voxel of the map is all obstacle, so half a voxel gives the distance to its
+    // faces. A coarser cell may hold a single occupied voxel in its corner nearest to the query,
+    // so half its diagonal: the distance to the cell's circumscribed sphere, a lower bound of the
+    // distance to the occupied voxels in it (half a cell would overstate it by up to 0.37 cell
+    // diagonally).
+    const float free_offset = level_ == 0 ? half : half * std::sqrt(3.0f);
     std::vector<float> distance(layout_.cells());
     std::vector<std::uint8_t> blocked(layout_.cells());
-    octomap::OcTreeKey key;
-    for (int z = 0; z < n.z(); ++z) {
-      key[2] = static_cast<octomap::key_type>(lo_[2] + z);
-      for (int y = 0; y < n.y(); ++y) {
-        key[1] = static_cast<octomap::key_type>(lo_[1] + y);
+    for (int z = 0; z < n.z(); ++z)
+      for (int y = 0; y < n.y(); ++y)
         for (int x = 0; x < n.x(); ++x) {
-          key[0] = static_cast<octomap::key_type>(lo_[0] + x);
           const std::size_t i = layout_.index(x, y, z);
           // The library saturates near, not at, its maximum distance.
-          const float d = std::min(edt_->getDistance_unsafe(key), cap);
-          distance[i] = d - half;
+          const float d = std::min(edt_->distance(x, y, z) * res, cap);
+          distance[i] = d - free_offset;
           blocked[i] = d <= 0.0f ? 1 : 0;  // an obstacle cell of the EDT (occupied, or unknown as occupied)
         }
-      }
-    }
     const auto inside_start = Clock::now();
     const float cap_cells = cap / float(layout_.resolution);
     const std::vector<float> inside = squared_distance_to_free(blocked, n, cap_cells * cap_cells);
@@ -379,12 +510,19 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       if (blocked[i]) distance[i] = half - std::min(std::sqrt(inside[i]) * float(layout_.resolution), cap);
     }
     inside_ms_ = ms_since(inside_start);
-    std::vector<std::uint8_t> known = known_;
+    std::vector<std::uint8_t> known(state_.size());
+    for (std::size_t i = 0; i < known.size(); ++i) known[i] = state_[i] != CellState::kUnknown ? 1 : 0;
     if (pad_ > 0) crop_to_served(distance, known);
     ++revision_;
     std::ostringstream s;
     s << "octomap_field: " << source_ << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
       << " leaves; EDT " << n.x() << " x " << n.y() << " x " << n.z() << " cells";
+    if (level_ > 0) {
+      s << " of " << layout_.resolution << " m, coarser than the map (" << (1 << level_)
+        << " voxels per cell side: the EDT at " << tree_->getResolution() << " m would need about "
+        << std::size_t(mib(double(fine_bytes_))) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
+        << "; free distances to the obstacle cells' corners)";
+    }
     if (rolling()) {
       s << " (rolling, margin " << rolling_margin_ << " m) serving " << served_.size.x() << " x " << served_.size.y()
         << " x " << served_.size.z();
@@ -396,7 +534,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
     auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), policy_, unknown_distance_,
-                                                unknown_margin_, max_distance_, revision_, s.str());
+                                                unknown_margin_, cap - free_offset, revision_, s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
   }
@@ -432,12 +570,13 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   mutable std::mutex map_mutex_;  ///< guards the tree, the EDT and publishing_
   bool publishing_ = true;  ///< off: integrate() updates the tree only (MapUpdater::set_publishing)
   std::unique_ptr<octomap::OcTree> tree_;
-  std::unique_ptr<DynamicEDTOctomap> edt_;  ///< distance of every cell to the nearest obstacle cell
+  std::unique_ptr<CellEdt> edt_;  ///< distance of every cell to the nearest obstacle cell
   EdtGridLayout layout_;
-  octomap::OcTreeKey lo_;
+  int level_ = 0;  ///< the EDT's cells are 2^level_ voxels per side (0: the map's voxels)
+  std::size_t fine_bytes_ = 0;  ///< what the EDT would need at level 0, when level_ > 0
   int pad_ = 0;             ///< cells computed beyond the served box on every side
   EdtGridLayout served_;    ///< the published cells: layout_ without pad_ cells on each side
-  std::vector<std::uint8_t> known_;
+  std::vector<CellState> state_;  ///< per cell of layout_
   std::uint64_t revision_ = 0;
   double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0, inside_ms_ = 0.0;
   int edt_builds_ = 0;

@@ -1,7 +1,8 @@
 find_package(octomap REQUIRED)
 c3to_add_test(octomap_field_test SOURCES octomap_field_test.cpp geb079_test.cpp inside_distance_test.cpp rolling_box_test.cpp octomap_flight_test.cpp
-              ${PROJECT_SOURCE_DIR}/plugins/octomap_field/inside_distance.cpp
-              LIBRARIES c3to_framework ${OCTOMAP_LIBRARIES})
+              coarse_edt_test.cpp
+              ${PROJECT_SOURCE_DIR}/plugins/octomap_field/inside_distance.cpp ${PROJECT_SOURCE_DIR}/plugins/octomap_field/octree_level.cpp
+              LIBRARIES c3to_framework spdlog::spdlog ${OCTOMAP_LIBRARIES})
 target_include_directories(octomap_field_test PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/plugins/octomap_field)
 # Not build dependencies of the test binary, but the tests load them (the geb079 flight plans
 # with examples/pipelines/octomap_geb079.yaml).

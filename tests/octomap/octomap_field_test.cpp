@@ -307,13 +307,22 @@ TEST(OctomapField, WithPublishingOffOnlyTheTreeIsUpdatedUntilItIsTurnedOn) {
   EXPECT_NEAR(reloaded.distance[0], 0.5, kRes);
 }
 
-TEST(OctomapField, RefusesAnEdtOverTheMemoryLimit) {
+TEST(OctomapField, ServesABoundsBoxOverTheMemoryLimitCoarserAndRefusesOneNoLevelFits) {
+  // 2000 x 2000 x 200 cells at 0.1 m do not fit 100 MiB; at 0.8 m they do (z: +-10 m are not on
+  // the 0.8 m lattice, so 26 cells from -10.4 to 10.4 m).
+  auto coarse = make_field("octomap_field", "octomap_field",
+                           {{"bounds_min", vec(-100, -100, -10)}, {"bounds_max", vec(100, 100, 10)}, {"max_edt_memory_mb", 100.0}});
+  EXPECT_THAT(coarse->snapshot()->describe(), HasSubstr("EDT 250 x 250 x 26 cells of 0.8 m, coarser than the map"));
+  // With max_distance 0.5 m cells may not exceed 0.4 m: 500 x 500 x 50 of them need more.
   EXPECT_THAT(
       [] {
         make_field("octomap_field", "octomap_field",
-                   {{"bounds_min", vec(-100, -100, -10)}, {"bounds_max", vec(100, 100, 10)}, {"max_edt_memory_mb", 100.0}});
+                   {{"bounds_min", vec(-100, -100, -10)}, {"bounds_max", vec(100, 100, 10)}, {"max_distance", 0.5},
+                    {"max_edt_memory_mb", 100.0}});
       },
-      ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("2000 x 2000 x 200 cells"), HasSubstr("more than max_edt_memory_mb = 100"))));
+      ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("new map"), HasSubstr("2000 x 2000 x 200 cells"),
+                                                       HasSubstr("more than max_edt_memory_mb = 100"),
+                                                       HasSubstr("0.4 m cells"), HasSubstr("500 x 500 x 50 cells"))));
 }
 
 std::string expect_load_error(const std::string& path) {
