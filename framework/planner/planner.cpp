@@ -366,15 +366,19 @@ struct Planner::Impl {
     const Aabb window = Aabb::from_centre(p.start, config.local_window_size);
     const double wanted = config.robot_radius + options.detour_clearance;
     // From a via point the path must stay in reach: the local window around it (90 %, a margin
-    // for the way there) holds the path's waypoint nearest to it, else the next plan has none.
+    // for the way there) holds the path's point nearest to it (on its segments: a sparse path's
+    // waypoints may all lie far away), else the next plan has no goal.
     const std::vector<Vec3>& path = p.path.waypoints;
     const auto keeps_path_in_window = [&](const Vec3& via) {
       if (path.empty()) return true;
-      const Vec3* nearest = &path.front();
-      for (const Vec3& w : path) {
-        if ((w - via).squaredNorm() < (*nearest - via).squaredNorm()) nearest = &w;
+      Vec3 nearest = path.front();
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Vec3 ab = path[i + 1] - path[i];
+        const double along = ab.squaredNorm() > 0.0 ? std::clamp((via - path[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const Vec3 point = path[i] + along * ab;
+        if ((point - via).squaredNorm() < (nearest - via).squaredNorm()) nearest = point;
       }
-      return Aabb::from_centre(via, 0.9 * config.local_window_size).contains(*nearest);
+      return Aabb::from_centre(via, 0.9 * config.local_window_size).contains(nearest);
     };
     for (int d = 0; d < std::min(options.detours, 4); ++d) {
       points.resize(3, steps);

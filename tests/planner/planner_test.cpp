@@ -208,12 +208,15 @@ TEST_F(PlannerFailures, NoWaypointInWindow) {
 }
 
 TEST_F(PlannerFailures, GoalInsideAnObstacleStepsBack) {
-  // The path ends inside the pole: the selector steps back to a safe waypoint before it.
+  // The path ends inside the pole: the selector steps back along the path to a safe point before
+  // it, on the segment before waypoint 2 (which has 0.23 m clearance, below 0.5).
   GlobalPath path;
   path.waypoints = {Vec3(0, 0, 1.5), Vec3(0.5, 0, 1.5), Vec3(0.8, 0, 1.5), Vec3(1.5, 0.2, 1.5)};
   const PlanResult r = plan(scenario_.start, path);
   EXPECT_EQ(r.goal.status, GoalStatus::kSteppedBack);
-  EXPECT_EQ(r.goal.waypoint_index, 1);  // waypoint 2 has 0.23 m clearance, below 0.5
+  EXPECT_EQ(r.goal.waypoint_index, 2);
+  EXPECT_GE(r.goal.clearance, 0.5);
+  EXPECT_LT(r.goal.goal.x(), 0.8);
   EXPECT_TRUE(r.success) << r.report();
 }
 
