@@ -149,11 +149,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
            "the new region when a region leaves it; no snapshot before the first region; excludes bounds_min/bounds_max")
         .range(0.0, 1000.0);
     s.real("max_edt_memory_mb", 2048.0,
-           "MiB an EDT (with its snapshot copies) may use; an EDT over more at the map's resolution is served at "
+           "MiB an EDT (with its snapshot copies) may use. One needing more at the map's resolution is served at "
            "the finest coarser octree level that fits (cells of 2, 4, 8, ... voxels per side, at most 1024 and no "
-           "larger than max_distance; a warning says which): a cell is an obstacle when any occupied voxel lies "
-           "in it, free only when all of it was observed free, unknown otherwise, and its free distances are "
-           "measured to the obstacle cells' corners (a lower bound); refused when even the coarsest level needs more")
+           "larger than max_distance; a warning and describe() say which): a cell is an obstacle when any occupied "
+           "voxel lies in it, free only when all of it was observed free, unknown otherwise (as unknown_space says); "
+           "free cells read their centre distance less half a cell diagonal, never more than the distance to the "
+           "occupied voxels. Refused when even the coarsest level needs more")
         .min(1.0);
   }
 
@@ -521,7 +522,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       s << " of " << layout_.resolution << " m, coarser than the map (" << (1 << level_)
         << " voxels per cell side: the EDT at " << tree_->getResolution() << " m would need about "
         << std::size_t(mib(double(fine_bytes_))) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
-        << "; free distances to the obstacle cells' corners)";
+        << "; free distances less half a cell diagonal)";
     }
     if (rolling()) {
       s << " (rolling, margin " << rolling_margin_ << " m) serving " << served_.size.x() << " x " << served_.size.y()
