@@ -149,6 +149,7 @@ TEST(IndoorScenario, ThePathTurnsNinetyDegreesOrMoreAtDoors) {
     missions_with_a_turn += turned;
   }
   // Rooms open off the corridor's side: most missions turn a right angle at a door.
+  RecordProperty("missions_with_a_right_angle_turn_at_a_door", missions_with_a_turn);
   EXPECT_GE(missions_with_a_turn, kSeeds / 2);
 }
 
@@ -168,6 +169,7 @@ TEST(IndoorScenario, LoopMissionsEndNearTheStartAfterALongPath) {
     EXPECT_GE(length, 12.0) << "seed " << seed;
     EXPECT_GE(l.path_doors.size(), 3u) << "seed " << seed << ": out through the corridor, back through a room";
   }
+  RecordProperty("loop_missions", loops);
   EXPECT_GE(loops, 3);
   EXPECT_GE(others, 3);
   // No loop when it is not asked for.
@@ -200,6 +202,7 @@ TEST(IndoorScenario, UnmappedObstaclesStandAcrossTheStraightLineThePathBendsRoun
     EXPECT_EQ(world.prior_map().primitives().size(), world.primitives().size() - static_cast<std::size_t>(unmapped));
     total += unmapped;
   }
+  RecordProperty("unmapped_obstacles", total);
   EXPECT_GE(total, kSeeds);  // most missions meet one or two
 }
 
@@ -232,6 +235,12 @@ TEST(IndoorScenario, TheExampleLoads) {
   EXPECT_GT(s.path.waypoints.size(), 20u);
   EXPECT_EQ(s.start, s.path.waypoints.front());
   EXPECT_GT(s.world.primitives().size(), 20u);
+  // The goal-only example is the same family: per seed the same floor, start and goal.
+  const Scenario g = load_scenario(std::string(C3TO_SOURCE_DIR) + "/examples/scenarios/indoor_goal_only.yaml");
+  EXPECT_TRUE(g.goal_only);
+  EXPECT_EQ(world_yaml(g.world), world_yaml(s.world));
+  EXPECT_EQ(g.start, s.start);
+  EXPECT_EQ(g.goal, s.goal);
 }
 
 TEST(IndoorScenario, BadParametersNameFileKeyAndExpectation) {
