@@ -89,26 +89,28 @@ struct ForestOptions {
 /// naming the option for a value out of range.
 Scenario generate_forest(const ForestOptions& options);
 
-/// A seeded generated indoor floor, all boxes and cylinders (c3to/world.hpp). The plan, x east,
-/// y north, z up, metres: a corridor along +x (its centre line y = 0) between a south and a north
-/// row of rooms, ceil(rooms / 2) columns (an odd count leaves the last north place empty); floor
-/// and ceiling slabs, walls `wall_thickness` thick from floor to ceiling with door openings
-/// (`door_height` high, a lintel above). Every room has a door to the corridor or to a
-/// neighbouring room in its row, at least one room has a single door (a dead end), and the
-/// corridor's two ends are dead ends. The mission runs from the centre of a start room to the
-/// centre of a goal room through door centres, straight through each door and turning inside
-/// the rooms and the corridor (90 degrees or more at the corridor's doors). A loop mission (drawn
-/// with `loop_probability`) leaves the start room for the corridor, enters a room two or more
-/// columns along and comes back through a chain of rooms to the start room's neighbour; the
-/// other missions go to the room farthest along the doors. `unmapped` obstacles (pillars and
-/// cabinets with `mapped: false`) stand on the straight line between a room's two path points;
-/// the given path bends round them, the straight line (what a planner on the prior map takes)
-/// crosses them. Furniture (boxes on the floor and floor-to-ceiling pillars), low ceilings and
-/// overhangs (boxes hanging from the ceiling, their undersides above the flight height plus the
-/// clearance) are placed where they keep the clearance from the path. The generator checks every
-/// waypoint keeps robot_radius + 0.2 m of exact distance to the world and removes furniture or
-/// overhangs that would not (a repair; the structure never needs one). The same seed gives the
-/// same world and mission.
+/// A seeded generated indoor floor, all boxes and cylinders (c3to/world.hpp). The plan, x east, y
+/// north, z up, metres: a corridor along +x (its centre line y = 0) between a south and a north row
+/// of rooms, ceil(rooms / 2) columns (an odd count leaves the last north place empty); floor and
+/// ceiling slabs, walls `wall_thickness` thick from floor to ceiling with door openings
+/// (`door_height` high, a lintel above). Every room has a door to the corridor or to a neighbouring
+/// room in its row (a corridor door with probability 0.7, the others with `room_door_probability`,
+/// a corridor door added wherever nothing else reaches a room), at least one room has a single door
+/// (a dead end), and the corridor's two ends are dead ends. The mission runs from a corner of the
+/// start room (robot_radius + 0.7 m from its walls, far from its door) through door centres to a
+/// corner of the goal room, straight through each door and turning inside the rooms and on the
+/// corridor's centre line (90 degrees or more at the corridor's doors). A loop mission (drawn with
+/// `loop_probability`) leaves the start room for the corridor, enters a room two or more columns
+/// along and comes back through a chain of rooms to the start room's neighbour (its corner nearest
+/// the start; the two legs share no space); the other missions go to the room farthest along the
+/// doors. `unmapped` obstacles (pillars and cabinets with `mapped: false`) stand on the straight
+/// line between a room's two path points; the given path bends round them, the straight line (what
+/// a planner on the prior map takes) crosses them. Furniture (boxes on the floor and floor-to-
+/// ceiling pillars), low ceilings and overhangs (boxes hanging from the ceiling, their undersides
+/// above the flight height plus the clearance) are placed where they keep the clearance from the
+/// path. The generator checks every waypoint keeps robot_radius + 0.2 m of exact distance to the
+/// world and removes furniture or overhangs that would not (a repair; the structure never needs
+/// one). The same seed gives the same world and mission.
 struct IndoorOptions {
   std::uint64_t seed = 1;          ///< the same seed gives the same floor and mission
   int rooms = 8;                   ///< rooms, in [2, 40] (a loop mission needs >= 5)
