@@ -6,14 +6,17 @@
 
 #include "search_state.hpp"
 
+#include <limits>
 #include <utility>
 
 namespace c3to::global_planners {
 
 /// Expands cells in order of g + the straight-line distance to the goal. `settle(s)` runs when s
 /// is popped, before it is closed; `relax(s, j, neighbour)` returns the parent j would take
-/// from the expanded cell s and j's cost through it, for every free, unexpanded neighbour j.
-/// Stops at the goal (the outcome holds its cells) or after `limit` expansions (0: none).
+/// from the expanded cell s and j's cost through it, for every usable, unexpanded neighbour j
+/// (a cost of infinity: not through s).
+/// Stops at the goal (the outcome holds its cells) or after `limit` expansions (0: none); when
+/// the open list runs empty, the outcome marks the cells reached.
 template <class Settle, class Relax>
 SearchOutcome best_first(const SearchGrid& sg, std::size_t start, std::size_t goal, std::size_t limit, SearchState& st,
                          Settle&& settle, Relax&& relax) {
@@ -51,6 +54,10 @@ SearchOutcome best_first(const SearchGrid& sg, std::size_t start, std::size_t go
         st.open.push({through.second + metres_between(grid, j, goal), j});
       }
     }
+  }
+  out.reached.resize(grid.cell_count());
+  for (std::size_t i = 0; i < grid.cell_count(); ++i) {
+    out.reached[i] = st.closed[i] && st.g[i] < std::numeric_limits<double>::infinity() ? 1 : 0;
   }
   return out;
 }

@@ -4,7 +4,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <queue>
 #include <sstream>
+#include <tuple>
 
 namespace c3to::global_planners {
 namespace {
@@ -35,14 +38,20 @@ void declare_grid_options(ParamSchema& s) {
   s.real("robot_radius", 0.3, "metres: the vehicle's radius; the path keeps at least robot_radius + clearance").min(0.0);
   s.real("clearance", 0.0, "metres: extra margin on top of robot_radius").min(0.0);
   s.real("cost_weight", 1.0,
-         "weight of the clearance cost: a segment costs length * (1 + cost_weight * exp(-cost_decay * (d - d_min))); "
-         "0 gives the shortest path")
+         "weight of the clearance cost: a segment costs length * (1 + cost_weight * exp(-cost_decay * (d - r))), "
+         "r = robot_radius + clearance; 0 gives the shortest path")
       .min(0.0);
-  s.real("cost_decay", 2.0, "1/metres: how fast the clearance cost falls off with distance beyond d_min").min(0.0);
+  s.real("cost_decay", 2.0, "1/metres: how fast the clearance cost falls off with distance beyond robot_radius + clearance")
+      .min(0.0);
   s.flag("unknown_is_free", false,
-         "cells the field reports as unknown are traversable (default: only observed cells are)");
+         "space the field reports as unknown is traversable (default: only observed space is)");
   s.integer("max_expansions", 0, "stop the search after this many expansions with status expansion_limit; 0: no limit")
       .min(0);
+  s.real("check_spacing", 0.02,
+         "metres: finest spacing of the field queries along an edge or segment that the 1-Lipschitz bounds from the "
+         "grid do not prove safe; an accepted segment keeps robot_radius + clearance everywhere, and one that keeps "
+         "check_spacing / 2 more is never rejected")
+      .min(0.001);
 }
 
 GridOptions read_grid_options(const Params& p) {
@@ -54,6 +63,7 @@ GridOptions read_grid_options(const Params& p) {
   o.cost_decay = p.real("cost_decay");
   o.unknown_is_free = p.flag("unknown_is_free");
   o.max_expansions = p.integer("max_expansions");
+  o.check_spacing = p.real("check_spacing");
   return o;
 }
 
@@ -73,18 +83,244 @@ const std::vector<Neighbour>& neighbours() {
   return table;
 }
 
-bool SearchGrid::line_of_sight(const Eigen::Vector3i& a, const Eigen::Vector3i& b, double* cost) const {
-  double weighted = 0.0;
-  const bool clear = walk_segment(a, b, [&](const Eigen::Vector3i& c, double fraction) {
-    if (!free(c)) return false;
-    weighted += fraction * penalty[grid->index(c)];
+SearchGrid::SearchGrid(const DistanceGrid& g, const DistanceField* field, const GridOptions& o)
+    : grid(&g),
+      required(o.robot_radius + o.clearance),
+      cost_weight(o.cost_weight),
+      unknown_is_free(o.unknown_is_free),
+      checker_(field, o.robot_radius + o.clearance, o.check_spacing, o.unknown_is_free) {
+  penalty.resize(g.cell_count());
+  usable.resize(g.cell_count());
+  for (std::size_t i = 0; i < g.cell_count(); ++i) {
+    const double d = g.distance[i];
+    const bool passable = status_passable(g.status[i], o.unknown_is_free);
+    penalty[i] = passable ? static_cast<float>(std::exp(-o.cost_decay * (std::max(d, required) - required))) : -1.0f;
+    usable[i] = passable && d >= required ? 1 : 0;
+  }
+}
+
+bool SearchGrid::segment_clear(const Eigen::Vector3i& ca, const Eigen::Vector3i& cb, double* weighted,
+                               Narrowest* narrowest) const {
+  const DistanceGrid& g = *grid;
+  const Vec3 a = g.centre(ca), b = g.centre(cb);
+  const double da = g.distance[g.index(ca)], db = g.distance[g.index(cb)];
+  // 1. The ends' bound proves the whole segment: the usual case away from obstacles.
+  const bool proven = 0.5 * (da + db - (b - a).norm()) >= required;
+  const bool field = checker_.has_field();
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * g.resolution;
+  pieces_.clear();
+  double t = 0.0, sum = 0.0;
+  const bool passable = walk_segment(ca, cb, [&](const Eigen::Vector3i& c, double fraction) {
+    const double t1 = std::min(1.0, t + fraction);
+    // A cell the segment only touches at an edge or a corner holds none of it.
+    if (fraction > 1e-12) {
+      const std::size_t i = g.index(c);
+      if (penalty[i] < 0.0f) {
+        narrowest->take(-std::numeric_limits<double>::infinity(), g.centre(c), g.status[i]);
+        return false;
+      }
+      sum += fraction * penalty[i];
+      // 2. The cell's own sample bounds the piece inside it: no point of the piece is farther
+      // from the centre than the piece's ends (distance to a point is convex along a line),
+      // and none farther than half the cell's diagonal (the quick test first).
+      if (!proven && g.distance[i] - half_diagonal < required) {
+        const Vec3 centre = g.centre(c);
+        const double lb0 = g.distance[i] - (a + t * (b - a) - centre).norm();
+        const double lb1 = g.distance[i] - (a + t1 * (b - a) - centre).norm();
+        if (std::min(lb0, lb1) < required) {
+          if (!field) {  // nothing to ask: the piece stays unproven
+            narrowest->take(std::min(lb0, lb1), centre, g.status[i]);
+            return false;
+          }
+          const bool at_b = t1 >= 1.0 - 1e-12;
+          if (!pieces_.empty() && pieces_.back().t1 == t) {  // one piece across consecutive cells
+            pieces_.back().t1 = at_b ? 1.0 : t1;
+            pieces_.back().known1 = at_b;
+            pieces_.back().d1 = db;
+          } else {
+            pieces_.push_back(Piece{t, at_b ? 1.0 : t1, da, db, t == 0.0, at_b});
+          }
+        }
+      }
+    }
+    t = t1;
     return true;
   });
-  if (!clear) return false;
+  if (!passable) return false;
+  *weighted = sum;
+  // 3. The field itself, where the grid proves nothing.
+  return pieces_.empty() || checker_.check(a, b, pieces_, narrowest);
+}
+
+bool SearchGrid::edge_clear(std::size_t a, std::size_t b, double length) const {
+  // A lattice edge lies in its two end cells only (it meets the others at a corner or an edge),
+  // both usable, and the per-cell bound of segment_clear is never better than the ends' bound
+  // here: the ends' bound (no cell coordinates needed: the usual, cheap case), then the field.
+  const double da = grid->distance[a], db = grid->distance[b];
+  const double bound = 0.5 * (da + db - length);
+  if (bound >= required) return true;
+  Narrowest narrowest;
+  const Vec3 pa = grid->centre(grid->cell(a)), pb = grid->centre(grid->cell(b));
+  if (checker_.has_field()) {
+    pieces_.assign(1, Piece{0.0, 1.0, da, db, true, true});
+    if (checker_.check(pa, pb, pieces_, &narrowest)) return true;
+  } else {
+    narrowest.take(bound, 0.5 * (pa + pb), PointStatus::kObserved);
+  }
+  rejected_.emplace(edge_key(a, b), narrowest);
+  return false;
+}
+
+bool SearchGrid::line_of_sight(const Eigen::Vector3i& a, const Eigen::Vector3i& b, double* cost) const {
+  double weighted = 0.0;
+  Narrowest narrowest;
+  if (!segment_clear(a, b, &weighted, &narrowest)) return false;
   const double length = (b - a).cast<double>().norm() * grid->resolution;
   *cost = length * (1.0 + cost_weight * weighted);
   return true;
 }
+
+bool SearchGrid::connect(const Vec3& p, std::size_t cell, double* distance, Narrowest* narrowest) const {
+  const Vec3 c = grid->centre(grid->cell(cell));
+  const double dc = grid->distance[cell];
+  if (!checker_.has_field()) {
+    // Every point of the segment is at most |p - c| from the centre.
+    *distance = dc - (p - c).norm();
+    narrowest->take(*distance, p, grid->status[cell]);
+    return *distance >= required;
+  }
+  PointStatus status = PointStatus::kObserved;
+  const bool ok = checker_.sample(p, distance, &status);
+  narrowest->take(status_passable(status, unknown_is_free) ? *distance : -std::numeric_limits<double>::infinity(), p,
+                  status);
+  pieces_.assign(1, Piece{0.0, 1.0, *distance, dc, true, true});
+  return ok && checker_.check(p, c, pieces_, narrowest);
+}
+
+namespace {
+
+/// Status-blocked cells in the bottleneck search: below every distance, above "not reached yet".
+constexpr float kStatusBlocked = -1e30f;
+
+/// Where the search came closest to passing: the narrowest place on the widest way from the goal
+/// to the region the search reached. A bottleneck (maximin) search from the goal over every cell
+/// (a cell weighs its grid distance, or kStatusBlocked; a lattice edge the search rejected
+/// weighs the tightest place its check saw) pops cells in decreasing order of the best
+/// bottleneck; the first reached cell it pops ends it. Every other way from the start to the
+/// goal passes a place at least as narrow.
+bool narrowest_passage(const SearchGrid& sg, const std::vector<std::uint8_t>& reached, std::size_t start,
+                       std::size_t goal, Narrowest* out) {
+  const DistanceGrid& g = *sg.grid;
+  const std::size_t n = g.cell_count();
+  const auto weight = [&](std::size_t i) {
+    return sg.penalty[i] < 0.0f ? kStatusBlocked : g.distance[i];
+  };
+  std::vector<float> best(n, -std::numeric_limits<float>::infinity());
+  // Where each cell's bottleneck lies: a cell index, or -(k + 1) for the k-th rejected edge used.
+  std::vector<std::int64_t> where(n, 0);
+  std::vector<const Narrowest*> edges;
+  std::vector<std::uint8_t> done(n, 0);
+  // Largest bottleneck first; among equal ones the cell nearest the start, so that a tie (say,
+  // a whole band of unknown space) names the place on the way, not a corner of the grid.
+  using Entry = std::tuple<float, float, std::size_t>;
+  std::priority_queue<Entry> open;
+  const Eigen::Vector3i cs = g.cell(start);
+  const auto toward_start = [&](const Eigen::Vector3i& c) { return -static_cast<float>((c - cs).cast<float>().norm()); };
+  best[goal] = weight(goal);
+  where[goal] = static_cast<std::int64_t>(goal);
+  open.push({best[goal], toward_start(g.cell(goal)), goal});
+  while (!open.empty()) {
+    const std::size_t c = std::get<2>(open.top());
+    open.pop();
+    if (done[c]) continue;
+    done[c] = 1;
+    if (reached[c]) {
+      if (where[c] >= 0) {
+        const auto i = static_cast<std::size_t>(where[c]);
+        out->clearance = best[c] <= kStatusBlocked ? -std::numeric_limits<double>::infinity() : best[c];
+        out->where = g.centre(g.cell(i));
+        out->status = g.status[i];
+      } else {
+        *out = *edges[static_cast<std::size_t>(-where[c] - 1)];
+      }
+      return true;
+    }
+    const Eigen::Vector3i cc = g.cell(c);
+    for (const Neighbour& nb : neighbours()) {
+      const Eigen::Vector3i cn = cc + nb.offset;
+      if (!g.contains(cn)) continue;
+      const std::size_t j = g.index(cn);
+      if (done[j]) continue;
+      float b = best[c];
+      std::int64_t w = where[c];
+      if (weight(j) < b) {
+        b = weight(j);
+        w = static_cast<std::int64_t>(j);
+      }
+      if (reached[j]) {  // every rejected edge has a reached end
+        const auto e = sg.rejected_edges().find(sg.edge_key(c, j));
+        if (e != sg.rejected_edges().end() && std::max(static_cast<float>(e->second.clearance), kStatusBlocked) < b) {
+          b = std::max(static_cast<float>(e->second.clearance), kStatusBlocked);
+          edges.push_back(&e->second);
+          w = -static_cast<std::int64_t>(edges.size());
+        }
+      }
+      if (b > best[j]) {
+        best[j] = b;
+        where[j] = w;
+        open.push({b, toward_start(cn), j});
+      }
+    }
+  }
+  return false;
+}
+
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", std::abs(v) < 0.005 ? 0.0 : v);  // no "-0.00"
+  return buf;
+}
+
+std::string at(const Vec3& p) { return "[" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) + "]"; }
+
+/// "narrowest passage at [x, y, z]: ..." for a no-path message.
+std::string describe_narrowest(const Narrowest& n, const SearchGrid& sg, double spacing) {
+  std::string m = "narrowest passage at " + at(n.where) + ": ";
+  if (!std::isfinite(n.clearance)) {
+    return m + (n.status == PointStatus::kUnknown ? "unknown space (unknown_is_free is off)"
+                                                  : std::string(to_string(n.status)) + " space, never traversable");
+  }
+  const std::string r = "robot_radius + clearance " + fixed(sg.required) + " m";
+  if (n.clearance < sg.required) {
+    return m + fixed(n.clearance) + " m of clearance, " + fixed(sg.required - n.clearance) + " m less than " + r;
+  }
+  return m + fixed(n.clearance) + " m of clearance, less than " + r + " + check_spacing / 2 (" + fixed(0.5 * spacing) +
+         " m) between the field's samples there";
+}
+
+/// Smallest field distance along the polyline, sampled every `spacing` (both ends included).
+double sampled_min_distance(const DistanceField& field, const std::vector<Vec3>& w, double spacing) {
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((w[i + 1] - w[i]).norm() / spacing)));
+    for (int s = 0; s < steps; ++s) points.push_back(w[i] + (w[i + 1] - w[i]) * (static_cast<double>(s) / steps));
+  }
+  if (!w.empty()) points.push_back(w.back());
+  double best = std::numeric_limits<double>::infinity();
+  constexpr std::size_t kBatch = 4096;
+  Points batch;
+  FieldSamples samples;
+  for (std::size_t begin = 0; begin < points.size(); begin += kBatch) {
+    const std::size_t m = std::min(kBatch, points.size() - begin);
+    batch.resize(3, static_cast<Eigen::Index>(m));
+    for (std::size_t k = 0; k < m; ++k) batch.col(static_cast<Eigen::Index>(k)) = points[begin + k];
+    field.evaluate(batch, samples, false);
+    best = std::min(best, samples.distance.minCoeff());
+  }
+  return best;
+}
+
+}  // namespace
 
 GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   const auto t0 = Clock::now();
@@ -118,29 +354,28 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   }
 
   const auto ts = Clock::now();
-  // Penalties: every point of a traversable cell keeps robot_radius + clearance (see the header).
-  const double d_min = o.robot_radius + o.clearance + 0.5 * std::sqrt(3.0) * o.resolution;
-  SearchGrid sg;
-  sg.grid = grid;
-  sg.cost_weight = o.cost_weight;
-  sg.penalty.resize(grid->cell_count());
-  for (std::size_t i = 0; i < grid->cell_count(); ++i) {
-    const double d = grid->distance[i];
-    const bool known = grid->status[i] == PointStatus::kObserved ||
-                       (o.unknown_is_free && grid->status[i] == PointStatus::kUnknown);
-    sg.penalty[i] = known && d >= d_min ? static_cast<float>(std::exp(-o.cost_decay * (d - d_min))) : -1.0f;
-  }
+  // With a given grid the request's field, when set, still serves the exact segment checks.
+  const SearchGrid sg(*grid, request.field, o);
+  const std::string needs = "robot_radius + clearance " + fixed(sg.required) + " m";
 
+  // The start and goal: in the grid, their nearest cell usable, the segment to it clear.
   const auto check_end = [&](const Vec3& p, const char* what, GlobalPlanStatus status, std::size_t* index) {
     const Eigen::Vector3i c = grid->nearest_cell(p);
     if (!grid->contains(c)) {
       return failure(status, who + ": the " + what + " " + text(p) + " is outside the planning grid");
     }
     *index = grid->index(c);
-    if (sg.penalty[*index] < 0.0f) {
-      return failure(status, who + ": the " + what + " " + text(p) + " is blocked: grid distance " +
-                                 std::to_string(grid->distance[*index]) + " m (" + to_string(grid->status[*index]) +
-                                 "), traversable from " + std::to_string(d_min) + " m");
+    if (!sg.usable[*index]) {
+      return failure(status, who + ": the " + what + " " + text(p) + " is blocked: its nearest cell centre " +
+                                 at(grid->centre(c)) + " has grid distance " + fixed(grid->distance[*index]) + " m (" +
+                                 to_string(grid->status[*index]) + "), usable from " + needs);
+    }
+    double d = 0.0;
+    Narrowest narrowest;
+    if (!sg.connect(p, *index, &d, &narrowest)) {
+      return failure(status, who + ": the " + what + " " + text(p) + " is blocked: field distance " + fixed(d) +
+                                 " m there, and the way to its nearest cell centre " + at(grid->centre(c)) +
+                                 " keeps at best " + fixed(narrowest.clearance) + " m, needs " + needs);
     }
     GlobalPlanResult ok;
     ok.status = GlobalPlanStatus::kFound;
@@ -163,10 +398,16 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   r.grid_ms = grid_ms;
   if (outcome.cells.empty()) {
     r.status = outcome.hit_limit ? GlobalPlanStatus::kExpansionLimit : GlobalPlanStatus::kNoPath;
-    r.message = outcome.hit_limit ? who + ": stopped after " + std::to_string(outcome.expansions) + " expansions (max_expansions)"
-                                  : who + ": no path: the goal is not reachable through cells with at least " +
-                                        std::to_string(d_min) + " m clearance (" + std::to_string(outcome.expansions) +
-                                        " cells searched)";
+    if (outcome.hit_limit) {
+      r.message = who + ": stopped after " + std::to_string(outcome.expansions) + " expansions (max_expansions)";
+    } else {
+      r.message = who + ": no path: the goal is not reachable keeping " + needs + " (" +
+                  std::to_string(outcome.expansions) + " cells searched)";
+      Narrowest narrowest;
+      if (narrowest_passage(sg, outcome.reached, start, goal, &narrowest)) {
+        r.message += "; " + describe_narrowest(narrowest, sg, o.check_spacing);
+      }
+    }
     r.search_ms = ms_since(ts);
     r.total_ms = ms_since(t0);
     return r;
@@ -190,25 +431,25 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   }
   if ((request.goal - r.path.waypoints.back()).norm() > 1e-9) r.path.waypoints.push_back(request.goal);
 
-  double min_d = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < cells.size(); ++k) {
-    walk_segment(cells[k], cells[k + 1], [&](const Eigen::Vector3i& c, double) {
-      min_d = std::min(min_d, static_cast<double>(grid->distance[grid->index(c)]));
-      return true;
-    });
+  if (request.field != nullptr) {
+    r.min_clearance_m = sampled_min_distance(*request.field, r.path.waypoints, o.check_spacing);
+  } else {
+    // Only the grid: the path's cell centres (the segments between them are proven to keep
+    // robot_radius + clearance).
+    r.min_clearance_m = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3i& c : cells) r.min_clearance_m = std::min(r.min_clearance_m, double{grid->distance[grid->index(c)]});
   }
-  if (cells.size() == 1) min_d = grid->distance[grid->index(cells[0])];
   for (std::size_t k = 0; k + 1 < r.path.waypoints.size(); ++k) {
     r.length_m += (r.path.waypoints[k + 1] - r.path.waypoints[k]).norm();
   }
   r.status = GlobalPlanStatus::kFound;
   r.cost = outcome.cost;
-  r.min_clearance_m = min_d;
   r.search_ms = ms_since(ts);
   r.total_ms = ms_since(t0);
   std::ostringstream m;
-  m << who << ": path of " << r.path.waypoints.size() << " waypoints, " << r.length_m << " m, min grid clearance "
-    << r.min_clearance_m << " m, " << r.expansions << " expansions over " << r.grid_cells << " cells";
+  m << who << ": path of " << r.path.waypoints.size() << " waypoints, " << r.length_m << " m, min clearance "
+    << r.min_clearance_m << " m, " << r.expansions << " expansions over " << r.grid_cells << " cells, "
+    << sg.checker().field_points() << " field points for the clearance checks";
   r.message = m.str();
   return r;
 }

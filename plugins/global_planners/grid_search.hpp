@@ -1,17 +1,33 @@
 #pragma once
 // The machinery the two grid planners share: the parameters, the cost-aware cell penalty, the
-// 26-neighbourhood, exact line-of-sight by voxel traversal, and plan() around a search.
+// 26-neighbourhood, clearance checks of edges and any-angle segments on the field itself, and
+// plan() around a search.
 //
-// Cost model. A cell is traversable when its grid distance d >= robot_radius + clearance +
-// resolution * sqrt(3) / 2 (the half cell diagonal: every point of a cell is that close to its
-// centre and the field is 1-Lipschitz, so a path through traversable cells keeps
-// robot_radius + clearance everywhere, not only at centres). A traversable cell has the penalty
-//   c(d) = exp(-cost_decay * (d - d_min)),  d_min the threshold above,
+// Clearance. Let r = robot_radius + clearance. A node (a cell centre) is usable when its status
+// is passable and its grid distance d >= r. An edge between neighbouring centres, or an
+// any-angle segment of Lazy Theta*, is valid when every cell it crosses has a passable status
+// and the field keeps r along the whole segment, which SearchGrid::segment_clear proves in
+// three steps, cheapest first:
+//   1. the 1-Lipschitz bound from the two end values, (d(a) + d(b) - L) / 2 >= r;
+//   2. per crossed cell c, the bound d(c) - (the farthest point of the piece inside c from c's
+//      centre) >= r, from the grid alone;
+//   3. for the pieces neither bound proves, the field itself (SegmentChecker, clearance.hpp):
+//      batched queries, bisected down to `check_spacing`. Accepted: the field keeps r at every
+//      point (for a 1-Lipschitz field). Rejected: some queried point has less than
+//      r + check_spacing / 2.
+// Without a field (a request with only a grid) step 3 is not possible and an unproven piece is
+// rejected: safe, but a passage needs about half a cell more room.
+//
+// Cost model. A usable cell has the penalty
+//   c(d) = exp(-cost_decay * (max(d, r) - r)),
 // 1 at the threshold and falling off with clearance, as the cost-aware planners of the paper's
-// global planner (100 * exp(-k * |d - r|) per cell) do. A segment of length L costs
-// L * (1 + cost_weight * mean c over the cells it crosses), so a long any-angle segment pays for
-// every cell it passes near an obstacle instead of once per node. cost_weight = 0 gives the
-// shortest path through traversable cells.
+// global planner (100 * exp(-k * |d - r|) per cell) do (a proven segment may cut the corner of a
+// cell whose centre is closer than r: that cell counts as at the threshold). A segment of length
+// L costs L * (1 + cost_weight * mean c over the cells it crosses), so a long any-angle segment
+// pays for every cell it passes near an obstacle instead of once per node. cost_weight = 0 gives
+// the shortest path through usable cells.
+
+#include "clearance.hpp"
 
 #include <c3to/global_planner.hpp>
 #include <c3to/params.hpp>
@@ -20,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace c3to::global_planners {
@@ -32,26 +49,57 @@ struct GridOptions {
   double cost_decay = 2.0;
   bool unknown_is_free = false;
   std::int64_t max_expansions = 0;
+  double check_spacing = 0.02;
 };
 
 /// Declares the parameters both planners take.
 void declare_grid_options(ParamSchema& schema);
 GridOptions read_grid_options(const Params& params);
 
-/// The grid of one plan with the per-cell penalty (negative: blocked).
+/// The grid of one plan: usable nodes, penalties, and the clearance checks of segments between
+/// cell centres. Belongs to one plan() call (its checks keep counters and scratch space).
 struct SearchGrid {
-  const DistanceGrid* grid = nullptr;
-  std::vector<float> penalty;  ///< c(d) for traversable cells, -1 for blocked ones
-  double cost_weight = 1.0;
+  SearchGrid(const DistanceGrid& grid, const DistanceField* field, const GridOptions& options);
 
-  bool free(const Eigen::Vector3i& c) const { return grid->contains(c) && penalty[grid->index(c)] >= 0.0f; }
+  const DistanceGrid* grid = nullptr;
+  double required = 0.0;       ///< robot_radius + clearance
+  double cost_weight = 1.0;
+  bool unknown_is_free = false;
+  std::vector<float> penalty;  ///< c(d) for cells of passable status, -1 for the others
+  std::vector<std::uint8_t> usable;  ///< passable status and distance >= required
+
+  bool free(const Eigen::Vector3i& c) const { return grid->contains(c) && usable[grid->index(c)] != 0; }
   /// Cost of the straight segment between two neighbouring cell centres (trapezoid of penalties).
   double step_cost(std::size_t a, std::size_t b, double length) const {
     return length * (1.0 + cost_weight * 0.5 * (penalty[a] + penalty[b]));
   }
-  /// Walks the cells the segment between the centres of cells a and b crosses (Amanatides-Woo).
-  /// Returns false when one is blocked; else true with `cost` the segment's cost.
+  /// Whether the lattice edge between the usable neighbouring cells a and b, `length` metres
+  /// long, is valid (see the file comment); a rejected edge is remembered for the no-path
+  /// message (rejected_edges).
+  bool edge_clear(std::size_t a, std::size_t b, double length) const;
+  /// Whether the any-angle segment between the centres of the usable cells a and b is valid;
+  /// when it is, `cost` is the segment's cost.
   bool line_of_sight(const Eigen::Vector3i& a, const Eigen::Vector3i& b, double* cost) const;
+  /// Whether the segment from the point p (a requested start or goal) to the centre of its
+  /// usable cell is valid; *distance is the field's distance at p (with only a grid: the bound
+  /// from the cell). `narrowest` says where it fails.
+  bool connect(const Vec3& p, std::size_t cell, double* distance, Narrowest* narrowest) const;
+
+  /// Lattice edges rejected so far, by edge_key, with the tightest place their check saw.
+  const std::unordered_map<std::uint64_t, Narrowest>& rejected_edges() const { return rejected_; }
+  std::uint64_t edge_key(std::size_t a, std::size_t b) const {
+    return static_cast<std::uint64_t>(std::min(a, b)) * grid->cell_count() + std::max(a, b);
+  }
+  const SegmentChecker& checker() const { return checker_; }
+
+ private:
+  /// The clearance and status part of a segment check between two cell centres; adds the
+  /// length-weighted mean penalty of the crossed cells to *weighted.
+  bool segment_clear(const Eigen::Vector3i& a, const Eigen::Vector3i& b, double* weighted, Narrowest* narrowest) const;
+
+  SegmentChecker checker_;
+  mutable std::vector<Piece> pieces_;
+  mutable std::unordered_map<std::uint64_t, Narrowest> rejected_;
 };
 
 /// Calls visit(cell, fraction) for every cell the segment between the centres of cells a and b
@@ -95,6 +143,9 @@ struct SearchOutcome {
   double cost = 0.0;
   std::size_t expansions = 0;
   bool hit_limit = false;
+  /// When the open list ran empty without the goal: 1 for every cell reached from the start
+  /// (expanded with a finite cost), for the no-path message.
+  std::vector<std::uint8_t> reached;
 };
 
 /// The shared plan(): builds or takes the grid, checks start and goal, calls `search`, and turns

@@ -7,6 +7,7 @@
 #include "best_first.hpp"
 #include "planners.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace c3to::global_planners {
@@ -17,15 +18,17 @@ SearchOutcome LazyThetaStar::search(const SearchGrid& sg, std::size_t start, std
 
   // Estimated cost of the segment between two cells, before its line of sight is known.
   const auto estimate = [&](std::size_t a, std::size_t b) { return sg.step_cost(a, b, metres_between(grid, a, b)); };
-  // The best expanded neighbour of s as its parent (the fallback of a blocked line of sight).
+  // The best expanded neighbour of s as its parent (the fallback of a blocked line of sight),
+  // through a lattice edge whose clearance is checked only when it would lower s's cost.
   const auto best_neighbour = [&](std::size_t s, const Eigen::Vector3i& cs) {
     for (const Neighbour& n : neighbours()) {
       const Eigen::Vector3i cn = cs + n.offset;
       if (!grid.contains(cn)) continue;
       const std::size_t j = grid.index(cn);
-      if (!st.closed[j]) continue;
-      const double g = st.g[j] + sg.step_cost(j, s, n.length * grid.resolution);
-      if (g < st.g[s]) {
+      if (!st.closed[j] || !std::isfinite(st.g[j])) continue;
+      const double length = n.length * grid.resolution;
+      const double g = st.g[j] + sg.step_cost(j, s, length);
+      if (g < st.g[s] && sg.edge_clear(j, s, length)) {
         st.g[s] = g;
         st.parent[s] = j;
       }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 
 namespace c3to {
 namespace {
@@ -183,7 +184,9 @@ TEST_P(BothPlanners, UnknownSpaceIsBlockedUnlessDeclaredFree) {
   request.start = Vec3(1, 5, 1);
   request.goal = Vec3(9, 5, 1);
   request.field = &field;
-  EXPECT_EQ(make_planner(GetParam())->plan(request).status, GlobalPlanStatus::kNoPath);
+  const GlobalPlanResult blocked = make_planner(GetParam())->plan(request);
+  EXPECT_EQ(blocked.status, GlobalPlanStatus::kNoPath);
+  EXPECT_NE(blocked.message.find("unknown space"), std::string::npos) << blocked.message;
   EXPECT_EQ(make_planner(GetParam(), {{"unknown_is_free", true}})->plan(request).status, GlobalPlanStatus::kFound);
 }
 
@@ -221,6 +224,92 @@ TEST_P(BothPlanners, TheClearanceCostKeepsThePathAwayFromAWall) {
   EXPECT_LT(furthest(plain.path), 1.05);
   EXPECT_GT(furthest(aware.path), 1.5);
   EXPECT_GT(aware.length_m, plain.length_m);
+}
+
+/// A wall 0.2 m thick along y = 0 with one door of `width` centred at x = kDoorX. The door's
+/// centre line is 0.03 m from the nearest column of cell centres of the tests' 0.2 m grid
+/// (bounds from x = -3), so no node sits exactly on it.
+constexpr double kDoorX = 1.03;
+World wall_with_door(double width) {
+  const double left = kDoorX - 0.5 * width, right = kDoorX + 0.5 * width;
+  return World({box(Vec3(0.5 * (-6.0 + left), 0, 1), Vec3(left + 6.0, 0.2, 4)),
+                box(Vec3(0.5 * (right + 6.0), 0, 1), Vec3(6.0 - right, 0.2, 4))});
+}
+/// Three layers of 0.2 m cells around z = 1 (the wall spans them all).
+const Aabb kDoorBounds{Vec3(-3, -3, 0.8), Vec3(3, 3, 1.2)};
+
+TEST_P(BothPlanners, PassAOneMetreDoorWithTheFieldsOwnClearance) {
+  // 0.3 m robot + 0.15 m clearance = 0.45 m; the door leaves 0.5 m at its centre line. Cells
+  // inflated by half their diagonal (0.17 m at 0.2 m cells) would close it.
+  const World world = wall_with_door(1.0);
+  WorldField field(world, kDoorBounds);
+  const auto planner =
+      make_planner(GetParam(), {{"resolution", 0.2}, {"robot_radius", 0.3}, {"clearance", 0.15}});
+  GlobalPlanRequest request;
+  request.start = Vec3(-1.05, -2.02, 1.0);  // off the cell centres: the connections are checked too
+  request.goal = Vec3(2.1, 2.05, 0.95);
+  request.field = &field;
+  const GlobalPlanResult r = planner->plan(request);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kFound) << r.message;
+  EXPECT_EQ(r.path.waypoints.front(), request.start);
+  EXPECT_EQ(r.path.waypoints.back(), request.goal);
+  // Every point of the path, sampled every centimetre, keeps robot_radius + clearance on the
+  // exact field. Tolerance 1e-6 m: the grid stores its distances as float.
+  EXPECT_GE(path_clearance(world, r.path), 0.45 - 1e-6);
+  EXPECT_GE(r.min_clearance_m, 0.45 - 1e-6);
+  // Through the door, not around the wall.
+  for (std::size_t k = 0; k + 1 < r.path.waypoints.size(); ++k) {
+    const Vec3 a = r.path.waypoints[k], b = r.path.waypoints[k + 1];
+    if ((a.y() < 0) == (b.y() < 0)) continue;
+    const Vec3 crossing = a + (b - a) * (-a.y() / (b.y() - a.y()));
+    EXPECT_LT(std::abs(crossing.x() - kDoorX), 0.05) << crossing.transpose();
+  }
+  EXPECT_LT(r.length_m, 6.0);
+}
+
+TEST_P(BothPlanners, NameTheNarrowestPassageWhenNoPathExists) {
+  // 0.3 m robot + 0.2 m clearance = 0.5 m through a door that leaves 0.4 m.
+  const World world = wall_with_door(0.8);
+  WorldField field(world, kDoorBounds);
+  const auto planner = make_planner(GetParam(), {{"resolution", 0.2}, {"robot_radius", 0.3}, {"clearance", 0.2}});
+  GlobalPlanRequest request;
+  request.start = Vec3(-1, -2, 1);
+  request.goal = Vec3(2, 2, 1);
+  request.field = &field;
+  const GlobalPlanResult r = planner->plan(request);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kNoPath) << r.message;
+  EXPECT_NE(r.message.find("no path"), std::string::npos) << r.message;
+  std::smatch m;
+  const std::regex pattern(
+      R"(narrowest passage at \[(-?[0-9.]+), (-?[0-9.]+), (-?[0-9.]+)\]: (-?[0-9.]+) m of clearance, )"
+      R"(([0-9.]+) m less than robot_radius \+ clearance ([0-9.]+) m)");
+  ASSERT_TRUE(std::regex_search(r.message, m, pattern)) << r.message;
+  const Vec3 where(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
+  const double clearance = std::stod(m[4]), lacking = std::stod(m[5]), needed = std::stod(m[6]);
+  // In the door (within a cell of its centre), with the clearance the grid sees there: at most
+  // the door's 0.4 m, at least what the nearest column of cells (0.03 m off centre) has.
+  EXPECT_LT(std::abs(where.x() - kDoorX), 0.2) << r.message;
+  EXPECT_LE(std::abs(where.y()), 0.2) << r.message;
+  EXPECT_NEAR(needed, 0.5, 1e-9);
+  EXPECT_GE(clearance, 0.4 - 0.03 - 0.005) << r.message;
+  EXPECT_LE(clearance, 0.4 + 0.005) << r.message;
+  EXPECT_NEAR(lacking, needed - clearance, 0.011) << r.message;
+}
+
+TEST_P(BothPlanners, AGridWithoutAFieldStillGivesASafePath) {
+  // With only a grid nothing can be queried: unproven pieces are rejected, the path stays safe.
+  const World world = maze();
+  WorldField field(world, kMazeBounds);
+  const auto planner = make_planner(GetParam(), {{"resolution", 0.1}, {"robot_radius", 0.3}});
+  const DistanceGrid grid = sample_distance_grid(field, kMazeBounds, planner->resolution());
+  GlobalPlanRequest request;
+  request.start = Vec3(1, 1, 1);
+  request.goal = Vec3(9, 9, 1);
+  request.grid = &grid;
+  const GlobalPlanResult r = planner->plan(request);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kFound) << r.message;
+  EXPECT_GE(path_clearance(world, r.path), 0.3 - 1e-6);
+  EXPECT_GE(r.min_clearance_m, 0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(GlobalPlanners, BothPlanners, ::testing::Values("astar", "lazy_theta_star"));
