@@ -100,7 +100,10 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
     ++attempts;
     PlanResult result = planner.plan(state, nearer, field, warm);
     failed.loop_time_ms += result.loop_time_ms;  // the step's cost is every attempt's
-    if (result.success && result.status == PlanStatus::kOk) {
+    // Only a trajectory wholly in observed space: a nearer goal turns the vehicle harder than the
+    // plan it replaces, and where the field only guesses (unknown space read as free, e.g. the
+    // floor a LiDAR's rings never see below the vehicle) braking is the safer answer.
+    if (result.success && result.status == PlanStatus::kOk && result.validation.unknown_samples == 0) {
       result.message = "nearer local goal, waypoint " + std::to_string(end) + " (waypoint " + std::to_string(goal) +
                        ": " + to_string(failed.status) + "): " + result.message;
       result.loop_time_ms = failed.loop_time_ms;

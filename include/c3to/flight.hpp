@@ -111,7 +111,9 @@ struct FlightOptions {
   /// corner before a door), up to this many plans are made again, in the same step, towards
   /// nearer waypoints of the path: half way to the failed goal (then a quarter ... when more
   /// attempts are allowed), and the waypoint after the nearest one last. The first that succeeds
-  /// is flown; only when all fail does the vehicle brake. Each attempt costs about one plan.
+  /// with every validation sample in observed space is flown (a nearer goal turns the vehicle
+  /// harder, and where the field only guesses — unknown space read as free — braking is safer);
+  /// only when none does does the vehicle brake. Each attempt costs about one plan.
   int nearer_goal_attempts = 2;
   /// A vehicle stuck at rest has its global path planned again from where it is, on the current
   /// map (the pipeline's global_planner; nothing without one): when the last
