@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <sstream>
 
@@ -308,6 +309,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   static double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
+  /// Bytes in MiB for messages: whole MiB, one decimal below 10 (every message rounds alike).
+  static std::string mib_text(std::size_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof(text), mib(double(bytes)) < 10.0 ? "%.1f" : "%.0f", mib(double(bytes)));
+    return text;
+  }
 
   /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
   void refresh_edt() {
@@ -399,13 +406,13 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     std::ostringstream s;
     s << origin_ << ": map " << source_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose()
       << "] at " << fine.layout.resolution << " m needs " << fine.layout.size.x() << " x " << fine.layout.size.y()
-      << " x " << fine.layout.size.z() << " cells, about " << std::size_t(mib(double(fine.bytes)))
+      << " x " << fine.layout.size.z() << " cells, about " << mib_text(fine.bytes)
       << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_);
     if (coarsest > 0) {
       s << ", and so does its coarsest level, " << last.layout.resolution << " m cells (" << (1 << coarsest)
         << " voxels; cells may not exceed max_distance = " << max_distance_ << " m): " << last.layout.size.x() << " x "
         << last.layout.size.y() << " x " << last.layout.size.z() << " cells, about "
-        << std::size_t(std::ceil(mib(double(last.bytes)))) << " MiB";
+        << mib_text(last.bytes) << " MiB";
     }
     s << "; shrink " << (around_region ? "rolling_margin" : "bounds_min/bounds_max") << " or raise max_edt_memory_mb";
     throw Error(s.str());
@@ -418,11 +425,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     const EdtPlan plan = choose_plan(box, around_region);
     fine_bytes_ = plan_edt(box, 0, around_region).bytes;
     if (plan.level > 0 && (plan.level != level_ || edt_builds_ == 0)) {
-      spdlog::warn("{}: map {}: the EDT at the map's {} m would need {:.0f} MiB, more than max_edt_memory_mb = {}; "
-                   "serving it at {} m ({} voxels per cell side, {:.1f} MiB): a cell holding any occupied voxel "
+      spdlog::warn("{}: map {}: the EDT at the map's {} m would need {} MiB, more than max_edt_memory_mb = {}; "
+                   "serving it at {} m ({} voxels per cell side, {} MiB): a cell holding any occupied voxel "
                    "is an obstacle, one not observed entirely free is unknown",
-                   origin_, source_, tree_->getResolution(), mib(double(fine_bytes_)), mib(memory_limit_),
-                   plan.layout.resolution, 1 << plan.level, mib(double(plan.bytes)));
+                   origin_, source_, tree_->getResolution(), mib_text(fine_bytes_), mib(memory_limit_),
+                   plan.layout.resolution, 1 << plan.level, mib_text(plan.bytes));
     } else if (plan.level == 0 && level_ > 0) {
       spdlog::info("{}: map {}: the EDT is back at the map's {} m", origin_, source_, tree_->getResolution());
     }
@@ -521,7 +528,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     if (level_ > 0) {
       s << " of " << layout_.resolution << " m, coarser than the map (" << (1 << level_)
         << " voxels per cell side: the EDT at " << tree_->getResolution() << " m would need about "
-        << std::size_t(mib(double(fine_bytes_))) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
+        << mib_text(fine_bytes_) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
         << "; free distances less half a cell diagonal)";
     }
     if (rolling()) {
