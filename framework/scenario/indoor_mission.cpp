@@ -304,7 +304,7 @@ int repair(const Floor& f, const std::vector<Vec3>& waypoints, std::vector<Part>
     for (std::size_t j = 0; j < parts.size(); ++j) {
       if (drop[j]) continue;
       const double d = parts[j].primitive.distance(w);
-      if (d >= clear) continue;
+      if (d >= clear - 1e-9) continue;  // a door exactly 2 (robot_radius + 0.2) wide: rounding only
       if (!parts[j].removable) {
         std::ostringstream m;
         m << "indoor: seed " << f.options.seed << ": waypoint (" << w.x() << ", " << w.y() << ", " << w.z() << ") is "

@@ -91,6 +91,37 @@ TEST(IndoorScenario, EveryWaypointKeepsTheClearanceOnTheExactWorld) {
   }
 }
 
+TEST(IndoorScenario, TheRangesEndsStillGiveCleanPaths) {
+  std::vector<IndoorOptions> variants(6);
+  variants[0].rooms = 2;
+  variants[1].rooms = 5;
+  variants[1].loop_probability = 1.0;
+  variants[2].rooms = 40;
+  variants[2].furniture_density = 1.0;
+  variants[2].unmapped = 20;
+  variants[3].min_room_size = variants[3].max_room_size = 2.5;
+  variants[3].min_door_width = 0.8, variants[3].max_door_width = 1.7;
+  variants[3].robot_radius = 0.2;
+  variants[4].robot_radius = 1.0;
+  variants[4].min_door_width = variants[4].max_door_width = 2.4;
+  variants[4].min_room_size = 3.2, variants[4].max_room_size = 6.0;
+  variants[4].corridor_width = 2.4;
+  variants[4].flight_height = 1.2;
+  variants[4].door_height = variants[4].low_ceiling_height = 2.5;
+  variants[4].ceiling_height = 3.0;
+  variants[5].low_ceiling_probability = variants[5].overhang_probability = variants[5].room_door_probability = 1.0;
+  variants[5].pillar_fraction = 1.0;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    for (int seed = 1; seed <= 15; ++seed) {
+      const IndoorLayout l = layout_of(seed, variants[v]);
+      const double clear = variants[v].robot_radius + 0.2;
+      for (const Vec3& w : l.path.waypoints) ASSERT_GE(l.scenario.world.distance(w), clear - 1e-9) << "variant " << v << " seed " << seed;
+      EXPECT_GE(l.path_doors.size(), 1u);
+      if (v == 1) EXPECT_TRUE(l.loop) << "seed " << seed;
+    }
+  }
+}
+
 TEST(IndoorScenario, DoorsAreOpenAtLeast08MetresWideInSolidWalls) {
   IndoorOptions o;
   o.robot_radius = 0.2;
