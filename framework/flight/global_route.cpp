@@ -76,7 +76,17 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
   request.goal = goal_;
   request.field = &field;
   request.bounds = bounds_;
-  const GlobalPlanResult result = planner_->plan(request);
+  GlobalPlanResult result = planner_->plan(request);
+  // The box round start and goal keeps the search small, but the way may lead out of it (a
+  // mission whose goal room lies beside the start room, reached round a corridor): then the
+  // search runs again over the whole map the field holds.
+  const Aabb map = field.bounds();
+  if (result.status != GlobalPlanStatus::kFound && !map.empty() && map.min.allFinite() && map.max.allFinite() &&
+      !(bounds_.contains(map.min) && bounds_.contains(map.max))) {
+    request.bounds.extend(map.min);
+    request.bounds.extend(map.max);
+    result = planner_->plan(request);
+  }
   ++plans_;
   message_ = result.message;
   if (result.status != GlobalPlanStatus::kFound) {
