@@ -12,7 +12,7 @@
 namespace c3to::global_planners {
 
 /// Expands cells in order of g + the straight-line distance to the goal. `settle(s)` runs when s
-/// is popped, before it is closed; `relax(s, j, neighbour)` returns the parent j would take
+/// is popped, before it is closed, and may find s unreachable so far (g infinite: not closed); `relax(s, j, neighbour)` returns the parent j would take
 /// from the expanded cell s and j's cost through it, for every usable, unexpanded neighbour j
 /// (a cost of infinity: not through s).
 /// Stops at the goal (the outcome holds its cells) or after `limit` expansions (0: none); when
@@ -30,6 +30,9 @@ SearchOutcome best_first(const SearchGrid& sg, std::size_t start, std::size_t go
     st.open.pop();
     if (st.closed[s]) continue;
     settle(s);
+    // No valid parent after all (Lazy Theta*: the assumed line of sight and every lattice edge
+    // to an expanded neighbour are blocked): s stays open, for a later neighbour to reach it.
+    if (!(st.g[s] < std::numeric_limits<double>::infinity())) continue;
     st.closed[s] = 1;
     ++out.expansions;
     if (s == goal) {
@@ -57,7 +60,7 @@ SearchOutcome best_first(const SearchGrid& sg, std::size_t start, std::size_t go
   }
   out.reached.resize(grid.cell_count());
   for (std::size_t i = 0; i < grid.cell_count(); ++i) {
-    out.reached[i] = st.closed[i] && st.g[i] < std::numeric_limits<double>::infinity() ? 1 : 0;
+    out.reached[i] = st.closed[i];
   }
   return out;
 }

@@ -7,7 +7,6 @@
 #include "best_first.hpp"
 #include "planners.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace c3to::global_planners {
@@ -25,7 +24,7 @@ SearchOutcome LazyThetaStar::search(const SearchGrid& sg, std::size_t start, std
       const Eigen::Vector3i cn = cs + n.offset;
       if (!grid.contains(cn)) continue;
       const std::size_t j = grid.index(cn);
-      if (!st.closed[j] || !std::isfinite(st.g[j])) continue;
+      if (!st.closed[j]) continue;
       const double length = n.length * grid.resolution;
       const double g = st.g[j] + sg.step_cost(j, s, length);
       if (g < st.g[s] && sg.edge_clear(j, s, length)) {

@@ -312,6 +312,31 @@ TEST_P(BothPlanners, AGridWithoutAFieldStillGivesASafePath) {
   EXPECT_GE(r.min_clearance_m, 0.3);
 }
 
+TEST_P(BothPlanners, AnEdgeTheFieldRejectsIsNotUsedEvenIntoTheGoal) {
+  // A dead-end corridor one node wide (0.35 m from each wall at its centre line, 0.3 m needed),
+  // the goal at its end. The field reports unknown space between the last two centre nodes
+  // (never at a node), so the only edge into the goal is rejected on the field's samples: no
+  // path (the narrowest passage beside the goal: squeezing past a wall or through the unknown
+  // space), unless unknown_is_free.
+  const World world({box(Vec3(2, 0.85, 1), Vec3(8, 1, 4)), box(Vec3(2, -0.85, 1), Vec3(8, 1, 4)),
+                     box(Vec3(4.85, 0, 1), Vec3(1, 2, 4))});
+  const Aabb bounds{Vec3(0, -0.4, 1), Vec3(4.4, 0.4, 1)};
+  WorldField field(world, bounds, Aabb{Vec3(3.84, -0.1, 0), Vec3(3.96, 0.1, 2)});
+  GlobalPlanRequest request;
+  request.start = Vec3(0.4, 0, 1);
+  request.goal = Vec3(4.0, 0, 1);
+  request.field = &field;
+  const GlobalPlanResult r = make_planner(GetParam(), {{"resolution", 0.2}, {"robot_radius", 0.3}})->plan(request);
+  EXPECT_EQ(r.status, GlobalPlanStatus::kNoPath) << r.message;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.message, m, std::regex(R"(narrowest passage at \[(-?[0-9.]+), )"))) << r.message;
+  EXPECT_NEAR(std::stod(m[1]), 3.9, 0.15) << r.message;
+  const GlobalPlanResult free =
+      make_planner(GetParam(), {{"resolution", 0.2}, {"robot_radius", 0.3}, {"unknown_is_free", true}})->plan(request);
+  ASSERT_EQ(free.status, GlobalPlanStatus::kFound) << free.message;
+  EXPECT_GE(path_clearance(world, free.path), 0.3 - 1e-6);
+}
+
 INSTANTIATE_TEST_SUITE_P(GlobalPlanners, BothPlanners, ::testing::Values("astar", "lazy_theta_star"));
 
 TEST(GlobalPlanners, LazyThetaStarIsShorterThanAStarOnOpenGround) {
