@@ -8,7 +8,9 @@
 // The grid: cells of edge `resolution` covering the request's bounds; each cell holds the
 // field's signed distance at its centre and the field's status there. A cell is traversable
 // when its distance is at least robot_radius + clearance (and, unless the planner's
-// unknown_is_free is set, its status is kObserved). Every planner class documents its
+// unknown_is_free is set, its status is kObserved); a step or any-angle segment between cell
+// centres is valid when the field keeps robot_radius + clearance along all of it (checked on the
+// request's field, docs/global_planners.md). Every planner class documents its
 // cost-aware edge cost; the cost grows as the path nears obstacles, so paths keep away from
 // walls where there is room instead of hugging them.
 //
@@ -83,8 +85,10 @@ const char* to_string(GlobalPlanStatus status);
 struct GlobalPlanRequest {
   Vec3 start = Vec3::Zero();             ///< world frame
   Vec3 goal = Vec3::Zero();              ///< world frame
-  /// The field the grid is sampled from (at the planner's resolution, over `bounds`). Ignored
-  /// when `grid` is set.
+  /// The field the grid is sampled from (at the planner's resolution, over `bounds`), and that
+  /// the clearance along segments is checked on. With a `grid` it is not sampled again but still
+  /// serves those checks; with a grid and no field a segment counts as clear only where the
+  /// grid's own samples prove it (safe, but a passage needs about half a cell more room).
   const DistanceField* field = nullptr;
   /// A grid sampled beforehand (sample_distance_grid at the planner's resolution()), to reuse
   /// one grid across many plans; null to sample `field`.
@@ -98,10 +102,15 @@ struct GlobalPlanResult {
   /// Start, the turning points of the path, goal (start and goal exactly as requested, the
   /// others at cell centres). Empty unless status is kFound.
   GlobalPath path;
-  std::string message;            ///< one line: what was found, or why not
+  /// One line: what was found, or why not. For kNoPath it names the narrowest passage on the
+  /// widest way from the region the search reached to the goal, e.g. "narrowest passage at
+  /// [x, y, z]: 0.42 m of clearance, 0.08 m less than robot_radius + clearance 0.50 m".
+  std::string message;
   double length_m = 0.0;          ///< polyline length of `path`
   double cost = 0.0;              ///< the planner's path cost (length weighted by the clearance cost)
-  double min_clearance_m = 0.0;   ///< smallest grid distance at the cells the path passes
+  /// Smallest field distance along `path`, sampled every check_spacing (with a grid and no
+  /// field: the smallest grid distance at the path's cell centres).
+  double min_clearance_m = 0.0;
   std::size_t expansions = 0;     ///< nodes taken from the open list
   std::size_t grid_cells = 0;     ///< cells of the grid searched
   double grid_ms = 0.0;           ///< sampling the field into the grid (0 with a given grid)
