@@ -14,6 +14,9 @@
 // flight's local window around the vehicle). The rolling box is computed over the served region
 // grown by max_distance plus a cell, and only the served region is published, so its values
 // equal those of an EDT over the whole map; its cost grows with the window, not with the map.
+// Until the first region arrives a rolling source serves the whole map, built when a snapshot
+// is first asked for, so that a user that never sets a region (a ROS mapping or planner node,
+// c3to probe) still gets a field, and a flight's survey before take-off computes no EDT at all.
 //
 // An EDT that would need more than max_edt_memory_mb at the map's resolution is served at the
 // finest coarser octree level that fits (cells of 2^level voxels per side, octree_level.hpp):
@@ -147,7 +150,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s.real("rolling_margin", 0.0,
            "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
            "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
-           "the new region when a region leaves it; no snapshot before the first region; excludes bounds_min/bounds_max")
+           "the new region when a region leaves it; until the first region it serves the whole map, computed when a "
+           "snapshot is first asked for; excludes bounds_min/bounds_max")
         .range(0.0, 1000.0);
     s.real("max_edt_memory_mb", 2048.0,
            "MiB an EDT (with its snapshot copies) may use. One needing more at the map's resolution is served at "
@@ -196,7 +200,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
                               "bounds_min/bounds_max or set rolling_margin: 0");
       }
       fixed_bounds_ = Aabb{};
-      return;  // no EDT until the first region of interest
+      return;  // no EDT until the first region of interest or the first snapshot asked for
     }
     if (fixed_bounds_.min == fixed_bounds_.max) {
       fixed_bounds_ = Aabb{};  // follow the map
@@ -211,6 +215,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   FieldPtr snapshot() const override {
+    {
+      std::lock_guard<std::mutex> lock(snapshot_mutex_);
+      if (snapshot_ || !rolling()) return snapshot_;
+    }
+    // A rolling source asked for a field before any region of interest serves the whole map
+    // (see the file comment). The map mutex first, as integrate() takes them.
+    std::lock_guard<std::mutex> map_lock(map_mutex_);
+    if (!edt_ && !following_region_ && tree_->size() > 0) {
+      // The source is not const, only this call: building the EDT changes no value a caller sees.
+      const_cast<OctomapFieldSource*>(this)->rebuild_edt(map_bounds(max_distance_), false);
+    }
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     return snapshot_;
   }
@@ -266,7 +281,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     }
     if (!rolling()) return;
     std::lock_guard<std::mutex> lock(map_mutex_);
-    if (edt_) {
+    if (edt_ && following_region_) {
       // The published grid has one cell beyond the served box: there the interpolation is held
       // constant towards the grid's faces, inside it interpolates between exact cells.
       Aabb served = served_.bounds();
@@ -274,6 +289,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       served.max.array() -= layout_.resolution;
       if (served.contains(region.min) && served.contains(region.max)) return;
     }
+    following_region_ = true;  // from now on the box follows the regions (a whole-map EDT is dropped)
     rebuild_edt(region, true);
   }
 
@@ -318,8 +334,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
   void refresh_edt() {
-    if (rolling()) {
-      if (edt_) update_edt();  // changes outside the box wait in the octree for the box's next move
+    if (following_region_) {
+      update_edt();  // changes outside the box wait in the octree for the box's next move
+    } else if (rolling() && !edt_) {
+      // No region and no snapshot asked for yet (a flight's survey before take-off): the octree
+      // keeps the scans, the first region or snapshot computes the EDT.
     } else if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
       update_edt();
     } else {
@@ -531,9 +550,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         << mib_text(fine_bytes_) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
         << "; free distances less half a cell diagonal)";
     }
-    if (rolling()) {
+    if (following_region_) {
       s << " (rolling, margin " << rolling_margin_ << " m) serving " << served_.size.x() << " x " << served_.size.y()
         << " x " << served_.size.z();
+    } else if (rolling()) {
+      s << " (rolling, margin " << rolling_margin_ << " m, no region of interest yet: the whole map)";
     }
     s << " over [" << served_.bounds().min.transpose() << "] .. [" << served_.bounds().max.transpose()
       << "], max distance " << max_distance_ << " m, unknown space "
@@ -573,6 +594,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   bool discretize_;
   double memory_limit_;
   double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
+  bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
 
   mutable std::mutex map_mutex_;  ///< guards the tree, the EDT and publishing_

@@ -271,7 +271,6 @@ TEST(CoarseEdt, TheRollingBoxIsServedCoarserToo) {
   test::ParamList params = with(kCoarse, map, "free");
   params.emplace_back("rolling_margin", 0.2);
   auto field = make_field("octomap_field", "octomap_field", params);
-  EXPECT_EQ(field->snapshot(), nullptr);
   const Aabb region{Vec3(0.6, 0.4, 0.2), Vec3(1.4, 1.2, 0.8)};
   field->set_region_of_interest(region);
   ASSERT_NE(field->snapshot(), nullptr);

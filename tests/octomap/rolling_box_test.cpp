@@ -110,7 +110,6 @@ std::string* RollingBox::map_ = nullptr;
 TEST_P(RollingBox, FollowsTheRegionAndMatchesTheWholeMapEdt) {
   const auto whole = make(*map_, GetParam(), 0.0);
   const auto rolling = make(*map_, GetParam(), 0.5);
-  EXPECT_EQ(rolling->snapshot(), nullptr) << "a rolling box has no snapshot before the first region of interest";
   const FieldPtr whole_snapshot = whole->snapshot();
   ASSERT_NE(whole_snapshot, nullptr);
 
@@ -164,6 +163,60 @@ TEST_P(RollingBox, ScansOutsideTheBoxAppearWhenItMovesThere) {
   const FieldPtr moved = rolling->snapshot();
   EXPECT_LT(moved->distance(Vec3(6.93, 1.03, 1.03)), 0.1) << "the wall scanned outside the box is missing";
   expect_equal_inside(*moved, *whole->snapshot(), "after the scan, box at the wall");
+}
+
+TEST_P(RollingBox, ServesTheWholeMapUntilTheFirstRegion) {
+  // A user that never sets a region (a ROS node, c3to probe) gets the whole map's field.
+  const auto whole = make(*map_, GetParam(), 0.0);
+  const auto rolling = make(*map_, GetParam(), 0.5);
+  const FieldPtr before = rolling->snapshot();
+  ASSERT_NE(before, nullptr) << "a rolling source asked for a snapshot before any region serves nothing";
+  const Aabb whole_box = whole->snapshot()->bounds();
+  EXPECT_TRUE(before->bounds().contains(whole_box.min) && before->bounds().contains(whole_box.max))
+      << "before any region the served box is not the whole map's";
+  EXPECT_NE(before->describe().find("no region of interest yet"), std::string::npos) << before->describe();
+  EXPECT_GT(expect_equal_inside(*before, *whole->snapshot(), "the whole map, before any region"), 10000);
+
+  // Scans update the whole-map field as they do the map-following one.
+  PointCloud cloud;
+  for (double y = 0.6; y <= 1.4; y += 0.05)
+    for (double z = 0.6; z <= 1.4; z += 0.05) cloud.points.emplace_back(7.05, y, z);
+  Pose sensor;
+  sensor.position = Vec3(4.0, 1.0, 1.0);
+  whole->map_updater()->integrate(cloud, sensor);
+  rolling->map_updater()->integrate(cloud, sensor);
+  EXPECT_GT(rolling->snapshot()->revision(), before->revision()) << "a scan before any region published nothing";
+  expect_equal_inside(*rolling->snapshot(), *whole->snapshot(), "the whole map, after a scan");
+
+  // The first region replaces the whole map by the box around it.
+  const Vec3 window(3.0, 3.0, 2.0);
+  rolling->set_region_of_interest(Aabb::from_centre(Vec3(6.0, 1.5, 1.5), window));
+  const FieldPtr boxed = rolling->snapshot();
+  EXPECT_LE(boxed->bounds().size().x(), window.x() + 2 * (0.5 + 0.1) + 0.2) << "the first region kept the whole map";
+  EXPECT_NE(boxed->describe().find("(rolling, margin 0.5 m) serving"), std::string::npos) << boxed->describe();
+  EXPECT_GT(expect_equal_inside(*boxed, *whole->snapshot(), "the box after the first region"), 1000);
+}
+
+TEST(RollingBoxSurvey, ScansBeforeAnyRegionWaitInTheOctreeForTheFirstOne) {
+  // A flight's survey before take-off integrates scans into an empty rolling source and sets its
+  // first region afterwards: the region's box holds what the survey saw.
+  const auto field = test::make_field("octomap_field", "octomap_field",
+                                      {{"max_distance", 1.0}, {"unknown_space", "free"}, {"rolling_margin", 0.5}});
+  PointCloud wall;
+  for (double y = -1.0; y <= 1.0; y += 0.05)
+    for (double z = 0.5; z <= 2.0; z += 0.05) wall.points.emplace_back(3.05, y, z);
+  Pose sensor;
+  sensor.position = Vec3(0.0, 0.0, 1.2);
+  field->map_updater()->integrate(wall, sensor);
+  field->set_region_of_interest(Aabb::from_centre(Vec3(1.5, 0.0, 1.2), Vec3(3.0, 3.0, 2.0)));
+  const FieldPtr snapshot = field->snapshot();
+  ASSERT_NE(snapshot, nullptr);
+  FieldSamples s;
+  snapshot->evaluate(Points(Vec3(2.5, 0.0, 1.2)), s, false);
+  EXPECT_EQ(s.status[0], PointStatus::kObserved);
+  EXPECT_NEAR(s.distance[0], 0.5, 0.1) << "the wall the survey saw 0.5 m away is missing";
+  const auto empty = test::make_field("octomap_field", "octomap_field", {{"rolling_margin", 0.5}});
+  EXPECT_EQ(empty->snapshot(), nullptr) << "an empty map has no box to serve";
 }
 
 INSTANTIATE_TEST_SUITE_P(UnknownSpace, RollingBox, ::testing::Values("free", "occupied"));
