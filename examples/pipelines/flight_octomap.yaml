@@ -1,12 +1,22 @@
 # A flight on an OctoMap built online from the simulated LiDAR, with its DynamicEDT3D distance
-# field over a fixed box that holds the S1/S2 corridor (c3to fly --pipeline ...). Unobserved
-# space reads as free, less a 0.4 m margin next to what was seen (unknown_margin, docs/fields.md;
-# with 0.5 m the gaps between poles behind a pole's unseen back read too narrow for the 0.4 m
-# planning radius: forests 10 and 16 no_progress).
+# field (c3to fly --pipeline ...). One pipeline for every world (corridors, forests, indoor
+# floors, a real map loaded with map_file): no bounds. The EDT box follows the local window
+# (rolling_margin): it serves the window grown by 1 m on every side, is computed over that box
+# plus max_distance so that its values equal an EDT over the whole map, and is rebuilt from the
+# octree when the window leaves it (about every metre flown): its cost grows with the window, not
+# with the world. The margin is no property of a world: a larger one moves the box less often and
+# makes every move and every scan's update dearer (docs/fields.md). Before the first region of
+# interest (a ROS node, c3to probe) the field serves the whole map.
+# Unobserved space reads as free, less a 0.4 m margin next to what was seen (unknown_margin,
+# docs/fields.md): the LiDAR's rings cut a pole's top and its back, and without the margin the
+# optimiser takes the way over or behind what it did not see (S1 seed 2 and S2 seed 1 climbed
+# beside the first pole's unseen top and stalled there, no_progress); with 0.5 m the gaps between
+# poles behind a pole's unseen back read too narrow for the 0.4 m planning radius (forests 10 and
+# 16 no_progress).
 field:
   plugin: octomap_field
-  params: {resolution: 0.1, bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], unknown_space: free,
-           unknown_margin: 0.4, max_range: 10.0, discretize: true}
+  params: {resolution: 0.1, rolling_margin: 1.0, unknown_space: free, unknown_margin: 0.4, max_range: 10.0,
+           discretize: true}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -4,7 +4,7 @@ description: >-
   scripts/make_building.py: 2 m wide, 15.8 m long, doors to three rooms on each side) from its
   west end to its east end. The mesh is the ground truth (the LiDAR scans it, clearance is
   measured to it); the map starts empty. Fly with examples/pipelines/flight_voxel.yaml or
-  flight_octomap_rolling.yaml.
+  flight_octomap.yaml.
 start: [1.0, 0.0, 1.2]
 ground_truth_file: ../worlds/building.obj
 robot_radius: 0.3
