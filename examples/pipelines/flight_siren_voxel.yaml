@@ -7,16 +7,19 @@
 # hits (recent_surface_fraction), so that the unmapped obstacle shows within a few scans.
 # 3 x 128 sine layers and ~3100 samples per step keep a flight of S1 to about a minute of CPU.
 # Unobserved space reads as free (see flight_voxel.yaml).
+# No bounds: the network's box is the observed space grown by bounds_margin (1 m), growing as the
+# vehicle observes more (the growth leaves the network's function as it was), and the voxel
+# teacher grows by itself, so the same pipeline flies corridors, forests, indoor floors and real
+# maps. max_range is the teacher's, so that the network's box is what the teacher has observed.
 # learning_rate 4e-4: the rate these flights were measured with (the default 1e-4 suits 4 x 256).
 field:
   plugin: siren_field
   params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 250, initial_updates: 6, epochs: 15, learning_rate: 4.0e-4,
            recent_surface_fraction: 0.5, rays: 150, points_per_ray: 10, surface_samples: 800, free_samples: 800,
-           bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the S1/S2 corridor
+           max_range: 10.0}
   teacher:
     plugin: voxel_esdf_field
-    params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0,
-             bounds_min: [-2.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}   # the network's box
+    params: {voxel_size: 0.1, unknown_space: free, max_range: 10.0, free_ray_radius_voxels: 1.0}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

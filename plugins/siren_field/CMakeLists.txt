@@ -27,6 +27,7 @@ add_library(c3to_siren_core STATIC
   siren_config.cpp
   initial_snapshot.cpp
   sample_source.cpp
+  network_box.cpp
   training_worker.cpp
   snapshot_publisher.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

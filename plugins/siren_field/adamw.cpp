@@ -31,4 +31,15 @@ void AdamW::update(std::size_t index, float* p, const float* g) {
   param -= step_size * m / (v.sqrt() / root_bias2 + static_cast<float>(kEps));
 }
 
+void renormalise_first_layer_moments(const InputRenormalisation& change, Eigen::Ref<Eigen::MatrixXf> m_w,
+                                     const Eigen::Ref<const Eigen::VectorXf>& m_b, Eigen::Ref<Eigen::MatrixXf> v_w,
+                                     const Eigen::Ref<const Eigen::VectorXf>& v_b) {
+  const Eigen::ArrayXd root_v_b = v_b.cast<double>().array().sqrt();
+  for (Eigen::Index j = 0; j < m_w.cols(); ++j) {
+    const double u = change.shift[j], inverse_r = 1.0 / change.ratio[j];
+    m_w.col(j) = ((m_w.col(j).cast<double>().array() - m_b.cast<double>().array() * u) * inverse_r).cast<float>().matrix();
+    v_w.col(j) = ((v_w.col(j).cast<double>().array().sqrt() + root_v_b * std::abs(u)) * inverse_r).square().cast<float>().matrix();
+  }
+}
+
 }  // namespace c3to::siren

@@ -208,6 +208,15 @@ StepLoss FusedTrainer::step(const TrainingSet& set) {
   return loss;
 }
 
+void FusedTrainer::renormalise_to_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const InputRenormalisation change = c3to::siren::renormalise_to_box(w_, lo, hi);
+  const Eigen::Index width = w_.weights.front().rows();
+  // Parameters 0 and 1 are W_1 and b_1 (the order of add_parameter), W_1 column-major like Eigen's.
+  renormalise_first_layer_moments(change, MapF(optimizer_.first_moment(0).data(), width, 3),
+                                  optimizer_.first_moment(1).matrix(), MapF(optimizer_.second_moment(0).data(), width, 3),
+                                  optimizer_.second_moment(1).matrix());
+}
+
 StepLoss FusedTrainer::gradients(const TrainingSet& set, SirenWeights& gradient) {
   const StepLoss loss = accumulate(set);
   gradient = w_;

@@ -35,6 +35,7 @@ class FusedTrainer final : public Trainer {
   StepLoss step(const TrainingSet& set) override;
   StepLoss gradients(const TrainingSet& set, SirenWeights& gradient) override;
   SirenWeights weights() const override { return w_; }
+  void renormalise_to_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) override;
   std::string describe() const override;
 
  private:

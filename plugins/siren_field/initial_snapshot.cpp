@@ -29,9 +29,14 @@ SnapshotContent initial_snapshot(const SirenFieldConfig& config) {
     content.observed_everywhere = true;
     content.label = "loaded";
   } else {
-    if (!config.bounds_given) throw Error(origin + ": a new network needs bounds_min and bounds_max (the map box)");
     SirenWeights w = init_siren(config.hidden_layers, config.hidden_width, config.omega0_first, config.omega0, config.seed);
-    normalise_to_box(w, bounds.min, bounds.max);
+    // Without bounds the box is empty until the first round sets it from the observed space (every
+    // query reads outside until then) and the normalisation stays the unit box's.
+    if (config.bounds_given) {
+      normalise_to_box(w, bounds.min, bounds.max);
+    } else {
+      bounds = Aabb{};
+    }
     content.siren = std::make_shared<const FusedSiren>(std::move(w), config.kernel);
     content.label = "untrained";
   }

@@ -10,8 +10,13 @@ void declare_siren_params(ParamSchema& s) {
       .one_of({"auto", "avx512", "avx2", "portable"});
   s.text("evaluator", "auto", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
       .one_of({"auto", "fused", "autograd", "autograd_pointwise"});
-  s.vec3("bounds_min", Vec3::Zero(), "lower corner of the map box (input normalisation, bounds()); with bounds_max = bounds_min, the model's stored bounds");
+  s.vec3("bounds_min", Vec3::Zero(), "lower corner of the map box (input normalisation, bounds()); with bounds_max = bounds_min: a loaded model's stored bounds, and a new network's box follows the observed space (bounds_margin)");
   s.vec3("bounds_max", Vec3::Zero(), "upper corner of the map box");
+  s.real("bounds_margin", 1.0,
+         "without bounds, a new network's box: at the first round the box of the hits and sensor positions grown by this "
+         "on every side (m); when later scans pass a face, that face moves this far beyond them, absorbed into the first "
+         "layer so the network's function stays")
+      .min(0.01);
   s.integer("hidden_layers", 4, "sine layers of a new network").range(1, 16);
   s.integer("hidden_width", 256, "neurons per sine layer of a new network").range(1, 4096);
   s.real("omega0_first", 30.0, "frequency factor of the first sine layer (on inputs normalised to [-1, 1])").min(1e-3);
@@ -76,6 +81,8 @@ SirenFieldConfig parse_siren_params(const Params& p) {
   if (c.bounds_given && c.bounds.empty()) {
     throw Error(c.origin + ": bounds_min must be <= bounds_max on every axis");
   }
+  c.bounds_margin = p.real("bounds_margin");
+  if (!(c.bounds_margin > 0.0)) throw Error(c.origin + ": bounds_margin must be > 0 m (the box grows by it)");
   c.hidden_layers = static_cast<int>(p.integer("hidden_layers"));
   c.hidden_width = static_cast<int>(p.integer("hidden_width"));
   c.omega0_first = static_cast<float>(p.real("omega0_first"));

@@ -25,6 +25,9 @@ struct SirenFieldConfig {
   std::string evaluator = "auto";  ///< auto, fused, autograd, autograd_pointwise
   Aabb bounds;
   bool bounds_given = false;   ///< bounds_min != bounds_max
+  /// Without bounds, a new network's box is the observed box grown by this (m), and grows with
+  /// it (network_box.hpp).
+  double bounds_margin = 1.0;
   int hidden_layers = 4, hidden_width = 256;
   float omega0_first = 30.0f, omega0 = 30.0f;
   std::uint64_t seed = 1;
@@ -46,7 +49,7 @@ struct SirenFieldConfig {
 void declare_siren_params(ParamSchema& s);
 
 /// Reads every parameter of `p` (checked against the schema already). Throws c3to::Error naming
-/// p.origin() for values the schema cannot check alone (bounds_min > bounds_max).
+/// p.origin() for values the schema cannot check alone (bounds_min > bounds_max, bounds_margin 0).
 SirenFieldConfig parse_siren_params(const Params& p);
 
 /// "fused" -> kFused, ... ; "auto" is resolved by the caller.

@@ -8,6 +8,7 @@
 #include "fused_trainer.hpp"
 #include "initial_snapshot.hpp"
 #include "model_inspector.hpp"
+#include "network_box.hpp"
 #include "sample_source.hpp"
 #include "siren_config.hpp"
 #include "snapshot_publisher.hpp"
@@ -39,6 +40,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     set_torch_threads(config_.threads);
     SnapshotContent content = initial_snapshot(config_);
     trainable_ = content.siren != nullptr;
+    grows_ = trainable_ && config_.model.empty() && !config_.bounds_given;
     publisher_.publish_initial(std::move(content));
   }
 
@@ -102,15 +104,28 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
  private:
   // On the training thread: a fresh trainer from the newest published network (the first round,
-  // or after a failed one, whose optimiser state is not to be trusted).
-  Trainer& trainer() {
+  // or after a failed one, whose optimiser state is not to be trusted), its box `box`.
+  Trainer& trainer(const Aabb& box) {
     if (!trainer_) {
-      const SirenWeights start = publisher_.current()->content().siren->weights();
+      const SnapshotContent& published = publisher_.current()->content();
+      SirenWeights start = published.siren->weights();
+      trainer_box_ = published.bounds;
+      // An untrained network without bounds: its initialisation's frequencies are meant for
+      // inputs normalised to its box, so it takes the first box as its normalisation outright.
+      if (grows_ && rounds_ == 0) {
+        normalise_to_box(start, box.min, box.max);
+        trainer_box_ = box;
+      }
       if (config_.trainer == TrainerKind::kFused) {
         trainer_ = std::make_unique<FusedTrainer>(start, config_.training, config_.kernel);
       } else {
         trainer_ = std::make_unique<SirenTrainer>(start, config_.training);
       }
+    }
+    // A trained network whose box grew: the same function, the normalisation of the new box.
+    if (trainer_box_.min != box.min || trainer_box_.max != box.max) {
+      trainer_->renormalise_to_box(box.min, box.max);
+      trainer_box_ = box;
     }
     return *trainer_;
   }
@@ -134,7 +149,11 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       teacher_field = teacher->snapshot();
     }
     samples_.begin_round(scans);
-    Trainer& t = trainer();
+    // Without bounds the network's box follows what it has been shown (bounds_margin).
+    const Aabb box = grows_ ? network_box(publisher_.current()->content().bounds, samples_.observed(), config_.bounds_margin)
+                            : publisher_.current()->content().bounds;
+    if (box.empty()) return;  // not reached: every scan adds its sensor position to the observed box
+    Trainer& t = trainer(box);
     // Every step draws fresh samples (as iSDF and HIO-SDF do), so a round does not overfit one set.
     // A loaded model is trained already (a prior map's network): only a new one gets the long rounds.
     const bool initial = config_.model.empty() && rounds_ < config_.initial_updates;
@@ -154,7 +173,9 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     SnapshotContent content;
     content.siren = std::make_shared<const FusedSiren>(t.weights(), config_.kernel);
     content.evaluator = previous->content().evaluator;
-    content.bounds = previous->content().bounds;
+    content.bounds = box;
+    const Aabb& before = previous->content().bounds;
+    if (grows_ && !before.empty() && (before.min != box.min || before.max != box.max)) ++box_growths_;
     content.observed = samples_.observed();
     if (teacher_field && config_.teacher_observed_cell > 0.0) {
       content.observed_cells = ObservedCells::of_teacher(*teacher_field, content.observed, config_.teacher_observed_cell);
@@ -163,6 +184,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     content.unknown_distance = config_.unknown_distance;
     content.revision = previous->revision() + 1;
     content.label = "trained " + std::to_string(rounds_) + " rounds";
+    if (grows_) content.label += ", box from the observed space (grown " + std::to_string(box_growths_) + " times)";
     content.trainer = t.describe();
     if (content.evaluator != Evaluator::kFused) {
       content.model = std::make_shared<const TorchModel>(TorchModel::from_siren(content.siren->weights(), content.bounds));
@@ -178,6 +200,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
 
   const SirenFieldConfig config_;
   bool trainable_ = false;
+  bool grows_ = false;  // a new network without bounds: its box follows the observed space
   SnapshotPublisher publisher_;
   std::mutex teacher_mutex_;
   std::shared_ptr<FieldSource> teacher_;
@@ -185,6 +208,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   // Owned by the training thread.
   SampleSource samples_;
   std::unique_ptr<Trainer> trainer_;
+  Aabb trainer_box_;              // the box the trainer's weights are normalised to
+  std::int64_t box_growths_ = 0;  // growths of the published box after the first round's
   std::int64_t rounds_ = 0;
 
   // Last: destroyed first, so the thread has stopped before anything it uses goes away.

@@ -43,7 +43,11 @@ std::string SirenSnapshot::describe() const {
       << " cells of the observed box observed by the teacher";
   }
   if (!content_.stale.empty()) s << ", STALE (" << content_.stale << ")";
-  s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
+  if (content_.bounds.empty()) {
+    s << ", no bounds yet (the first training round sets them from the observed space)";
+  } else {
+    s << ", bounds [" << content_.bounds.min.transpose() << "] .. [" << content_.bounds.max.transpose() << "]";
+  }
   return s.str();
 }
 

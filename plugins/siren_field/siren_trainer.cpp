@@ -1,5 +1,6 @@
 #include "siren_trainer.hpp"
 
+#include "adamw.hpp"
 #include "blas_info.hpp"
 #include "torch_eigen.hpp"
 
@@ -122,6 +123,33 @@ StepLoss SirenTrainer::gradients(const TrainingSet& set, SirenWeights& gradient)
 }
 
 std::string SirenTrainer::describe() const { return "libtorch autograd on " + blas_description(); }
+
+void SirenTrainer::renormalise_to_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  Impl& im = *impl_;
+  SirenWeights w = weights();
+  const InputRenormalisation change = c3to::siren::renormalise_to_box(w, lo, hi);
+  torch::NoGradGuard no_grad;
+  // In place: the optimiser holds these tensors.
+  im.weights.front().copy_(tensor_from_matrix(w.weights.front()));
+  im.biases.front().copy_(tensor_from_vector(w.biases.front()));
+  im.layout.input_offset = w.input_offset;
+  im.layout.input_scale = w.input_scale;
+  im.offset = tensor_from_vector(w.input_offset);
+  im.scale = tensor_from_vector(w.input_scale);
+  // torch keys its per-parameter state by the tensor; none before the first step.
+  auto& state = im.optimizer->state();
+  auto adamw_state = [&state](const at::Tensor& p) -> torch::optim::AdamWParamState* {
+    const auto it = state.find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+    return it == state.end() ? nullptr : static_cast<torch::optim::AdamWParamState*>(it->second.get());
+  };
+  torch::optim::AdamWParamState* sw = adamw_state(im.weights.front());
+  torch::optim::AdamWParamState* sb = adamw_state(im.biases.front());
+  if (!sw || !sb) return;
+  Eigen::MatrixXf m_w = matrix_from_tensor(sw->exp_avg()), v_w = matrix_from_tensor(sw->exp_avg_sq());
+  renormalise_first_layer_moments(change, m_w, vector_from_tensor(sb->exp_avg()), v_w, vector_from_tensor(sb->exp_avg_sq()));
+  sw->exp_avg().copy_(tensor_from_matrix(m_w));
+  sw->exp_avg_sq().copy_(tensor_from_matrix(v_w));
+}
 
 SirenWeights SirenTrainer::weights() const {
   SirenWeights w = impl_->layout;

@@ -56,6 +56,10 @@ class Trainer {
   virtual StepLoss gradients(const TrainingSet& set, SirenWeights& gradient) = 0;
   /// The current weights (a copy, for a snapshot).
   virtual SirenWeights weights() const = 0;
+  /// Moves the input normalisation to the box [lo, hi] without changing the network's function
+  /// (renormalise_to_box) and carries the first layer's optimiser moments over to the new
+  /// variables (renormalise_first_layer_moments in adamw.hpp); training continues from there.
+  virtual void renormalise_to_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) = 0;
   /// E.g. "libtorch autograd" or "fused AVX-512 on OpenBLAS 0.3.21 ...".
   virtual std::string describe() const = 0;
 };
@@ -71,6 +75,7 @@ class SirenTrainer final : public Trainer {
   StepLoss step(const TrainingSet& set) override;
   StepLoss gradients(const TrainingSet& set, SirenWeights& gradient) override;
   SirenWeights weights() const override;
+  void renormalise_to_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) override;
   std::string describe() const override;
 
  private:

@@ -71,6 +71,19 @@ void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::V
   w.input_scale = half.cwiseInverse().cast<float>();
 }
 
+InputRenormalisation renormalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const Eigen::Vector3d c = w.input_offset.cast<double>(), s = w.input_scale.cast<double>();
+  normalise_to_box(w, lo, hi);
+  // From the float values the forward pass will use, so that only the products' rounding differs.
+  InputRenormalisation change;
+  change.ratio = s.cwiseQuotient(w.input_scale.cast<double>());
+  change.shift = (w.input_offset.cast<double>() - c).cwiseProduct(s);
+  const Eigen::MatrixXd w1 = w.weights.front().cast<double>();
+  w.biases.front() = (w.biases.front().cast<double>() + w1 * change.shift).cast<float>();
+  w.weights.front() = (w1 * change.ratio.asDiagonal()).cast<float>();
+  return change;
+}
+
 FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(weights)) {
   const std::string shapes = w_.check_shapes();
   if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);

@@ -40,6 +40,20 @@ SirenWeights init_siren(int hidden_layers, int width, float omega0_first, float 
 /// Sets input_offset / input_scale so that the box [lo, hi] maps to [-1, 1]^3.
 void normalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
+/// A change of the input normalisation absorbed into the first layer (renormalise_to_box). With
+/// x_n = (x - c) .* s before and x_n' = (x - c') .* s' after, x_n = r .* x_n' + u, so
+/// W_1 x_n + b_1 = W_1' x_n' + b_1' for W_1' = W_1 diag(r) and b_1' = b_1 + W_1 u.
+struct InputRenormalisation {
+  Eigen::Vector3d ratio = Eigen::Vector3d::Ones();  ///< r = s / s' per input axis
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  ///< u = (c' - c) .* s
+};
+
+/// Sets the normalisation to the box [lo, hi] (as normalise_to_box) and rewrites the first
+/// layer's weights and bias so that the network computes the same function of x (up to float
+/// rounding; omega0_first multiplies W_1 x_n + b_1 as a whole, so it is unaffected). Returns the
+/// change, for the optimiser's state of the first layer.
+InputRenormalisation renormalise_to_box(SirenWeights& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
 /// Which code runs the fused products and sines.
 enum class FusedKernel {
   kAuto,      ///< the widest of AVX-512, AVX2 + FMA the CPU runs, else portable

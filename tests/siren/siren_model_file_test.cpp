@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -129,8 +130,46 @@ TEST(SirenModelFile, CorruptMissingAndTruncatedFiles) {
   expect_error({{"model", truncated}}, {truncated, "not a readable TorchScript archive"});
 }
 
-TEST(SirenModelFile, NewNetworkNeedsBounds) {
-  expect_error({}, {"bounds_min", "bounds_max"});
+// A new network without bounds has none until its first round (every query outside); once its
+// box has grown, the file it saves keeps that box and the same network.
+TEST(SirenModelFile, ANetworkWithoutBoundsSavesTheBoxItGrewTo) {
+  const std::map<std::string, c3to::ParamValue> small = {{"hidden_layers", std::int64_t{1}}, {"hidden_width", std::int64_t{16}},
+                                                         {"rays", std::int64_t{50}}, {"epochs_initial", std::int64_t{2}},
+                                                         {"epochs", std::int64_t{2}}, {"bounds_margin", 0.5}};
+  auto field = make_field("siren_field", small);
+  EXPECT_TRUE(field->snapshot()->bounds().empty());
+  c3to::PointCloud cloud;
+  for (int i = 0; i < 30; ++i) cloud.points.emplace_back(1.0 + 0.1 * i, -1.0, 0.2 * (i % 5));
+  c3to::Pose pose;
+  field->map_updater()->integrate(cloud, pose);
+  pose.position = c3to::Vec3(8.0, 3.0, 1.0);  // a second scan from beyond the first box
+  cloud.points.emplace_back(9.5, 4.0, 2.0);
+  field->map_updater()->integrate(cloud, pose);
+  field->map_updater()->wait_until_current();
+  const c3to::Aabb box = field->snapshot()->bounds();
+  EXPECT_TRUE(box.min.isApprox(c3to::Vec3(-0.5, -1.5, -0.5), 1e-9)) << box.min.transpose();
+  EXPECT_TRUE(box.max.isApprox(c3to::Vec3(10.0, 4.5, 2.5), 1e-9)) << box.max.transpose();
+  const std::string file = testing::TempDir() + "siren_grown_box.pt";
+  field->save(file);
+  const auto loaded = make_field("siren_field", {{"model", file}});
+  EXPECT_EQ(loaded->snapshot()->bounds().min, box.min);
+  EXPECT_EQ(loaded->snapshot()->bounds().max, box.max);
+  const c3to::Points probe = (c3to::Points(3, 3) << 0.0, 5.0, 9.0, 0.0, 2.0, 4.0, 1.0, 1.0, 2.0).finished();
+  c3to::FieldSamples a, b;
+  field->snapshot()->evaluate(probe, a, true);
+  loaded->snapshot()->evaluate(probe, b, true);
+  EXPECT_LT((a.distance - b.distance).cwiseAbs().maxCoeff(), 1e-6);
+  std::remove(file.c_str());
+}
+
+TEST(SirenModelFile, ABoundsMarginOfZeroIsAnError) {
+  try {
+    make_field("siren_field", {{"bounds_margin", 0.0}});
+    FAIL() << "no error";
+  } catch (const c3to::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bounds_margin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(">= 0.01"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

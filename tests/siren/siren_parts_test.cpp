@@ -35,6 +35,7 @@ TEST(SirenConfig, DefaultsAreThePapersNetworkAndTheFusedTrainer) {
   EXPECT_EQ(c.trainer, TrainerKind::kFused);
   EXPECT_EQ(c.training.chunk_samples, 0);
   EXPECT_FALSE(c.bounds_given);
+  EXPECT_DOUBLE_EQ(c.bounds_margin, 1.0);
   EXPECT_DOUBLE_EQ(c.training.learning_rate, 1e-4);
   EXPECT_EQ(c.rays.rays, 1000);
   EXPECT_EQ(c.teacher_samples.free_samples, 12000);
@@ -57,6 +58,14 @@ TEST(SirenConfig, ValuesAreReadAndInvertedBoundsNameTheOrigin) {
   } catch (const c3to::Error& e) {
     EXPECT_NE(std::string(e.what()).find("test.yaml:3:5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bounds_min must be <= bounds_max"), std::string::npos) << e.what();
+  }
+  // A margin the schema's range would not let through (parsed from values set directly).
+  try {
+    parse_siren_params(siren_params({{"bounds_margin", 0.0}}));
+    FAIL() << "a zero bounds_margin accepted";
+  } catch (const c3to::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3:5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bounds_margin must be > 0"), std::string::npos) << e.what();
   }
 }
 

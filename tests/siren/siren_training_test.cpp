@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <thread>
 
 namespace {
@@ -132,6 +133,98 @@ TEST(SirenTraining, VoxelTeacherReducesTheError) {
   // Measured: 0.86 m -> 0.091 m (the 20 cm teacher itself: 0.040 m).
   EXPECT_LT(after, 0.15 * before);
   EXPECT_LT(after, 0.13);
+}
+
+// The box of every scan's hits (within the field's max_range, 100 m) and its sensor position.
+c3to::Aabb scan_box(const c3to::PointCloud& cloud, const c3to::Vec3& origin) {
+  c3to::Aabb box;
+  box.extend(origin);
+  for (const c3to::Vec3& p : cloud.points)
+    if ((p - origin).norm() <= 100.0) box.extend(p);
+  return box;
+}
+
+// Without bounds_min / bounds_max on the network or its voxel teacher (the flight pipeline): no
+// box before the first round, then the observed box grown by bounds_margin, growing as later
+// scans pass its faces; training goes on through the growths and learns the world about as well
+// as the network given the test box (the teacher without bounds draws its samples over all the
+// observed space, farther than the test box, so both are coarser than VoxelTeacherReducesTheError).
+TEST(SirenTraining, WithoutBoundsTheBoxFollowsTheObservedSpaceAndTrains) {
+  std::map<std::string, c3to::ParamValue> network = small_training();
+  network.erase("bounds_min");
+  network.erase("bounds_max");
+  std::map<std::string, c3to::ParamValue> voxel = voxel_teacher();
+  voxel.erase("bounds_min");
+  voxel.erase("bounds_max");
+  const auto field = siren_test::make_field_with_teacher(siren_test::component("siren_field", network),
+                                                         siren_test::component("voxel_esdf_field", voxel));
+  // The same network and teacher, the network given the test box.
+  const auto boxed = siren_test::make_field_with_teacher(siren_test::component("siren_field", small_training()),
+                                                         siren_test::component("voxel_esdf_field", voxel));
+  const auto teacher = make_field("voxel_esdf_field", voxel);  // a twin of field's teacher
+  EXPECT_TRUE(field->snapshot()->bounds().empty());
+  EXPECT_NE(field->snapshot()->describe().find("no bounds yet"), std::string::npos) << field->snapshot()->describe();
+  c3to::FieldSamples s;
+  field->snapshot()->evaluate(c3to::Points(c3to::Vec3(0.0, 0.0, 1.0)), s, false);
+  EXPECT_EQ(s.status[0], c3to::PointStatus::kOutside);
+
+  c3to::Aabb observed, previous;
+  int growths = 0;
+  for (const c3to::Vec3& origin : sensor_path()) {
+    c3to::Pose pose;
+    pose.position = origin;
+    const c3to::PointCloud cloud = siren_test::scan(world(), origin, 48, 12);
+    const c3to::Aabb seen = scan_box(cloud, origin);
+    observed.extend(seen.min);
+    observed.extend(seen.max);
+    for (auto* f : {field.get(), boxed.get(), teacher.get()}) {
+      f->map_updater()->integrate(cloud, pose);
+      f->map_updater()->wait_until_current();
+    }
+    // The teacher without bounds grows by itself: its box holds every hit it integrated (20 m).
+    const c3to::Aabb teacher_box = teacher->snapshot()->bounds();
+    for (const c3to::Vec3& p : cloud.points)
+      if ((p - origin).norm() <= 20.0) ASSERT_TRUE(teacher_box.contains(p)) << p.transpose();
+    const c3to::Aabb box = field->snapshot()->bounds();
+    if (previous.empty()) {
+      // The first round: the observed box grown by the default margin of 1 m.
+      EXPECT_TRUE(box.min.isApprox(observed.min - c3to::Vec3::Constant(1.0), 1e-9)) << box.min.transpose();
+      EXPECT_TRUE(box.max.isApprox(observed.max + c3to::Vec3::Constant(1.0), 1e-9)) << box.max.transpose();
+    } else {
+      EXPECT_TRUE(box.contains(previous.min) && box.contains(previous.max)) << "the box shrank";
+      if (box.min != previous.min || box.max != previous.max) ++growths;
+    }
+    EXPECT_TRUE(box.contains(observed.min) && box.contains(observed.max));
+    previous = box;
+  }
+  EXPECT_GE(growths, 1);
+  EXPECT_LT(growths, static_cast<int>(sensor_path().size()) - 1) << "grew on every scan";
+  const std::string described = field->snapshot()->describe();
+  EXPECT_NE(described.find("grown " + std::to_string(growths) + " times"), std::string::npos) << described;
+
+  // Measured where the teacher observed space (as VoxelTeacherReducesTheError).
+  const c3to::Points candidates = evaluation_points();
+  teacher->snapshot()->evaluate(candidates, s, false);
+  c3to::Points points(3, candidates.cols());
+  int n = 0;
+  for (int i = 0; i < candidates.cols(); ++i)
+    if (s.status[static_cast<std::size_t>(i)] == c3to::PointStatus::kObserved) points.col(n++) = candidates.col(i);
+  points.conservativeResize(3, n);
+  ASSERT_GT(n, 50);
+  field->snapshot()->evaluate(points, s, false);
+  int inside = 0;
+  for (int i = 0; i < points.cols(); ++i) inside += s.status[static_cast<std::size_t>(i)] == c3to::PointStatus::kObserved;
+  const double untrained = mean_absolute_error(*make_field("siren_field", network)->snapshot(), points);
+  const double grown = mean_absolute_error(*field->snapshot(), points), fixed = mean_absolute_error(*boxed->snapshot(), points);
+  std::printf("without bounds: box [%s] .. [%s] after %d growths, MAE within 2 m of surfaces %.3f m (given the test "
+              "box: %.3f m; untrained %.3f m)\n",
+              [&] { std::ostringstream o; o << previous.min.transpose(); return o.str(); }().c_str(),
+              [&] { std::ostringstream o; o << previous.max.transpose(); return o.str(); }().c_str(), growths, grown,
+              fixed, untrained);
+  EXPECT_EQ(inside, points.cols());
+  // Measured: 0.896 m untrained -> 0.179 m (the network given the test box: 0.147 m).
+  EXPECT_LT(grown, 0.25 * untrained);
+  EXPECT_LT(grown, 1.5 * fixed);
 }
 
 // teacher_observed_cell: the same network (same seeds, same scans) with and without the cells;
