@@ -1,9 +1,10 @@
 // c3to_planner_node: the local planner on a ROS 1 graph. It plans at ~rate_hz from the newest
 // odometry (position, velocity; acceleration from ~accel_topic) along the newest global path,
 // with the pipeline's planner, warm-started from the unflown part of its previous plan, and
-// publishes each plan as a MultiDOFJointTrajectory that starts at the odometry's stamp. A failed
-// plan publishes a braking trajectory along the rest of the last safe one (the same braking as
-// `c3to fly`). The field is either the pipeline's own, fed by the clouds (~field: in_process),
+// publishes each plan as a MultiDOFJointTrajectory that starts at the odometry's stamp. It replans
+// with `c3to fly`'s local recovery rules (flight::Replanner: nearer local goals, ~nearer_goal_attempts;
+// via points for a vehicle stuck at rest, ~detour_to_via_when_stuck). A failed plan publishes a
+// braking trajectory along the rest of the last safe one (the same braking as `c3to fly`). The field is either the pipeline's own, fed by the clouds (~field: in_process),
 // or the snapshots a c3to_mapping_node writes, reloaded on each "field updated" message
 // (~field: snapshots). docs/ros.md.
 
@@ -13,6 +14,7 @@
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
 #include "c3to/flight_motion.hpp"
+#include "c3to/flight_replanner.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/plugin_registry.hpp"
@@ -146,6 +148,15 @@ class SnapshotLoader {
   std::thread thread_;  // last: starts after the members it uses
 };
 
+/// An integer parameter in [0, most] (ROS parameters read as doubles here).
+int count_param(const ros::NodeHandle& node, const std::string& name, int fallback, int most) {
+  const double value = param(node, name, static_cast<double>(fallback));
+  if (!(value >= 0.0 && value <= most) || value != std::floor(value)) {
+    throw Error("parameter ~" + name + " must be an integer from 0 to " + std::to_string(most));
+  }
+  return static_cast<int>(value);
+}
+
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& node, ros::NodeHandle& priv, PipelineConfig config, PluginRegistry& registry)
@@ -153,8 +164,10 @@ class PlannerNode {
         config_(std::move(config)),
         registry_(registry),
         input_(topics_.frame) {
-    const FlightOptions flight;
+    FlightOptions flight;
     braking_jerk_ = param(priv, "braking_jerk", flight.braking_jerk);
+    flight.nearer_goal_attempts = count_param(priv, "nearer_goal_attempts", flight.nearer_goal_attempts, 8);
+    flight.detour_to_via_when_stuck = count_param(priv, "detour_to_via_when_stuck", flight.detour_to_via_when_stuck, 1000);
     if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     // As in c3to fly: the plans' time scale keeps the pipeline's dynamic_limits (else 2 m/s and
@@ -167,7 +180,7 @@ class PlannerNode {
     options.v_max = v_max;
     options.a_max = braking_;
     options.limits_horizon_s = 2.0 * period_;
-    planner_ = std::make_unique<Planner>(config_, registry_, options);
+    replanner_ = std::make_unique<flight::Replanner>(config_, registry_, options, flight);
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
     tracking_tolerance_ = std::max(0.0, param(priv, "tracking_tolerance_m", 0.2));
     max_snapshot_age_ = param(priv, "max_snapshot_age_s", 3.0);
@@ -288,12 +301,12 @@ class PlannerNode {
     if (const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get())) {
       warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
     }
-    const PlanResult result = planner_->plan(state, path_, *field, warm);
+    const PlanResult result = replanner_->plan(state, path_, *field, warm).result;
     ++plans_;
     last_status_ = to_string(result.status);
     last_loop_ms_ = result.loop_time_ms;
     if (result.success && result.status == PlanStatus::kOk && result.duration_s > 0.0) {
-      motion_ = std::make_unique<flight::PlannedMotion>(*planner_, result);
+      motion_ = std::make_unique<flight::PlannedMotion>(replanner_->planner(), result);
       motion_stamp_ = stamp;
       publish(result.duration_s, result, state, *field);
     } else if (!result.success) {
@@ -437,7 +450,7 @@ class PlannerNode {
   StateInput input_;
   double braking_ = 3.0;  // m/s^2
   double braking_jerk_;
-  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<flight::Replanner> replanner_;
   double period_ = 0.5, sample_dt_ = 0.05;
   bool snapshots_ = false;
   std::string snapshot_param_;

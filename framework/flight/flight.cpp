@@ -6,8 +6,8 @@
 #include "global_route.hpp"
 #include "mapping_thread.hpp"
 #include "path_progress.hpp"
-#include "replanner.hpp"
 #include "c3to/flight_motion.hpp"
+#include "c3to/flight_replanner.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -245,7 +245,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         WarmStart warm;
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
-        flight::Replan replan = replanner.plan(state, route, *field, warm);
+        flight::Replan replan = replanner.plan(state, route, progress, *field, warm);
         if (replan.stuck) ++r.stuck_plans;
         plan.nearer_goal_attempts = replan.nearer_goal_attempts;
         plan.global_replan = replan.global_replan;

@@ -21,6 +21,17 @@ double PathProgress::update(const Vec3& position, double reach_m) {
   return remaining();
 }
 
+std::vector<Vec3> PathProgress::ahead(const Aabb& window) const {
+  // The segment the projection lies on begins at the last waypoint at or before it.
+  std::size_t first = 0;
+  while (first + 1 < cumulative_.size() && cumulative_[first + 1] <= arc_) ++first;
+  std::size_t last = first;
+  // Past the projection's own segment, the first waypoint outside the window ends the stretch.
+  while (last + 1 < waypoints_.size() && (last <= first || window.contains(waypoints_[last]))) ++last;
+  return std::vector<Vec3>(waypoints_.begin() + static_cast<std::ptrdiff_t>(first),
+                           waypoints_.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+}
+
 double PathProgress::nearest_arc(const Vec3& position, double from, double to) const {
   if (waypoints_.size() == 1) return 0.0;
   double best_arc = from, best = std::numeric_limits<double>::infinity();

@@ -22,6 +22,13 @@ class PathProgress {
   /// back). Returns the path length left.
   double update(const Vec3& position, double reach_m);
 
+  /// The part of the path a local plan from the projection may aim at: from the start of the
+  /// projection's segment along the path up to and including the first waypoint after it outside
+  /// `window` (the end of the path if none). A local goal taken from it lies on the stretch the
+  /// vehicle reaches along the path inside the window: never on a leg the path flew already, nor
+  /// on a later leg that passes near the vehicle (beyond a wall, on a loop) after leaving it.
+  std::vector<Vec3> ahead(const Aabb& window) const;
+
   double remaining() const { return length_ - arc_; }
   double length() const { return length_; }
   /// Arc length of the projection from the path's start.

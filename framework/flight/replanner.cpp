@@ -1,4 +1,7 @@
-#include "replanner.hpp"
+#include "c3to/flight_replanner.hpp"
+
+#include "global_route.hpp"
+#include "path_progress.hpp"
 
 #include <algorithm>
 
@@ -43,28 +46,39 @@ bool Replanner::trajectory_failed(const PlanResult& result) {
   }
 }
 
-Replan Replanner::plan(const VehicleState& state, GlobalRoute& route, const DistanceField& field,
-                       const WarmStart& warm) {
-  Replan out;
+Replan Replanner::plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress,
+                       const DistanceField& field, const WarmStart& warm) {
+  const int revision = route.revision();
   route.replan_if_blocked(state.position, field, robot_radius_);
   const bool at_rest = state.velocity.norm() < kAtRestSpeed;
   if (!at_rest) replanned_while_stuck_ = false;
   // A vehicle at rest whose plans keep failing: the path it is given may lead nowhere from here
   // (a corner the map now shows closed, a door it cannot pass), so ask once per stop for a new
   // one from where it is.
+  bool global_replan = false;
   if (options_.global_replan_when_stuck > 0 && at_rest && !replanned_while_stuck_ &&
       failed_in_a_row_ >= options_.global_replan_when_stuck && route.can_replan()) {
     replanned_while_stuck_ = true;
-    out.global_replan = route.replan_from(state.position, field);
+    global_replan = route.replan_from(state.position, field);
   }
+  if (route.revision() != revision) progress.reset(route.path().waypoints, state.position);
+  GlobalPath ahead;
+  ahead.waypoints = progress.ahead(Aabb::from_centre(state.position, window_size_));
+  Replan out = plan(state, ahead, field, warm);
+  out.global_replan = global_replan;
+  return out;
+}
+
+Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                       const WarmStart& warm) {
+  Replan out;
   out.stuck = options_.detour_to_via_when_stuck > 0 && failed_in_a_row_ >= options_.detour_to_via_when_stuck &&
-              at_rest;
+              state.velocity.norm() < kAtRestSpeed;
   Planner& planner = out.stuck ? stuck_planner_ : planner_;
   out.planner = &planner;
-  out.result = planner.plan(state, route.path(), field, warm);
+  out.result = planner.plan(state, path, field, warm);
   if (!out.result.success && options_.nearer_goal_attempts > 0 && trajectory_failed(out.result)) {
-    out.result = plan_nearer(planner, state, route.path(), field, warm, std::move(out.result),
-                             out.nearer_goal_attempts);
+    out.result = plan_nearer(planner, state, path, field, warm, std::move(out.result), out.nearer_goal_attempts);
   }
   failed_in_a_row_ = out.result.success ? 0 : failed_in_a_row_ + 1;
   if (out.result.success && out.result.status == PlanStatus::kOk) replanned_while_stuck_ = false;

@@ -11,13 +11,16 @@
 //     the global path planned again from where it is on the current map
 //     (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
 // The paper's behaviour is one plan and nothing else: nearer_goal_attempts = 0,
-// detour_to_via_when_stuck = 0, global_replan_when_stuck = 0.
+// detour_to_via_when_stuck = 0, global_replan_when_stuck = 0. c3to::fly and the ROS planner node
+// replan through it, so that a vehicle recovers the same way in simulation and on a robot.
 
 #include "c3to/flight.hpp"
 #include "c3to/planner.hpp"
-#include "global_route.hpp"
 
 namespace c3to::flight {
+
+class GlobalRoute;   // the flight's global path (framework/flight/global_route.hpp)
+class PathProgress;  // the vehicle's projection onto it (framework/flight/path_progress.hpp)
 
 /// What one replanning step did.
 struct Replan {
@@ -33,8 +36,16 @@ class Replanner {
   Replanner(const PipelineConfig& config, const PluginRegistry& registry, const PlannerOptions& planner_options,
             const FlightOptions& options);
 
-  /// Plans from `state` along `route`'s path on `field` (the route may be replanned first).
-  Replan plan(const VehicleState& state, GlobalRoute& route, const DistanceField& field, const WarmStart& warm);
+  /// Plans from `state` along `path` on `field` with the local recovery rules (nearer goals,
+  /// via points for a vehicle stuck at rest); the global path is the caller's.
+  Replan plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field, const WarmStart& warm);
+  /// The same along `route`'s path, which is first replanned when the map shows it blocked, or
+  /// from the vehicle when it is stuck at rest (FlightOptions::global_replan_when_stuck). The
+  /// plan aims along the stretch of the path ahead of the vehicle's projection that stays in the
+  /// local window (PathProgress::ahead), so that a loop's later leg, or one behind a wall, that
+  /// passes near the vehicle is not taken for the way on; `progress` follows a new path.
+  Replan plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress, const DistanceField& field,
+              const WarmStart& warm);
 
   /// The main planner (a successful plan's motion samples it: every planner has the same
   /// trajectory parameterisation).

@@ -51,6 +51,30 @@ TEST(PathProgress, TheReturnLegPassingNearTheVehicleIsNotTakenForProgress) {
   EXPECT_NEAR(progress.arc(), 18.0, 1e-9);
 }
 
+TEST(PathProgress, AheadIsTheStretchInTheWindowFromTheProjection) {
+  // Out 10 m and back 1 m beside the outbound leg, waypoints every metre.
+  std::vector<Vec3> path;
+  for (int x = 0; x <= 10; ++x) path.emplace_back(x, 0, 0);
+  for (int x = 10; x >= 0; --x) path.emplace_back(x, 1, 0);
+  flight::PathProgress progress;
+  progress.reset(path, Vec3(2.5, 0, 0));
+  // The window round the vehicle (x from -1 to 6) holds both legs; the stretch ahead runs from
+  // the projection's segment (waypoint 2) to the first waypoint outside the window (x = 7), not
+  // on to the return leg beside the vehicle.
+  const std::vector<Vec3> ahead = progress.ahead(Aabb::from_centre(Vec3(2.5, 0, 0), Vec3(7, 7, 3)));
+  ASSERT_EQ(ahead.size(), 6u);
+  EXPECT_EQ(ahead.front(), Vec3(2, 0, 0));
+  EXPECT_EQ(ahead.back(), Vec3(7, 0, 0));
+  // Near the turn the stretch rounds it and ends where the return leg leaves the window.
+  progress.reset(path, Vec3(9.5, 0, 0));
+  const std::vector<Vec3> turn = progress.ahead(Aabb::from_centre(Vec3(9.5, 0, 0), Vec3(7, 7, 3)));
+  EXPECT_EQ(turn.front(), Vec3(9, 0, 0));
+  EXPECT_EQ(turn.back(), Vec3(5, 1, 0));
+  // At the end only the last waypoint is left.
+  progress.reset(path, Vec3(0, 1.2, 0));
+  EXPECT_EQ(progress.ahead(Aabb::from_centre(Vec3(0, 1.2, 0), Vec3(7, 7, 3))), std::vector<Vec3>{Vec3(0, 1, 0)});
+}
+
 TEST(PathProgress, ASingleWaypointHasNothingLeft) {
   flight::PathProgress progress;
   progress.reset({Vec3(1, 2, 3)}, Vec3::Zero());
