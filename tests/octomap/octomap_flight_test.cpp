@@ -107,6 +107,51 @@ world: []
   EXPECT_GT(revisions, 3u);
 }
 
+/// The S1 corridor (examples/scenarios/s1_corridor_one_obstacle.yaml) moved by `offset`.
+std::string shifted_s1(const Vec3& offset) {
+  auto at = [&](double x, double y, double z) {
+    const Vec3 p = Vec3(x, y, z) + offset;
+    return "[" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + "]";
+  };
+  std::string path;
+  for (double x : {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 10.0}) {
+    path += (path.empty() ? "" : ", ") + at(x, 0.0, 1.5);
+  }
+  return "name: s1_moved\nstart: " + at(0.0, 0.0, 1.5) + "\nglobal_path: [" + path + "]\nworld:\n" +
+         "  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}\n" +
+         "  - {type: box, centre: " + at(5.0, 3.75, 2.0) + ", size: [14.0, 0.5, 4.0]}\n" +
+         "  - {type: box, centre: " + at(5.0, -3.75, 2.0) + ", size: [14.0, 0.5, 4.0]}\n" +
+         "  - {type: cylinder, centre: " + at(1.5, 0.15, 2.0) + ", radius: 0.3, height: 4.0, mapped: false}\n";
+}
+
+TEST(OctomapFlight, TheShippedPipelineFliesAWorldWhereverItLies) {
+  // examples/pipelines/flight_octomap.yaml holds no bounds: its EDT box follows the vehicle, so
+  // the S1 corridor 60 m east and 40 m south of where it usually lies flies as S1 does (a box
+  // fixed round the usual corridor read all of it `outside`, as free: the pole unseen).
+  test::TempDir dir;
+  const Scenario scenario = load_scenario(dir.write("s1_moved.yaml", shifted_s1(Vec3(60.0, -40.0, 0.0))));
+  PluginRegistry registry;
+  registry.load_search_path();
+  register_builtin_classes(registry);
+  const PipelineConfig config =
+      load_pipeline(std::string(C3TO_SOURCE_DIR) + "/examples/pipelines/flight_octomap.yaml", registry);
+  FlightOptions options;
+  options.max_time_s = 40.0;
+  options.lidar.range_noise_stddev = 0.03;
+  const FlightResult flight = fly(config, registry, scenario, options);
+  std::printf("%s", flight.summary().c_str());
+  EXPECT_EQ(flight.status, FlightStatus::kReachedGoal) << flight.message;
+  EXPECT_EQ(flight.collisions, 0);
+  EXPECT_GE(flight.min_clearance_m, scenario.robot_radius);
+  EXPECT_LT(flight.min_clearance_m, 1.5) << "the flight never came near the pole";
+  // The field served the vehicle's surroundings all the way: no flown sample fell outside the box.
+  int outside = 0;
+  for (const FlightSample& s : flight.samples) outside += s.field_status == PointStatus::kOutside ? 1 : 0;
+  EXPECT_EQ(outside, 0) << "of " << flight.samples.size() << " flown samples";
+  ASSERT_GT(flight.region_update_ms.count, flight.plans);
+  EXPECT_GT(flight.region_update_ms.max, 10.0 * flight.region_update_ms.median) << "the box never moved";
+}
+
 TEST(OctomapFlight, AScenarioGroundTruthFileThatCannotBeReadNamesTheFileAndKey) {
   test::TempDir dir;
   const std::string path = dir.write("bad.yaml", "name: bad\nstart: [0, 0, 0]\nglobal_path: [[1, 0, 0]]\n"
