@@ -245,7 +245,8 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         WarmStart warm;
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
-        flight::Replan replan = replanner.plan(state, route, progress, *field, warm);
+        const bool stalling = t - improved_at > 0.5 * options.stall_time_s;
+        flight::Replan replan = replanner.plan(state, route, progress, *field, warm, stalling);
         if (replan.stuck) ++r.stuck_plans;
         plan.nearer_goal_attempts = replan.nearer_goal_attempts;
         plan.global_replan = replan.global_replan;
@@ -367,12 +368,11 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       break;
     }
     if (route.revision() != progress_revision) {
-      // A new global path: progress counts along it from here on.
+      // A new global path: progress counts along it from here on, within the same stall time
+      // (a planner that keeps finding paths the vehicle cannot follow must not fly forever).
       progress.reset(route.path().waypoints, state.position);
       progress_revision = route.revision();
       best_remaining = progress.remaining();
-      improved_at = t;
-      flown_at_improvement = r.distance_m;
     } else {
       // The projection may move as far as the vehicle flew since the last step, and a little
       // more for a path that bends away from the vehicle's line.

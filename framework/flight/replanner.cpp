@@ -47,17 +47,16 @@ bool Replanner::trajectory_failed(const PlanResult& result) {
 }
 
 Replan Replanner::plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress,
-                       const DistanceField& field, const WarmStart& warm) {
+                       const DistanceField& field, const WarmStart& warm, bool stalling) {
   const int revision = route.revision();
   route.replan_if_blocked(state.position, field, robot_radius_);
+  // A vehicle stuck where its path leads nowhere (a corner the map now shows closed, a door it
+  // cannot pass, a wall across a given path) asks once per stop for a new path from where it is.
   const bool at_rest = state.velocity.norm() < kAtRestSpeed;
-  if (!at_rest) replanned_while_stuck_ = false;
-  // A vehicle at rest whose plans keep failing: the path it is given may lead nowhere from here
-  // (a corner the map now shows closed, a door it cannot pass), so ask once per stop for a new
-  // one from where it is.
+  const bool stuck = stalling || (at_rest && failed_in_a_row_ >= options_.global_replan_when_stuck);
+  if (!stuck) replanned_while_stuck_ = false;
   bool global_replan = false;
-  if (options_.global_replan_when_stuck > 0 && at_rest && !replanned_while_stuck_ &&
-      failed_in_a_row_ >= options_.global_replan_when_stuck && route.can_replan()) {
+  if (options_.global_replan_when_stuck > 0 && stuck && !replanned_while_stuck_ && route.can_replan()) {
     replanned_while_stuck_ = true;
     global_replan = route.replan_from(state.position, field);
   }

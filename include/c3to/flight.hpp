@@ -115,10 +115,12 @@ struct FlightOptions {
   /// harder, and where the field only guesses — unknown space read as free — braking is safer);
   /// only when none does does the vehicle brake. Each attempt costs about one plan.
   int nearer_goal_attempts = 2;
-  /// A vehicle stuck at rest has its global path planned again from where it is, on the current
-  /// map (the pipeline's global_planner; nothing without one): when the last
-  /// `global_replan_when_stuck` plans (default 4) failed and the vehicle is below 0.05 m/s. Once
-  /// per stop: the vehicle must move (or a plan succeed) before it asks again. 0: never.
+  /// A stuck vehicle has its global path planned again from where it is, on the current map
+  /// (the pipeline's global_planner; nothing without one): when the last
+  /// `global_replan_when_stuck` plans (default 4) failed with the vehicle below 0.05 m/s, or the
+  /// flight made no progress along the path for half of stall_time_s (a vehicle hovering before
+  /// a stepped-back goal plans successfully, and is stuck all the same). Once per stop: the
+  /// vehicle must get going again before it asks again. 0: never.
   int global_replan_when_stuck = 4;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
@@ -130,8 +132,8 @@ struct FlightOptions {
   /// path, which follows the vehicle along the path: a path that turns away from its goal or
   /// loops back near its start is progress all the way) has not shrunk by `stall_progress_m`
   /// (default 0.25 m) within `stall_time_s` (default 8 s) the flight ends with kNoProgress, or
-  /// with kOscillation when the vehicle flew more than 4 x stall_progress_m in that time. A new
-  /// global path (a goal-only flight's replan) restarts the count along it.
+  /// with kOscillation when the vehicle flew more than 4 x stall_progress_m in that time. On a new
+  /// global path (a replan) progress is measured along it from there on, within the same time.
   double stall_time_s = 8.0;
   double stall_progress_m = 0.25;
   /// Metres (default 0: off, the map starts empty). When > 0 the prior map

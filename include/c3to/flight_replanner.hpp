@@ -7,9 +7,10 @@
 //     way to the failed goal, then the next waypoint — before the vehicle brakes; a nearer plan
 //     is flown only when it stays in observed space;
 //   - a vehicle stuck at rest (failed plans in a row, below 0.05 m/s) may end its plan at a
-//     detour's via point beside the obstacle (FlightOptions::detour_to_via_when_stuck), and has
-//     the global path planned again from where it is on the current map
-//     (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
+//     detour's via point beside the obstacle (FlightOptions::detour_to_via_when_stuck);
+//   - a vehicle stuck (failed plans in a row at rest, or no progress along the path for half the
+//     stall time) has the global path planned again from where it is on the current map, once
+//     per stop (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
 // The paper's behaviour is one plan and nothing else: nearer_goal_attempts = 0,
 // detour_to_via_when_stuck = 0, global_replan_when_stuck = 0. c3to::fly and the ROS planner node
 // replan through it, so that a vehicle recovers the same way in simulation and on a robot.
@@ -44,8 +45,11 @@ class Replanner {
   /// plan aims along the stretch of the path ahead of the vehicle's projection that stays in the
   /// local window (PathProgress::ahead), so that a loop's later leg, or one behind a wall, that
   /// passes near the vehicle is not taken for the way on; `progress` follows a new path.
+  /// `stalling`: the flight has made no progress along the path for half its stall time (a
+  /// vehicle that hovers before a stepped-back goal plans successfully and is stuck all the
+  /// same); it asks for a new global path as a failed vehicle at rest does.
   Replan plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress, const DistanceField& field,
-              const WarmStart& warm);
+              const WarmStart& warm, bool stalling = false);
 
   /// The main planner (a successful plan's motion samples it: every planner has the same
   /// trajectory parameterisation).

@@ -255,6 +255,43 @@ TEST(Flight, AUTurnRoundAThinWallIsFlownWithoutCuttingIt) {
   EXPECT_GT(single.plans_failed, 5);
 }
 
+// A given path straight through a wall across the corridor, whose only opening is beside the far
+// wall: the local planner stops before the wall (its goals step back along the path) and no
+// detour reaches 2 m across. Stuck, the vehicle has the pipeline's global planner plan a new path
+// from where it is, through the opening; without that rule the flight stalls.
+TEST(Flight, AVehicleStuckBeforeAWallAcrossItsPathGetsANewGlobalPath) {
+  Scenario scenario = load_scenario(test::kS1);
+  std::vector<Primitive> world;
+  for (const Primitive& p : scenario.world.primitives())
+    if (p.type != Primitive::Type::kCylinder) world.push_back(p);  // floor and corridor walls
+  Primitive wall;  // across the corridor at x = 4, open from y = 2 to the left wall's face (3.5)
+  wall.type = Primitive::Type::kBox;
+  wall.centre = Vec3(4.0, -0.75, 2.0);
+  wall.size = Vec3(0.2, 5.5, 4.0);
+  world.push_back(wall);
+  scenario.world = World(world);
+  const std::string world_file = temp_file("wall_across.yaml");
+  save_world_file(scenario.world, world_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", world_file);
+  ASSERT_TRUE(config.global_planner);
+
+  FlightOptions stays = quick();
+  stays.global_replan_when_stuck = 0;
+  const FlightResult stalled = fly(config, test::registry(), scenario, stays);
+  EXPECT_FALSE(stalled.success) << stalled.summary();
+  EXPECT_EQ(stalled.stuck_global_replans, 0);
+
+  const FlightResult f = fly(config, test::registry(), scenario, quick());
+  ASSERT_TRUE(f.success) << f.summary();
+  EXPECT_GE(f.stuck_global_replans, 1);
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
+  // It went through the opening.
+  double widest_y = -1e9;
+  for (const FlightSample& sample : f.samples) widest_y = std::max(widest_y, sample.state.position.y());
+  EXPECT_GT(widest_y, 2.0);
+}
+
 // A mission that loops out and back to near its start: the straight-line distance to the goal
 // grows for longer than the stall time on the way out, which the old rule called oscillation.
 // Progress along the path counts the whole loop as progress.
