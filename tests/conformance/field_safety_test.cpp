@@ -60,13 +60,17 @@ std::vector<std::string> policies(const conf::ConformanceSuite& suite) {
 }
 
 /// The Ceres example pipeline (its own field entry is not used: plan() takes the field).
-Planner& planner() {
-  static PipelineConfig config = [] {
+const PipelineConfig& planner_config() {
+  static const PipelineConfig config = [] {
     PipelineConfig c = load_pipeline(kExamples + "pipelines/ceres.yaml", default_registry());
     substitute(c, "scenario", kExamples + "scenarios/s1_corridor_one_obstacle.yaml");
     return c;
   }();
-  static Planner p(config, default_registry());
+  return config;
+}
+
+Planner& planner() {
+  static Planner p(planner_config(), default_registry());
   return p;
 }
 
@@ -102,18 +106,29 @@ TEST(FieldSafety, ATrajectoryThroughAnObstacleIsNeverASuccess) {
   // The global path runs straight through the sphere.
   GlobalPath path;
   for (double x = 0.0; x <= 3.3; x += 0.25) path.waypoints.emplace_back(x, 0.0, 1.0);
+  // A success must route around the sphere with the pipeline's robot_radius of exact clearance;
+  // some fields must give one (a planner that fails every plan would pass the check vacuously).
   const Vec3 start(0.0, 0.0, 1.0);
+  int successes = 0;
   for (const FieldCase& c : field_cases()) {
     for (const std::string& policy : policies(c.suite())) {
       conf::FieldRequest request;
       request.unknown_space = policy;
       const PlanResult r = planner().plan(start, path, *c.suite().field(request)->snapshot());
-      std::printf("%s, unknown_space %s: %s\n", c.name, policy.c_str(), to_string(r.status));
-      if (!r.success) continue;
-      EXPECT_GE(true_clearance(r, conf::standard_world().truth), 0.0)
-          << c.name << ", unknown_space " << policy << ": a successful plan passes through an obstacle";
+      if (!r.success) {
+        std::printf("%s, unknown_space %s: %s\n", c.name, policy.c_str(), to_string(r.status));
+        continue;
+      }
+      ++successes;
+      const double clearance = true_clearance(r, conf::standard_world().truth);
+      const double radius = planner_config().robot_radius;
+      std::printf("%s, unknown_space %s: %s, exact clearance %.3f m (robot radius %.2f m)\n", c.name, policy.c_str(),
+                  to_string(r.status), clearance, radius);
+      EXPECT_GE(clearance, radius) << c.name << ", unknown_space " << policy
+                                   << ": a successful plan comes closer to the obstacle than the robot radius";
     }
   }
+  EXPECT_GE(successes, 1) << "no field gave a successful plan around the sphere: nothing was checked";
 }
 
 /// A mapping field of the S1 scenario built from one scan taken at the start: a depth camera's,

@@ -1,6 +1,7 @@
 // A real-time flight: the voxel ESDF maps on its own thread while the vehicle flies, paced to
-// wall time, taking off once the map holds the first scan. Every plan takes the newest snapshot and says how old the scan behind it is; plans
-// still join continuously; the mapping thread's figures add up.
+// wall time, taking off once the map holds the first scan. It reaches the goal past the pole
+// without a collision; every plan takes the newest snapshot and says how old the scan behind it
+// is; plans still join continuously; the mapping thread's figures add up.
 
 #include "c3to/flight.hpp"
 #include "planner_support.hpp"
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace c3to {
 namespace {
@@ -23,18 +25,14 @@ TEST(RealtimeFlight, PlansOnTheNewestSnapshotWithItsAge) {
   const double scan_period = 1.0 / o.lidar_rate_hz;
   const FlightResult f = fly(config, test::registry(), scenario, o);
 
-  // Whether the vehicle gets past the pole depends on how far the mapping thread lags behind
-  // wall time on this machine (on a loaded one, seconds); what a real-time flight reports may
-  // not: a success is a ground-truth success, and a collision is one.
-  SCOPED_TRACE(f.summary());
-  EXPECT_EQ(f.success, f.status == FlightStatus::kReachedGoal);
-  if (f.success) {
-    EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
-  }
-  if (f.min_clearance_m < scenario.robot_radius) {
-    EXPECT_EQ(f.status, FlightStatus::kCollision);
-    EXPECT_EQ(f.collisions, 1);
-  }
+  // The flight reaches the goal past the pole without a collision: max_time_s leaves room for a
+  // mapping thread that lags behind wall time on a loaded machine. A success is a ground-truth
+  // success: every flown sample keeps the robot radius of exact clearance.
+  std::printf("%s\n", f.summary().c_str());
+  EXPECT_EQ(f.status, FlightStatus::kReachedGoal) << to_string(f.status);
+  EXPECT_TRUE(f.success);
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
   EXPECT_GT(f.plans, 3);
   EXPECT_LE(f.max_velocity_jump_relative, 1e-6);
   EXPECT_LE(f.max_acceleration_jump_relative, 1e-6);

@@ -65,11 +65,15 @@ TEST(Planner, RaisingSigmaRaisesClearance) {
   }
 }
 
+// Safe: the ground-truth clearance along the whole plan is at least the robot radius, the
+// pipeline's and the scenario's.
 TEST(Planner, S2WithCeresIsSafe) {
-  const Plan p = plan_scenario(test::pipeline("ceres.yaml", test::kS2), test::kS2);
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS2);
+  const Plan p = plan_scenario(config, test::kS2);
   ASSERT_TRUE(p.result.success) << p.result.report();
   EXPECT_LT(p.metrics.goal_error_m, 0.01);
-  EXPECT_GT(p.metrics.min_clearance_m, 0.0);
+  EXPECT_GE(p.metrics.min_clearance_m, config.robot_radius) << p.result.report();
+  EXPECT_GE(p.metrics.min_clearance_m, load_scenario(test::kS2).robot_radius) << p.result.report();
 }
 
 TEST(Planner, ArcLengthBarrierSamplingSeesThePoleThePapersFiveSamplesMiss) {

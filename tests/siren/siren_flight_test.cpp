@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace c3to {
@@ -58,7 +59,17 @@ TEST(SirenFlight, RealtimeTrainsWhileThePlannerFlies) {
   o.lidar_rate_hz = 5.0;
   const double scan_period = 1.0 / o.lidar_rate_hz;
   const FlightResult f = fly(siren_pipeline(), default_registry(), scenario, o);
-  EXPECT_GT(f.plans, 1) << f.summary();
+  std::printf("%s\n", f.summary().c_str());
+  // Three seconds take the vehicle towards the pole, not past it: the flight ends at the time
+  // limit, never in a collision, with the ground-truth clearance kept and plans that succeeded.
+  EXPECT_EQ(f.status, FlightStatus::kTimeLimit) << to_string(f.status);
+  EXPECT_EQ(f.collisions, 0);
+  EXPECT_GE(f.min_clearance_m, scenario.robot_radius);
+  int successful_plans = 0;
+  for (const FlightPlan& p : f.plan_log) successful_plans += p.result.success ? 1 : 0;
+  EXPECT_GE(successful_plans, 1);
+  EXPECT_EQ(successful_plans, f.plans - f.plans_failed);
+  EXPECT_GT(f.plans, 1);
   EXPECT_GE(f.map_update_ms.count, 1);
   EXPECT_LE(f.map_update_ms.count + f.scans_dropped, f.scans);
   EXPECT_LE(f.max_velocity_jump_relative, 1e-6);
