@@ -2,6 +2,7 @@
 
 #include "api/yaml_read.hpp"
 #include "c3to/error.hpp"
+#include "elf_check.hpp"
 
 #include <dlfcn.h>
 #include <spdlog/spdlog.h>
@@ -162,6 +163,11 @@ struct PluginRegistry::Impl {
     if (std::find(files.begin(), files.end(), path_string) != files.end()) return;
     std::error_code ec;
     if (!fs::is_regular_file(path_string, ec)) throw Error(path_text + ": plugin file does not exist");
+    // dlopen maps the file's segments as its headers say; one that runs past the end of a
+    // truncated file is a SIGBUS inside the dynamic loader, so such a file is refused here.
+    if (const std::string problem = elf::load_problem(path_string); !problem.empty()) {
+      throw Error(path_text + ": cannot load plugin: " + problem);
+    }
 
     void* handle = dlopen(path_string.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {

@@ -1,13 +1,16 @@
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
 
+#include <elf.h>
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -244,6 +247,188 @@ TEST(PluginIndex, EveryPluginOfTheBuildTreeHasAManifestSoIndexingLoadsNone) {
   ASSERT_NE(registry.find("analytic_field"), nullptr);
   ASSERT_EQ(registry.files().size(), 1u);
   EXPECT_NE(registry.files()[0].find("c3to_analytic_field.so"), std::string::npos);
+}
+
+// Broken shared objects. dlopen maps a file's segments as its headers say, so a truncated one was
+// a SIGBUS inside glibc's loader; each must be refused before that with a message naming the file.
+const std::string kRealPlugin = kPlugins + "/c3to_analytic_field.so";
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+// A copy of a real plugin of the build tree cut to its first `size` bytes.
+std::string truncated_copy(const std::string& path, std::size_t size) {
+  return write_bytes(path, read_bytes(kRealPlugin).substr(0, size));
+}
+
+// A copy of a real plugin with its ELF header changed by `patch`.
+template <class F>
+std::string patched_copy(const std::string& path, F&& patch) {
+  std::string bytes = read_bytes(kRealPlugin);
+  Elf64_Ehdr header;
+  EXPECT_GE(bytes.size(), sizeof header);
+  std::memcpy(&header, bytes.data(), sizeof header);
+  patch(header);
+  std::memcpy(&bytes[0], &header, sizeof header);
+  return write_bytes(path, bytes);
+}
+
+Elf64_Half machine_of_this_host() {
+  Elf64_Ehdr header;
+  std::memcpy(&header, read_bytes(kRealPlugin).data(), sizeof header);
+  return header.e_machine;
+}
+
+void expect_contains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+
+TEST(BrokenSharedObject, ATruncatedCopyOfARealPluginIsRefusedSayingWhereItsSegmentEnds) {
+  const std::string dir = make_dir("broken_truncated");
+  const std::uint64_t full = std::filesystem::file_size(kRealPlugin);
+  ASSERT_GT(full, 4096u);
+  const std::string path = truncated_copy(dir + "/c3to_cut.so", 4096);
+  PluginRegistry registry;
+  const std::string message = error_of([&] { registry.load_file(path); });
+  expect_contains(message, path + ": cannot load plugin: truncated: PT_LOAD segment ends at byte ");
+  expect_contains(message, ", the file has 4096 bytes");
+  // The end reported is where the real file's segments end: past the cut, within the whole file.
+  const std::string marker = "ends at byte ";
+  const std::size_t at = message.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  const std::uint64_t end = std::stoull(message.substr(at + marker.size()));
+  EXPECT_GT(end, 4096u);
+  EXPECT_LE(end, full);
+  EXPECT_TRUE(registry.files().empty());
+}
+
+TEST(BrokenSharedObject, ACopyCutInsideItsHeadersIsRefusedSayingWhatIsMissing) {
+  const std::string dir = make_dir("broken_headers");
+  PluginRegistry registry;
+  const std::string program_headers = truncated_copy(dir + "/c3to_cut_phdr.so", 100);
+  std::string message = error_of([&] { registry.load_file(program_headers); });
+  expect_contains(message, "c3to_cut_phdr.so: cannot load plugin: truncated: the program headers end at byte ");
+  expect_contains(message, ", the file has 100 bytes");
+
+  const std::string elf_header = truncated_copy(dir + "/c3to_cut_ehdr.so", 40);
+  message = error_of([&] { registry.load_file(elf_header); });
+  expect_contains(message, "c3to_cut_ehdr.so: cannot load plugin: truncated: the ELF header needs " +
+                               std::to_string(sizeof(Elf64_Ehdr)) + " bytes, the file has 40 bytes");
+
+  const std::string magic = truncated_copy(dir + "/c3to_cut_magic.so", 3);
+  message = error_of([&] { registry.load_file(magic); });
+  expect_contains(message, "c3to_cut_magic.so: cannot load plugin: not an ELF file");
+}
+
+TEST(BrokenSharedObject, AZeroLengthFileIsRefused) {
+  const std::string path = write_bytes(make_dir("broken_empty") + "/c3to_empty.so", "");
+  PluginRegistry registry;
+  expect_contains(error_of([&] { registry.load_file(path); }), path + ": cannot load plugin: the file is empty (0 bytes)");
+}
+
+TEST(BrokenSharedObject, AnotherMachineIsRefusedNamingBothMachines) {
+  const Elf64_Half host = machine_of_this_host();
+  if (host != EM_X86_64 && host != EM_AARCH64) GTEST_SKIP() << "the expected names are known for x86_64 and aarch64";
+  const Elf64_Half other = host == EM_X86_64 ? EM_AARCH64 : EM_X86_64;
+  const std::string path =
+      patched_copy(make_dir("broken_machine") + "/c3to_foreign.so", [&](Elf64_Ehdr& h) { h.e_machine = other; });
+  PluginRegistry registry;
+  expect_contains(error_of([&] { registry.load_file(path); }),
+                  path + ": cannot load plugin: " +
+                      (host == EM_X86_64 ? "built for aarch64, this host is x86_64" : "built for x86_64, this host is aarch64"));
+}
+
+TEST(BrokenSharedObject, A32BitElfClassIsRefused) {
+  if (sizeof(void*) != 8) GTEST_SKIP() << "a 64-bit host";
+  const std::string path =
+      patched_copy(make_dir("broken_class") + "/c3to_32bit.so", [](Elf64_Ehdr& h) { h.e_ident[EI_CLASS] = ELFCLASS32; });
+  PluginRegistry registry;
+  expect_contains(error_of([&] { registry.load_file(path); }),
+                  path + ": cannot load plugin: built for 32-bit (ELFCLASS32), this host is 64-bit (ELFCLASS64)");
+}
+
+TEST(BrokenSharedObject, AnExecutableIsRefused) {
+  const std::string path =
+      patched_copy(make_dir("broken_type") + "/c3to_exec.so", [](Elf64_Ehdr& h) { h.e_type = ET_EXEC; });
+  PluginRegistry registry;
+  expect_contains(error_of([&] { registry.load_file(path); }),
+                  path + ": cannot load plugin: an executable (ELF type ET_EXEC), not a shared object");
+}
+
+// What `c3to plan` and `c3to info` do (index) and what `c3to plugins` does (load everything).
+TEST(BrokenSharedObject, EachIsAWarningWhenIndexingAndTheRealPluginsStillLoad) {
+  const std::string dir = make_dir("broken_all");
+  install_good_plugin(dir, "c3to_good.so", kGoodClasses);
+  const std::vector<std::string> broken = {
+      truncated_copy(dir + "/c3to_cut.so", 4096),
+      write_bytes(dir + "/c3to_empty.so", ""),
+      patched_copy(dir + "/c3to_foreign.so", [](Elf64_Ehdr& h) { h.e_machine = EM_S390; }),
+      patched_copy(dir + "/c3to_32bit.so", [](Elf64_Ehdr& h) { h.e_ident[EI_CLASS] = ELFCLASS32; }),
+  };
+  PluginRegistry registry;
+  LogCapture log;
+  registry.index_search_path({dir});
+  for (const std::string& file : broken) expect_contains(log.text(), "plugin skipped: " + file + ": cannot load plugin: ");
+  EXPECT_NE(registry.find("test_last_waypoint"), nullptr);
+  EXPECT_NE(registry.find("analytic_field"), nullptr);
+  EXPECT_NE(registry.find("quintic_polynomial"), nullptr);
+  expect_contains(registry.unknown_class_message("field", "cut_field"), "a plugin that could not be loaded: " + broken[0]);
+
+  // Loading everything lists every problem and still loads every real plugin.
+  const std::string message = error_of([&] { registry.load_all(); });
+  expect_contains(message, "4 plugin problems");
+  for (const std::string& file : broken) expect_contains(message, file + ": cannot load plugin: ");
+  const std::size_t real = static_cast<std::size_t>(std::count_if(
+      std::filesystem::directory_iterator(kPlugins), std::filesystem::directory_iterator(),
+      [](const std::filesystem::directory_entry& e) { return e.path().extension() == ".so"; }));
+  EXPECT_EQ(registry.files().size(), real + 1);  // the build tree's plugins and the good copy
+}
+
+TEST(BrokenSharedObject, ATruncatedFileShadowingARealPluginIsAWarningNamingIt) {
+  const std::string dir = make_dir("broken_shadow");
+  const std::string path = truncated_copy(dir + "/c3to_analytic_field.so", 4096);
+  {
+    PluginRegistry registry;
+    LogCapture log;
+    registry.index_search_path({dir});
+    expect_contains(log.text(), "plugin skipped: " + path + ": cannot load plugin: truncated: PT_LOAD segment ends at byte ");
+    expect_contains(log.text(), "plugin " + kRealPlugin + " is shadowed by " + path);
+    // The file name is taken by the broken file, so its class is missing and the file is named.
+    EXPECT_EQ(registry.find("analytic_field"), nullptr);
+    expect_contains(registry.unknown_class_message("field", "analytic_field"), "a plugin that could not be loaded: " + path);
+    EXPECT_NE(registry.find("quintic_polynomial"), nullptr);
+    // `c3to plugins`: an error naming it.
+    PluginRegistry strict;
+    expect_contains(error_of([&] { strict.load_search_path({dir}); }), path + ": cannot load plugin: truncated");
+  }
+  {
+    // Beside a manifest that is not YAML: both are warnings.
+    std::ofstream(PluginRegistry::manifest_path(path)) << "plugin: [not closed\n";
+    PluginRegistry registry;
+    LogCapture log;
+    registry.index_search_path({dir});
+    expect_contains(log.text(), "c3to_analytic_field.manifest");
+    expect_contains(log.text(), "plugin skipped: " + path + ": cannot load plugin: truncated");
+    EXPECT_NE(registry.find("quintic_polynomial"), nullptr);
+  }
+  {
+    // Beside the real plugin's manifest it is indexed without loading; asking for its class is an
+    // error naming the file.
+    std::filesystem::copy_file(PluginRegistry::manifest_path(kRealPlugin), PluginRegistry::manifest_path(path),
+                               std::filesystem::copy_options::overwrite_existing);
+    PluginRegistry registry;
+    registry.index_search_path({dir});
+    expect_contains(error_of([&] { registry.find("analytic_field"); }), path + ": cannot load plugin: truncated");
+    EXPECT_NE(registry.find("quintic_polynomial"), nullptr);
+  }
 }
 
 TEST(PluginLoader, RejectsTwoPluginsClaimingTheSameClassNamingBothFiles) {
