@@ -39,4 +39,4 @@ set_source_files_properties(avx2_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;
 set_source_files_properties(avx512_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 set_target_properties(c3to_siren_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-c3to_add_plugin(siren_field SOURCES siren_field.cpp model_inspector.cpp LIBRARIES c3to_siren_core ${TORCH_LIBRARIES})
+c3to_add_plugin(siren_field SOURCES siren_field.cpp model_inspector.cpp LIBRARIES c3to_siren_core spdlog::spdlog ${TORCH_LIBRARIES})

@@ -17,6 +17,8 @@
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -175,7 +177,15 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     content.evaluator = previous->content().evaluator;
     content.bounds = box;
     const Aabb& before = previous->content().bounds;
-    if (grows_ && !before.empty() && (before.min != box.min || before.max != box.max)) ++box_growths_;
+    if (grows_ && (before.empty() || before.min != box.min || before.max != box.max)) {
+      if (!before.empty()) ++box_growths_;
+      const Aabb& o = samples_.observed();
+      spdlog::debug("{}: round {}: the network's box {} [{:.2f}, {:.2f}, {:.2f}] .. [{:.2f}, {:.2f}, {:.2f}] "
+                    "(growth {}), observed [{:.2f}, {:.2f}, {:.2f}] .. [{:.2f}, {:.2f}, {:.2f}]",
+                    config_.origin, rounds_, before.empty() ? "is" : "grew to", box.min.x(), box.min.y(), box.min.z(),
+                    box.max.x(), box.max.y(), box.max.z(), box_growths_, o.min.x(), o.min.y(), o.min.z(), o.max.x(),
+                    o.max.y(), o.max.z());
+    }
     content.observed = samples_.observed();
     if (teacher_field && config_.teacher_observed_cell > 0.0) {
       content.observed_cells = ObservedCells::of_teacher(*teacher_field, content.observed, config_.teacher_observed_cell);
