@@ -41,10 +41,11 @@ c3to::Points points_in_box_a(int n, std::uint64_t seed) {
   return p;
 }
 
-bool kernel_runs(FusedKernel k) {
-  return k == FusedKernel::kAvx512 ? __builtin_cpu_supports("avx512f")
-         : k == FusedKernel::kAvx2 ? __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
-                                   : true;
+// The instruction set a fused kernel needs and this CPU lacks, or nullptr when it runs.
+const char* kernel_missing(FusedKernel k) {
+  return k == FusedKernel::kAvx512 ? (__builtin_cpu_supports("avx512f") ? nullptr : "avx512f")
+         : k == FusedKernel::kAvx2 ? (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? nullptr : "avx2/fma")
+                                   : nullptr;
 }
 
 TEST(NetworkBox, TheObservedBoxGrownByTheMarginThenFacesMoveOnlyWhenPassed) {
@@ -87,8 +88,13 @@ TEST(InputRenormalisation, TheSameFunctionOnTheFusedPathAndThroughLibtorch) {
     EXPECT_EQ(after.weights[1], before.weights[1]);
     EXPECT_TRUE((change.ratio.array() > 1.0).all()) << change.ratio.transpose();
 
+    // The portable kernel always runs; a SIMD kernel this CPU cannot run is named as not checked.
     for (const FusedKernel k : {FusedKernel::kAvx512, FusedKernel::kAvx2, FusedKernel::kPortable}) {
-      if (!kernel_runs(k)) continue;
+      if (const char* missing = kernel_missing(k)) {
+        std::printf("width %d, fused %s: NOT CHECKED, this CPU lacks %s\n", width,
+                    k == FusedKernel::kAvx512 ? "avx512" : "avx2", missing);
+        continue;
+      }
       const FusedSiren a(before, k), b(after, k);
       Eigen::VectorXd va, vb;
       Eigen::Matrix3Xd ga, gb;

@@ -48,12 +48,16 @@ TEST_P(FusedAgainstLibtorch, ValuesAndGradientsAgree) {
   const NetCase c = GetParam();
   auto fused_params = network(c.layers, c.width, c.omega_first, c.omega, c.seed, "fused");
   fused_params["fused_kernel"] = c.kernel;
-  const bool runs = c.kernel == "avx512" ? __builtin_cpu_supports("avx512f")
-                    : c.kernel == "avx2"  ? __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
-                                          : true;
-  if (!runs) {
-    EXPECT_THROW(make_field("siren_field", fused_params), c3to::Error);  // a clear error on such a CPU
-    return;
+  const char* missing = c.kernel == "avx512" ? (__builtin_cpu_supports("avx512f") ? nullptr : "avx512f")
+                        : c.kernel == "avx2"
+                            ? (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? nullptr : "avx2/fma")
+                            : nullptr;
+  if (missing) {
+    // A clear error on such a CPU; the comparison needs the kernel, so it is skipped.
+    EXPECT_THROW(make_field("siren_field", fused_params), c3to::Error)
+        << "fused_kernel " << c.kernel << " accepted on a CPU without " << missing;
+    GTEST_SKIP() << "fused_kernel " << c.kernel << " cannot run: this CPU lacks " << missing
+                 << " (checked only that the field refuses it)";
   }
   const auto fused = make_field("siren_field", fused_params);
   const char* label = c.kernel == "avx512" ? "(AVX-512)" : c.kernel == "avx2" ? "(AVX2)" : "(portable)";

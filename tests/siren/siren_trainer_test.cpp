@@ -72,23 +72,26 @@ struct Case {
 
 class FusedGradients : public ::testing::TestWithParam<Case> {
  protected:
-  // On a CPU without the kernel's instruction set the trainer refuses it; true when it runs.
-  static bool kernel_runs() {
+  // On a CPU without the kernel's instruction set the trainer refuses it with a clear error
+  // (checked here), and the test, which needs the kernel, is skipped and says why.
+  void SetUp() override {
     const FusedKernel k = GetParam().kernel;
-    const bool runs = k == FusedKernel::kAvx512 ? __builtin_cpu_supports("avx512f")
-                      : k == FusedKernel::kAvx2 ? __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
-                                                : true;
-    if (!runs) {
-      EXPECT_THROW(FusedTrainer(random_network(1, 16, 1), TrainingOptions{}, k), c3to::Error);
+    const char* missing = k == FusedKernel::kAvx512 ? (__builtin_cpu_supports("avx512f") ? nullptr : "avx512f")
+                          : k == FusedKernel::kAvx2
+                              ? (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? nullptr : "avx2/fma")
+                              : nullptr;
+    if (missing) {
+      EXPECT_THROW(FusedTrainer(random_network(1, 16, 1), TrainingOptions{}, k), c3to::Error)
+          << "the " << GetParam().name << " kernel accepted on a CPU without " << missing;
+      GTEST_SKIP() << "the " << GetParam().name << " kernel cannot run: this CPU lacks " << missing
+                   << " (checked only that the trainer refuses it)";
     }
-    return runs;
   }
 };
 
 // Widths that are and are not multiples of the SIMD sine kernels' rows (16), 1 to 3 sine
 // layers; pass sizes that divide the set, do not, and exceed it.
 TEST_P(FusedGradients, MatchLibtorchAutograd) {
-  if (!kernel_runs()) return;
   const struct {
     int layers, width, exact, bound, chunk;
   } shapes[] = {{1, 16, 40, 0, 0}, {2, 32, 300, 200, 128}, {3, 48, 257, 63, 100}, {3, 64, 500, 0, 1000}, {2, 20, 90, 30, 7}};
@@ -124,7 +127,6 @@ TEST_P(FusedGradients, MatchLibtorchAutograd) {
 
 // A few AdamW steps from the same start end at the same weights.
 TEST_P(FusedGradients, AdamWStepsMatchLibtorch) {
-  if (!kernel_runs()) return;
   const SirenWeights w = random_network(2, 32, 5);
   TrainingOptions reference_options = options_with_every_term(0), fused_options = options_with_every_term(64);
   reference_options.learning_rate = fused_options.learning_rate = 1e-3;  // not the default: moves below are ~lr
