@@ -14,9 +14,10 @@
 // flight's local window around the vehicle). The rolling box is computed over the served region
 // grown by max_distance plus a cell, and only the served region is published, so its values
 // equal those of an EDT over the whole map; its cost grows with the window, not with the map.
-// Until the first region arrives a rolling source serves the whole map, built when a snapshot
-// is first asked for, so that a user that never sets a region (a ROS mapping or planner node,
-// c3to probe) still gets a field, and a flight's survey before take-off computes no EDT at all.
+// Until the first region arrives a rolling source serves the whole map, brought up to date with
+// the octree when a snapshot is asked for (not at every scan), so that a user that never sets a
+// region (a ROS mapping or planner node, c3to probe) still gets a field for the cost of one EDT
+// update per snapshot, and a flight's survey before take-off computes no EDT at all.
 //
 // An EDT that would need more than max_edt_memory_mb at the map's resolution is served at the
 // finest coarser octree level that fits (cells of 2^level voxels per side, octree_level.hpp):
@@ -215,16 +216,14 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   FieldPtr snapshot() const override {
-    {
-      std::lock_guard<std::mutex> lock(snapshot_mutex_);
-      if (snapshot_ || !rolling()) return snapshot_;
-    }
-    // A rolling source asked for a field before any region of interest serves the whole map
-    // (see the file comment). The map mutex first, as integrate() takes them.
-    std::lock_guard<std::mutex> map_lock(map_mutex_);
-    if (!edt_ && !following_region_ && tree_->size() > 0) {
-      // The source is not const, only this call: building the EDT changes no value a caller sees.
-      const_cast<OctomapFieldSource*>(this)->rebuild_edt(map_bounds(max_distance_), false);
+    if (rolling()) {
+      // Before any region of interest a rolling source serves the whole map, updated here (see
+      // the file comment). The map mutex first, as integrate() takes them.
+      std::lock_guard<std::mutex> map_lock(map_mutex_);
+      if (!following_region_ && whole_map_stale_ && tree_->size() > 0) {
+        // The source is not const, only this call: the EDT it updates is no value a caller sees.
+        const_cast<OctomapFieldSource*>(this)->refresh_whole_map();
+      }
     }
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     return snapshot_;
@@ -336,10 +335,19 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   void refresh_edt() {
     if (following_region_) {
       update_edt();  // changes outside the box wait in the octree for the box's next move
-    } else if (rolling() && !edt_) {
-      // No region and no snapshot asked for yet (a flight's survey before take-off): the octree
-      // keeps the scans, the first region or snapshot computes the EDT.
-    } else if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
+    } else if (rolling()) {
+      // No region yet: the octree keeps the scans (and their changed keys), the next snapshot
+      // asked for or the first region brings the EDT up to date.
+      whole_map_stale_ = true;
+    } else {
+      refresh_whole_map();
+    }
+  }
+
+  /// The EDT over bounds_min/bounds_max or over the map's box, brought up to date with the tree.
+  void refresh_whole_map() {
+    whole_map_stale_ = false;
+    if (edt_ && (!fixed_bounds_.empty() || grid_covers(map_bounds()))) {
       update_edt();
     } else {
       // The map grew past the box that follows it (or there was none yet): a new EDT, with room
@@ -595,6 +603,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double memory_limit_;
   double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
   bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it
+  bool whole_map_stale_ = true;    ///< rolling, before any region: the tree changed since the last EDT update
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
 
   mutable std::mutex map_mutex_;  ///< guards the tree, the EDT and publishing_
