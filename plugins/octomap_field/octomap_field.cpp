@@ -151,8 +151,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s.real("rolling_margin", 0.0,
            "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
            "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
-           "the new region when a region leaves it; until the first region it serves the whole map, computed when a "
-           "snapshot is first asked for; excludes bounds_min/bounds_max")
+           "the new region when a region leaves it; until the first region it serves the whole map, brought up to date "
+           "when a snapshot is asked for; excludes bounds_min/bounds_max")
         .range(0.0, 1000.0);
     s.real("max_edt_memory_mb", 2048.0,
            "MiB an EDT (with its snapshot copies) may use. One needing more at the map's resolution is served at "
