@@ -25,9 +25,19 @@ std::vector<Vec3> PathProgress::ahead(const Aabb& window) const {
   // The segment the projection lies on begins at the last waypoint at or before it.
   std::size_t first = 0;
   while (first + 1 < cumulative_.size() && cumulative_[first + 1] <= arc_) ++first;
+  // The stretch ends at the first waypoint outside the window once the path has been in it; a
+  // vehicle carried off the path, with none of it in its window, keeps the rest of the path to
+  // find its way back to.
   std::size_t last = first;
-  // Past the projection's own segment, the first waypoint outside the window ends the stretch.
-  while (last + 1 < waypoints_.size() && (last <= first || window.contains(waypoints_[last]))) ++last;
+  bool entered = window.contains(waypoints_[first]);
+  while (last + 1 < waypoints_.size()) {
+    ++last;
+    if (window.contains(waypoints_[last])) {
+      entered = true;
+    } else if (entered) {
+      break;
+    }
+  }
   return std::vector<Vec3>(waypoints_.begin() + static_cast<std::ptrdiff_t>(first),
                            waypoints_.begin() + static_cast<std::ptrdiff_t>(last) + 1);
 }

@@ -23,8 +23,9 @@ class PathProgress {
   double update(const Vec3& position, double reach_m);
 
   /// The part of the path a local plan from the projection may aim at: from the start of the
-  /// projection's segment along the path up to and including the first waypoint after it outside
-  /// `window` (the end of the path if none). A local goal taken from it lies on the stretch the
+  /// projection's segment along the path up to and including the first waypoint outside
+  /// `window` once the path has been inside it (the rest of the path when it never is: the
+  /// vehicle was carried off it and must find its way back). A local goal taken from it lies on the stretch the
   /// vehicle reaches along the path inside the window: never on a leg the path flew already, nor
   /// on a later leg that passes near the vehicle (beyond a wall, on a loop) after leaving it.
   std::vector<Vec3> ahead(const Aabb& window) const;

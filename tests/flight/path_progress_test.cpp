@@ -70,6 +70,9 @@ TEST(PathProgress, AheadIsTheStretchInTheWindowFromTheProjection) {
   const std::vector<Vec3> turn = progress.ahead(Aabb::from_centre(Vec3(9.5, 0, 0), Vec3(7, 7, 3)));
   EXPECT_EQ(turn.front(), Vec3(9, 0, 0));
   EXPECT_EQ(turn.back(), Vec3(5, 1, 0));
+  // Carried off the path (3 m above it), with none of it in the window: the rest of the path.
+  progress.reset(path, Vec3(2.5, 0, 0));
+  EXPECT_EQ(progress.ahead(Aabb::from_centre(Vec3(2.5, 0, 3.0), Vec3(7, 7, 3))).size(), path.size() - 2);
   // At the end only the last waypoint is left.
   progress.reset(path, Vec3(0, 1.2, 0));
   EXPECT_EQ(progress.ahead(Aabb::from_centre(Vec3(0, 1.2, 0), Vec3(7, 7, 3))), std::vector<Vec3>{Vec3(0, 1, 0)});
