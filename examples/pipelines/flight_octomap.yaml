@@ -27,6 +27,14 @@ goal_selector:
   # reach of the path (S2 seed 4 climbed over the low box's unseen top until no waypoint was in
   # its 3.2 m high window, then hovered) flies back towards it
   params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
+# Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
+# blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
+# planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space the
+# map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
+# planned again when the map shows it blocked.
+global_planner:
+  plugin: lazy_theta_star
+  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved

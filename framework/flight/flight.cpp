@@ -430,6 +430,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   r.global_plans = route.plans();
   r.global_plan_failures = route.failures();
   r.global_path = route.path();
+  r.global_plan_message = route.message();
   r.mean_clearance_m = clearance_sum / static_cast<double>(r.samples.size());
   r.unknown_share = static_cast<double>(unknown_samples) / static_cast<double>(r.samples.size());
   r.loop_time_ms = SeriesStats::of(loop_ms);

@@ -45,6 +45,7 @@ json flight_json(const FlightResult& f) {
   j["plans_failed"] = f.plans_failed;
   j["global_plans"] = f.global_plans;
   j["global_plan_failures"] = f.global_plan_failures;
+  j["global_plan_message"] = f.global_plan_message;
   j["brakes"] = f.brakes;
   j["stuck_plans"] = f.stuck_plans;
   j["nearer_goal_plans"] = f.nearer_goal_plans;
@@ -161,7 +162,10 @@ std::string FlightResult::summary() const {
   if (stuck_plans > 0) row("plans for a vehicle stuck at rest (via points allowed)", "%d", stuck_plans);
   if (nearer_goal_plans > 0) row("plans flown to a nearer local goal after a failed one", "%d", nearer_goal_plans);
   if (stuck_global_replans > 0) row("global paths planned again for a vehicle stuck at rest", "%d", stuck_global_replans);
-  if (global_plans > 0) row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
+  if (global_plans > 0) {
+    row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
+    row("last global plan", "%s", global_plan_message.c_str());
+  }
   row("ground-truth clearance min / mean", "%.3f / %.3f m (robot radius %.2f m)", min_clearance_m, mean_clearance_m,
       robot_radius_m);
   row("collisions", "%d", collisions);

@@ -266,6 +266,7 @@ struct FlightResult {
   /// (for a scenario with its own path: 0, 0 and that path).
   int global_plans = 0, global_plan_failures = 0;
   GlobalPath global_path;
+  std::string global_plan_message;  ///< the global planner's answer to the last global plan
 
   std::vector<FlightSample> samples;
   std::vector<FlightPlan> plan_log;

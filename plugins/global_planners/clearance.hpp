@@ -25,10 +25,11 @@
 
 namespace c3to::global_planners {
 
-/// Whether a point of this status may be flown through: observed space, or unknown space when
-/// unknown_is_free. Outside the field's bounds never.
+/// Whether a point of this status may be flown through: observed space, or, when unknown_is_free,
+/// space the field knows nothing of — unknown, or outside its bounds (a rolling EDT box serves
+/// only the space round the vehicle; beyond it the map is as unknown as unseen space).
 inline bool status_passable(PointStatus status, bool unknown_is_free) {
-  return status == PointStatus::kObserved || (unknown_is_free && status == PointStatus::kUnknown);
+  return status == PointStatus::kObserved || (unknown_is_free && status != PointStatus::kObserved);
 }
 
 /// The tightest place a rejected check saw: its clearance and where it is. A place blocked by its

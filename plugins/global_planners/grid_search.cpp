@@ -44,7 +44,8 @@ void declare_grid_options(ParamSchema& s) {
   s.real("cost_decay", 2.0, "1/metres: how fast the clearance cost falls off with distance beyond robot_radius + clearance")
       .min(0.0);
   s.flag("unknown_is_free", false,
-         "space the field reports as unknown is traversable (default: only observed space is)");
+         "space the field reports as unknown or outside its bounds is traversable, with the distance the field "
+         "reads there (default: only observed space is)");
   s.integer("max_expansions", 0, "stop the search after this many expansions with status expansion_limit; 0: no limit")
       .min(0);
   s.real("check_spacing", 0.02,
