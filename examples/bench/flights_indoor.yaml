@@ -6,11 +6,9 @@
 # LiDAR with 3 cm range noise after a 2 m survey of the prior map (the floor without the unmapped
 # obstacles):
 #   c3to bench examples/bench/flights_indoor.yaml --out out/flights_indoor
-# 120 flights of up to 90 s simulated each; shard it (--shard K/N, then `c3to bench merge`).
-# The same floors with only the goal are examples/scenarios/indoor_goal_only.yaml; they need a
-# pipeline with a global_planner (flight_analytic.yaml has one; these three have none, and a bench
-# `set:` cannot add the key), e.g. c3to fly --pipeline ../pipelines/flight_analytic.yaml
-# --scenario ../scenarios/indoor_goal_only.yaml --seed N.
+# 240 flights of up to 90 s simulated each; shard it (--shard K/N, then `c3to bench merge`).
+# The same floors with only the goal (examples/scenarios/indoor_goal_only.yaml) are flown too: the
+# pipelines' global_planner plans each path on the prior map.
 name: flights_indoor
 description: 40 generated indoor floors flown closed-loop on the voxel, OctoMap and SIREN fields.
 mode: fly
@@ -25,5 +23,10 @@ scenarios:
   - file: ../scenarios/indoor.yaml
     label: indoor
     lidar: {range_noise_stddev: 0.03}   # a VLP-16's 3 cm (the flight's LiDAR otherwise)
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
+            21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40]
+  - file: ../scenarios/indoor_goal_only.yaml
+    label: indoor_goal_only
+    lidar: {range_noise_stddev: 0.03}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
             21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40]
