@@ -267,6 +267,11 @@ class PlannerNode {
       source_ = loader_->current();
       if (const std::string error = loader_->take_error(); !error.empty()) drops_.drop("field updated", error);
     }
+    // As c3to fly does: a field whose distances cover a box (a rolling EDT) serves the local
+    // window round the vehicle, not the whole map it loaded.
+    if (source_ && state.position.allFinite()) {
+      source_->set_region_of_interest(Aabb::from_centre(state.position, config_.local_window_size));
+    }
     const FieldPtr field = source_ ? source_->snapshot() : nullptr;
     if (!field) {
       ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
