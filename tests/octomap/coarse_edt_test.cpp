@@ -5,6 +5,7 @@
 // coarsest level does not fit. The maps are generated here at 2 cm.
 
 #include "octree_level.hpp"
+#include "log_capture.hpp"
 #include "plugin_fixture.hpp"
 #include "temp_dir.hpp"
 
@@ -13,18 +14,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
-#include <spdlog/sinks/ostream_sink.h>
-#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <random>
-#include <sstream>
 #include <string>
 
 namespace c3to {
 namespace {
 
 using ::testing::HasSubstr;
+using test::LogCapture;
 using test::make_field;
 using test::vec;
 using octomap_field::CellState;
@@ -89,22 +88,6 @@ FieldSamples query(const FieldSource& source, const Points& points) {
   source.snapshot()->evaluate(points, s, true);
   return s;
 }
-
-/// Captures what is logged at warn level and above while it lives.
-class LogCapture {
- public:
-  LogCapture() : previous_(spdlog::default_logger()) {
-    auto logger = std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(text_));
-    logger->set_level(spdlog::level::warn);
-    spdlog::set_default_logger(logger);
-  }
-  ~LogCapture() { spdlog::set_default_logger(previous_); }
-  std::string text() const { return text_.str(); }
-
- private:
-  std::ostringstream text_;
-  std::shared_ptr<spdlog::logger> previous_;
-};
 
 // The 2 cm EDT over the map grown by max_distance (2.2 x 2.2 x 1.6 m) needs ~45 MiB, at 4 cm
 // ~6 MiB, at 8 cm under 1 MiB: a 2 MiB limit gives 8 cm cells.

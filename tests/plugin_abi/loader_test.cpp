@@ -1,21 +1,21 @@
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
+#include "log_capture.hpp"
 
 #include <elf.h>
 #include <gtest/gtest.h>
-#include <spdlog/sinks/ostream_sink.h>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <string>
 
 namespace c3to {
 namespace {
+
+using test::LogCapture;
 
 const std::string kDir = C3TO_TEST_PLUGIN_DIR;
 const std::string kPlugins = C3TO_BUILD_DIR "/lib/c3to/plugins";
@@ -120,22 +120,6 @@ void install_good_plugin(const std::string& dir, const std::string& file, const 
 }
 
 const std::string kGoodClasses = "[{name: test_last_waypoint, kind: goal_selector}]";
-
-// Captures what the framework logs at warn level and above while it lives.
-class LogCapture {
- public:
-  LogCapture() : previous_(spdlog::default_logger()) {
-    auto logger = std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(text_));
-    logger->set_level(spdlog::level::warn);
-    spdlog::set_default_logger(logger);
-  }
-  ~LogCapture() { spdlog::set_default_logger(previous_); }
-  std::string text() const { return text_.str(); }
-
- private:
-  std::ostringstream text_;
-  std::shared_ptr<spdlog::logger> previous_;
-};
 
 TEST(PluginIndex, APluginWithAManifestIsLoadedOnlyWhenOneOfItsClassesIsLookedUp) {
   const std::string dir = make_dir("index_lazy");
