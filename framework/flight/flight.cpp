@@ -367,18 +367,17 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       r.message = "reached the goal";
       break;
     }
+    // The projection may move as far as the vehicle flew since the last step, and a little more
+    // for a path that bends away from the vehicle's line.
+    progress.update(state.position, (state.position - progress_position).norm() + 1.0);
+    progress_position = state.position;
     if (route.revision() != progress_revision) {
-      // A new global path: progress counts along it from here on, within the same stall time
-      // (a planner that keeps finding paths the vehicle cannot follow must not fly forever).
-      progress.reset(route.path().waypoints, state.position);
+      // A new global path (the replanner has put the projection on it): progress counts along
+      // it from here on, within the same stall time (a planner that keeps finding paths the
+      // vehicle cannot follow must not fly forever).
       progress_revision = route.revision();
       best_remaining = progress.remaining();
-    } else {
-      // The projection may move as far as the vehicle flew since the last step, and a little
-      // more for a path that bends away from the vehicle's line.
-      progress.update(state.position, (state.position - progress_position).norm() + 1.0);
     }
-    progress_position = state.position;
     if (progress.remaining() < best_remaining - options.stall_progress_m) {
       best_remaining = progress.remaining();
       improved_at = t;

@@ -1,5 +1,7 @@
 #include "global_route.hpp"
 
+#include "path_progress.hpp"
+
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
 
@@ -115,10 +117,7 @@ bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& sourc
 bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& field, double radius) {
   if (!goal_only_ || path_.waypoints.empty()) return false;
   const std::vector<Vec3>& w = path_.waypoints;
-  std::size_t nearest = 0;
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    if ((w[i] - position).squaredNorm() < (w[nearest] - position).squaredNorm()) nearest = i;
-  }
+  const std::size_t nearest = nearest_waypoint(w, position);
   // The rest of the path, every 0.1 m.
   std::vector<Vec3> samples;
   for (std::size_t i = nearest; i + 1 < w.size(); ++i) {

@@ -7,6 +7,14 @@
 
 namespace c3to::flight {
 
+std::size_t nearest_waypoint(const std::vector<Vec3>& path, const Vec3& position) {
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if ((path[i] - position).squaredNorm() < (path[nearest] - position).squaredNorm()) nearest = i;
+  }
+  return nearest;
+}
+
 void PathProgress::reset(const std::vector<Vec3>& path, const Vec3& position) {
   if (path.empty()) throw Error("path progress: the path has no waypoints");
   waypoints_ = path;

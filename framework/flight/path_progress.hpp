@@ -10,6 +10,10 @@
 
 namespace c3to::flight {
 
+/// The index of the waypoint of `path` (not empty) nearest `position` (the planner's own rule
+/// for the waypoint a local plan starts from).
+std::size_t nearest_waypoint(const std::vector<Vec3>& path, const Vec3& position);
+
 class PathProgress {
  public:
   /// Starts on `path` (at least one waypoint) from `position`: the projection is the path's

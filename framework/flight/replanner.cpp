@@ -13,15 +13,6 @@ PlannerOptions with_detour_to_via(PlannerOptions options) {
   return options;
 }
 
-/// The index of the waypoint nearest `position` (the planner's own rule).
-std::size_t nearest_waypoint(const std::vector<Vec3>& w, const Vec3& position) {
-  std::size_t nearest = 0;
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    if ((w[i] - position).squaredNorm() < (w[nearest] - position).squaredNorm()) nearest = i;
-  }
-  return nearest;
-}
-
 constexpr double kAtRestSpeed = 0.05;  // m/s
 
 }  // namespace
@@ -74,7 +65,6 @@ Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const 
   out.stuck = options_.detour_to_via_when_stuck > 0 && failed_in_a_row_ >= options_.detour_to_via_when_stuck &&
               state.velocity.norm() < kAtRestSpeed;
   Planner& planner = out.stuck ? stuck_planner_ : planner_;
-  out.planner = &planner;
   out.result = planner.plan(state, path, field, warm);
   if (!out.result.success && options_.nearer_goal_attempts > 0 && trajectory_failed(out.result)) {
     out.result = plan_nearer(planner, state, path, field, warm, std::move(out.result), out.nearer_goal_attempts);

@@ -26,7 +26,6 @@ class PathProgress;  // the vehicle's projection onto it (framework/flight/path_
 /// What one replanning step did.
 struct Replan {
   PlanResult result;
-  const Planner* planner = nullptr;  ///< the planner whose trajectory `result` parameterises
   bool stuck = false;                ///< planned for a vehicle stuck at rest (via points allowed)
   int nearer_goal_attempts = 0;      ///< plans towards nearer local goals after the first failed
   bool global_replan = false;        ///< the global path was planned again for the stuck vehicle
