@@ -59,4 +59,14 @@ target_link_libraries(c3to_framework PRIVATE nlohmann_json::nlohmann_json)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 set(C3TO_BENCH_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} -Wall -Wextra C3TO_NATIVE=${C3TO_NATIVE} C3TO_SANITIZE=${C3TO_SANITIZE}")
 configure_file(bench/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/bench/build_info.hpp @ONLY)
+# The revision is taken at each build (the file is rewritten only when it changed, so an unchanged
+# tree relinks nothing): a bench records the revision its binary was built from.
+set(c3to_revision_file ${CMAKE_CURRENT_BINARY_DIR}/bench/build_revision.cpp)
+add_custom_target(c3to_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${c3to_revision_file}
+          -P ${PROJECT_SOURCE_DIR}/cmake/C3toRevision.cmake
+  BYPRODUCTS ${c3to_revision_file}
+  COMMENT "Recording the source revision")
+target_sources(c3to_framework PRIVATE ${c3to_revision_file})
+add_dependencies(c3to_framework c3to_revision)
 target_include_directories(c3to_framework PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <array>
-#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <set>
@@ -15,26 +14,9 @@
 
 namespace c3to {
 
-namespace {
-
-std::string command_output(const std::string& command) {
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return "";
-  std::string out;
-  std::array<char, 256> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) out += buffer.data();
-  pclose(pipe);
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
-
-}  // namespace
-
 Provenance current_provenance(const std::string& command) {
   Provenance p;
-  p.git_revision = command_output(std::string("git -C '") + bench::kSourceDir +
-                                  "' describe --always --dirty --abbrev=12 2>/dev/null");
-  if (p.git_revision.empty()) p.git_revision = "unknown (no git checkout at " + std::string(bench::kSourceDir) + ")";
+  p.git_revision = bench::kBuildRevision;
   p.version = kVersion;
   p.build_type = bench::kBuildType;
   p.compiler = bench::kCompiler;

@@ -206,7 +206,7 @@ const std::vector<std::string>& bench_metric_names();
 
 /// How the machine and the build that ran a bench are described in every output.
 struct Provenance {
-  std::string git_revision;  ///< `git describe --always --dirty` of the source tree, or "unknown"
+  std::string git_revision;  ///< `git describe --always --dirty` of the source the binary was built from (taken at build time), or "unknown"
   std::string version;       ///< c3to version
   std::string build_type;    ///< CMAKE_BUILD_TYPE
   std::string compiler;      ///< compiler id and version
