@@ -309,6 +309,7 @@ BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, con
   s.scenario = parse_scenario(out.c_str(), file + " (generator seed " + std::to_string(seed) + ")",
                               fs::path(file).parent_path().string());
   s.label = label + " seed=" + std::to_string(seed);
+  s.family = label;
   const fs::path dir = fs::temp_directory_path() / "c3to_bench_worlds" / file_stem_of(bench_name);
   fs::create_directories(dir);
   s.file = (dir / (file_stem_of(s.label) + ".world.yaml")).string();
@@ -350,6 +351,7 @@ void read_scenarios(const YAML::Node& list, const std::string& file, const fs::p
         s.file = scenario_file;
         s.scenario = load_scenario(s.file);
         s.label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label") : s.scenario.name;
+        s.family = s.label;
         family.push_back(std::move(s));
       }
     } catch (const Error& e) {

@@ -42,12 +42,18 @@ struct Cell {
   double jerk = 0.0, max_v = kNan, max_a = kNan, violations = 0.0, collisions = 0.0;
   double field_error_mean = 0.0, field_error_max = kNan, map_update = 0.0, memory = 0.0;
   int field_measured = 0, mapped = 0;
-  std::string statuses, field;
+  std::vector<std::pair<std::string, int>> statuses;  // in order of first appearance
+  std::string field;
 
   void add(const RunRecord& row) {
     ++runs;
     successes += row.success;
-    if (statuses.find(row.status) == std::string::npos) statuses += (statuses.empty() ? "" : ", ") + row.status;
+    auto status = std::find_if(statuses.begin(), statuses.end(), [&](const auto& s) { return s.first == row.status; });
+    if (status == statuses.end()) {
+      statuses.emplace_back(row.status, 1);
+    } else {
+      ++status->second;
+    }
     if (field.empty()) field = row.field_description;
     loops.insert(loops.end(), row.loop_times_ms.begin(), row.loop_times_ms.end());
     cpu.insert(cpu.end(), row.cpu_times_ms.begin(), row.cpu_times_ms.end());
@@ -90,6 +96,14 @@ struct Cell {
     return sum / static_cast<double>(v.size());
   }
   double mean(double sum) const { return measured ? sum / measured : kNan; }
+  /// "reached_goal 38, no_progress 2" (a count only where the cell has more than one run).
+  std::string status_text() const {
+    std::string text;
+    for (const auto& [status, count] : statuses) {
+      text += (text.empty() ? "" : ", ") + status + (runs > 1 ? " " + std::to_string(count) : "");
+    }
+    return text;
+  }
 };
 
 const PaperRow* paper_row(const BenchSpec& spec, const BenchConfiguration& config, const std::string& scenario) {
@@ -156,13 +170,32 @@ std::string mode_text(const BenchSpec& spec) {
   return std::to_string(spec.repetitions) + " timed warm plans per run after " + std::to_string(spec.warmup) + " untimed";
 }
 
-// Per scenario: the table shaped like the paper's and the other metrics (plan and fly modes).
+// Per scenario, or per generated family (its seeds pooled): the table shaped like the paper's and
+// the other metrics (plan and fly modes). Families and scenarios without runs in this slice are
+// left out.
 std::string trajectory_tables(const BenchResults& r) {
   const BenchSpec& spec = r.spec;
   const bool paper = !spec.paper.rows.empty();
   std::string md;
-  for (const BenchScenario& scenario : spec.scenarios) {
-    md += "## " + scenario.label + " (" + scenario.scenario.name + ")\n\n";
+  for (std::size_t first = 0; first < spec.scenarios.size();) {
+    const BenchScenario& scenario = spec.scenarios[first];
+    std::size_t end = first;
+    while (end < spec.scenarios.size() && spec.scenarios[end].family == scenario.family) ++end;
+    const std::size_t members = end - first;
+    const auto in_group = [&spec, begin = first, end](const RunRecord& row) {
+      for (std::size_t k = begin; k < end; ++k) {
+        if (spec.scenarios[k].label == row.scenario) return true;
+      }
+      return false;
+    };
+    first = end;
+    if (std::none_of(r.rows.begin(), r.rows.end(), in_group)) continue;
+    if (members == 1) {
+      md += "## " + scenario.label + " (" + scenario.scenario.name + ")\n\n";
+    } else {
+      md += "## " + scenario.family + " (" + scenario.scenario.name + ", " + std::to_string(members) +
+            " generated scenarios pooled: " + spec.scenarios[end - members].label + " ... " + spec.scenarios[end - 1].label + ")\n\n";
+    }
     std::string header = "| configuration |";
     std::string rule = "|---|";
     for (const std::string& axis : spec.axis_names) {
@@ -193,7 +226,7 @@ std::string trajectory_tables(const BenchResults& r) {
     for (const BenchConfiguration& config : spec.configurations) {
       Cell cell;
       for (const RunRecord& row : r.rows) {
-        if (row.configuration == config.label && row.scenario == scenario.label) cell.add(row);
+        if (row.configuration == config.label && in_group(row)) cell.add(row);
       }
       if (cell.runs == 0) continue;
       std::string line = "| " + cell_text(config.label) + " |";
@@ -205,7 +238,7 @@ std::string trajectory_tables(const BenchResults& r) {
       line += " " + std::to_string(cell.successes) + "/" + std::to_string(cell.runs) + " |";
       for (const char* w : {"mean", "min", "max", "median", "p95"}) line += " " + fmt(cell.loop(w), "%.3f") + " |";
       line += " " + fmt(cell.loop("median", true), "%.3f") + " |";
-      const PaperRow* published = paper ? paper_row(spec, config, scenario.label) : nullptr;
+      const PaperRow* published = paper ? paper_row(spec, config, members == 1 ? scenario.label : scenario.family) : nullptr;
       if (paper) {
         if (published) {
           line += " " + fmt(published->loop_ms[0], "%.0f") + " / " + fmt(published->loop_ms[1], "%.0f") + " / " +
@@ -221,7 +254,7 @@ std::string trajectory_tables(const BenchResults& r) {
       if (paper) line += published ? " " + fmt(published->length_m) + " |" : " – |";
       md += line + "\n";
 
-      details += "| " + cell_text(config.label) + " | " + cell.statuses + " | " + fmt(cell.mean(cell.jerk), "%.3g") + " | " +
+      details += "| " + cell_text(config.label) + " | " + cell.status_text() + " | " + fmt(cell.mean(cell.jerk), "%.3g") + " | " +
                  fmt(cell.max_v) + " | " + fmt(cell.max_a) + " | " + fmt(cell.violations, "%.0f") + " | " +
                  fmt(cell.collisions, "%.0f") + " | " +
                  fmt(cell.field_measured ? cell.field_error_mean / cell.field_measured : kNan, "%.4f") + " / " +

@@ -4,6 +4,8 @@
 #include "path_progress.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace c3to::flight {
 namespace {
@@ -14,6 +16,32 @@ PlannerOptions with_detour_to_via(PlannerOptions options) {
 }
 
 constexpr double kAtRestSpeed = 0.05;  // m/s
+
+// The last waypoint of path[first..last] up to which every waypoint is in sight of `from`: the
+// straight line to it keeps `radius` from everything the field has observed. Walking along the
+// path and stopping at the first waypoint out of sight keeps a later leg that comes back into
+// view (across a loop, through the next door) out of it.
+std::size_t furthest_in_sight(const Vec3& from, const std::vector<Vec3>& path, std::size_t first, std::size_t last,
+                              const DistanceField& field, double radius) {
+  if (first > last) return first;
+  const double spacing = std::max(0.02, radius / 2.0);
+  std::vector<std::pair<std::size_t, Vec3>> samples;  // (waypoint, point on the line to it)
+  for (std::size_t k = first; k <= last; ++k) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((path[k] - from).norm() / spacing)));
+    for (int s = 1; s <= steps; ++s) samples.emplace_back(k, from + (path[k] - from) * (static_cast<double>(s) / steps));
+  }
+  Points points(3, static_cast<Eigen::Index>(samples.size()));
+  for (std::size_t i = 0; i < samples.size(); ++i) points.col(static_cast<Eigen::Index>(i)) = samples[i].second;
+  FieldSamples at;
+  field.evaluate(points, at, false);
+  std::size_t seen = first - 1;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const std::size_t k = samples[i].first;
+    if (at.status[i] == PointStatus::kObserved && at.distance[static_cast<Eigen::Index>(i)] < radius) break;
+    if (i + 1 == samples.size() || samples[i + 1].first != k) seen = k;
+  }
+  return seen;
+}
 
 }  // namespace
 
@@ -89,10 +117,15 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
     while (goal + 1 < w.size() && window.contains(w[goal + 1])) ++goal;
   }
   if (goal <= nearest + 1) return failed;
-  // Furthest first: half way to the failed goal, a quarter of the way ..., and the next waypoint
-  // last; at most nearer_goal_attempts of them, the next waypoint always among them.
+  // Furthest first: the furthest waypoint in sight, half way to the failed goal, a quarter of
+  // the way ..., and the next waypoint last; at most nearer_goal_attempts of them, the next
+  // waypoint always among them.
   std::vector<std::size_t> ends;
-  for (std::size_t step = (goal - nearest) / 2; step > 1; step /= 2) ends.push_back(nearest + step);
+  const std::size_t in_sight = furthest_in_sight(state.position, w, nearest + 1, goal - 1, field, robot_radius_);
+  if (in_sight > nearest + 1) ends.push_back(in_sight);
+  for (std::size_t step = (goal - nearest) / 2; step > 1; step /= 2) {
+    if (ends.empty() || nearest + step < ends.back()) ends.push_back(nearest + step);
+  }
   ends.push_back(nearest + 1);
   const auto limit = static_cast<std::size_t>(options_.nearer_goal_attempts);
   if (ends.size() > limit) ends.erase(ends.begin() + static_cast<std::ptrdiff_t>(limit - 1), ends.end() - 1);

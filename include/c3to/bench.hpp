@@ -13,7 +13,7 @@
 //                                       # on a grid (no planning; docs/bench.md)
 //   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
 //            prior_survey_m: 0,      # metres between prior-map survey poses (0: none; FlightOptions)
-//            nearer_goal_attempts: 2, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}
+//            nearer_goal_attempts: 3, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}
 //   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
 //              box_min: [x, y, z], box_max: [x, y, z]}
 //                                       # the field is queried at the voxel centres of box_min..
@@ -109,6 +109,9 @@ struct BenchConfiguration {
 /// One scenario of the matrix.
 struct BenchScenario {
   std::string label;
+  /// The bench file's entry it came from: its label, the same for every seed of a generated
+  /// family (`seeds:`); the summary pools a family's runs into one table.
+  std::string family;
   std::string file;                 ///< absolute path (substituted for ${scenario})
   Scenario scenario;
   std::vector<Vec3> scans;          ///< sensor positions of the mapping scans (plan, accuracy)
@@ -152,7 +155,7 @@ struct BenchSpec {
   double flight_step_s = 0.02;
   double flight_lidar_rate_hz = 10.0;
   double flight_prior_survey_m = 0.0;
-  /// fly mode: the loop's recovery rules, `flight: {nearer_goal_attempts: 2,
+  /// fly mode: the loop's recovery rules, `flight: {nearer_goal_attempts: 3,
   /// detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}` (FlightOptions' defaults; all 0:
   /// the paper's single plan per step)
   int flight_nearer_goal_attempts = FlightOptions{}.nearer_goal_attempts;

@@ -105,16 +105,18 @@ struct FlightOptions {
   /// 0.05 m/s), the next plan may end at a detour's via point beside the obstacle, from where
   /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never.
   int detour_to_via_when_stuck = 2;
-  /// Nearer local goals (default 2, 0 to 8; 0: never, the paper's one plan): when a plan fails
+  /// Nearer local goals (default 3, 0 to 8; 0: never, the paper's one plan): when a plan fails
   /// in its optimised trajectory (in_collision, enters_unknown, goal_not_reached,
   /// dynamic_limits_exceeded, solver_failed, non_finite: typically a trajectory that cuts the
   /// corner before a door), up to this many plans are made again, in the same step, towards
-  /// nearer waypoints of the path: half way to the failed goal (then a quarter ... when more
-  /// attempts are allowed), and the waypoint after the nearest one last. The first that succeeds
+  /// nearer waypoints of the path: the furthest waypoint in sight (every waypoint up to it seen
+  /// along a straight line that keeps robot_radius from what the field observed), half way to
+  /// the failed goal (then a quarter ... when more attempts are allowed), and the waypoint after
+  /// the nearest one last. The first that succeeds
   /// with every validation sample in observed space is flown (a nearer goal turns the vehicle
   /// harder, and where the field only guesses — unknown space read as free — braking is safer);
   /// only when none does does the vehicle brake. Each attempt costs about one plan.
-  int nearer_goal_attempts = 2;
+  int nearer_goal_attempts = 3;
   /// A stuck vehicle has its global path planned again from where it is, on the current map
   /// (the pipeline's global_planner; nothing without one): when the last
   /// `global_replan_when_stuck` plans (default 4) failed with the vehicle below 0.05 m/s, or the

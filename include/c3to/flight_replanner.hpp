@@ -3,9 +3,9 @@
 // snapshot, with the recovery rules that keep a vehicle going where the paper's single plan
 // would hover:
 //   - nearer local goals: when the optimised trajectory fails (it cuts a corner, enters unknown
-//     space, misses its goal), the plan is made again towards nearer points of the path — half
-//     way to the failed goal, then the next waypoint — before the vehicle brakes; a nearer plan
-//     is flown only when it stays in observed space;
+//     space, misses its goal), the plan is made again towards nearer points of the path — the
+//     furthest waypoint in sight, half way to the failed goal, then the next waypoint — before
+//     the vehicle brakes; a nearer plan is flown only when it stays in observed space;
 //   - a vehicle stuck at rest (failed plans in a row, below 0.05 m/s) may end its plan at a
 //     detour's via point beside the obstacle (FlightOptions::detour_to_via_when_stuck);
 //   - a vehicle stuck (failed plans in a row at rest, or no progress along the path for half the

@@ -283,6 +283,15 @@ TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
   EXPECT_GT(s1["metrics"]["path_length_m"].get<double>(), 9.0);
   EXPECT_LT(s1["metrics"]["goal_error_m"].get<double>(), 0.3);
   EXPECT_GT(s1["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);
+  // The forest's two seeds are one table, their runs pooled, their statuses counted.
+  const std::string summary = read_text(dir / "summary.md");
+  EXPECT_NE(summary.find("## forest ("), std::string::npos) << summary;
+  EXPECT_NE(summary.find("2 generated scenarios pooled: forest seed=1 ... forest seed=2"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("## forest seed=1"), std::string::npos) << summary;
+  const auto forest_runs = std::count_if(rows.begin(), rows.end(), [](const json& row) {
+    return row["scenario"].get<std::string>().rfind("forest", 0) == 0 && row["success"].get<bool>();
+  });
+  EXPECT_NE(summary.find("| " + std::to_string(forest_runs) + "/2 |"), std::string::npos) << summary;
 }
 
 TEST(BenchCliFly, APriorSurveyIsScannedBeforeTakeOffAndANegativeSpacingIsAnError) {
