@@ -1,29 +1,20 @@
 #!/usr/bin/env bash
-# Flies S1, S2 and seeded forests with one pipeline and prints a Markdown table of the flights
-# (from their own flight.json files) with the revision and CPU they ran on.
-#   scripts/flight_results.sh BUILD_DIR PIPELINE.yaml OUT_DIR [SEEDS...]
+# Runs the closed-loop flight benches and writes docs/flight_results.md from their outputs.
+#   scripts/flight_results.sh BUILD_DIR OUT_DIR [BENCH_NAME ...]
+# BENCH_NAME: a file of examples/bench/ without .yaml (default: flights_indoor flights_corridors
+# flights_forests flights_siren). Each bench writes OUT_DIR/NAME; a bench that fails stops the
+# script (a table is never made from a partial run without saying so: see its "runs" row).
+# To run a bench in slices on several machines, run `c3to bench --shard K/N` there and give the
+# folders to scripts/flight_results.py yourself.
 set -euo pipefail
-build=$1 pipeline=$2 out=$3
-shift 3
-seeds=${*:-1}
+build=$1 out=$2
+shift 2
+names=${*:-flights_indoor flights_corridors flights_forests flights_siren}
 root=$(cd "$(dirname "$0")/.." && pwd)
 dirs=()
-for scenario in s1_corridor_one_obstacle s2_corridor_obstacles; do
-  for seed in $seeds; do
-    dir="$out/$(basename "$pipeline" .yaml)/$scenario/$seed"
-    "$build/bin/c3to" fly --no-plots --pipeline "$pipeline" --scenario "$root/examples/scenarios/$scenario.yaml" \
-      --seed "$seed" --out "$dir" >/dev/null 2>&1 || true
-    dirs+=("$dir")
-  done
+for name in $names; do
+  "$build/bin/c3to" bench "$root/examples/bench/$name.yaml" --no-plots --out "$out/$name"
+  dirs+=("$out/$name")
 done
-for seed in $seeds; do
-  dir="$out/$(basename "$pipeline" .yaml)/forest/$seed"
-  mkdir -p "$dir"
-  sed "s/seed: 1,/seed: $seed,/" "$root/examples/scenarios/forest.yaml" > "$dir/forest.yaml"
-  "$build/bin/c3to" fly --no-plots --pipeline "$pipeline" --scenario "$dir/forest.yaml" --seed "$seed" --out "$dir" \
-    >/dev/null 2>&1 || true
-  dirs+=("$dir")
-done
-echo "Revision $(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ' (with local changes)'), CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo
-/usr/bin/python3 "$root/scripts/flight_table.py" "${dirs[@]}"
+/usr/bin/python3 "$root/scripts/flight_results.py" "${dirs[@]}" > "$root/docs/flight_results.md"
+echo "Wrote $root/docs/flight_results.md"

@@ -40,7 +40,7 @@ struct Cell {
   std::vector<double> loops, cpu;
   double clearance_mean = 0.0, clearance_min = kNan, length = 0.0;
   double jerk = 0.0, max_v = kNan, max_a = kNan, violations = 0.0, collisions = 0.0;
-  double field_error_mean = 0.0, field_error_max = kNan, map_update = 0.0, memory = 0.0;
+  double field_error_mean = 0.0, field_error_max = kNan, map_update = 0.0, memory = kNan;  // NaN: not measured (a flight's mapping field)
   int field_measured = 0, mapped = 0;
   std::vector<std::pair<std::string, int>> statuses;  // in order of first appearance
   std::string field;
@@ -79,7 +79,7 @@ struct Cell {
       map_update += metric(row, "map_update_ms");
       ++mapped;
     }
-    if (std::isfinite(metric(row, "field_memory_bytes"))) memory = std::max(memory, metric(row, "field_memory_bytes"));
+    if (std::isfinite(metric(row, "field_memory_bytes"))) memory = std::isfinite(memory) ? std::max(memory, metric(row, "field_memory_bytes")) : metric(row, "field_memory_bytes");
   }
 
   double loop(const char* which, bool cpu_time = false) const {
@@ -222,7 +222,7 @@ std::string trajectory_tables(const BenchResults& r) {
     }
     md += header + "\n" + rule + "\n";
 
-    std::string details = "| configuration | statuses | jerk integral m²/s⁵ | max v m/s | max a m/s² | dynamic violations | collisions | field error mean / max m | map update ms | field memory MiB | field |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::string details = "| configuration | statuses | jerk integral m²/s⁵ | max v m/s | max a m/s² | dynamic violations | collisions | field error mean / max m | map update ms (a flight: mapping and training, total) | field memory MiB | field |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchConfiguration& config : spec.configurations) {
       Cell cell;
       for (const RunRecord& row : r.rows) {

@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""Writes docs/flight_results.md from the results.json of `c3to bench` fly-mode runs.
+
+    scripts/flight_results.py OUT_DIR [OUT_DIR ...] > docs/flight_results.md
+
+Each OUT_DIR is one `c3to bench --out` folder. Folders of the same bench (slices run with --run
+or --shard) are pooled; they must come from one build (the same revision), else the script stops.
+Every figure in the output is computed here from the rows; nothing is typed by hand.
+"""
+import collections
+import json
+import re
+import statistics
+import sys
+
+
+def load(dirs):
+    benches = collections.OrderedDict()
+    for d in dirs:
+        with open(f"{d}/results.json") as f:
+            r = json.load(f)
+        name = r["bench"]["name"]
+        if name not in benches:
+            benches[name] = {"bench": r["bench"], "provenance": [r["provenance"]], "rows": {}}
+        b = benches[name]
+        first = b["provenance"][0]
+        if r["provenance"]["git_revision"] != first["git_revision"]:
+            sys.exit(f"{d}: bench '{name}' built from {r['provenance']['git_revision']}, another slice from "
+                     f"{first['git_revision']}: slices of different builds are not pooled")
+        if r["provenance"] is not first:
+            b["provenance"].append(r["provenance"])
+        for row in r["rows"]:
+            b["rows"][row["index"]] = row
+    return benches
+
+
+def family(scenario):
+    return re.sub(r" seed=\d+$", "", scenario)
+
+
+def fmt(v, spec="%.3f"):
+    return "–" if v is None else spec % v
+
+
+def command_text(command):
+    # The output folder is the machine's own; the rest says how the run was made.
+    return re.sub(r"--out \S+", "--out DIR", command)
+
+
+def provenance_table(b):
+    p = b["provenance"][0]
+    dates = sorted(q["date_utc"] for q in b["provenance"])
+    commands = sorted({command_text(q["command"]) for q in b["provenance"]})
+    lines = ["| provenance | |", "|---|---|",
+             f"| revision | `{p['git_revision']}` (c3to {p['version']}), the binary's own |",
+             f"| CPU | {p['cpu_model']} (ISA: {p['cpu_isa']}) |",
+             f"| build | {p['build_type']}, {p['compiler']}, flags `{p['cxx_flags'].strip()}` |",
+             f"| started | {', '.join(dates)} (UTC) |",
+             f"| runs | {len(b['rows'])} of the bench's {b['bench']['run_count']} |"]
+    for c in commands:
+        lines.append(f"| command | `{c}` |")
+    return "\n".join(lines)
+
+
+def metric(row, name):
+    return row["metrics"].get(name)
+
+
+def family_table(rows, configurations):
+    lines = ["| field (pipeline) | runs | reached goal | collisions | ground-truth clearance min / mean m | "
+             "flight time median s | plans (failed) per flight, median | loop median / p95 ms | statuses |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for config in configurations:
+        cell = [r for r in rows if r["configuration"] == config]
+        if not cell:
+            continue
+        reached = sum(r["status"] == "reached_goal" for r in cell)
+        collided = sum((metric(r, "collisions") or 0) > 0 for r in cell)
+        clear = [metric(r, "gt_min_clearance_m") for r in cell if metric(r, "gt_min_clearance_m") is not None]
+        means = [metric(r, "gt_mean_clearance_m") for r in cell if metric(r, "gt_mean_clearance_m") is not None]
+        times = [metric(r, "flight_time_s") for r in cell if r["status"] == "reached_goal"]
+        plans = [metric(r, "plans") for r in cell]
+        failed = [metric(r, "plans_failed") for r in cell]
+        loops = sorted(t for r in cell for t in r["loop_times_ms"])
+        p95 = loops[max(0, -(-95 * len(loops) // 100) - 1)] if loops else None
+        statuses = collections.Counter(r["status"] for r in cell)
+        lines.append(
+            f"| {config} | {len(cell)} | {reached} ({100.0 * reached / len(cell):.0f}%) | {collided} | "
+            f"{fmt(min(clear) if clear else None)} / {fmt(statistics.mean(means) if means else None)} | "
+            f"{fmt(statistics.median(times) if times else None, '%.1f')} | "
+            f"{statistics.median(plans):.0f} ({statistics.median(failed):.0f}) | "
+            f"{fmt(statistics.median(loops) if loops else None, '%.2f')} / {fmt(p95, '%.2f')} | "
+            f"{', '.join(f'{s} {n}' for s, n in statuses.most_common())} |")
+    return "\n".join(lines)
+
+
+def bench_section(b):
+    bench = b["bench"]
+    rows = [b["rows"][i] for i in sorted(b["rows"])]
+    configurations = [c["label"] for c in bench["configurations"]]
+    out = [f"## {bench['name']}: {bench['description']}", "",
+           f"Bench file `{bench['source']}` ({bench['mode']} mode; dynamic limits {bench['max_velocity']:g} m/s, "
+           f"{bench['max_acceleration']:g} m/s²; noise seeds {', '.join(str(s) for s in bench['seeds'])}).", "",
+           provenance_table(b), ""]
+    families = list(collections.OrderedDict.fromkeys(family(r["scenario"]) for r in rows))
+    for fam in families:
+        members = [r for r in rows if family(r["scenario"]) == fam]
+        scenarios = sorted({r["scenario"] for r in members})
+        out += [f"### {fam} ({len(scenarios)} scenario{'s' if len(scenarios) > 1 else ''} × "
+                f"{len({r['seed'] for r in members})} noise seed{'s' if len({r['seed'] for r in members}) > 1 else ''})",
+                "", family_table(members, configurations), ""]
+    failed = [r for r in rows if r["status"] != "reached_goal"]
+    if failed:
+        out += ["Flights that did not reach the goal (rerun one: `c3to bench " + bench["source"] +
+                " --out DIR --run INDEX`):", "",
+                "| index | field | scenario | noise seed | status | message |", "|---|---|---|---|---|---|"]
+        for r in failed:
+            message = r["message"].replace("|", "\\|").replace("\n", " ")
+            out.append(f"| {r['index']} | {r['configuration']} | {r['scenario']} | {r['seed']} | {r['status']} | {message} |")
+        out.append("")
+    return "\n".join(out)
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    benches = load(sys.argv[1:])
+    print("# Closed-loop flight results\n")
+    print("Generated by `scripts/flight_results.py` from the `results.json` of the `c3to bench` runs named in each "
+          "section's provenance; not edited by hand. Regenerate with `scripts/flight_results.sh` (it runs the "
+          "benches and this script).\n")
+    print("What the columns mean: *reached goal* is the flight's own status, checked against the ground truth "
+          "(a flight that came closer to the ground truth's solids than the scenario's robot radius ends "
+          "`collision`); *collisions* counts flights with any such sample; *ground-truth clearance* is the exact "
+          "distance from the flown path to the world's solids (min over flights, mean of the flights' means); "
+          "*flight time* is simulated time to the goal over the flights that reached it; *loop* is the planner's "
+          "wall clock per plan, pooled over every plan of the cell, on a shared 2-core machine that ran two "
+          "flights at a time (timings are indicative, outcomes are not).\n")
+    for b in benches.values():
+        print(bench_section(b))
+
+
+if __name__ == "__main__":
+    main()
