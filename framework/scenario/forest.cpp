@@ -3,15 +3,17 @@
 #include "c3to/error.hpp"
 #include "c3to/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace c3to {
 
 namespace {
 
-/// Distance in the xy-plane from p to the segment a-b (the global path's straight line).
+/// Distance in the xy-plane between two points.
 double xy_distance(const Vec3& p, const Vec3& a) { return (p - a).head<2>().norm(); }
 
 }  // namespace
@@ -25,6 +27,7 @@ Scenario generate_forest(const ForestOptions& o) {
   check(o.height > 0.0, "height must be > 0");
   check(o.keep_clear >= 0.0, "keep_clear must be >= 0");
   check(o.path_spacing > 0.0, "path_spacing must be > 0");
+  check(o.min_gap >= 0.0 && std::isfinite(o.min_gap), "min_gap must be >= 0 (metres between pole surfaces)");
   check((o.area_max.head<2>().array() > o.area_min.head<2>().array()).all(), "area must have min < max in x and y");
   check(o.start.allFinite() && o.goal.allFinite() && (o.goal - o.start).norm() > 0.0,
         "start and goal must be finite and distinct");
@@ -34,18 +37,24 @@ Scenario generate_forest(const ForestOptions& o) {
   s.description = "random forest: " + std::to_string(o.density) + " poles/m^2, radii " + std::to_string(o.min_radius) +
                   "-" + std::to_string(o.max_radius) + " m";
   s.start = o.start;
-  Primitive floor;
-  floor.type = Primitive::Type::kPlane;
-  floor.centre = Vec3::Zero();
-  floor.normal = Vec3::UnitZ();
-  s.world.add(floor);
+  if (o.floor) {
+    Primitive floor;
+    floor.type = Primitive::Type::kPlane;
+    floor.centre = Vec3::Zero();
+    floor.normal = Vec3::UnitZ();
+    s.world.add(floor);
+  }
 
   // Pole count from the density; positions by rejection, so the start and the goal stay free.
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> ux(o.area_min.x(), o.area_max.x()), uy(o.area_min.y(), o.area_max.y()),
       ur(o.min_radius, o.max_radius);
   const Vec3 size = o.area_max - o.area_min;
-  const int count = static_cast<int>(std::lround(o.density * size.x() * size.y()));
+  const double poles = o.density * size.x() * size.y();
+  check(poles <= 10000.0, ("density x area asks for " + std::to_string(std::lround(poles)) +
+                           " poles, more than 10000 (density is poles per square metre)").c_str());
+  const int count = static_cast<int>(std::lround(poles));
+  std::vector<Primitive> placed;
   for (int i = 0, attempts = 0; i < count && attempts < 100 * (count + 1); ++attempts) {
     Primitive pole;
     pole.type = Primitive::Type::kCylinder;
@@ -55,6 +64,11 @@ Scenario generate_forest(const ForestOptions& o) {
     pole.mapped = false;  // the forest is unknown before the flight
     const double margin = pole.radius + o.keep_clear;
     if (xy_distance(pole.centre, o.start) < margin || xy_distance(pole.centre, o.goal) < margin) continue;
+    const auto too_close = [&](const Primitive& other) {
+      return xy_distance(pole.centre, other.centre) < pole.radius + other.radius + o.min_gap;
+    };
+    if (o.min_gap > 0.0 && std::any_of(placed.begin(), placed.end(), too_close)) continue;  // else poles may overlap
+    placed.push_back(pole);
     s.world.add(pole);
     ++i;
   }

@@ -101,7 +101,8 @@ Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::
   if (type != "forest") {
     throw Error(yaml::where(file, g["type"]) + ": 'generator.type' must be 'forest' or 'indoor', got '" + type + "'");
   }
-  yaml::reject_unknown_keys(g, {"type", "seed", "density", "pole_radius", "area", "height", "keep_clear", "path_spacing"},
+  yaml::reject_unknown_keys(g, {"type", "seed", "density", "pole_radius", "area", "height", "keep_clear", "path_spacing",
+                                "min_gap", "floor"},
                             file, "generator");
   ForestOptions o;
   o.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
@@ -111,6 +112,8 @@ Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::
   if (const YAML::Node n = g["height"]) o.height = read_positive(n, file, "generator.height");
   if (const YAML::Node n = g["keep_clear"]) o.keep_clear = read_positive(n, file, "generator.keep_clear", 0.0, true);
   if (const YAML::Node n = g["path_spacing"]) o.path_spacing = read_positive(n, file, "generator.path_spacing");
+  if (const YAML::Node n = g["min_gap"]) o.min_gap = read_positive(n, file, "generator.min_gap", 0.0, true);
+  if (const YAML::Node n = g["floor"]) o.floor = yaml::read_bool(n, file, "generator.floor");
   if (const YAML::Node n = g["pole_radius"]) {
     if (!n.IsSequence() || n.size() != 2) {
       throw Error(yaml::where(file, n) + ": 'generator.pole_radius' must be [min, max] in metres");

@@ -83,10 +83,15 @@ struct ForestOptions {
   Vec3 start = Vec3(0.0, 0.0, 1.5);
   Vec3 goal = Vec3(12.0, 0.0, 1.5);
   double path_spacing = 0.5;            ///< the straight global path's waypoint spacing, > 0
+  /// Poles no closer than this to each other, surface to surface in the xy-plane (default 0:
+  /// anywhere), >= 0 metres; a pole that finds no such place in 100 draws is left out.
+  double min_gap = 0.0;
+  /// A floor plane at z = 0 (default true); false: poles in the open, nothing else.
+  bool floor = true;
 };
 
 /// The forest scenario: floor + poles, the straight path start -> goal. Throws c3to::Error
-/// naming the option for a value out of range.
+/// naming the option for a value out of range (at most 10 000 poles).
 Scenario generate_forest(const ForestOptions& options);
 
 /// A seeded generated indoor floor, all boxes and cylinders (c3to/world.hpp). The plan, x east, y
