@@ -527,8 +527,10 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     yaml::require_map(flight, path, "flight");
     yaml::reject_unknown_keys(flight,
                               {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m",
-                               "nearer_goal_attempts", "detour_to_via_when_stuck", "global_replan_when_stuck"},
+                               "nearer_goal_attempts", "detour_to_via_when_stuck", "global_replan_when_stuck",
+                               "teacher_guard"},
                               path, "flight");
+    if (flight["teacher_guard"]) spec.flight_teacher_guard = yaml::read_bool(flight["teacher_guard"], path, "flight.teacher_guard");
     if (flight["nearer_goal_attempts"]) {
       spec.flight_nearer_goal_attempts =
           read_int(flight["nearer_goal_attempts"], path, "flight.nearer_goal_attempts", 0, 8);

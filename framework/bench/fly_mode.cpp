@@ -34,6 +34,7 @@ class FlyMode final : public BenchMode {
     options.nearer_goal_attempts = spec.flight_nearer_goal_attempts;
     options.detour_to_via_when_stuck = spec.flight_detour_to_via_when_stuck;
     options.global_replan_when_stuck = spec.flight_global_replan_when_stuck;
+    options.teacher_guard = spec.flight_teacher_guard;
     options.v_max = spec.max_velocity;
     options.a_max = spec.max_acceleration;
     if (scenario.lidar_given) options.lidar = scenario.lidar;
@@ -74,6 +75,7 @@ class FlyMode final : public BenchMode {
     m["brakes"] = f.brakes;
     m["nearer_goal_plans"] = f.nearer_goal_plans;
     m["stuck_global_replans"] = f.stuck_global_replans;
+    m["teacher_vetoes"] = f.teacher_vetoes;
     m["survey_scans"] = f.survey_scans;
     if (!f.samples.empty()) {
       const Vec3 goal = scenario.scenario.path.waypoints.empty() ? f.samples.back().state.position

@@ -122,7 +122,9 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
       c->params.set("seed", static_cast<std::int64_t>(options.seed));
     }
   }
-  const std::shared_ptr<FieldSource> source = create_field(seeded, registry);
+  const FieldAndTeacher built = create_field_and_teacher(seeded, registry);
+  const std::shared_ptr<FieldSource> source = built.field;
+  const std::shared_ptr<FieldSource> guard = options.teacher_guard ? built.teacher : nullptr;
   MapUpdater* updater = source->map_updater();
   PlannerOptions planner_options;
   planner_options.nominal_speed = options.nominal_speed;
@@ -246,7 +248,9 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
         const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion.get());
         if (planned && options.warm_start) warm = WarmStart{&planned->result(), t - motion_begin};
         const bool stalling = t - improved_at > 0.5 * options.stall_time_s;
+        replanner.set_guard(guard ? guard->snapshot() : nullptr);
         flight::Replan replan = replanner.plan(state, route, progress, *field, warm, stalling);
+        r.teacher_vetoes += replan.guard_vetoes;
         if (replan.stuck) ++r.stuck_plans;
         plan.nearer_goal_attempts = replan.nearer_goal_attempts;
         plan.global_replan = replan.global_replan;

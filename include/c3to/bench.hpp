@@ -13,7 +13,8 @@
 //                                       # on a grid (no planning; docs/bench.md)
 //   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
 //            prior_survey_m: 0,      # metres between prior-map survey poses (0: none; FlightOptions)
-//            nearer_goal_attempts: 3, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}
+//            nearer_goal_attempts: 3, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4,
+//            teacher_guard: true}
 //   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
 //              box_min: [x, y, z], box_max: [x, y, z]}
 //                                       # the field is queried at the voxel centres of box_min..
@@ -161,6 +162,7 @@ struct BenchSpec {
   int flight_nearer_goal_attempts = FlightOptions{}.nearer_goal_attempts;
   int flight_detour_to_via_when_stuck = FlightOptions{}.detour_to_via_when_stuck;
   int flight_global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
+  bool flight_teacher_guard = FlightOptions{}.teacher_guard;  ///< `flight: {teacher_guard: true}`
   /// accuracy mode: `accuracy: {resolution: 0.05, range: 1.8, box_min: [...], box_max: [...]}`
   double accuracy_resolution = 0.05;  ///< metres between the evaluation grid's points
   double accuracy_range = 1.8;        ///< metres: points whose true distance is in [0, range) count

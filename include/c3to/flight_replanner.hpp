@@ -11,8 +11,12 @@
 //   - a vehicle stuck (failed plans in a row at rest, or no progress along the path for half the
 //     stall time) has the global path planned again from where it is on the current map, once
 //     per stop (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
+//   - a guard field (set_guard: c3to fly gives the pipeline's field.teacher, the voxel ESDF a
+//     SIREN learns from) vetoes a trajectory that comes closer than robot_radius to what the
+//     guard has observed, so that a network's error where its teacher knows better cannot fly
+//     the vehicle into a wall or the floor (FlightOptions::teacher_guard).
 // The paper's behaviour is one plan and nothing else: nearer_goal_attempts = 0,
-// detour_to_via_when_stuck = 0, global_replan_when_stuck = 0. c3to::fly and the ROS planner node
+// detour_to_via_when_stuck = 0, global_replan_when_stuck = 0, teacher_guard = false. c3to::fly and the ROS planner node
 // replan through it, so that a vehicle recovers the same way in simulation and on a robot.
 
 #include "c3to/flight.hpp"
@@ -29,6 +33,7 @@ struct Replan {
   bool stuck = false;                ///< planned for a vehicle stuck at rest (via points allowed)
   int nearer_goal_attempts = 0;      ///< plans towards nearer local goals after the first failed
   bool global_replan = false;        ///< the global path was planned again for the stuck vehicle
+  int guard_vetoes = 0;              ///< trajectories of this step the guard field refused
 };
 
 class Replanner {
@@ -50,6 +55,11 @@ class Replanner {
   Replan plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress, const DistanceField& field,
               const WarmStart& warm, bool stalling = false);
 
+  /// The field whose observed space every trajectory must keep robot_radius from (null: none),
+  /// for the plans that follow; a refused trajectory is kInCollision, and the nearer local goals
+  /// are tried as for any failed trajectory.
+  void set_guard(FieldPtr guard) { guard_ = std::move(guard); }
+
   /// The main planner (a successful plan's motion samples it: every planner has the same
   /// trajectory parameterisation).
   const Planner& planner() const { return planner_; }
@@ -62,13 +72,19 @@ class Replanner {
   /// Plans towards nearer points of `path` than `failed`'s goal; returns the first that succeeds
   /// (or `failed` when none does) and counts the attempts.
   PlanResult plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                         const DistanceField& field, const WarmStart& warm, PlanResult failed, int& attempts);
+                         const DistanceField& field, const WarmStart& warm, PlanResult failed, int& attempts,
+                         int& vetoes);
+  /// planner.plan(), with a successful trajectory refused where the guard field says it comes
+  /// closer than robot_radius to observed space (counted in `vetoes`).
+  PlanResult guarded_plan(Planner& planner, const VehicleState& state, const GlobalPath& path,
+                          const DistanceField& field, const WarmStart& warm, int& vetoes) const;
 
   FlightOptions options_;
   double robot_radius_;
   Vec3 window_size_;
   Planner planner_;
   Planner stuck_planner_;  // detour_to_via on
+  FieldPtr guard_;
   int failed_in_a_row_ = 0;
   bool replanned_while_stuck_ = false;
 };

@@ -3,6 +3,7 @@
 // lock-step flight is deterministic for a seed; plans join continuously; failed plans brake.
 
 #include "c3to/flight.hpp"
+#include "c3to/flight_replanner.hpp"
 #include "planner_support.hpp"
 
 #include <gtest/gtest.h>
@@ -253,6 +254,62 @@ TEST(Flight, AUTurnRoundAThinWallIsFlownWithoutCuttingIt) {
   const FlightResult single = fly(config, test::registry(), scenario, paper);
   EXPECT_EQ(single.status, FlightStatus::kNoProgress) << single.summary();
   EXPECT_GT(single.plans_failed, 5);
+}
+
+// The guard field vetoes a trajectory its planning field reads safe: the planning field's world
+// has only the floor, the guard's a pole on the straight path. Refused, the plan is tried again
+// towards nearer goals, each guarded too: the vehicle flies a short plan that keeps the robot
+// radius from the pole, or none at all when the pole stands right before it.
+TEST(Flight, TheGuardFieldRefusesATrajectoryThePlanningFieldReadsSafe) {
+  Primitive floor;
+  floor.type = Primitive::Type::kPlane;
+  floor.centre = Vec3::Zero();
+  floor.normal = Vec3::UnitZ();
+  const std::string open_file = temp_file("guard_open.yaml");
+  save_world_file(World({floor}), open_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", open_file);
+  const FieldPtr open = create_field(config, test::registry())->snapshot();
+  auto guard_with_pole_at = [&](double x) {
+    Primitive pole;
+    pole.type = Primitive::Type::kCylinder;
+    pole.centre = Vec3(x, 0.0, 1.5);
+    pole.radius = 0.3;
+    pole.height = 3.0;
+    const std::string file = temp_file("guard_pole.yaml");
+    save_world_file(World({floor, pole}), file);
+    return create_field(test::pipeline("flight_analytic.yaml", file), test::registry())->snapshot();
+  };
+  GlobalPath path;
+  for (int i = 0; i <= 8; ++i) path.waypoints.push_back(Vec3(0.5 * i, 0.0, 1.5));
+  VehicleState state;
+  state.position = path.waypoints.front();
+
+  flight::Replanner replanner(config, test::registry(), PlannerOptions{}, FlightOptions{});
+  const flight::Replan unguarded = replanner.plan(state, path, *open, WarmStart{});
+  ASSERT_TRUE(unguarded.result.success) << unguarded.result.report();
+  EXPECT_EQ(unguarded.guard_vetoes, 0);
+  EXPECT_GT(unguarded.result.goal.goal.x(), 2.5);
+
+  const FieldPtr pole_at_2 = guard_with_pole_at(2.0);
+  replanner.set_guard(pole_at_2);
+  const flight::Replan guarded = replanner.plan(state, path, *open, WarmStart{});
+  EXPECT_GE(guarded.guard_vetoes, 1);
+  ASSERT_TRUE(guarded.result.success) << guarded.result.message;
+  EXPECT_GE(guarded.nearer_goal_attempts, 1);
+  EXPECT_LT(guarded.result.goal.goal.x(), 2.0 - 0.3 - config.robot_radius);
+  for (const TrajectorySample& s : replanner.planner().sample(guarded.result, 101)) {
+    EXPECT_GE(pole_at_2->distance(s.position), config.robot_radius) << s.position.transpose();
+  }
+
+  replanner.set_guard(guard_with_pole_at(0.9));  // 0.3 m before the first waypoint after the start
+  const flight::Replan blocked = replanner.plan(state, path, *open, WarmStart{});
+  EXPECT_FALSE(blocked.result.success) << blocked.result.message;
+  EXPECT_EQ(blocked.result.status, PlanStatus::kInCollision);
+  EXPECT_NE(blocked.result.message.find("the guard field"), std::string::npos) << blocked.result.message;
+  EXPECT_GE(blocked.guard_vetoes, 1);
+
+  replanner.set_guard(nullptr);
+  EXPECT_TRUE(replanner.plan(state, path, *open, WarmStart{}).result.success);
 }
 
 // A given path straight through a wall across the corridor, whose only opening is beside the far
