@@ -4,7 +4,8 @@
     scripts/flight_results.py OUT_DIR [OUT_DIR ...] > docs/flight_results.md
 
 Each OUT_DIR is one `c3to bench --out` folder. Folders of the same bench (slices run with --run
-or --shard) are pooled; they must come from one build (the same revision), else the script stops.
+or --shard) are pooled into one section, and each slice's provenance (revision, date, command,
+the fields it flew) is listed, so that slices of different builds are never passed off as one run.
 Every figure in the output is computed here from the rows; nothing is typed by hand.
 """
 import collections
@@ -20,16 +21,12 @@ def load(dirs):
         with open(f"{d}/results.json") as f:
             r = json.load(f)
         name = r["bench"]["name"]
-        if name not in benches:
-            benches[name] = {"bench": r["bench"], "provenance": [r["provenance"]], "rows": {}}
-        b = benches[name]
-        first = b["provenance"][0]
-        if r["provenance"]["git_revision"] != first["git_revision"]:
-            sys.exit(f"{d}: bench '{name}' built from {r['provenance']['git_revision']}, another slice from "
-                     f"{first['git_revision']}: slices of different builds are not pooled")
-        if r["provenance"] is not first:
-            b["provenance"].append(r["provenance"])
+        b = benches.setdefault(name, {"bench": r["bench"], "slices": [], "rows": {}})
+        configurations = sorted({row["configuration"] for row in r["rows"]})
+        b["slices"].append({"provenance": r["provenance"], "runs": len(r["rows"]), "configurations": configurations})
         for row in r["rows"]:
+            if row["index"] in b["rows"]:
+                sys.exit(f"{d}: run {row['index']} of bench '{name}' is in two of the folders given")
             b["rows"][row["index"]] = row
     return benches
 
@@ -44,22 +41,23 @@ def fmt(v, spec="%.3f"):
 
 def command_text(command):
     # The output folder is the machine's own; the rest says how the run was made.
-    return re.sub(r"--out \S+", "--out DIR", command)
+    command = re.sub(r"--out \S+", "--out DIR", command)
+    return re.sub(r"(--run \d+ ){4,}(--run \d+)?", lambda m: f"--run ... ({m.group(0).count('--run')} runs) ", command).strip()
 
 
 def provenance_table(b):
-    p = b["provenance"][0]
-    dates = sorted(q["date_utc"] for q in b["provenance"])
-    commands = sorted({command_text(q["command"]) for q in b["provenance"]})
-    lines = ["| provenance | |", "|---|---|",
-             f"| revision | `{p['git_revision']}` (c3to {p['version']}), the binary's own |",
-             f"| CPU | {p['cpu_model']} (ISA: {p['cpu_isa']}) |",
-             f"| build | {p['build_type']}, {p['compiler']}, flags `{p['cxx_flags'].strip()}` |",
-             f"| started | {', '.join(dates)} (UTC) |",
-             f"| runs | {len(b['rows'])} of the bench's {b['bench']['run_count']} |"]
-    for c in commands:
-        lines.append(f"| command | `{c}` |")
-    return "\n".join(lines)
+    lines = ["| slice | runs | fields | revision (the binary's own) | CPU | build | started (UTC) | command |",
+             "|---|---|---|---|---|---|---|---|"]
+    for k, sl in enumerate(b["slices"], 1):
+        p = sl["provenance"]
+        lines.append(f"| {k} | {sl['runs']} | {', '.join(sl['configurations'])} | `{p['git_revision']}` (c3to {p['version']}) | "
+                     f"{p['cpu_model']} ({p['cpu_isa']}) | {p['build_type']}, {p['compiler']}, `{p['cxx_flags'].strip()}` | "
+                     f"{p['date_utc']} | `{command_text(p['command'])}` |")
+    revisions = {sl["provenance"]["git_revision"] for sl in b["slices"]}
+    note = "" if len(revisions) == 1 else (
+        f"\n\nThe slices come from {len(revisions)} builds: each row of the tables below names its field, and "
+        "the slice table says which build flew it.")
+    return "\n".join(lines) + f"\n\n{len(b['rows'])} of the bench's {b['bench']['run_count']} runs." + note
 
 
 def metric(row, name):
