@@ -87,9 +87,13 @@ def top_view(directory, flight, world, plans, rows):
     goal = flight["goal"]
     ax.plot(goal[0], goal[1], "*", color="#ff7f0e", markersize=14, label="goal")
     ax.set_aspect("equal")
+    # The whole mission: the flown path, every global path waypoint and the goal, 1.5 m round them
+    # (a flight that stalls early still shows where its path went).
     margin = 1.5
-    ax.set_xlim(min(xs + [goal[0], path[0][0]]) - margin, max(xs + [goal[0]]) + margin)
-    ax.set_ylim(min(ys + [goal[1]]) - 4.5, max(ys + [goal[1]]) + 4.5)
+    view_x = xs + [w[0] for w in path] + [goal[0]]
+    view_y = ys + [w[1] for w in path] + [goal[1]]
+    ax.set_xlim(min(view_x) - margin, max(view_x) + margin)
+    ax.set_ylim(min(view_y) - margin, max(view_y) + margin)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     status = "success" if flight["success"] else "FAILED"
