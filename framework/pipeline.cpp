@@ -96,7 +96,20 @@ StageConfig read_stage(const YAML::Node& node, const std::string& file, const st
     throw Error(yaml::where(file, costs) + ": '" + context + ".costs' must be a non-empty list of cost terms");
   }
   for (std::size_t i = 0; i < costs.size(); ++i) {
-    stage.costs.push_back(read_cost(costs[i], file, context + ".costs[" + std::to_string(i) + "]", registry));
+    const std::string here = context + ".costs[" + std::to_string(i) + "]";
+    CostConfig cost = read_cost(costs[i], file, here, registry);
+    // A term twice in one role in a stage is a copy-paste slip (two weights, two sets of
+    // parameters: which was meant?). Once as a cost and once as a constraint (`constraint:
+    // true`) are two different uses, so each term may appear once in each role.
+    for (std::size_t j = 0; j < stage.costs.size(); ++j) {
+      if (stage.costs[j].term != cost.term || stage.costs[j].constraint != cost.constraint) continue;
+      const std::string role = cost.constraint ? "a constraint" : "a cost";
+      throw Error(yaml::where(file, costs[i]["term"]) + ": " + here + ".term: cost term '" + cost.term +
+                  "' is already in stage '" + stage.name + "' as " + role + " (" + context + ".costs[" +
+                  std::to_string(j) + "], " + stage.costs[j].where + "); expected each cost term at most once per stage "
+                  "as a cost and once as a constraint");
+    }
+    stage.costs.push_back(std::move(cost));
   }
   return stage;
 }
@@ -146,7 +159,16 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
     throw Error(yaml::where(file, stages) + ": 'stages' must be a non-empty list of stages");
   }
   for (std::size_t i = 0; i < stages.size(); ++i) {
-    config.stages.push_back(read_stage(stages[i], file, "stages[" + std::to_string(i) + "]", registry));
+    const std::string here = "stages[" + std::to_string(i) + "]";
+    StageConfig stage = read_stage(stages[i], file, here, registry);
+    // Stages are named in logs, reports and plan records: two of one name cannot be told apart.
+    for (std::size_t j = 0; j < config.stages.size(); ++j) {
+      if (config.stages[j].name != stage.name) continue;
+      throw Error(yaml::where(file, stages[i]["name"]) + ": " + here + ".name: stage name '" + stage.name +
+                  "' is already used by stages[" + std::to_string(j) + "] (" + yaml::where(file, stages[j]) +
+                  "); expected a different name for each stage");
+    }
+    config.stages.push_back(std::move(stage));
   }
   substitute(config, "pipeline_dir", base.lexically_normal().string());
   return config;

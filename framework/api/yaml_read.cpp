@@ -2,11 +2,13 @@
 
 #include "c3to/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include <yaml-cpp/depthguard.h>
 
 namespace c3to::yaml {
 
@@ -26,32 +28,73 @@ std::string key_text(const std::string& context) { return context.empty() ? "the
 }  // namespace
 
 namespace {
-// yaml-cpp keeps both entries of a repeated key and lookups return the first: a second
-// `trajectory:` would be silently ignored. Reject it, naming both lines.
-void reject_duplicate_keys(const YAML::Node& node, const std::string& origin) {
-  if (node.IsMap()) {
-    std::map<std::string, YAML::Mark> seen;
-    for (const auto& entry : node) {
-      if (entry.first.IsScalar()) {
-        const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first.Mark());
-        if (!inserted) {
-          throw Error(where(origin, entry.first) + ": duplicate key '" + entry.first.Scalar() + "' (first at line " +
-                      std::to_string(first->second.line + 1) + "); each key may appear once");
-        }
-      }
-      reject_duplicate_keys(entry.second, origin);
+// One walk over a loaded document that bounds what later readers will walk, and rejects repeated
+// keys. yaml-cpp loads an alias as the node of its anchor, shared, so a walk that follows aliases
+// visits an anchor once per alias: ten levels of ten aliases ("billion laughs") are 10^10 visits
+// from a 300-byte file, and an alias inside its own anchor (`a: &a [*a]`) is a cycle. Counting
+// visits against kMaxNodeVisits and depth against kMaxDepth stops both before any reader hangs or
+// overflows its stack.
+class DocumentCheck {
+ public:
+  explicit DocumentCheck(const std::string& origin) : origin_(origin) {}
+
+  void visit(const YAML::Node& node) {
+    if (++visits_ > kMaxNodeVisits) {
+      throw Error(where(origin_, node) + ": the YAML document expands to more than " + std::to_string(kMaxNodeVisits) +
+                  " nodes through aliases (each *alias repeats its &anchor's nodes); expected a document of at most " +
+                  std::to_string(kMaxNodeVisits) + " nodes");
     }
-  } else if (node.IsSequence()) {
-    for (const auto& item : node) reject_duplicate_keys(item, origin);
+    if (!node.IsMap() && !node.IsSequence()) return;
+    if (path_.size() >= kMaxDepth) {
+      // A node that is its own ancestor can only come from an alias inside its anchor.
+      const bool cycle = std::any_of(path_.begin(), path_.end(), [&](const YAML::Node& n) { return n.is(node); });
+      throw Error(where(origin_, node) + ": the YAML document nests deeper than " + std::to_string(kMaxDepth) + " levels" +
+                  (cycle ? " (an *alias inside its own &anchor repeats it without end)" : "") +
+                  "; expected at most " + std::to_string(kMaxDepth) + " levels of lists and maps");
+    }
+    path_.push_back(node);
+    if (node.IsMap()) {
+      // yaml-cpp keeps both entries of a repeated key and lookups return the first: a second
+      // `trajectory:` would be silently ignored. Reject it, naming both lines.
+      std::map<std::string, YAML::Mark> seen;
+      for (const auto& entry : node) {
+        if (entry.first.IsScalar()) {
+          const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first.Mark());
+          if (!inserted) {
+            throw Error(where(origin_, entry.first) + ": duplicate key '" + entry.first.Scalar() + "' (first at line " +
+                        std::to_string(first->second.line + 1) + "); each key may appear once");
+          }
+        }
+        visit(entry.first);
+        visit(entry.second);
+      }
+    } else {
+      for (const auto& item : node) visit(item);
+    }
+    path_.pop_back();
   }
+
+ private:
+  const std::string& origin_;
+  std::size_t visits_ = 0;
+  std::vector<YAML::Node> path_;  ///< the maps and lists above the node being visited
+};
+
+std::string depth_message(const std::string& origin, const YAML::Mark& mark) {
+  return origin + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) +
+         ": the YAML document nests deeper than " + std::to_string(kMaxDepth) + " levels; expected at most " +
+         std::to_string(kMaxDepth) + " levels of lists and maps";
 }
 }  // namespace
 
 YAML::Node load_text(const std::string& text, const std::string& origin) {
   try {
     YAML::Node root = YAML::Load(text);
-    reject_duplicate_keys(root, origin);
+    DocumentCheck(origin).visit(root);
     return root;
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's parser stops at its own depth limit (500, above kMaxDepth) with "bad file".
+    throw Error(depth_message(origin, e.mark));
   } catch (const YAML::ParserException& e) {
     throw Error(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": malformed YAML: " + e.msg);
@@ -59,11 +102,24 @@ YAML::Node load_text(const std::string& text, const std::string& origin) {
 }
 
 YAML::Node load_file(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  // An ifstream opens a directory and reads nothing: say what it is instead of "must be a map".
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + " is a directory, expected a YAML file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_text(buffer.str(), path);
+  // Read at most kMaxFileBytes (+1 to notice more): /dev/zero or a wrong multi-GB file must not
+  // fill the memory. Pipes (`<(...)`) stay readable, so this is a size cap, not a file-type check.
+  std::string text;
+  char chunk[65536];
+  while (text.size() <= kMaxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw Error(path + ": cannot read file");
+  if (text.size() > kMaxFileBytes) {
+    throw Error(path + ": larger than " + std::to_string(kMaxFileBytes / (1024 * 1024)) + " MiB; expected a YAML file");
+  }
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": the file is empty, expected a YAML document");
+  return load_text(text, path);
 }
 
 void require_map(const YAML::Node& node, const std::string& file, const std::string& context) {

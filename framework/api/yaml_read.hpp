@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,17 @@ namespace c3to::yaml {
 /// "file:line:column" of a node (1-based), or just "file" when the node has no mark.
 std::string where(const std::string& file, const YAML::Node& node);
 
-/// Loads a YAML file; throws c3to::Error "file:line:column: <parser message>" on bad syntax and
-/// "file: cannot open" when unreadable.
+/// Limits of load_text / load_file, so that a hostile file is an error, not a hang, a crash or
+/// memory exhaustion. Every YAML file c3to reads is far below them.
+inline constexpr std::size_t kMaxDepth = 256;             ///< levels of nested lists and maps
+inline constexpr std::size_t kMaxNodeVisits = 1000000;    ///< nodes, each *alias counting its anchor's again
+inline constexpr std::size_t kMaxFileBytes = 64u << 20;   ///< bytes of one file (load_file)
+
+/// Loads a YAML file; throws c3to::Error naming the file: "file:line:column: malformed YAML:
+/// <parser message>" on bad syntax, "file: cannot open file" when unreadable, "file is a
+/// directory, expected a YAML file", "file: the file is empty" (only white space) and beyond the
+/// limits above. Both also reject a key repeated in one map and documents that nest deeper than
+/// kMaxDepth or expand to more than kMaxNodeVisits nodes through aliases ("billion laughs").
 YAML::Node load_file(const std::string& path);
 YAML::Node load_text(const std::string& text, const std::string& origin);
 

@@ -23,7 +23,8 @@
 // scenario is planned, and ${pipeline_dir}, replaced by the pipeline file's directory when it is
 // read. A relative value of a path parameter (ParamSchema::path: world_file, mesh_file,
 // map_file, model, ...) is resolved against the pipeline file's directory. A key given twice in
-// one map is an error naming both lines.
+// one map is an error naming both lines, and so are two stages of one name and a term listed
+// twice in one stage in the same role (a term may appear once as a cost and once as a constraint).
 // Every name is checked against the loaded plugins and every parameter against its class's
 // schema; errors give file:line:column, the key, what was expected and the closest known name.
 
