@@ -1,6 +1,7 @@
 # Each subcommand lives in its own cmd_<name>.cpp; main.cpp lists them.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(c3to main.cpp ${command_sources})
+# outputs.cpp: the output-path checks every writing subcommand shares (commands.hpp).
+add_executable(c3to main.cpp outputs.cpp ${command_sources})
 target_link_libraries(c3to PRIVATE c3to_framework CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 install(TARGETS c3to EXPORT c3toTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -74,6 +74,7 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
   if (!std::regex_match(o.shard, m, shard_pattern) || std::stoi(m[1]) < 1 || std::stoi(m[1]) > std::stoi(m[2])) {
     throw Error("--shard '" + o.shard + "': expected K/N with 1 <= K <= N, e.g. 2/4");
   }
+  prepare_output_directory("--out", o.out);
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
   const BenchSpec spec = load_bench(o.bench, registry);
@@ -91,7 +92,6 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
                  duration_text(eta).c_str(), tty && done < total ? "" : "\n");
     std::fflush(stderr);
   };
-  std::filesystem::create_directories(o.out);
   const BenchResults results = run_bench(spec, options, registry, current_provenance(command_line));
   write_bench_outputs(results, o.out);
   if (!o.no_plots) draw_plots(o.out);
@@ -100,8 +100,8 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
 }
 
 int merge(const BenchCliOptions& o) {
+  prepare_output_directory("--out", o.out);
   const BenchResults results = merge_bench_results(o.merge_dirs);
-  std::filesystem::create_directories(o.out);
   write_bench_outputs(results, o.out);
   if (!o.no_plots) draw_plots(o.out);
   if (static_cast<int>(results.rows.size()) != results.spec.run_count()) {

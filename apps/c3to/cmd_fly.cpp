@@ -67,8 +67,7 @@ void print_progress(const FlightProgress& p) {
 }
 
 int run_fly(const GlobalOptions& global, const FlyOptions& o) {
-  const std::filesystem::path out = std::filesystem::absolute(o.out);
-  std::filesystem::create_directories(out);
+  const std::filesystem::path out = prepare_output_directory("--out", o.out);
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
 
@@ -140,21 +139,29 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")
+      ->check(seed_number())
+      ->capture_default_str();
   cmd->add_flag("--realtime", o->realtime, "mapping and training on their own thread, paced to wall time");
   cmd->add_option("--max-time", o->max_time, "simulated time limit in seconds")
-      ->check(CLI::PositiveNumber)
+      ->check(number_in(0.0, kMaxFlightTime, "s"))
       ->capture_default_str();
-  cmd->add_option("--replan-period", o->replan, "seconds between plans")->check(CLI::PositiveNumber)->capture_default_str();
+  // Plans and scans happen on whole follower steps: a period shorter than one step (a rate above
+  // one per step) would silently become one step, so both are refused, naming the step.
+  const double step = FlightOptions{}.step_s;
+  const std::string per_step = "the simulation step is " + short_number(step) + " s";
+  cmd->add_option("--replan-period", o->replan, "seconds between plans (at least one simulation step)")
+      ->check(number_in(step, 3600.0, "s", true, per_step + ", at most one plan per step"))
+      ->capture_default_str();
   cmd->add_option("--speed", o->speed, "nominal speed in m/s (the planner's time scale)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_in(0.0, kMaxSpeed, "m/s"))
       ->capture_default_str();
   cmd->add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second (each is integrated into the field)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_in(0.0, 1.0 / step, "Hz", false, per_step + ", at most one scan per step"))
       ->capture_default_str();
   cmd->add_option("--lidar-noise", o->lidar_noise,
                   "metres, the standard deviation of the LiDAR's Gaussian range noise (a VLP-16: about 0.03)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0.0, kMaxNoise, "m", true))
       ->capture_default_str();
   cmd->add_option("--prior-survey", o->prior_survey,
                   "metres between the poses from which the prior map (the world without its unmapped obstacles) is "

@@ -176,6 +176,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
       throw Error("-o " + o.output + ": " + o.field + " writes " + list + " files, not '" + ext + "'");
     }
   }
+  check_output_file("-o", o.output);
   if (o.max_range > 0.0 && o.max_range <= o.min_range) {
     throw Error("--max-range " + number_text(o.max_range) + " must be greater than --min-range " + number_text(o.min_range));
   }

@@ -11,6 +11,8 @@
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,10 +38,27 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 }
 
 // Warm planning: the same plan `repeat` more times on the same field; median and 95th percentile
-// of the loop time (nearest-rank).
+// of the loop time (nearest-rank). Up to 100000 plans take minutes with a slow pipeline, so a
+// progress line goes to stderr every kProgressSeconds.
 void print_warm_timings(Planner& planner, const Scenario& scenario, const DistanceField& field, int repeat) {
+  constexpr double kProgressSeconds = 2.0;
+  const bool tty = isatty(STDERR_FILENO);
+  const auto begin = std::chrono::steady_clock::now();
+  double next_progress_ms = kProgressSeconds * 1000.0;
+  bool progress_shown = false;
   std::vector<double> loop_ms;
-  for (int i = 0; i < repeat; ++i) loop_ms.push_back(planner.plan(scenario.start, scenario.path, field).loop_time_ms);
+  for (int i = 0; i < repeat; ++i) {
+    loop_ms.push_back(planner.plan(scenario.start, scenario.path, field).loop_time_ms);
+    if (const double wall_ms = elapsed_ms(begin); wall_ms >= next_progress_ms) {
+      const double eta_s = wall_ms / (i + 1) * (repeat - i - 1) / 1000.0;
+      std::fprintf(stderr, "%splan: warm plan %d / %d, %.0f s elapsed, ETA %.0f s%s", tty ? "\r\033[K" : "", i + 1, repeat,
+                   wall_ms / 1000.0, eta_s, tty ? "" : "\n");
+      std::fflush(stderr);
+      next_progress_ms = wall_ms + kProgressSeconds * 1000.0;
+      progress_shown = true;
+    }
+  }
+  if (progress_shown && tty) std::fprintf(stderr, "\n");
   std::sort(loop_ms.begin(), loop_ms.end());
   const auto rank = [&](double q) { return loop_ms[static_cast<std::size_t>(std::ceil(q * loop_ms.size())) - 1]; };
   std::printf("\nWarm plans (%d after the first)\n%-28s%.3f ms\n%-28s%.3f ms\n%-28s%.3f ms\n", repeat, "Median loop time",
@@ -54,12 +73,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const std::filesystem::path out = o.out;
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
-    throw Error("--out " + o.out + ": exists and is not a directory");
-  }
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw Error("--out " + o.out + ": cannot create the directory: " + ec.message());
+  prepare_output_directory("--out", o.out);
 
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
@@ -145,7 +159,7 @@ Command add_plan_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--speed", o->speed, "nominal speed in m/s that sets the time scale t = tau * T")
-      ->check(positive_number())
+      ->check(number_in(0.0, kMaxSpeed, "m/s"))
       ->capture_default_str();
   return [&options, o]() { return run_plan(options, *o); };
 }

@@ -141,6 +141,7 @@ void write_csv(const std::string& path, const Points& points, const FieldSamples
 int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   const int modes = !o.points.empty() + !o.line.empty() + !o.slice.empty();
   if (modes != 1) throw Error("probe: give exactly one of --points CSV, --line X0 Y0 Z0 X1 Y1 Z1, --slice AXIS=VALUE");
+  check_output_file("-o", o.output);
 
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);

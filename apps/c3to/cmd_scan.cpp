@@ -55,6 +55,7 @@ int run_scan(const ScanOptions& o) {
     throw Error("-o " + o.output + ": expected a .ply, .pcd or .xyz file name, got '" + ext + "'");
   }
   const Pose pose = parse_pose(o.pose);
+  check_output_file("-o", o.output);
   GroundTruthPtr truth;
   if (!o.scenario.empty()) {
     // The whole ground truth, unmapped obstacles included: what a sensor in that world sees.
@@ -108,8 +109,10 @@ Command add_scan_command(CLI::App& app, const GlobalOptions&) {
       ->required();
   cmd->add_option("--max-range", o->max_range, "metres (default: the sensor's, 100 m LiDAR, 10 m depth)")
       ->check(positive_number());
-  cmd->add_option("--noise", o->noise, "Gaussian range noise, 1 sigma in metres")->check(CLI::Range(0.0, 10.0))->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the noise")->capture_default_str();
+  cmd->add_option("--noise", o->noise, "Gaussian range noise, 1 sigma in metres")
+      ->check(number_in(0.0, kMaxNoise, "m", true))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the noise")->check(seed_number())->capture_default_str();
   return [o]() { return run_scan(*o); };
 }
 

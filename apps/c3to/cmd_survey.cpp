@@ -25,6 +25,8 @@ struct SurveyOptions {
 };
 
 int run_survey(const GlobalOptions& global, const SurveyOptions& o) {
+  check_output_file("-o", o.output);
+  if (!o.teacher_output.empty()) check_output_file("--teacher-output", o.teacher_output);
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
   const Scenario scenario = load_scenario(o.scenario);

@@ -4,8 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +39,64 @@ inline CLI::Validator positive_number() {
       },
       "NUMBER > 0");
 }
+
+/// Bounds of the physical options, shared where two subcommands take the same option.
+inline constexpr double kMaxSpeed = 100.0;         ///< m/s, --speed of fly and plan
+inline constexpr double kMaxNoise = 10.0;          ///< m, --lidar-noise of fly and --noise of scan
+inline constexpr double kMaxFlightTime = 86400.0;  ///< s, --max-time of fly (a simulated day)
+
+/// A number in at most six significant digits ("0.02", "86400", "1e+308").
+inline std::string short_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+/// A CLI11 check that the value is a finite number in (low, high] ([low, high] with
+/// `low_allowed`), in words and with the unit: "--max-time: expected a number of s in (0, 86400],
+/// got '1e308'" (CLI::Range prints DBL_MAX with 309 digits, and the unbounded checks let 1e308
+/// through to the simulation). `why`, when given, is appended: where a bound comes from.
+inline CLI::Validator number_in(double low, double high, const std::string& unit, bool low_allowed = false,
+                                const std::string& why = "") {
+  const std::string range = (low_allowed ? "[" : "(") + short_number(low) + ", " + short_number(high) + "]";
+  return CLI::Validator(
+      [=](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        const bool above_low = low_allowed ? v >= low : v > low;
+        if (end == value.c_str() || *end != '\0' || !std::isfinite(v) || !above_low || v > high) {
+          return "expected a number of " + unit + " in " + range + ", got '" + value + "'" + (why.empty() ? "" : "; " + why);
+        }
+        return "";
+      },
+      unit + " in " + range);
+}
+
+/// Seeds are integers 0 to 2^63 - 1 (JSON and the bench tables hold them as int64). CLI11 reads
+/// "-1" and "99999999999999999999" into a uint64 as 18446744073709551615 without a word; this
+/// check refuses anything but digits in that range.
+inline CLI::Validator seed_number() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::string max = "9223372036854775807";
+        const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+        const std::string trimmed = digits ? value.substr(std::min(value.find_first_not_of('0'), value.size() - 1)) : "";
+        if (!digits || trimmed.size() > max.size() || (trimmed.size() == max.size() && trimmed > max)) {
+          return "expected a seed, an integer from 0 to " + max + " (2^63 - 1), got '" + value + "'";
+        }
+        return "";
+      },
+      "INTEGER in [0, 2^63 - 1]");
+}
+
+/// Checks and creates an output directory (`option` names it in messages, e.g. "--out"), before
+/// any work: refuses the file-system root, system folders (/usr, /etc, /bin, /lib, ...) and the
+/// home folder itself, a path that is a file, and a directory that cannot be created or written.
+/// Throws c3to::Error "--out PATH: ..." (exit 2). Returns the absolute path.
+std::filesystem::path prepare_output_directory(const std::string& option, const std::string& directory);
+/// The same for an output file (`-o FILE`): it may not be a directory, and its folder must exist,
+/// be writable and not be the root or a system folder (the home folder is fine for a named file).
+void check_output_file(const std::string& option, const std::string& file);
 
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);

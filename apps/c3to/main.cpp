@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -114,6 +115,14 @@ int main(int argc, char** argv) {
       return command();
     } catch (const c3to::Error& e) {
       std::cerr << "error: " << printable(e.what()) << "\n";
+      return kBadInput;
+    } catch (const std::filesystem::filesystem_error& e) {
+      // A file or folder that cannot be read or written (a full disk, a read-only mount, a file
+      // where a folder was expected) is the input's or the machine's problem, not a bug.
+      std::string paths = e.path1().string();
+      if (!e.path2().empty()) paths += ", " + e.path2().string();
+      std::cerr << "error: " << printable(paths) << ": " << printable(e.code().message()) << " (" << printable(e.what())
+                << ")\n";
       return kBadInput;
     } catch (const std::exception& e) {
       std::cerr << "internal error: " << printable(e.what()) << "\n";

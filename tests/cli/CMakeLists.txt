@@ -21,3 +21,10 @@ if(TARGET c3to_plugin_siren_field)
   add_dependencies(map_tools_cli_test c3to_plugin_siren_field)
   target_compile_definitions(map_tools_cli_test PRIVATE C3TO_TEST_SIREN)
 endif()
+
+# Hostile and malformed input (YAML alias bombs and deep nesting, out-of-range options, system
+# folders and files as --out, duplicate stages ...) is exit 2 with a message naming the file or
+# option, never a hang, a crash or a silent success. Runs in about a second.
+add_test(NAME cli.hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:c3to>
+                                         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.hostile_inputs PROPERTIES ENVIRONMENT "C3TO_PLUGIN_PATH=" TIMEOUT 300)

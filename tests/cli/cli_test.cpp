@@ -58,7 +58,7 @@ TEST(Cli, AnUnknownSubcommandSuggestsTheNearestAlsoWithHelp) {
 TEST(Cli, ARangeErrorIsInWords) {
   const Outcome result = run("plan --speed 0");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("expected a finite number greater than 0, got '0'"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("--speed: expected a number of m/s in (0, 100], got '0'"), std::string::npos) << result.output;
   EXPECT_EQ(result.output.find("179769313486231570"), std::string::npos) << result.output;
 }
 

@@ -207,7 +207,9 @@ TEST(ProbeCli, ASliceIsACsvGridAndAHeatMap) {
   for (const ProbeRow& r : rows) {
     EXPECT_NEAR(r.point.z(), 1.5, 1e-9);
     if (r.distance < 0) ++inside;
-    if (std::abs(r.point.y()) > 3.55 && std::abs(r.point.y()) < 3.95) EXPECT_LT(r.distance, 0.0) << r.point.transpose();
+    if (std::abs(r.point.y()) > 3.55 && std::abs(r.point.y()) < 3.95) {
+      EXPECT_LT(r.distance, 0.0) << r.point.transpose();
+    }
   }
   EXPECT_GT(inside, 0);
   std::ifstream png(dir.file("slice.png"), std::ios::binary);

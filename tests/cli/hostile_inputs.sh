@@ -1,0 +1,192 @@
+#!/usr/bin/env bash
+# Hostile and malformed input to the c3to command line must be a clear error: exit 2 and a
+# message that names the file or option, the key and what was expected. Never a hang (timeout's
+# 124), a crash (a signal: 128 + N) or a silent success.
+#
+#   tests/cli/hostile_inputs.sh BUILD/bin/c3to SOURCE_DIR
+#
+# Every case is written into a temporary folder and run with `timeout 20`. Cases that would write
+# outputs into a system folder also name a scenario file that does not exist, so that even a
+# regression fails on the scenario instead of writing into / or /usr.
+set -u
+
+c3to=$(realpath "${1:?usage: hostile_inputs.sh PATH/TO/c3to SOURCE_DIR}")
+source_dir=$(realpath "${2:?usage: hostile_inputs.sh PATH/TO/c3to SOURCE_DIR}")
+[[ -x $c3to ]] || { echo "not an executable: $c3to"; exit 1; }
+pipeline=$source_dir/examples/pipelines/ceres.yaml
+scenario=$source_dir/examples/scenarios/s1_corridor_one_obstacle.yaml
+work=$(mktemp -d "${TMPDIR:-/tmp}/c3to-hostile.XXXXXX")
+trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
+cd "$work" || exit 1
+missing=$work/no_such_scenario.yaml
+failures=0
+cases=0
+
+# check NAME CODE NEEDLE... -- ARGS...: runs `c3to ARGS` and expects exit CODE and every NEEDLE
+# (a fixed string) in its output (stdout and stderr).
+check() {
+  local name=$1 want=$2
+  shift 2
+  local needles=()
+  while [[ $# -gt 0 && $1 != -- ]]; do
+    needles+=("$1")
+    shift
+  done
+  shift
+  cases=$((cases + 1))
+  local out code problem=""
+  out=$(timeout 20 "$c3to" "$@" 2>&1)
+  code=$?
+  if ((code == 124)); then
+    problem="timed out after 20 s"
+  elif ((code >= 128)); then
+    problem="killed by signal $((code - 128))"
+  elif ((code != want)); then
+    problem="exit $code, expected $want"
+  else
+    for needle in "${needles[@]}"; do
+      grep -qF -- "$needle" <<<"$out" || problem+="${problem:+; }no '$needle' in the output"
+    done
+  fi
+  if [[ -n $problem ]]; then
+    failures=$((failures + 1))
+    printf 'FAIL %s: %s\n  c3to %s\n%s\n' "$name" "$problem" "$*" "$(head -c 2000 <<<"$out" | sed 's/^/  | /')"
+  else
+    printf 'ok   %s\n' "$name"
+  fi
+}
+
+# --- YAML bombs ------------------------------------------------------------------------------
+# "Billion laughs": ten levels of ten aliases each, 10^10 nodes from a few hundred bytes.
+{
+  echo 'a: &a [x, x, x, x, x, x, x, x, x, x]'
+  previous=a
+  for level in b c d e f g h i j; do
+    printf '%s: &%s [' "$level" "$level"
+    for k in 1 2 3 4 5 6 7 8 9 10; do printf '*%s%s' "$previous" "$([[ $k -lt 10 ]] && echo ', ')"; done
+    echo ']'
+    previous=$level
+  done
+} >bomb.yaml
+check "alias bomb as --pipeline" 2 "bomb.yaml" "expands to more than 1000000 nodes through aliases" -- \
+  plan --pipeline bomb.yaml --out out/plan
+check "alias bomb as --scenario" 2 "bomb.yaml" "expands to more than 1000000 nodes through aliases" -- \
+  plan --scenario bomb.yaml --out out/plan
+check "alias bomb to fly" 2 "bomb.yaml" "expands to more than 1000000 nodes" -- fly --scenario bomb.yaml --out out/fly
+# 20 000 levels of [[[[...]]]]: yaml-cpp stops at its own limit with "bad file".
+printf '%*s' 20000 '' | tr ' ' '[' >deep.yaml
+printf '%*s\n' 20000 '' | tr ' ' ']' >>deep.yaml
+check "deep nesting as --pipeline" 2 "deep.yaml" "nests deeper than 256 levels" -- plan --pipeline deep.yaml --out out/plan
+check "deep nesting as --scenario" 2 "deep.yaml" "nests deeper than 256 levels" -- plan --scenario deep.yaml --out out/plan
+# 300 levels: below yaml-cpp's limit, so c3to's own walk must refuse it.
+printf '%*s' 300 '' | tr ' ' '[' >deep300.yaml
+printf '%*s\n' 300 '' | tr ' ' ']' >>deep300.yaml
+check "300 levels of nesting" 2 "deep300.yaml" "nests deeper than 256 levels" -- validate deep300.yaml --schema-only
+# An alias inside its own anchor is a cycle (it crashed the duplicate-key check).
+echo 'field: &f {plugin: *f}' >cycle.yaml
+check "an alias inside its own anchor" 2 "cycle.yaml" "nests deeper than 256 levels" "its own &anchor" -- \
+  validate cycle.yaml --schema-only
+
+# --- malformed and wrong YAML ----------------------------------------------------------------
+echo 'field: {plugin: analytic_field' >unclosed.yaml
+check "unclosed bracket" 2 "unclosed.yaml:" "malformed YAML" -- validate unclosed.yaml --schema-only
+: >empty.yaml
+check "empty pipeline" 2 "empty.yaml" "empty" -- plan --pipeline empty.yaml --out out/plan
+check "empty scenario" 2 "empty.yaml" "empty" -- plan --scenario empty.yaml --out out/plan
+sed 's/^trajectory:/trajectroy:/' "$pipeline" >unknown_key.yaml
+check "unknown top-level key" 2 "unknown_key.yaml:" "unknown key 'trajectroy'" "did you mean 'trajectory'" -- \
+  validate unknown_key.yaml --schema-only
+sed 's/quintic_polynomial/quintik_polynomial/' "$pipeline" >unknown_plugin.yaml
+check "unknown plugin name" 2 "unknown_plugin.yaml:" "trajectory.plugin" "unknown trajectory 'quintik_polynomial'" -- \
+  validate unknown_plugin.yaml --schema-only
+sed 's/^start: .*/start: [.nan, 0.0, 1.5]/' "$scenario" >nan_start.yaml
+grep -q '^start: \[.nan' nan_start.yaml || echo "FAIL: the NaN case did not replace the scenario's start"
+check "NaN in a scenario's start" 2 "nan_start.yaml:" "'start[0]' must be a finite number" -- \
+  plan --scenario nan_start.yaml --out out/plan
+
+# --- directories where a file is expected ----------------------------------------------------
+mkdir -p a_folder.yaml
+check "a directory as --pipeline" 2 "a_folder.yaml is a directory, expected a YAML file" -- \
+  plan --pipeline a_folder.yaml --out out/plan
+check "a directory as --scenario" 2 "a_folder.yaml is a directory, expected a YAML file" -- \
+  plan --scenario a_folder.yaml --out out/plan
+check "a directory to validate" 2 "a_folder.yaml is a directory, expected a YAML file" -- validate a_folder.yaml
+sed "s#\"\${scenario}\"#\"$work/a_folder.yaml\"#" "$pipeline" >world_folder.yaml
+check "a directory as a pipeline's world_file" 2 "world_folder.yaml:" "a_folder.yaml is a directory, expected a YAML file" -- \
+  validate world_folder.yaml
+
+# --- pipeline contents -----------------------------------------------------------------------
+sed 's/name: main/name: initial/' "$pipeline" >duplicate_stage.yaml
+check "two stages of one name" 2 "duplicate_stage.yaml:" "stages[1].name" "stage name 'initial' is already used" -- \
+  validate duplicate_stage.yaml --schema-only
+sed 's/{term: coefficient_smoothness, weight: 0.1}/{term: path_length, weight: 2}/' "$pipeline" >duplicate_term.yaml
+check "one term twice in a stage" 2 "duplicate_term.yaml:" "stages[1].costs[2].term" "'path_length' is already in stage 'main'" -- \
+  validate duplicate_term.yaml --schema-only
+
+# --- numeric options -------------------------------------------------------------------------
+# fly's options are checked while parsing, before the (slow) embedded flight starts.
+check "fly --seed -1" 2 "--seed" "2^63 - 1" "'-1'" -- fly --seed -1 --out out/fly
+check "fly --seed beyond 2^64" 2 "--seed" "2^63 - 1" -- fly --seed 99999999999999999999 --out out/fly
+check "scan --seed -1" 2 "--seed" "2^63 - 1" -- scan --scenario "$scenario" --pose 0,0,1.5 -o out.ply --seed -1
+check "fly --max-time 1e308" 2 "--max-time" "(0, 86400]" -- fly --max-time 1e308 --out out/fly
+check "fly --max-time 0" 2 "--max-time" "(0, 86400]" "got '0'" -- fly --max-time 0 --out out/fly
+# CLI::PositiveNumber printed its upper bound, DBL_MAX, with 309 digits.
+out=$(timeout 20 "$c3to" fly --max-time 0 --out out/fly 2>&1)
+code=$?
+cases=$((cases + 1))
+if ((code != 2)) || grep -qE '[0-9]{20}' <<<"$out"; then
+  failures=$((failures + 1))
+  printf 'FAIL fly --max-time 0: exit %s or a 20+ digit number in the message:\n%s\n' "$code" "$out"
+else
+  echo "ok   fly --max-time 0 gives a readable range"
+fi
+check "fly --speed 1e308" 2 "--speed" "(0, 100]" "m/s" -- fly --speed 1e308 --out out/fly
+check "plan --speed 1e308" 2 "--speed" "(0, 100]" -- plan --speed 1e308 --out out/plan
+check "fly --lidar-noise 1e308" 2 "--lidar-noise" "[0, 10]" -- fly --lidar-noise 1e308 --out out/fly
+check "fly --replan-period below the step" 2 "--replan-period" "1e-9" "simulation step is 0.02 s" -- \
+  fly --replan-period 1e-9 --out out/fly
+check "fly --lidar-rate above one scan per step" 2 "--lidar-rate" "(0, 50]" "0.02 s" -- fly --lidar-rate 1000 --out out/fly
+check "plan --repeat above its maximum" 2 "--repeat" "100000" -- plan --repeat 100001 --out out/plan
+
+# --- outputs ---------------------------------------------------------------------------------
+for folder in / /usr /etc /bin /lib; do
+  check "plan --out $folder" 2 "--out $folder:" "refusing to write" -- plan --scenario "$missing" --out "$folder"
+done
+check "fly --out /" 2 "--out /:" "refusing to write" -- fly --scenario "$missing" --out /
+# The home folder itself, with HOME pointed at a scratch folder for these commands only.
+mkdir -p home
+HOME=$work/home check "plan --out \$HOME" 2 "--out $work/home:" "refusing to write" -- plan --scenario "$missing" --out "$work/home"
+HOME=$work/home check "plan --out a folder inside \$HOME is fine" 2 "no_such_scenario.yaml: cannot open file" -- \
+  plan --scenario "$missing" --out "$work/home/run1"
+: >a_file
+check "fly --out FILE" 2 "--out a_file: exists and is not a directory" -- fly --scenario "$missing" --out a_file
+check "plan --out FILE" 2 "--out a_file: exists and is not a directory" -- plan --out a_file
+check "bench --out FILE" 2 "--out a_file: exists and is not a directory" -- bench "$missing" --out a_file
+check "fly --out below a file" 2 "--out a_file/run: cannot create the directory" -- fly --scenario "$missing" --out a_file/run
+# A folder nobody may write into: a read-only one, or for root (who passes every permission
+# check) a sysfs folder, where not even root can create files.
+if [[ $(id -u) != 0 ]]; then
+  mkdir -p read_only && chmod 555 read_only
+  check "fly --out a read-only folder" 2 "--out read_only:" "not writable" -- fly --scenario "$missing" --out read_only
+  check "fly --out below a read-only folder" 2 "--out read_only/run: cannot create the directory" -- \
+    fly --scenario "$missing" --out read_only/run
+elif [[ -d /sys/kernel ]]; then
+  check "fly --out a folder root cannot write" 2 "--out /sys/kernel:" "not writable" -- fly --scenario "$missing" --out /sys/kernel
+fi
+check "scan -o into a missing folder" 2 "-o a_folder.yaml/missing/x.ply" "does not exist" -- \
+  scan --scenario "$scenario" --pose 0,0,1.5 -o a_folder.yaml/missing/x.ply
+mkdir -p cloud_folder.ply
+check "scan -o an existing directory" 2 "-o cloud_folder.ply: is a directory" -- \
+  scan --scenario "$scenario" --pose 0,0,1.5 -o cloud_folder.ply
+check "map -o into a missing folder" 2 "-o missing_folder/map.bt" "does not exist" -- map cloud.ply -o missing_folder/map.bt
+check "map -o below a file" 2 "-o a_file/map.bt" "is not a directory" -- map cloud.ply -o a_file/map.bt
+
+# --- plugins ---------------------------------------------------------------------------------
+# A truncated shared library on --plugin-path is skipped with a warning; the command still works.
+mkdir -p plugins
+head -c 4096 /bin/ls >plugins/truncated.so
+check "a truncated .so on --plugin-path" 0 "warning" "truncated.so" "truncated" "schema valid" -- \
+  --plugin-path plugins validate "$pipeline" --schema-only
+
+echo "$((cases - failures)) of $cases cases passed"
+((failures == 0))
