@@ -10,12 +10,17 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace c3to::io {
 
 std::string read_file_bytes(const std::string& path) {
+  // An ifstream opens a directory and reads it as empty: every reader would then call it a
+  // malformed or empty file.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Error(path + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::ostringstream buffer;

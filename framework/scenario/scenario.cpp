@@ -218,6 +218,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
 }
 
 GlobalPath load_path_csv(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Error(path + ": is a directory, expected a file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open the global path CSV file");
   GlobalPath result;
@@ -246,6 +248,7 @@ GlobalPath load_path_csv(const std::string& path) {
     }
     result.waypoints.push_back(v);
   }
+  if (result.waypoints.empty()) throw Error(path + ": the global path CSV file holds no waypoint (expected lines 'x,y,z')");
   return result;
 }
 

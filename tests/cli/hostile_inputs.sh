@@ -115,6 +115,11 @@ sed "s#\"\${scenario}\"#\"$work/a_folder.yaml\"#" "$pipeline" >world_folder.yaml
 check "a directory as a pipeline's world_file" 2 "world_folder.yaml:" "a_folder.yaml is a directory, expected a YAML file" -- \
   validate world_folder.yaml
 
+mkdir -p a_folder.csv
+printf 'name: folder_path\nstart: [0, 0, 1.5]\nglobal_path_file: a_folder.csv\nworld: []\n' >folder_path.yaml
+check "a directory as a scenario's global_path_file" 2 "a_folder.csv: is a directory, expected a file" -- \
+  plan --scenario folder_path.yaml --out out/plan
+
 # --- pipeline contents -----------------------------------------------------------------------
 sed 's/name: main/name: initial/' "$pipeline" >duplicate_stage.yaml
 check "two stages of one name" 2 "duplicate_stage.yaml:" "stages[1].name" "stage name 'initial' is already used" -- \
