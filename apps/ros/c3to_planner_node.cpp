@@ -192,7 +192,13 @@ class PlannerNode {
     snapshots_ = mode == "snapshots";
     snapshot_param_ = snapshot_param(priv, config_.field.plugin);
     if (!snapshots_) {
-      source_ = create_field(config_, registry_);
+      FieldAndTeacher built = create_field_and_teacher(config_, registry_);
+      source_ = built.field;
+      // As in c3to fly: the teacher (the voxel ESDF a SIREN learns from) vetoes trajectories
+      // that come closer than robot_radius to what it observed (FlightOptions::teacher_guard).
+      bool guard = flight.teacher_guard;
+      priv.param("teacher_guard", guard, guard);
+      if (guard) teacher_ = built.teacher;
       if (MapUpdater* updater = source_->map_updater()) worker_ = std::make_unique<MapWorker>(*updater);
       cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
     } else {
@@ -273,6 +279,7 @@ class PlannerNode {
       source_->set_region_of_interest(Aabb::from_centre(state.position, config_.local_window_size));
     }
     const FieldPtr field = source_ ? source_->snapshot() : nullptr;
+    replanner_->set_guard(teacher_ ? teacher_->snapshot() : nullptr);
     if (!field) {
       ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
       return;
@@ -460,6 +467,7 @@ class PlannerNode {
   bool snapshots_ = false;
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
+  std::shared_ptr<FieldSource> teacher_;  // null: no guard (no teacher, or ~teacher_guard false)
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
   std::unique_ptr<MapWorker> worker_;       // ~field: in_process, a field that maps
   long plans_ = 0, failures_ = 0;
