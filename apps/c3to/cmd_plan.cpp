@@ -106,12 +106,14 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
 
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
-  const TrajectoryMetrics metrics = measure(samples, goal, scenario.world);
+  // Against the scenario's ground truth (a mesh or OctoMap file), else its primitives.
+  const auto truth = scenario_truth(scenario);
+  const TrajectoryMetrics metrics = measure(samples, goal, truth);
   std::optional<AttemptedTrajectory> attempt;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
     attempt = AttemptedTrajectory{
         planner.trajectory().coefficients(result.attempted_parameters),
-        measure(planner.sample(result, result.attempted_parameters, o.samples), goal, scenario.world)};
+        measure(planner.sample(result, result.attempted_parameters, o.samples), goal, truth)};
   }
   const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};
   write_plan_outputs(outputs, out.string());

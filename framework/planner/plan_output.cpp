@@ -55,6 +55,10 @@ void write_plan_outputs(const PlanOutputs& o, const std::string& directory) {
   j.update(metrics_json(o.metrics, o.result.goal.found));
   // The trajectory the result stands for (the hold on failure) keeps the robot radius on the truth.
   j["ground_truth_safe"] = o.metrics.min_clearance_m >= o.robot_radius;
+  // success claims safety: a plan the ground truth refutes is no success; the planner's own
+  // verdict keeps its name.
+  j["planner_success"] = o.result.success;
+  j["success"] = o.result.success && !o.refuted();
   if (o.attempted) {
     json a = metrics_json(o.attempted->metrics, o.result.goal.found);
     a["coefficients"] = o.attempted->coefficients;

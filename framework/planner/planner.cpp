@@ -779,13 +779,17 @@ TrajectorySample Planner::sample_at(const PlanResult& result, double t) const {
 }
 
 TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world) {
+  return measure(samples, goal, [&world](const Vec3& p) { return world.distance(p); });
+}
+
+TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const TruthDistance& truth) {
   if (samples.size() < 2) throw Error("measure: needs at least two trajectory samples");
   TrajectoryMetrics m;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
   double clearance_sum = 0.0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const TrajectorySample& s = samples[k];
-    const double d = world.distance(s.position);
+    const double d = truth(s.position);
     m.min_clearance_m = std::min(m.min_clearance_m, d);
     clearance_sum += d;
     m.max_velocity = std::max(m.max_velocity, s.velocity.norm());

@@ -217,6 +217,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
   return s;
 }
 
+std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario) {
+  if (const GroundTruth* truth = scenario.ground_truth.get()) return [truth](const Vec3& p) { return truth->distance(p); };
+  return [&world = scenario.world](const Vec3& p) { return world.distance(p); };
+}
+
 GlobalPath load_path_csv(const std::string& path) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) throw Error(path + ": is a directory, expected a file");

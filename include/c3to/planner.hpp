@@ -24,6 +24,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <functional>
 #include <vector>
 
 namespace c3to {
@@ -252,8 +253,13 @@ struct TrajectoryMetrics {
   double jerk_integral = 0.0;    ///< integral of |jerk|^2 dt, m^2/s^5 (trapezoid over the samples)
 };
 
+/// The exact signed distance of a point to the obstacles a trajectory is measured against.
+using TruthDistance = std::function<double(const Vec3&)>;
+
 /// Metrics of `samples` (at least two, as from Planner::sample) against `world`.
 TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world);
+/// The same against any exact distance (a mesh or OctoMap ground truth: scenario_truth()).
+TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const TruthDistance& truth);
 
 class Planner {
  public:

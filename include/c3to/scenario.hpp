@@ -47,6 +47,7 @@
 #include "c3to/world.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,10 @@ struct ForestOptions {
   /// A floor plane at z = 0 (default true); false: poles in the open, nothing else.
   bool floor = true;
 };
+
+/// The exact distance to the scenario's obstacles: its ground_truth (a mesh or an OctoMap) when it
+/// has one, else its world's primitives. The scenario must outlive the function.
+std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario);
 
 /// The forest scenario: floor + poles, the straight path start -> goal. Throws c3to::Error
 /// naming the option for a value out of range (at most 10 000 poles).

@@ -81,6 +81,14 @@ class AnalyticFieldSource final : public c3to::FieldSource {
     } else {
       throw c3to::Error(p.origin() + ": analytic_field needs 'world_file' or 'world'");
     }
+    if (world.primitives().empty()) {
+      // Its distance would be +inf everywhere, which no cost term can use.
+      throw c3to::Error(p.origin() + ": analytic_field: the world " +
+                        (p.text("world_file").empty() ? std::string("parameter") : "file " + p.text("world_file")) +
+                        " has no primitives (an analytic field needs at least one, e.g. the floor plane); a scenario "
+                        "whose obstacles are a ground_truth_file needs a field that maps them (voxel_esdf_field, "
+                        "octomap_field)");
+    }
     Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
     const bool bounded = bounds.min != bounds.max;
     if (!bounded) {

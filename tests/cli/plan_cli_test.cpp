@@ -111,8 +111,44 @@ TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
       << output;
   const nlohmann::json j = read_json(out / "result.json");
   EXPECT_EQ(j["status"], "ok") << "the planning field's verdict stays as it was";
+  EXPECT_EQ(j["planner_success"], true);
+  EXPECT_EQ(j["success"], false) << "success claims safety, which the ground truth refutes";
   EXPECT_EQ(j["ground_truth_safe"], false);
   EXPECT_LT(j["min_clearance_m"].get<double>(), 0.3);
+  EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
+}
+
+// A scenario whose ground truth is a mesh file (a wall across the path) and whose world holds only
+// the floor: the analytic field of ceres.yaml knows the floor alone and plans straight through
+// the wall; the clearance comes from the mesh, so the ground truth refutes the plan.
+TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
+  const auto dir = std::filesystem::temp_directory_path() / "c3to_cli_plan_mesh_truth";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream obj(dir / "wall.obj");  // a box x 4.9..5.1, y -3..3, z 0..3
+    for (double x : {4.9, 5.1})
+      for (double y : {-3.0, 3.0})
+        for (double z : {0.0, 3.0}) obj << "v " << x << " " << y << " " << z << "\n";
+    // Vertices 1..8: index = 1 + 4 * (x > 5) + 2 * (y > 0) + (z > 0).
+    for (const char* f : {"1 2 4", "1 4 3", "5 7 8", "5 8 6", "1 5 6", "1 6 2", "3 4 8", "3 8 7", "1 3 7", "1 7 5",
+                          "2 6 8", "2 8 4"})
+      obj << "f " << f << "\n";
+  }
+  std::ofstream(dir / "scenario.yaml") << "name: mesh_wall\nstart: [3.5, 0, 1.5]\n"
+                                          "global_path: [[3.5, 0, 1.5], [4.5, 0, 1.5], [5.5, 0, 1.5], [6.3, 0, 1.5]]\n"
+                                          "ground_truth_file: wall.obj\nrobot_radius: 0.3\n"
+                                          "world: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1]}]\n";
+  std::string output;
+  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + (dir / "scenario.yaml").string() +
+                    " --out " + (dir / "out").string(),
+                &output),
+            1)
+      << output;
+  const nlohmann::json j = read_json(dir / "out" / "result.json");
+  EXPECT_EQ(j["planner_success"], true) << output;
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["ground_truth_safe"], false);
+  EXPECT_LT(j["min_clearance_m"].get<double>(), 0.0) << "the trajectory crosses the mesh's wall";
   EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
 }
 
