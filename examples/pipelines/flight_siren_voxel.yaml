@@ -28,10 +28,11 @@ goal_selector:
 # blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
 # planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space the
 # network has not seen (or beyond its box) is free to it, as to the local planner: the path is
-# planned again when the map shows it blocked.
+# planned again when the map shows it blocked; unseen space costs extra (unknown_cost: see
+# flight_voxel.yaml).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true}
+  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved

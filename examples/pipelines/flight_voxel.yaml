@@ -20,10 +20,14 @@ goal_selector:
 # blocked or the vehicle is stuck at rest (FlightOptions::global_replan_when_stuck); it keeps the
 # local planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space
 # the map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
-# planned again when the map shows it blocked.
+# planned again when the map shows it blocked. A metre of unseen space costs 3 more than a metre
+# of open seen space (unknown_cost; at most 1 more near a wall, from the clearance cost), so a
+# replanned path keeps to the rooms and doors the map has seen instead of climbing over a wall
+# through the ceiling the LiDAR's rings never saw (a goal-only floor: the vehicle climbed to 0.36 m
+# below the ceiling and stalled; 1 and 3 both fly it, 1 loses to the clearance cost in open rooms).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true}
+  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved

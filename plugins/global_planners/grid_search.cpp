@@ -43,6 +43,12 @@ void declare_grid_options(ParamSchema& s) {
       .min(0.0);
   s.real("cost_decay", 2.0, "1/metres: how fast the clearance cost falls off with distance beyond robot_radius + clearance")
       .min(0.0);
+  s.real("unknown_cost", 0.0,
+         "with unknown_is_free: what a metre through unknown or outside space costs beyond a metre of open known "
+         "space (a segment costs length * (1 + cost_weight * c(d) + unknown_cost) in such cells), so that a path "
+         "the map has seen is taken over one through space no scan reached (over an unseen ceiling, through an unseen "
+         "wall) unless the known one is much longer; 0: unknown space costs as known space")
+      .min(0.0);
   s.flag("unknown_is_free", false,
          "space the field reports as unknown or outside its bounds is traversable, with the distance the field "
          "reads there (default: only observed space is)");
@@ -63,6 +69,7 @@ GridOptions read_grid_options(const Params& p) {
   o.cost_weight = p.real("cost_weight");
   o.cost_decay = p.real("cost_decay");
   o.unknown_is_free = p.flag("unknown_is_free");
+  o.unknown_cost = p.real("unknown_cost");
   o.max_expansions = p.integer("max_expansions");
   o.check_spacing = p.real("check_spacing");
   return o;
@@ -87,7 +94,6 @@ const std::vector<Neighbour>& neighbours() {
 SearchGrid::SearchGrid(const DistanceGrid& g, const DistanceField* field, const GridOptions& o)
     : grid(&g),
       required(o.robot_radius + o.clearance),
-      cost_weight(o.cost_weight),
       unknown_is_free(o.unknown_is_free),
       checker_(field, o.robot_radius + o.clearance, o.check_spacing, o.unknown_is_free) {
   penalty.resize(g.cell_count());
@@ -95,7 +101,10 @@ SearchGrid::SearchGrid(const DistanceGrid& g, const DistanceField* field, const 
   for (std::size_t i = 0; i < g.cell_count(); ++i) {
     const double d = g.distance[i];
     const bool passable = status_passable(g.status[i], o.unknown_is_free);
-    penalty[i] = passable ? static_cast<float>(std::exp(-o.cost_decay * (std::max(d, required) - required))) : -1.0f;
+    const double unknown = g.status[i] == PointStatus::kObserved ? 0.0 : o.unknown_cost;
+    penalty[i] = passable ? static_cast<float>(o.cost_weight * std::exp(-o.cost_decay * (std::max(d, required) - required)) +
+                                               unknown)
+                          : -1.0f;
     usable[i] = passable && d >= required ? 1 : 0;
   }
 }
@@ -177,7 +186,7 @@ bool SearchGrid::line_of_sight(const Eigen::Vector3i& a, const Eigen::Vector3i& 
   Narrowest narrowest;
   if (!segment_clear(a, b, &weighted, &narrowest)) return false;
   const double length = (b - a).cast<double>().norm() * grid->resolution;
-  *cost = length * (1.0 + cost_weight * weighted);
+  *cost = length * (1.0 + weighted);
   return true;
 }
 

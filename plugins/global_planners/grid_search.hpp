@@ -25,7 +25,9 @@
 // cell whose centre is closer than r: that cell counts as at the threshold). A segment of length
 // L costs L * (1 + cost_weight * mean c over the cells it crosses), so a long any-angle segment
 // pays for every cell it passes near an obstacle instead of once per node. cost_weight = 0 gives
-// the shortest path through usable cells.
+// the shortest path through usable cells. With unknown_is_free, a cell the field has not observed
+// (or outside its bounds) adds unknown_cost to the penalty: optimistic about unseen space, as a
+// flight must be, yet a seen way is taken over an unseen shortcut.
 
 #include "clearance.hpp"
 
@@ -48,6 +50,7 @@ struct GridOptions {
   double cost_weight = 1.0;
   double cost_decay = 2.0;
   bool unknown_is_free = false;
+  double unknown_cost = 0.0;
   std::int64_t max_expansions = 0;
   double check_spacing = 0.02;
 };
@@ -63,15 +66,16 @@ struct SearchGrid {
 
   const DistanceGrid* grid = nullptr;
   double required = 0.0;       ///< robot_radius + clearance
-  double cost_weight = 1.0;
   bool unknown_is_free = false;
-  std::vector<float> penalty;  ///< c(d) for cells of passable status, -1 for the others
+  /// cost_weight * c(d) (+ unknown_cost in unknown or outside cells) for cells of passable
+  /// status, -1 for the others: a step costs length * (1 + its mean penalty).
+  std::vector<float> penalty;
   std::vector<std::uint8_t> usable;  ///< passable status and distance >= required
 
   bool free(const Eigen::Vector3i& c) const { return grid->contains(c) && usable[grid->index(c)] != 0; }
   /// Cost of the straight segment between two neighbouring cell centres (trapezoid of penalties).
   double step_cost(std::size_t a, std::size_t b, double length) const {
-    return length * (1.0 + cost_weight * 0.5 * (penalty[a] + penalty[b]));
+    return length * (1.0 + 0.5 * (penalty[a] + penalty[b]));
   }
   /// Whether the lattice edge between the usable neighbouring cells a and b, `length` metres
   /// long, is valid (see the file comment); a rejected edge is remembered for the no-path

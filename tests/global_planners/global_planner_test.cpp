@@ -202,6 +202,52 @@ TEST_P(BothPlanners, StopAtTheExpansionLimit) {
   EXPECT_EQ(r.expansions, 50u);
 }
 
+TEST_P(BothPlanners, UnknownCostPrefersTheSeenWayOverAnUnseenShortcut) {
+  // A wall across the room at x = 5 (y 0..7), open beyond its end, which the field has not seen:
+  // the band x 2..8 over the wall's length is unknown and reads clear. The unseen shortcut
+  // straight across is 8 m, 6 of them unseen; the seen way round the wall's end about 13 m.
+  const World world({box(Vec3(5, 3.5, 1), Vec3(0.2, 7.0, 4)), box(Vec3(5, -0.1, 1), Vec3(10.4, 0.2, 4))});
+  const Aabb bounds{Vec3(0, 0, 1), Vec3(10, 10, 1)};
+  class Unseen final : public DistanceField {
+   public:
+    explicit Unseen(const World& w) : world_(w) {}
+    Aabb bounds() const override { return {Vec3(0, 0, 1), Vec3(10, 10, 1)}; }
+    std::uint64_t revision() const override { return 1; }
+    std::string describe() const override { return "unseen wall"; }
+
+   protected:
+    void evaluate_batch(const Points& points, FieldSamples& out, bool) const override {
+      const Aabb unseen{Vec3(2.0, -1.0, -1), Vec3(8.0, 7.0, 3)};
+      for (Eigen::Index i = 0; i < points.cols(); ++i) {
+        const bool u = unseen.contains(points.col(i));
+        out.distance[i] = u ? 1.0 : world_.distance(points.col(i));
+        out.status[static_cast<std::size_t>(i)] = u ? PointStatus::kUnknown : PointStatus::kObserved;
+      }
+    }
+
+   private:
+    const World& world_;
+  } field(world);
+  GlobalPlanRequest request;
+  request.start = Vec3(1, 3.5, 1);
+  request.goal = Vec3(9, 3.5, 1);
+  request.field = &field;
+  request.bounds = bounds;
+  const auto highest = [](const GlobalPath& p) {
+    double y = 0;
+    for (const Vec3& w : p.waypoints) y = std::max(y, w.y());
+    return y;
+  };
+  const GlobalPlanResult shortcut = make_planner(GetParam(), {{"unknown_is_free", true}})->plan(request);
+  ASSERT_EQ(shortcut.status, GlobalPlanStatus::kFound) << shortcut.message;
+  EXPECT_LT(highest(shortcut.path), 5.5) << "without the cost the unseen shortcut is taken";
+  const GlobalPlanResult seen =
+      make_planner(GetParam(), {{"unknown_is_free", true}, {"unknown_cost", 3.0}})->plan(request);
+  ASSERT_EQ(seen.status, GlobalPlanStatus::kFound) << seen.message;
+  EXPECT_GT(highest(seen.path), 7.0) << "round the wall's end, which the map has seen: " << seen.message;
+  EXPECT_GE(path_clearance(world, seen.path), 0.3);
+}
+
 TEST_P(BothPlanners, TheClearanceCostKeepsThePathAwayFromAWall) {
   // A wall along y = 0; start and goal 0.8 m from it. Without the cost the shortest path runs
   // along the wall; with it the path bows out into the open room.
