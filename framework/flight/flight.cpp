@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <thread>
 #include <variant>
 
@@ -140,7 +141,23 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
   // The ground truth: the scenario's mesh or OctoMap when it names one, else its primitives.
   const World& world = scenario.world;
   const GroundTruth* file_truth = scenario.ground_truth.get();
-  auto clearance = [&](const Vec3& p) { return file_truth ? file_truth->distance(p) : world.distance(p); };
+  const auto clearance = scenario_truth(scenario);
+  // A start inside an obstacle, or a goal the robot cannot occupy, makes no flight (it would end
+  // as no_progress or oscillation, far from the cause): said before anything is built. A start
+  // closer than the robot radius is a flight: the planner escapes from it.
+  const Vec3 mission_goal = scenario.goal_only || scenario.path.waypoints.empty() ? scenario.goal
+                                                                                 : scenario.path.waypoints.back();
+  for (const auto& [name, point, least] : {std::tuple<const char*, Vec3, double>{"start", scenario.start, 0.0},
+                                           {"goal", mission_goal, scenario.robot_radius}}) {
+    const double d = clearance(point);
+    if (!(d >= least)) {
+      char text[200];
+      std::snprintf(text, sizeof(text), ": the %s [%.3f, %.3f, %.3f] is %.3f m from the ground truth's obstacles (%s; "
+                    "robot radius %.3f m)", name, point.x(), point.y(), point.z(), d,
+                    d < 0.0 ? "inside an obstacle" : "the robot does not fit there", scenario.robot_radius);
+      throw Error(scenario.source + text);
+    }
+  }
   // The global path: the scenario's, or planned on the prior map (a goal-only scenario).
   flight::GlobalRoute route(config, registry, scenario, options.global_planning_margin_m);
   if (!route.plan_on_prior_map(scenario, *source)) {

@@ -112,16 +112,19 @@ TEST(Flight, GoalOnlyScenarioPlansAndReplansTheGlobalPath) {
     EXPECT_NE(std::string(e.what()).find("s1_goal_only.yaml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("global_planner"), std::string::npos) << e.what();
   }
-  // A goal walled off in the prior map is a status, not an exception.
+  // A goal inside an obstacle is an error naming it, before any planning.
   Scenario walled = scenario;
   Primitive ball;
   ball.type = Primitive::Type::kSphere;
   ball.centre = scenario.goal;
   ball.radius = 1.0;
   walled.world.add(ball);
-  const FlightResult g = fly(config, test::registry(), walled, quick());
-  EXPECT_FALSE(g.success);
-  EXPECT_EQ(g.status, FlightStatus::kNoGlobalPath) << g.summary();
+  try {
+    fly(config, test::registry(), walled, quick());
+    ADD_FAILURE() << "a goal inside a ball was flown";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the goal ["), std::string::npos) << e.what();
+  }
 }
 
 // The planning field lacks the pole (it holds only the prior map): the vehicle flies into it, and
@@ -418,6 +421,32 @@ TEST(Flight, BadOptionsAreErrors) {
   Scenario empty = scenario;
   empty.path.waypoints.clear();
   EXPECT_THROW(fly(config, test::registry(), empty, FlightOptions{}), Error);
+}
+
+// A start or goal inside an obstacle (or closer to one than the robot radius) is an error that
+// names it and its clearance, before anything flies (it used to end as oscillation).
+TEST(Flight, AStartOrGoalTheRobotCannotOccupyIsAnError) {
+  const Scenario s1 = load_scenario(test::kS1);
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  const Vec3 pole = s1.world.primitives().back().centre;  // S1's obstacle
+  ASSERT_LT(s1.world.distance(pole), 0.0);
+  for (const bool at_goal : {false, true}) {
+    Scenario bad = s1;
+    if (at_goal) {
+      bad.path.waypoints.back() = pole;
+    } else {
+      bad.start = pole;
+    }
+    try {
+      fly(config, test::registry(), bad, FlightOptions{});
+      ADD_FAILURE() << "a " << (at_goal ? "goal" : "start") << " inside the obstacle was flown";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(at_goal ? "the goal [" : "the start ["), std::string::npos) << what;
+      EXPECT_NE(what.find("inside an obstacle"), std::string::npos) << what;
+      EXPECT_NE(what.find(s1.source), std::string::npos) << what;
+    }
+  }
 }
 
 // A goal-only scenario whose ground truth is a mesh has no primitive prior map: the first global
