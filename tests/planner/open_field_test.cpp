@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <string>
+
 namespace c3to {
 namespace {
 
@@ -32,7 +36,8 @@ GlobalPath sparse_path() {
 
 class OpenField : public ::testing::TestWithParam<const char*> {
  protected:
-  OpenField() : world_file_(::testing::TempDir() + "/open_field_four_poles.yaml") {
+  // One file per process: ctest runs the cases of this fixture in parallel processes.
+  OpenField() : world_file_(::testing::TempDir() + "/open_field_four_poles_" + std::to_string(getpid()) + ".yaml") {
     save_world_file(four_poles(), world_file_);
   }
   PipelineConfig config() const { return test::pipeline(GetParam(), world_file_); }
