@@ -2,11 +2,11 @@
 
 #include "api/yaml_read.hpp"
 #include "c3to/error.hpp"
+#include "c3to/io.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace c3to {
@@ -223,10 +223,7 @@ std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario) {
 }
 
 GlobalPath load_path_csv(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error(path + ": is a directory, expected a file");
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open the global path CSV file");
+  std::istringstream in(io::read_file_bytes(path));  // names the file when it is missing or a directory
   GlobalPath result;
   std::string line;
   int number = 0;
