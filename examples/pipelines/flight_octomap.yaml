@@ -12,15 +12,16 @@
 # optimiser takes the way over or behind what it did not see (S1 seed 2 and S2 seed 1 climbed
 # beside the first pole's unseen top and stalled there, no_progress); with 0.5 m the gaps between
 # poles behind a pole's unseen back read too narrow for the 0.4 m planning radius (forests 10 and
-# 16 no_progress).
+# 16 no_progress). No unseen point reads more than 1 m (unknown_max_distance, as in
+# flight_voxel.yaml): else unseen space far from what was seen reads clearer than the seen rooms.
 field:
   plugin: octomap_field
-  params: {resolution: 0.1, rolling_margin: 1.0, unknown_space: free, unknown_margin: 0.4, max_range: 10.0,
-           discretize: true}
+  params: {resolution: 0.1, rolling_margin: 1.0, unknown_space: free, unknown_margin: 0.4, unknown_max_distance: 1.0,
+           max_range: 10.0, discretize: true}
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs 0.5 m of field distance); side_search:
+  # min_clearance: metres beyond robot_radius (a goal needs 0.55 m of field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
   # 2 m away, instead of stepping back behind the obstacle (S2's low box: 8 of 8 noisy OctoMap
   # flights reached the goal with it, 15 of 20 without); back_to_path: a vehicle carried out of
@@ -29,15 +30,20 @@ goal_selector:
   params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
 # blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
-# planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space the
+# planner's robot_radius (0.35 m), and its clearance cost keeps the path off the walls. Space the
 # map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
 # planned again when the map shows it blocked; unseen space costs extra (unknown_cost: see
 # flight_voxel.yaml).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
+  params: {resolution: 0.2, robot_radius: 0.35, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
+# The scenario's 0.3 m robot plus half a 10 cm voxel. In what it observed, the OctoMap reads no
+# farther than the truth: an occupied voxel covers the whole voxel the surface lies in, and the
+# LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads 0.7-0.9 m wide
+# (the 0.4 m of the voxel ESDF left doors too narrow: indoor floors 5, 22, 26, 31 stalled at a
+# door). The half voxel covers the trilinear interpolation between voxel centres.
+robot_radius: 0.35
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial

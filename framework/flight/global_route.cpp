@@ -32,6 +32,46 @@ class WorldField final : public DistanceField {
   World world_;
 };
 
+/// What a replan searches: the flight's map where it is nearer an obstacle than the prior map
+/// (an unmapped obstacle it observed), else the prior map. The flight's LiDAR leaves floors,
+/// ceilings and the backs of walls unseen; alone, its map reads them as free (unknown_is_free),
+/// and a replan took the way through an unseen ceiling or under an unseen floor.
+class PriorAndFlightMap final : public DistanceField {
+ public:
+  PriorAndFlightMap(const DistanceField& prior, const DistanceField& flight) : prior_(prior), flight_(flight) {
+    bounds_ = prior.bounds();
+    const Aabb b = flight.bounds();
+    if (!b.empty()) {
+      bounds_.extend(b.min);
+      bounds_.extend(b.max);
+    }
+  }
+  Aabb bounds() const override { return bounds_; }
+  std::uint64_t revision() const override { return flight_.revision(); }
+  std::string describe() const override { return flight_.describe() + ", with the prior map"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    FieldSamples prior;
+    prior_.evaluate(points, prior, with_gradients);
+    flight_.evaluate(points, out, with_gradients);
+    for (Eigen::Index k = 0; k < points.cols(); ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const bool prior_known = prior.status[i] == PointStatus::kObserved;
+      if (prior_known && !(out.distance[k] <= prior.distance[k])) {
+        out.distance[k] = prior.distance[k];
+        if (with_gradients) out.gradient.col(k) = prior.gradient.col(k);
+      }
+      if (prior_known) out.status[i] = PointStatus::kObserved;
+    }
+  }
+
+ private:
+  const DistanceField& prior_;
+  const DistanceField& flight_;
+  Aabb bounds_;
+};
+
 /// The path with waypoints at most `spacing` apart: an any-angle path's segments may be longer
 /// than the local window, and the goal selector picks among waypoints inside it.
 GlobalPath densified(const GlobalPath& path, double spacing) {
@@ -101,17 +141,25 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
 }
 
 bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& source) {
+  if (!scenario.ground_truth) {
+    prior_ = std::make_shared<WorldField>(scenario.world.prior_map());
+  } else if (goal_only_) {
+    // A rolling EDT box serves just this region until the first plan moves it to the vehicle.
+    source.set_region_of_interest(bounds_);
+    prior_ = source.snapshot();
+  }
   if (!goal_only_) return true;
-  if (!scenario.ground_truth) return plan(start_, WorldField(scenario.world.prior_map()));
-  // A rolling EDT box serves just this region until the first plan moves it to the vehicle.
-  source.set_region_of_interest(bounds_);
-  const FieldPtr prior = source.snapshot();
-  if (!prior) {
+  if (!prior_) {
     message_ = "the scenario's ground truth is a file, so the prior map is the pipeline's field at take-off, and it "
                "holds no map then (give it a map_file)";
     return false;
   }
-  return plan(start_, *prior);
+  return plan(start_, *prior_);
+}
+
+bool GlobalRoute::replan(const Vec3& start, const DistanceField& field) {
+  if (!prior_ || prior_.get() == &field) return plan(start, field);
+  return plan(start, PriorAndFlightMap(*prior_, field));
 }
 
 bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& field, double radius) {
@@ -133,14 +181,14 @@ bool GlobalRoute::replan_if_blocked(const Vec3& position, const DistanceField& f
   for (std::size_t k = 0; k < samples.size() && !blocked; ++k) {
     blocked = at.status[k] == PointStatus::kObserved && at.distance[static_cast<Eigen::Index>(k)] < radius;
   }
-  return blocked && plan(position, field);
+  return blocked && replan(position, field);
 }
 
 bool GlobalRoute::replan_from(const Vec3& position, const DistanceField& field) {
   if (!planner_) return false;
   bounds_.extend(position - Vec3::Constant(margin_m_));
   bounds_.extend(position + Vec3::Constant(margin_m_));
-  return plan(position, field);
+  return replan(position, field);
 }
 
 }  // namespace c3to::flight

@@ -36,22 +36,29 @@ class GlobalRoute {
   /// Plans the first path on the prior map: the exact field of the scenario's mapped primitives,
   /// or, for a mesh or OctoMap ground truth (no primitives), what the pipeline's field `source`
   /// holds at take-off over the search box (its map_file); false (with message()) when there is
-  /// no path, or no such map.
+  /// no path, or no such map. Keeps the prior map for the replans (a scenario that gives its
+  /// path: the primitives' prior map only). Call it before the flight's first scan.
   bool plan_on_prior_map(const Scenario& scenario, FieldSource& source);
   /// When the rest of the path from the waypoint nearest `position` passes closer than `radius`
-  /// to an observed obstacle of `field`, replans from `position` on `field`; a failed replan
-  /// keeps the old path. Returns true when the path changed.
+  /// to an observed obstacle of `field`, replans from `position` on `field` (the flight's map)
+  /// and the prior map: a point reads the smaller of the two distances, and is observed where
+  /// either map observed it. A failed replan keeps the old path. Returns true when the path
+  /// changed.
   bool replan_if_blocked(const Vec3& position, const DistanceField& field, double radius);
-  /// Plans the path again from `position` on `field` (the search box grown to hold `position`);
+  /// Plans the path again from `position` on `field` and the prior map, as replan_if_blocked
+  /// (the search box grown to hold `position`);
   /// a failed plan keeps the old path. Returns true when the path changed; false without a
   /// global_planner.
   bool replan_from(const Vec3& position, const DistanceField& field);
 
  private:
   bool plan(const Vec3& start, const DistanceField& field);
+  /// plan() on `field` and the prior map, when there is one.
+  bool replan(const Vec3& start, const DistanceField& field);
 
   GlobalPath path_;
   std::unique_ptr<GlobalPlanner> planner_;
+  FieldPtr prior_;  ///< the prior map, when known (plan_on_prior_map)
   bool goal_only_ = false;
   Vec3 start_, goal_;
   Aabb bounds_;

@@ -12,8 +12,8 @@ Aabb EdtGridLayout::bounds() const {
 }
 
 EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-                 double unknown_distance, double unknown_margin, double saturated_distance, std::uint64_t revision,
-                 std::string description)
+                 double unknown_distance, double unknown_margin, double unknown_max_distance,
+                 double saturated_distance, std::uint64_t revision, std::string description)
     : layout_(layout),
       bounds_(layout.bounds()),
       distance_(std::move(distance)),
@@ -21,6 +21,7 @@ EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<
       policy_(policy),
       unknown_distance_(unknown_distance),
       unknown_margin_(unknown_margin),
+      unknown_max_distance_(unknown_max_distance),
       saturated_distance_(saturated_distance),
       revision_(revision),
       description_(std::move(description)) {}
@@ -39,7 +40,7 @@ double EdtGrid::outside_distance(const Vec3& p, Vec3* gradient) const {
       if (d > 0.0) *gradient = back / d;
       return -half - d;
     }
-    case UnknownPolicy::kFree: return saturated_distance_ - unknown_margin_;
+    case UnknownPolicy::kFree: return std::min(saturated_distance_ - unknown_margin_, unknown_max_distance_);
     case UnknownPolicy::kFixed: return unknown_distance_;
   }
   return -half;
@@ -80,15 +81,16 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
       out.distance[i] = unknown_distance_;
       continue;
     }
-    // Under kFree unknown corners read less the margin, corner by corner: continuous across the
-    // border between observed and unseen cells.
-    const double margin = policy_ == UnknownPolicy::kFree ? unknown_margin_ : 0.0;
+    // Under kFree unknown corners read less the margin and at most the ceiling, corner by corner:
+    // continuous across the border between observed and unseen cells.
+    const bool free_unknown = policy_ == UnknownPolicy::kFree;
     double v[2][2][2];
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
         for (int c = 0; c < 2; ++c) {
           const std::size_t k = layout_.index(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2]);
-          v[a][b][c] = distance_[k] - (known_[k] ? 0.0 : margin);
+          v[a][b][c] = known_[k] || !free_unknown ? double(distance_[k])
+                                                  : std::min(distance_[k] - unknown_margin_, unknown_max_distance_);
         }
     // Interpolate along x, then y, then z; the gradient is the exact derivative of this
     // trilinear polynomial (zero along an axis where the position was held constant).

@@ -17,7 +17,8 @@ enum class UnknownPolicy {
   kOccupied,  ///< unknown cells are obstacles of the signed EDT (<= -h there); outside: -h minus
               ///< the distance to the grid, gradient towards the grid
   kFree,      ///< unknown cells are free in the EDT, less `unknown_margin` (0: their distance to the
-              ///< observed obstacles); outside: the saturated distance - unknown_margin, zero gradient
+              ///< observed obstacles), at most `unknown_max_distance`; outside: the saturated distance
+              ///< - unknown_margin (at most unknown_max_distance), zero gradient
   kFixed,     ///< unknown cells and outside points get `unknown_distance`, zero gradient
 };
 
@@ -44,10 +45,11 @@ struct EdtGridLayout {
 class EdtGrid final : public DistanceField {
  public:
   /// `saturated_distance`: what a free cell far from every obstacle reads (max_distance less the
-  /// free cells' offset: half a voxel at the map's resolution).
+  /// free cells' offset: half a voxel at the map's resolution). `unknown_max_distance`: under
+  /// kFree, the most an unknown cell reads (infinity: no ceiling).
   EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-          double unknown_distance, double unknown_margin, double saturated_distance, std::uint64_t revision,
-          std::string description);
+          double unknown_distance, double unknown_margin, double unknown_max_distance, double saturated_distance,
+          std::uint64_t revision, std::string description);
 
   Aabb bounds() const override { return bounds_; }
   std::uint64_t revision() const override { return revision_; }
@@ -68,6 +70,7 @@ class EdtGrid final : public DistanceField {
   UnknownPolicy policy_;
   double unknown_distance_;
   double unknown_margin_;
+  double unknown_max_distance_;
   double saturated_distance_;
   std::uint64_t revision_;
   std::string description_;

@@ -40,6 +40,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -139,6 +140,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
            "under unknown_space: free, metres subtracted from unobserved voxels' distance (outside the box too): observed "
            "obstacles are taken to reach this far into unseen space (a pole's top above the LiDAR's rings)")
         .min(0.0);
+    s.real("unknown_max_distance", 0.0,
+           "under unknown_space: free, no unobserved voxel (nor a point outside the box) reads more than this (metres), "
+           "so that unseen space never reads clearer than seen space this close to an obstacle; 0: no ceiling")
+        .min(0.0);
     s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
     s.real("min_range", 0.0, "integrate() drops returns closer than this to the sensor (metres), counted as out of range")
         .range(0.0, 1e6);
@@ -169,6 +174,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         policy_(parse_policy(p.text("unknown_space"))),
         unknown_distance_(p.real("unknown_distance")),
         unknown_margin_(p.real("unknown_margin")),
+        unknown_max_distance_(p.real("unknown_max_distance") > 0.0 ? p.real("unknown_max_distance")
+                                                                  : std::numeric_limits<double>::infinity()),
         max_distance_(p.real("max_distance")),
         max_range_(p.real("max_range")),
         min_range_(p.real("min_range")),
@@ -568,10 +575,13 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       << "], max distance " << max_distance_ << " m, unknown space "
       << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed");
     if (policy_ == UnknownPolicy::kFree && unknown_margin_ > 0.0) s << " less a " << unknown_margin_ << " m margin";
+    if (policy_ == UnknownPolicy::kFree && std::isfinite(unknown_max_distance_))
+      s << ", at most " << unknown_max_distance_ << " m";
     s << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
     auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), policy_, unknown_distance_,
-                                                unknown_margin_, cap - free_offset, revision_, s.str());
+                                                unknown_margin_, unknown_max_distance_, cap - free_offset, revision_,
+                                                s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
   }
@@ -596,6 +606,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   UnknownPolicy policy_;
   double unknown_distance_;
   double unknown_margin_;
+  double unknown_max_distance_;
   double max_distance_;
   double max_range_;
   double min_range_;
