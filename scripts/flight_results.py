@@ -6,6 +6,9 @@
 Each OUT_DIR is one `c3to bench --out` folder. Folders of the same bench (slices run with --run
 or --shard) are pooled into one section, and each slice's provenance (revision, date, command,
 the fields it flew) is listed, so that slices of different builds are never passed off as one run.
+A run (matrix index) in two folders is taken from the later folder on the command line, and the
+slice table counts for each folder only the runs taken from it: rerun a pipeline's runs after a
+change and give the new folder last.
 Every figure in the output is computed here from the rows; nothing is typed by hand.
 """
 import collections
@@ -21,13 +24,20 @@ def load(dirs):
         with open(f"{d}/results.json") as f:
             r = json.load(f)
         name = r["bench"]["name"]
-        b = benches.setdefault(name, {"bench": r["bench"], "slices": [], "rows": {}})
-        configurations = sorted({row["configuration"] for row in r["rows"]})
-        b["slices"].append({"provenance": r["provenance"], "runs": len(r["rows"]), "configurations": configurations})
+        b = benches.setdefault(name, {"bench": r["bench"], "slices": [], "rows": {}, "taken_from": {}})
+        if b["bench"]["run_count"] != r["bench"]["run_count"]:
+            sys.exit(f"{d}: bench '{name}' has {r['bench']['run_count']} runs here and {b['bench']['run_count']} "
+                     "in an earlier folder: not the same bench file")
+        b["slices"].append({"provenance": r["provenance"]})
         for row in r["rows"]:
-            if row["index"] in b["rows"]:
-                sys.exit(f"{d}: run {row['index']} of bench '{name}' is in two of the folders given")
             b["rows"][row["index"]] = row
+            b["taken_from"][row["index"]] = len(b["slices"]) - 1
+    for b in benches.values():
+        for k, sl in enumerate(b["slices"]):
+            taken = [b["rows"][i] for i, s in b["taken_from"].items() if s == k]
+            sl["runs"] = len(taken)
+            sl["configurations"] = sorted({row["configuration"] for row in taken})
+        b["slices"] = [sl for sl in b["slices"] if sl["runs"] > 0]
     return benches
 
 
