@@ -173,7 +173,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
     }
   } else if (path_file) {
     const std::filesystem::path p = yaml::read_string(path_file, file, "global_path_file");
-    s.path = load_path_csv((p.is_absolute() ? p : base / p).lexically_normal().string());
+    s.path = io::read_global_path((p.is_absolute() ? p : base / p).lexically_normal().string());
   } else if (!generator && root["goal"]) {
     s.goal_only = true;
   } else if (!generator) {
@@ -220,38 +220,6 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
 std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario) {
   if (const GroundTruth* truth = scenario.ground_truth.get()) return [truth](const Vec3& p) { return truth->distance(p); };
   return [&world = scenario.world](const Vec3& p) { return world.distance(p); };
-}
-
-GlobalPath load_path_csv(const std::string& path) {
-  std::istringstream in(io::read_file_bytes(path));  // names the file when it is missing or a directory
-  GlobalPath result;
-  std::string line;
-  int number = 0;
-  bool first_content = true;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    for (char& c : line) {
-      if (c == ',' || c == ';' || c == '\t') c = ' ';
-    }
-    std::istringstream fields(line);
-    Vec3 v;
-    std::string extra;
-    const bool numeric = static_cast<bool>(fields >> v.x() >> v.y() >> v.z());
-    if (!numeric && first_content) {  // a header line such as "x,y,z"
-      first_content = false;
-      continue;
-    }
-    first_content = false;
-    if (!numeric || (fields >> extra)) {
-      throw Error(path + ":" + std::to_string(number) + ": expected three numbers 'x,y,z', got '" + line + "'");
-    }
-    result.waypoints.push_back(v);
-  }
-  if (result.waypoints.empty()) throw Error(path + ": the global path CSV file holds no waypoint (expected lines 'x,y,z')");
-  return result;
 }
 
 }  // namespace c3to

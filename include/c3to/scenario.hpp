@@ -5,8 +5,9 @@
 //   description: one line                 # optional
 //   start: [x, y, z]                      # required, world frame, metres
 //   global_path: [[x, y, z], ...]         # the waypoints inline, or
-//   global_path_file: path.csv            #   a CSV file (x,y,z per line; a header line and
-//                                         #   '#' comments are skipped), relative to this file
+//   global_path_file: path.csv            #   a path file, relative to this file: .csv (x,y,z
+//                                         #   per line, an optional header) or .yaml, as
+//                                         #   io::read_global_path (c3to/io.hpp) reads it
 //   world:                                # required: primitives as in c3to/world.hpp, the
 //     - {type: sphere, centre: [x, y, z], radius: r}   # ground truth; `mapped: false` leaves
 //                                         #   one out of the prior map (an unmapped obstacle)
@@ -176,9 +177,5 @@ Scenario load_scenario(const std::string& path);
 /// The same from text; `origin` names it in messages; a global_path_file resolves against
 /// `base_directory` (default: the current directory).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin, const std::string& base_directory = "");
-/// Reads a CSV global path: one waypoint "x,y,z" per line; blank lines, '#' comments and a
-/// first line that is not numeric (a header) are skipped. Throws c3to::Error naming file and
-/// line for anything else.
-GlobalPath load_path_csv(const std::string& path);
 
 }  // namespace c3to

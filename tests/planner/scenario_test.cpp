@@ -39,7 +39,7 @@ TEST(Scenario, ExamplesLoad) {
 }
 
 TEST(Scenario, PathFromCsvRelativeToTheFile) {
-  write_temp("path.csv", "x,y,z\n0,0,1\n# a comment\n1, 0, 1\n\n2;0;1\n");
+  write_temp("path.csv", "x,y,z\n0,0,1\n# a comment\n1, 0, 1\n\n2\t0\t1\n");
   const std::string file = write_temp("csv.yaml", "name: t\nstart: [0, 0, 1]\nglobal_path_file: c3to_scenario_test_path.csv\n"
                                                   "world: [{type: sphere, centre: [5, 0, 1], radius: 1}]\n");
   const Scenario s = load_scenario(file);
@@ -50,12 +50,17 @@ TEST(Scenario, PathFromCsvRelativeToTheFile) {
 TEST(Scenario, BadCsvNamesFileAndLine) {
   const std::string csv = write_temp("bad.csv", "0,0,1\n1,0\n");
   try {
-    load_path_csv(csv);
+    io::read_global_path(csv);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(csv + ":2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(load_path_csv("/nonexistent/path.csv"), Error);
+  EXPECT_THROW(io::read_global_path("/nonexistent/path.csv"), Error);
+  // A scenario's path file is read by the same reader: a YAML path file too.
+  write_temp("path.yaml", "waypoints: [[0, 0, 1], [3, 0, 1]]\n");
+  const std::string file = write_temp("yaml_path.yaml", "name: t\nstart: [0, 0, 1]\nglobal_path_file: "
+                                                        "c3to_scenario_test_path.yaml\nworld: []\n");
+  EXPECT_EQ(load_scenario(file).path.waypoints.size(), 2u);
 }
 
 // Only a goal: a flight plans the global path; a goal beside a global path is ambiguous.
