@@ -14,7 +14,7 @@ namespace c3to {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "field",        "trajectory",      "goal_selector",
-                                                "local_window", "robot_radius", "unknown_is_free", "stages",
+                                                "local_window", "robot_radius", "robot_radius_margin", "unknown_is_free", "stages",
                                                 "global_planner"};
 
 // A box given as bounds_min / bounds_max (every field's convention) must not be inverted; both
@@ -153,6 +153,19 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
       throw Error(yaml::where(file, radius) + ": 'robot_radius' must be a length in metres >= 0, got " + radius.Scalar());
     }
   }
+  if (const YAML::Node margin = root["robot_radius_margin"]) {
+    if (root["robot_radius"]) {
+      throw Error(yaml::where(file, margin) + ": give either 'robot_radius' (the planning radius) or "
+                  "'robot_radius_margin' (added to the vehicle's radius), not both");
+    }
+    const double m = yaml::read_double(margin, file, "robot_radius_margin");
+    if (!(m >= 0.0) || !std::isfinite(m)) {
+      throw Error(yaml::where(file, margin) + ": 'robot_radius_margin' must be a length in metres >= 0, got " +
+                  margin.Scalar());
+    }
+    config.robot_radius_margin = m;
+    config.robot_radius = 0.3 + m;
+  }
   if (const YAML::Node free = root["unknown_is_free"]) config.unknown_is_free = yaml::read_bool(free, file, "unknown_is_free");
   const YAML::Node stages = yaml::child(root, "stages", file, "", true);
   if (!stages.IsSequence() || stages.size() == 0) {
@@ -238,6 +251,16 @@ void substitute(PipelineConfig& config, const std::string& name, const std::stri
     substitute_params(stage.solver.params, pattern, value);
     for (auto& cost : stage.costs) substitute_params(cost.params, pattern, value);
   }
+}
+
+PipelineConfig for_vehicle(PipelineConfig config, double vehicle_radius_m) {
+  if (!config.robot_radius_margin) return config;
+  if (!(vehicle_radius_m > 0.0) || !std::isfinite(vehicle_radius_m)) {
+    throw Error(config.source + ": the vehicle's radius must be a length in metres > 0, got " +
+                std::to_string(vehicle_radius_m));
+  }
+  config.robot_radius = vehicle_radius_m + *config.robot_radius_margin;
+  return config;
 }
 
 }  // namespace c3to

@@ -92,6 +92,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   PipelineConfig config = o.pipeline.empty() ? parse_pipeline(kEmbeddedPipeline, kEmbeddedPipelineName, registry)
                                              : load_pipeline(o.pipeline, registry);
   substitute(config, "scenario", scenario_file);
+  config = for_vehicle(config, scenario.robot_radius);
 
   const auto field_begin = std::chrono::steady_clock::now();
   const std::shared_ptr<FieldSource> source = create_field(config, registry);

@@ -11,7 +11,7 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs 0.5 m of field distance); side_search:
+  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point up to 1.5 m beside it before the
   # selector steps back along the path (a stepped-back goal in front of a pole was hovered at)
   params: {min_clearance: 0.2, side_search: 1.5, back_to_path: true}
@@ -20,9 +20,9 @@ goal_selector:
 # stuck at rest on it (FlightOptions::global_replan_when_stuck).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.3, clearance: 0.2}
+  params: {resolution: 0.2, clearance: 0.2}
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.3               # the scenarios' robot: the field is exact
+robot_radius_margin: 0.0        # the planning radius is the vehicle's (the scenario's robot_radius): the field is exact
 stages:
   - name: initial
     solver:

@@ -23,18 +23,18 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  params: {min_clearance: 0.2, back_to_path: true}   # a goal needs 0.5 m of field distance; back_to_path: see flight_octomap.yaml
+  params: {min_clearance: 0.2, back_to_path: true}   # a goal needs the planning radius plus 0.2 m; back_to_path: see flight_octomap.yaml
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
 # blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
-# planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space the
+# planner's robot radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space the
 # network has not seen (or beyond its box) is free to it, as to the local planner: the path is
 # planned again when the map shows it blocked; unseen space costs extra (unknown_cost: see
 # flight_voxel.yaml).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
+  params: {resolution: 0.2, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
+robot_radius_margin: 0.1   # the planning radius: the vehicle's (the scenario's robot_radius) plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial

@@ -12,13 +12,13 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs 0.6 m of field distance); side_search:
+  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
   # 2 m away, instead of stepping back behind the obstacle (as flight_octomap.yaml)
   params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
 # blocked or the vehicle is stuck at rest (FlightOptions::global_replan_when_stuck); it keeps the
-# local planner's robot_radius (0.4 m), and its clearance cost keeps the path off the walls. Space
+# local planner's robot radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space
 # the map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
 # planned again when the map shows it blocked. A metre of unseen space costs 3 more than a metre
 # of open seen space (unknown_cost; at most 1 more near a wall, from the clearance cost), so a
@@ -27,9 +27,9 @@ goal_selector:
 # below the ceiling and stalled; 1 and 3 both fly it, 1 loses to the clearance cost in open rooms).
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, robot_radius: 0.4, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
+  params: {resolution: 0.2, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-robot_radius: 0.4   # the scenario's 0.3 m robot plus one 10 cm voxel of map error
+robot_radius_margin: 0.1   # the planning radius: the vehicle's (the scenario's robot_radius) plus one 10 cm voxel of map error
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial

@@ -9,7 +9,7 @@ PipelineConfig run_pipeline(const BenchConfiguration& configuration, const Bench
   PipelineConfig pipeline = configuration.pipeline;
   substitute(pipeline, "scenario", scenario.file);
   substitute(pipeline, "seed", std::to_string(seed));
-  return pipeline;
+  return for_vehicle(pipeline, scenario.scenario.robot_radius);
 }
 
 std::map<std::string, BenchModeFactory>& bench_modes() {

@@ -107,11 +107,11 @@ void apply_override(YAML::Node& root, const std::string& path, const YAML::Node&
       case Holds::kRoot:
         check_key(seg.key,
                   {"plugin_paths", "field", "trajectory", "goal_selector", "local_window", "robot_radius",
-                   "unknown_is_free", "stages"},
+                   "robot_radius_margin", "unknown_is_free", "stages"},
                   at, context);
-        if (seg.key == "robot_radius" || seg.key == "unknown_is_free") {
+        if (seg.key == "robot_radius" || seg.key == "robot_radius_margin" || seg.key == "unknown_is_free") {
           if (!last || seg.index) throw Error(at + ": '" + here + "' is a value; the path cannot go below it");
-          if (seg.key == "robot_radius" && !(yaml::read_double(value, file, here) >= 0.0)) {
+          if (seg.key != "unknown_is_free" && !(yaml::read_double(value, file, here) >= 0.0)) {
             throw Error(yaml::where(file, value) + ": '" + here + "' must be a length >= 0 m");
           }
           if (seg.key == "unknown_is_free") yaml::read_bool(value, file, here);

@@ -96,9 +96,10 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
   return found;
 }
 
-FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
   check_options(options);
+  const PipelineConfig config = for_vehicle(pipeline, scenario.robot_radius);
   if (scenario.path.waypoints.empty() && !scenario.goal_only) {
     throw Error(scenario.source + ": the scenario has no global path to fly");
   }

@@ -89,7 +89,10 @@ GlobalPath densified(const GlobalPath& path, double spacing) {
 
 GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                          double margin_m)
-    : goal_only_(scenario.goal_only), start_(scenario.start), goal_(scenario.goal) {
+    : goal_only_(scenario.goal_only),
+      start_(scenario.start),
+      goal_(scenario.goal),
+      robot_radius_(config.robot_radius_margin ? config.robot_radius : -1.0) {
   if (!scenario.goal_only) {
     path_ = scenario.path;
     if (!path_.waypoints.empty()) goal_ = path_.waypoints.back();
@@ -118,6 +121,7 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
   request.goal = goal_;
   request.field = &field;
   request.bounds = bounds_;
+  request.robot_radius = robot_radius_;
   GlobalPlanResult result = planner_->plan(request);
   // The box round start and goal keeps the search small, but the way may lead out of it (a
   // mission whose goal room lies beside the start room, reached round a corridor): then the

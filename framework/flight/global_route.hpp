@@ -63,6 +63,7 @@ class GlobalRoute {
   Vec3 start_, goal_;
   Aabb bounds_;
   double margin_m_ = 0.0;
+  double robot_radius_ = -1.0;  ///< GlobalPlanRequest::robot_radius: the pipeline's, when sized to the vehicle
   int plans_ = 0, failures_ = 0, revision_ = 0;
   std::string message_;
 };

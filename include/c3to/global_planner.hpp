@@ -95,6 +95,10 @@ struct GlobalPlanRequest {
   const DistanceGrid* grid = nullptr;
   /// The search region; empty (the default) means the field's bounds. Ignored with a grid.
   Aabb bounds;
+  /// Metres: >= 0 replaces the planner's own robot_radius parameter for this request (a flight
+  /// whose pipeline sizes its planning radius to the vehicle, PipelineConfig::
+  /// robot_radius_margin); < 0 (the default): the parameter.
+  double robot_radius = -1.0;
 };
 
 struct GlobalPlanResult {

@@ -8,6 +8,7 @@
 //   goal_selector: {plugin: NAME, params: {...}}
 //   local_window:  {size: [6.0, 6.0, 3.2]}   # metres, centred on the vehicle (the default)
 //   robot_radius:  0.3                   # metres (the default); see PipelineConfig::robot_radius
+//   robot_radius_margin: 0.1             # or: metres added to the vehicle's radius (a scenario's)
 //   unknown_is_free: false               # the default; see PipelineConfig::unknown_is_free
 //   stages:                              # run in order, each starting from the previous result
 //     - name: initial
@@ -74,6 +75,13 @@ struct PipelineConfig {
   /// succeeds only when the planning field's distance is at least this along the whole
   /// trajectory (and at the start); the goal selector adds its own margin to it.
   double robot_radius = 0.3;
+  /// `robot_radius_margin`, metres >= 0 (optional; excludes `robot_radius`): the planning radius
+  /// is the vehicle's radius plus this allowance for the field's map error, so that one pipeline
+  /// serves vehicles of any size. A run that knows the vehicle (c3to fly, plan and bench: the
+  /// scenario's robot_radius) applies it with for_vehicle(); until then robot_radius is the
+  /// default vehicle's 0.3 m plus the margin. The global planner then keeps the same radius
+  /// (GlobalPlanRequest::robot_radius), whatever its own robot_radius parameter says.
+  std::optional<double> robot_radius_margin;
   /// `unknown_is_free` (default false): false means a point the field reports as unknown or
   /// outside its bounds (PointStatus kUnknown / kOutside) is never a goal and makes a trajectory
   /// through it fail validation, whatever distance the field reads there; true lets the planner
@@ -81,6 +89,11 @@ struct PipelineConfig {
   bool unknown_is_free = false;
   std::vector<StageConfig> stages;
 };
+
+/// The pipeline for a vehicle of radius `vehicle_radius_m` (metres): with robot_radius_margin,
+/// robot_radius becomes the vehicle's radius plus the margin; without it the pipeline is
+/// returned unchanged (its robot_radius is absolute).
+PipelineConfig for_vehicle(PipelineConfig config, double vehicle_radius_m);
 
 /// Reads and validates a pipeline file. Loads the file's plugin_paths into `registry` first, so
 /// that its classes are known. Throws c3to::Error with the location of the first problem.

@@ -35,7 +35,7 @@ GlobalPlanResult failure(GlobalPlanStatus status, std::string message) {
 
 void declare_grid_options(ParamSchema& s) {
   s.real("resolution", 0.2, "metres: edge of the grid cells the field is sampled on").min(0.01);
-  s.real("robot_radius", 0.3, "metres: the vehicle's radius; the path keeps at least robot_radius + clearance").min(0.0);
+  s.real("robot_radius", 0.3, "metres: the vehicle's radius; the path keeps at least robot_radius + clearance (a request's own robot_radius, GlobalPlanRequest, replaces it)").min(0.0);
   s.real("clearance", 0.0, "metres: extra margin on top of robot_radius").min(0.0);
   s.real("cost_weight", 1.0,
          "weight of the clearance cost: a segment costs length * (1 + cost_weight * exp(-cost_decay * (d - r))), "
@@ -334,7 +334,8 @@ double sampled_min_distance(const DistanceField& field, const std::vector<Vec3>&
 
 GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   const auto t0 = Clock::now();
-  const GridOptions& o = options_;
+  GridOptions o = options_;
+  if (request.robot_radius >= 0.0) o.robot_radius = request.robot_radius;
   const std::string who = name();
   if (!request.start.allFinite() || !request.goal.allFinite()) {
     return failure(GlobalPlanStatus::kInvalidInput, who + ": start and goal must be finite");

@@ -464,9 +464,9 @@ TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnThePipelinesField) {
   text.replace(text.find(field), field.size(),
                "  plugin: mesh_field\n  params: {mesh_file: \"" + test::example("worlds/building.obj") + "\"}");
   // The room's door is 1.1 m wide: a finer grid and less clearance than the pipeline's corridor settings.
-  const std::string grid = "params: {resolution: 0.2, robot_radius: 0.3, clearance: 0.2}";
+  const std::string grid = "params: {resolution: 0.2, clearance: 0.2}";
   ASSERT_NE(text.find(grid), std::string::npos);
-  text.replace(text.find(grid), grid.size(), "params: {resolution: 0.1, robot_radius: 0.3, clearance: 0.05}");
+  text.replace(text.find(grid), grid.size(), "params: {resolution: 0.1, clearance: 0.05}");
   const PipelineConfig config = parse_pipeline(text, "flight_analytic.yaml with mesh_field", test::registry());
   FlightOptions o = quick();
   o.max_time_s = 20.0;

@@ -313,6 +313,24 @@ TEST_P(BothPlanners, PassAOneMetreDoorWithTheFieldsOwnClearance) {
   EXPECT_LT(r.length_m, 6.0);
 }
 
+// A request's robot_radius replaces the planner's parameter: the 1 m door is closed to a
+// 0.3 m robot with 0.25 m of clearance (0.55 > 0.5) and open when the request sizes it 0.2 m.
+TEST_P(BothPlanners, ARequestsRobotRadiusReplacesTheParameter) {
+  const World world = wall_with_door(1.0);
+  WorldField field(world, kDoorBounds);
+  const auto planner = make_planner(GetParam(), {{"resolution", 0.2}, {"robot_radius", 0.3}, {"clearance", 0.25}});
+  GlobalPlanRequest request;
+  request.start = Vec3(-1.05, -2.02, 1.0);
+  request.goal = Vec3(2.1, 2.05, 0.95);
+  request.field = &field;
+  request.bounds = kDoorBounds;
+  EXPECT_EQ(planner->plan(request).status, GlobalPlanStatus::kNoPath);
+  request.robot_radius = 0.2;
+  const GlobalPlanResult r = planner->plan(request);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kFound) << r.message;
+  EXPECT_GE(path_clearance(world, r.path), 0.45 - 1e-6);
+}
+
 TEST_P(BothPlanners, NameTheNarrowestPassageWhenNoPathExists) {
   // 0.3 m robot + 0.2 m clearance = 0.5 m through a door that leaves 0.4 m.
   const World world = wall_with_door(0.8);

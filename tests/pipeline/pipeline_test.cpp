@@ -154,6 +154,27 @@ TEST(Pipeline, RobotRadiusAndUnknownSpaceKeys) {
   EXPECT_NE(word.find("p.yaml:5:18: 'unknown_is_free' must be true or false"), std::string::npos) << word;
 }
 
+// A margin sizes the planning radius to the vehicle: 0.3 m until one is known, then its radius
+// plus the margin; an absolute robot_radius stays as it is; both keys together are an error.
+TEST(Pipeline, RobotRadiusMarginIsAddedToTheVehiclesRadius) {
+  PluginRegistry registry;
+  const PipelineConfig margin =
+      parse_pipeline(variant("local_window:", "robot_radius_margin: 0.05\nlocal_window:"), "p.yaml", registry);
+  ASSERT_TRUE(margin.robot_radius_margin);
+  EXPECT_DOUBLE_EQ(margin.robot_radius, 0.35);
+  EXPECT_DOUBLE_EQ(for_vehicle(margin, 0.25).robot_radius, 0.30);
+  EXPECT_DOUBLE_EQ(for_vehicle(margin, 0.5).robot_radius, 0.55);
+  const PipelineConfig absolute =
+      parse_pipeline(variant("local_window:", "robot_radius: 0.45\nlocal_window:"), "p.yaml", registry);
+  EXPECT_FALSE(absolute.robot_radius_margin);
+  EXPECT_DOUBLE_EQ(for_vehicle(absolute, 0.25).robot_radius, 0.45);
+
+  const std::string both = error_of(variant("local_window:", "robot_radius: 0.4\nrobot_radius_margin: 0.1\nlocal_window:"));
+  EXPECT_NE(both.find("give either 'robot_radius'"), std::string::npos) << both;
+  const std::string negative = error_of(variant("local_window:", "robot_radius_margin: -0.1\nlocal_window:"));
+  EXPECT_NE(negative.find("'robot_radius_margin' must be a length in metres >= 0"), std::string::npos) << negative;
+}
+
 TEST(Pipeline, EmptyStagesAreRejected) {
   const std::string message = error_of(variant("costs: [{term: test_term, weight: 10}]", "costs: []"));
   EXPECT_NE(message.find("'stages[0].costs' must be a non-empty list"), std::string::npos) << message;
