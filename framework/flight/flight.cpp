@@ -187,6 +187,9 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
     r.survey_scans = survey_prior_map(*updater, scenario, route.path().waypoints, options.prior_survey_spacing_m,
                                       survey_lidar, options.lidar_mount);
     r.survey_wall_s = std::chrono::duration<double>(Clock::now() - survey_begin).count();
+    // A file ground truth has no primitive prior map: what the survey mapped is the prior map
+    // the replans keep (a goal-only scenario's is the field before the survey, already kept).
+    if (file_truth) route.keep_prior_if_none(source->snapshot());
   }
 
   std::unique_ptr<flight::MappingThread> mapping;

@@ -45,6 +45,11 @@ class GlobalRoute {
   /// either map observed it. A failed replan keeps the old path. Returns true when the path
   /// changed.
   bool replan_if_blocked(const Vec3& position, const DistanceField& field, double radius);
+  /// Keeps `prior` as the prior map for the replans when there is none yet: a file ground truth
+  /// with a given path, whose prior map is the pipeline's field after the prior survey.
+  void keep_prior_if_none(FieldPtr prior) {
+    if (!prior_) prior_ = std::move(prior);
+  }
   /// Plans the path again from `position` on `field` and the prior map, as replan_if_blocked
   /// (the search box grown to hold `position`);
   /// a failed plan keeps the old path. Returns true when the path changed; false without a
