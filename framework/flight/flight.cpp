@@ -161,7 +161,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   }
   // The global path: the scenario's, or planned on the prior map (a goal-only scenario).
   flight::GlobalRoute route(config, registry, scenario, options.global_planning_margin_m);
-  if (!route.plan_on_prior_map(scenario, *source)) {
+  if (!route.plan_on_prior_map(scenario)) {
     r.status = FlightStatus::kNoGlobalPath;
     r.message = "no global path on the prior map: " + route.message();
     r.global_plans = route.plans();
@@ -187,9 +187,6 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
     r.survey_scans = survey_prior_map(*updater, scenario, route.path().waypoints, options.prior_survey_spacing_m,
                                       survey_lidar, options.lidar_mount);
     r.survey_wall_s = std::chrono::duration<double>(Clock::now() - survey_begin).count();
-    // A file ground truth has no primitive prior map: what the survey mapped is the prior map
-    // the replans keep (a goal-only scenario's is the field before the survey, already kept).
-    if (file_truth) route.keep_prior_if_none(source->snapshot());
   }
 
   std::unique_ptr<flight::MappingThread> mapping;

@@ -5,6 +5,7 @@
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace c3to::flight {
@@ -30,6 +31,28 @@ class WorldField final : public DistanceField {
 
  private:
   World world_;
+};
+
+/// The exact field of a mesh or OctoMap ground truth: a file ground truth is its own prior map.
+class TruthField final : public DistanceField {
+ public:
+  explicit TruthField(GroundTruthPtr truth) : truth_(std::move(truth)) {}
+  Aabb bounds() const override { return truth_->bounds(); }
+  std::uint64_t revision() const override { return 1; }
+  std::string describe() const override { return "the prior map (exact): " + truth_->describe(); }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    Eigen::VectorXd distance;
+    Eigen::Matrix3Xd gradient;
+    truth_->distance(points, distance, with_gradients ? &gradient : nullptr);
+    out.distance = distance;
+    if (with_gradients) out.gradient = gradient;
+    std::fill(out.status.begin(), out.status.end(), PointStatus::kObserved);
+  }
+
+ private:
+  GroundTruthPtr truth_;
 };
 
 /// What a replan searches: the flight's map where it is nearer an obstacle than the prior map
@@ -144,21 +167,13 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
   return true;
 }
 
-bool GlobalRoute::plan_on_prior_map(const Scenario& scenario, FieldSource& source) {
-  if (!scenario.ground_truth) {
+bool GlobalRoute::plan_on_prior_map(const Scenario& scenario) {
+  if (scenario.ground_truth) {
+    prior_ = std::make_shared<TruthField>(scenario.ground_truth);
+  } else {
     prior_ = std::make_shared<WorldField>(scenario.world.prior_map());
-  } else if (goal_only_) {
-    // A rolling EDT box serves just this region until the first plan moves it to the vehicle.
-    source.set_region_of_interest(bounds_);
-    prior_ = source.snapshot();
   }
-  if (!goal_only_) return true;
-  if (!prior_) {
-    message_ = "the scenario's ground truth is a file, so the prior map is the pipeline's field at take-off, and it "
-               "holds no map then (give it a map_file)";
-    return false;
-  }
-  return plan(start_, *prior_);
+  return !goal_only_ || plan(start_, *prior_);
 }
 
 bool GlobalRoute::replan(const Vec3& start, const DistanceField& field) {

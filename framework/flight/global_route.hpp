@@ -33,23 +33,17 @@ class GlobalRoute {
   /// Counts the paths found: changes whenever path() does.
   int revision() const { return revision_; }
 
-  /// Plans the first path on the prior map: the exact field of the scenario's mapped primitives,
-  /// or, for a mesh or OctoMap ground truth (no primitives), what the pipeline's field `source`
-  /// holds at take-off over the search box (its map_file); false (with message()) when there is
-  /// no path, or no such map. Keeps the prior map for the replans (a scenario that gives its
-  /// path: the primitives' prior map only). Call it before the flight's first scan.
-  bool plan_on_prior_map(const Scenario& scenario, FieldSource& source);
+  /// Plans the first path of a goal-only scenario on the prior map: the exact field of the
+  /// scenario's mapped primitives, or of its mesh or OctoMap ground truth (a file ground truth is
+  /// its own prior map); false (with message()) when there is no path. Keeps the prior map for
+  /// the replans, also for a scenario that gives its path.
+  bool plan_on_prior_map(const Scenario& scenario);
   /// When the rest of the path from the waypoint nearest `position` passes closer than `radius`
   /// to an observed obstacle of `field`, replans from `position` on `field` (the flight's map)
   /// and the prior map: a point reads the smaller of the two distances, and is observed where
   /// either map observed it. A failed replan keeps the old path. Returns true when the path
   /// changed.
   bool replan_if_blocked(const Vec3& position, const DistanceField& field, double radius);
-  /// Keeps `prior` as the prior map for the replans when there is none yet: a file ground truth
-  /// with a given path, whose prior map is the pipeline's field after the prior survey.
-  void keep_prior_if_none(FieldPtr prior) {
-    if (!prior_) prior_ = std::move(prior);
-  }
   /// Plans the path again from `position` on `field` and the prior map, as replan_if_blocked
   /// (the search box grown to hold `position`);
   /// a failed plan keeps the old path. Returns true when the path changed; false without a

@@ -449,10 +449,10 @@ TEST(Flight, AStartOrGoalTheRobotCannotOccupyIsAnError) {
   }
 }
 
-// A goal-only scenario whose ground truth is a mesh has no primitive prior map: the first global
-// path is planned on the pipeline's field at take-off (here the building's exact mesh field), so
-// it already leads through the room's door and never needs replanning.
-TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnThePipelinesField) {
+// A goal-only scenario whose ground truth is a mesh has no primitive prior map: the mesh is its
+// own prior map, so the first global path already leads through the room's door and never needs
+// replanning.
+TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnTheMesh) {
   Scenario scenario = load_scenario(test::example("scenarios/building_corridor.yaml"));
   scenario.goal_only = true;
   scenario.goal = Vec3(4.0, 3.5, 1.2);  // in the first north room: the straight line meets its wall

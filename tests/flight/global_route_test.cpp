@@ -34,11 +34,6 @@ class UnseenMap final : public DistanceField {
   }
 };
 
-class NoSource final : public FieldSource {
- public:
-  FieldPtr snapshot() const override { return nullptr; }
-};
-
 // Floor, ceiling and a wall across the way at x = 5 with a door at y in [2, 3.2]: every path
 // from the start to the goal passes the door. The flight's map has seen none of it.
 TEST(GlobalRoute, AReplanKeepsToWhatThePriorMapKnowsWhereTheFlightsMapSawNothing) {
@@ -55,8 +50,7 @@ TEST(GlobalRoute, AReplanKeepsToWhatThePriorMapKnowsWhereTheFlightsMapSawNothing
   const PipelineConfig config = test::pipeline("flight_voxel.yaml", scenario.source);
   ASSERT_TRUE(config.global_planner);
   flight::GlobalRoute route(config, test::registry(), scenario, 3.0);
-  NoSource none;
-  ASSERT_TRUE(route.plan_on_prior_map(scenario, none)) << route.message();
+  ASSERT_TRUE(route.plan_on_prior_map(scenario)) << route.message();
   const auto passes_the_door = [&](const GlobalPath& path) {
     for (const Vec3& w : path.waypoints) {
       if (scenario.world.distance(w) < 0.3) return false;
