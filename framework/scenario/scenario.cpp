@@ -5,6 +5,7 @@
 #include "c3to/io.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -136,6 +137,30 @@ Scenario read_generator(const YAML::Node& root, const YAML::Node& g, const std::
   }
 }
 
+/// A file named by a scenario: ${NAME} is the environment variable NAME (a data folder that is
+/// not the same on every machine, e.g. ${C3TO_DATA}/maze.bt); a relative path resolves against
+/// the scenario's folder.
+std::string scenario_file_path(const YAML::Node& node, const std::string& file, const std::filesystem::path& base,
+                               const std::string& key) {
+  std::string text = yaml::read_string(node, file, key);
+  for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open)) {
+    const std::size_t close = text.find('}', open);
+    if (close == std::string::npos) {
+      throw Error(yaml::where(file, node) + ": '" + key + "' has '${' without '}': " + text);
+    }
+    const std::string name = text.substr(open + 2, close - open - 2);
+    const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
+    if (value == nullptr || *value == '\0') {
+      throw Error(yaml::where(file, node) + ": '" + key + "' names the environment variable ${" + name +
+                  "}, which is not set (set it to the folder that holds the file, e.g. " + name + "=/path/to/data)");
+    }
+    text.replace(open, close - open + 1, value);
+    open += std::string(value).size();
+  }
+  const std::filesystem::path p(text);
+  return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
 Scenario read_scenario(const YAML::Node& root, const std::string& file, const std::filesystem::path& base) {
   yaml::require_map(root, file, "");
   yaml::reject_unknown_keys(root, {"name", "description", "start", "start_velocity", "robot_radius", "goal",
@@ -172,8 +197,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
       s.path.waypoints.push_back(yaml::read_vec3(inline_path[i], file, "global_path[" + std::to_string(i) + "]"));
     }
   } else if (path_file) {
-    const std::filesystem::path p = yaml::read_string(path_file, file, "global_path_file");
-    s.path = io::read_global_path((p.is_absolute() ? p : base / p).lexically_normal().string());
+    s.path = io::read_global_path(scenario_file_path(path_file, file, base, "global_path_file"));
   } else if (!generator && root["goal"]) {
     s.goal_only = true;
   } else if (!generator) {
@@ -187,9 +211,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   }
 
   if (const YAML::Node g = root["ground_truth_file"]) {
-    const std::filesystem::path p = yaml::read_string(g, file, "ground_truth_file");
+    const std::string path = scenario_file_path(g, file, base, "ground_truth_file");
     try {
-      s.ground_truth = load_ground_truth((p.is_absolute() ? p : base / p).lexically_normal().string());
+      s.ground_truth = load_ground_truth(path);
     } catch (const Error& e) {
       throw Error(yaml::where(file, g) + ": ground_truth_file: " + e.what());
     }

@@ -7,7 +7,9 @@
 //   global_path: [[x, y, z], ...]         # the waypoints inline, or
 //   global_path_file: path.csv            #   a path file, relative to this file: .csv (x,y,z
 //                                         #   per line, an optional header) or .yaml, as
-//                                         #   io::read_global_path (c3to/io.hpp) reads it
+//                                         #   io::read_global_path (c3to/io.hpp) reads it;
+//                                         #   ${NAME} in a file name (here and in
+//                                         #   ground_truth_file) is the environment variable
 //   world:                                # required: primitives as in c3to/world.hpp, the
 //     - {type: sphere, centre: [x, y, z], radius: r}   # ground truth; `mapped: false` leaves
 //                                         #   one out of the prior map (an unmapped obstacle)

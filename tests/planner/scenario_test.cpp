@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -61,6 +62,24 @@ TEST(Scenario, BadCsvNamesFileAndLine) {
   const std::string file = write_temp("yaml_path.yaml", "name: t\nstart: [0, 0, 1]\nglobal_path_file: "
                                                         "c3to_scenario_test_path.yaml\nworld: []\n");
   EXPECT_EQ(load_scenario(file).path.waypoints.size(), 2u);
+}
+
+// ${NAME} in a scenario's file names is an environment variable: a data folder that differs
+// between machines. An unset variable is an error that names it.
+TEST(Scenario, FileNamesExpandEnvironmentVariables) {
+  write_temp("env_path.csv", "0,0,1\n4,0,1\n");
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const std::string file = write_temp("env.yaml", "name: t\nstart: [0, 0, 1]\nglobal_path_file: "
+                                                  "${C3TO_SCENARIO_TEST_DATA}/c3to_scenario_test_env_path.csv\nworld: []\n");
+  ::setenv("C3TO_SCENARIO_TEST_DATA", folder.c_str(), 1);
+  EXPECT_EQ(load_scenario(file).path.waypoints.size(), 2u);
+  ::unsetenv("C3TO_SCENARIO_TEST_DATA");
+  try {
+    load_scenario(file);
+    FAIL() << "an unset variable was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("${C3TO_SCENARIO_TEST_DATA}, which is not set"), std::string::npos) << e.what();
+  }
 }
 
 // Only a goal: a flight plans the global path; a goal beside a global path is ambiguous.
