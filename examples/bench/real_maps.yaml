@@ -1,7 +1,7 @@
 # Closed-loop flights on real maps, each map the ground truth and the prior map, with the default
 # voxel and OctoMap pipelines unchanged: the geb079 corridor (Debian's liboctomap-dev), the
-# generated building mesh (examples/worlds/building.obj), the maze.bt arena and three goal-only
-# missions through the doors of the Atlas building (Atlas_8_puertas_02.bt). maze.bt and the Atlas
+# generated building mesh (examples/worlds/building.obj), the maze.bt arena and a goal-only
+# mission in the Atlas building (Atlas_8_puertas_02.bt). maze.bt and the Atlas
 # map are not shipped: set C3TO_DATA to the folder that holds them.
 #   C3TO_DATA=/path/to/data c3to bench examples/bench/real_maps.yaml --out out/real_maps
 # The prior map is surveyed before take-off (every 2 m of the global path); real_maps_scratch.yaml
@@ -19,6 +19,4 @@ scenarios:
   - {file: ../scenarios/geb079_flight.yaml, label: geb079, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/building_corridor.yaml, label: building, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/real_maps/maze_goal_only.yaml, label: maze, lidar: {range_noise_stddev: 0.03}}
-  - {file: ../scenarios/real_maps/atlas_mission_1.yaml, label: atlas_1, lidar: {range_noise_stddev: 0.03}}
-  - {file: ../scenarios/real_maps/atlas_mission_2.yaml, label: atlas_2, lidar: {range_noise_stddev: 0.03}}
-  - {file: ../scenarios/real_maps/atlas_mission_3.yaml, label: atlas_3, lidar: {range_noise_stddev: 0.03}}
+  - {file: ../scenarios/real_maps/atlas_goal_only.yaml, label: atlas, lidar: {range_noise_stddev: 0.03}}
