@@ -176,6 +176,17 @@ TEST(OctomapField, UnknownSpaceFollowsThePolicyAndIsReported) {
     EXPECT_LE(std::abs(d - previous), 0.01 * (1.0 + 0.4 / kRes) + 1e-9) << x;
     previous = d;
   }
+  // unknown_max_distance: no unknown cell (nor outside point) reads more than the ceiling, after
+  // the margin; observed cells as before.
+  test::ParamList ceiling_params = margin_params;
+  ceiling_params.push_back({"unknown_max_distance", 1.0});
+  auto with_ceiling = make_field("octomap_field", "octomap_field", ceiling_params);
+  const FieldSamples c = query(*with_ceiling, p);
+  EXPECT_NEAR(c.distance[0], 1.0, 1e-6);
+  EXPECT_NEAR(c.distance[3], 1.0, 1e-6);
+  EXPECT_EQ(c.distance[1], m.distance[1]);
+  EXPECT_EQ(c.distance[2], m.distance[2]);
+  EXPECT_NE(with_ceiling->snapshot()->describe().find("at most 1 m"), std::string::npos);
   margin_params.back() = {"unknown_margin", 2.0};  // not below max_distance
   EXPECT_THAT([&] { make_field("octomap_field", "octomap_field", margin_params); },
               ::testing::ThrowsMessage<Error>(HasSubstr("'unknown_margin' must be < max_distance")));
