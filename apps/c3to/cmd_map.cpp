@@ -10,6 +10,7 @@
 #include "c3to/plugin_registry.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -73,13 +74,18 @@ PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_rang
 
 /// The extensions the field's own plugin reads back (its file inspector's), or none when the
 /// plugin offers no inspector.
-std::vector<std::string> map_extensions(const PluginRegistry& registry, const ClassEntry& field) {
+std::unique_ptr<FileInspector> map_inspector(const PluginRegistry& registry, const ClassEntry& field) {
   for (const std::string& name : registry.names_of_kind(InterfaceKind<FileInspector>::value)) {
     const ClassEntry* entry = registry.find(name);
     if (entry == nullptr || entry->plugin_name != field.plugin_name) continue;
-    return registry.create<FileInspector>(name, Params{})->extensions();
+    return registry.create<FileInspector>(name, Params{});
   }
-  return {};
+  return nullptr;
+}
+
+std::vector<std::string> map_extensions(const PluginRegistry& registry, const ClassEntry& field) {
+  const std::unique_ptr<FileInspector> inspector = map_inspector(registry, field);
+  return inspector ? inspector->extensions() : std::vector<std::string>{};
 }
 
 bool is_mesh(const std::string& path) {
@@ -218,12 +224,14 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params));
   updater->set_publishing(false);  // the map is saved, not queried: no distance transform for it
   const FieldPtr before = source->snapshot();
+  std::size_t used = 0;
   for (const Vec3& s : sensors) {
     Pose pose;
     pose.position = s;
     CloudCheck c;
     const PointCloud checked = check_cloud(cloud, s, o.min_range, o.max_range, c);
     const IntegrationReport r = updater->integrate(checked, pose);
+    used += r.points_used;
     std::cerr << "integrated " << r.points_used << " of " << cloud.size() << " points from [" << s.transpose()
               << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
               << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0), " << c.too_close << " closer than --min-range "
@@ -235,7 +243,24 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
               << " over its memory cap\n";
   }
   updater->wait_until_current();
+  // A map of no point would be saved as a file that its own reader calls corrupt (an empty
+  // octree): said here instead, and nothing is written.
+  if (used == 0) {
+    throw Error(o.input + ": none of its " + std::to_string(cloud.size()) +
+                " points was integrated (see the counts above): no map to save to " + o.output);
+  }
   source->save(o.output);
+  // What was written must read back with the plugin's own reader, as `c3to info` and the field
+  // would read it; a file that does not is removed.
+  if (const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry)) {
+    try {
+      inspector->inspect(o.output);
+    } catch (const Error& e) {
+      std::error_code ignored;
+      std::filesystem::remove(o.output, ignored);
+      throw Error(o.output + ": the saved map does not read back (" + e.what() + "); removed");
+    }
+  }
   // A field that publishes anyway (the SIREN's training rounds) describes what it saved.
   if (const FieldPtr after = source->snapshot(); after && (!before || after->revision() != before->revision())) {
     std::cout << after->describe() << "\n";

@@ -185,6 +185,17 @@ check "scan -o an existing directory" 2 "-o cloud_folder.ply: is a directory" --
   scan --scenario "$scenario" --pose 0,0,1.5 -o cloud_folder.ply
 check "map -o into a missing folder" 2 "-o missing_folder/map.bt" "does not exist" -- map cloud.ply -o missing_folder/map.bt
 check "map -o below a file" 2 "-o a_file/map.bt" "is not a directory" -- map cloud.ply -o a_file/map.bt
+# A map of no point is refused, and nothing is written (its reader would call the file corrupt).
+printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n5 0 1\n0 5 1\n' >far.ply
+check "map with every point beyond --max-range" 2 "far.ply: none of its 2 points was integrated" -- \
+  map far.ply --sensor 0 0 1 --max-range 1 -o empty.bt
+[[ -e empty.bt ]] && { echo "FAIL: map with every point dropped wrote empty.bt"; failures=$((failures + 1)); }
+# Points beyond OctoMap's key range (+-3277 m at 0.1 m) leave an empty octree: the saved file must
+# read back, else it is removed and the command says so.
+printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n100000 0 1\n0 100000 1\n' >huge.ply
+check "map of points beyond OctoMap's key range" 2 "huge.bt: the saved map does not read back" -- \
+  map huge.ply --sensor 0 0 1 -o huge.bt
+[[ -e huge.bt ]] && { echo "FAIL: map beyond the key range left huge.bt"; failures=$((failures + 1)); }
 
 # --- plugins ---------------------------------------------------------------------------------
 # A truncated shared library on --plugin-path is skipped with a warning; the command still works.
