@@ -63,6 +63,7 @@ class FlyMode final : public BenchMode {
     m["main_iterations"] = plans ? iterations / plans : NAN;
     m["field_points"] = plans ? points / plans : NAN;
     m["gt_min_clearance_m"] = f.min_clearance_m;
+    if (f.field_memory_bytes > 0.0) m["field_memory_bytes"] = f.field_memory_bytes;
     m["gt_mean_clearance_m"] = f.mean_clearance_m;
     m["path_length_m"] = f.distance_m;
     m["max_velocity"] = f.max_velocity;

@@ -456,6 +456,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   r.unknown_share = static_cast<double>(unknown_samples) / static_cast<double>(r.samples.size());
   r.loop_time_ms = SeriesStats::of(loop_ms);
   r.map_update_ms = SeriesStats::of(map_ms);
+  r.field_memory_bytes = static_cast<double>(source->memory_bytes());
   r.training_ms = SeriesStats::of(train_ms);
   r.snapshot_age_s = SeriesStats::of(ages);
   r.region_update_ms = SeriesStats::of(region_ms);

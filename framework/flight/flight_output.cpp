@@ -55,6 +55,7 @@ json flight_json(const FlightResult& f) {
   j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
   j["loop_time_ms"] = stats(f.loop_time_ms);
   j["map_update_ms"] = stats(f.map_update_ms);
+  j["field_memory_bytes"] = f.field_memory_bytes;
   j["training_ms"] = stats(f.training_ms);
   j["snapshot_age_s"] = stats(f.snapshot_age_s);
   j["region_update_ms"] = stats(f.region_update_ms);
@@ -175,6 +176,7 @@ std::string FlightResult::summary() const {
   row("map update median / p95 (scans)", "%.2f / %.2f ms (%d, %d of the prior map before take-off)",
       map_update_ms.median, map_update_ms.p95, scans, survey_scans);
   if (survey_scans > 0) row("prior survey (mapping and training)", "%.2f s wall", survey_wall_s);
+  row("field memory at the end", "%.2f MiB", field_memory_bytes / (1024.0 * 1024.0));
   row("training wait median / p95", "%.2f / %.2f ms", training_ms.median, training_ms.p95);
   row("snapshot age median / max", "%.3f / %.3f s", snapshot_age_s.median, snapshot_age_s.max);
   row("region of interest update p95 / max", "%.2f / %.2f ms", region_update_ms.p95, region_update_ms.max);

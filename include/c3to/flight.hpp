@@ -250,6 +250,9 @@ struct FlightResult {
   double min_clearance_m = 0.0, mean_clearance_m = 0.0;  ///< ground truth over the flown samples
   SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan
+  /// FieldSource::memory_bytes at the end of the flight: the map (or network) and its distance
+  /// field as built from the flight's scans; 0 for a field that reports none.
+  double field_memory_bytes = 0.0;
   SeriesStats training_ms;         ///< wait_until_current per scan (the neural field's training)
   SeriesStats snapshot_age_s;      ///< per plan (FlightPlan::snapshot_age_s)
   /// FieldSource::set_region_of_interest per call (before each scan and each plan): ~0 unless

@@ -399,6 +399,7 @@ TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
   EXPECT_GE(a.min_clearance_m, scenario.robot_radius);
   EXPECT_GT(a.scans, 10);
   EXPECT_LE(a.max_velocity_jump_relative, 1e-6);
+  EXPECT_GT(a.field_memory_bytes, 1e5) << "the voxel map built in flight reports its memory";
   const FlightResult b = fly(config, test::registry(), scenario, o);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
