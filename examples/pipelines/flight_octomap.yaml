@@ -21,7 +21,8 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of field distance); side_search:
+  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of
+# field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
   # 2 m away, instead of stepping back behind the obstacle (S2's low box: 8 of 8 noisy OctoMap
   # flights reached the goal with it, 15 of 20 without); back_to_path: a vehicle carried out of
@@ -29,17 +30,17 @@ goal_selector:
   # its 3.2 m high window, then hovered) flies back towards it
   params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
-# blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
-# planner's robot radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space the
-# map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
-# planned again when the map shows it blocked; unseen space costs extra (unknown_cost: see
+# blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck), on the flight's map
+# and the prior map together (docs/flight.md); it keeps the local planner's robot radius (the
+# vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space
+# neither map has seen is free to it, as to the local planner, but costs extra (unknown_cost: see
 # flight_voxel.yaml).
 global_planner:
   plugin: lazy_theta_star
   params: {resolution: 0.2, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-# The planning radius: the vehicle's (the scenario's robot_radius) plus half a 10 cm voxel. In what it observed, the OctoMap reads no
-# farther than the truth: an occupied voxel covers the whole voxel the surface lies in, and the
+# The planning radius: the vehicle's (the scenario's robot_radius) plus half a 10 cm voxel. In
+# what it observed, the OctoMap reads no farther than the truth: an occupied voxel covers the whole voxel the surface lies in, and the
 # LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads 0.7-0.9 m wide
 # (the voxel ESDF's 0.1 m margin left doors too narrow: indoor floors 5, 22, 26, 31 stalled at a
 # door). The half voxel covers the trilinear interpolation between voxel centres.

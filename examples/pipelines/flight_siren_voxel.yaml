@@ -25,10 +25,10 @@ goal_selector:
   plugin: furthest_safe_waypoint
   params: {min_clearance: 0.2, back_to_path: true}   # a goal needs the planning radius plus 0.2 m; back_to_path: see flight_octomap.yaml
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
-# blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck); it keeps the local
-# planner's robot radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space the
-# network has not seen (or beyond its box) is free to it, as to the local planner: the path is
-# planned again when the map shows it blocked; unseen space costs extra (unknown_cost: see
+# blocked or the vehicle is stuck (FlightOptions::global_replan_when_stuck), on the flight's map
+# and the prior map together (docs/flight.md); it keeps the local planner's robot radius (the
+# vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space
+# neither map has seen is free to it, as to the local planner, but costs extra (unknown_cost: see
 # flight_voxel.yaml).
 global_planner:
   plugin: lazy_theta_star

@@ -12,15 +12,17 @@ field:
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint
-  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of field distance); side_search:
+  # min_clearance: metres beyond robot_radius (a goal needs the planning radius plus 0.2 m of
+# field distance); side_search:
   # an unsafe furthest waypoint is replaced by a safe point beside it (left or right first), up to
   # 2 m away, instead of stepping back behind the obstacle (as flight_octomap.yaml)
   params: {min_clearance: 0.2, side_search: 2.0, back_to_path: true}
 # Plans the global path of a goal-only scenario on the prior map, and again when the map shows it
-# blocked or the vehicle is stuck at rest (FlightOptions::global_replan_when_stuck); it keeps the
-# local planner's robot radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the walls. Space
-# the map has not seen (or beyond the EDT box) is free to it, as to the local planner: the path is
-# planned again when the map shows it blocked. A metre of unseen space costs 3 more than a metre
+# blocked or the vehicle is stuck at rest (FlightOptions::global_replan_when_stuck), on the
+# flight's map and the prior map together (docs/flight.md); it keeps the local planner's robot
+# radius (the vehicle's plus robot_radius_margin), and its clearance cost keeps the path off the
+# walls. Space neither map has seen is free to it, as to the local planner: the path is planned
+# again when the map shows it blocked. A metre of unseen space costs 3 more than a metre
 # of open seen space (unknown_cost; at most 1 more near a wall, from the clearance cost), so a
 # replanned path keeps to the rooms and doors the map has seen instead of climbing over a wall
 # through the ceiling the LiDAR's rings never saw (a goal-only floor: the vehicle climbed to 0.36 m
