@@ -3,9 +3,9 @@
 #include "path_progress.hpp"
 
 #include "c3to/error.hpp"
+#include "c3to/ground_truth.hpp"
 #include "c3to/plugin_registry.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace c3to::flight {
@@ -31,28 +31,6 @@ class WorldField final : public DistanceField {
 
  private:
   World world_;
-};
-
-/// The exact field of a mesh or OctoMap ground truth: a file ground truth is its own prior map.
-class TruthField final : public DistanceField {
- public:
-  explicit TruthField(GroundTruthPtr truth) : truth_(std::move(truth)) {}
-  Aabb bounds() const override { return truth_->bounds(); }
-  std::uint64_t revision() const override { return 1; }
-  std::string describe() const override { return "the prior map (exact): " + truth_->describe(); }
-
- protected:
-  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
-    Eigen::VectorXd distance;
-    Eigen::Matrix3Xd gradient;
-    truth_->distance(points, distance, with_gradients ? &gradient : nullptr);
-    out.distance = distance;
-    if (with_gradients) out.gradient = gradient;
-    std::fill(out.status.begin(), out.status.end(), PointStatus::kObserved);
-  }
-
- private:
-  GroundTruthPtr truth_;
 };
 
 /// What a replan searches: the flight's map where it is nearer an obstacle than the prior map
@@ -169,7 +147,7 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
 
 bool GlobalRoute::plan_on_prior_map(const Scenario& scenario) {
   if (scenario.ground_truth) {
-    prior_ = std::make_shared<TruthField>(scenario.ground_truth);
+    prior_ = make_ground_truth_field(scenario.ground_truth);  // a file ground truth is its own prior map
   } else {
     prior_ = std::make_shared<WorldField>(scenario.world.prior_map());
   }
@@ -177,7 +155,7 @@ bool GlobalRoute::plan_on_prior_map(const Scenario& scenario) {
 }
 
 bool GlobalRoute::replan(const Vec3& start, const DistanceField& field) {
-  if (!prior_ || prior_.get() == &field) return plan(start, field);
+  if (!prior_) return plan(start, field);
   return plan(start, PriorAndFlightMap(*prior_, field));
 }
 
