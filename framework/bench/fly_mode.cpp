@@ -77,6 +77,7 @@ class FlyMode final : public BenchMode {
     m["nearer_goal_plans"] = f.nearer_goal_plans;
     m["stuck_global_replans"] = f.stuck_global_replans;
     m["teacher_vetoes"] = f.teacher_vetoes;
+    m["teacher_passes"] = f.teacher_passes;
     m["survey_scans"] = f.survey_scans;
     if (!f.samples.empty()) {
       const Vec3 goal = scenario.scenario.path.waypoints.empty() ? f.samples.back().state.position

@@ -268,7 +268,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         const bool stalling = t - improved_at > 0.5 * options.stall_time_s;
         replanner.set_guard(guard ? guard->snapshot() : nullptr);
         flight::Replan replan = replanner.plan(state, route, progress, *field, warm, stalling);
-        r.teacher_vetoes += replan.guard_vetoes;
+        r.teacher_vetoes += replan.guard.vetoes;
+        r.teacher_passes += replan.guard.passes;
         if (replan.stuck) ++r.stuck_plans;
         plan.nearer_goal_attempts = replan.nearer_goal_attempts;
         plan.global_replan = replan.global_replan;

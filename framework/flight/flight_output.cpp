@@ -51,6 +51,7 @@ json flight_json(const FlightResult& f) {
   j["nearer_goal_plans"] = f.nearer_goal_plans;
   j["stuck_global_replans"] = f.stuck_global_replans;
   j["teacher_vetoes"] = f.teacher_vetoes;
+  j["teacher_passes"] = f.teacher_passes;
   j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
   j["mean_clearance_m"] = finite_or_null(f.mean_clearance_m);
   j["loop_time_ms"] = stats(f.loop_time_ms);
@@ -165,6 +166,7 @@ std::string FlightResult::summary() const {
   if (nearer_goal_plans > 0) row("plans flown to a nearer local goal after a failed one", "%d", nearer_goal_plans);
   if (stuck_global_replans > 0) row("global paths planned again for a vehicle stuck at rest", "%d", stuck_global_replans);
   if (teacher_vetoes > 0) row("trajectories the teacher refused (closer than the robot radius to what it observed)", "%d", teacher_vetoes);
+  if (teacher_passes > 0) row("trajectories the teacher passed (the network read them closer than the robot radius)", "%d", teacher_passes);
   if (global_plans > 0) {
     row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
     row("last global plan", "%s", global_plan_message.c_str());

@@ -4,7 +4,6 @@
 #include "path_progress.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <utility>
 
@@ -94,10 +93,10 @@ Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const 
   out.stuck = options_.detour_to_via_when_stuck > 0 && failed_in_a_row_ >= options_.detour_to_via_when_stuck &&
               state.velocity.norm() < kAtRestSpeed;
   Planner& planner = out.stuck ? stuck_planner_ : planner_;
-  out.result = guarded_plan(planner, state, path, field, warm, out.guard_vetoes);
+  out.result = guarded_plan(planner, state, path, field, warm, out.guard);
   if (!out.result.success && options_.nearer_goal_attempts > 0 && trajectory_failed(out.result)) {
     out.result = plan_nearer(planner, state, path, field, warm, std::move(out.result), out.nearer_goal_attempts,
-                             out.guard_vetoes);
+                             out.guard);
   }
   failed_in_a_row_ = out.result.success ? 0 : failed_in_a_row_ + 1;
   if (out.result.success && out.result.status == PlanStatus::kOk) replanned_while_stuck_ = false;
@@ -106,7 +105,7 @@ Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const 
 
 PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
                                   const DistanceField& field, const WarmStart& warm, PlanResult failed,
-                                  int& attempts, int& vetoes) {
+                                  int& attempts, GuardCounts& guard) {
   const std::vector<Vec3>& w = path.waypoints;
   const std::size_t nearest = nearest_waypoint(w, state.position);
   // The failed goal's waypoint; a goal off the waypoints (the in-window path's point of largest
@@ -136,7 +135,7 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
   for (std::size_t end : ends) {
     nearer.waypoints.assign(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(end) + 1);
     ++attempts;
-    PlanResult result = guarded_plan(planner, state, nearer, field, warm, vetoes);
+    PlanResult result = guarded_plan(planner, state, nearer, field, warm, guard);
     failed.loop_time_ms += result.loop_time_ms;  // the step's cost is every attempt's
     // Only a trajectory wholly in observed space: a nearer goal turns the vehicle harder than the
     // plan it replaces, and where the field only guesses (unknown space read as free, e.g. the
@@ -152,33 +151,16 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
 }
 
 PlanResult Replanner::guarded_plan(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                                   const DistanceField& field, const WarmStart& warm, int& vetoes) const {
-  PlanResult result = planner.plan(state, path, field, warm);
-  if (!guard_ || !result.success || result.duration_s <= 0.0) return result;
-  // As densely as the planner's own validation.
-  const std::vector<TrajectorySample> samples = planner.sample(result, std::max(2, result.validation.samples));
-  Points points(3, static_cast<Eigen::Index>(samples.size()));
-  for (std::size_t i = 0; i < samples.size(); ++i) points.col(static_cast<Eigen::Index>(i)) = samples[i].position;
-  FieldSamples at;
-  guard_->evaluate(points, at, false);
-  std::size_t worst = samples.size();
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (at.status[i] != PointStatus::kObserved) continue;
-    if (worst == samples.size() || at.distance[static_cast<Eigen::Index>(i)] < at.distance[static_cast<Eigen::Index>(worst)]) {
-      worst = i;
+                                   const DistanceField& field, const WarmStart& warm, GuardCounts& counts) const {
+  PlanResult result = planner.plan(state, path, field, warm, guard_.get());
+  const Validation& v = result.validation;
+  if (guard_ && v.samples > 0 && v.clearance_met != v.planning_field_clearance_met) {
+    ++(v.clearance_met ? counts.passes : counts.vetoes);
+    if (!v.clearance_met) {
+      result.message = "the guard field (" + guard_->describe() + ") reads the trajectory closer than the robot radius " +
+                       "where the planning field read it safe: " + result.message;
     }
   }
-  if (worst == samples.size() || at.distance[static_cast<Eigen::Index>(worst)] >= robot_radius_) return result;
-  ++vetoes;
-  const Vec3& p = samples[worst].position;
-  char where[160];
-  std::snprintf(where, sizeof(where), "%.3f m at t %.2f s (world [%.3f, %.3f, %.3f])",
-                at.distance[static_cast<Eigen::Index>(worst)], samples[worst].t, p.x(), p.y(), p.z());
-  result.success = false;
-  result.status = PlanStatus::kInCollision;
-  result.message = "the guard field (" + guard_->describe() + ") reads " + where + ", closer than the robot radius " +
-                   std::to_string(robot_radius_) + " m, where the planning field read the trajectory safe: " +
-                   result.message;
   return result;
 }
 

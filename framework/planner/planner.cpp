@@ -133,6 +133,7 @@ struct Planner::Impl {
   Eigen::VectorXd x;
   Points points;
   FieldSamples samples;
+  FieldSamples judged;  // the validation field's reading of the validation samples
   planner::ArcLengthTable arc;
   std::vector<double> taus;
 
@@ -146,6 +147,7 @@ struct Planner::Impl {
     const VehicleState& state;   // start = state.position
     bool fixed_start;            // honour the state's velocity and acceleration (else the paper's free start)
     const WarmStart& warm;
+    const DistanceField* validation_field;  // decides where it observed (null: the planning field alone)
     int nearest = -1;            // the path waypoint nearest the start, computed once
   };
 
@@ -524,8 +526,29 @@ struct Planner::Impl {
     }
   }
 
+  /// Whether the validation samples' `distance` keep robot_radius: every sample, or for an
+  /// escape the samples from the first that reaches it on (those before it may be closer, but
+  /// not closer than the start, less the tolerance). `first_short_tau`: the first that breaks it.
+  bool clearance_met(const Plan& p, const Eigen::VectorXd& distance, double& first_short_tau) const {
+    const Eigen::Index n = distance.size();
+    bool outside_radius = !p.r.escape;
+    const double escape_floor = p.r.start_clearance - options.escape_tolerance;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double d = distance[k];
+      if (d >= config.robot_radius) {
+        outside_radius = true;
+        continue;
+      }
+      if (outside_radius || !(d >= escape_floor)) {
+        first_short_tau = taus[static_cast<std::size_t>(k)];
+        return false;
+      }
+    }
+    return n > 0;
+  }
+
   /// Samples the attempted trajectory every validation_spacing metres of arc on the planning
-  /// field: the figures stay in the result whatever the verdict.
+  /// field (the validation field where it observed): the figures stay in the result whatever the verdict.
   void validate(Plan& p) {
     const auto begin = Clock::now();
     Validation& v = p.r.validation;
@@ -534,6 +557,19 @@ struct Planner::Impl {
     const auto n = static_cast<Eigen::Index>(taus.size());
     p.field.evaluate(points, samples, false);
     v.samples = static_cast<int>(n);
+    bool planning_field_met = true;
+    if (p.validation_field) {
+      double unused = -1.0;
+      planning_field_met = clearance_met(p, samples.distance, unused);
+      p.validation_field->evaluate(points, judged, false);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        if (judged.status[i] != PointStatus::kObserved) continue;
+        samples.distance[k] = judged.distance[k];
+        samples.status[i] = PointStatus::kObserved;
+        ++v.judged_samples;
+      }
+    }
     // Speed and acceleration on the same samples, for the plan's time scale.
     const double T = p.r.duration_s;
     p.r.max_speed = 0.0;
@@ -555,23 +591,8 @@ struct Planner::Impl {
         ++v.unknown_samples;
       }
     }
-    // Every sample keeps robot_radius; an escape's samples before the first that reaches it
-    // may be closer, but not closer than the start (less the tolerance).
-    v.clearance_met = n > 0;
-    bool outside_radius = !p.r.escape;
-    const double escape_floor = p.r.start_clearance - options.escape_tolerance;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const double d = samples.distance[k];
-      if (d >= config.robot_radius) {
-        outside_radius = true;
-        continue;
-      }
-      if (outside_radius || !(d >= escape_floor)) {
-        v.clearance_met = false;
-        v.first_short_tau = taus[static_cast<std::size_t>(k)];
-        break;
-      }
-    }
+    v.clearance_met = clearance_met(p, samples.distance, v.first_short_tau);
+    v.planning_field_clearance_met = p.validation_field ? planning_field_met : v.clearance_met;
     v.min_clearance = samples.distance[worst];
     v.min_clearance_tau = taus[static_cast<std::size_t>(worst)];
     v.min_clearance_position = points.col(worst);
@@ -695,16 +716,17 @@ const PlannerOptions& Planner::options() const { return impl_->options; }
 PlanResult Planner::plan(const Vec3& start, const GlobalPath& path, const DistanceField& planning_field) {
   VehicleState state;
   state.position = start;
-  return plan_from(state, false, path, planning_field, WarmStart{});
+  return plan_from(state, false, path, planning_field, WarmStart{}, nullptr);
 }
 
 PlanResult Planner::plan(const VehicleState& state, const GlobalPath& path, const DistanceField& planning_field,
-                         const WarmStart& warm) {
-  return plan_from(state, true, path, planning_field, warm);
+                         const WarmStart& warm, const DistanceField* validation_field) {
+  return plan_from(state, true, path, planning_field, warm, validation_field);
 }
 
 PlanResult Planner::plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path,
-                              const DistanceField& planning_field, const WarmStart& warm) {
+                              const DistanceField& planning_field, const WarmStart& warm,
+                              const DistanceField* validation_field) {
   const auto begin = Clock::now();
   Impl& m = *impl_;
   PlanResult r;
@@ -714,7 +736,7 @@ PlanResult Planner::plan_from(const VehicleState& state, bool fixed_start, const
   r.v_max = m.v_max;
   r.a_max = m.a_max;
   CountingField field(planning_field, r.field);
-  Impl::Plan p{state.position, path, field, r, state, fixed_start, warm};
+  Impl::Plan p{state.position, path, field, r, state, fixed_start, warm, validation_field};
   m.set_start(p, 1.0);
   r.attempted_start = r.trajectory_start;
 

@@ -105,12 +105,16 @@ struct FlightOptions {
   /// 0.05 m/s), the next plan may end at a detour's via point beside the obstacle, from where
   /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never.
   int detour_to_via_when_stuck = 2;
-  /// The teacher guards its student (default true): in a pipeline with a `field.teacher` (the
-  /// voxel ESDF a SIREN learns from), a trajectory the planning field reads safe is refused
-  /// (in_collision, then the nearer local goals) where it comes closer than robot_radius to
-  /// space the teacher observed. A network can overestimate where its teacher knows better (a
-  /// floor below the vehicle read 0.6 m when 0.07 m away); the guard costs one teacher query per
-  /// validation sample. false: the planning field alone decides, as in the paper.
+  /// The teacher judges its student's trajectories (default true): in a pipeline with a
+  /// `field.teacher` (the voxel ESDF a SIREN learns from), every trajectory optimised on the
+  /// network is validated on the teacher where the teacher observed (Planner::plan's
+  /// validation_field). One that comes closer than robot_radius to what the teacher observed is
+  /// refused (in_collision, then the nearer local goals), one the network reads closer than
+  /// robot_radius where the teacher reads it clear passes. A network can overestimate where its
+  /// teacher knows better (a floor below the vehicle read 0.6 m when 0.07 m away) and
+  /// underestimate too (an indoor door read too narrow to pass held a vehicle before it until
+  /// the flight stalled); the guard costs one teacher query per validation sample. false: the
+  /// planning field alone decides, as in the paper.
   bool teacher_guard = true;
   /// Nearer local goals (default 3, 0 to 8; 0: never, the paper's one plan): when a plan fails
   /// in its optimised trajectory (in_collision, enters_unknown, goal_not_reached,
@@ -246,7 +250,9 @@ struct FlightResult {
                                    ///< (FlightOptions::detour_to_via_when_stuck)
   int nearer_goal_plans = 0;       ///< plans flown towards a nearer local goal (nearer_goal_attempts)
   int stuck_global_replans = 0;    ///< global paths planned again for a vehicle stuck at rest
-  int teacher_vetoes = 0;          ///< trajectories the teacher refused (FlightOptions::teacher_guard)
+  int teacher_vetoes = 0;          ///< trajectories the teacher refused where the network read them clear
+  int teacher_passes = 0;          ///< trajectories the teacher passed where the network read them too close
+                                   ///< (both: FlightOptions::teacher_guard)
   double min_clearance_m = 0.0, mean_clearance_m = 0.0;  ///< ground truth over the flown samples
   SeriesStats loop_time_ms;        ///< Planner::plan wall time per plan
   SeriesStats map_update_ms;       ///< MapUpdater::integrate per scan

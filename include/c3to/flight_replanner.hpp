@@ -12,9 +12,11 @@
 //     stall time) has the global path planned again from where it is on the current map, once
 //     per stop (FlightOptions::global_replan_when_stuck), when the pipeline has a global_planner.
 //   - a guard field (set_guard: c3to fly gives the pipeline's field.teacher, the voxel ESDF a
-//     SIREN learns from) vetoes a trajectory that comes closer than robot_radius to what the
-//     guard has observed, so that a network's error where its teacher knows better cannot fly
-//     the vehicle into a wall or the floor (FlightOptions::teacher_guard).
+//     SIREN learns from) judges every trajectory where it has observed (Planner::plan's
+//     validation_field): a trajectory that comes closer than robot_radius to what the guard
+//     observed is refused, one the network reads too close where the guard reads it clear
+//     passes, so that a network's error where its teacher knows better neither flies the
+//     vehicle into a wall nor holds it before a door (FlightOptions::teacher_guard).
 // The paper's behaviour is one plan and nothing else: nearer_goal_attempts = 0,
 // detour_to_via_when_stuck = 0, global_replan_when_stuck = 0, teacher_guard = false. c3to::fly and the ROS planner node
 // replan through it, so that a vehicle recovers the same way in simulation and on a robot.
@@ -27,13 +29,19 @@ namespace c3to::flight {
 class GlobalRoute;   // the flight's global path (framework/flight/global_route.hpp)
 class PathProgress;  // the vehicle's projection onto it (framework/flight/path_progress.hpp)
 
+/// Trajectories whose verdict the guard field changed (Replanner::set_guard).
+struct GuardCounts {
+  int vetoes = 0;  ///< refused, where the planning field read them clear
+  int passes = 0;  ///< passed, where the planning field read them closer than robot_radius
+};
+
 /// What one replanning step did.
 struct Replan {
   PlanResult result;
   bool stuck = false;                ///< planned for a vehicle stuck at rest (via points allowed)
   int nearer_goal_attempts = 0;      ///< plans towards nearer local goals after the first failed
   bool global_replan = false;        ///< the global path was planned again for the stuck vehicle
-  int guard_vetoes = 0;              ///< trajectories of this step the guard field refused
+  GuardCounts guard;                 ///< trajectories of this step the guard field decided
 };
 
 class Replanner {
@@ -55,9 +63,10 @@ class Replanner {
   Replan plan(const VehicleState& state, GlobalRoute& route, PathProgress& progress, const DistanceField& field,
               const WarmStart& warm, bool stalling = false);
 
-  /// The field whose observed space every trajectory must keep robot_radius from (null: none),
-  /// for the plans that follow; a refused trajectory is kInCollision, and the nearer local goals
-  /// are tried as for any failed trajectory.
+  /// The field that judges every trajectory where it has observed (null: none), for the plans
+  /// that follow: its distances replace the planning field's in the validation (Planner::plan's
+  /// validation_field). A refused trajectory is kInCollision, and the nearer local goals are
+  /// tried as for any failed trajectory.
   void set_guard(FieldPtr guard) { guard_ = std::move(guard); }
 
   /// The main planner (a successful plan's motion samples it: every planner has the same
@@ -73,11 +82,11 @@ class Replanner {
   /// (or `failed` when none does) and counts the attempts.
   PlanResult plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
                          const DistanceField& field, const WarmStart& warm, PlanResult failed, int& attempts,
-                         int& vetoes);
-  /// planner.plan(), with a successful trajectory refused where the guard field says it comes
-  /// closer than robot_radius to observed space (counted in `vetoes`).
+                         GuardCounts& guard);
+  /// planner.plan() validated by the guard field where it observed, the verdicts it changed
+  /// counted in `counts`.
   PlanResult guarded_plan(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                          const DistanceField& field, const WarmStart& warm, int& vetoes) const;
+                          const DistanceField& field, const WarmStart& warm, GuardCounts& counts) const;
 
   FlightOptions options_;
   double robot_radius_;

@@ -1,9 +1,10 @@
 #pragma once
 // The C-3TO local planner: a start check, goal selection, then the pipeline's stages in order
 // (the paper: an initial waypoint fit, then the main optimisation on the field), then
-// validation: success means the planning field's distance is at least the pipeline's
-// robot_radius at points at most validation_spacing apart along the whole trajectory, in known
-// space (unless the pipeline's unknown_is_free), and the end reaches the goal.
+// validation: success means the planning field's distance (or a validation field's, where it
+// observed) is at least the pipeline's robot_radius at points at most validation_spacing apart
+// along the whole trajectory, in known space (unless the pipeline's unknown_is_free), and the
+// end reaches the goal.
 //
 //   PluginRegistry registry;
 //   PipelineConfig config = load_pipeline("ceres.yaml", registry);
@@ -164,6 +165,11 @@ struct Validation {
   /// the tau of the first sample that breaks it (-1 when none).
   bool clearance_met = false;
   double first_short_tau = -1.0;
+  /// With a validation field (Planner::plan's validation_field): the samples it decided (those it
+  /// observed), and what clearance_met would have been on the planning field alone (without
+  /// one: clearance_met).
+  int judged_samples = 0;
+  bool planning_field_clearance_met = false;
 };
 
 /// One plan. Positions are in the world frame unless said otherwise.
@@ -287,8 +293,16 @@ class Planner {
   /// continuous velocity and acceleration. `warm` (optional) starts the first stage from the
   /// unflown part of the previous plan. Needs a parameterisation that supports a fixed start
   /// (quintic_polynomial with degree >= 3); otherwise throws c3to::Error.
+  ///
+  /// `validation_field` (optional) judges the optimised trajectory where it has observed: there
+  /// its distances replace the planning field's in the validation (both ways: a sample the
+  /// planning field reads too close passes when the validation field reads it clear, and the
+  /// reverse). The optimisation and the goal selection stay on `field`. c3to::fly gives a
+  /// neural field's teacher (FlightOptions::teacher_guard): the voxel map the network learns
+  /// from knows its walls to a voxel, where the network's fit can read a door narrower or a
+  /// floor further away than it is.
   PlanResult plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
-                  const WarmStart& warm = {});
+                  const WarmStart& warm = {}, const DistanceField* validation_field = nullptr);
 
   /// `count` (>= 2) samples of result.parameters (with result.trajectory_start), evenly spaced
   /// in tau over [0, 1]; velocities per second for the time scale result.duration_s.
@@ -305,7 +319,7 @@ class Planner {
 
  private:
   PlanResult plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path, const DistanceField& field,
-                       const WarmStart& warm);
+                       const WarmStart& warm, const DistanceField* validation_field);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -290,13 +290,13 @@ TEST(Flight, TheGuardFieldRefusesATrajectoryThePlanningFieldReadsSafe) {
   flight::Replanner replanner(config, test::registry(), PlannerOptions{}, FlightOptions{});
   const flight::Replan unguarded = replanner.plan(state, path, *open, WarmStart{});
   ASSERT_TRUE(unguarded.result.success) << unguarded.result.report();
-  EXPECT_EQ(unguarded.guard_vetoes, 0);
+  EXPECT_EQ(unguarded.guard.vetoes, 0);
   EXPECT_GT(unguarded.result.goal.goal.x(), 2.5);
 
   const FieldPtr pole_at_2 = guard_with_pole_at(2.0);
   replanner.set_guard(pole_at_2);
   const flight::Replan guarded = replanner.plan(state, path, *open, WarmStart{});
-  EXPECT_GE(guarded.guard_vetoes, 1);
+  EXPECT_GE(guarded.guard.vetoes, 1);
   ASSERT_TRUE(guarded.result.success) << guarded.result.message;
   EXPECT_GE(guarded.nearer_goal_attempts, 1);
   EXPECT_LT(guarded.result.goal.goal.x(), 2.0 - 0.3 - config.robot_radius);
@@ -309,10 +309,50 @@ TEST(Flight, TheGuardFieldRefusesATrajectoryThePlanningFieldReadsSafe) {
   EXPECT_FALSE(blocked.result.success) << blocked.result.message;
   EXPECT_EQ(blocked.result.status, PlanStatus::kInCollision);
   EXPECT_NE(blocked.result.message.find("the guard field"), std::string::npos) << blocked.result.message;
-  EXPECT_GE(blocked.guard_vetoes, 1);
+  EXPECT_GE(blocked.guard.vetoes, 1);
 
   replanner.set_guard(nullptr);
   EXPECT_TRUE(replanner.plan(state, path, *open, WarmStart{}).result.success);
+}
+
+// The guard also passes what its planning field misreads: the planning field's world has a wall
+// across the path (a network reading a door shut), the guard's only the floor. The trajectory
+// the planning field refuses flies, judged by the guard, without it the same plan fails.
+TEST(Flight, TheGuardFieldPassesATrajectoryThePlanningFieldReadsTooClose) {
+  Primitive floor;
+  floor.type = Primitive::Type::kPlane;
+  floor.centre = Vec3::Zero();
+  floor.normal = Vec3::UnitZ();
+  Primitive wall;
+  wall.type = Primitive::Type::kBox;
+  wall.centre = Vec3(2.0, 0.0, 1.5);
+  wall.size = Vec3(0.1, 40.0, 20.0);
+  const std::string open_file = temp_file("guard_passes_open.yaml");
+  const std::string wall_file = temp_file("guard_passes_wall.yaml");
+  save_world_file(World({floor}), open_file);
+  save_world_file(World({floor, wall}), wall_file);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", wall_file);
+  const FieldPtr misread = create_field(config, test::registry())->snapshot();
+  const FieldPtr open = create_field(test::pipeline("flight_analytic.yaml", open_file), test::registry())->snapshot();
+  GlobalPath path;
+  for (int i = 0; i <= 8; ++i) path.waypoints.push_back(Vec3(0.5 * i, 0.0, 1.5));
+  VehicleState state;
+  state.position = path.waypoints.front();
+  FlightOptions options;
+  options.nearer_goal_attempts = 0;
+
+  flight::Replanner replanner(config, test::registry(), PlannerOptions{}, options);
+  const flight::Replan alone = replanner.plan(state, path, *misread, WarmStart{});
+  EXPECT_FALSE(alone.result.success) << alone.result.report();
+
+  replanner.set_guard(open);
+  const flight::Replan judged = replanner.plan(state, path, *misread, WarmStart{});
+  ASSERT_TRUE(judged.result.success) << judged.result.report();
+  EXPECT_EQ(judged.guard.passes, 1);
+  EXPECT_EQ(judged.guard.vetoes, 0);
+  EXPECT_FALSE(judged.result.validation.planning_field_clearance_met);
+  EXPECT_EQ(judged.result.validation.judged_samples, judged.result.validation.samples);
+  EXPECT_GT(judged.result.goal.goal.x(), 2.5);
 }
 
 // A given path straight through a wall across the corridor, whose only opening is beside the far
