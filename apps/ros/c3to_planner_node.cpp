@@ -194,8 +194,8 @@ class PlannerNode {
     if (!snapshots_) {
       FieldAndTeacher built = create_field_and_teacher(config_, registry_);
       source_ = built.field;
-      // As in c3to fly: the teacher (the voxel ESDF a SIREN learns from) vetoes trajectories
-      // that come closer than robot_radius to what it observed (FlightOptions::teacher_guard).
+      // As in c3to fly: the teacher (the voxel ESDF a SIREN learns from) validates every
+      // trajectory where it observed (FlightOptions::teacher_guard).
       bool guard = flight.teacher_guard;
       priv.param("teacher_guard", guard, guard);
       if (guard) teacher_ = built.teacher;
