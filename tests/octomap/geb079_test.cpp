@@ -77,7 +77,7 @@ TEST(Geb079, LoadsAndHasClearanceAlongTheCorridor) {
 // state, follow, replan every 0.5 s) on the loaded map: the LiDAR is slowed to one scan at
 // take-off, so the planning field stays the loaded OctoMap (with its whole-map EDT), and the
 // ground truth is the map's occupied leaves. The closed loop with the LiDAR's scans going into
-// the map is `c3to fly` with flight_octomap_geb079.yaml (docs/flight_results.md).
+// the map is examples/bench/real_maps.yaml (docs/flight_results.md).
 TEST(Geb079, FliesTheCorridorClosedLoopOnTheLoadedMap) {
   ASSERT_TRUE(std::filesystem::exists(kGeb079)) << kGeb079 << " is missing: scripts/install-deps.sh installs liboctomap-dev";
   PluginRegistry registry;
