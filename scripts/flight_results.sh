@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the closed-loop flight benches and writes docs/flight_results.md from their outputs.
+# Runs the closed-loop flight benches, writes their digests to docs/data/flight_results/ and
+# docs/flight_results.md from them.
 #   scripts/flight_results.sh BUILD_DIR OUT_DIR [BENCH_NAME ...]
 # BENCH_NAME: a file of examples/bench/ without .yaml (default: flights_indoor
 # flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights, and
@@ -15,10 +16,20 @@ defaults="flights_indoor flights_indoor_heldout flights_corridors flights_forest
 if [[ -n "${C3TO_DATA:-}" ]]; then defaults+=" real_maps real_maps_scratch"; fi
 names=${*:-$defaults}
 root=$(cd "$(dirname "$0")/.." && pwd)
-dirs=()
+data=docs/data/flight_results
+mkdir -p "$root/$data"
+all="flights_indoor flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights real_maps real_maps_scratch"
 for name in $names; do
+  # A bench's digest is named by its place in the document (10_flights_indoor.json ...); this
+  # run's replaces every earlier digest of the bench, so its tables come from one run.
+  k=10
+  for n in $all; do [[ $n == "$name" ]] && break; k=$((k + 1)); done
   "$build/bin/c3to" bench "$root/examples/bench/$name.yaml" --no-plots --out "$out/$name"
-  dirs+=("$out/$name")
+  rm -f "$root/$data"/*_"$name".json "$root/$data"/*_"$name".*.json
+  /usr/bin/python3 "$root/scripts/flight_results.py" --digest "$out/$name" > "$root/$data/${k}_$name.json"
 done
-/usr/bin/python3 "$root/scripts/flight_results.py" "${dirs[@]}" > "$root/docs/flight_results.md"
-echo "Wrote $root/docs/flight_results.md"
+cd "$root"
+# Slices of a bench (NN_NAME.SS.json: runs of --run or --shard, later ones superseding earlier
+# ones run by run) are read in name order; a whole run of the bench above removes them.
+LC_ALL=C /usr/bin/python3 scripts/flight_results.py $(LC_ALL=C ls $data/*.json) > docs/flight_results.md
+echo "Wrote $root/docs/flight_results.md from $root/$data (scripts/docs_check.py checks it)"

@@ -1,0 +1,5 @@
+# docs/flight_results.md (and any generated text of docs/ and README.md) is what its generator
+# makes from the inputs in docs/data/, and the check fails on a figure edited by hand.
+add_test(NAME docs.generated_texts_are_current COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check_test.sh
+                                                      ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.generated_texts_are_current PROPERTIES TIMEOUT 120)
