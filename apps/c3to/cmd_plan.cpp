@@ -7,6 +7,7 @@
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/flight.hpp"
 #include "c3to/plan_output.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
@@ -18,7 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -65,12 +65,6 @@ void print_warm_timings(Planner& planner, const Scenario& scenario, const Distan
               rank(0.5), "p95 loop time", rank(0.95), "Min loop time", loop_ms.front());
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw Error(path.string() + ": cannot write");
-}
-
 int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const std::filesystem::path out = o.out;
   prepare_output_directory("--out", o.out);
@@ -78,21 +72,22 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
 
-  Scenario scenario;
-  std::string scenario_file;
-  if (o.scenario.empty()) {
-    // The analytic field reads its world from a file: give it the embedded scenario's copy.
-    scenario_file = std::filesystem::absolute(out / "scenario.yaml").string();
-    write_file(scenario_file, kEmbeddedScenario);
-    scenario = parse_scenario(kEmbeddedScenario, kEmbeddedScenarioName);
-  } else {
-    scenario_file = std::filesystem::absolute(o.scenario).string();
-    scenario = load_scenario(o.scenario);
-  }
+  Scenario scenario = o.scenario.empty() ? parse_scenario(kEmbeddedScenario, kEmbeddedScenarioName)
+                                         : load_scenario(o.scenario);
   PipelineConfig config = o.pipeline.empty() ? parse_pipeline(kEmbeddedPipeline, kEmbeddedPipelineName, registry)
                                              : load_pipeline(o.pipeline, registry);
-  substitute(config, "scenario", scenario_file);
+  // Fields that read the world (analytic_field) get the whole ground truth, generated or not, as
+  // in c3to fly.
+  const std::filesystem::path world_file = std::filesystem::absolute(out / "world.yaml");
+  save_world_file(scenario.world, world_file.string());
+  substitute(config, "scenario", world_file.string());
   config = for_vehicle(config, scenario.robot_radius);
+  // A goal-only scenario's path, as c3to fly plans its first one.
+  if (scenario.goal_only) {
+    scenario.path = plan_on_prior_map(config, registry, scenario);
+    std::fprintf(stderr, "plan: the goal-only scenario's global path: %zu waypoints planned by '%s' on the prior map\n",
+                 scenario.path.waypoints.size(), config.global_planner->plugin.c_str());
+  }
 
   const auto field_begin = std::chrono::steady_clock::now();
   const std::shared_ptr<FieldSource> source = create_field(config, registry);

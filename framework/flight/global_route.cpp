@@ -189,3 +189,16 @@ bool GlobalRoute::replan_from(const Vec3& position, const DistanceField& field) 
 }
 
 }  // namespace c3to::flight
+
+namespace c3to {
+
+GlobalPath plan_on_prior_map(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+                             double margin_m) {
+  flight::GlobalRoute route(config, registry, scenario, margin_m);
+  if (!route.plan_on_prior_map(scenario)) {
+    throw Error(scenario.source + ": no global path from the start to the goal on the prior map: " + route.message());
+  }
+  return route.path();
+}
+
+}  // namespace c3to

@@ -307,6 +307,15 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options = {});
 
+/// The global path of a goal-only scenario as fly() plans its first one: the pipeline's
+/// global_planner on the scenario's prior map (World::prior_map(), or its ground-truth file),
+/// over the box around start and goal grown by `margin_m`, resampled to waypoints at most
+/// 0.5 m apart. `c3to plan` plans a goal-only scenario's local trajectory along it. Throws
+/// c3to::Error naming the pipeline when it has no global_planner, or the planner's message when
+/// it finds no path.
+GlobalPath plan_on_prior_map(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+                             double margin_m = FlightOptions{}.global_planning_margin_m);
+
 /// The prior survey of fly() (FlightOptions::prior_survey_spacing_m), on its own: scans of what
 /// the scenario's prior map knows (World::prior_map(), or its ground-truth file, which is its
 /// own prior map) with `lidar` mounted at `mount` on the waypoints, one every `spacing_m`

@@ -99,6 +99,43 @@ TEST(PlanCli, PlanWithFiles) {
   EXPECT_EQ(j["ground_truth_safe"], true);
 }
 
+// A generated scenario (a forest) is planned in the world its generator makes (written to
+// DIR/world.yaml for the analytic field), as c3to fly flies it.
+TEST(PlanCli, PlansAGeneratedScenarioInTheWorldItsGeneratorMakes) {
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_forest";
+  std::filesystem::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run("plan --scenario " + kExamples + "scenarios/forest.yaml --out " + out.string(), &output), 0) << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_TRUE(j["success"].get<bool>()) << output;
+  EXPECT_TRUE(std::filesystem::exists(out / "world.yaml"));
+  // The forest's poles are in the world file: the ground truth sees the trajectory's clearance.
+  EXPECT_LT(j["min_clearance_m"].get<double>(), 5.0) << output;
+  EXPECT_GE(j["min_clearance_m"].get<double>(), 0.3) << output;
+}
+
+// A goal-only scenario's path is planned by the pipeline's global_planner on the prior map, as
+// c3to fly plans its first one; without a global_planner the error says what is missing.
+TEST(PlanCli, PlansAGoalOnlyScenarioAlongItsGlobalPlannersPath) {
+  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_goal_only";
+  std::filesystem::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/flight_analytic.yaml --scenario " + kExamples +
+                    "scenarios/s1_goal_only.yaml --out " + out.string(),
+                &output),
+            0)
+      << output;
+  EXPECT_NE(output.find("planned by 'lazy_theta_star' on the prior map"), std::string::npos) << output;
+  const nlohmann::json j = read_json(out / "result.json");
+  EXPECT_TRUE(j["success"].get<bool>()) << output;
+  EXPECT_GT(j["path_length_m"].get<double>(), 1.0) << output;
+
+  EXPECT_EQ(run("plan --scenario " + kExamples + "scenarios/s1_goal_only.yaml --out " + out.string(), &output), 2)
+      << output;
+  EXPECT_NE(output.find("gives only a goal"), std::string::npos) << output;
+  EXPECT_NE(output.find("needs a 'global_planner'"), std::string::npos) << output;
+}
+
 TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
   // The voxel flight pipeline with no map yet: every point is unseen, which it reads as free, so
   // the plan straight through S1's pole succeeds on its field. The ground truth refutes it.
