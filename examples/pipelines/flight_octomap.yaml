@@ -39,12 +39,17 @@ global_planner:
   plugin: lazy_theta_star
   params: {resolution: 0.2, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-# The planning radius: the vehicle's (the scenario's robot_radius) plus half a 10 cm voxel. In
-# what it observed, the OctoMap reads no farther than the truth: an occupied voxel covers the whole voxel the surface lies in, and the
-# LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads 0.7-0.9 m wide
-# (the voxel ESDF's 0.1 m margin left doors too narrow: indoor floors 5, 22, 26, 31 stalled at a
-# door). The half voxel covers the trilinear interpolation between voxel centres.
-robot_radius_margin: 0.05
+# The planning radius: the vehicle's (the scenario's robot_radius) plus 2.5 cm. In what it
+# observed, the OctoMap reads no farther than the truth along the voxel axes: an occupied voxel
+# covers the whole voxel the surface lies in (the field reads its centre's distance less half a
+# voxel), and the LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads
+# 0.7-0.9 m wide. Across a voxel's diagonal in a plane its reading can exceed the distance to the
+# voxel's box by (sqrt(2) - 1) / 2 of a voxel, 2.1 cm at 0.1 m (walls and poles are vertical):
+# the margin covers that, and no more, since every centimetre more narrows every door by two.
+# (Chosen on the indoor floors that stalled at doors with 5 cm, given path 5, 13, 18, 19, 36 and
+# goal-only 5, 12, 16, 29: 9 of 9 reached the goal with 2.5 cm, 8 of 9 with none, ground-truth
+# clearance at least 0.378 m; checked on every flight bench, docs/flight_results.md.)
+robot_radius_margin: 0.025
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial
