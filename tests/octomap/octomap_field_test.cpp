@@ -4,6 +4,7 @@
 #include "plugin_fixture.hpp"
 #include "temp_dir.hpp"
 
+#include <c3to/sensor_sim.hpp>
 #include <c3to/world.hpp>
 
 #include <octomap/ColorOcTree.h>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <tuple>
 
 namespace c3to {
 namespace {
@@ -285,6 +287,66 @@ TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
   bad.orientation.coeffs() << 0, 0, 0, 2;
   EXPECT_THAT([&] { field->map_updater()->integrate(cloud, bad); },
               ::testing::ThrowsMessage<Error>(HasSubstr("not a unit quaternion")));
+}
+
+// What flight_octomap.yaml's robot_radius_margin (2.5 cm) rests on: mapped from noisy LiDAR
+// scans (3 cm, as a VLP-16), the field reads no farther than the exact distance to vertical
+// poles and a wall off the voxel lattice by more than the in-plane diagonal bound, (sqrt(2) - 1)
+// / 2 of a voxel (2.1 cm at 0.1 m), plus the interpolation's few millimetres, in the observed
+// plane of the sensor, and nearer almost everywhere.
+TEST(OctomapField, NoisyScansOfPolesAndAWallReadNoFartherThanTheTruthPlusTheFlightMargin) {
+  std::vector<Primitive> solids;
+  for (const auto& [x, y, r] : {std::tuple{2.03, 0.47, 0.45}, std::tuple{4.11, -1.26, 0.4}, std::tuple{3.57, 1.88, 0.5}}) {
+    Primitive pole;
+    pole.type = Primitive::Type::kCylinder;
+    pole.centre = Vec3(x, y, 1.5);
+    pole.radius = r;
+    pole.height = 3.0;
+    solids.push_back(pole);
+  }
+  Primitive wall_box;
+  wall_box.type = Primitive::Type::kBox;
+  wall_box.centre = Vec3(6.537, 0.0, 1.5);
+  wall_box.size = Vec3(0.2, 8.0, 3.0);
+  solids.push_back(wall_box);
+  const World world(solids);
+  auto field = make_field("octomap_field", "octomap_field",
+                          {{"resolution", kRes}, {"max_distance", 2.0}, {"unknown_space", std::string("free")}});
+  LidarOptions options;
+  options.range_noise_stddev = 0.03;
+  options.max_range = 10.0;
+  Lidar lidar(options);
+  for (const Vec3& at : {Vec3(0.0, 0.0, 1.5), Vec3(0.2, -2.5, 1.5), Vec3(3.0, -3.0, 1.5), Vec3(5.2, 0.3, 1.5),
+                         Vec3(3.0, 3.5, 1.5), Vec3(0.5, 2.8, 1.5)}) {
+    Pose pose;
+    pose.position = at;
+    field->map_updater()->integrate(lidar.capture(world, pose).cloud, pose);
+  }
+  double worst = -1.0;
+  Vec3 worst_at = Vec3::Zero();
+  int checked = 0, nearer = 0;
+  for (double x = -0.5; x <= 6.3; x += 0.013)
+    for (double y = -3.5; y <= 3.5; y += 0.013) {
+      const Vec3 p(x, y, 1.5);
+      const double exact = world.distance(p);
+      if (exact < 0.1 || exact > 1.5) continue;
+      FieldSamples s;
+      field->snapshot()->evaluate(Points(p), s, false);
+      if (s.status[0] != PointStatus::kObserved) continue;
+      ++checked;
+      if (s.distance[0] <= exact) ++nearer;
+      if (s.distance[0] - exact > worst) {
+        worst = s.distance[0] - exact;
+        worst_at = p;
+      }
+    }
+  EXPECT_GT(checked, 50000);
+  // The bound and the trilinear interpolation's few millimetres are within the flight margin
+  // (measured: 2.2 cm, at the diagonal of a pole; 99.98 % of the points read nearer).
+  constexpr double kFlightMargin = 0.025;  // flight_octomap.yaml's robot_radius_margin
+  EXPECT_LE(worst, kFlightMargin)
+      << "the field reads " << worst << " m farther than the truth at " << worst_at.transpose();
+  EXPECT_GT(nearer, checked * 99 / 100) << nearer << " of " << checked;
 }
 
 TEST(OctomapField, FollowsAGrowingMapWhenNoBoundsAreGiven) {
