@@ -166,7 +166,9 @@ std::string FlightResult::summary() const {
   if (nearer_goal_plans > 0) row("plans flown to a nearer local goal after a failed one", "%d", nearer_goal_plans);
   if (stuck_global_replans > 0) row("global paths planned again for a vehicle stuck at rest", "%d", stuck_global_replans);
   if (teacher_vetoes > 0) row("trajectories the teacher refused (closer than the robot radius to what it observed)", "%d", teacher_vetoes);
-  if (teacher_passes > 0) row("trajectories the teacher passed (the network read them closer than the robot radius)", "%d", teacher_passes);
+  if (teacher_passes > 0) {
+    row("trajectories the teacher passed (the network read them closer than the robot radius)", "%d", teacher_passes);
+  }
   if (global_plans > 0) {
     row("global plans / failed", "%d / %d", global_plans, global_plan_failures);
     row("last global plan", "%s", global_plan_message.c_str());

@@ -157,8 +157,9 @@ PlanResult Replanner::guarded_plan(Planner& planner, const VehicleState& state, 
   if (guard_ && v.samples > 0 && v.clearance_met != v.planning_field_clearance_met) {
     ++(v.clearance_met ? counts.passes : counts.vetoes);
     if (!v.clearance_met) {
-      result.message = "the guard field (" + guard_->describe() + ") reads the trajectory closer than the robot radius " +
-                       "where the planning field read it safe: " + result.message;
+      result.message = "the guard field (" + guard_->describe() +
+                       ") reads the trajectory closer than the robot radius where the planning field read it safe: " +
+                       result.message;
     }
   }
   return result;

@@ -548,7 +548,8 @@ struct Planner::Impl {
   }
 
   /// Samples the attempted trajectory every validation_spacing metres of arc on the planning
-  /// field (the validation field where it observed): the figures stay in the result whatever the verdict.
+  /// field (the validation field where it observed): the figures stay in the result whatever
+  /// the verdict.
   void validate(Plan& p) {
     const auto begin = Clock::now();
     Validation& v = p.r.validation;

@@ -296,7 +296,8 @@ TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
 // plane of the sensor, and nearer almost everywhere.
 TEST(OctomapField, NoisyScansOfPolesAndAWallReadNoFartherThanTheTruthPlusTheFlightMargin) {
   std::vector<Primitive> solids;
-  for (const auto& [x, y, r] : {std::tuple{2.03, 0.47, 0.45}, std::tuple{4.11, -1.26, 0.4}, std::tuple{3.57, 1.88, 0.5}}) {
+  for (const auto& [x, y, r] :
+       {std::tuple{2.03, 0.47, 0.45}, std::tuple{4.11, -1.26, 0.4}, std::tuple{3.57, 1.88, 0.5}}) {
     Primitive pole;
     pole.type = Primitive::Type::kCylinder;
     pole.centre = Vec3(x, y, 1.5);
