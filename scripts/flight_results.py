@@ -34,7 +34,11 @@ def digest(r):
     bench["configurations"] = [{"label": c["label"]} for c in r["bench"]["configurations"]]
     rows = [{k: row[k] for k in ("index", "configuration", "scenario", "seed", "status", "success", "message",
                                  "loop_times_ms", "metrics")} for row in r["rows"]]
-    return {"format": "c3to-flight-results-digest/1", "bench": bench, "provenance": r["provenance"], "rows": rows}
+    # The machine's own names (its host name, output folder, checkout) say nothing of the run.
+    provenance = {k: v for k, v in r["provenance"].items() if k != "hostname"}
+    command = re.sub(r"--out \S+", "--out DIR", provenance["command"])
+    provenance["command"] = re.sub(r"\S*/(examples/\S+)", r"\1", command)
+    return {"format": "c3to-flight-results-digest/1", "bench": bench, "provenance": provenance, "rows": rows}
 
 
 def load(dirs):
