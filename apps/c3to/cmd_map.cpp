@@ -72,8 +72,8 @@ PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_rang
   return out;
 }
 
-/// The extensions the field's own plugin reads back (its file inspector's), or none when the
-/// plugin offers no inspector.
+/// The field's own plugin's file inspector (which reads its maps back), or null when the plugin
+/// offers none.
 std::unique_ptr<FileInspector> map_inspector(const PluginRegistry& registry, const ClassEntry& field) {
   for (const std::string& name : registry.names_of_kind(InterfaceKind<FileInspector>::value)) {
     const ClassEntry* entry = registry.find(name);
@@ -81,11 +81,6 @@ std::unique_ptr<FileInspector> map_inspector(const PluginRegistry& registry, con
     return registry.create<FileInspector>(name, Params{});
   }
   return nullptr;
-}
-
-std::vector<std::string> map_extensions(const PluginRegistry& registry, const ClassEntry& field) {
-  const std::unique_ptr<FileInspector> inspector = map_inspector(registry, field);
-  return inspector ? inspector->extensions() : std::vector<std::string>{};
 }
 
 bool is_mesh(const std::string& path) {
@@ -174,7 +169,9 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   Params params = Params::defaults(entry->schema, "c3to map --param");
   for (const std::string& p : o.params) set_param(params, entry->schema, p);
   // A wrong output name is refused before any work, not after integrating.
-  if (const std::vector<std::string> extensions = map_extensions(registry, *entry); !extensions.empty()) {
+  const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry);
+  if (const std::vector<std::string> extensions = inspector ? inspector->extensions() : std::vector<std::string>{};
+      !extensions.empty()) {
     const std::string ext = io::format_extension(o.output);
     if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
       std::string list;
@@ -252,7 +249,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   source->save(o.output);
   // What was written must read back with the plugin's own reader, as `c3to info` and the field
   // would read it; a file that does not is removed.
-  if (const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry)) {
+  if (inspector) {
     try {
       inspector->inspect(o.output);
     } catch (const Error& e) {

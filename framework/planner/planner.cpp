@@ -558,10 +558,9 @@ struct Planner::Impl {
     const auto n = static_cast<Eigen::Index>(taus.size());
     p.field.evaluate(points, samples, false);
     v.samples = static_cast<int>(n);
-    bool planning_field_met = true;
     if (p.validation_field) {
       double unused = -1.0;
-      planning_field_met = clearance_met(p, samples.distance, unused);
+      v.planning_field_clearance_met = clearance_met(p, samples.distance, unused);
       p.validation_field->evaluate(points, judged, false);
       for (Eigen::Index k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -593,7 +592,7 @@ struct Planner::Impl {
       }
     }
     v.clearance_met = clearance_met(p, samples.distance, v.first_short_tau);
-    v.planning_field_clearance_met = p.validation_field ? planning_field_met : v.clearance_met;
+    if (!p.validation_field) v.planning_field_clearance_met = v.clearance_met;
     v.min_clearance = samples.distance[worst];
     v.min_clearance_tau = taus[static_cast<std::size_t>(worst)];
     v.min_clearance_position = points.col(worst);
