@@ -14,7 +14,7 @@ names=("$@")
 
 for name in "${names[@]}"; do
   if [ $assemble_only = 0 ]; then
-    "$C3TO" bench "examples/bench/$name.yaml" --out "out/results/$name"
+    "$C3TO" bench "examples/bench/$name.yaml" --force --out "out/results/$name"
   fi
   [ -s "out/results/$name/summary.md" ] || { echo "no out/results/$name/summary.md: run without --assemble-only" >&2; exit 1; }
 done

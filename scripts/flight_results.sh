@@ -24,7 +24,7 @@ for name in $names; do
   # run's replaces every earlier digest of the bench, so its tables come from one run.
   k=10
   for n in $all; do [[ $n == "$name" ]] && break; k=$((k + 1)); done
-  "$build/bin/c3to" bench "$root/examples/bench/$name.yaml" --no-plots --out "$out/$name"
+  "$build/bin/c3to" bench "$root/examples/bench/$name.yaml" --no-plots --force --out "$out/$name"
   rm -f "$root/$data"/*_"$name".json "$root/$data"/*_"$name".*.json
   /usr/bin/python3 "$root/scripts/flight_results.py" --digest "$out/$name" > "$root/$data/${k}_$name.json"
 done

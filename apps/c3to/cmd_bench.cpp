@@ -27,7 +27,7 @@ struct BenchCliOptions {
   std::string bench, out = "out/bench", shard = "1/1";
   std::vector<int> runs;
   std::vector<std::string> merge_dirs;
-  bool no_plots = false;
+  bool no_plots = false, force = false;
 };
 
 std::string duration_text(double seconds) {
@@ -74,7 +74,7 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
   if (!std::regex_match(o.shard, m, shard_pattern) || std::stoi(m[1]) < 1 || std::stoi(m[1]) > std::stoi(m[2])) {
     throw Error("--shard '" + o.shard + "': expected K/N with 1 <= K <= N, e.g. 2/4");
   }
-  prepare_output_directory("--out", o.out);
+  OutputDirectory out_directory("--out", o.out, o.force, "c3to bench");
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
   const BenchSpec spec = load_bench(o.bench, registry);
@@ -94,15 +94,17 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
   };
   const BenchResults results = run_bench(spec, options, registry, current_provenance(command_line));
   write_bench_outputs(results, o.out);
+  out_directory.keep();
   if (!o.no_plots) draw_plots(o.out);
   report(results, o.out);
   return kOk;
 }
 
 int merge(const BenchCliOptions& o) {
-  prepare_output_directory("--out", o.out);
+  OutputDirectory out_directory("--out", o.out, o.force, "c3to bench merge");
   const BenchResults results = merge_bench_results(o.merge_dirs);
   write_bench_outputs(results, o.out);
+  out_directory.keep();
   if (!o.no_plots) draw_plots(o.out);
   if (static_cast<int>(results.rows.size()) != results.spec.run_count()) {
     std::cerr << "warning: the slices hold " << results.rows.size() << " of the matrix's " << results.spec.run_count()
@@ -118,14 +120,16 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand("bench", "Run a benchmark matrix (pipelines x scenarios x seeds) and write tables, logs and plots");
   auto o = std::make_shared<BenchCliOptions>();
   cmd->add_option("bench", o->bench, "bench YAML (see include/c3to/bench.hpp)");
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (new or empty)")->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
   cmd->add_option("--shard", o->shard, "run slice K of N (runs whose index % N == K - 1), e.g. for a Slurm array")
       ->capture_default_str();
   cmd->add_option("--run", o->runs, "run only these matrix indices (the `index` column), e.g. to rerun one row");
   cmd->add_flag("--no-plots", o->no_plots, "skip the matplotlib plots");
   auto* merge_cmd = cmd->add_subcommand("merge", "Combine bench slices (--shard outputs) into the outputs of one run");
   merge_cmd->add_option("dirs", o->merge_dirs, "slice output directories")->required();
-  merge_cmd->add_option("--out", o->out, "output directory")->required();
+  merge_cmd->add_option("--out", o->out, "output directory (new or empty)")->required();
+  merge_cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
   merge_cmd->add_flag("--no-plots", o->no_plots, "skip the matplotlib plots");
   cmd->require_subcommand(0, 1);
   return [&options, o, cmd, merge_cmd]() {

@@ -31,7 +31,7 @@ constexpr double kEmbeddedSurveySpacing = 2.0;
 struct FlyOptions {
   std::string pipeline, scenario, out = "out/fly";
   std::uint64_t seed = 1;
-  bool realtime = false, plots = true;
+  bool realtime = false, plots = true, force = false;
   double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0, lidar_noise = 0.0;
   double prior_survey = -1.0;  // < 0: kEmbeddedSurveySpacing with the embedded pipeline, else none
   int nearer_goals = FlightOptions{}.nearer_goal_attempts;
@@ -67,7 +67,8 @@ void print_progress(const FlightProgress& p) {
 }
 
 int run_fly(const GlobalOptions& global, const FlyOptions& o) {
-  const std::filesystem::path out = prepare_output_directory("--out", o.out);
+  OutputDirectory out_directory("--out", o.out, o.force, "c3to fly");
+  const std::filesystem::path& out = out_directory.path();
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
 
@@ -104,6 +105,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
                             ", \"hardware_threads\": " + std::to_string(std::thread::hardware_concurrency()) +
                             ", \"mode\": " + json_string(o.realtime ? "realtime" : "lock-step") + "}";
   write_flight_outputs(flight, scenario, out.string(), extra);
+  out_directory.keep();
 
   std::cout << "Flight " << scenario.name << " (" << scenario.source << ")\nPipeline " << config.source << "\n\n"
             << flight.summary();
@@ -138,7 +140,8 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                   "pipeline YAML (default: the embedded examples/pipelines/flight_siren_voxel.yaml)");
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (new or empty)")->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
   cmd->add_option("--seed", o->seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")
       ->check(seed_number())
       ->capture_default_str();

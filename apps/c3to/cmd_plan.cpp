@@ -31,6 +31,7 @@ struct PlanOptions {
   int samples = 101;
   int repeat = 0;
   double speed = 1.0;
+  bool force = false;
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -66,8 +67,8 @@ void print_warm_timings(Planner& planner, const Scenario& scenario, const Distan
 }
 
 int run_plan(const GlobalOptions& global, const PlanOptions& o) {
-  const std::filesystem::path out = o.out;
-  prepare_output_directory("--out", o.out);
+  OutputDirectory out_directory("--out", o.out, o.force, "c3to plan");
+  const std::filesystem::path& out = out_directory.path();
 
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
@@ -113,6 +114,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   }
   const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};
   write_plan_outputs(outputs, out.string());
+  out_directory.keep();
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
             << "Pipeline                    " << config.source << "\n"
@@ -149,7 +151,8 @@ Command add_plan_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--pipeline", o->pipeline, "pipeline YAML (default: the embedded examples/pipelines/ceres.yaml)");
   cmd->add_option("--scenario", o->scenario,
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (new or empty)")->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
   cmd->add_option("--samples", o->samples, "trajectory samples written and measured")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();

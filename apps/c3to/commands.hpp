@@ -89,11 +89,36 @@ inline CLI::Validator seed_number() {
       "INTEGER in [0, 2^63 - 1]");
 }
 
-/// Checks and creates an output directory (`option` names it in messages, e.g. "--out"), before
-/// any work: refuses the file-system root, system folders (/usr, /etc, /bin, /lib, ...) and the
-/// home folder itself, a path that is a file, and a directory that cannot be created or written.
-/// Throws c3to::Error "--out PATH: ..." (exit 2). Returns the absolute path.
-std::filesystem::path prepare_output_directory(const std::string& option, const std::string& directory);
+/// The output directory of one run of plan, fly or bench (`option` names it in messages, e.g.
+/// "--out"), claimed before any work. Refuses the file-system root, system folders (/usr, /etc,
+/// /bin, /lib, ...) and the home folder itself, a path that is a file, and a directory that cannot
+/// be created or written. A folder that already holds files is refused too, so that no output of
+/// an earlier run (a plot that this run does not draw) is left beside the new ones: with `force`
+/// (the command's --force) a folder that an earlier c3to run claimed is emptied first; a folder
+/// holding files that no c3to run wrote is refused either way. The claim is marked by a file
+/// `.c3to-outputs` naming the command (e.g. "c3to fly"). If the run ends without keep() (an error), what it wrote is
+/// removed again, with the folder if the claim created it, so a failed run leaves nothing behind.
+/// Throws c3to::Error "--out PATH: ..." (exit 2).
+class OutputDirectory {
+ public:
+  OutputDirectory(const std::string& option, const std::string& directory, bool force, const std::string& command);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  /// The absolute path of the folder.
+  const std::filesystem::path& path() const { return path_; }
+  /// The run produced its outputs (also a failed plan or flight, whose outputs say so): keep them.
+  void keep() { kept_ = true; }
+
+ private:
+  std::filesystem::path path_;
+  bool created_ = false, kept_ = false;
+};
+
+/// The name of the file that marks a folder as claimed by a c3to run.
+inline constexpr const char* kOutputMarker = ".c3to-outputs";
+
 /// The same for an output file (`-o FILE`): it may not be a directory, and its folder must exist,
 /// be writable and not be the root or a system folder (the home folder is fine for a named file).
 void check_output_file(const std::string& option, const std::string& file);

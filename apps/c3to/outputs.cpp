@@ -10,9 +10,11 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace c3to::app {
 
@@ -64,9 +66,41 @@ std::string write_problem(const fs::path& folder) {
   return "";
 }
 
+// The folder's entries, by name, without the claim marker.
+std::vector<std::string> entries(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name != kOutputMarker) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string some_of(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < 3; ++i) text += (i ? ", " : "") + names[i];
+  if (names.size() > 3) text += ", ... (" + std::to_string(names.size()) + " entries)";
+  return text;
+}
+
+// Removes the folder's entries; returns the first that could not be removed, with the reason.
+std::string remove_entries(const fs::path& folder, bool marker_too) {
+  std::vector<std::string> names = entries(folder);
+  if (marker_too) names.push_back(kOutputMarker);
+  for (const std::string& name : names) {
+    std::error_code ec;
+    fs::remove_all(folder / name, ec);
+    if (ec) return (folder / name).string() + ": " + ec.message();
+  }
+  return "";
+}
+
 }  // namespace
 
-fs::path prepare_output_directory(const std::string& option, const std::string& directory) {
+OutputDirectory::OutputDirectory(const std::string& option, const std::string& directory, bool force,
+                                 const std::string& command) {
   const std::string name = option + " " + directory;
   if (directory.empty()) throw Error(option + ": expected a directory, got an empty path");
   if (is_protected_folder(directory, true)) {
@@ -76,10 +110,37 @@ fs::path prepare_output_directory(const std::string& option, const std::string& 
   std::error_code ec;
   const fs::file_status status = fs::status(directory, ec);
   if (fs::exists(status) && !fs::is_directory(status)) throw Error(name + ": exists and is not a directory");
+  created_ = !fs::exists(status);
   fs::create_directories(directory, ec);
   if (ec) throw Error(name + ": cannot create the directory: " + ec.message());
   if (const std::string problem = write_problem(directory); !problem.empty()) throw Error(name + ": " + problem);
-  return fs::absolute(directory, ec);
+  path_ = fs::absolute(directory, ec);
+
+  const std::vector<std::string> held = entries(path_);
+  const bool claimed_before = fs::exists(path_ / kOutputMarker, ec);
+  if (!held.empty() && !claimed_before) {
+    throw Error(name + ": holds files that no c3to run wrote (" + some_of(held) +
+                "); expected an empty or new folder, so that outputs of different runs are not mixed");
+  }
+  if (!held.empty() && !force) {
+    throw Error(name + ": holds the outputs of an earlier run (" + some_of(held) +
+                "); pass --force to replace them, or give another folder");
+  }
+  if (claimed_before) {
+    if (const std::string problem = remove_entries(path_, true); !problem.empty()) {
+      throw Error(name + ": cannot remove the earlier run's outputs: " + problem);
+    }
+  }
+  std::ofstream marker(path_ / kOutputMarker);
+  marker << "This folder holds the outputs of one run of: " << command << "\n";
+  if (!marker) throw Error(name + ": cannot write " + (path_ / kOutputMarker).string());
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (kept_) return;
+  remove_entries(path_, true);
+  std::error_code ec;
+  if (created_) fs::remove(path_, ec);
 }
 
 void check_output_file(const std::string& option, const std::string& file) {

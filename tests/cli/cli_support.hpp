@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
@@ -31,6 +32,14 @@ inline Outcome run(const std::string& arguments) {
 inline std::string write(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + "/" + name;
   std::ofstream(path) << text;
+  return path;
+}
+
+/// A new folder name for one test's outputs under the system's temporary directory, removed
+/// first: c3to refuses an --out folder that holds an earlier run's outputs (without --force).
+inline std::filesystem::path fresh_folder(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(path);
   return path;
 }
 

@@ -98,7 +98,7 @@ stages:
 }
 
 TEST(Cli, PlanRepeatPrintsWarmTimingsAndTheFieldBuildTime) {
-  const Outcome result = run("plan --repeat 5 --out " + testing::TempDir() + "/plan_repeat");
+  const Outcome result = run("plan --repeat 5 --out " + c3to_cli::fresh_folder("c3to_cli_plan_repeat").string());
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("Warm plans (5 after the first)"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("Median loop time"), std::string::npos) << result.output;
@@ -122,11 +122,11 @@ TEST(Cli, ABrokenPluginAPipelineDoesNotNameIsAWarningForValidatePlanAndFly) {
   const Outcome validate = run("--plugin-path " + dir + " validate " C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml");
   EXPECT_EQ(validate.exit_code, 0) << validate.output;
   EXPECT_NE(validate.output.find("c3to_broken.so"), std::string::npos) << validate.output;
-  const Outcome plan = run("--plugin-path " + dir + " plan --out " + testing::TempDir() + "/broken_unused_plan");
+  const Outcome plan = run("--plugin-path " + dir + " plan --out " + c3to_cli::fresh_folder("c3to_cli_broken_unused_plan").string());
   EXPECT_EQ(plan.exit_code, 0) << plan.output;
   const Outcome fly = run("--plugin-path " + dir + " fly --no-plots --pipeline " C3TO_SOURCE_DIR
                           "/examples/pipelines/flight_analytic.yaml --scenario " C3TO_SOURCE_DIR
-                          "/examples/scenarios/s1_corridor_one_obstacle.yaml --out " + testing::TempDir() + "/broken_unused_fly");
+                          "/examples/scenarios/s1_corridor_one_obstacle.yaml --out " + c3to_cli::fresh_folder("c3to_cli_broken_unused_fly").string());
   EXPECT_EQ(fly.exit_code, 0) << fly.output;
   EXPECT_NE(fly.output.find("c3to_broken.so"), std::string::npos) << fly.output;
 }

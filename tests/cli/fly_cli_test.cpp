@@ -14,7 +14,7 @@ namespace {
 const std::string kExamples = std::string(C3TO_SOURCE_DIR) + "/examples/";
 
 TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
-  const std::string out = testing::TempDir() + "/fly_s1";
+  const std::string out = c3to_cli::fresh_folder("c3to_cli_fly_s1").string();
   const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/flight_analytic.yaml --scenario " +
                                             kExamples + "scenarios/s1_corridor_one_obstacle.yaml --out " + out);
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -49,7 +49,7 @@ TEST(FlyCli, BadScenarioNamesFileLineAndKey) {
                                           "name: t\nstart: [0, 0, 1.5]\nstart_velocity: [1, x, 0]\n"
                                           "global_path: [[0, 0, 1.5], [5, 0, 1.5]]\nworld: []\n");
   const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " +
-                                            bad + " --out " + testing::TempDir() + "/fly_bad");
+                                            bad + " --out " + c3to_cli::fresh_folder("c3to_cli_fly_bad").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("bad_flight.yaml:3:"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("start_velocity"), std::string::npos) << o.output;
@@ -57,7 +57,7 @@ TEST(FlyCli, BadScenarioNamesFileLineAndKey) {
 
 TEST(FlyCli, LidarNoiseIsDrawnFromTheSeed) {
   const auto flight_csv = [](const std::string& args, const std::string& name) {
-    const std::string out = testing::TempDir() + "/fly_noise_" + name;
+    const std::string out = c3to_cli::fresh_folder("c3to_cli_fly_noise_" + name).string();
     const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --max-time 1.5 --pipeline " + kExamples +
                                               "pipelines/flight_voxel.yaml --scenario " + kExamples +
                                               "scenarios/s1_corridor_one_obstacle.yaml " + args + " --out " + out);
@@ -70,7 +70,7 @@ TEST(FlyCli, LidarNoiseIsDrawnFromTheSeed) {
   EXPECT_EQ(flight_csv("--lidar-noise 0.03 --seed 1", "b"), a);
   EXPECT_NE(flight_csv("--lidar-noise 0.03 --seed 2", "c"), a);
   EXPECT_NE(flight_csv("--seed 1", "d"), a);
-  const c3to_cli::Outcome bad = c3to_cli::run("fly --lidar-noise -1 --out " + testing::TempDir() + "/fly_noise_bad");
+  const c3to_cli::Outcome bad = c3to_cli::run("fly --lidar-noise -1 --out " + c3to_cli::fresh_folder("c3to_cli_fly_noise_bad").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--lidar-noise"), std::string::npos) << bad.output;
 }

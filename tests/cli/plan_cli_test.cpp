@@ -48,8 +48,7 @@ TEST(PlanCli, ValidateRejectsAnUnknownTermParameter) {
 }
 
 TEST(PlanCli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_default";
-  std::filesystem::remove_all(out);
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_default");
   std::string output;
   ASSERT_EQ(run("plan --out " + out.string(), &output), 0) << output;
   EXPECT_NE(output.find("c3to plan report"), std::string::npos) << output;
@@ -86,7 +85,7 @@ TEST(PlanCli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
 }
 
 TEST(PlanCli, PlanWithFiles) {
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_s2";
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_s2");
   std::string output;
   ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
                     "scenarios/s2_corridor_obstacles.yaml --samples 51 --out " + out.string(),
@@ -102,8 +101,7 @@ TEST(PlanCli, PlanWithFiles) {
 // A generated scenario (a forest) is planned in the world its generator makes (written to
 // DIR/world.yaml for the analytic field), as c3to fly flies it.
 TEST(PlanCli, PlansAGeneratedScenarioInTheWorldItsGeneratorMakes) {
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_forest";
-  std::filesystem::remove_all(out);
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_forest");
   std::string output;
   ASSERT_EQ(run("plan --scenario " + kExamples + "scenarios/forest.yaml --out " + out.string(), &output), 0) << output;
   const nlohmann::json j = read_json(out / "result.json");
@@ -117,8 +115,7 @@ TEST(PlanCli, PlansAGeneratedScenarioInTheWorldItsGeneratorMakes) {
 // A goal-only scenario's path is planned by the pipeline's global_planner on the prior map, as
 // c3to fly plans its first one; without a global_planner the error says what is missing.
 TEST(PlanCli, PlansAGoalOnlyScenarioAlongItsGlobalPlannersPath) {
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_goal_only";
-  std::filesystem::remove_all(out);
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_goal_only");
   std::string output;
   ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/flight_analytic.yaml --scenario " + kExamples +
                     "scenarios/s1_goal_only.yaml --out " + out.string(),
@@ -130,7 +127,8 @@ TEST(PlanCli, PlansAGoalOnlyScenarioAlongItsGlobalPlannersPath) {
   EXPECT_TRUE(j["success"].get<bool>()) << output;
   EXPECT_GT(j["path_length_m"].get<double>(), 1.0) << output;
 
-  EXPECT_EQ(run("plan --scenario " + kExamples + "scenarios/s1_goal_only.yaml --out " + out.string(), &output), 2)
+  const auto no_planner = c3to_cli::fresh_folder("c3to_cli_plan_goal_only_without_planner");
+  EXPECT_EQ(run("plan --scenario " + kExamples + "scenarios/s1_goal_only.yaml --out " + no_planner.string(), &output), 2)
       << output;
   EXPECT_NE(output.find("gives only a goal"), std::string::npos) << output;
   EXPECT_NE(output.find("needs a 'global_planner'"), std::string::npos) << output;
@@ -139,7 +137,7 @@ TEST(PlanCli, PlansAGoalOnlyScenarioAlongItsGlobalPlannersPath) {
 TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
   // The voxel flight pipeline with no map yet: every point is unseen, which it reads as free, so
   // the plan straight through S1's pole succeeds on its field. The ground truth refutes it.
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_refuted";
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_refuted");
   std::string output;
   ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/flight_voxel.yaml --scenario " + kExamples +
                     "scenarios/s1_corridor_one_obstacle.yaml --out " + out.string(),
@@ -159,7 +157,7 @@ TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
 // the floor: the analytic field of ceres.yaml knows the floor alone and plans straight through
 // the wall; the clearance comes from the mesh, so the ground truth refutes the plan.
 TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
-  const auto dir = std::filesystem::temp_directory_path() / "c3to_cli_plan_mesh_truth";
+  const auto dir = c3to_cli::fresh_folder("c3to_cli_plan_mesh_truth");
   std::filesystem::create_directories(dir);
   {
     std::ofstream obj(dir / "wall.obj");  // a box x 4.9..5.1, y -3..3, z 0..3
@@ -192,7 +190,7 @@ TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
 TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
   // The pole field with the paper's five barrier samples passes 2 cm from a pole: exit 1, the
   // fallback's ground truth at the top level, the attempt's beside it.
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_poles";
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_poles");
   std::string output;
   ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
                     "scenarios/pole_field.yaml --out " + out.string(),
@@ -217,7 +215,7 @@ TEST(PlanCli, ANonFiniteCostEndsWithOneClearLine) {
   std::string text = s.str();
   text.replace(text.find("alpha: 4"), 8, "alpha: 10000");
   std::ofstream(path) << text;
-  const auto out = std::filesystem::temp_directory_path() / "c3to_cli_plan_alpha";
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_alpha");
   std::string output;
   EXPECT_EQ(run("plan --pipeline " + path.string() + " --out " + out.string(), &output), 1) << output;
   EXPECT_EQ(output.find("ResidualBlock"), std::string::npos) << output;
@@ -238,13 +236,49 @@ TEST(PlanCli, PlanFailureAndBadInputExitCodes) {
                              "global_path: [[1.5, 0.15, 1.5], [3, 0, 1.5]]\n"
                              "world: [{type: cylinder, centre: [1.5, 0.15, 2.0], radius: 0.3, height: 4.0}]\n";
   std::string output;
-  EXPECT_EQ(run("plan --scenario " + scenario.string() + " --out " + (dir / "c3to_cli_fail").string(), &output), 1)
-      << output;
-  const nlohmann::json j = read_json(dir / "c3to_cli_fail" / "result.json");
+  const auto out = c3to_cli::fresh_folder("c3to_cli_fail");
+  EXPECT_EQ(run("plan --scenario " + scenario.string() + " --out " + out.string(), &output), 1) << output;
+  const nlohmann::json j = read_json(out / "result.json");
   EXPECT_FALSE(j["success"].get<bool>());
   EXPECT_EQ(j["status"], "start_in_collision");
   EXPECT_EQ(run("plan --scenario /nonexistent.yaml --out " + (dir / "c3to_cli_bad").string(), &output), 2) << output;
   EXPECT_NE(output.find("/nonexistent.yaml"), std::string::npos) << output;
+}
+
+// An --out folder holds one run's outputs: an earlier run's are replaced only with --force (so no
+// stale plot or table stays beside new ones), a folder with files no run wrote is never touched,
+// and a run that fails on its input leaves nothing behind.
+TEST(PlanCli, AnOutputFolderHoldsTheOutputsOfOneRunOnly) {
+  const auto out = c3to_cli::fresh_folder("c3to_cli_outputs_of_one_run");
+  std::string output;
+  ASSERT_EQ(run("plan --out " + out.string(), &output), 0) << output;
+  EXPECT_EQ(run("plan --out " + out.string(), &output), 2) << output;
+  EXPECT_NE(output.find("holds the outputs of an earlier run (result.json"), std::string::npos) << output;
+  EXPECT_NE(output.find("--force"), std::string::npos) << output;
+
+  ASSERT_EQ(run("fly --no-plots --force --max-time 2 --pipeline " + kExamples + "pipelines/flight_analytic.yaml --out " +
+                    out.string(),
+                &output),
+            1)
+      << output;
+  EXPECT_TRUE(std::filesystem::exists(out / "flight.json")) << output;
+  EXPECT_FALSE(std::filesystem::exists(out / "result.json")) << "the plan's outputs were replaced";
+  EXPECT_FALSE(std::filesystem::exists(out / "trajectory.csv"));
+
+  const auto own = c3to_cli::fresh_folder("c3to_cli_outputs_own_files");
+  std::filesystem::create_directories(own);
+  std::ofstream(own / "notes.txt") << "mine\n";
+  EXPECT_EQ(run("plan --force --out " + own.string(), &output), 2) << output;
+  EXPECT_NE(output.find("holds files that no c3to run wrote (notes.txt)"), std::string::npos) << output;
+  EXPECT_TRUE(std::filesystem::exists(own / "notes.txt"));
+  EXPECT_FALSE(std::filesystem::exists(own / "result.json"));
+
+  const auto failed = c3to_cli::fresh_folder("c3to_cli_outputs_failed_run");
+  EXPECT_EQ(run("plan --scenario /nonexistent.yaml --out " + failed.string(), &output), 2) << output;
+  EXPECT_FALSE(std::filesystem::exists(failed)) << "a failed run removes the folder it created";
+  std::filesystem::create_directories(failed);
+  EXPECT_EQ(run("fly --scenario /nonexistent.yaml --out " + failed.string(), &output), 2) << output;
+  EXPECT_TRUE(std::filesystem::is_empty(failed)) << "a folder that was there stays, empty";
 }
 
 }  // namespace
