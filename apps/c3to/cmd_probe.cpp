@@ -1,15 +1,20 @@
-// `c3to probe`: looks inside a pipeline's field. Evaluates the field the pipeline builds (as
-// `c3to plan` builds it) at points from a CSV file, along a line or on a plane slice, and writes
+// `c3to probe`: looks inside a field. Evaluates the field of a pipeline file (only its `field:`
+// section and plugin_paths are read, so a file of a field alone will do) or of `--field PLUGIN
+// --param key=value ...` at points from a CSV file, along a line or on a plane slice, and writes
 // the distances, gradients and statuses as CSV; a slice also as a PNG heat map
 // (scripts/plot_slice.py, matplotlib) with the zero level set and unknown space marked.
 
 #include "commands.hpp"
 
+#include "api/yaml_read.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/io.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
+#include "c3to/scenario.hpp"
+
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -17,19 +22,27 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace c3to::app {
 namespace {
 
 struct ProbeOptions {
-  std::string pipeline, scenario, points, slice, output = "probe.csv";
+  std::string pipeline, field, scenario, points, slice, output = "probe.csv";
+  std::vector<std::string> params;  ///< key=value for --field
   std::vector<double> line;  ///< x0 y0 z0 x1 y1 z1
   int n = 101;
   double step = 0.0;  ///< slice spacing; 0: the longer in-plane side / 200
-  std::vector<double> min, max;  ///< slice extent, default the field's bounds
+  std::vector<double> min, max;  ///< slice extent, default framed on the scenario (default_extent)
   bool plot = true;
 };
+
+/// Coordinates beyond this (metres) are no place to probe: NaN, an overflow such as 1e400 (read
+/// as infinity) or 1e300 would give rows of meaningless distances; c3to map draws the same line.
+constexpr double kMaxCoordinate = 1e6;
+
+CLI::Validator coordinate() { return number_in(-kMaxCoordinate, kMaxCoordinate, "m", true); }
 
 /// "x,y,z" or "x y z" per line, '#' comments, an optional header line of names.
 Points read_points_csv(const std::string& path) {
@@ -41,20 +54,28 @@ Points read_points_csv(const std::string& path) {
     for (char& c : line)
       if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
     std::istringstream fields(line);
-    std::string first;
-    if (!(fields >> first)) continue;
-    char* end = nullptr;
-    const double x = std::strtod(first.c_str(), &end);
-    if (*end != '\0') {
-      if (points.empty() && number == 1) continue;  // a header such as "x,y,z"
-      throw Error(path + ":" + std::to_string(number) + ": expected three numbers x,y,z, got '" + line + "'");
+    std::vector<std::string> words;
+    for (std::string word; fields >> word;) words.push_back(word);
+    if (words.empty()) continue;
+    const std::string here = path + ":" + std::to_string(number);
+    Vec3 p;
+    bool numbers = words.size() == 3, header = false;
+    for (std::size_t axis = 0; axis < words.size() && axis < 3; ++axis) {
+      char* end = nullptr;
+      p[axis] = std::strtod(words[axis].c_str(), &end);
+      const bool number_word = end != words[axis].c_str() && *end == '\0';
+      header = header || (axis == 0 && !number_word && number == 1);  // a header such as "x,y,z"
+      numbers = numbers && number_word;
     }
-    double y = 0.0, z = 0.0;
-    std::string rest;
-    if (!(fields >> y >> z) || (fields >> rest)) {
-      throw Error(path + ":" + std::to_string(number) + ": expected three numbers x,y,z, got '" + line + "'");
+    if (header) continue;
+    if (!numbers) throw Error(here + ": expected three numbers x,y,z, got '" + line + "'");
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(std::abs(p[axis]) <= kMaxCoordinate)) {
+        throw Error(here + ": " + char('x' + axis) + ": expected a number of m in [" + short_number(-kMaxCoordinate) +
+                    ", " + short_number(kMaxCoordinate) + "], got '" + words[axis] + "'");
+      }
     }
-    points.emplace_back(x, y, z);
+    points.push_back(p);
   }
   if (points.empty()) throw Error(path + ": no points (expected lines of x,y,z)");
   Points out(3, static_cast<Eigen::Index>(points.size()));
@@ -85,8 +106,9 @@ Slice parse_slice(const std::string& text) {
   char* end = nullptr;
   const std::string number = text.substr(eq + 1);
   s.value = std::strtod(number.c_str(), &end);
-  if (number.empty() || *end != '\0' || !std::isfinite(s.value)) {
-    throw Error("--slice '" + text + "': expected a finite number after '" + name + "='");
+  if (number.empty() || *end != '\0' || !(std::abs(s.value) <= kMaxCoordinate)) {
+    throw Error("--slice '" + text + "': expected a number of m in [" + short_number(-kMaxCoordinate) + ", " +
+                short_number(kMaxCoordinate) + "] after '" + name + "='");
   }
   return s;
 }
@@ -124,6 +146,149 @@ Points slice_points(const Slice& s, const Aabb& box, double step, int* columns, 
   return out;
 }
 
+/// The field class `name`, or an error starting with `where` that names the known fields.
+const ClassEntry& field_class(const PluginRegistry& registry, const std::string& name, const std::string& where) {
+  const ClassEntry* entry = registry.find(name);
+  if (entry == nullptr) throw Error(where + registry.unknown_class_message("field", name));
+  if (std::string(entry->info.kind) != "field") throw Error(where + "'" + name + "' is a " + entry->info.kind + ", not a field");
+  return *entry;
+}
+
+/// `key: {plugin: NAME, params: {...}}` of a field, checked as the pipeline loader checks it.
+ComponentConfig read_field(const YAML::Node& parent, const std::string& key, const std::string& file,
+                           const std::string& context, const PluginRegistry& registry,
+                           const std::vector<std::string>& allowed_keys) {
+  const std::string here = context.empty() ? key : context + "." + key;
+  const YAML::Node node = yaml::child(parent, key, file, context, true);
+  yaml::require_map(node, file, here);
+  yaml::reject_unknown_keys(node, allowed_keys, file, here);
+  const YAML::Node plugin = yaml::child(node, "plugin", file, here, true);
+  ComponentConfig config;
+  config.plugin = yaml::read_string(plugin, file, here + ".plugin");
+  config.where = yaml::where(file, node);
+  const ClassEntry& entry = field_class(registry, config.plugin, yaml::where(file, plugin) + ": " + here + ".plugin: ");
+  config.params = yaml::read_params(node["params"], entry.schema, file, here + ".params");
+  return config;
+}
+
+/// The `field:` section (with its teacher) and `plugin_paths` of a pipeline file. The rest of
+/// the pipeline (trajectory, stages ...) plays no part in a probe, so it is neither required nor
+/// read: a file holding a field alone is a valid input.
+PipelineConfig read_field_section(const std::string& path, PluginRegistry& registry) {
+  const YAML::Node root = yaml::load_file(path);
+  yaml::require_map(root, path, "");
+  PipelineConfig config;
+  config.source = path;
+  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
+  if (const YAML::Node paths = root["plugin_paths"]) {
+    if (!paths.IsSequence()) throw Error(yaml::where(path, paths) + ": 'plugin_paths' must be a list of directories");
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const std::filesystem::path p = yaml::read_string(paths[i], path, "plugin_paths[" + std::to_string(i) + "]");
+      config.plugin_paths.push_back((p.is_absolute() ? p : base / p).lexically_normal().string());
+    }
+  }
+  registry.index_search_path(config.plugin_paths);
+  register_builtin_classes(registry);
+  config.field = read_field(root, "field", path, "", registry, {"plugin", "params", "teacher"});
+  if (root["field"]["teacher"]) {
+    config.field_teacher = read_field(root["field"], "teacher", path, "field", registry, {"plugin", "params"});
+  }
+  substitute(config, "pipeline_dir", base.lexically_normal().string());
+  return config;
+}
+
+/// `--field NAME` with `--param key=value` (a list as [x,y,z]), checked against the class's
+/// schema as a pipeline's params are. A class that reads a world file (analytic_field) reads
+/// the scenario's unless --param names another world.
+PipelineConfig field_from_options(const std::string& name, const std::vector<std::string>& assignments,
+                                  const PluginRegistry& registry) {
+  const ClassEntry& entry = field_class(registry, name, "--field: ");
+  YAML::Node params(YAML::NodeType::Map);
+  for (const std::string& assignment : assignments) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw Error("--param '" + assignment + "': expected key=value");
+    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    if (params[key]) throw Error("--param " + key + ": given twice; expected each parameter once");
+    if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
+      YAML::Node list(YAML::NodeType::Sequence);
+      std::istringstream items(text.substr(1, text.size() - 2));
+      for (std::string item; std::getline(items, item, ',');) list.push_back(item);
+      params[key] = list;
+    } else {
+      params[key] = text;
+    }
+  }
+  if (entry.schema.find("world_file") != nullptr && !params["world_file"] && !params["world"]) {
+    params["world_file"] = "${scenario}";
+  }
+  PipelineConfig config;
+  config.source = "--field " + name;
+  config.field.plugin = name;
+  config.field.where = "--field " + name;
+  config.field.params = yaml::read_params(params, entry.schema, "--param", name);
+  return config;
+}
+
+/// A field parameter that still names ${scenario} cannot be built without one.
+void require_scenario_for(const ComponentConfig& field) {
+  for (const auto& [name, value] : field.params.values()) {
+    const auto* text = std::get_if<std::string>(&value);
+    if (text == nullptr || text->find("${scenario}") == std::string::npos) continue;
+    throw Error(field.where + ": field '" + field.plugin + "': parameter '" + name + "' is '" + *text +
+                "', the scenario's world: pass --scenario S.yaml (or give the parameter a file)");
+  }
+}
+
+/// The scenario's world, written for a field that reads it as ${scenario} (as c3to plan writes
+/// DIR/world.yaml, so that generated worlds are read too); removed when the probe ends.
+class ScenarioWorldFile {
+ public:
+  explicit ScenarioWorldFile(const World& world)
+      : path_(std::filesystem::temp_directory_path() / ("c3to-probe-" + std::to_string(getpid()) + "-world.yaml")) {
+    save_world_file(world, path_.string());
+  }
+  ~ScenarioWorldFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  ScenarioWorldFile(const ScenarioWorldFile&) = delete;
+  ScenarioWorldFile& operator=(const ScenarioWorldFile&) = delete;
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Metres around the scenario's start, goal and path in the default slice: room to see the
+/// field a vehicle meets beside its path.
+constexpr double kFrameMargin = 2.0;
+
+/// The default slice extent: the scenario's start, goal and path grown by kFrameMargin (or the
+/// robot radius if larger), joined with its obstacles grown by the robot radius (so that their
+/// outer faces show; planes left out: clipped to +-50 m they would shrink the scene to a speck)
+/// and its ground-truth file's box; without a scenario, the field's bounds.
+Aabb default_extent(const Scenario* scenario, const DistanceField& field) {
+  if (scenario == nullptr) return field.bounds();
+  Aabb route;
+  const auto add = [&](const Vec3& p) {
+    if (p.allFinite()) route.extend(p);
+  };
+  add(scenario->start);
+  if (scenario->goal_only) add(scenario->goal);  // otherwise the path ends there
+  for (const Vec3& w : scenario->path.waypoints) add(w);
+  Aabb box;
+  const auto join = [&](const Aabb& b, double margin) {
+    if (b.empty() || !b.min.allFinite() || !b.max.allFinite()) return;
+    box.extend(b.min - Vec3::Constant(margin));
+    box.extend(b.max + Vec3::Constant(margin));
+  };
+  join(route, std::max(kFrameMargin, scenario->robot_radius));
+  for (const Primitive& p : scenario->world.primitives())
+    if (p.type != Primitive::Type::kPlane) join(p.bounds(), scenario->robot_radius);
+  if (scenario->ground_truth) join(scenario->ground_truth->bounds(), scenario->robot_radius);
+  return box.empty() ? field.bounds() : box;
+}
+
 void write_csv(const std::string& path, const Points& points, const FieldSamples& s) {
   std::ofstream out(path);
   if (!out) throw Error("-o " + path + ": cannot open for writing");
@@ -141,12 +306,27 @@ void write_csv(const std::string& path, const Points& points, const FieldSamples
 int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   const int modes = !o.points.empty() + !o.line.empty() + !o.slice.empty();
   if (modes != 1) throw Error("probe: give exactly one of --points CSV, --line X0 Y0 Z0 X1 Y1 Z1, --slice AXIS=VALUE");
+  if (o.pipeline.empty() == o.field.empty()) {
+    throw Error("probe: give either --pipeline P.yaml (its field: section) or --field PLUGIN [--param key=value ...]");
+  }
+  if (!o.params.empty() && o.field.empty()) {
+    throw Error("--param: only with --field; a pipeline file sets its field's params itself");
+  }
   check_output_file("-o", o.output);
 
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
-  PipelineConfig config = load_pipeline(o.pipeline, registry);
-  if (!o.scenario.empty()) substitute(config, "scenario", std::filesystem::absolute(o.scenario).string());
+  PipelineConfig config = o.pipeline.empty() ? field_from_options(o.field, o.params, registry)
+                                             : read_field_section(o.pipeline, registry);
+  std::optional<Scenario> scenario;
+  std::optional<ScenarioWorldFile> world_file;
+  if (!o.scenario.empty()) {
+    scenario = load_scenario(o.scenario);
+    world_file.emplace(scenario->world);
+    substitute(config, "scenario", world_file->path());
+  }
+  require_scenario_for(config.field);
+  if (config.field_teacher) require_scenario_for(*config.field_teacher);
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
   const FieldPtr field = source->snapshot();
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot yet");
@@ -160,7 +340,7 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
     points = line_points(o.line, o.n);
   } else {
     slice = parse_slice(o.slice);
-    Aabb box = field->bounds();
+    Aabb box = default_extent(scenario ? &*scenario : nullptr, *field);
     if (!o.min.empty()) box.min = Vec3(o.min[0], o.min[1], o.min[2]);
     if (!o.max.empty()) box.max = Vec3(o.max[0], o.max[1], o.max[2]);
     points = slice_points(slice, box, o.step, &columns, &rows);
@@ -200,17 +380,25 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
 }  // namespace
 
 Command add_probe_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("probe", "Evaluate a pipeline's field at points, along a line or on a slice; CSV (+ PNG)");
+  auto* cmd = app.add_subcommand("probe", "Evaluate a field at points, along a line or on a slice; CSV (+ PNG)");
   auto o = std::make_shared<ProbeOptions>();
-  cmd->add_option("--pipeline", o->pipeline, "pipeline YAML whose field is probed")->required();
-  cmd->add_option("--scenario", o->scenario, "scenario YAML that ${scenario} in the pipeline names");
+  cmd->add_option("--pipeline", o->pipeline,
+                  "pipeline YAML whose field is probed (only its field: section and plugin_paths are read)");
+  cmd->add_option("--field", o->field, "field plugin class to probe instead of a pipeline's, set with --param");
+  cmd->add_option("--param", o->params,
+                  "--field parameter key=value (repeatable), e.g. voxel_size=0.1 or bounds_min=[0,0,0]; a world_file "
+                  "not given is the scenario's");
+  cmd->add_option("--scenario", o->scenario,
+                  "scenario YAML: its world is what ${scenario} names, and it frames the default slice");
   cmd->add_option("--points", o->points, "CSV of points x,y,z (one a line; a header line is skipped)");
-  cmd->add_option("--line", o->line, "a segment X0 Y0 Z0 X1 Y1 Z1 sampled at --n points")->expected(6);
+  cmd->add_option("--line", o->line, "a segment X0 Y0 Z0 X1 Y1 Z1 sampled at --n points")->expected(6)->check(coordinate());
   cmd->add_option("--n", o->n, "points along --line, ends included")->check(CLI::Range(1, 10000000))->capture_default_str();
-  cmd->add_option("--slice", o->slice, "a plane AXIS=VALUE, e.g. z=1.5, sampled over the field's bounds");
+  cmd->add_option("--slice", o->slice,
+                  "a plane AXIS=VALUE, e.g. z=1.5, sampled over the scenario's start, path and obstacles with a 2 m "
+                  "margin (without --scenario: the field's bounds)");
   cmd->add_option("--step", o->step, "slice spacing in metres (default: the longer side / 200)")->check(positive_number());
-  cmd->add_option("--min", o->min, "slice extent's lower corner x y z (default: the field's bounds)")->expected(3);
-  cmd->add_option("--max", o->max, "slice extent's upper corner x y z (default: the field's bounds)")->expected(3);
+  cmd->add_option("--min", o->min, "slice extent's lower corner x y z (default: see --slice)")->expected(3)->check(coordinate());
+  cmd->add_option("--max", o->max, "slice extent's upper corner x y z (default: see --slice)")->expected(3)->check(coordinate());
   cmd->add_option("-o,--output", o->output, "CSV to write (x,y,z,distance,gx,gy,gz,status); a slice's PNG beside it")
       ->capture_default_str();
   cmd->add_flag("!--no-plot", o->plot, "write no PNG for a slice");
