@@ -16,9 +16,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
+from matplotlib.transforms import offset_copy  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection  # noqa: E402
 
 # How a primitive is drawn: whether it is in the prior map, and whether its solid reaches the
@@ -278,7 +278,8 @@ def side_view(directory, view):
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.set_title(title(view, "side view (x-z): obstacles as their x-z extents"), fontsize=10)
-    legend.draw(ax, loc="upper left", bbox_to_anchor=(0.0, -0.12), ncol=2)
+    below = offset_copy(ax.transAxes, fig=fig, y=-32, units="points")  # under the x label
+    legend.draw(ax, loc="upper left", bbox_to_anchor=(0.0, 0.0), bbox_transform=below, ncol=2)
     fig.savefig(directory / "side_view.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
 

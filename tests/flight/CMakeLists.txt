@@ -5,3 +5,9 @@ target_include_directories(flight_test PRIVATE ${PROJECT_SOURCE_DIR}/framework $
 add_dependencies(flight_test c3to_framework c3to_plugin_ceres_solver c3to_plugin_goal_selectors c3to_plugin_analytic_field
                  c3to_plugin_quintic_polynomial c3to_plugin_voxel_esdf_field c3to_plugin_global_planners
                  c3to_plugin_mesh_field)
+
+# `c3to fly` draws its five plots (scripts/plot_flight.py with Debian's matplotlib, which
+# scripts/install-deps.sh installs; the test fails without it).
+add_test(NAME flight.plots_are_drawn
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/flight_plots_test.py $<TARGET_FILE:c3to> ${PROJECT_SOURCE_DIR})
+set_tests_properties(flight.plots_are_drawn PROPERTIES ENVIRONMENT "C3TO_PLUGIN_PATH=" TIMEOUT 300)
