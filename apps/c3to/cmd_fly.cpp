@@ -123,7 +123,8 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   }
   std::cout << "\nReport: " << (out / "report.md").string() << "\n";
   if (plotted) {
-    std::cout << "Plots:  " << (out / "top_view.png").string() << ", " << (out / "clearance.png").string() << ", "
+    std::cout << "Plots:  " << (out / "top_view.png").string() << ", " << (out / "side_view.png").string() << ", "
+              << (out / "view_3d.png").string() << ", " << (out / "clearance.png").string() << ", "
               << (out / "loop_time.png").string() << "\n";
   }
   return flight.success ? kOk : kJobFailed;
