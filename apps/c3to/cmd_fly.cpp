@@ -12,6 +12,7 @@
 #include "c3to/flight.hpp"
 #include "c3to/version.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -56,17 +57,30 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-void print_progress(const FlightProgress& p) {
-  // ETA from the wall time per simulated second so far, against the path left at the nominal
-  // speed, and nothing beyond the time limit.
+using Clock = std::chrono::steady_clock;
+
+// `begin`: the command's start, whose wall clock the line shows (on an exact field the flight
+// itself is over in milliseconds, after the plugins' loading).
+void print_progress(const FlightProgress& p, Clock::time_point begin) {
+  const double path_time = p.path_left_m / p.nominal_speed;
+  if (p.plans == 1 && path_time > p.max_time_s) {
+    // Not refused: a partial flight is a flight a user may want.
+    std::fprintf(stderr, "warning: %.2f m of path left take %.1f s at the nominal speed of %s m/s (--speed), more "
+                 "than --max-time %s s: the flight will end at the time limit\n", p.path_left_m, path_time,
+                 short_number(p.nominal_speed).c_str(), short_number(p.max_time_s).c_str());
+  }
+  // ETA from the flight's wall time per simulated second so far, against the path left at the
+  // nominal speed, and nothing beyond the time limit.
   const double rate = p.time_s > 0.0 ? p.wall_s / p.time_s : 0.0;
-  const double sim_left = std::min(p.max_time_s - p.time_s, p.path_left_m / p.nominal_speed);
-  std::fprintf(stderr, "\rfly: t %5.1f / %.0f s  %5.2f m of path left  %3d plans  wall %5.1f s  ETA %4.0f s ", p.time_s,
-               p.max_time_s, p.path_left_m, p.plans, p.wall_s, std::max(0.0, sim_left * rate));
+  const double sim_left = std::min(p.max_time_s - p.time_s, path_time);
+  const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
+  std::fprintf(stderr, "\rfly: t %5.1f / %.0f s  %5.2f m of path left  %3d plans  wall %6.2f s  ETA %5.1f s ", p.time_s,
+               p.max_time_s, p.path_left_m, p.plans, wall, std::max(0.0, sim_left * rate));
   std::fflush(stderr);
 }
 
 int run_fly(const GlobalOptions& global, const FlyOptions& o) {
+  const auto begin = Clock::now();
   OutputDirectory out_directory("--out", o.out, o.force, "c3to fly");
   const std::filesystem::path& out = out_directory.path();
   PluginRegistry registry;
@@ -95,11 +109,12 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
                                                          : 0.0;
   options.nearer_goal_attempts = o.nearer_goals;
   options.global_replan_when_stuck = o.global_replan_when_stuck;
-  options.progress = print_progress;
+  options.progress = [begin](const FlightProgress& p) { print_progress(p, begin); };
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
                static_cast<unsigned long long>(o.seed));
-  const FlightResult flight = fly(config, registry, scenario, options);
+  FlightResult flight = fly(config, registry, scenario, options);
   std::fprintf(stderr, "\n");
+  flight.command_wall_time_s = std::chrono::duration<double>(Clock::now() - begin).count();
 
   const std::string extra = "{\"c3to_version\": " + json_string(kVersion) + ", \"cpu\": " + json_string(cpu_model()) +
                             ", \"hardware_threads\": " + std::to_string(std::thread::hardware_concurrency()) +

@@ -103,6 +103,24 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   if (scenario.path.waypoints.empty() && !scenario.goal_only) {
     throw Error(scenario.source + ": the scenario has no global path to fly");
   }
+  if (!scenario.goal_only) {
+    // The vehicle joins its path through the local window (the goal selector aims at the path
+    // in it): a path that starts kilometres away would be flown to at the nominal speed, with
+    // global replans over the whole box between them, and end at the time limit.
+    flight::PathProgress join;
+    join.reset(scenario.path.waypoints, scenario.start);
+    const Vec3 nearest = join.point();
+    const Vec3 w = config.local_window_size;
+    if (!Aabb::from_centre(scenario.start, w).contains(nearest)) {
+      char text[400];
+      std::snprintf(text, sizeof(text), ": the start [%.3f, %.3f, %.3f] is %.3f m from its global path (nearest point "
+                    "[%.3f, %.3f, %.3f]), outside the local window around it (%.1f x %.1f x %.1f m, the pipeline's "
+                    "local_window): a flight joins its path inside that window; begin the path near the start (or give "
+                    "only a goal)", scenario.start.x(), scenario.start.y(), scenario.start.z(),
+                    (nearest - scenario.start).norm(), nearest.x(), nearest.y(), nearest.z(), w.x(), w.y(), w.z());
+      throw Error(scenario.source + text);
+    }
+  }
   const auto wall_begin = Clock::now();
 
   FlightResult r;
@@ -343,7 +361,9 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         line.time_s = t;
         line.max_time_s = options.max_time_s;
         line.distance_to_goal_m = (state.position - goal).norm();
-        line.path_left_m = progress.remaining();
+        // From the vehicle, not from its projection: a vehicle beside the path's end still has
+        // the way to it to fly.
+        line.path_left_m = progress.remaining() + (state.position - progress.point()).norm();
         line.path_length_m = progress.length();
         line.nominal_speed = options.nominal_speed;
         line.plans = r.plans;

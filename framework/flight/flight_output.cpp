@@ -76,6 +76,7 @@ json flight_json(const FlightResult& f) {
   j["unknown_share"] = f.unknown_share;
   j["field_overestimate_max_m"] = f.field_overestimate_max_m;
   j["wall_time_s"] = f.wall_time_s;
+  if (f.command_wall_time_s > 0.0) j["command_wall_time_s"] = f.command_wall_time_s;
   return j;
 }
 
@@ -159,7 +160,14 @@ std::string FlightResult::summary() const {
   row("message", "%s", message.c_str());
   row("scenario / seed", "%s / %llu", scenario.c_str(), static_cast<unsigned long long>(seed));
   row("pipeline", "%s", pipeline.c_str());
-  row("flight time", "%.2f s (wall %.2f s)", time_s, wall_time_s);
+  // Milliseconds matter: a lock-step flight on an exact field is over in a few.
+  if (command_wall_time_s > 0.0) {
+    row("flight time", "%.2f s simulated; wall clock %.3f s for the command, %.3f s of it in the flight (field, "
+        "survey and loop)", time_s, command_wall_time_s, wall_time_s);
+  } else {
+    row("flight time", "%.2f s simulated; wall clock %.3f s in the flight (field, survey and loop)", time_s,
+        wall_time_s);
+  }
   row("distance flown", "%.2f m", distance_m);
   row("plans / failed / brakes", "%d / %d / %d", plans, plans_failed, brakes);
   if (stuck_plans > 0) row("plans for a vehicle stuck at rest (via points allowed)", "%d", stuck_plans);

@@ -29,6 +29,15 @@ double PathProgress::update(const Vec3& position, double reach_m) {
   return remaining();
 }
 
+Vec3 PathProgress::point() const {
+  std::size_t i = 0;
+  while (i + 2 < cumulative_.size() && cumulative_[i + 1] <= arc_) ++i;
+  if (i + 1 == waypoints_.size()) return waypoints_[i];
+  const double span = cumulative_[i + 1] - cumulative_[i];
+  return span > 0.0 ? Vec3(waypoints_[i] + (arc_ - cumulative_[i]) / span * (waypoints_[i + 1] - waypoints_[i]))
+                    : waypoints_[i];
+}
+
 std::vector<Vec3> PathProgress::ahead(const Aabb& window) const {
   // The segment the projection lies on begins at the last waypoint at or before it.
   std::size_t first = 0;

@@ -38,6 +38,8 @@ class PathProgress {
   double length() const { return length_; }
   /// Arc length of the projection from the path's start.
   double arc() const { return arc_; }
+  /// The projection: the path's point at arc().
+  Vec3 point() const;
 
  private:
   /// The nearest point to `position` of the path's arc [from, to]: its arc length.

@@ -40,11 +40,13 @@ struct FlightProgress {
   double time_s = 0.0;             ///< simulated time
   double max_time_s = 0.0;         ///< the limit
   double distance_to_goal_m = 0.0;
-  double path_left_m = 0.0;        ///< the global path's length left from the vehicle's projection
+  /// The vehicle's distance to its projection on the global path plus the path's length left
+  /// from the projection (a vehicle beside the path's end still has the way to it to fly).
+  double path_left_m = 0.0;
   double path_length_m = 0.0;      ///< the current global path's whole length
   double nominal_speed = 1.0;      ///< m/s, the flight's (FlightOptions::nominal_speed)
   int plans = 0;
-  double wall_s = 0.0;             ///< wall time since the flight began
+  double wall_s = 0.0;             ///< wall-clock seconds since fly() began
 };
 
 /// The flight's default LiDAR (see FlightOptions::lidar).
@@ -279,7 +281,13 @@ struct FlightResult {
   /// The largest FlightPlan::field_overestimate_max_m over the plans (the planning field reading
   /// more clearance than the ground truth has along a planned trajectory).
   double field_overestimate_max_m = 0.0;
+  /// Wall-clock seconds inside fly(): building the field, the prior survey and the closed loop
+  /// (a lock-step flight on an exact field takes milliseconds for seconds of flight).
   double wall_time_s = 0.0;
+  /// Wall-clock seconds of the whole command when its caller measures it (`c3to fly`: from its
+  /// start, the plugins' loading and the pipeline's parsing included, up to writing the
+  /// outputs); 0 when not measured (written to flight.json and the report only when > 0).
+  double command_wall_time_s = 0.0;
   /// A goal-only scenario: global plans made (the first on the prior map, then one each time
   /// the map showed the rest of the path blocked), those that found no path, and the last path
   /// (for a scenario with its own path: 0, 0 and that path).
@@ -302,7 +310,9 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 
 /// Flies `scenario` with `config` (whose classes `registry` holds). `${scenario}` in the
 /// pipeline's string parameters must already be substituted. Throws c3to::Error for bad
-/// options or a component that cannot be created; everything that happens in flight is a
+/// options, a component that cannot be created, a start or goal the robot cannot occupy, or a
+/// given global path whose nearest point to the start lies outside the local window around it
+/// (the vehicle joins its path inside that window); everything that happens in flight is a
 /// status.
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options = {});

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -29,6 +30,7 @@ TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
   EXPECT_GE(j["min_clearance_m"].get<double>(), 0.3);
   EXPECT_LE(j["max_velocity_jump_relative"].get<double>(), 1e-6);
   EXPECT_NE(o.output.find("Report: "), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("--max-time"), std::string::npos) << o.output;  // 10 m of path fit in 60 s
   // One JSON line per plan.
   std::ifstream plans(out + "/plans.jsonl");
   int lines = 0;
@@ -73,6 +75,48 @@ TEST(FlyCli, LidarNoiseIsDrawnFromTheSeed) {
   const c3to_cli::Outcome bad = c3to_cli::run("fly --lidar-noise -1 --out " + c3to_cli::fresh_folder("c3to_cli_fly_noise_bad").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--lidar-noise"), std::string::npos) << bad.output;
+}
+
+// A start 990 m from its given path is refused before anything flies, naming the start, the
+// path's nearest point and the distance (the voxel pipeline used to fly for minutes).
+TEST(FlyCli, AStartFarFromItsGivenPathIsRefused) {
+  const std::string far = c3to_cli::write("far_start.yaml",
+                                          "name: far\nstart: [1000, 0, 1.5]\n"
+                                          "global_path: [[0, 0, 1.5], [5, 0, 1.5], [10, 0, 1.5]]\n"
+                                          "world:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}\n");
+  const std::string out = c3to_cli::fresh_folder("c3to_cli_fly_far_start").string();
+  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples +
+                                            "pipelines/flight_voxel.yaml --scenario " + far + " --out " + out);
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  for (const char* part : {"far_start.yaml: the start [1000.000, 0.000, 1.500] is 990.000 m from its global path",
+                           "nearest point [10.000, 0.000, 1.500]", "local window"}) {
+    EXPECT_NE(o.output.find(part), std::string::npos) << part << " in: " << o.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A flight on the exact field is over in milliseconds: the report gives the wall clock to the
+// millisecond, the command's and the flight's part of it (it read "wall 0.00 s"); a path longer
+// than --max-time allows at the nominal speed is warned of, and flown.
+TEST(FlyCli, ReportsTheWallClockAndWarnsOfAPathLongerThanTheTimeLimit) {
+  const std::string out = c3to_cli::fresh_folder("c3to_cli_fly_wall").string();
+  const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --max-time 3 --pipeline " + kExamples +
+                                            "pipelines/flight_analytic.yaml --out " + out);
+  EXPECT_EQ(o.exit_code, 1) << o.output;  // the time limit
+  EXPECT_NE(o.output.find("warning: 10.00 m of path left take 10.0 s at the nominal speed of 1 m/s (--speed), "
+                          "more than --max-time 3 s"), std::string::npos) << o.output;
+  nlohmann::json j;
+  std::ifstream(out + "/flight.json") >> j;
+  EXPECT_EQ(j["status"], "time_limit");
+  const double command = j["command_wall_time_s"].get<double>(), flight = j["wall_time_s"].get<double>();
+  EXPECT_GT(flight, 0.0);
+  EXPECT_GE(command, flight);
+  std::ifstream in(out + "/report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  char row[200];
+  std::snprintf(row, sizeof(row), "| flight time | 3.00 s simulated; wall clock %.3f s for the command, %.3f s of it in the flight",
+                command, flight);
+  EXPECT_NE(report.find(row), std::string::npos) << row << " in:\n" << report;
 }
 
 }  // namespace

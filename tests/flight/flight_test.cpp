@@ -490,6 +490,50 @@ TEST(Flight, AStartOrGoalTheRobotCannotOccupyIsAnError) {
   }
 }
 
+// A start whose given path lies outside its local window (the window the vehicle joins its
+// path in) is an error naming the start, the path's nearest point and the distance, before the
+// field is built (it used to fly towards the path's end, "0.00 m of path left", and plan a
+// 987 m global path when the stall rule called it stuck).
+TEST(Flight, AGivenPathOutsideTheStartsLocalWindowIsAnError) {
+  Scenario far = load_scenario(test::kS1);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
+  far.start = Vec3(1000.0, 0.0, 1.5);
+  try {
+    fly(config, test::registry(), far, quick());
+    ADD_FAILURE() << "a start 990 m from its path was flown";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    for (const char* part : {"the start [1000.000, 0.000, 1.500] is 990.000 m from its global path",
+                             "nearest point [10.000, 0.000, 1.500]", "local window", "6.0 x 6.0 x 3.2 m"}) {
+      EXPECT_NE(what.find(part), std::string::npos) << part << " in: " << what;
+    }
+    EXPECT_NE(what.find(far.source), std::string::npos) << what;
+  }
+  // Inside the window the start is a flight: 2.9 m beside the path, 1.05 m under it.
+  FlightOptions brief = quick();
+  brief.max_time_s = 0.1;
+  for (const Vec3& start : {Vec3(4.0, 2.9, 1.5), Vec3(4.0, 0.0, 0.45)}) {
+    Scenario near = far;
+    near.start = start;
+    EXPECT_NO_THROW(fly(config, test::registry(), near, brief)) << start.transpose();
+  }
+}
+
+// The progress line's path left counts the way from the vehicle to its projection on the path:
+// from 2 m beyond the path's end the projection is the end itself (it used to read 0.00 m).
+TEST(Flight, ThePathLeftCountsTheWayToThePath) {
+  Scenario beyond = load_scenario(test::kS1);
+  const PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
+  beyond.start = beyond.path.waypoints.back() + Vec3(2.0, 0.0, 0.0);
+  FlightOptions o = quick();
+  o.max_time_s = 0.1;
+  std::vector<double> left;
+  o.progress = [&left](const FlightProgress& p) { left.push_back(p.path_left_m); };
+  fly(config, test::registry(), beyond, o);
+  ASSERT_FALSE(left.empty());
+  EXPECT_NEAR(left.front(), 2.0, 1e-9);
+}
+
 // A goal-only scenario whose ground truth is a mesh has no primitive prior map: the mesh is its
 // own prior map, so the first global path already leads through the room's door and never needs
 // replanning.

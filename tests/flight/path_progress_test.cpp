@@ -82,7 +82,22 @@ TEST(PathProgress, ASingleWaypointHasNothingLeft) {
   flight::PathProgress progress;
   progress.reset({Vec3(1, 2, 3)}, Vec3::Zero());
   EXPECT_DOUBLE_EQ(progress.remaining(), 0.0);
+  EXPECT_EQ(progress.point(), Vec3(1, 2, 3));
   EXPECT_THROW(progress.reset({}, Vec3::Zero()), Error);
+}
+
+// The projection's point: on a segment, or the end for a position beyond it (where the flight
+// adds the way to it to the path left).
+TEST(PathProgress, ThePointIsTheProjectionOnThePath) {
+  flight::PathProgress progress;
+  const std::vector<Vec3> path{Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0)};
+  progress.reset(path, Vec3(1, -1, 0));
+  EXPECT_TRUE(progress.point().isApprox(Vec3(1, 0, 0))) << progress.point().transpose();
+  progress.reset(path, Vec3(3, 1.5, 0));
+  EXPECT_TRUE(progress.point().isApprox(Vec3(2, 1.5, 0))) << progress.point().transpose();
+  progress.reset(path, Vec3(2, 5, 0));
+  EXPECT_EQ(progress.point(), Vec3(2, 2, 0));
+  EXPECT_DOUBLE_EQ(progress.remaining(), 0.0);
 }
 
 }  // namespace
