@@ -22,6 +22,12 @@ if(TARGET c3to_plugin_siren_field)
   target_compile_definitions(map_tools_cli_test PRIVATE C3TO_TEST_SIREN)
 endif()
 
+# `c3to probe`: coordinate checks, a field alone, the default slice's frame.
+c3to_add_test(probe_cli_test SOURCES probe_cli_test.cpp)
+add_dependencies(probe_cli_test c3to c3to_plugin_analytic_field c3to_plugin_quintic_polynomial c3to_plugin_ceres_solver
+                 c3to_plugin_goal_selectors)
+target_compile_definitions(probe_cli_test PRIVATE C3TO_EXE="$<TARGET_FILE:c3to>")
+
 # Hostile and malformed input (YAML alias bombs and deep nesting, out-of-range options, system
 # folders and files as --out, duplicate stages ...) is exit 2 with a message naming the file or
 # option, never a hang, a crash or a silent success. Runs in about a second.
