@@ -39,6 +39,19 @@ void check_bounds_order(const Params& params, const YAML::Node& node, const std:
   }
 }
 
+// A number of the pipeline itself in [lo, hi] ((lo, hi] with `above_lo`), `what` in words: one
+// far outside any real use (a 1e308 m radius) is a slip to refuse where it is written, not a
+// plan that fails later with a 309-digit number.
+double read_in_range(const YAML::Node& node, const std::string& file, const std::string& key, const char* what,
+                     double lo, double hi, bool above_lo = false) {
+  const double v = yaml::read_double(node, file, key);
+  if ((above_lo ? v > lo : v >= lo) && v <= hi) return v;
+  std::ostringstream s;
+  s << yaml::where(file, node) << ": '" << key << "' must be " << what << " in " << (above_lo ? "(" : "[") << lo << ", "
+    << hi << "], got " << node.Scalar();
+  throw Error(s.str());
+}
+
 ComponentConfig read_component(const YAML::Node& root, const std::string& key, const std::string& kind,
                                const std::string& file, const std::string& context,
                                const PluginRegistry& registry,
@@ -76,8 +89,7 @@ CostConfig read_cost(const YAML::Node& node, const std::string& file, const std:
     throw Error(yaml::where(file, term) + ": " + context + ".term: " + message);
   }
   if (const YAML::Node w = node["weight"]) {
-    cost.weight = yaml::read_double(w, file, context + ".weight");
-    if (cost.weight <= 0.0) throw Error(yaml::where(file, w) + ": '" + context + ".weight' must be > 0, got " + w.Scalar());
+    cost.weight = read_in_range(w, file, context + ".weight", "a weight", 0.0, kMaxCostWeight, true);
   }
   if (const YAML::Node c = node["constraint"]) cost.constraint = yaml::read_bool(c, file, context + ".constraint");
   cost.params = yaml::read_params(node, entry->schema, file, context, {"term", "weight", "constraint"});
@@ -142,27 +154,22 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
   if (const YAML::Node window = root["local_window"]) {
     yaml::require_map(window, file, "local_window");
     yaml::reject_unknown_keys(window, {"size"}, file, "local_window");
-    config.local_window_size = yaml::read_vec3(yaml::child(window, "size", file, "local_window", true), file, "local_window.size");
-    if ((config.local_window_size.array() <= 0.0).any()) {
-      throw Error(yaml::where(file, window["size"]) + ": 'local_window.size' must be three lengths > 0");
+    const YAML::Node size = yaml::child(window, "size", file, "local_window", true);
+    yaml::read_vec3(size, file, "local_window.size");
+    for (int axis = 0; axis < 3; ++axis) {
+      config.local_window_size[axis] = read_in_range(size[axis], file, "local_window.size[" + std::to_string(axis) + "]",
+                                                     "a length in metres", 0.0, kMaxWindowSize, true);
     }
   }
   if (const YAML::Node radius = root["robot_radius"]) {
-    config.robot_radius = yaml::read_double(radius, file, "robot_radius");
-    if (!(config.robot_radius >= 0.0) || !std::isfinite(config.robot_radius)) {
-      throw Error(yaml::where(file, radius) + ": 'robot_radius' must be a length in metres >= 0, got " + radius.Scalar());
-    }
+    config.robot_radius = read_in_range(radius, file, "robot_radius", "a length in metres", 0.0, kMaxRobotRadius);
   }
   if (const YAML::Node margin = root["robot_radius_margin"]) {
     if (root["robot_radius"]) {
       throw Error(yaml::where(file, margin) + ": give either 'robot_radius' (the planning radius) or "
                   "'robot_radius_margin' (added to the vehicle's radius), not both");
     }
-    const double m = yaml::read_double(margin, file, "robot_radius_margin");
-    if (!(m >= 0.0) || !std::isfinite(m)) {
-      throw Error(yaml::where(file, margin) + ": 'robot_radius_margin' must be a length in metres >= 0, got " +
-                  margin.Scalar());
-    }
+    const double m = read_in_range(margin, file, "robot_radius_margin", "a length in metres", 0.0, kMaxRobotRadius);
     config.robot_radius_margin = m;
     config.robot_radius = 0.3 + m;
   }

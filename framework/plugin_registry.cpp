@@ -215,11 +215,16 @@ struct PluginRegistry::Impl {
   }
 
   // One directory of a search path. `lazy`: index plugins with a manifest, turn failures into
-  // warnings. `named`: the user named this directory, so its absence is worth a warning.
+  // warnings. `named`: the user named this directory, so its absence is worth a warning. A path
+  // that is a file is always one (from --plugin-path, plugin_paths or C3TO_PLUGIN_PATH): someone
+  // named a plugin where the search path takes the directory that holds it.
   void visit(const std::string& directory, bool lazy, bool named) {
     std::error_code ec;
     if (!fs::is_directory(directory, ec)) {
-      if (named) {
+      if (fs::exists(directory, ec)) {
+        spdlog::warn("plugin path {} is a file, expected a directory (the search path lists directories of plugins); "
+                     "skipped", directory);
+      } else if (named) {
         spdlog::warn("plugin directory {} does not exist; skipped", directory);
       } else {
         spdlog::debug("plugin directory {} does not exist; skipped", directory);

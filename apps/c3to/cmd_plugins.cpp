@@ -88,8 +88,10 @@ stages:
       - {term: NAME, weight: 1.0, constraint: false, <the term's parameters inline>}
 ```
 
-In a cost entry `term`, `weight` (> 0, default 1) and `constraint` (default false) are read by the
-host; they are reserved and no cost term may declare a parameter of those names. A parameter of
+In a cost entry `term`, `weight` (in (0, 1e12], default 1) and `constraint` (default false) are read
+by the host; they are reserved and no cost term may declare a parameter of those names. The host's
+other numbers have ranges too: each side of `local_window.size` in (0, 1000] m, `robot_radius` and
+`robot_radius_margin` in [0, 100] m (include/c3to/pipeline.hpp). A parameter of
 type `path` that is relative is resolved against the directory of the pipeline file. String
 parameters may contain `${scenario}` (the scenario file being planned) and `${pipeline_dir}`
 (the pipeline file's directory). Ranges are inclusive.

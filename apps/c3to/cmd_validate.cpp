@@ -2,7 +2,9 @@
 // uses it. By default it builds every component (the field opens its files and checks them, the
 // planner creates the trajectory, goal selector, cost terms and solvers); with a scenario it also
 // plans once, which is where a solver refuses a constraint it cannot handle. --schema-only stops
-// after the schema check.
+// after the schema check. Exit 0 when valid (and the trial plan, if any, succeeds), 1 when the
+// pipeline is valid but its trial plan fails (a valid pipeline that cannot plan the scenario is
+// not one to fly), 2 with the first error.
 
 #include "commands.hpp"
 
@@ -61,15 +63,21 @@ int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
   const FieldPtr field = source->snapshot();
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot to plan on");
   const PlanResult result = planner.plan(scenario.start, scenario.path, *field);
-  std::cout << o.pipeline << ": planned once on " << o.scenario << ": " << to_string(result.status) << "\n";
-  return kOk;
+  std::cout << o.pipeline << ": planned once on " << o.scenario << ": " << to_string(result.status);
+  if (result.success) {
+    std::cout << "\n";
+    return kOk;
+  }
+  std::cout << " (FAILED): " << result.message << "\n";
+  return kJobFailed;
 }
 
 }  // namespace
 
 Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand(
-      "validate", "Check a pipeline as plan uses it (builds every component); exit 0 when valid, 2 with the first error");
+      "validate", "Check a pipeline as plan uses it (builds every component); exit 0 when valid, 1 when the trial plan of "
+      "--scenario fails, 2 with the first error");
   auto o = std::make_shared<ValidateOptions>();
   cmd->add_option("pipeline", o->pipeline, "pipeline YAML file")->required();
   cmd->add_option("--scenario", o->scenario, "scenario YAML: substitutes ${scenario}, builds the field and plans once");

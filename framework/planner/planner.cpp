@@ -201,11 +201,21 @@ struct Planner::Impl {
     const double d = samples.distance[0];
     p.r.start_clearance = d;
     if (!is_known(samples.status[0]) && !config.unknown_is_free) {
+      // Outside the bounds the fix is a field that covers the start: planning from space the
+      // field does not describe (unknown_is_free) would only hide that.
+      const bool outside = samples.status[0] == PointStatus::kOutside;
+      std::string where = "unknown space";
+      std::string hint = "set unknown_is_free: true in the pipeline to plan from it anyway";
+      if (outside) {
+        where = "space outside the field's bounds " + position(p.field.bounds().min) + " .. " +
+                position(p.field.bounds().max);
+        const char* keys = config.field.params.has("bounds_min") ? "bounds_min / bounds_max" : "e.g. bounds_margin";
+        hint = "widen the field's bounds to contain it (" + std::string(keys) + " in the params of field '" +
+               config.field.plugin + "')";
+      }
       return fail(p.r, PlanStatus::kStartUnknown,
-                  std::string("the start lies in ") +
-                      (samples.status[0] == PointStatus::kOutside ? "space outside the field's bounds" : "unknown space") +
-                      " (field status " + to_string(samples.status[0]) + ", distance read " + metres(d) +
-                      "); set unknown_is_free: true in the pipeline to plan from it anyway");
+                  "the start " + position(p.start) + " lies in " + where + " (field status " +
+                      to_string(samples.status[0]) + ", distance read " + metres(d) + "); " + hint);
     }
     // Within the robot radius but outside obstacles: an escape (see PlannerOptions::escape).
     if (options.escape && d > 0.0 && d < config.robot_radius) {

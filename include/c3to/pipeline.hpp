@@ -6,9 +6,9 @@
 //                   teacher: {plugin: NAME, params: {...}}}   # optional, see FieldSource::set_teacher
 //   trajectory:    {plugin: NAME, params: {...}}
 //   goal_selector: {plugin: NAME, params: {...}}
-//   local_window:  {size: [6.0, 6.0, 3.2]}   # metres, centred on the vehicle (the default)
-//   robot_radius:  0.3                   # metres (the default); see PipelineConfig::robot_radius
-//   robot_radius_margin: 0.1             # or: metres added to the vehicle's radius (a scenario's)
+//   local_window:  {size: [6.0, 6.0, 3.2]}   # metres, centred on the vehicle (the default); each in (0, 1000]
+//   robot_radius:  0.3                   # metres in [0, 100] (the default); see PipelineConfig::robot_radius
+//   robot_radius_margin: 0.1             # or: metres in [0, 100] added to the vehicle's radius (a scenario's)
 //   unknown_is_free: false               # the default; see PipelineConfig::unknown_is_free
 //   stages:                              # run in order, each starting from the previous result
 //     - name: initial
@@ -16,7 +16,7 @@
 //       costs:
 //         - {term: NAME, weight: W, constraint: false, <term parameters>...}
 //
-// `weight` (default 1, > 0) multiplies the term's squared residuals; `constraint: true` makes the
+// `weight` (default 1, in (0, 1e12]) multiplies the term's squared residuals; `constraint: true` makes the
 // term an equality constraint h(x) = 0 for solvers that support them. `term`, `weight` and
 // `constraint` are reserved: no cost term may declare a parameter of those names (the loader
 // refuses one that does). The term's own parameters are written inline in the same entry.
@@ -40,6 +40,14 @@
 
 namespace c3to {
 
+/// Upper bounds of the pipeline's own numbers, far beyond any real vehicle, map or cost balance
+/// (the shipped pipelines use radii below 1 m, windows below 15 m, weights up to 1e4): a value
+/// past them is a slip such as 1e308, refused with its file:line:column when the pipeline is read
+/// rather than failing a plan later and obscurely.
+inline constexpr double kMaxRobotRadius = 100.0;  ///< metres: robot_radius and robot_radius_margin
+inline constexpr double kMaxWindowSize = 1000.0;  ///< metres: each side of local_window.size
+inline constexpr double kMaxCostWeight = 1e12;    ///< a cost entry's weight
+
 struct ComponentConfig {
   std::string plugin;  ///< class name
   Params params;       ///< validated against the class's schema
@@ -48,7 +56,7 @@ struct ComponentConfig {
 
 struct CostConfig {
   std::string term;    ///< class name of kind cost_term
-  double weight = 1.0;
+  double weight = 1.0;  ///< `weight`, in (0, kMaxCostWeight] (default 1)
   bool constraint = false;
   Params params;
   std::string where;
@@ -70,12 +78,14 @@ struct PipelineConfig {
   /// `global_planner` (optional): plans a flight's global path when the scenario gives only a
   /// goal, and replans it when the map shows it blocked (plugin kind global_planner).
   std::optional<ComponentConfig> global_planner;
+  /// `local_window.size`, metres, each side in (0, kMaxWindowSize] (default 6 x 6 x 3.2): the box
+  /// centred on the vehicle in which the local goal is chosen and the trajectory planned.
   Vec3 local_window_size = Vec3(6.0, 6.0, 3.2);
-  /// `robot_radius`, metres >= 0 (default 0.3): the radius of a sphere around the vehicle. A plan
+  /// `robot_radius`, metres in [0, kMaxRobotRadius] (default 0.3): the radius of a sphere around the vehicle. A plan
   /// succeeds only when the planning field's distance is at least this along the whole
   /// trajectory (and at the start); the goal selector adds its own margin to it.
   double robot_radius = 0.3;
-  /// `robot_radius_margin`, metres >= 0 (optional; excludes `robot_radius`): the planning radius
+  /// `robot_radius_margin`, metres in [0, kMaxRobotRadius] (optional; excludes `robot_radius`): the planning radius
   /// is the vehicle's radius plus this allowance for the field's map error, so that one pipeline
   /// serves vehicles of any size. A run that knows the vehicle (c3to fly, plan and bench: the
   /// scenario's robot_radius) applies it with for_vehicle(); until then robot_radius is the

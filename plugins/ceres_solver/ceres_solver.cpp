@@ -115,11 +115,15 @@ class CeresSolver final : public c3to::Optimizer {
         .one_of({"dense_qr", "dense_normal_cholesky", "sparse_normal_cholesky", "cgnr", "dense_schur", "iterative_schur"});
     s.text("line_search_direction", "lbfgs", "search direction of the line_search minimizer")
         .one_of({"lbfgs", "bfgs", "nonlinear_conjugate_gradient", "steepest_descent"});
-    s.integer("max_iterations", 50, "maximum minimizer iterations (the paper: 50 per stage)").range(0, 1000000);
-    s.real("function_tolerance", 1e-6, "stop when |cost change| / cost falls below this").min(0.0);
-    s.real("gradient_tolerance", 1e-10, "stop when the max-norm of the projected gradient falls below this").min(0.0);
-    s.real("parameter_tolerance", 1e-8, "stop when |step| / (|x| + tolerance) falls below this").min(0.0);
-    s.real("max_time_s", 0.0, "wall-time limit of one solve in seconds; 0: none").min(0.0);
+    // 0 iterations would leave every stage at its start point and still report success; the
+    // relative tolerances stop every solve at once above 1; a gradient tolerance or time limit
+    // beyond these bounds is a typo, not a setting.
+    s.integer("max_iterations", 50, "maximum minimizer iterations (the paper: 50 per stage)").range(1, 1000000);
+    s.real("function_tolerance", 1e-6, "stop when |cost change| / cost falls below this").range(0.0, 1.0);
+    s.real("gradient_tolerance", 1e-10, "stop when the max-norm of the projected gradient falls below this")
+        .range(0.0, 1e12);
+    s.real("parameter_tolerance", 1e-8, "stop when |step| / (|x| + tolerance) falls below this").range(0.0, 1.0);
+    s.real("max_time_s", 0.0, "wall-time limit of one solve in seconds (at most a day); 0: none").range(0.0, 86400.0);
     s.integer("num_threads", 1, "threads Ceres uses to evaluate the blocks and Jacobians").range(1, 256);
   }
 

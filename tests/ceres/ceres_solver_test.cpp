@@ -126,6 +126,26 @@ TEST(Ceres, IterationLimitIsReported) {
   EXPECT_LE(s.cost_final, s.cost_initial);
 }
 
+// The schema refuses what would make a stage a no-op or a typo: 0 iterations (a stage would
+// stay at its start and still report success), relative tolerances above 1, a day-long limit.
+TEST(Ceres, SchemaRefusesSettingsOutsideTheirRanges) {
+  const ParamSchema& schema = registry().find("ceres")->schema;
+  const auto refused = [&](const std::string& name, const ParamValue& value) {
+    return schema.find(name)->check(value);
+  };
+  EXPECT_EQ(refused("max_iterations", std::int64_t{0}), "an int in [1, 1e+06]");
+  EXPECT_EQ(refused("max_iterations", std::int64_t{1}), "");
+  EXPECT_EQ(refused("max_iterations", std::int64_t{50}), "");
+  EXPECT_NE(refused("function_tolerance", 2.0), "");
+  EXPECT_NE(refused("parameter_tolerance", 1e308), "");
+  EXPECT_NE(refused("gradient_tolerance", 1e308), "");
+  EXPECT_NE(refused("max_time_s", 1e308), "");
+  EXPECT_EQ(refused("max_time_s", 60.0), "");
+  for (const ParamSpec& spec : schema.specs()) {
+    EXPECT_EQ(spec.check(spec.default_value), "") << spec.name << ": the defaults stay accepted";
+  }
+}
+
 TEST(Ceres, ReusedAcrossSolves) {
   auto solver = ceres_solver({{"max_iterations", std::int64_t{500}}});
   for (int k = 0; k < 3; ++k) {

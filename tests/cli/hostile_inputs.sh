@@ -204,5 +204,43 @@ head -c 4096 /bin/ls >plugins/truncated.so
 check "a truncated .so on --plugin-path" 0 "warning" "truncated.so" "truncated" "schema valid" -- \
   --plugin-path plugins validate "$pipeline" --schema-only
 
+# --- parameter ranges ------------------------------------------------------------------------
+# Numbers far past any real use are refused where they are written (file:line:column, key,
+# range), by validate --schema-only and by plan alike; a trial plan that fails is a failed job.
+sed 's/max_iterations: 50/max_iterations: 0/' "$pipeline" >maxit0.yaml
+check "ceres max_iterations 0" 2 "maxit0.yaml:19:" "'max_iterations'" "[1, 1e+06]" "got '0'" -- \
+  validate maxit0.yaml --schema-only
+sed 's/^robot_radius: 0.3 /robot_radius: 1e308 /' "$pipeline" >radius.yaml
+check "robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100], got 1e308" -- \
+  validate radius.yaml --schema-only
+check "plan with robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100]" -- \
+  plan --pipeline radius.yaml --scenario "$scenario" --out out/radius
+sed 's/size: \[6.0, 6.0, 3.2\]/size: [1e308, 6.0, 3.2]/' "$pipeline" >window.yaml
+check "local_window size 1e308" 2 "window.yaml:13:23: 'local_window.size[0]'" "in (0, 1000], got 1e308" -- \
+  validate window.yaml --schema-only
+sed 's/{term: goal, weight: 10000}/{term: goal, weight: 1e308}/' "$pipeline" >weight.yaml
+check "goal weight 1e308" 2 "weight.yaml:31:" "'stages[1].costs[3].weight'" "in (0, 1e+12], got 1e308" -- \
+  validate weight.yaml --schema-only
+check "plan with goal weight 1e308" 2 "weight.yaml:31:" "'stages[1].costs[3].weight'" -- \
+  plan --pipeline weight.yaml --scenario "$scenario" --out out/weight
+check "validate --scenario whose trial plan succeeds" 0 "planned once on" ": ok" -- \
+  validate "$pipeline" --scenario "$scenario"
+# The field's box starts at x = 2, the scenario's start is x = 0: the pipeline is valid, its plan
+# fails, and the hint is the box, not unknown_is_free.
+sed 's|params: {world_file: "${scenario}"}|params: {world_file: "${scenario}", bounds_min: [2, -3, 0], bounds_max: [12, 3, 4]}|' \
+  "$pipeline" >bounded.yaml
+check "validate --scenario whose trial plan fails" 1 "start_unknown (FAILED)" "outside the field's bounds" -- \
+  validate bounded.yaml --scenario "$scenario"
+check "plan from outside the field's bounds" 1 "widen the field's bounds" "bounds_min / bounds_max" -- \
+  plan --pipeline bounded.yaml --scenario "$scenario" --out out/bounded
+grep -q "unknown_is_free" <(timeout 20 "$c3to" plan --pipeline bounded.yaml --scenario "$scenario" --out out/bounded2 2>&1) &&
+  { echo "FAIL: the start_unknown hint for a start outside the bounds suggests unknown_is_free"; failures=$((failures + 1)); }
+# A plugin file where the search path takes directories is named as a file, from either source.
+: >plugin_file.so
+check "--plugin-path a file" 0 "plugin path plugin_file.so is a file, expected a directory" "schema valid" -- \
+  --plugin-path plugin_file.so validate "$pipeline" --schema-only
+C3TO_PLUGIN_PATH=$work/plugin_file.so check "C3TO_PLUGIN_PATH a file" 0 \
+  "plugin path $work/plugin_file.so is a file, expected a directory" "schema valid" -- validate "$pipeline" --schema-only
+
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))

@@ -130,7 +130,37 @@ TEST(Pipeline, MissingKeysAreNamed) {
 
 TEST(Pipeline, NonPositiveWeightIsRejected) {
   const std::string message = error_of(variant("weight: 10}", "weight: -1}"));
-  EXPECT_NE(message.find("'stages[0].costs[0].weight' must be > 0"), std::string::npos) << message;
+  EXPECT_NE(message.find("'stages[0].costs[0].weight' must be a weight in (0, 1e+12], got -1"), std::string::npos)
+      << message;
+}
+
+// Numbers far past any real use (a typo such as 1e308) are refused where they are written, with
+// the key and the range, instead of a plan failing later and obscurely; the limits themselves
+// are accepted.
+TEST(Pipeline, NumbersOutsideTheirPhysicalRangeAreRejected) {
+  const std::string radius = error_of(variant("local_window:", "robot_radius: 1e308\nlocal_window:"));
+  EXPECT_NE(radius.find("p.yaml:5:15: 'robot_radius' must be a length in metres in [0, 100], got 1e308"),
+            std::string::npos) << radius;
+  const std::string margin = error_of(variant("local_window:", "robot_radius_margin: 101\nlocal_window:"));
+  EXPECT_NE(margin.find("'robot_radius_margin' must be a length in metres in [0, 100], got 101"), std::string::npos)
+      << margin;
+  const std::string window = error_of(variant("size: [6.0, 6.0, 3.2]", "size: [1e308, 6.0, 3.2]"));
+  EXPECT_NE(window.find("p.yaml:5:23: 'local_window.size[0]' must be a length in metres in (0, 1000], got 1e308"),
+            std::string::npos) << window;
+  const std::string weight = error_of(variant("weight: 10000", "weight: 1e308"));
+  EXPECT_NE(weight.find("'stages[1].costs[1].weight' must be a weight in (0, 1e+12], got 1e308"), std::string::npos)
+      << weight;
+  const std::string overflow = error_of(variant("weight: 10000", "weight: 1e400"));
+  EXPECT_NE(overflow.find("'stages[1].costs[1].weight' must be a finite number"), std::string::npos) << overflow;
+
+  PluginRegistry registry;
+  const PipelineConfig limits = parse_pipeline(
+      variant("local_window: {size: [6.0, 6.0, 3.2]}", "local_window: {size: [1000, 1000, 1000]}\nrobot_radius: 100"),
+      "p.yaml", registry);
+  EXPECT_DOUBLE_EQ(limits.robot_radius, 100.0);
+  EXPECT_EQ(limits.local_window_size, Vec3(1000, 1000, 1000));
+  const PipelineConfig heavy = parse_pipeline(variant("weight: 10000", "weight: 1e12"), "p.yaml", registry);
+  EXPECT_DOUBLE_EQ(heavy.stages[1].costs[1].weight, 1e12);
 }
 
 TEST(Pipeline, BadWindowSizeIsRejected) {
@@ -149,7 +179,8 @@ TEST(Pipeline, RobotRadiusAndUnknownSpaceKeys) {
   EXPECT_TRUE(set.unknown_is_free);
 
   const std::string negative = error_of(variant("local_window:", "robot_radius: -0.1\nlocal_window:"));
-  EXPECT_NE(negative.find("p.yaml:5:15: 'robot_radius' must be a length in metres >= 0"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("p.yaml:5:15: 'robot_radius' must be a length in metres in [0, 100], got -0.1"),
+            std::string::npos) << negative;
   const std::string word = error_of(variant("local_window:", "unknown_is_free: maybe\nlocal_window:"));
   EXPECT_NE(word.find("p.yaml:5:18: 'unknown_is_free' must be true or false"), std::string::npos) << word;
 }
@@ -172,7 +203,7 @@ TEST(Pipeline, RobotRadiusMarginIsAddedToTheVehiclesRadius) {
   const std::string both = error_of(variant("local_window:", "robot_radius: 0.4\nrobot_radius_margin: 0.1\nlocal_window:"));
   EXPECT_NE(both.find("give either 'robot_radius'"), std::string::npos) << both;
   const std::string negative = error_of(variant("local_window:", "robot_radius_margin: -0.1\nlocal_window:"));
-  EXPECT_NE(negative.find("'robot_radius_margin' must be a length in metres >= 0"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("'robot_radius_margin' must be a length in metres in [0, 100]"), std::string::npos) << negative;
 }
 
 TEST(Pipeline, EmptyStagesAreRejected) {

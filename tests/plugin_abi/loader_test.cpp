@@ -217,6 +217,33 @@ TEST(PluginIndex, AShadowedFileNameAndAMissingDirectoryAreWarnings) {
   EXPECT_NE(registry.find("test_last_waypoint")->file.find(first), std::string::npos);
 }
 
+// A plugin file named where the search path takes directories is named as a file, whether it
+// came from --plugin-path (an extra directory) or from C3TO_PLUGIN_PATH, which is otherwise quiet
+// about entries that do not exist.
+TEST(PluginIndex, AFileOnTheSearchPathIsAWarningThatSaysItIsAFile) {
+  const std::string dir = make_dir("index_file_on_path");
+  install_good_plugin(dir, "c3to_good.so", kGoodClasses);
+  const std::string file = dir + "/c3to_good.so";
+  {
+    PluginRegistry registry;
+    LogCapture log;
+    registry.index_search_path({file});
+    EXPECT_NE(log.text().find("plugin path " + file + " is a file, expected a directory"), std::string::npos)
+        << log.text();
+    EXPECT_EQ(log.text().find("does not exist"), std::string::npos) << log.text();
+  }
+  {
+    setenv("C3TO_PLUGIN_PATH", (file + ":" + dir + "/no_such_directory").c_str(), 1);
+    PluginRegistry registry;
+    LogCapture log;
+    registry.index_search_path();
+    unsetenv("C3TO_PLUGIN_PATH");
+    EXPECT_NE(log.text().find("plugin path " + file + " is a file, expected a directory"), std::string::npos)
+        << log.text();
+    EXPECT_EQ(log.text().find("no_such_directory"), std::string::npos) << log.text();
+  }
+}
+
 TEST(PluginIndex, EveryPluginOfTheBuildTreeHasAManifestSoIndexingLoadsNone) {
   std::size_t plugins = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kPlugins)) {
