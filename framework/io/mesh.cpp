@@ -2,6 +2,7 @@
 
 #include "c3to/error.hpp"
 #include "c3to/io.hpp"
+#include "text_scan.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -10,8 +11,91 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 
 namespace c3to::io {
+namespace {
+
+/// A vertex line of a text mesh file.
+struct VertexLine {
+  std::size_t line = 0;
+  std::size_t index = 0;  ///< 1-based among the file's vertices, as OBJ's faces count them
+  std::string text;
+};
+
+/// The first vertex of an OBJ, ASCII STL or OFF file with a coordinate that is not a finite
+/// number, so that the message points at the line a user can fix: Assimp's own numbering (OBJ
+/// vertices copied per face corner) means nothing in the file. Nothing for other formats.
+std::optional<VertexLine> find_non_finite_vertex_line(const std::string& path) {
+  const std::string ext = format_extension(path);
+  if (ext != ".obj" && ext != ".stl" && ext != ".off") return std::nullopt;
+  const std::string bytes = read_file_bytes(path);
+  detail::LineReader lines(bytes);
+  std::vector<std::string_view> t;
+  std::string_view line;
+  std::size_t index = 0;
+  // OFF: the header keyword, then the counts (on the same line or the next), then the vertices.
+  bool off_keyword = false;
+  std::uint64_t off_vertices = 0;
+  bool off_counts = false;
+  while (lines.next(line)) {
+    detail::split(line, false, t);
+    if (t.empty() || t[0].front() == '#') continue;
+    std::size_t first = 1;
+    if (ext == ".obj" && t[0] != "v") continue;
+    if (ext == ".stl" && t[0] != "vertex") continue;
+    if (ext == ".off") {
+      if (!off_keyword) {
+        off_keyword = true;
+        if (t.size() >= 2 && t[0].find("OFF") != std::string_view::npos) {
+          off_counts = detail::parse_uint64(t[1], off_vertices);
+        }
+        continue;
+      }
+      if (!off_counts) {
+        off_counts = detail::parse_uint64(t[0], off_vertices);
+        continue;
+      }
+      if (index == off_vertices) return std::nullopt;
+      first = 0;
+    }
+    ++index;
+    for (std::size_t k = first; k < first + 3 && k < t.size(); ++k) {
+      const std::string token(t[k]);
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end != token.c_str() && !std::isfinite(v)) {
+        return VertexLine{lines.line_number(), index, std::string(detail::trim(line))};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+/// A mesh with a NaN or infinite vertex is corrupt: its bounds, areas and samples are
+/// meaningless, so it is refused rather than read.
+void check_vertices_finite(const std::string& path, const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& part = *scene.mMeshes[m];
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
+      const std::string why = "; a mesh with a non-finite vertex is corrupt";
+      if (const std::optional<VertexLine> at = find_non_finite_vertex_line(path)) {
+        throw Error(detail::at_line(path, at->line) + ": vertex " + std::to_string(at->index) +
+                    ": expected finite coordinates x y z, got " + detail::quoted(at->text) + why);
+      }
+      char text[160];
+      std::snprintf(text, sizeof(text), "(%g %g %g)", p.x, p.y, p.z);
+      throw Error(path + ": vertex " + std::to_string(v + 1) + " of mesh " + std::to_string(m + 1) + " of " +
+                  std::to_string(scene.mNumMeshes) + ": expected finite coordinates x y z, got " + text + why);
+    }
+  }
+}
+
+}  // namespace
 
 Aabb TriangleMesh::bounds() const {
   Aabb box;
@@ -50,6 +134,7 @@ TriangleMesh read_mesh(const std::string& path) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
   if (scene == nullptr) throw Error(path + ": cannot read mesh: " + importer.GetErrorString());
+  check_vertices_finite(path, *scene);
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];

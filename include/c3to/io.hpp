@@ -103,7 +103,9 @@ struct TriangleMesh {
 };
 
 /// Reads OBJ, STL, PLY, DAE (COLLADA), OFF and the other formats Assimp knows. Throws
-/// c3to::Error naming the file when Assimp cannot read it or it holds no triangle.
+/// c3to::Error naming the file when Assimp cannot read it, it holds no triangle, or a vertex is
+/// NaN or infinite (a corrupt mesh: for OBJ, ASCII STL and OFF the message names the line and
+/// the vertex's number in the file).
 TriangleMesh read_mesh(const std::string& path);
 
 /// Points on the mesh surface no further than `spacing` apart along each triangle (its
