@@ -91,16 +91,20 @@ int run_info(const std::string& path, const GlobalOptions& global) {
       c = io::read_point_cloud(path);
     } catch (const Error&) {
       if (ext != ".ply") throw;
-      c.points.clear();  // a PLY without a point layout may still be a mesh
-    }
-    if (ext == ".ply" && c.empty()) {
-      print_mesh(path, io::read_mesh(path));
+      print_mesh(path, io::read_mesh(path));  // a PLY without a point layout may still be a mesh
       return kOk;
     }
     Aabb box;
     std::size_t finite = 0;
     for (const Vec3& p : c.points)
       if (p.allFinite()) box.extend(p), ++finite;
+    // A cloud without a finite point has no bounds, and c3to map refuses it: it is bad input
+    // here too, said the same way for an empty file and for one of NaN only.
+    if (finite == 0) {
+      const std::string n = std::to_string(c.size());
+      throw Error(path + ": the point cloud holds no finite point (" + n + " points read" +
+                  (c.empty() ? "" : ", " + n + " non-finite dropped") + "); c3to map refuses it");
+    }
     std::cout << path << ": point cloud\n  points " << c.size() << " (" << c.size() - finite << " non-finite), "
               << (c.intensities.empty() ? "no intensity" : "with intensity") << "\n";
     print_box(box);

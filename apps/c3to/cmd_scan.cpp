@@ -11,6 +11,7 @@
 #include "c3to/sensor_sim.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -48,6 +49,43 @@ Pose parse_pose(const std::string& text) {
   return pose;
 }
 
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
+
+std::string point_text(const Vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
+  return text;
+}
+
+/// The obstacle of an analytic world nearest to `p`, e.g. "the cylinder at [1.500, 0.150, 2.000]";
+/// empty for a mesh or OctoMap, whose parts have no name.
+std::string nearest_obstacle(const GroundTruth& truth, const Vec3& p) {
+  const auto* analytic = dynamic_cast<const AnalyticGroundTruth*>(&truth);
+  if (analytic == nullptr || analytic->world().primitives().empty()) return "";
+  const Primitive* nearest = nullptr;
+  for (const Primitive& q : analytic->world().primitives())
+    if (nearest == nullptr || q.distance(p) < nearest->distance(p)) nearest = &q;
+  return std::string("the ") + nearest->type_name() + (nearest->type == Primitive::Type::kPlane ? " through " : " at ") +
+         point_text(nearest->centre);
+}
+
+/// A sensor inside a solid sees nothing useful (every LiDAR ray misses, every depth pixel lands
+/// on the sensor): refused before scanning, like a flight that starts inside an obstacle.
+void check_pose_free(const GroundTruth& truth, const std::string& pose_text, const Vec3& p) {
+  const double clearance = truth.distance(p);
+  if (clearance > 0.0) return;
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.3f m", clearance);
+  const std::string nearest = nearest_obstacle(truth, p);
+  throw Error("--pose " + pose_text + ": expected a sensor position in free space, got " + point_text(p) + ", " +
+              (clearance < 0.0 ? "inside" : "on the surface of") + " an obstacle (clearance " + text +
+              (nearest.empty() ? "" : "; the nearest obstacle is " + nearest) + ")");
+}
+
 int run_scan(const ScanOptions& o) {
   if (o.scenario.empty() == o.world.empty()) throw Error("scan: give exactly one of --scenario S.yaml or --world FILE");
   const std::string ext = io::format_extension(o.output);
@@ -63,19 +101,41 @@ int run_scan(const ScanOptions& o) {
   } else {
     truth = load_ground_truth(o.world);
   }
+  check_pose_free(*truth, o.pose, pose.position);
   SensorScan scan;
+  double min_range = 0.0, max_range = 0.0;
+  // The sensor's own check would only say "min_range < max_range", naming no option.
+  const auto check_range = [&o](double min, double max) {
+    if (!(max > min)) {
+      throw Error("--max-range " + number_text(max) + ": expected more than the " + o.sensor + "'s minimum range " +
+                  number_text(min) + " m");
+    }
+  };
   if (o.sensor == "lidar") {
     LidarOptions options;
     if (o.max_range > 0.0) options.max_range = o.max_range;
     options.range_noise_stddev = o.noise;
     options.seed = o.seed;
+    check_range(min_range = options.min_range, max_range = options.max_range);
     scan = Lidar(options).capture(*truth, pose);
   } else {
     DepthCameraOptions options;
     if (o.max_range > 0.0) options.max_range = o.max_range;
     options.range_noise_stddev = o.noise;
     options.seed = o.seed;
+    check_range(min_range = options.min_range, max_range = options.max_range);
     scan = DepthCamera(options).capture(*truth, pose);
+  }
+  const Vec3& s = scan.sensor.position;
+  std::cout << truth->describe() << "\n"
+            << o.sensor << " at [" << s.transpose() << "]: " << scan.rays << " rays, " << scan.cloud.size()
+            << " points, " << scan.misses << " misses\n";
+  // A cloud of no point is no input for map or info (both refuse it): the scan failed, and no
+  // file is written that would say otherwise.
+  if (scan.cloud.empty()) {
+    std::cout << "no return: no ray hit an obstacle between " << number_text(min_range) << " and "
+              << number_text(max_range) << " m (--max-range); wrote nothing to " << o.output << "\n";
+    return kJobFailed;
   }
   if (ext == ".ply") {
     io::write_ply(o.output, scan.cloud, io::PlyEncoding::kBinaryLittleEndian);
@@ -84,10 +144,7 @@ int run_scan(const ScanOptions& o) {
   } else {
     io::write_xyz(o.output, scan.cloud);
   }
-  const Vec3& s = scan.sensor.position;
-  std::cout << truth->describe() << "\n"
-            << o.sensor << " at [" << s.transpose() << "]: " << scan.rays << " rays, " << scan.cloud.size()
-            << " points, " << scan.misses << " misses\nwrote " << o.output << "\nmap it with: c3to map " << o.output
+  std::cout << "wrote " << o.output << "\nmap it with: c3to map " << o.output
             << " -o MAP --sensor " << s.x() << " " << s.y() << " " << s.z()
             << (ext == ".pcd" ? "  (or without --sensor: the PCD's VIEWPOINT holds the pose)" : "") << "\n";
   return kOk;

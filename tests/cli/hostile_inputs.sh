@@ -242,5 +242,42 @@ check "--plugin-path a file" 0 "plugin path plugin_file.so is a file, expected a
 C3TO_PLUGIN_PATH=$work/plugin_file.so check "C3TO_PLUGIN_PATH a file" 0 \
   "plugin path $work/plugin_file.so is a file, expected a directory" "schema valid" -- validate "$pipeline" --schema-only
 
+# --- file readers, info and scan -------------------------------------------------------------
+# A mesh with a NaN or infinite vertex is corrupt: refused at its line, by info and by map alike.
+printf 'v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n' >nan.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 inf\nf 1 2 3\nf 1 2 4\n' >inf.obj
+check "info of an OBJ with a NaN vertex" 2 "nan.obj:3: vertex 3: expected finite coordinates x y z, got 'v nan 1 0'" -- \
+  info nan.obj
+check "info of an OBJ with an infinite vertex" 2 "inf.obj:4: vertex 4: expected finite coordinates" -- info inf.obj
+check "map of an OBJ with a NaN vertex" 2 "nan.obj:3: vertex 3" -- map nan.obj -o nan_obj.bt
+[[ -e nan_obj.bt ]] && { echo "FAIL: map of a NaN mesh wrote nan_obj.bt"; failures=$((failures + 1)); }
+# A cloud with no finite point has no bounds: info refuses it as map does, for every format.
+printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\nnan nan nan\nnan nan nan\nnan nan nan\n' >allnan.pcd
+check "info of an all-NaN .pcd" 2 "allnan.pcd: the point cloud holds no finite point (3 points read, 3 non-finite dropped)" -- \
+  info allnan.pcd
+printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n' >empty.pcd
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n' >empty.ply
+printf '# no point\n' >empty.xyz
+for f in empty.pcd empty.ply empty.xyz; do
+  check "info of an empty ${f#empty}" 2 "$f: the point cloud holds no finite point (0 points read)" -- info "$f"
+done
+# A sensor inside the S1 pole sees nothing: refused before scanning, and no file is written.
+check "scan from inside a pole" 2 "--pose 1.5,0.15,1.5: expected a sensor position in free space" "inside an obstacle" \
+  "clearance -0.300 m" "the nearest obstacle is the cylinder at [1.500, 0.150, 2.000]" -- \
+  scan --scenario "$scenario" --pose 1.5,0.15,1.5 -o pole.ply
+check "depth scan from inside a pole" 2 "--pose 1.5,0.15,1.5,30: expected a sensor position in free space" -- \
+  scan --scenario "$scenario" --sensor depth --pose 1.5,0.15,1.5,30 -o pole.pcd
+check "scan from the floor's surface" 2 "on the surface of an obstacle" "the plane through" -- \
+  scan --scenario "$scenario" --pose 0,0,0 -o floor.ply
+[[ -e pole.ply || -e pole.pcd || -e floor.ply ]] && { echo "FAIL: scan from inside an obstacle wrote a file"; failures=$((failures + 1)); }
+# From free space with nothing in range: a failed job, and no cloud that info or map would refuse.
+check "scan with no return in range" 1 "0 points" "no return: no ray hit an obstacle between 0.2 and 1 m" \
+  "wrote nothing to none.ply" -- scan --scenario "$scenario" --pose 0,0,1.5 --max-range 1 -o none.ply
+[[ -e none.ply ]] && { echo "FAIL: a scan with no return wrote none.ply"; failures=$((failures + 1)); }
+check "scan --max-range below the LiDAR's minimum range" 2 "--max-range 0.1: expected more than the lidar's minimum range 0.2 m" -- \
+  scan --scenario "$scenario" --pose 0,0,1.5 --max-range 0.1 -o short.ply
+check "a scan reads back with info" 0 "wrote free.ply" -- scan --scenario "$scenario" --pose 0,0,1.5 -o free.ply
+check "info of a scan" 0 "free.ply: point cloud" "(0 non-finite)" -- info free.ply
+
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))
