@@ -1,6 +1,8 @@
 // `c3to plan`: plans one local trajectory on a scenario and writes DIR/result.json and
 // DIR/trajectory.csv; the report goes to stdout. Without --pipeline / --scenario it uses the
-// embedded example Ceres pipeline and S1 scenario.
+// embedded example Ceres pipeline and S1 scenario. The plan starts from the scenario's start
+// state (its start_velocity, at rest by default), as a flight's first plan does; --free-start
+// plans the paper's free start, whose start velocity and acceleration the optimiser picks.
 
 #include "commands.hpp"
 #include "embedded_examples.hpp"
@@ -32,7 +34,43 @@ struct PlanOptions {
   int repeat = 0;
   double speed = 1.0;
   bool force = false;
+  bool free_start = false;
 };
+
+// A vehicle must fly the plan from the state it is in: a free start velocity is a jump it cannot make.
+PlanResult plan_once(Planner& planner, const Scenario& scenario, const DistanceField& field, bool free_start) {
+  if (free_start) return planner.plan(scenario.start, scenario.path, field);
+  return planner.plan(VehicleState{scenario.start, scenario.start_velocity, Vec3::Zero()}, scenario.path, field);
+}
+
+// Checked before planning, so that the error can name the way out instead of the plan failing.
+void check_fixed_start(const PipelineConfig& config, const PluginRegistry& registry) {
+  const std::unique_ptr<Trajectory> trajectory =
+      registry.create<Trajectory>(config.trajectory.plugin, config.trajectory.params);
+  TrajectoryStart fixed;
+  fixed.fixed = true;
+  try {
+    trajectory->set_start(fixed);
+  } catch (const Error& e) {
+    throw Error(config.trajectory.where + ": trajectory: " + e.what() +
+                "; c3to plan starts from the scenario's start state, --free-start plans the paper's free start");
+  }
+}
+
+std::string vec3_text(const Vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
+  return text;
+}
+
+void print_metrics(const TrajectoryMetrics& m, const TrajectorySample& start, bool with_goal) {
+  std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", m.min_clearance_m, "Mean clearance",
+              m.mean_clearance_m, "Path length", m.path_length_m);
+  if (with_goal) std::printf("%-28s%.4f m\n", "Goal error", m.goal_error_m);
+  std::printf("%-28s%s m/s\n", "Start velocity", vec3_text(start.velocity).c_str());
+  std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", m.max_velocity,
+              "Max acceleration", m.max_acceleration, "Jerk integral", m.jerk_integral);
+}
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
@@ -41,7 +79,8 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 // Warm planning: the same plan `repeat` more times on the same field; median and 95th percentile
 // of the loop time (nearest-rank). Up to 100000 plans take minutes with a slow pipeline, so a
 // progress line goes to stderr every kProgressSeconds.
-void print_warm_timings(Planner& planner, const Scenario& scenario, const DistanceField& field, int repeat) {
+void print_warm_timings(Planner& planner, const Scenario& scenario, const DistanceField& field, bool free_start,
+                        int repeat) {
   constexpr double kProgressSeconds = 2.0;
   const bool tty = isatty(STDERR_FILENO);
   const auto begin = std::chrono::steady_clock::now();
@@ -49,7 +88,7 @@ void print_warm_timings(Planner& planner, const Scenario& scenario, const Distan
   bool progress_shown = false;
   std::vector<double> loop_ms;
   for (int i = 0; i < repeat; ++i) {
-    loop_ms.push_back(planner.plan(scenario.start, scenario.path, field).loop_time_ms);
+    loop_ms.push_back(plan_once(planner, scenario, field, free_start).loop_time_ms);
     if (const double wall_ms = elapsed_ms(begin); wall_ms >= next_progress_ms) {
       const double eta_s = wall_ms / (i + 1) * (repeat - i - 1) / 1000.0;
       std::fprintf(stderr, "%splan: warm plan %d / %d, %.0f s elapsed, ETA %.0f s%s", tty ? "\r\033[K" : "", i + 1, repeat,
@@ -99,7 +138,8 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   PlannerOptions planner_options;
   planner_options.nominal_speed = o.speed;
   Planner planner(config, registry, planner_options);
-  const PlanResult result = planner.plan(scenario.start, scenario.path, *field);
+  if (!o.free_start) check_fixed_start(config, registry);
+  const PlanResult result = plan_once(planner, scenario, *field, o.free_start);
 
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
@@ -107,30 +147,33 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   const auto truth = scenario_truth(scenario);
   const TrajectoryMetrics metrics = measure(samples, goal, truth);
   std::optional<AttemptedTrajectory> attempt;
+  std::vector<TrajectorySample> attempt_samples;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
-    attempt = AttemptedTrajectory{
-        planner.trajectory().coefficients(result.attempted_parameters),
-        measure(planner.sample(result, result.attempted_parameters, o.samples), goal, truth)};
+    attempt_samples = planner.sample(result, result.attempted_parameters, o.samples);
+    attempt = AttemptedTrajectory{planner.trajectory().coefficients(result.attempted_parameters),
+                                  measure(attempt_samples, goal, truth), attempt_samples.front().velocity,
+                                  attempt_samples.front().acceleration};
   }
   const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};
   write_plan_outputs(outputs, out.string());
   out_directory.keep();
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
-            << "Pipeline                    " << config.source << "\n"
-            << result.report();
+            << "Pipeline                    " << config.source << "\n";
+  if (o.free_start) {
+    std::printf("%-28sfree (--free-start): the optimiser picks the start velocity and acceleration\n", "Start state");
+  } else {
+    std::printf("%-28sthe scenario's: velocity %s m/s, acceleration 0 (fixed)\n", "Start state",
+                vec3_text(scenario.start_velocity).c_str());
+  }
+  std::cout << result.report();
   std::printf("%-28s%.3f ms (creating the field source and its first snapshot)\n", "Field build", field_build_ms);
   std::printf("\nGround truth (%d samples, %s)\n", o.samples, result.success ? "the planned trajectory" : "the fallback: hold position");
-  std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", metrics.min_clearance_m, "Mean clearance",
-              metrics.mean_clearance_m, "Path length", metrics.path_length_m);
-  if (result.goal.found) std::printf("%-28s%.4f m\n", "Goal error", metrics.goal_error_m);
+  print_metrics(metrics, samples.front(), result.goal.found);
   if (attempt) {
     std::printf("\nGround truth of the attempted trajectory (not flown)\n");
-    std::printf("%-28s%.3f m\n%-28s%.3f m\n%-28s%.3f m\n", "Min clearance", attempt->metrics.min_clearance_m,
-                "Mean clearance", attempt->metrics.mean_clearance_m, "Path length", attempt->metrics.path_length_m);
+    print_metrics(attempt->metrics, attempt_samples.front(), result.goal.found);
   }
-  std::printf("%-28s%.3f m/s\n%-28s%.3f m/s^2\n%-28s%.4f m^2/s^5\n", "Max velocity", metrics.max_velocity,
-              "Max acceleration", metrics.max_acceleration, "Jerk integral", metrics.jerk_integral);
   if (outputs.refuted()) {
     std::printf("\nREFUTED BY THE GROUND TRUTH: the plan succeeded on its planning field, but the trajectory's "
                 "ground-truth clearance is %.3f m, less than the scenario's robot radius %.3f m (%d of %d validation "
@@ -138,7 +181,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
                 metrics.min_clearance_m, scenario.robot_radius, result.validation.unknown_samples,
                 result.validation.samples);
   }
-  if (o.repeat > 0) print_warm_timings(planner, scenario, *field, o.repeat);
+  if (o.repeat > 0) print_warm_timings(planner, scenario, *field, o.free_start, o.repeat);
   std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());
   return result.success && !outputs.refuted() ? kOk : kJobFailed;
 }
@@ -153,6 +196,9 @@ Command add_plan_command(CLI::App& app, const GlobalOptions& options) {
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory (new or empty)")->capture_default_str();
   cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
+  cmd->add_flag("--free-start", o->free_start,
+                "the paper's free start: the optimiser picks the start velocity and acceleration (default: the "
+                "scenario's start_velocity, at rest unless given, and zero acceleration, fixed)");
   cmd->add_option("--samples", o->samples, "trajectory samples written and measured")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();

@@ -16,6 +16,7 @@ description: >-
   Table II of the C-3TO paper: optimiser iterations (iter_ini, iter_main) and neural ESDF samples
   (n_ESDF) on S1, sigma 1.5, against the precalculated exact field.
 repetitions: 20
+start: free    # the paper plans from a free start: the optimiser picks the start velocity
 pipelines:
   - base: ../pipelines/ceres.yaml
     label: precalculated ESDF

@@ -9,6 +9,7 @@ description: >-
   The protocol of Table III on the exact field: C-3TO at 50/50/5, 50/30/5 and 30/30/5 against
   grid A* and Lazy Theta* in the local window, on S1 and S2.
 repetitions: 20
+start: free    # the paper plans from a free start: the optimiser picks the start velocity
 pipelines:
   - base: ../pipelines/ceres.yaml
     label: C-3TO

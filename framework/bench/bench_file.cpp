@@ -480,8 +480,8 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   const fs::path dir = fs::path(path).parent_path();
   yaml::require_map(root, path, "");
   yaml::reject_unknown_keys(root, {"name", "description", "mode", "repetitions", "warmup", "seeds", "samples",
-                                   "nominal_speed", "dynamic_limits", "flight", "accuracy", "pipelines", "scenarios",
-                                   "paper"},
+                                   "nominal_speed", "start", "dynamic_limits", "flight", "accuracy", "pipelines",
+                                   "scenarios", "paper"},
                             path, "");
   spec.name = yaml::read_string(yaml::child(root, "name", path, "", true), path, "name");
   if (root["description"]) spec.description = yaml::read_string(root["description"], path, "description");
@@ -516,6 +516,18 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   if (root["nominal_speed"]) {
     spec.nominal_speed = yaml::read_double(root["nominal_speed"], path, "nominal_speed");
     if (spec.nominal_speed <= 0.0) throw Error(yaml::where(path, root["nominal_speed"]) + ": 'nominal_speed' must be > 0");
+  }
+  if (const YAML::Node start = root["start"]) {
+    // A flight always plans from the vehicle's state; accuracy mode does not plan.
+    if (spec.mode != "plan") {
+      throw Error(yaml::where(path, start) + ": 'start' configures mode: plan, and this bench's mode is '" + spec.mode +
+                  "'");
+    }
+    const std::string value = yaml::read_string(start, path, "start");
+    if (value != "free" && value != "state") {
+      throw Error(yaml::where(path, start) + ": start: expected free or state, got '" + value + "'");
+    }
+    spec.free_start = value == "free";
   }
   if (const YAML::Node limits = root["dynamic_limits"]) {
     yaml::require_map(limits, path, "dynamic_limits");

@@ -69,7 +69,8 @@ json results_to_json(const BenchResults& r) {
   json bench = {{"name", s.name},           {"description", s.description}, {"source", s.source},
                 {"text", s.text},           {"mode", s.mode},               {"repetitions", s.repetitions},
                 {"warmup", s.warmup},       {"seeds", s.seeds},             {"samples", s.samples},
-                {"nominal_speed", s.nominal_speed}, {"max_velocity", s.max_velocity},
+                {"nominal_speed", s.nominal_speed}, {"start", s.free_start ? "free" : "state"},
+                {"max_velocity", s.max_velocity},
                 {"max_acceleration", s.max_acceleration}, {"axis_names", s.axis_names},
                 {"run_count", s.run_count()}};
   json configurations = json::array();
@@ -139,6 +140,7 @@ BenchResults results_from_json(const json& j, const std::string& origin) {
     s.seeds = b.at("seeds").get<std::vector<std::uint64_t>>();
     s.samples = b.at("samples");
     s.nominal_speed = b.at("nominal_speed");
+    s.free_start = b.value("start", "free") == "free";  // results written before the key: the free start
     s.max_velocity = b.at("max_velocity");
     s.max_acceleration = b.at("max_acceleration");
     s.axis_names = b.at("axis_names").get<std::vector<std::string>>();

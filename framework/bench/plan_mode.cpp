@@ -1,6 +1,7 @@
 // The `plan` bench mode: one field per run (built from the scenario's mapping scans when the
 // field has a MapUpdater), then `warmup` untimed and `repetitions` timed warm plans from the
-// scenario's start, measured against the scenario's exact world.
+// scenario's start (the paper's free start, or its start state: BenchSpec::free_start), measured
+// against the scenario's exact world.
 
 #include "bench/field_build.hpp"
 #include "bench/modes.hpp"
@@ -54,12 +55,16 @@ class PlanMode final : public BenchMode {
     }
 
     const Scenario& s = scenario.scenario;
-    for (int i = 0; i < spec.warmup; ++i) planner->plan(s.start, s.path, *field);
+    const auto plan = [&] {
+      if (spec.free_start) return planner->plan(s.start, s.path, *field);
+      return planner->plan(VehicleState{s.start, s.start_velocity, Vec3::Zero()}, s.path, *field);
+    };
+    for (int i = 0; i < spec.warmup; ++i) plan();
     PlanResult last;
     double main_iterations = 0.0, field_points = 0.0;
     for (int i = 0; i < spec.repetitions; ++i) {
       const double cpu_begin = thread_cpu_ms();
-      last = planner->plan(s.start, s.path, *field);
+      last = plan();
       record.cpu_times_ms.push_back(thread_cpu_ms() - cpu_begin);
       record.loop_times_ms.push_back(last.loop_time_ms);
       main_iterations += last.stages.empty() ? 0.0 : last.stages.back().summary.iterations;

@@ -59,8 +59,19 @@ void write_plan_outputs(const PlanOutputs& o, const std::string& directory) {
   // verdict keeps its name.
   j["planner_success"] = o.result.success;
   j["success"] = o.result.success && !o.refuted();
+  // What the stages optimised under (attempted_start keeps it when the result is the hold).
+  const bool fixed_start = o.result.attempted_start.fixed;
+  j["start_mode"] = fixed_start ? "state" : "free";
+  j["start_state_velocity"] = fixed_start ? vec3_json(o.result.start_state.velocity) : json(nullptr);
+  // The trajectory's own start (the hold's on failure), not the state asked for: a free start picks its own.
+  if (!o.samples.empty()) {
+    j["start_velocity"] = vec3_json(o.samples.front().velocity);
+    j["start_acceleration"] = vec3_json(o.samples.front().acceleration);
+  }
   if (o.attempted) {
     json a = metrics_json(o.attempted->metrics, o.result.goal.found);
+    a["start_velocity"] = vec3_json(o.attempted->start_velocity);
+    a["start_acceleration"] = vec3_json(o.attempted->start_acceleration);
     a["coefficients"] = o.attempted->coefficients;
     j["attempted"] = a;
   } else {

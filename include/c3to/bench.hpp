@@ -30,6 +30,11 @@
 //   seeds: [1]                          # one run per seed per cell (default [1])
 //   samples: 401                        # trajectory samples for the ground-truth metrics (default 401)
 //   nominal_speed: 1.0                  # m/s, the planner's time scale (default 1.0)
+//   start: free                         # plan mode: free (default): the paper's free start, whose
+//                                       # start velocity and acceleration the optimiser picks (the
+//                                       # paper's tables); state: from the scenario's start state
+//                                       # (its start_velocity, zero acceleration, fixed), as
+//                                       # `c3to plan` and a flight's first plan
 //   dynamic_limits: {max_velocity: 3.0, max_acceleration: 5.0}   # counted as violations (defaults)
 //   pipelines:                          # configurations, in order
 //     - file: ../pipelines/ceres.yaml   # a pipeline file as it is (relative to this file)
@@ -147,6 +152,9 @@ struct BenchSpec {
   std::vector<std::uint64_t> seeds = {1};
   int samples = 401;
   double nominal_speed = 1.0;
+  /// plan mode's start (`start: free | state`): true (default), the paper's Planner::plan(Vec3);
+  /// false, plan(VehicleState) from the scenario's start and start_velocity at zero acceleration.
+  bool free_start = true;
   double max_velocity = 3.0;          ///< m/s: samples above count as dynamic violations
   double max_acceleration = 5.0;      ///< m/s^2
   /// fly mode: `flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,

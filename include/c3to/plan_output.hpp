@@ -16,6 +16,8 @@ namespace c3to {
 struct AttemptedTrajectory {
   std::vector<std::vector<double>> coefficients;  ///< per axis, highest order first
   TrajectoryMetrics metrics;                      ///< against the scenario's ground truth
+  Vec3 start_velocity = Vec3::Zero();             ///< m/s at t = 0
+  Vec3 start_acceleration = Vec3::Zero();         ///< m/s^2 at t = 0
 };
 
 /// One plan and what it was measured against.
@@ -35,7 +37,10 @@ struct PlanOutputs {
 
 /// Writes `directory`/result.json (every PlanResult figure plus the ground-truth metrics and
 /// "ground_truth_safe": whether `samples` keep robot_radius on the ground truth; null for
-/// non-finite numbers) and `directory`/trajectory.csv (t, position, velocity, acceleration per
+/// non-finite numbers; "start_mode": "state" when the stages fixed the start velocity and
+/// acceleration to PlanResult::start_state's, "free" for the paper's free start;
+/// "start_velocity" / "start_acceleration": those of `samples` at t = 0, the trajectory's own, and
+/// "start_state_velocity" the state planned from, null for a free start) and `directory`/trajectory.csv (t, position, velocity, acceleration per
 /// sample). Creates the directory. Throws c3to::Error naming the file that cannot be written.
 void write_plan_outputs(const PlanOutputs& outputs, const std::string& directory);
 

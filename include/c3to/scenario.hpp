@@ -17,7 +17,8 @@
 //                                         #   OctoMap .bt/.ot (occupied leaves as boxes), relative
 //                                         #   to this file: a flight's ground truth (sensing and
 //                                         #   clearance) instead of `world`, and its prior map
-//   start_velocity: [vx, vy, vz]          # optional (default rest), m/s, for flights
+//   start_velocity: [vx, vy, vz]          # optional (default rest), m/s: the vehicle's velocity
+//                                         #   at the start of a flight and of `c3to plan`
 //   robot_radius: 0.3                     # optional (default 0.3 m): a flight whose ground-truth
 //                                         #   clearance falls below it collided
 //
@@ -61,7 +62,7 @@ struct Scenario {
   std::string description;
   std::string source;      ///< the file it was read from, or the origin given to parse_scenario
   Vec3 start = Vec3::Zero();
-  Vec3 start_velocity = Vec3::Zero();  ///< m/s, the vehicle's velocity at the start of a flight
+  Vec3 start_velocity = Vec3::Zero();  ///< m/s, the vehicle's velocity at the start of a flight or plan
   double robot_radius = 0.3;           ///< metres, > 0
   GlobalPath path;         ///< empty when goal_only
   /// Only a goal was given (no global path): a flight plans the path (FlightOptions, the

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -82,6 +85,145 @@ TEST(PlanCli, PlanWithEmbeddedDefaultsWritesResultAndTrajectory) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 101);
+}
+
+double norm(const nlohmann::json& v) {
+  return std::sqrt(v[0].get<double>() * v[0].get<double>() + v[1].get<double>() * v[1].get<double>() +
+                   v[2].get<double>() * v[2].get<double>());
+}
+
+// The velocity of trajectory.csv's first sample (columns vx, vy, vz).
+std::array<double, 3> first_csv_velocity(const std::filesystem::path& csv_file) {
+  std::ifstream csv(csv_file);
+  std::string line;
+  std::getline(csv, line);
+  std::getline(csv, line);
+  std::array<double, 10> row{};
+  std::stringstream fields(line);
+  for (double& value : row) {
+    std::string field;
+    std::getline(fields, field, ',');
+    value = std::stod(field);
+  }
+  return {row[4], row[5], row[6]};
+}
+
+double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// c3to plan starts from the scenario's start state, as a flight's first plan: at rest by default,
+// the scenario's start_velocity when given; --free-start is the paper's free start, whose start
+// velocity the optimiser picks (on S1 it leaves the start at about 0.9 m/s sideways).
+TEST(PlanCli, PlansFromTheScenariosStartStateUnlessTheFreeStartIsAsked) {
+  const auto rest = c3to_cli::fresh_folder("c3to_cli_plan_start_rest");
+  std::string output;
+  ASSERT_EQ(run("plan --out " + rest.string(), &output), 0) << output;
+  EXPECT_LT(norm(first_csv_velocity(rest / "trajectory.csv")), 1e-6);
+  nlohmann::json j = read_json(rest / "result.json");
+  EXPECT_EQ(j["start_mode"], "state");
+  EXPECT_LT(norm(j["start_velocity"]), 1e-6);
+  EXPECT_LT(norm(j["start_acceleration"]), 1e-6);
+  EXPECT_EQ(norm(j["start_state_velocity"]), 0.0);
+  EXPECT_NE(output.find("Start state                 the scenario's: velocity [0.000, 0.000, 0.000] m/s"),
+            std::string::npos)
+      << output;
+
+  const auto free = c3to_cli::fresh_folder("c3to_cli_plan_start_free");
+  ASSERT_EQ(run("plan --free-start --out " + free.string(), &output), 0) << output;
+  const std::array<double, 3> v0 = first_csv_velocity(free / "trajectory.csv");
+  EXPECT_GT(norm(v0), 0.1);
+  j = read_json(free / "result.json");
+  EXPECT_EQ(j["start_mode"], "free");
+  EXPECT_TRUE(j["start_state_velocity"].is_null());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["start_velocity"][k].get<double>(), v0[k], 1e-6) << "the trajectory's own";
+  EXPECT_NE(output.find("Start state                 free (--free-start)"), std::string::npos) << output;
+  EXPECT_NE(output.find("Start velocity"), std::string::npos) << output;
+
+  // A scenario's start_velocity is the trajectory's start velocity (S1 with 0.5 m/s along x).
+  std::ifstream in(kExamples + "scenarios/s1_corridor_one_obstacle.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string moving = c3to_cli::write("c3to_cli_s1_moving.yaml", text.str() + "start_velocity: [0.5, 0, 0]\n");
+  const auto out = c3to_cli::fresh_folder("c3to_cli_plan_start_moving");
+  ASSERT_EQ(run("plan --scenario " + moving + " --out " + out.string(), &output), 0) << output;
+  const std::array<double, 3> v = first_csv_velocity(out / "trajectory.csv");
+  EXPECT_NEAR(v[0], 0.5, 1e-6);
+  EXPECT_NEAR(v[1], 0.0, 1e-6);
+  EXPECT_NEAR(v[2], 0.0, 1e-6);
+  j = read_json(out / "result.json");
+  EXPECT_NEAR(j["start_velocity"][0].get<double>(), 0.5, 1e-6);
+  EXPECT_EQ(j["start_state_velocity"][0].get<double>(), 0.5);
+}
+
+// A parameterisation that cannot fix its start velocity plans only the free start: the error
+// names the pipeline's trajectory entry and the option that plans it.
+TEST(PlanCli, AStartStateNeedsATrajectoryThatCanFixItsStart) {
+  std::ifstream in(kExamples + "pipelines/ceres.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::string from = "trajectory: {plugin: quintic_polynomial}";
+  text.replace(text.find(from), from.size(), "trajectory: {plugin: quintic_polynomial, params: {degree: 2}}");
+  const std::string pipeline = c3to_cli::write("c3to_cli_degree2.yaml", text);
+  std::string output;
+  EXPECT_EQ(run("plan --pipeline " + pipeline + " --out " + c3to_cli::fresh_folder("c3to_cli_degree2").string(), &output), 2)
+      << output;
+  EXPECT_NE(output.find(pipeline + ":"), std::string::npos) << output;
+  EXPECT_NE(output.find("needs degree >= 3"), std::string::npos) << output;
+  EXPECT_NE(output.find("--free-start"), std::string::npos) << output;
+  const int code = run("plan --free-start --pipeline " + pipeline + " --out " +
+                           c3to_cli::fresh_folder("c3to_cli_degree2_free").string(),
+                       &output);
+  EXPECT_TRUE(code == 0 || code == 1) << output;
+  EXPECT_NE(output.find("c3to plan report"), std::string::npos) << output;
+}
+
+// The bench's plan mode keeps the paper's free start (its tables) unless `start: state`; the key
+// belongs to plan mode and takes only those two values.
+TEST(PlanCli, TheBenchPlanModeStartsFreeUnlessTheStartStateIsAsked) {
+  const std::string head = "name: start\nrepetitions: 1\nwarmup: 0\n";
+  const std::string matrix = "pipelines: [{file: " + kExamples + "pipelines/ceres.yaml}]\nscenarios: [{file: " +
+                             kExamples + "scenarios/s1_corridor_one_obstacle.yaml, label: S1}]\n";
+  // The first step of the trajectory (101 points in results.json): about 0.9 m/s x 0.04 s free,
+  // a cubic's hundred-thousandth from rest.
+  const auto first_step = [&](const std::string& start_line, const std::string& name) {
+    const auto out = c3to_cli::fresh_folder(name);
+    std::string output;
+    EXPECT_EQ(run("bench " + c3to_cli::write(name + ".yaml", head + start_line + matrix) + " --no-plots --out " +
+                      out.string(),
+                  &output),
+              0)
+        << output;
+    const nlohmann::json j = read_json(out / "results.json");
+    const nlohmann::json& p = j["rows"][0]["trajectory"];
+    return std::make_pair(j["bench"]["start"].get<std::string>(),
+                          norm(nlohmann::json::array({p[1][0].get<double>() - p[0][0].get<double>(),
+                                                      p[1][1].get<double>() - p[0][1].get<double>(),
+                                                      p[1][2].get<double>() - p[0][2].get<double>()})));
+  };
+  const auto by_default = first_step("", "c3to_cli_bench_start_default");
+  EXPECT_EQ(by_default.first, "free");
+  EXPECT_GT(by_default.second, 0.01);
+  const auto free = first_step("start: free\n", "c3to_cli_bench_start_free");
+  EXPECT_EQ(free.first, "free");
+  EXPECT_EQ(free.second, by_default.second);
+  const auto state = first_step("start: state\n", "c3to_cli_bench_start_state");
+  EXPECT_EQ(state.first, "state");
+  EXPECT_LT(state.second, 1e-3);
+
+  std::string output;
+  const std::string bad = c3to_cli::write("c3to_cli_bench_start_bad.yaml", head + "start: rest\n" + matrix);
+  EXPECT_EQ(run("bench " + bad + " --no-plots --out " + c3to_cli::fresh_folder("c3to_cli_bench_start_bad").string(),
+                &output),
+            2)
+      << output;
+  EXPECT_NE(output.find(bad + ":4:"), std::string::npos) << output;
+  EXPECT_NE(output.find("start: expected free or state, got 'rest'"), std::string::npos) << output;
+  const std::string fly = c3to_cli::write("c3to_cli_bench_start_fly.yaml", head + "mode: fly\nstart: free\n" + matrix);
+  EXPECT_EQ(run("bench " + fly + " --no-plots --out " + c3to_cli::fresh_folder("c3to_cli_bench_start_fly").string(),
+                &output),
+            2)
+      << output;
+  EXPECT_NE(output.find("'start' configures mode: plan, and this bench's mode is 'fly'"), std::string::npos) << output;
 }
 
 TEST(PlanCli, PlanWithFiles) {
@@ -188,11 +330,11 @@ TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
 }
 
 TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
-  // The pole field with the paper's five barrier samples passes 2 cm from a pole: exit 1, the
-  // fallback's ground truth at the top level, the attempt's beside it.
+  // The pole field with the paper's five barrier samples and its free start passes 2 cm from a
+  // pole: exit 1, the fallback's ground truth at the top level, the attempt's beside it.
   const auto out = c3to_cli::fresh_folder("c3to_cli_plan_poles");
   std::string output;
-  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
+  ASSERT_EQ(run("plan --free-start --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + kExamples +
                     "scenarios/pole_field.yaml --out " + out.string(),
                 &output),
             1)
@@ -204,7 +346,17 @@ TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
   EXPECT_LT(j["attempted"]["min_clearance_m"].get<double>(), 0.1);
   EXPECT_GT(j["attempted"]["path_length_m"].get<double>(), 3.0);
   EXPECT_EQ(j["path_length_m"].get<double>(), 0.0) << "the fallback holds position";
-  EXPECT_NE(output.find("attempted trajectory"), std::string::npos) << output;
+  EXPECT_EQ(j["max_velocity"].get<double>(), 0.0) << "the fallback holds position";
+  EXPECT_GT(j["attempted"]["max_velocity"].get<double>(), 0.5);
+  EXPECT_GT(norm(j["attempted"]["start_velocity"]), 0.1) << "the attempt's free start";
+  // The report's attempt section prints the attempt's own speed, not the fallback's.
+  const std::size_t section = output.find("Ground truth of the attempted trajectory (not flown)");
+  ASSERT_NE(section, std::string::npos) << output;
+  char line[64];
+  std::snprintf(line, sizeof(line), "Max velocity                %.3f m/s", j["attempted"]["max_velocity"].get<double>());
+  EXPECT_NE(output.find(line, section), std::string::npos) << line << "\n" << output;
+  EXPECT_NE(output.find("Max velocity                0.000 m/s"), std::string::npos) << "the fallback's, above";
+  EXPECT_LT(output.find("Max velocity                0.000 m/s"), section) << output;
 }
 
 TEST(PlanCli, ANonFiniteCostEndsWithOneClearLine) {
