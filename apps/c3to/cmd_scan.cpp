@@ -96,8 +96,10 @@ int run_scan(const ScanOptions& o) {
   check_output_file("-o", o.output);
   GroundTruthPtr truth;
   if (!o.scenario.empty()) {
-    // The whole ground truth, unmapped obstacles included: what a sensor in that world sees.
-    truth = std::make_shared<AnalyticGroundTruth>(load_scenario(o.scenario).world);
+    // The whole ground truth, unmapped obstacles included: what a sensor in that world sees, and
+    // what a flight senses: the scenario's ground_truth_file when it names one.
+    const Scenario scenario = load_scenario(o.scenario);
+    truth = scenario.ground_truth ? scenario.ground_truth : std::make_shared<AnalyticGroundTruth>(scenario.world);
   } else {
     truth = load_ground_truth(o.world);
   }
@@ -155,7 +157,7 @@ int run_scan(const ScanOptions& o) {
 Command add_scan_command(CLI::App& app, const GlobalOptions&) {
   auto* cmd = app.add_subcommand("scan", "Simulate a LiDAR or depth camera in a scenario's ground truth; write the cloud");
   auto o = std::make_shared<ScanOptions>();
-  cmd->add_option("--scenario", o->scenario, "scenario YAML whose world (unmapped obstacles included) is scanned");
+  cmd->add_option("--scenario", o->scenario, "scenario YAML whose ground truth is scanned: its ground_truth_file, else its world (unmapped obstacles included)");
   cmd->add_option("--world", o->world, "a world YAML, mesh (.obj .stl .dae ...) or OctoMap (.bt .ot) to scan instead");
   cmd->add_option("--sensor", o->sensor, "lidar (a VLP-16: 16 rings, +-15 deg, 1800 steps) or depth (320 x 240, 90 deg)")
       ->check(CLI::IsMember({"lidar", "depth"}))

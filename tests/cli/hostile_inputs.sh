@@ -278,6 +278,12 @@ check "scan --max-range below the LiDAR's minimum range" 2 "--max-range 0.1: exp
   scan --scenario "$scenario" --pose 0,0,1.5 --max-range 0.1 -o short.ply
 check "a scan reads back with info" 0 "wrote free.ply" -- scan --scenario "$scenario" --pose 0,0,1.5 -o free.ply
 check "info of a scan" 0 "free.ply: point cloud" "(0 non-finite)" -- info free.ply
+# A scenario's ground_truth_file is what its sensor sees, as in a flight, not its (empty) world list.
+corridor=$source_dir/examples/scenarios/building_corridor.yaml
+check "scan of a scenario's ground_truth_file" 0 "building.obj: " "triangles" "wrote corridor.ply" -- \
+  scan --scenario "$corridor" --pose 1,0,1.2 -o corridor.ply
+check "scan from inside a mesh's floor slab" 2 "--pose 1,0,-0.1: expected a sensor position in free space" \
+  "inside an obstacle (clearance -0.100 m)" -- scan --scenario "$corridor" --pose 1,0,-0.1 -o slab.ply
 
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))
