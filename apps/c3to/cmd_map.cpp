@@ -1,5 +1,5 @@
-// `c3to map`: builds a map from a point cloud or a mesh with any field plugin that has a map
-// updater, and saves it in the plugin's own format (FieldSource::save).
+// `c3to map`: builds a map from a point cloud, a mesh or an OctoMap with any field plugin that
+// has a map updater, and saves it in the plugin's own format (FieldSource::save).
 
 #include "commands.hpp"
 
@@ -8,6 +8,8 @@
 #include "c3to/io.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/plugin_registry.hpp"
+
+#include "octree_io/octree_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -45,10 +47,12 @@ struct CloudCheck {
   std::size_t non_finite = 0, absurd = 0, at_origin = 0, too_close = 0, too_far = 0;
 };
 
-/// Drops non-finite points, coordinates beyond kAbsurdCoordinate, returns at exactly (0, 0, 0)
-/// (the "no return" marker of many drivers) and returns closer than min_range or farther than
-/// max_range (when > 0) from `sensor`.
-PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_range, double max_range, CloudCheck& c) {
+/// Drops non-finite points, coordinates beyond kAbsurdCoordinate, returns closer than min_range or
+/// farther than max_range (when > 0) from `sensor` and, in a sensor's cloud (`scan`), returns at
+/// exactly (0, 0, 0): many LiDAR drivers write a missing return so. Points sampled from a mesh
+/// or an OctoMap are geometry, where (0, 0, 0) is a point like any other.
+PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_range, double max_range, bool scan,
+                       CloudCheck& c) {
   PointCloud out;
   out.points.reserve(in.size());
   const bool with_intensity = in.intensities.size() == in.size() && !in.intensities.empty();
@@ -58,7 +62,7 @@ PointCloud check_cloud(const PointCloud& in, const Vec3& sensor, double min_rang
       ++c.non_finite;
     } else if (p.cwiseAbs().maxCoeff() > kAbsurdCoordinate) {
       ++c.absurd;
-    } else if (p == Vec3::Zero()) {
+    } else if (scan && p == Vec3::Zero()) {
       ++c.at_origin;
     } else if ((p - sensor).norm() < min_range) {
       ++c.too_close;
@@ -86,6 +90,58 @@ std::unique_ptr<FileInspector> map_inspector(const PluginRegistry& registry, con
 bool is_mesh(const std::string& path) {
   const std::string ext = io::format_extension(path);
   return ext == ".obj" || ext == ".stl" || ext == ".dae" || ext == ".off" || ext == ".fbx" || ext == ".3ds";
+}
+
+bool is_octomap(const std::string& path) {
+  const std::string ext = io::format_extension(path);
+  return ext == ".bt" || ext == ".ot";
+}
+
+/// More points than this from an OctoMap (its pruned leaves expanded) is refused rather than
+/// swapping: 24 bytes each, 1.2 GB.
+constexpr std::size_t kMaxOctomapPoints = 50'000'000;
+
+/// The centres of an OctoMap's occupied voxels at its resolution (a pruned leaf gives every
+/// voxel it covers), read with the same checks as the field's own reader. Free space is not
+/// carried over: rays cast to these points clear it again, as for a scan.
+PointCloud octomap_points(const std::string& path, double& resolution) {
+  const std::unique_ptr<octomap::OcTree> tree = octree_io::load_octree(path);
+  resolution = tree->getResolution();
+  PointCloud cloud;
+  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
+    if (!tree->isNodeOccupied(*it)) continue;
+    const std::size_t n = std::size_t(1) << (tree->getTreeDepth() - it.getDepth());
+    if (cloud.size() + n * n * n > kMaxOctomapPoints) {
+      throw Error(path + ": its occupied voxels give more than " + std::to_string(kMaxOctomapPoints) +
+                  " points; map a part of it, or a coarser copy");
+    }
+    const octomap::point3d c = it.getCoordinate();
+    const Vec3 first = Vec3(c.x(), c.y(), c.z()) - Vec3::Constant(0.5 * it.getSize() - 0.5 * resolution);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t k = 0; k < n; ++k) cloud.points.push_back(first + resolution * Vec3(double(i), double(j), double(k)));
+  }
+  if (cloud.points.empty()) throw Error(path + ": the OctoMap has no occupied voxel to map");
+  return cloud;
+}
+
+/// Whether `--param KEY=...` was given.
+bool param_given(const std::vector<std::string>& assignments, const std::string& key) {
+  return std::any_of(assignments.begin(), assignments.end(),
+                     [&](const std::string& a) { return a.rfind(key + "=", 0) == 0; });
+}
+
+/// --max-range is also the field's own `max_range` (when it has one and --param does not set
+/// it), so that a field's default range (voxel_esdf_field's 10 m) does not drop what the user
+/// asked to keep.
+void apply_max_range(Params& params, const ParamSchema& schema, double max_range, const std::string& who) {
+  const ParamSpec* spec = schema.find("max_range");
+  if (max_range <= 0.0 || spec == nullptr || spec->type != ParamType::kDouble) return;
+  const std::string problem = spec->check(ParamValue(max_range));
+  if (!problem.empty()) {
+    throw Error("--max-range " + number_text(max_range) + ": it also sets " + who + "'s max_range, expected " + problem);
+  }
+  params.set("max_range", max_range);
 }
 
 /// Parses "key=value" against the class's schema: numbers, booleans, [x,y,z] lists or text.
@@ -128,7 +184,7 @@ void set_param(Params& params, const ParamSchema& schema, const std::string& ass
 /// mapped field learns from (FieldSource::set_teacher), fed the same clouds. Its bounds_min /
 /// bounds_max default to the mapped field's.
 std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const std::string& spec,
-                                          const Params& field_params) {
+                                          const Params& field_params, double max_range) {
   const std::size_t colon = spec.find(':');
   const std::string name = spec.substr(0, colon);
   const ClassEntry* entry = registry.find(name);
@@ -155,6 +211,7 @@ std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const 
     }
   }
   if (!current.empty()) assignments.push_back(current);
+  if (!param_given(assignments, "max_range")) apply_max_range(params, entry->schema, max_range, "--teacher " + name);
   for (const std::string& a : assignments) set_param(params, entry->schema, a, "--teacher " + name);
   return registry.create<FieldSource>(name, params);
 }
@@ -168,6 +225,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   }
   Params params = Params::defaults(entry->schema, "c3to map --param");
   for (const std::string& p : o.params) set_param(params, entry->schema, p);
+  if (!param_given(o.params, "max_range")) apply_max_range(params, entry->schema, o.max_range, o.field);
   // A wrong output name is refused before any work, not after integrating.
   const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry);
   if (const std::vector<std::string> extensions = inspector ? inspector->extensions() : std::vector<std::string>{};
@@ -187,7 +245,21 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   PointCloud cloud;
   Aabb extent;
   std::optional<Pose> viewpoint;
-  if (is_mesh(o.input)) {
+  const bool scan = !is_mesh(o.input) && !is_octomap(o.input);
+  if (is_octomap(o.input)) {
+    double resolution = 0.0;
+    cloud = octomap_points(o.input, resolution);
+    std::cerr << o.input << ": " << cloud.size() << " occupied voxels of " << resolution
+              << " m taken as points (its free space is not carried over)\n";
+    for (const char* key : {"resolution", "voxel_size"}) {
+      const ParamSpec* spec = entry->schema.find(key);
+      if (spec != nullptr && spec->type == ParamType::kDouble && params.real(key) < resolution * (1.0 - 1e-6)) {
+        std::cerr << "note: the field's " << key << " " << params.real(key) << " m is finer than the map's voxels: a "
+                  << "surface comes out with gaps between their centres; --param " << key << "=" << resolution
+                  << " matches them\n";
+      }
+    }
+  } else if (is_mesh(o.input)) {
     const io::TriangleMesh mesh = io::read_mesh(o.input);
     const double spacing = o.mesh_spacing > 0 ? o.mesh_spacing
                            : params.has("resolution") && entry->schema.find("resolution")->type == ParamType::kDouble
@@ -218,7 +290,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   std::shared_ptr<FieldSource> source = registry.create<FieldSource>(o.field, params);
   MapUpdater* updater = source->map_updater();
   if (updater == nullptr) throw Error("field '" + o.field + "' has no map updater: it cannot build a map from data");
-  if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params));
+  if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params, o.max_range));
   updater->set_publishing(false);  // the map is saved, not queried: no distance transform for it
   const FieldPtr before = source->snapshot();
   std::size_t used = 0;
@@ -226,18 +298,23 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
     Pose pose;
     pose.position = s;
     CloudCheck c;
-    const PointCloud checked = check_cloud(cloud, s, o.min_range, o.max_range, c);
+    const PointCloud checked = check_cloud(cloud, s, o.min_range, o.max_range, scan, c);
     const IntegrationReport r = updater->integrate(checked, pose);
     used += r.points_used;
     std::cerr << "integrated " << r.points_used << " of " << cloud.size() << " points from [" << s.transpose()
               << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
-              << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0), " << c.too_close << " closer than --min-range "
+              << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0) (a LiDAR driver's no-return; clouds only), " << c.too_close << " closer than --min-range "
               << o.min_range << " m, " << c.too_far << " farther than --max-range"
               << (o.max_range > 0 ? " " + number_text(o.max_range) + " m" : " (none)") << "; the field dropped "
               << r.points_rejected_too_close << " closer than its minimum range, " << r.points_rejected_too_far
               << " beyond its maximum range, " << r.points_rejected_outside_bounds << " outside its bounds, "
               << r.points_rejected_non_finite << " non-finite and " << r.points_rejected_capacity
               << " over its memory cap\n";
+    if (r.points_rejected_too_far > 0 && o.max_range <= 0.0 && !param_given(o.params, "max_range") &&
+        params.has("max_range")) {
+      std::cerr << "note: " << o.field << "'s own max_range is " << params.real("max_range")
+                << " m; --max-range M (or --param max_range=M) keeps points up to M m\n";
+    }
   }
   updater->wait_until_current();
   // A map of no point would be saved as a file that its own reader calls corrupt (an empty
@@ -270,9 +347,11 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
 }  // namespace
 
 Command add_map_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("map", "Build a map from a point cloud or mesh with a field plugin and save it");
+  auto* cmd = app.add_subcommand("map", "Build a map from a point cloud, a mesh or an OctoMap with a field plugin and save it");
   auto o = std::make_shared<MapOptions>();
-  cmd->add_option("input", o->input, "point cloud (.pcd .ply .xyz .txt .dat, optionally .bz2) or mesh (.obj .stl .dae .off)")
+  cmd->add_option("input", o->input,
+                  "point cloud (.pcd .ply .xyz .txt .dat, optionally .bz2), mesh (.obj .stl .dae .off) or OctoMap (.bt .ot: "
+                  "its occupied voxels as points)")
       ->required();
   cmd->add_option("-o,--output", o->output, "map file to write, in the plugin's format (octomap_field: .bt or .ot)")->required();
   cmd->add_option("--field", o->field, "field plugin class with a map updater")->capture_default_str();
@@ -288,7 +367,9 @@ Command add_map_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--min-range", o->min_range, "drop returns closer than this to the sensor, metres")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
-  cmd->add_option("--max-range", o->max_range, "drop returns farther than this from the sensor, metres (default: no limit)")
+  cmd->add_option("--max-range", o->max_range,
+                  "drop returns farther than this from the sensor, metres; also the field's own max_range unless --param "
+                  "sets it (default: no limit here, the field's own)")
       ->check(positive_number());
   return [o, &options]() { return run_map(*o, options); };
 }

@@ -137,6 +137,24 @@ class QuietStderr {
   int saved_ = -1;
 };
 
+/// OctoMap's binary reader fills an OcTree from a file of any tree id (a ColorOcTree's, or a
+/// misspelt one) without a word, and its full reader makes another tree type: either would be
+/// misread as occupancy, so the header's id is checked first.
+void check_tree_id(const std::string& path) {
+  const std::string id = header_value(path, "id");
+  if (id == "OcTree" || id == "1") return;  // "1": OctoMap's deprecated id of an OcTree
+  if (id.empty()) throw Error(path + ": the header has no 'id' line: expected 'id OcTree'");
+  bool known = false;
+  {
+    QuietStderr quiet;  // createTree prints its own error for an unknown id
+    known = std::unique_ptr<octomap::AbstractOcTree>(octomap::AbstractOcTree::createTree(id, 0.1)) != nullptr;
+  }
+  throw Error(path + ": tree id '" + id + "': expected 'OcTree' (" +
+              (known ? "another OctoMap tree type, whose nodes hold more than occupancy; c3to reads OcTree only"
+                     : "not a tree type the OctoMap library knows, or a corrupt header") +
+              ")");
+}
+
 }  // namespace
 
 std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
@@ -149,6 +167,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree binary file", 0) != 0) {
       throw Error(path + ": not an OctoMap binary file (the first line must be '# Octomap OcTree binary file')");
     }
+    check_tree_id(path);
     check_node_data(path, true);
     in.seekg(0);
     auto tree = std::make_unique<octomap::OcTree>(0.1);
@@ -171,16 +190,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree file", 0) != 0) {
       throw Error(path + ": not an OctoMap file (the first line must be '# Octomap OcTree file')");
     }
-    // Other tree types are refused from the header, before their data is read.
-    const std::string id = header_value(path, "id");
-    if (id != "OcTree") {
-      std::unique_ptr<octomap::AbstractOcTree> other(octomap::AbstractOcTree::createTree(id, 0.1));
-      if (!other) {
-        throw Error(path + ": cannot read tree type '" + id +
-                    "' (unknown to the OctoMap library, or a corrupt header; c3to reads OcTree)");
-      }
-      throw Error(path + ": tree type '" + id + "' is not supported (c3to reads OcTree)");
-    }
+    check_tree_id(path);
     check_node_data(path, false);
     in.seekg(0);
     std::unique_ptr<octomap::AbstractOcTree> tree;

@@ -12,7 +12,7 @@
 namespace c3to::octree_io {
 
 /// Loads an OcTree from .bt (binary, occupancy only) or .ot (full, with probabilities). Throws
-/// c3to::Error naming the file for a missing file, another format, a tree type other than
+/// c3to::Error naming the file for a missing file, another format, a header tree id other than
 /// OcTree, a truncated or corrupt file and a file without nodes.
 std::unique_ptr<octomap::OcTree> load_octree(const std::string& path);
 

@@ -247,18 +247,34 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     IntegrationReport report;
     octomap::Pointcloud scan;
     scan.reserve(cloud.size());
+    const bool sensor_in_range = in_key_range(sensor.position);
     for (const Vec3& point : cloud.points) {
       if (!point.allFinite()) {
         ++report.points_rejected_non_finite;
         continue;
       }
-      if ((point - sensor.position).norm() < min_range_) {
+      const double range = (point - sensor.position).norm();
+      if (range < min_range_) {
         ++report.points_rejected_too_close;
         continue;
       }
-      if (max_range_ >= 0.0 && (point - sensor.position).norm() > max_range_) ++report.points_rejected_too_far;
+      const bool too_far = max_range_ >= 0.0 && range > max_range_;
+      // OctoMap skips a ray whose sensor or end (cut at max_range) has no key, saying only
+      // "out of bounds" on stderr: such points are counted as outside the map's bounds instead.
+      if (!sensor_in_range ||
+          !in_key_range(too_far ? Vec3(sensor.position + (point - sensor.position) * (max_range_ / range)) : point)) {
+        ++report.points_rejected_outside_bounds;
+        continue;
+      }
+      if (too_far) ++report.points_rejected_too_far;
       else ++report.points_used;
       scan.push_back(to_octomap(point));
+    }
+    if (report.points_rejected_outside_bounds > 0) {
+      const double half = key_range();
+      spdlog::warn("octomap_field: {} of {} points dropped: {} beyond the octree's key range at its {} m resolution, [{}, {}) m "
+                   "on each axis", report.points_rejected_outside_bounds, cloud.size(),
+                   sensor_in_range ? "their rays end" : "the sensor position lies", tree_->getResolution(), -half, half);
     }
     std::lock_guard<std::mutex> lock(map_mutex_);
     tree_->insertPointCloud(scan, to_octomap(sensor.position), max_range_, false, discretize_);
@@ -379,6 +395,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       throw Error(s.str());
     }
     return key;
+  }
+
+  /// Half the edge of the cube, centred on the origin, that the octree's 16-bit keys address
+  /// (3276.8 m at 0.1 m): [-half, half) on each axis.
+  double key_range() const { return tree_->getResolution() * double(1u << (tree_->getTreeDepth() - 1)); }
+
+  bool in_key_range(const Vec3& p) const {
+    // Far beyond, OctoMap's own check would overflow the int it converts the coordinate to.
+    if (!(p.cwiseAbs().maxCoeff() <= 2.0 * key_range())) return false;
+    octomap::OcTreeKey key;
+    return tree_->coordToKeyChecked(to_octomap(p), key);
   }
 
   bool rolling() const { return rolling_margin_ > 0.0; }

@@ -190,11 +190,11 @@ printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty floa
 check "map with every point beyond --max-range" 2 "far.ply: none of its 2 points was integrated" -- \
   map far.ply --sensor 0 0 1 --max-range 1 -o empty.bt
 [[ -e empty.bt ]] && { echo "FAIL: map with every point dropped wrote empty.bt"; failures=$((failures + 1)); }
-# Points beyond OctoMap's key range (+-3277 m at 0.1 m) leave an empty octree: the saved file must
-# read back, else it is removed and the command says so.
+# Points beyond OctoMap's key range (+-3276.8 m at 0.1 m) are counted and dropped before the
+# octree sees them: with none left, nothing is written.
 printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n100000 0 1\n0 100000 1\n' >huge.ply
-check "map of points beyond OctoMap's key range" 2 "huge.bt: the saved map does not read back" -- \
-  map huge.ply --sensor 0 0 1 -o huge.bt
+check "map of points beyond OctoMap's key range" 2 "beyond the octree's key range at its 0.1 m resolution, [-3276.8, 3276.8) m" \
+  "huge.ply: none of its 2 points was integrated" -- map huge.ply --sensor 0 0 1 -o huge.bt
 [[ -e huge.bt ]] && { echo "FAIL: map beyond the key range left huge.bt"; failures=$((failures + 1)); }
 
 # --- plugins ---------------------------------------------------------------------------------
@@ -284,6 +284,27 @@ check "scan of a scenario's ground_truth_file" 0 "building.obj: " "triangles" "w
   scan --scenario "$corridor" --pose 1,0,1.2 -o corridor.ply
 check "scan from inside a mesh's floor slab" 2 "--pose 1,0,-0.1: expected a sensor position in free space" \
   "inside an obstacle (clearance -0.100 m)" -- scan --scenario "$corridor" --pose 1,0,-0.1 -o slab.ply
+
+# --- map inputs and OctoMap files -----------------------------------------------------------
+# A .bt of another tree id is refused by info, by a pipeline's map_file and as a map input.
+printf '0 0 1\n2 0 1\n2 0.1 1\n2 0.2 1\n' >wall4.xyz
+check "map of a small cloud" 0 "saved wall4.bt" -- map wall4.xyz --sensor 0 0 1 -o wall4.bt
+sed 's/^id OcTree$/id ColorOcTree/' wall4.bt >color.bt
+sed 's/^id OcTree$/id FooTree/' wall4.bt >foo.bt
+check "info of a ColorOcTree .bt" 2 "color.bt: tree id 'ColorOcTree': expected 'OcTree'" -- info color.bt
+check "info of a .bt with an unknown tree id" 2 "foo.bt: tree id 'FooTree': expected 'OcTree'" "not a tree type" -- info foo.bt
+sed "s#^  plugin: analytic_field#  plugin: octomap_field#; s#^  params: {world_file: .*#  params: {map_file: $work/color.bt}#" \
+  "$pipeline" >pl_color.yaml
+check "a pipeline's map_file of a ColorOcTree .bt" 2 "color.bt: tree id 'ColorOcTree': expected 'OcTree'" -- \
+  validate pl_color.yaml
+check "map of a ColorOcTree .bt" 2 "color.bt: tree id 'ColorOcTree'" -- map color.bt --field voxel_esdf_field -o color.c3vox
+# An OctoMap is a map input: its occupied voxels' centres are the points.
+check "map of an OctoMap into a voxel map" 0 "occupied voxels of 0.1 m taken as points" "saved wall4.c3vox" -- \
+  map wall4.bt --field voxel_esdf_field --sensor 0 0 1 -o wall4.c3vox
+# --max-range is the field's max_range too: a return 15 m away is kept by voxel_esdf_field (10 m).
+printf '15 0 1\n15 0.1 1\n' >far15.xyz
+check "map --max-range lifts the field's max_range" 0 "integrated 2 of 2 points" "0 beyond its maximum range" -- \
+  map far15.xyz --field voxel_esdf_field --sensor 0 0 1 --max-range 30 -o far15.c3vox
 
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))

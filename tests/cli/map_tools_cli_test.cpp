@@ -278,7 +278,8 @@ TEST(MapCli, InvalidPointsAreDroppedAndCountedTheSameWayForEveryField) {
     for (double z = 0.0; z <= 2.0001; z += 0.1) text += "2 " + std::to_string(y) + " " + std::to_string(z) + "\n";
   const std::string cloud = dir.write("mixed.xyz", text);
   const std::string expected =
-      "dropped 1 non-finite, 1 beyond +-1e6 m, 1 at (0,0,0), 1 closer than --min-range 0.2 m, 1 farther than "
+      "dropped 1 non-finite, 1 beyond +-1e6 m, 1 at (0,0,0) (a LiDAR driver's no-return; clouds only), 1 closer than "
+      "--min-range 0.2 m, 1 farther than "
       "--max-range 20";
   for (const std::string field : {"octomap_field", "voxel_esdf_field"}) {
     const std::string map = dir.file(field == "octomap_field" ? "mixed.bt" : "mixed.c3vox");
@@ -304,6 +305,138 @@ TEST(MapCli, APcdViewpointIsTheSensorPosition) {
   const auto xyz = run("map " + wall_cloud(dir) + " -o " + dir.file("wall.bt"));
   ASSERT_EQ(xyz.exit_code, 0) << xyz.output;
   EXPECT_NE(xyz.output.find("no --sensor and no PCD VIEWPOINT"), std::string::npos) << xyz.output;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// OctoMap's binary reader takes a file of any tree id as an OcTree: a ColorOcTree's or a misspelt
+// id must be refused by `info` and by a pipeline's map_file alike, not described as an OcTree.
+TEST(InfoCli, AnOctomapOfAnotherTreeIdIsRefusedByInfoAndByThePipeline) {
+  c3to::test::TempDir dir;
+  const std::string map = dir.file("wall.bt");
+  ASSERT_EQ(run("map " + wall_cloud(dir) + " -o " + map + " --sensor 0 0 0").exit_code, 0);
+  const std::string bytes = read_bytes(map);
+  ASSERT_NE(bytes.find("\nid OcTree\n"), std::string::npos);
+  for (const std::string id : {"ColorOcTree", "FooTree"}) {
+    std::string copy = bytes;
+    copy.replace(copy.find("\nid OcTree\n"), 11, "\nid " + id + "\n");
+    const std::string file = dir.write(id + ".bt", copy);
+    const auto info = run("info " + file);
+    EXPECT_EQ(info.exit_code, 2) << info.output;
+    EXPECT_NE(info.output.find(file + ": tree id '" + id + "': expected 'OcTree'"), std::string::npos) << info.output;
+    EXPECT_EQ(info.output.find("OctoMap OcTree (binary"), std::string::npos) << info.output;
+    const std::string pipeline = dir.write(id + ".yaml",
+        "field:\n  plugin: octomap_field\n  params: {map_file: " + file + "}\ntrajectory: {plugin: quintic_polynomial}\n"
+        "goal_selector: {plugin: furthest_safe_waypoint}\nlocal_window: {size: [6.0, 6.0, 3.2]}\nrobot_radius: 0.3\n"
+        "stages:\n  - name: main\n    solver: {plugin: ceres, params: {max_iterations: 50}}\n    costs:\n"
+        "      - {term: path_length, weight: 1}\n      - {term: goal, weight: 10000}\n");
+    const auto validate = run("validate " + pipeline);
+    EXPECT_EQ(validate.exit_code, 2) << validate.output;
+    EXPECT_NE(validate.output.find(file + ": tree id '" + id + "': expected 'OcTree'"), std::string::npos)
+        << validate.output;
+    EXPECT_EQ(validate.output.find("field built"), std::string::npos) << validate.output;
+  }
+}
+
+TEST(MapCli, PointsBeyondOctomapsKeyRangeAreCountedAndNoMapIsWritten) {
+  c3to::test::TempDir dir;
+  const std::string cloud = dir.write("huge.xyz", "100000 0 1\n0 100000 1\n");
+  const std::string map = dir.file("huge.bt");
+  const auto out = run("map " + cloud + " --sensor 0 0 1 -o " + map);
+  EXPECT_EQ(out.exit_code, 2) << out.output;
+  // The range follows from the resolution: 32768 voxels either side of the origin.
+  EXPECT_NE(out.output.find("2 of 2 points dropped: their rays end beyond the octree's key range at its 0.1 m "
+                            "resolution, [-3276.8, 3276.8) m on each axis"),
+            std::string::npos)
+      << out.output;
+  EXPECT_NE(out.output.find("integrated 0 of 2 points"), std::string::npos) << out.output;
+  EXPECT_NE(out.output.find("2 outside its bounds"), std::string::npos) << out.output;
+  EXPECT_NE(out.output.find("huge.xyz: none of its 2 points was integrated"), std::string::npos) << out.output;
+  EXPECT_EQ(out.output.find("does not read back"), std::string::npos) << out.output;
+  EXPECT_EQ(out.output.find("out of bounds in computeRayKeys"), std::string::npos) << out.output;
+  EXPECT_FALSE(std::filesystem::exists(map));
+  // At 10 m voxels the same points are inside the range (+-327680 m).
+  const auto coarse = run("map " + cloud + " --sensor 0 0 1 -o " + map + " --param resolution=10");
+  EXPECT_EQ(coarse.exit_code, 0) << coarse.output;
+  EXPECT_NE(coarse.output.find("integrated 2 of 2 points"), std::string::npos) << coarse.output;
+}
+
+TEST(MapCli, MaxRangeIsAlsoTheFieldsOwnUnlessAParameterSetsIt) {
+  c3to::test::TempDir dir;
+  // A wall 15 m from the sensor: beyond voxel_esdf_field's own 10 m.
+  std::string text;
+  for (double y = -1.0; y <= 1.0001; y += 0.1)
+    for (double z = 0.0; z <= 2.0001; z += 0.1) text += "15 " + std::to_string(y) + " " + std::to_string(z) + "\n";
+  const std::string cloud = dir.write("far_wall.xyz", text);
+  const std::string base = "map " + cloud + " --field voxel_esdf_field --sensor 0 0 1 -o " + dir.file("w.c3vox");
+  const auto lifted = run(base + " --max-range 30");
+  ASSERT_EQ(lifted.exit_code, 0) << lifted.output;
+  EXPECT_NE(lifted.output.find("integrated 441 of 441 points"), std::string::npos) << lifted.output;
+  EXPECT_NE(lifted.output.find("0 beyond its maximum range"), std::string::npos) << lifted.output;
+  // Without --max-range the field's own range holds, and the note names what lifts it.
+  const auto plain = run(base);
+  EXPECT_EQ(plain.exit_code, 2) << plain.output;
+  EXPECT_NE(plain.output.find("441 beyond its maximum range"), std::string::npos) << plain.output;
+  EXPECT_NE(plain.output.find("voxel_esdf_field's own max_range is 10 m; --max-range M (or --param max_range=M)"),
+            std::string::npos)
+      << plain.output;
+  // An explicit --param wins over --max-range.
+  const auto explicit_param = run(base + " --max-range 30 --param max_range=12");
+  EXPECT_EQ(explicit_param.exit_code, 2) << explicit_param.output;
+  EXPECT_NE(explicit_param.output.find("441 beyond its maximum range"), std::string::npos) << explicit_param.output;
+  // A --max-range the field cannot take is refused naming both.
+  const auto too_far = run(base + " --max-range 1e5");
+  EXPECT_EQ(too_far.exit_code, 2) << too_far.output;
+  EXPECT_NE(too_far.output.find("--max-range 100000: it also sets voxel_esdf_field's max_range, expected"),
+            std::string::npos)
+      << too_far.output;
+}
+
+TEST(MapCli, AnOctomapIsMappedFromItsOccupiedVoxels) {
+  c3to::test::TempDir dir;
+  const std::string bt = dir.file("wall.bt");
+  ASSERT_EQ(run("map " + wall_cloud(dir) + " -o " + bt + " --sensor 0 0 0 --param resolution=0.1").exit_code, 0);
+  const std::string vox = dir.file("wall.c3vox");
+  const auto out = run("map " + bt + " --field voxel_esdf_field --param voxel_size=0.05 --sensor 0 0 0 -o " + vox);
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  // The wall at x = 2, 2 x 2 m: 20 x 20 voxels of 0.1 m (a point on a voxel face may add a layer).
+  const std::size_t at = out.output.find(" occupied voxels of 0.1 m taken as points");
+  ASSERT_NE(at, std::string::npos) << out.output;
+  const std::size_t count = std::stoul(out.output.substr(out.output.rfind(' ', at - 1) + 1));
+  EXPECT_GE(count, 400u) << out.output;
+  EXPECT_LE(count, 1000u) << out.output;
+  EXPECT_NE(out.output.find("note: the field's voxel_size 0.05 m is finer than the map's voxels"), std::string::npos)
+      << out.output;
+  EXPECT_NE(out.output.find("integrated " + std::to_string(count) + " of " + std::to_string(count)), std::string::npos)
+      << out.output;
+  const auto info = run("info " + vox);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("observed voxels"), std::string::npos) << info.output;
+  // The map's own checks apply: a ColorOcTree is refused, not mapped.
+  std::string color = read_bytes(bt);
+  color.replace(color.find("\nid OcTree\n"), 11, "\nid ColorOcTree\n");
+  const auto refused = run("map " + dir.write("color.bt", color) + " --field voxel_esdf_field -o " + vox);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("color.bt: tree id 'ColorOcTree': expected 'OcTree'"), std::string::npos)
+      << refused.output;
+}
+
+// (0, 0, 0) is a LiDAR driver's "no return" in a sensor's cloud only: in a mesh it is geometry.
+TEST(MapCli, AMeshVertexAtTheOriginIsKept) {
+  c3to::test::TempDir dir;
+  const std::string mesh = dir.write("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const auto out = run("map " + mesh + " -o " + dir.file("corner.bt") + " --sensor 0.3 0.3 1");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_NE(out.output.find(", 0 at (0,0,0)"), std::string::npos) << out.output;
+  const std::string cloud = dir.write("corner.xyz", "0 0 0\n1 0 0\n0 1 0\n");
+  const auto scan = run("map " + cloud + " -o " + dir.file("corner2.bt") + " --sensor 0.3 0.3 1");
+  ASSERT_EQ(scan.exit_code, 0) << scan.output;
+  EXPECT_NE(scan.output.find("integrated 2 of 3 points"), std::string::npos) << scan.output;
+  EXPECT_NE(scan.output.find(", 1 at (0,0,0) (a LiDAR driver's no-return; clouds only)"), std::string::npos)
+      << scan.output;
 }
 
 TEST(ValidateCli, InvertedBoundsAreRefusedWithTheirLocation) {

@@ -289,6 +289,37 @@ TEST(OctomapField, CountsRejectedPointsAndRejectsBadPoses) {
               ::testing::ThrowsMessage<Error>(HasSubstr("not a unit quaternion")));
 }
 
+// OctoMap's 16-bit keys reach [-3276.8, 3276.8) m at 0.1 m; its ray casting skips a ray beyond
+// that with only a warning on stderr, so such points must be counted, not called integrated.
+TEST(OctomapField, PointsBeyondTheKeyRangeAreCountedOutsideTheBounds) {
+  // Not publishing: an EDT over a map 3 km across is not what is tested here.
+  const auto make = [](const test::ParamList& params) {
+    auto field = make_field("octomap_field", "octomap_field", params);
+    field->map_updater()->set_publishing(false);
+    return field;
+  };
+  auto field = make({});
+  PointCloud cloud;
+  cloud.points = {Vec3(2, 0, 0), Vec3(1e5, 0, 0), Vec3(0, -3276.85, 0), Vec3(0, 0, 3276.75), Vec3(1e300, 0, 0)};
+  IntegrationReport r = field->map_updater()->integrate(cloud, Pose{});
+  EXPECT_EQ(r.points_used, 2u);
+  EXPECT_EQ(r.points_rejected_outside_bounds, 3u);
+  // A ray cut at max_range ends inside the range: its free space is kept, its end not marked.
+  auto ranged = make({{"max_range", 30.0}});
+  r = ranged->map_updater()->integrate(cloud, Pose{});
+  EXPECT_EQ(r.points_used, 1u);
+  EXPECT_EQ(r.points_rejected_too_far, 4u);
+  EXPECT_EQ(r.points_rejected_outside_bounds, 0u);
+  // From a sensor beyond the range no ray can be cast; at 1 m voxels the same place is inside.
+  Pose far;
+  far.position = Vec3(4000, 0, 0);
+  r = field->map_updater()->integrate(cloud, far);
+  EXPECT_EQ(r.points_used, 0u);
+  EXPECT_EQ(r.points_rejected_outside_bounds, 5u);
+  auto coarse = make({{"resolution", 1.0}});
+  EXPECT_EQ(coarse->map_updater()->integrate(cloud, far).points_used, 3u);
+}
+
 // What flight_octomap.yaml's robot_radius_margin (2.5 cm) rests on: mapped from noisy LiDAR
 // scans (3 cm, as a VLP-16), the field reads no farther than the exact distance to vertical
 // poles and a wall off the voxel lattice by more than the in-plane diagonal bound, (sqrt(2) - 1)
@@ -440,11 +471,23 @@ TEST(OctomapField, RejectsBadFilesWithTheirMessage) {
     EXPECT_THAT(expect_load_error(dir.write("long.ot", ot + "x")), HasSubstr("bytes left after"));
   }
   EXPECT_THAT(expect_load_error(dir.write("type.ot", "# Octomap OcTree file\nid FancyTree\nsize 1\nres 0.1\ndata\n\x01\x02")),
-              HasSubstr("cannot read tree type 'FancyTree'"));
+              HasSubstr("tree id 'FancyTree': expected 'OcTree' (not a tree type the OctoMap library knows"));
   octomap::ColorOcTree color(0.1);
   color.updateNode(octomap::point3d(0, 0, 0), true);
   color.write(dir.file("color.ot"));
-  EXPECT_THAT(expect_load_error(dir.file("color.ot")), HasSubstr("tree type 'ColorOcTree' is not supported"));
+  EXPECT_THAT(expect_load_error(dir.file("color.ot")), HasSubstr("tree id 'ColorOcTree': expected 'OcTree'"));
+  // OctoMap's binary reader would read either of these as an OcTree without a word.
+  color.writeBinary(dir.file("color.bt"));
+  EXPECT_THAT(expect_load_error(dir.file("color.bt")),
+              HasSubstr("tree id 'ColorOcTree': expected 'OcTree' (another OctoMap tree type"));
+  std::string renamed = bytes;
+  renamed.replace(renamed.find("id OcTree"), 9, "id FooTree");
+  EXPECT_THAT(expect_load_error(dir.write("foo.bt", renamed)), HasSubstr("tree id 'FooTree': expected 'OcTree'"));
+  std::string no_id = bytes;
+  no_id.erase(no_id.find("id OcTree\n"), 10);
+  EXPECT_THAT(expect_load_error(dir.write("noid.bt", no_id)), HasSubstr("the header has no 'id' line"));
+  renamed.replace(renamed.find("id FooTree"), 10, "id 1");  // OctoMap's deprecated id of an OcTree
+  EXPECT_NO_THROW(make_field("octomap_field", "octomap_field", {{"map_file", dir.write("old.bt", renamed)}}));
   EXPECT_THAT(expect_load_error(dir.file("missing.bt")), HasSubstr("cannot open"));
   EXPECT_THAT(expect_load_error(dir.write("map.vdb", "")), HasSubstr("unknown OctoMap extension '.vdb'"));
   auto field = make_field("octomap_field", "octomap_field", {{"map_file", good}});
