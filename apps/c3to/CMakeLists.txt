@@ -1,7 +1,8 @@
 # Each subcommand lives in its own cmd_<name>.cpp; main.cpp lists them.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-# outputs.cpp: the output-path checks every writing subcommand shares (commands.hpp).
-add_executable(c3to main.cpp outputs.cpp ${command_sources})
+# outputs.cpp: the output-path checks every writing subcommand shares; plan_setup.cpp: a
+# scenario's world file and start state for plan, validate and probe (commands.hpp).
+add_executable(c3to main.cpp outputs.cpp plan_setup.cpp ${command_sources})
 target_link_libraries(c3to PRIVATE c3to_framework c3to_octree_io CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 # `c3to probe` reads a pipeline's field section alone with the framework's YAML readers.
 target_link_libraries(c3to PRIVATE yaml-cpp)

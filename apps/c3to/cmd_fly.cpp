@@ -94,7 +94,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   // Fields that read the world (analytic_field) get the whole ground truth, generated or not.
   const std::filesystem::path world_file = out / "world.yaml";
   save_world_file(scenario.world, world_file.string());
-  substitute(config, "scenario", world_file.string());
+  use_scenario_world(config, scenario, world_file.string());
 
   FlightOptions options;
   options.seed = o.seed;
@@ -138,9 +138,13 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   }
   std::cout << "\nReport: " << (out / "report.md").string() << "\n";
   if (plotted) {
-    std::cout << "Plots:  " << (out / "top_view.png").string() << ", " << (out / "side_view.png").string() << ", "
-              << (out / "view_3d.png").string() << ", " << (out / "clearance.png").string() << ", "
-              << (out / "loop_time.png").string() << "\n";
+    std::string names, paths;
+    for (const char* name : {"top_view.png", "side_view.png", "view_3d.png", "clearance.png", "loop_time.png"}) {
+      names += std::string(names.empty() ? "" : ", ") + name;
+      paths += (paths.empty() ? "" : ", ") + (out / name).string();
+    }
+    std::ofstream(out / "report.md", std::ios::app) << "Plots: " << names << ".\n";
+    std::cout << "Plots:  " << paths << "\n";
   }
   return flight.success ? kOk : kJobFailed;
 }

@@ -37,26 +37,6 @@ struct PlanOptions {
   bool free_start = false;
 };
 
-// A vehicle must fly the plan from the state it is in: a free start velocity is a jump it cannot make.
-PlanResult plan_once(Planner& planner, const Scenario& scenario, const DistanceField& field, bool free_start) {
-  if (free_start) return planner.plan(scenario.start, scenario.path, field);
-  return planner.plan(VehicleState{scenario.start, scenario.start_velocity, Vec3::Zero()}, scenario.path, field);
-}
-
-// Checked before planning, so that the error can name the way out instead of the plan failing.
-void check_fixed_start(const PipelineConfig& config, const PluginRegistry& registry) {
-  const std::unique_ptr<Trajectory> trajectory =
-      registry.create<Trajectory>(config.trajectory.plugin, config.trajectory.params);
-  TrajectoryStart fixed;
-  fixed.fixed = true;
-  try {
-    trajectory->set_start(fixed);
-  } catch (const Error& e) {
-    throw Error(config.trajectory.where + ": trajectory: " + e.what() +
-                "; c3to plan starts from the scenario's start state, --free-start plans the paper's free start");
-  }
-}
-
 std::string vec3_text(const Vec3& v) {
   char text[96];
   std::snprintf(text, sizeof(text), "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
@@ -88,7 +68,7 @@ void print_warm_timings(Planner& planner, const Scenario& scenario, const Distan
   bool progress_shown = false;
   std::vector<double> loop_ms;
   for (int i = 0; i < repeat; ++i) {
-    loop_ms.push_back(plan_once(planner, scenario, field, free_start).loop_time_ms);
+    loop_ms.push_back(plan_from_start(planner, scenario, field, free_start).loop_time_ms);
     if (const double wall_ms = elapsed_ms(begin); wall_ms >= next_progress_ms) {
       const double eta_s = wall_ms / (i + 1) * (repeat - i - 1) / 1000.0;
       std::fprintf(stderr, "%splan: warm plan %d / %d, %.0f s elapsed, ETA %.0f s%s", tty ? "\r\033[K" : "", i + 1, repeat,
@@ -120,7 +100,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   // in c3to fly.
   const std::filesystem::path world_file = std::filesystem::absolute(out / "world.yaml");
   save_world_file(scenario.world, world_file.string());
-  substitute(config, "scenario", world_file.string());
+  use_scenario_world(config, scenario, world_file.string());
   config = for_vehicle(config, scenario.robot_radius);
   // A goal-only scenario's path, as c3to fly plans its first one.
   if (scenario.goal_only) {
@@ -139,7 +119,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   planner_options.nominal_speed = o.speed;
   Planner planner(config, registry, planner_options);
   if (!o.free_start) check_fixed_start(config, registry);
-  const PlanResult result = plan_once(planner, scenario, *field, o.free_start);
+  const PlanResult result = plan_from_start(planner, scenario, *field, o.free_start);
 
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;

@@ -239,26 +239,6 @@ void require_scenario_for(const ComponentConfig& field) {
   }
 }
 
-/// The scenario's world, written for a field that reads it as ${scenario} (as c3to plan writes
-/// DIR/world.yaml, so that generated worlds are read too); removed when the probe ends.
-class ScenarioWorldFile {
- public:
-  explicit ScenarioWorldFile(const World& world)
-      : path_(std::filesystem::temp_directory_path() / ("c3to-probe-" + std::to_string(getpid()) + "-world.yaml")) {
-    save_world_file(world, path_.string());
-  }
-  ~ScenarioWorldFile() {
-    std::error_code ignored;
-    std::filesystem::remove(path_, ignored);
-  }
-  ScenarioWorldFile(const ScenarioWorldFile&) = delete;
-  ScenarioWorldFile& operator=(const ScenarioWorldFile&) = delete;
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
 /// Metres around the scenario's start, goal and path in the default slice: room to see the
 /// field a vehicle meets beside its path.
 constexpr double kFrameMargin = 2.0;
@@ -323,7 +303,7 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   if (!o.scenario.empty()) {
     scenario = load_scenario(o.scenario);
     world_file.emplace(scenario->world);
-    substitute(config, "scenario", world_file->path());
+    use_scenario_world(config, *scenario, world_file->path());
   }
   require_scenario_for(config.field);
   if (config.field_teacher) require_scenario_for(*config.field_teacher);

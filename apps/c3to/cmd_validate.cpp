@@ -1,7 +1,8 @@
 // `c3to validate PIPELINE.yaml [--scenario S] [--schema-only]`: checks a pipeline the way `plan`
 // uses it. By default it builds every component (the field opens its files and checks them, the
 // planner creates the trajectory, goal selector, cost terms and solvers); with a scenario it also
-// plans once, which is where a solver refuses a constraint it cannot handle. --schema-only stops
+// plans once from the scenario's start state as `plan` does, which is where a solver refuses a
+// constraint it cannot handle. --schema-only stops
 // after the schema check. Exit 0 when valid (and the trial plan, if any, succeeds), 1 when the
 // pipeline is valid but its trial plan fails (a valid pipeline that cannot plan the scenario is
 // not one to fly), 2 with the first error.
@@ -10,12 +11,14 @@
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/flight.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace c3to::app {
 
@@ -26,14 +29,6 @@ struct ValidateOptions {
   bool schema_only = false;
 };
 
-// True when a string parameter of the component still holds `placeholder`.
-bool names(const ComponentConfig& c, const std::string& placeholder) {
-  for (const auto& [name, value] : c.params.values()) {
-    if (const auto* text = std::get_if<std::string>(&value); text && text->find(placeholder) != std::string::npos) return true;
-  }
-  return false;
-}
-
 int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
@@ -43,26 +38,34 @@ int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
             << config.stages.size() << " stages)\n";
   if (o.schema_only) return kOk;
 
+  // The scenario as c3to plan sets it up: its world (generated or not) for ${scenario}, the
+  // vehicle's radius, a goal-only scenario's global path, the start state.
   Scenario scenario;
+  std::optional<ScenarioWorldFile> world_file;
   if (!o.scenario.empty()) {
     scenario = load_scenario(o.scenario);
-    substitute(config, "scenario", std::filesystem::absolute(o.scenario).string());
+    world_file.emplace(scenario.world);
+    use_scenario_world(config, scenario, world_file->path());
+    config = for_vehicle(config, scenario.robot_radius);
+    check_fixed_start(config, registry);
   }
   Planner planner(config, registry);
   std::cout << o.pipeline << ": trajectory, goal selector, cost terms and solvers built\n";
-  const bool needs_scenario = names(config.field, "${scenario}") ||
-                              (config.field_teacher && names(*config.field_teacher, "${scenario}"));
+  const bool needs_scenario = names_placeholder(config.field, "${scenario}") ||
+                              (config.field_teacher && names_placeholder(*config.field_teacher, "${scenario}"));
   if (needs_scenario) {
     std::cout << o.pipeline << ": the field names ${scenario}; pass --scenario to build it and plan once\n";
     return kOk;
   }
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  if (!o.scenario.empty()) source->set_region_of_interest(Aabb::from_centre(scenario.start, config.local_window_size));
   std::cout << o.pipeline << ": field built (" << (source->snapshot() ? source->snapshot()->describe() : "no snapshot yet")
             << ")\n";
   if (o.scenario.empty()) return kOk;
   const FieldPtr field = source->snapshot();
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot to plan on");
-  const PlanResult result = planner.plan(scenario.start, scenario.path, *field);
+  if (scenario.goal_only) scenario.path = plan_on_prior_map(config, registry, scenario);
+  const PlanResult result = plan_from_start(planner, scenario, *field, false);
   std::cout << o.pipeline << ": planned once on " << o.scenario << ": " << to_string(result.status);
   if (result.success) {
     std::cout << "\n";

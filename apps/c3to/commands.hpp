@@ -2,6 +2,11 @@
 // Each subcommand of the `c3to` tool registers itself on the CLI11 app; its callback returns the
 // process exit code through `exit_code`.
 
+#include "c3to/pipeline.hpp"
+#include "c3to/planner.hpp"
+#include "c3to/scenario.hpp"
+#include "c3to/world.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -122,6 +127,35 @@ inline constexpr const char* kOutputMarker = ".c3to-outputs";
 /// The same for an output file (`-o FILE`): it may not be a directory, and its folder must exist,
 /// be writable and not be the root or a system folder (the home folder is fine for a named file).
 void check_output_file(const std::string& option, const std::string& file);
+
+/// The scenario's world written to a temporary file for a field that reads it as ${scenario}, so
+/// that generated worlds are read too (c3to plan and fly write DIR/world.yaml instead); removed
+/// when this goes out of scope.
+class ScenarioWorldFile {
+ public:
+  explicit ScenarioWorldFile(const World& world);
+  ~ScenarioWorldFile();
+  ScenarioWorldFile(const ScenarioWorldFile&) = delete;
+  ScenarioWorldFile& operator=(const ScenarioWorldFile&) = delete;
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// True when a string parameter of the component holds `placeholder`, e.g. "${scenario}".
+bool names_placeholder(const ComponentConfig& c, const std::string& placeholder);
+/// Substitutes ${scenario} with `world_file`, the scenario's world written out. Refuses a field
+/// (or teacher) that reads it when the scenario lists no primitives (its obstacles are a
+/// ground_truth_file), naming the scenario, instead of the field failing on a temporary file.
+void use_scenario_world(PipelineConfig& config, const Scenario& scenario, const std::string& world_file);
+/// One plan from the scenario's start state (its start_velocity, rest by default, and zero
+/// acceleration): a vehicle must fly a plan from the state it is in. With `free_start`, the
+/// paper's free start, whose start velocity and acceleration the optimiser picks.
+PlanResult plan_from_start(Planner& planner, const Scenario& scenario, const DistanceField& field, bool free_start);
+/// Refuses, before planning, a trajectory that cannot fix its start (e.g. a quintic of degree < 3),
+/// naming --free-start as the way out.
+void check_fixed_start(const PipelineConfig& config, const PluginRegistry& registry);
 
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);

@@ -195,6 +195,8 @@ std::string world_yaml(const World& world) {
     std::snprintf(text, sizeof(text), "%.17g", v);
     return std::string(text);
   };
+  // An empty block would read back as null, not as the empty list.
+  if (world.primitives().empty()) return "world: []\n";
   std::string out = "world:\n";
   for (const Primitive& p : world.primitives()) {
     out += std::string("  - {type: ") + p.type_name();

@@ -247,9 +247,7 @@ void write_flight_outputs(const FlightResult& f, const Scenario& scenario, const
 
   std::ostringstream md;
   md << "# Flight " << f.scenario << " (seed " << f.seed << ")\n\n" << f.summary();
-  md << "\nFiles: flight.json, flight.csv, plans.jsonl, world.json";
-  if (std::filesystem::exists(dir / "top_view.png")) md << "; plots top_view.png, clearance.png, loop_time.png";
-  md << ".\n";
+  md << "\nFiles: flight.json, flight.csv, plans.jsonl, world.json.\n";
   write(dir / "report.md", md.str());
 }
 

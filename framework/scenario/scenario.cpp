@@ -193,6 +193,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
     if (!inline_path.IsSequence()) {
       throw Error(yaml::where(file, inline_path) + ": 'global_path' must be a list of [x, y, z] waypoints");
     }
+    s.path.waypoints.clear();  // it replaces a generator's path, as a global_path_file does
     for (std::size_t i = 0; i < inline_path.size(); ++i) {
       s.path.waypoints.push_back(yaml::read_vec3(inline_path[i], file, "global_path[" + std::to_string(i) + "]"));
     }

@@ -306,5 +306,20 @@ printf '15 0 1\n15 0.1 1\n' >far15.xyz
 check "map --max-range lifts the field's max_range" 0 "integrated 2 of 2 points" "0 beyond its maximum range" -- \
   map far15.xyz --field voxel_esdf_field --sensor 0 0 1 --max-range 30 -o far15.c3vox
 
+# --- a scenario set up for a pipeline ---------------------------------------------------------
+# validate --scenario sets the scenario up as plan does: a generated world, a goal-only path.
+check "validate on a generated forest" 0 "planned once on" ": ok" -- \
+  validate "$source_dir/examples/pipelines/flight_analytic.yaml" --scenario "$source_dir/examples/scenarios/forest.yaml"
+check "validate on a goal-only scenario" 0 ": ok" -- \
+  validate "$source_dir/examples/pipelines/flight_analytic.yaml" --scenario "$source_dir/examples/scenarios/s1_goal_only.yaml"
+# A scenario whose obstacles are a mesh file lists no primitives: a field that reads its world is
+# told so, naming the scenario, not a temporary world file.
+for command in "plan --out out_mesh_world" "validate $pipeline" "probe --pipeline $pipeline --line 0 0 1 1 0 1 -o p.csv"; do
+  # shellcheck disable=SC2086
+  check "${command%% *} with an analytic field on a mesh scenario" 2 "building_corridor.yaml lists no primitives" \
+    "ground_truth_file" -- $command --scenario "$source_dir/examples/scenarios/building_corridor.yaml"
+done
+[[ -e out_mesh_world ]] && { echo "FAIL: a refused plan left out_mesh_world"; failures=$((failures + 1)); }
+
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))

@@ -31,7 +31,10 @@ def main(c3to, source):
         plots_line = [line for line in run.stdout.splitlines() if line.startswith("Plots:")]
         if len(plots_line) != 1:
             sys.exit(f"no 'Plots:' line in the output:\n{run.stdout}\n{run.stderr}")
+        report = (out / "report.md").read_text()
         for name in PLOTS:
+            if name not in report:
+                failures.append(f"report.md does not name {name}")
             png = out / name
             if str(png) not in plots_line[0]:
                 failures.append(f"the 'Plots:' line does not name {png}: {plots_line[0]}")

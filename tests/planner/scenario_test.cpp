@@ -129,6 +129,26 @@ TEST(Scenario, FlightKeysAndThePriorMap) {
   EXPECT_TRUE(s.world.prior_map().primitives().empty());
 }
 
+// A world without primitives (a scenario whose obstacles are a ground_truth_file) is written as
+// the empty list, so that the file reads back; it used to read back as "not a list".
+TEST(Scenario, AnEmptyWorldFileReadsBack) {
+  const std::string path = (std::filesystem::temp_directory_path() / "c3to_empty_world.yaml").string();
+  save_world_file(World{}, path);
+  EXPECT_TRUE(load_world_file(path).primitives().empty());
+  std::filesystem::remove(path);
+}
+
+// A scenario's own global path replaces the one its generator makes, inline as from a file.
+TEST(Scenario, AnInlineGlobalPathReplacesTheGeneratorsPath) {
+  const Scenario s = parse_scenario(
+      "name: f\nstart: [0, 0, 1.5]\ngoal: [12, 0, 1.5]\nglobal_path: [[0, 0, 1.5], [4, 1, 1.5], [12, 0, 1.5]]\n"
+      "generator: {type: forest, seed: 3}\n",
+      "f.yaml");
+  ASSERT_EQ(s.path.waypoints.size(), 3u);
+  EXPECT_EQ(s.path.waypoints[1], Vec3(4, 1, 1.5));
+  EXPECT_EQ(s.goal, Vec3(12, 0, 1.5));
+}
+
 // Bad flight input names the file, the line and the key.
 TEST(Scenario, BadFlightKeysNameFileLineAndKey) {
   const std::string head = "name: t\nstart: [0, 0, 1]\nglobal_path: [[0, 0, 1]]\n";
