@@ -86,14 +86,9 @@ int run_info(const std::string& path, const GlobalOptions& global) {
     std::cout << path << ": global path\n  waypoints " << p.waypoints.size() << ", length " << length << " m\n";
     print_box(box);
   } else if (is_cloud_extension(ext)) {
-    PointCloud c;
-    try {
-      c = io::read_point_cloud(path);
-    } catch (const Error&) {
-      if (ext != ".ply") throw;
-      print_mesh(path, io::read_mesh(path));  // a PLY without a point layout may still be a mesh
-      return kOk;
-    }
+    // A PLY mesh is read for its vertices. A PLY that the project's reader refuses is not handed
+    // to Assimp's PLY loader: on malformed headers it can spin for minutes.
+    const PointCloud c = io::read_point_cloud(path);
     Aabb box;
     std::size_t finite = 0;
     for (const Vec3& p : c.points)

@@ -10,9 +10,11 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 
 namespace c3to::io {
@@ -128,6 +130,11 @@ std::size_t TriangleMesh::unused_vertices() const {
 
 TriangleMesh read_mesh(const std::string& path) {
   read_file_bytes(path);  // a missing file gets the same message as every other reader
+  // Assimp's PLY loader can spin for minutes on a malformed header; the project's own PLY reader
+  // checks the whole file (header, vertices and face lists) first and names what is wrong.
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".ply") read_point_cloud(path);
   Assimp::Importer importer;
   // Keep COLLADA's Z_UP models as authored: robot and building models are Z-up like the world,
   // while Assimp would otherwise turn them to its Y-up convention.

@@ -306,6 +306,15 @@ printf '15 0 1\n15 0.1 1\n' >far15.xyz
 check "map --max-range lifts the field's max_range" 0 "integrated 2 of 2 points" "0 beyond its maximum range" -- \
   map far15.xyz --field voxel_esdf_field --sensor 0 0 1 --max-range 30 -o far15.c3vox
 
+# --- a fuzzed PLY that Assimp's loader spins on ------------------------------------------------
+# Found by tests/fuzz/corpora_through_cli.sh: info (and a mesh ground truth) handed a PLY that the
+# project's reader refuses to Assimp, which ran for minutes on its header.
+base64 -d >spin.ply <<<"cGx5CmZvcm1hdCBiaW5hcnlfbGl0dGxlX2VuZGlhbiAw/fUKZm9ybWF0IGJpbmFyeV9saXR0bGVfZW5kaWFuIDH19QkKCgsKZm9ybWF0IGJpbmFyeV9saXR0bGVfZW5kaWFuIDEKICAKIG8Acm3/QEB6"
+check "info of a fuzzed PLY header" 2 "spin.ply:8: unknown PLY header line" -- info spin.ply
+printf 'name: g\nstart: [0, 0, 1]\nglobal_path: [[0, 0, 1], [1, 0, 1]]\nground_truth_file: spin.ply\nworld: []\n' >spin_truth.yaml
+check "a fuzzed PLY as a scenario's ground truth" 2 "ground_truth_file" "spin.ply:8:" -- \
+  plan --scenario spin_truth.yaml --out out_spin
+
 # --- a scenario set up for a pipeline ---------------------------------------------------------
 # validate --scenario sets the scenario up as plan does: a generated world, a goal-only path.
 check "validate on a generated forest" 0 "planned once on" ": ok" -- \
