@@ -7,10 +7,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace c3to::mesh_field {
@@ -28,6 +31,44 @@ struct PositionHash {
     return h;
   }
 };
+
+// Assimp's PLY loader can spin for minutes, allocating, on a malformed header or on counts the
+// file cannot hold, so a PLY's header is checked first: known keywords up to end_header, and no
+// element count above the file's size in bytes (every element takes at least one).
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<unsigned long long>(in.tellg());
+  in.seekg(0);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword, format, name;
+    words >> keyword;
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (number == 1) {
+      if (keyword != "ply") throw Error(where + "not a PLY file (the first line must be 'ply')");
+    } else if (keyword == "end_header") {
+      return;
+    } else if (keyword == "format") {
+      words >> format;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") {
+        throw Error(where + "unknown PLY format (expected ascii, binary_little_endian or binary_big_endian)");
+      }
+    } else if (keyword == "element") {
+      unsigned long long count = 0;
+      if (!(words >> name >> count) || count > size) {
+        throw Error(where + "expected 'element NAME COUNT' with a count the file's " + std::to_string(size) +
+                    " bytes can hold");
+      }
+    } else if (!keyword.empty() && keyword != "property" && keyword != "comment" && keyword != "obj_info") {
+      throw Error(where + "unknown PLY header line (expected format, element, property, comment or end_header)");
+    }
+    if (number > 100000) break;
+  }
+  throw Error(path + ": PLY header without 'end_header'");
+}
 
 }  // namespace
 
@@ -47,6 +88,9 @@ bool is_closed_and_oriented(const std::vector<Eigen::Vector3i>& triangles) {
 
 LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
   if (!std::ifstream(path).good()) throw Error(path + ": cannot open mesh file");
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   // Keep COLLADA's Z_UP models as authored: robot and building models are Z-up like the world,
   // while Assimp would otherwise turn them to its Y-up convention.

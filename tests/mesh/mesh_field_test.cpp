@@ -296,6 +296,13 @@ TEST(MeshField, RejectsBadMeshesWithTheirMessage) {
   EXPECT_THAT(expect_error({{"mesh_file", dir.file("none.stl")}}), HasSubstr("none.stl: cannot open"));
   EXPECT_THAT(expect_error({{"mesh_file", dir.write("g.stl", "solid x\n facet nonsense\n")}}), HasSubstr("g.stl: cannot read mesh"));
   EXPECT_THAT(expect_error({{"mesh_file", std::string()}}), HasSubstr("needs 'mesh_file'"));
+  // PLY headers that Assimp's loader spins on (a fuzzed header; a count no file can hold) are
+  // refused before it sees them.
+  EXPECT_THAT(expect_error({{"mesh_file", dir.write("h.ply", "ply\nformat ascii 1.0\nelemnt vertex 3\nend_header\n")}}),
+              HasSubstr("h.ply:3: unknown PLY header line"));
+  EXPECT_THAT(expect_error({{"mesh_file", dir.write("c.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                                             "4000000000\nproperty float x\nend_header\nabc")}}),
+              HasSubstr("c.ply:3: expected 'element NAME COUNT' with a count the file's"));
   std::mt19937 rng(15);
   EXPECT_THAT(expect_error({{"mesh_file", dir.write("open.obj", obj_text(random_soup(5, rng)))}, {"sign", std::string("signed")}}),
               HasSubstr("sign: signed needs a closed"));
