@@ -126,10 +126,10 @@ StageConfig read_stage(const YAML::Node& node, const std::string& file, const st
   return stage;
 }
 
-PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, const std::filesystem::path& base,
-                             PluginRegistry& registry) {
+// plugin_paths (loaded into the registry) and the field with its teacher: all that a field alone needs.
+PipelineConfig read_field_part(const YAML::Node& root, const std::string& file, const std::filesystem::path& base,
+                               PluginRegistry& registry) {
   yaml::require_map(root, file, "");
-  yaml::reject_unknown_keys(root, kTopLevelKeys, file, "");
   PipelineConfig config;
   config.source = file;
   if (const YAML::Node paths = root["plugin_paths"]) {
@@ -146,6 +146,14 @@ PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, co
   if (root["field"]["teacher"]) {
     config.field_teacher = read_component(root["field"], "teacher", "field", file, "field", registry);
   }
+  return config;
+}
+
+PipelineConfig read_pipeline(const YAML::Node& root, const std::string& file, const std::filesystem::path& base,
+                             PluginRegistry& registry) {
+  yaml::require_map(root, file, "");
+  yaml::reject_unknown_keys(root, kTopLevelKeys, file, "");
+  PipelineConfig config = read_field_part(root, file, base, registry);
   config.trajectory = read_component(root, "trajectory", "trajectory", file, "", registry);
   config.goal_selector = read_component(root, "goal_selector", "goal_selector", file, "", registry);
   if (root["global_planner"]) {
@@ -210,6 +218,13 @@ void substitute_params(Params& params, const std::string& pattern, const std::st
 
 PipelineConfig load_pipeline(const std::string& path, PluginRegistry& registry) {
   return read_pipeline(yaml::load_file(path), path, std::filesystem::absolute(path).parent_path(), registry);
+}
+
+PipelineConfig load_field_section(const std::string& path, PluginRegistry& registry) {
+  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
+  PipelineConfig config = read_field_part(yaml::load_file(path), path, base, registry);
+  substitute(config, "pipeline_dir", base.lexically_normal().string());
+  return config;
 }
 
 PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& origin, PluginRegistry& registry) {

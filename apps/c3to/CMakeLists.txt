@@ -4,9 +4,6 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cp
 # scenario's world file and start state for plan, validate and probe (commands.hpp).
 add_executable(c3to main.cpp outputs.cpp plan_setup.cpp ${command_sources})
 target_link_libraries(c3to PRIVATE c3to_framework c3to_octree_io CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
-# `c3to probe` reads a pipeline's field section alone with the framework's YAML readers.
-target_link_libraries(c3to PRIVATE yaml-cpp)
-target_include_directories(c3to PRIVATE ${PROJECT_SOURCE_DIR}/framework)
 install(TARGETS c3to EXPORT c3toTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `c3to plan` without --pipeline/--scenario plans the example S1 scenario with the example Ceres

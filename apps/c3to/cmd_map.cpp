@@ -125,12 +125,6 @@ PointCloud octomap_points(const std::string& path, double& resolution) {
   return cloud;
 }
 
-/// Whether `--param KEY=...` was given.
-bool param_given(const std::vector<std::string>& assignments, const std::string& key) {
-  return std::any_of(assignments.begin(), assignments.end(),
-                     [&](const std::string& a) { return a.rfind(key + "=", 0) == 0; });
-}
-
 /// --max-range is also the field's own `max_range` (when it has one and --param does not set
 /// it), so that a field's default range (voxel_esdf_field's 10 m) does not drop what the user
 /// asked to keep.
@@ -144,41 +138,6 @@ void apply_max_range(Params& params, const ParamSchema& schema, double max_range
   params.set("max_range", max_range);
 }
 
-/// Parses "key=value" against the class's schema: numbers, booleans, [x,y,z] lists or text.
-void set_param(Params& params, const ParamSchema& schema, const std::string& assignment,
-               const std::string& flag = "--param") {
-  const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos) throw Error(flag + " '" + assignment + "': expected key=value");
-  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  const ParamSpec* spec = schema.find(key);
-  if (spec == nullptr) {
-    const std::string hint = schema.closest(key);
-    throw Error(flag + ": unknown parameter '" + key + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
-  }
-  ParamValue value;
-  std::istringstream in(text);
-  switch (spec->type) {
-    case ParamType::kBool: value = text == "true" || text == "1"; break;
-    case ParamType::kInt: { std::int64_t v = 0; in >> v; value = v; break; }
-    case ParamType::kDouble: { double v = 0; in >> v; value = v; break; }
-    case ParamType::kString: value = text; break;
-    case ParamType::kVec3:
-    case ParamType::kDoubleList: {
-      std::vector<double> list;
-      std::string item;
-      std::istringstream items(text.front() == '[' ? text.substr(1, text.size() - 2) : text);
-      while (std::getline(items, item, ',')) list.push_back(std::stod(item));
-      value = list;
-      break;
-    }
-  }
-  if (!in && (spec->type == ParamType::kInt || spec->type == ParamType::kDouble)) {
-    throw Error(flag + " " + key + ": '" + text + "' is not " + spec->expectation());
-  }
-  const std::string problem = spec->check(value);
-  if (!problem.empty()) throw Error(flag + " " + key + ": expected " + problem);
-  params.set(key, value);
-}
 
 /// `--teacher PLUGIN[:key=value,...]` (commas inside [...] belong to the value): the field the
 /// mapped field learns from (FieldSource::set_teacher), fed the same clouds. Its bounds_min /
@@ -212,7 +171,7 @@ std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const 
   }
   if (!current.empty()) assignments.push_back(current);
   if (!param_given(assignments, "max_range")) apply_max_range(params, entry->schema, max_range, "--teacher " + name);
-  for (const std::string& a : assignments) set_param(params, entry->schema, a, "--teacher " + name);
+  params = params_from_assignments(entry->schema, name, assignments, params, "--teacher " + name);
   return registry.create<FieldSource>(name, params);
 }
 
@@ -224,7 +183,7 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
     throw Error(registry.unknown_class_message("field", o.field));
   }
   Params params = Params::defaults(entry->schema, "c3to map --param");
-  for (const std::string& p : o.params) set_param(params, entry->schema, p);
+  params = params_from_assignments(entry->schema, o.field, o.params, params, "--param");
   if (!param_given(o.params, "max_range")) apply_max_range(params, entry->schema, o.max_range, o.field);
   // A wrong output name is refused before any work, not after integrating.
   const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry);

@@ -6,7 +6,6 @@
 
 #include "commands.hpp"
 
-#include "api/yaml_read.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/io.hpp"
@@ -154,78 +153,23 @@ const ClassEntry& field_class(const PluginRegistry& registry, const std::string&
   return *entry;
 }
 
-/// `key: {plugin: NAME, params: {...}}` of a field, checked as the pipeline loader checks it.
-ComponentConfig read_field(const YAML::Node& parent, const std::string& key, const std::string& file,
-                           const std::string& context, const PluginRegistry& registry,
-                           const std::vector<std::string>& allowed_keys) {
-  const std::string here = context.empty() ? key : context + "." + key;
-  const YAML::Node node = yaml::child(parent, key, file, context, true);
-  yaml::require_map(node, file, here);
-  yaml::reject_unknown_keys(node, allowed_keys, file, here);
-  const YAML::Node plugin = yaml::child(node, "plugin", file, here, true);
-  ComponentConfig config;
-  config.plugin = yaml::read_string(plugin, file, here + ".plugin");
-  config.where = yaml::where(file, node);
-  const ClassEntry& entry = field_class(registry, config.plugin, yaml::where(file, plugin) + ": " + here + ".plugin: ");
-  config.params = yaml::read_params(node["params"], entry.schema, file, here + ".params");
-  return config;
-}
-
-/// The `field:` section (with its teacher) and `plugin_paths` of a pipeline file. The rest of
-/// the pipeline (trajectory, stages ...) plays no part in a probe, so it is neither required nor
-/// read: a file holding a field alone is a valid input.
-PipelineConfig read_field_section(const std::string& path, PluginRegistry& registry) {
-  const YAML::Node root = yaml::load_file(path);
-  yaml::require_map(root, path, "");
-  PipelineConfig config;
-  config.source = path;
-  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
-  if (const YAML::Node paths = root["plugin_paths"]) {
-    if (!paths.IsSequence()) throw Error(yaml::where(path, paths) + ": 'plugin_paths' must be a list of directories");
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      const std::filesystem::path p = yaml::read_string(paths[i], path, "plugin_paths[" + std::to_string(i) + "]");
-      config.plugin_paths.push_back((p.is_absolute() ? p : base / p).lexically_normal().string());
-    }
-  }
-  registry.index_search_path(config.plugin_paths);
-  register_builtin_classes(registry);
-  config.field = read_field(root, "field", path, "", registry, {"plugin", "params", "teacher"});
-  if (root["field"]["teacher"]) {
-    config.field_teacher = read_field(root["field"], "teacher", path, "field", registry, {"plugin", "params"});
-  }
-  substitute(config, "pipeline_dir", base.lexically_normal().string());
-  return config;
-}
-
 /// `--field NAME` with `--param key=value` (a list as [x,y,z]), checked against the class's
 /// schema as a pipeline's params are. A class that reads a world file (analytic_field) reads
 /// the scenario's unless --param names another world.
 PipelineConfig field_from_options(const std::string& name, const std::vector<std::string>& assignments,
                                   const PluginRegistry& registry) {
   const ClassEntry& entry = field_class(registry, name, "--field: ");
-  YAML::Node params(YAML::NodeType::Map);
-  for (const std::string& assignment : assignments) {
-    const std::size_t eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) throw Error("--param '" + assignment + "': expected key=value");
-    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-    if (params[key]) throw Error("--param " + key + ": given twice; expected each parameter once");
-    if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
-      YAML::Node list(YAML::NodeType::Sequence);
-      std::istringstream items(text.substr(1, text.size() - 2));
-      for (std::string item; std::getline(items, item, ',');) list.push_back(item);
-      params[key] = list;
-    } else {
-      params[key] = text;
-    }
-  }
-  if (entry.schema.find("world_file") != nullptr && !params["world_file"] && !params["world"]) {
-    params["world_file"] = "${scenario}";
+  Params params = params_from_assignments(entry.schema, name, assignments, Params::defaults(entry.schema, "--field " + name),
+                                          "--param");
+  if (entry.schema.find("world_file") != nullptr && !param_given(assignments, "world_file") &&
+      !param_given(assignments, "world")) {
+    params.set("world_file", std::string("${scenario}"));
   }
   PipelineConfig config;
   config.source = "--field " + name;
   config.field.plugin = name;
   config.field.where = "--field " + name;
-  config.field.params = yaml::read_params(params, entry.schema, "--param", name);
+  config.field.params = params;
   return config;
 }
 
@@ -297,7 +241,7 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
   PipelineConfig config = o.pipeline.empty() ? field_from_options(o.field, o.params, registry)
-                                             : read_field_section(o.pipeline, registry);
+                                             : load_field_section(o.pipeline, registry);
   std::optional<Scenario> scenario;
   std::optional<ScenarioWorldFile> world_file;
   if (!o.scenario.empty()) {

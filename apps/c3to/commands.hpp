@@ -94,6 +94,12 @@ inline CLI::Validator seed_number() {
       "INTEGER in [0, 2^63 - 1]");
 }
 
+/// Whether `--param KEY=...` is among the command line's assignments.
+inline bool param_given(const std::vector<std::string>& assignments, const std::string& key) {
+  return std::any_of(assignments.begin(), assignments.end(),
+                     [&](const std::string& a) { return a.rfind(key + "=", 0) == 0; });
+}
+
 /// The output directory of one run of plan, fly or bench (`option` names it in messages, e.g.
 /// "--out"), claimed before any work. Refuses the file-system root, system folders (/usr, /etc,
 /// /bin, /lib, ...) and the home folder itself, a path that is a file, and a directory that cannot

@@ -7,6 +7,7 @@
 #include <map>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <yaml-cpp/depthguard.h>
 
@@ -257,3 +258,38 @@ Params read_params(const YAML::Node& map, const ParamSchema& schema, const std::
 }
 
 }  // namespace c3to::yaml
+
+namespace c3to {
+
+Params params_from_assignments(const ParamSchema& schema, const std::string& owner,
+                               const std::vector<std::string>& assignments, Params params, const std::string& flag) {
+  // Each value goes through the reader of pipeline files, as the YAML scalar or list it would be
+  // there, so that a command line and a file accept and refuse the same text.
+  std::vector<std::string> given;
+  for (const std::string& assignment : assignments) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw Error(flag + " '" + assignment + "': expected key=value");
+    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    const ParamSpec* spec = schema.find(key);
+    if (spec == nullptr) {
+      const std::string hint = schema.closest(key);
+      throw Error(flag + ": unknown parameter '" + key + "' in '" + owner + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+    if (std::find(given.begin(), given.end(), key) != given.end()) {
+      throw Error(flag + " " + key + ": given twice; expected each parameter once");
+    }
+    given.push_back(key);
+    YAML::Node node;
+    if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
+      node = YAML::Node(YAML::NodeType::Sequence);
+      std::istringstream items(text.substr(1, text.size() - 2));
+      for (std::string item; std::getline(items, item, ',');) node.push_back(item);
+    } else {
+      node = YAML::Node(text);
+    }
+    params.set(key, yaml::read_param(node, *spec, flag, owner));
+  }
+  return params;
+}
+
+}  // namespace c3to

@@ -106,6 +106,13 @@ class Params {
   std::string origin_;
 };
 
+/// Command-line parameters ("key=value", a list as [x,y,z], e.g. from `--param`) of the class
+/// `owner` (named in messages) set over `params`, each read as the same value in a pipeline file's params would be: its type and range
+/// checked against `schema`, an unknown name refused with the closest known one, a key given
+/// twice refused. Throws c3to::Error starting with `flag` (e.g. "--param").
+Params params_from_assignments(const ParamSchema& schema, const std::string& owner,
+                               const std::vector<std::string>& assignments, Params params, const std::string& flag);
+
 /// Edit distance between two names (case-sensitive), used for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The candidate closest to `name`, or "" when none is within a third of its length (at least 2).

@@ -108,7 +108,11 @@ PipelineConfig for_vehicle(PipelineConfig config, double vehicle_radius_m);
 /// Reads and validates a pipeline file. Loads the file's plugin_paths into `registry` first, so
 /// that its classes are known. Throws c3to::Error with the location of the first problem.
 PipelineConfig load_pipeline(const std::string& path, PluginRegistry& registry);
-/// The same from text; `origin` names it in messages and relative plugin_paths resolve against
+/// Only the field of a pipeline file (`field:` with its teacher, and `plugin_paths`), checked as
+/// load_pipeline() checks them; the rest of the file is neither required nor read, so a file
+/// holding a field alone is valid (`c3to probe`).
+PipelineConfig load_field_section(const std::string& path, PluginRegistry& registry);
+/// The same as load_pipeline() from text; `origin` names it in messages and relative plugin_paths resolve against
 /// the current directory.
 PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& origin, PluginRegistry& registry);
 
