@@ -33,6 +33,7 @@ STYLES = {
 PLANE_STYLE = dict(facecolor="0.75", edgecolor="0.35", linewidth=0.8, hatch="..")
 BESIDE_STYLE = dict(fill=False, edgecolor="0.65", linewidth=0.6, linestyle="--")
 BESIDE_MARGIN_M = 1.0  # the side view fills what stands within this of the flown y range
+NEARBY_M = 3.0  # the views widen to show obstacles within this of the mission (a corridor's walls)
 
 
 def style_label(mapped, reaches):
@@ -66,6 +67,13 @@ class Flight:
         # them (a flight that stalls early still shows where its path went).
         points = np.vstack([self.xyz, self.path, self.goal[None, :]])
         self.lo, self.hi = points.min(axis=0) - 1.5, points.max(axis=0) + 1.5
+        # Obstacles near the mission widen the view up to NEARBY_M, so that what the planner
+        # steered clear of (a corridor's walls beside a straight flight) is in the picture.
+        near_lo, near_hi = self.lo - NEARBY_M, self.hi + NEARBY_M
+        for _, lo, hi in solids(world):
+            if np.all(hi >= near_lo) and np.all(lo <= near_hi):
+                self.lo = np.minimum(self.lo, np.maximum(lo, near_lo))
+                self.hi = np.maximum(self.hi, np.minimum(hi, near_hi))
         flown_y = self.xyz[:, 1] if len(self.xyz) else self.goal[1:2]
         self.beside = (float(flown_y.min()) - BESIDE_MARGIN_M, float(flown_y.max()) + BESIDE_MARGIN_M)
 
