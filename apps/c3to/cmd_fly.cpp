@@ -174,7 +174,7 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
   const double step = FlightOptions{}.step_s;
   const std::string per_step = "the simulation step is " + short_number(step) + " s";
   cmd->add_option("--replan-period", o->replan, "seconds between plans (at least one simulation step)")
-      ->check(number_in(step, 3600.0, "s", true, per_step + ", at most one plan per step"))
+      ->check(number_in(step, kMaxReplanningPeriod, "s", true, per_step + ", at most one plan per step"))
       ->capture_default_str();
   cmd->add_option("--speed", o->speed, "nominal speed in m/s (the planner's time scale)")
       ->check(number_in(0.0, kMaxSpeed, "m/s"))
@@ -184,7 +184,7 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--lidar-noise", o->lidar_noise,
                   "metres, the standard deviation of the LiDAR's Gaussian range noise (a VLP-16: about 0.03)")
-      ->check(number_in(0.0, kMaxNoise, "m", true))
+      ->check(number_in(0.0, kMaxRangeNoise, "m", true))
       ->capture_default_str();
   cmd->add_option("--prior-survey", o->prior_survey,
                   "metres between the poses from which the prior map (the world without its unmapped obstacles) is "

@@ -169,7 +169,7 @@ Command add_scan_command(CLI::App& app, const GlobalOptions&) {
   cmd->add_option("--max-range", o->max_range, "metres (default: the sensor's, 100 m LiDAR, 10 m depth)")
       ->check(positive_number());
   cmd->add_option("--noise", o->noise, "Gaussian range noise, 1 sigma in metres")
-      ->check(number_in(0.0, kMaxNoise, "m", true))
+      ->check(number_in(0.0, kMaxRangeNoise, "m", true))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the noise")->check(seed_number())->capture_default_str();
   return [o]() { return run_scan(*o); };

@@ -2,6 +2,7 @@
 // Each subcommand of the `c3to` tool registers itself on the CLI11 app; its callback returns the
 // process exit code through `exit_code`.
 
+#include "c3to/flight.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
@@ -45,10 +46,6 @@ inline CLI::Validator positive_number() {
       "NUMBER > 0");
 }
 
-/// Bounds of the physical options, shared where two subcommands take the same option.
-inline constexpr double kMaxSpeed = 100.0;         ///< m/s, --speed of fly and plan
-inline constexpr double kMaxNoise = 10.0;          ///< m, --lidar-noise of fly and --noise of scan
-inline constexpr double kMaxFlightTime = 86400.0;  ///< s, --max-time of fly (a simulated day)
 
 /// A number in at most six significant digits ("0.02", "86400", "1e+308").
 inline std::string short_number(double value) {

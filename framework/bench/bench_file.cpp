@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -56,13 +57,21 @@ int read_int(const YAML::Node& node, const std::string& file, const std::string&
   return static_cast<int>(v);
 }
 
-// map[key] into `value` when the key is given; it must be > 0.
+// map[key] into `value` when the key is given; it must be in (0, hi] (or [lo, hi] for lo > 0).
 void read_positive(const YAML::Node& map, const char* key, const std::string& file, const std::string& context,
-                   double& value) {
+                   double& value, double hi = std::numeric_limits<double>::max(), double lo = 0.0) {
   if (!map[key]) return;
   const std::string name = context + "." + key;
   value = yaml::read_double(map[key], file, name);
-  if (value <= 0.0) throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be > 0");
+  if (!(lo > 0.0 ? value >= lo : value > 0.0) || !(value <= hi)) {
+    std::ostringstream range;
+    if (hi == std::numeric_limits<double>::max()) {
+      range << "> 0";
+    } else {
+      range << "in " << (lo > 0.0 ? "[" : "(") << lo << ", " << hi << "]";
+    }
+    throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be " + range.str() + ", got " + map[key].Scalar());
+  }
 }
 
 struct Override {
@@ -288,7 +297,13 @@ LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const s
   if (node["vertical_fov_max_deg"]) o.vertical_fov_max_deg = yaml::read_double(node["vertical_fov_max_deg"], file, context + ".vertical_fov_max_deg");
   if (node["min_range"]) o.min_range = yaml::read_double(node["min_range"], file, context + ".min_range");
   if (node["max_range"]) o.max_range = yaml::read_double(node["max_range"], file, context + ".max_range");
-  if (node["range_noise_stddev"]) o.range_noise_stddev = yaml::read_double(node["range_noise_stddev"], file, context + ".range_noise_stddev");
+  if (node["range_noise_stddev"]) {
+    o.range_noise_stddev = yaml::read_double(node["range_noise_stddev"], file, context + ".range_noise_stddev");
+    if (!(o.range_noise_stddev >= 0.0 && o.range_noise_stddev <= kMaxRangeNoise)) {
+      throw Error(yaml::where(file, node["range_noise_stddev"]) + ": '" + context + ".range_noise_stddev' must be in [0, " +
+                  std::to_string(static_cast<int>(kMaxRangeNoise)) + "] m, got " + node["range_noise_stddev"].Scalar());
+    }
+  }
   try {
     Lidar check(o);  // the sensor's own range checks, reported at the bench file's entry
   } catch (const Error& e) {
@@ -515,7 +530,10 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
   }
   if (root["nominal_speed"]) {
     spec.nominal_speed = yaml::read_double(root["nominal_speed"], path, "nominal_speed");
-    if (spec.nominal_speed <= 0.0) throw Error(yaml::where(path, root["nominal_speed"]) + ": 'nominal_speed' must be > 0");
+    if (!(spec.nominal_speed > 0.0 && spec.nominal_speed <= kMaxSpeed)) {
+      throw Error(yaml::where(path, root["nominal_speed"]) + ": 'nominal_speed' must be in (0, " +
+                  std::to_string(static_cast<int>(kMaxSpeed)) + "] m/s, got " + root["nominal_speed"].Scalar());
+    }
   }
   if (const YAML::Node start = root["start"]) {
     // A flight always plans from the vehicle's state; accuracy mode does not plan.
@@ -555,10 +573,12 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
       spec.flight_global_replan_when_stuck =
           read_int(flight["global_replan_when_stuck"], path, "flight.global_replan_when_stuck", 0, 1000);
     }
-    read_positive(flight, "max_time_s", path, "flight", spec.flight_max_time_s);
-    read_positive(flight, "replanning_period_s", path, "flight", spec.flight_replanning_period_s);
-    read_positive(flight, "step_s", path, "flight", spec.flight_step_s);
-    read_positive(flight, "lidar_rate_hz", path, "flight", spec.flight_lidar_rate_hz);
+    // As c3to fly's options: plans and scans happen on whole steps, at most one per step.
+    read_positive(flight, "max_time_s", path, "flight", spec.flight_max_time_s, kMaxFlightTime);
+    read_positive(flight, "step_s", path, "flight", spec.flight_step_s, 1.0);
+    read_positive(flight, "replanning_period_s", path, "flight", spec.flight_replanning_period_s,
+                  kMaxReplanningPeriod, spec.flight_step_s);
+    read_positive(flight, "lidar_rate_hz", path, "flight", spec.flight_lidar_rate_hz, 1.0 / spec.flight_step_s);
     if (flight["prior_survey_m"]) {
       spec.flight_prior_survey_m = yaml::read_double(flight["prior_survey_m"], path, "flight.prior_survey_m");
       if (spec.flight_prior_survey_m < 0.0) {

@@ -3,6 +3,7 @@
 #include "api/yaml_read.hpp"
 #include "c3to/error.hpp"
 #include "c3to/io.hpp"
+#include "c3to/pipeline.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -182,7 +183,13 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   const bool indoor = generator && generator["type"] && generator["type"].IsScalar() && generator["type"].Scalar() == "indoor";
   if (!indoor) s.start = yaml::read_vec3(yaml::child(root, "start", file, "", true), file, "start");
   if (const YAML::Node v = root["start_velocity"]) s.start_velocity = yaml::read_vec3(v, file, "start_velocity");
-  if (const YAML::Node r = root["robot_radius"]) s.robot_radius = read_positive(r, file, "robot_radius");
+  if (const YAML::Node r = root["robot_radius"]) {
+    s.robot_radius = read_positive(r, file, "robot_radius");
+    if (s.robot_radius > kMaxRobotRadius) {
+      throw Error(yaml::where(file, r) + ": 'robot_radius' must be a length in metres in (0, " +
+                  std::to_string(static_cast<int>(kMaxRobotRadius)) + "], got " + r.Scalar());
+    }
+  }
 
   const YAML::Node inline_path = root["global_path"];
   const YAML::Node path_file = root["global_path_file"];

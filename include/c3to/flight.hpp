@@ -70,6 +70,13 @@ inline LidarOptions default_survey_lidar() {
   return o;
 }
 
+/// Physical bounds of the flight options, shared by `c3to fly`'s options and a bench file's
+/// `flight:` section, so that both accept and refuse the same values.
+inline constexpr double kMaxFlightTime = 86400.0;      ///< s, max_time_s (a simulated day)
+inline constexpr double kMaxReplanningPeriod = 3600.0; ///< s, replanning_period_s
+inline constexpr double kMaxSpeed = 100.0;             ///< m/s, nominal_speed
+inline constexpr double kMaxRangeNoise = 10.0;         ///< m, a LiDAR's range_noise_stddev
+
 struct FlightOptions {
   /// Simulated seconds per follower step (default 0.02): the vehicle state and its ground-truth
   /// clearance are recorded at this period. > 0.

@@ -152,6 +152,22 @@ check "fly --replan-period below the step" 2 "--replan-period" "1e-9" "simulatio
   fly --replan-period 1e-9 --out out/fly
 check "fly --lidar-rate above one scan per step" 2 "--lidar-rate" "(0, 50]" "0.02 s" -- fly --lidar-rate 1000 --out out/fly
 check "plan --repeat above its maximum" 2 "--repeat" "100000" -- plan --repeat 100001 --out out/plan
+# A bench file's flight section takes the same ranges as fly's options.
+bench_with() {
+  printf 'name: b\nmode: fly\n%s\npipelines:\n  - {file: %s}\nscenarios:\n  - {file: %s}\n' "$1" "$pipeline" "$scenario"
+}
+bench_with 'flight: {max_time_s: 1e308}' >bench_time.yaml
+check "bench flight.max_time_s 1e308" 2 "bench_time.yaml:3:22: 'flight.max_time_s'" "(0, 86400], got 1e308" -- \
+  bench bench_time.yaml --out out/bench_time
+bench_with 'flight: {replanning_period_s: 1e-9}' >bench_period.yaml
+check "bench flight.replanning_period_s below the step" 2 "'flight.replanning_period_s' must be in [0.02, 3600]" -- \
+  bench bench_period.yaml --out out/bench_period
+bench_with 'flight: {lidar_rate_hz: 1000}' >bench_rate.yaml
+check "bench flight.lidar_rate_hz above one scan per step" 2 "'flight.lidar_rate_hz' must be in (0, 50]" -- \
+  bench bench_rate.yaml --out out/bench_rate
+bench_with 'nominal_speed: 1e308' >bench_speed.yaml
+check "bench nominal_speed 1e308" 2 "bench_speed.yaml:3:16: 'nominal_speed' must be in (0, 100]" -- \
+  bench bench_speed.yaml --out out/bench_speed
 
 # --- outputs ---------------------------------------------------------------------------------
 for folder in / /usr /etc /bin /lib; do
@@ -215,6 +231,9 @@ check "robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100], g
   validate radius.yaml --schema-only
 check "plan with robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100]" -- \
   plan --pipeline radius.yaml --scenario "$scenario" --out out/radius
+sed 's/^start: .*/&\nrobot_radius: 1e308/' "$scenario" >radius_scenario.yaml
+check "a scenario's robot_radius 1e308" 2 "radius_scenario.yaml:4:15: 'robot_radius'" "in (0, 100], got 1e308" -- \
+  plan --scenario radius_scenario.yaml --out out/radius_scenario
 sed 's/size: \[6.0, 6.0, 3.2\]/size: [1e308, 6.0, 3.2]/' "$pipeline" >window.yaml
 check "local_window size 1e308" 2 "window.yaml:13:23: 'local_window.size[0]'" "in (0, 1000], got 1e308" -- \
   validate window.yaml --schema-only
