@@ -424,6 +424,33 @@ TEST(MapCli, AnOctomapIsMappedFromItsOccupiedVoxels) {
       << refused.output;
 }
 
+// A solid block is stored pruned (one leaf for 2 x 2 x 2 or more voxels); mapping the .bt gives
+// every voxel it covers, not one point per stored leaf.
+TEST(MapCli, AnOctomapsPrunedLeavesGiveEveryVoxelTheyCover) {
+  c3to::test::TempDir dir;
+  // 8 x 8 x 8 voxel centres of 0.1 m in [1.6, 2.4) x [0, 0.8) x [0, 0.8): aligned to the keys of
+  // a 0.8 m node, so OctoMap can prune the whole block.
+  c3to::PointCloud block;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) block.points.emplace_back(1.65 + 0.1 * i, 0.05 + 0.1 * j, 0.05 + 0.1 * k);
+  const std::string cloud = dir.file("block.xyz");
+  c3to::io::write_xyz(cloud, block);
+  const std::string bt = dir.file("block.bt");
+  ASSERT_EQ(run("map " + cloud + " -o " + bt + " --sensor 0 0.4 0.4 --param resolution=0.1").exit_code, 0);
+  const auto info = run("info " + bt);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  const std::size_t at = info.output.find(" occupied, ");
+  ASSERT_NE(at, std::string::npos) << info.output;
+  const std::size_t open = info.output.rfind('(', at);
+  const std::size_t stored = std::stoul(info.output.substr(open + 1, at - open - 1));
+  EXPECT_LT(stored, 512u) << "the block was not stored pruned, so this test checks nothing\n" << info.output;
+  const auto out = run("map " + bt + " --field voxel_esdf_field --param voxel_size=0.1 --sensor 0 0.4 0.4 -o " +
+                       dir.file("block.c3vox"));
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_NE(out.output.find(" 512 occupied voxels of 0.1 m taken as points"), std::string::npos) << out.output;
+}
+
 // (0, 0, 0) is a LiDAR driver's "no return" in a sensor's cloud only: in a mesh it is geometry.
 TEST(MapCli, AMeshVertexAtTheOriginIsKept) {
   c3to::test::TempDir dir;
