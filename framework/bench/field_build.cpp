@@ -72,7 +72,7 @@ const BuiltField& FieldCache::get(const PipelineConfig& pipeline, const BenchSce
     const std::vector<SensorScan> scans = mapping_scans(scenario, seed, truth);
     begin = std::chrono::steady_clock::now();
     for (const SensorScan& scan : scans) {
-      updater->integrate(scan.cloud, scan.sensor);
+      updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
       // Lock-step, as a simulated flight: each scan is mapped (a neural field trained on it)
       // before the next arrives, so an online learner gets one round per scan.
       updater->wait_until_current();

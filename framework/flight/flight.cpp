@@ -259,7 +259,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         }
       } else {
         const auto begin = Clock::now();
-        updater->integrate(scan.cloud, scan.sensor);
+        updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
         map_ms.push_back(ms_since(begin));
         const auto wait_begin = Clock::now();
         updater->wait_until_current();

@@ -93,7 +93,7 @@ void MappingThread::run() {
     std::string failed;
     try {
       const auto begin = std::chrono::steady_clock::now();
-      updater_.integrate(job.first.cloud, job.first.sensor);
+      updater_.integrate_with_free_rays(job.first.cloud, job.first.free_ray_ends, job.first.sensor);
       integrate = ms_since(begin);
       const auto wait_begin = std::chrono::steady_clock::now();
       updater_.wait_until_current();

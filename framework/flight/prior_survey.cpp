@@ -24,7 +24,7 @@ int survey_prior_map(MapUpdater& updater, const Scenario& scenario, const std::v
     sensor.position = waypoints[i] + mount.position;
     sensor.orientation = mount.orientation;
     const SensorScan scan = file_truth ? survey_lidar.capture(*file_truth, sensor) : survey_lidar.capture(prior, sensor);
-    updater.integrate(scan.cloud, scan.sensor);
+    updater.integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
     updater.wait_until_current();
     ++scans;
   }

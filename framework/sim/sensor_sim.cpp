@@ -144,7 +144,13 @@ SensorScan RangeSensor::finish(const Eigen::VectorXd& ranges, const Points& worl
   std::normal_distribution<double> noise(0.0, noise_stddev_ > 0.0 ? noise_stddev_ : 1.0);  // unused when 0
   for (Eigen::Index i = 0; i < ranges.size(); ++i) {
     double range = ranges[i];
-    if (!(range <= max_range_) || range < min_range_) {
+    if (!(range <= max_range_)) {
+      // No return: nothing within max_range along this ray.
+      ++scan.misses;
+      scan.free_ray_ends.points.push_back(sensor.position + max_range_ * world_directions.col(i));
+      continue;
+    }
+    if (range < min_range_) {  // a return too close to measure: no point, and no free space either
       ++scan.misses;
       continue;
     }

@@ -87,6 +87,10 @@ struct IntegrationReport {
   std::size_t points_rejected_too_far = 0;         ///< farther than the field's maximum range
   std::size_t points_rejected_outside_bounds = 0;  ///< outside the field's mapped region (bounds)
   std::size_t points_rejected_capacity = 0;  ///< skipped because the map reached its memory cap
+  std::size_t free_rays_used = 0;     ///< free rays (integrate_with_free_rays) that cleared space
+  std::size_t free_rays_ignored = 0;  ///< free rays not used: the field takes none (or they are
+                                      ///< turned off), or the ray is non-finite, at the sensor, or
+                                      ///< outside the field's bounds
   double time_ms = 0.0;
 };
 
@@ -108,6 +112,23 @@ class MapUpdater {
   /// Integrates a cloud in the world frame, observed from `sensor`. Throws c3to::Error for a
   /// pose with a non-unit quaternion; skips and counts non-finite or out-of-range points.
   virtual IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) = 0;
+  /// Integrates one scan: the returns `cloud` as integrate() does, and the rays that returned
+  /// nothing, each given by its end point in `free_ray_ends` (a simulated sensor's
+  /// SensorScan::free_ray_ends: the point at its max_range). A free ray is evidence of free space
+  /// from the sensor to min(its length, the field's own max_range) and marks no surface at its
+  /// end (Voxblox's allow_clear, OctoMap's rays beyond maxrange). A field using them
+  /// (voxel_esdf_field, octomap_field with `free_rays: true`, their default; siren_field hands
+  /// them to its teacher) lets them turn unobserved space into observed free space, never clear
+  /// what a return marked: a voxel a return of the same scan or the map holds as (near) a surface
+  /// stays as it is. Without that evidence an open world (no floor, no walls: most rays return
+  /// nothing) stays unobserved between its obstacles. The default ignores the free rays (counted
+  /// in free_rays_ignored) and integrates `cloud` alone.
+  virtual IntegrationReport integrate_with_free_rays(const PointCloud& cloud, const PointCloud& free_ray_ends,
+                                                     const Pose& sensor) {
+    IntegrationReport report = integrate(cloud, sensor);
+    report.free_rays_ignored += free_ray_ends.size();
+    return report;
+  }
   /// Blocks until every integrated cloud is reflected in snapshot() (lock-step simulation).
   /// Backends that update synchronously return at once.
   virtual void wait_until_current() {}

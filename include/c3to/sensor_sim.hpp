@@ -7,8 +7,10 @@
 // Ray casting is exact on analytic worlds: each primitive (sphere, box, cylinder, plane) is
 // intersected in closed form and the first entry into the union of solids is the hit (see
 // cast_ray). Meshes and boxes are cast through Embree (single precision: hits agree with the
-// exact ones to about 1e-6 of the range). Misses (nothing within max_range) produce no point;
-// they are counted in SensorScan::misses.
+// exact ones to about 1e-6 of the range). Misses produce no point; they are counted in
+// SensorScan::misses, and a ray with nothing within max_range (no return) adds its point at
+// max_range to SensorScan::free_ray_ends: the space along it is free, with no surface at its end
+// (MapUpdater::integrate_with_free_rays). A hit closer than min_range is a miss but no free ray.
 //
 // Frames (docs/simulation.md): sensor frame x forward, y left, z up (the ROS convention); the
 // sensor pose maps sensor-frame vectors to the world frame, so an identity orientation looks
@@ -27,7 +29,7 @@
 //   o.range_noise_stddev = 0.01;
 //   c3to::DepthCamera camera(o);
 //   c3to::SensorScan scan = camera.capture(world, pose);
-//   map_updater->integrate(scan.cloud, scan.sensor);
+//   map_updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
 
 #include "c3to/ground_truth.hpp"
 #include "c3to/types.hpp"
@@ -50,6 +52,9 @@ struct SensorScan {
   Pose sensor;             ///< the pose the scan was taken from (pass it to integrate())
   std::size_t rays = 0;    ///< rays cast
   std::size_t misses = 0;  ///< rays with no hit in [min_range, max_range]
+  /// For every ray with no hit within max_range (no return; a subset of the misses), the point
+  /// at max_range along it, in the world frame: free space from the sensor to there, no surface.
+  PointCloud free_ray_ends;
 };
 
 /// A pinhole depth camera. Pixel (u, v), u = 0 at the image's left and v = 0 at its top, looks

@@ -153,6 +153,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s.real("clamping_max", 0.971, "upper occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
     s.real("occupancy_threshold", 0.5, "voxels above this probability are occupied").range(0.0, 1.0);
     s.flag("discretize", false, "merge rays ending in the same voxel before ray casting (faster for dense clouds)");
+    s.flag("free_rays", true,
+           "rays that returned nothing (a scan's free rays) clear the voxels they pass up to min(their length, "
+           "max_range), mark no end, and never clear a voxel this scan or the map holds occupied; false: ignored (a "
+           "LiDAR that reports dark or specular surfaces as no return)");
     s.real("rolling_margin", 0.0,
            "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
            "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
@@ -180,6 +184,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
         max_range_(p.real("max_range")),
         min_range_(p.real("min_range")),
         discretize_(p.flag("discretize")),
+        free_rays_(p.flag("free_rays")),
         memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0),
         rolling_margin_(p.real("rolling_margin")) {
     const auto start = Clock::now();
@@ -238,6 +243,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   MapUpdater* map_updater() override { return this; }
 
   IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) override {
+    return integrate_with_free_rays(cloud, PointCloud{}, sensor);
+  }
+
+  IntegrationReport integrate_with_free_rays(const PointCloud& cloud, const PointCloud& free_ray_ends,
+                                             const Pose& sensor) override {
     if (std::abs(sensor.orientation.norm() - 1.0) > 1e-6) {
       throw Error("octomap_field: sensor pose orientation is not a unit quaternion (norm " +
                   std::to_string(sensor.orientation.norm()) + ")");
@@ -277,7 +287,20 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
                    sensor_in_range ? "their rays end" : "the sensor position lies", tree_->getResolution(), -half, half);
     }
     std::lock_guard<std::mutex> lock(map_mutex_);
-    tree_->insertPointCloud(scan, to_octomap(sensor.position), max_range_, false, discretize_);
+    if (free_ray_ends.empty()) {
+      tree_->insertPointCloud(scan, to_octomap(sensor.position), max_range_, false, discretize_);
+    } else {
+      // insertPointCloud's own steps, with the free rays' keys joining the free cells.
+      octomap::KeySet free_cells, occupied_cells;
+      if (discretize_) {
+        tree_->computeDiscreteUpdate(scan, to_octomap(sensor.position), free_cells, occupied_cells, max_range_);
+      } else {
+        tree_->computeUpdate(scan, to_octomap(sensor.position), free_cells, occupied_cells, max_range_);
+      }
+      add_free_rays(free_ray_ends, sensor.position, sensor_in_range, occupied_cells, free_cells, report);
+      for (const octomap::OcTreeKey& key : free_cells) tree_->updateNode(key, false, false);
+      for (const octomap::OcTreeKey& key : occupied_cells) tree_->updateNode(key, true, false);
+    }
     if (publishing_ && tree_->size() > 0) refresh_edt();  // an empty map has no box to follow
     report.time_ms = ms_since(start);
     return report;
@@ -399,6 +422,54 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   /// Half the edge of the cube, centred on the origin, that the octree's 16-bit keys address
   /// (3276.8 m at 0.1 m): [-half, half) on each axis.
+  /// Adds to `free_cells` the voxels the free rays pass (origin -> end, cut at max_range; the
+  /// end voxel is not included, as OctoMap's rays) up to the first voxel this scan marks occupied
+  /// or the map holds occupied: a ray that returned nothing clears unobserved and free space
+  /// only, never a return's obstacle nor what lies behind it. With `discretize` rays ending in the same voxel are
+  /// cast once. Called with map_mutex_ held.
+  void add_free_rays(const PointCloud& ends, const Vec3& origin, bool origin_in_range,
+                     const octomap::KeySet& occupied_cells, octomap::KeySet& free_cells, IntegrationReport& report) const {
+    if (!free_rays_) {
+      report.free_rays_ignored += ends.size();
+      return;
+    }
+    octomap::KeySet cast_ends, skipped;
+    octomap::KeyRay ray;
+    const float clamped_free = tree_->getClampingThresMinLog();
+    for (const Vec3& point : ends.points) {
+      const double length = (point - origin).norm();
+      if (!point.allFinite() || !(length > 0.0) || !origin_in_range) {
+        ++report.free_rays_ignored;
+        continue;
+      }
+      const Vec3 end = max_range_ >= 0.0 && length > max_range_ ? Vec3(origin + (point - origin) * (max_range_ / length)) : point;
+      octomap::OcTreeKey end_key;
+      if (!in_key_range(end) || !tree_->coordToKeyChecked(to_octomap(end), end_key)) {
+        ++report.free_rays_ignored;
+        continue;
+      }
+      ++report.free_rays_used;
+      if (discretize_ && !cast_ends.insert(end_key).second) continue;
+      if (!tree_->computeRayKeys(to_octomap(origin), to_octomap(end), ray)) continue;
+      // The ray stops at the first voxel this scan or the map holds occupied: it says nothing
+      // of what lies behind (a dark surface, or an obstacle that left: returns clear that).
+      for (const octomap::OcTreeKey& key : ray) {
+        // Checked already (rays overlap near the sensor).
+        if (free_cells.count(key) > 0 || skipped.count(key) > 0) continue;
+        if (occupied_cells.count(key) > 0) break;
+        const octomap::OcTreeNode* node = tree_->search(key);
+        if (node != nullptr && tree_->isNodeOccupied(node)) break;
+        // A voxel at the lower clamp would not change: leaving it out spares its update (most of
+        // the open space around a vehicle after a few scans).
+        if (node != nullptr && node->getLogOdds() <= clamped_free) {
+          skipped.insert(key);
+          continue;
+        }
+        free_cells.insert(key);
+      }
+    }
+  }
+
   double key_range() const { return tree_->getResolution() * double(1u << (tree_->getTreeDepth() - 1)); }
 
   bool in_key_range(const Vec3& p) const {
@@ -638,6 +709,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double max_range_;
   double min_range_;
   bool discretize_;
+  bool free_rays_;
   double memory_limit_;
   double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
   bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it

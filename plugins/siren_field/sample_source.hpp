@@ -18,6 +18,7 @@ struct Scan {
   std::vector<Vec3> hits;  ///< finite points within max_range
   Pose sensor;
   PointCloud cloud;        ///< as given, for the teacher
+  PointCloud free_ray_ends;  ///< the scan's rays that returned nothing, as given, for the teacher
 };
 
 class SampleSource {

@@ -73,6 +73,13 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   }
 
   IntegrationReport integrate(const PointCloud& cloud, const Pose& sensor) override {
+    return integrate_with_free_rays(cloud, PointCloud{}, sensor);
+  }
+
+  // The network learns from the returns alone; the free rays go to the teacher (whose map uses
+  // them as it says), so they are kept with the scan and not counted here.
+  IntegrationReport integrate_with_free_rays(const PointCloud& cloud, const PointCloud& free_ray_ends,
+                                             const Pose& sensor) override {
     const auto start = std::chrono::steady_clock::now();
     if (std::abs(sensor.orientation.norm() - 1.0) > 1e-6) {
       throw Error(config_.origin + ": integrate: the sensor pose's quaternion has norm " +
@@ -83,6 +90,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     Scan scan;
     scan.sensor = sensor;
     scan.cloud = cloud;
+    scan.free_ray_ends = free_ray_ends;
     scan.hits.reserve(cloud.size());
     for (const Vec3& p : cloud.points) {
       if (!p.allFinite()) {
@@ -142,7 +150,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     }
     MapUpdater* teacher_updater = teacher ? teacher->map_updater() : nullptr;
     for (const Scan& scan : scans) {
-      if (teacher_updater) teacher_updater->integrate(scan.cloud, scan.sensor);
+      if (teacher_updater) teacher_updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
       samples_.add_scan(scan);
     }
     FieldPtr teacher_field;

@@ -25,6 +25,10 @@ struct Config {
   double min_range = 0.1;             ///< metres; closer points are skipped and counted
   double max_range = 10.0;            ///< metres; farther points are skipped and counted
   double free_ray_radius_voxels = 0.3;  ///< free-space updates need the ray this close to the centre
+  /// Rays that returned nothing (integrate_with_free_rays) carve free space up to
+  /// min(their length, max_range), never a surface; false: they are ignored (a LiDAR that reports
+  /// dark or specular surfaces as no return).
+  bool free_rays = true;
   double max_weight = 1000.0;         ///< cap of the accumulated TSDF weight
   bool weight_dropoff = true;         ///< linear weight drop behind the surface
   double esdf_max_distance = 2.0;     ///< metres; the ESDF is propagated this far

@@ -29,7 +29,8 @@ TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
   }
 }
 
-void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, TsdfFrameResult& result) {
+void TsdfIntegrator::integrate(const PointCloud& cloud, const PointCloud& free_ray_ends, const Vec3& origin,
+                               TsdfFrameResult& result) {
   const std::vector<Vec3>& points = cloud.points;
   std::vector<char> use(points.size(), 0);
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -58,7 +59,95 @@ void TsdfIntegrator::integrate(const PointCloud& cloud, const Vec3& origin, Tsdf
     const bool has_normal = config_.non_projective && normals_.normal_at(points[k], &n);
     if (cast(origin, ray / range, range, has_normal ? &n : nullptr, result)) ++result.points_used;
   }
+  // After the returns, so that the voxels in their bands are known (kReturnBand).
+  for (const Vec3& end : free_ray_ends.points) {
+    const Vec3 ray = end - origin;
+    const double length = ray.norm();
+    if (!end.allFinite() || !(length > 0.0)) {
+      ++result.free_rays_ignored;
+      continue;
+    }
+    if (cast_free(origin, ray / length, std::min(length, config_.max_range), result)) {
+      ++result.free_rays_used;
+    } else {
+      ++result.free_rays_ignored;
+    }
+  }
   merge(result);
+}
+
+bool TsdfIntegrator::clip(const Vec3& origin, const Vec3& dir, double* t0, double* t1) const {
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(dir[a]) < 1e-12) {
+      if (origin[a] < clip_box_.min[a] || origin[a] > clip_box_.max[a]) return false;
+      continue;
+    }
+    double ta = (clip_box_.min[a] - origin[a]) / dir[a];
+    double tb = (clip_box_.max[a] - origin[a]) / dir[a];
+    if (ta > tb) std::swap(ta, tb);
+    *t0 = std::max(*t0, ta);
+    *t1 = std::min(*t1, tb);
+  }
+  return *t0 < *t1;
+}
+
+bool TsdfIntegrator::cast_free(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result) {
+  double t0 = 0.0, t1 = range;
+  if (!clip(origin, dir, &t0, &t1)) return false;
+  const double v = grid_.voxel_size();
+  const float plateau = 0.99f * static_cast<float>(config_.truncation());
+  // Amanatides-Woo from the sensor end outwards.
+  const Vec3 start = origin + (t0 + 1e-9) * dir;
+  Index3 vox = grid_.voxel_of(start);
+  int step[3];
+  double s_max[3], s_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    if (dir[a] > 0) {
+      step[a] = 1;
+      s_max[a] = ((vox[a] + 1) * v - start[a]) / dir[a];
+      s_delta[a] = v / dir[a];
+    } else if (dir[a] < 0) {
+      step[a] = -1;
+      s_max[a] = (vox[a] * v - start[a]) / dir[a];
+      s_delta[a] = -v / dir[a];
+    } else {
+      step[a] = 0;
+      s_max[a] = s_delta[a] = std::numeric_limits<double>::infinity();
+    }
+  }
+  const double length = t1 - t0;
+  Index3 block_key = grid_.block_of(vox);
+  Block* block = block_for(nullptr, block_key, result);
+  while (true) {
+    if (!block) return false;  // the memory cap
+    const int i = grid_.local_index(vox);
+    const Vec3 c = (vox.cast<double>().array() + 0.5).matrix() * v;
+    const double along = (c - origin).dot(dir);
+    // Only voxels the ray passes near the centre of, and not beyond its end.
+    if (along <= range && ((c - origin) - along * dir).squaredNorm() <= free_clip_sq_) {
+      const TsdfVoxel& stored = block->tsdf[i];
+      Accumulator& acc = accumulator(block, i);
+      // Inside what the map or this scan's returns hold as an obstacle the ray stops: it says
+      // nothing of the obstacle's unseen interior (a dark surface, or one that left: the returns
+      // that pass through it clear it).
+      if ((stored.weight > 0.0f && stored.distance < 0.0f) || (acc.normal_state & kReturnInside)) break;
+      const bool stored_surface = stored.weight > 0.0f && stored.distance < plateau;
+      if (!stored_surface && !(acc.normal_state & kReturnBand)) {
+        acc.sum_wd += static_cast<float>(config_.truncation());
+        acc.sum_w += 1.0f;
+      }
+    }
+    const int axis = s_max[0] < s_max[1] ? (s_max[0] < s_max[2] ? 0 : 2) : (s_max[1] < s_max[2] ? 1 : 2);
+    if (s_max[axis] > length) break;
+    vox[axis] += step[axis];
+    s_max[axis] += s_delta[axis];
+    const Index3 key = grid_.block_of(vox);
+    if (key != block_key) {
+      block = block_for(block, key, result);
+      block_key = key;
+    }
+  }
+  return true;
 }
 
 Block* TsdfIntegrator::block_for(Block* current, const Index3& key, TsdfFrameResult& result) {
@@ -212,6 +301,8 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
         }
       }
       if (weight == 0.0f) ++result.grazing_updates;
+      if (value <= trunc) acc.normal_state |= kReturnBand;
+      if (value < 0.0) acc.normal_state |= kReturnInside;
       if (value > trunc) {
         // Free space. A ray that only clips a corner of the voxel says little about its centre,
         // and next to a silhouette such rays would carve voxels whose centre is inside a solid.

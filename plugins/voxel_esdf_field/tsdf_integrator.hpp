@@ -25,6 +25,8 @@ struct TsdfFrameResult {
   std::size_t points_outside_bounds = 0;  ///< rays that miss the bounds
   std::size_t points_over_capacity = 0; ///< rays cut short because the memory cap was reached
   std::size_t grazing_updates = 0;      ///< voxel updates rejected for a grazing ray
+  std::size_t free_rays_used = 0;       ///< free rays that were traversed
+  std::size_t free_rays_ignored = 0;    ///< free rays non-finite, at the sensor, missing the bounds or over capacity
   std::vector<Block*> touched;          ///< blocks whose TSDF changed
   std::vector<Block*> created;          ///< blocks allocated by this frame
 };
@@ -35,8 +37,14 @@ constexpr std::size_t kAccumulatorBytes = 12;
 class TsdfIntegrator {
  public:
   TsdfIntegrator(const Config& config, VoxelGrid& grid);
-  /// `origin` must be finite (checked by the caller).
-  void integrate(const PointCloud& cloud, const Vec3& origin, TsdfFrameResult& result);
+  /// `origin` must be finite (checked by the caller). `free_ray_ends` are the end points of rays
+  /// that returned nothing: each carves free space (the truncation value, weight 1) along
+  /// origin -> end up to min(its length, max_range), in the voxels whose centre it passes within
+  /// free_ray_radius_voxels, and marks no surface. It leaves alone every voxel that the map holds
+  /// within the truncation band (near or behind a surface) and every voxel within the band of one
+  /// of this cloud's returns, and it stops at the first such voxel behind a surface: a no-return
+  /// never clears what a return marked, nor the unseen inside of an obstacle.
+  void integrate(const PointCloud& cloud, const PointCloud& free_ray_ends, const Vec3& origin, TsdfFrameResult& result);
   std::size_t max_blocks() const { return max_blocks_; }
 
  private:
@@ -47,10 +55,19 @@ class TsdfIntegrator {
     std::uint8_t normal_state = 0;  ///< one of kNormal*
   };
   static constexpr std::uint8_t kNormalUnknown = 0, kNormalValid = 1, kNormalNone = 2, kNormalMask = 3;
+  /// Flag in normal_state: a return of this frame reached the voxel within its truncation band.
+  static constexpr std::uint8_t kReturnBand = 4;
+  /// Flag in normal_state: a return of this frame put the voxel behind its surface.
+  static constexpr std::uint8_t kReturnInside = 8;
   static_assert(sizeof(Accumulator) == kAccumulatorBytes, "bytes_per_block() counts the accumulator");
 
   bool cast(const Vec3& origin, const Vec3& dir, double range, const Eigen::Vector3f* hit_normal,
             TsdfFrameResult& result);
+  /// One free ray from `origin` along unit `dir` for `range` metres (see integrate()); false
+  /// when it misses the map box or reaches the memory cap.
+  bool cast_free(const Vec3& origin, const Vec3& dir, double range, TsdfFrameResult& result);
+  /// Clips origin + t dir, t in [t0, t1], to the map box; false when nothing is left.
+  bool clip(const Vec3& origin, const Vec3& dir, double* t0, double* t1) const;
   /// The block `block_key`, found from `current`'s neighbours or the hash, created when missing;
   /// null when the memory cap is reached.
   Block* block_for(Block* current, const Index3& block_key, TsdfFrameResult& result);

@@ -28,6 +28,7 @@ Config config_from(const c3to::Params& p) {
   c.min_range = p.real("min_range");
   c.max_range = p.real("max_range");
   c.free_ray_radius_voxels = p.real("free_ray_radius_voxels");
+  c.free_rays = p.flag("free_rays");
   c.max_weight = p.real("max_weight");
   c.weight_dropoff = p.flag("weight_dropoff");
   c.esdf_max_distance = p.real("esdf_max_distance");
@@ -62,6 +63,10 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
     s.real("free_ray_radius_voxels", 0.3,
            "free-space updates only from rays passing this close (voxels) to the voxel centre; corner-clipping rays would carve solids at silhouettes")
         .range(0.01, 1.0);
+    s.flag("free_rays", true,
+           "rays that returned nothing (a scan's free rays) carve free space up to min(their length, max_range), no "
+           "surface, and never clear a voxel a return holds as a surface; false: ignored (a LiDAR that reports dark or "
+           "specular surfaces as no return)");
     s.real("max_weight", 1000.0, "cap of the accumulated TSDF weight per voxel").min(1e-3);
     s.flag("weight_dropoff", true, "weight drops linearly to 0 from one voxel to the truncation distance behind the surface");
     s.real("esdf_max_distance", 2.0, "the ESDF is propagated this far from surfaces; farther observed space reads this value (metres)")
@@ -99,6 +104,15 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
   c3to::IntegrationReport integrate(const c3to::PointCloud& cloud, const c3to::Pose& sensor) override {
     std::lock_guard<std::mutex> lock(map_mutex_);
     const c3to::voxel::FrameReport r = map_.integrate(cloud, sensor);
+    std::lock_guard<std::mutex> publish(snapshot_mutex_);
+    current_ = map_.snapshot();
+    return r.integration;
+  }
+
+  c3to::IntegrationReport integrate_with_free_rays(const c3to::PointCloud& cloud, const c3to::PointCloud& free_ray_ends,
+                                                   const c3to::Pose& sensor) override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    const c3to::voxel::FrameReport r = map_.integrate(cloud, free_ray_ends, sensor);
     std::lock_guard<std::mutex> publish(snapshot_mutex_);
     current_ = map_.snapshot();
     return r.integration;

@@ -34,7 +34,7 @@ VoxelEsdfMap::VoxelEsdfMap(const Config& config, const std::string& origin)
   publish();
 }
 
-FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor) {
+FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const PointCloud& free_ray_ends, const Pose& sensor) {
   const auto t_start = std::chrono::steady_clock::now();
   const double qn = sensor.orientation.norm();
   if (!(std::abs(qn - 1.0) < 1e-6) || !sensor.position.allFinite()) {
@@ -46,7 +46,12 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   FrameReport report;
   TsdfFrameResult frame;
   const double cpu_start = thread_cpu_ms();
-  tsdf_->integrate(cloud, sensor.position, frame);
+  if (config_.free_rays) {
+    tsdf_->integrate(cloud, free_ray_ends, sensor.position, frame);
+  } else {
+    tsdf_->integrate(cloud, PointCloud{}, sensor.position, frame);
+    frame.free_rays_ignored = free_ray_ends.size();
+  }
   report.tsdf_ms = ms_since(t_start);
   const double cpu_esdf = thread_cpu_ms();
   report.tsdf_cpu_ms = cpu_esdf - cpu_start;
@@ -56,6 +61,8 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const Pose& sensor)
   report.integration.points_rejected_too_far = frame.points_too_far;
   report.integration.points_rejected_outside_bounds = frame.points_outside_bounds;
   report.integration.points_rejected_capacity = frame.points_over_capacity;
+  report.integration.free_rays_used = frame.free_rays_used;
+  report.integration.free_rays_ignored = frame.free_rays_ignored;
   report.grazing_updates = frame.grazing_updates;
   allocate_around_surfaces(frame.touched, frame.created);
   report.blocks_created = frame.created.size();

@@ -37,7 +37,10 @@ class VoxelEsdfMap {
   /// Integrates a world-frame cloud seen from `sensor`, updates the ESDF and publishes a new
   /// snapshot. Throws c3to::Error for a non-unit quaternion or a non-finite sensor position;
   /// skips and counts non-finite, too close, too far and out-of-bounds points.
-  FrameReport integrate(const PointCloud& cloud, const Pose& sensor);
+  FrameReport integrate(const PointCloud& cloud, const Pose& sensor) { return integrate(cloud, PointCloud{}, sensor); }
+  /// The same with the rays that returned nothing, given by their end points (see
+  /// TsdfIntegrator::integrate); ignored and counted when config().free_rays is off.
+  FrameReport integrate(const PointCloud& cloud, const PointCloud& free_ray_ends, const Pose& sensor);
 
   /// The newest snapshot (never null: an empty map publishes an all-unknown snapshot).
   std::shared_ptr<const EsdfSnapshot> snapshot() const { return snapshot_; }

@@ -1,5 +1,5 @@
 c3to_add_test(voxel_esdf_test
-  SOURCES tsdf_test.cpp esdf_test.cpp query_test.cpp plugin_test.cpp
+  SOURCES tsdf_test.cpp esdf_test.cpp query_test.cpp plugin_test.cpp free_rays_test.cpp
   LIBRARIES voxel_esdf_core c3to_framework Threads::Threads)
 
 # The accuracy benchmark's protocol (needs the benchmark program).
