@@ -25,6 +25,7 @@
 // observed free, unknown otherwise; its free distances are lower bounds (see publish()).
 
 #include "edt_grid.hpp"
+#include "free_rays.hpp"
 #include "inside_distance.hpp"
 #include "octree_io/octree_file.hpp"
 #include "octree_inspector.hpp"
@@ -297,7 +298,15 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       } else {
         tree_->computeUpdate(scan, to_octomap(sensor.position), free_cells, occupied_cells, max_range_);
       }
-      add_free_rays(free_ray_ends, sensor.position, sensor_in_range, occupied_cells, free_cells, report);
+      if (!free_rays_ || !sensor_in_range) {
+        report.free_rays_ignored += free_ray_ends.size();
+      } else {
+        const FreeRayCells rays = free_ray_cells(*tree_, free_ray_ends, sensor.position, max_range_, discretize_,
+                                                 free_cells, occupied_cells);
+        report.free_rays_used += rays.rays_used;
+        report.free_rays_ignored += rays.rays_ignored;
+        for (const octomap::OcTreeKey& key : rays.cells) tree_->updateNode(key, false, false);
+      }
       for (const octomap::OcTreeKey& key : free_cells) tree_->updateNode(key, false, false);
       for (const octomap::OcTreeKey& key : occupied_cells) tree_->updateNode(key, true, false);
     }
@@ -422,54 +431,6 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   /// Half the edge of the cube, centred on the origin, that the octree's 16-bit keys address
   /// (3276.8 m at 0.1 m): [-half, half) on each axis.
-  /// Adds to `free_cells` the voxels the free rays pass (origin -> end, cut at max_range; the
-  /// end voxel is not included, as OctoMap's rays) up to the first voxel this scan marks occupied
-  /// or the map holds occupied: a ray that returned nothing clears unobserved and free space
-  /// only, never a return's obstacle nor what lies behind it. With `discretize` rays ending in the same voxel are
-  /// cast once. Called with map_mutex_ held.
-  void add_free_rays(const PointCloud& ends, const Vec3& origin, bool origin_in_range,
-                     const octomap::KeySet& occupied_cells, octomap::KeySet& free_cells, IntegrationReport& report) const {
-    if (!free_rays_) {
-      report.free_rays_ignored += ends.size();
-      return;
-    }
-    octomap::KeySet cast_ends, skipped;
-    octomap::KeyRay ray;
-    const float clamped_free = tree_->getClampingThresMinLog();
-    for (const Vec3& point : ends.points) {
-      const double length = (point - origin).norm();
-      if (!point.allFinite() || !(length > 0.0) || !origin_in_range) {
-        ++report.free_rays_ignored;
-        continue;
-      }
-      const Vec3 end = max_range_ >= 0.0 && length > max_range_ ? Vec3(origin + (point - origin) * (max_range_ / length)) : point;
-      octomap::OcTreeKey end_key;
-      if (!in_key_range(end) || !tree_->coordToKeyChecked(to_octomap(end), end_key)) {
-        ++report.free_rays_ignored;
-        continue;
-      }
-      ++report.free_rays_used;
-      if (discretize_ && !cast_ends.insert(end_key).second) continue;
-      if (!tree_->computeRayKeys(to_octomap(origin), to_octomap(end), ray)) continue;
-      // The ray stops at the first voxel this scan or the map holds occupied: it says nothing
-      // of what lies behind (a dark surface, or an obstacle that left: returns clear that).
-      for (const octomap::OcTreeKey& key : ray) {
-        // Checked already (rays overlap near the sensor).
-        if (free_cells.count(key) > 0 || skipped.count(key) > 0) continue;
-        if (occupied_cells.count(key) > 0) break;
-        const octomap::OcTreeNode* node = tree_->search(key);
-        if (node != nullptr && tree_->isNodeOccupied(node)) break;
-        // A voxel at the lower clamp would not change: leaving it out spares its update (most of
-        // the open space around a vehicle after a few scans).
-        if (node != nullptr && node->getLogOdds() <= clamped_free) {
-          skipped.insert(key);
-          continue;
-        }
-        free_cells.insert(key);
-      }
-    }
-  }
-
   double key_range() const { return tree_->getResolution() * double(1u << (tree_->getTreeDepth() - 1)); }
 
   bool in_key_range(const Vec3& p) const {
