@@ -21,6 +21,10 @@ field:
     map_file: /usr/share/doc/liboctomap-dev/examples/data/geb079.bt
     max_distance: 2.0
     unknown_space: free
+    # The flight's LiDAR reaches 100 m: its rays that return nothing (through the map's unknown
+    # parts and out of the corridor's ends) would otherwise carve free space that far and grow the
+    # EDT box tenfold, to a coarser level whose cells narrow the door (no progress at x = 11.4).
+    max_range: 10.0
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

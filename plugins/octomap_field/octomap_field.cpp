@@ -156,8 +156,9 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s.flag("discretize", false, "merge rays ending in the same voxel before ray casting (faster for dense clouds)");
     s.flag("free_rays", true,
            "rays that returned nothing (a scan's free rays) clear the voxels they pass up to min(their length, "
-           "max_range), mark no end, and never clear a voxel this scan or the map holds occupied; false: ignored (a "
-           "LiDAR that reports dark or specular surfaces as no return)");
+           "max_range), mark no end, and stop at the first voxel this scan or the map holds occupied; with max_range < 0 "
+           "they run their whole length (a simulated LiDAR's 100 m: give max_range); false: ignored (a LiDAR that "
+           "reports dark or specular surfaces as no return)");
     s.real("rolling_margin", 0.0,
            "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
            "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "

@@ -65,7 +65,7 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
         .range(0.01, 1.0);
     s.flag("free_rays", true,
            "rays that returned nothing (a scan's free rays) carve free space up to min(their length, max_range), no "
-           "surface, and never clear a voxel a return holds as a surface; false: ignored (a LiDAR that reports dark or "
+           "surface, leave every voxel a return holds as (near) a surface as it is and stop inside one; false: ignored (a LiDAR that reports dark or "
            "specular surfaces as no return)");
     s.real("max_weight", 1000.0, "cap of the accumulated TSDF weight per voxel").min(1e-3);
     s.flag("weight_dropoff", true, "weight drops linearly to 0 from one voxel to the truncation distance behind the surface");
