@@ -4,8 +4,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace c3to::voxel {
+
+namespace {
+
+/// Amanatides-Woo traversal of a ray from `start` (in voxel `vox`, voxels of size `v`) along the
+/// unit `dir`: the voxel step per axis, the ray parameter of the next voxel face on each axis and
+/// the parameter between two faces.
+struct VoxelWalk {
+  int step[3];
+  double s_max[3], s_delta[3];
+  VoxelWalk(const Vec3& start, const Vec3& dir, const Index3& vox, double v) {
+    for (int a = 0; a < 3; ++a) {
+      if (dir[a] > 0) {
+        step[a] = 1;
+        s_max[a] = ((vox[a] + 1) * v - start[a]) / dir[a];
+        s_delta[a] = v / dir[a];
+      } else if (dir[a] < 0) {
+        step[a] = -1;
+        s_max[a] = (vox[a] * v - start[a]) / dir[a];
+        s_delta[a] = -v / dir[a];
+      } else {
+        step[a] = 0;
+        s_max[a] = s_delta[a] = std::numeric_limits<double>::infinity();
+      }
+    }
+  }
+};
+
+}  // namespace
 
 std::size_t bytes_per_block(int block_size) {
   const std::size_t n = static_cast<std::size_t>(block_size) * block_size * block_size;
@@ -99,22 +128,10 @@ bool TsdfIntegrator::cast_free(const Vec3& origin, const Vec3& dir, double range
   // Amanatides-Woo from the sensor end outwards.
   const Vec3 start = origin + (t0 + 1e-9) * dir;
   Index3 vox = grid_.voxel_of(start);
-  int step[3];
-  double s_max[3], s_delta[3];
-  for (int a = 0; a < 3; ++a) {
-    if (dir[a] > 0) {
-      step[a] = 1;
-      s_max[a] = ((vox[a] + 1) * v - start[a]) / dir[a];
-      s_delta[a] = v / dir[a];
-    } else if (dir[a] < 0) {
-      step[a] = -1;
-      s_max[a] = (vox[a] * v - start[a]) / dir[a];
-      s_delta[a] = -v / dir[a];
-    } else {
-      step[a] = 0;
-      s_max[a] = s_delta[a] = std::numeric_limits<double>::infinity();
-    }
-  }
+  VoxelWalk walk(start, dir, vox, v);
+  const int (&step)[3] = walk.step;
+  double (&s_max)[3] = walk.s_max;
+  const double (&s_delta)[3] = walk.s_delta;
   const double length = t1 - t0;
   Index3 block_key = grid_.block_of(vox);
   Block* block = block_for(nullptr, block_key, result);
@@ -253,22 +270,10 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
   const double length = t1 - t0;
   const Vec3 start = origin + (t1 - 1e-9) * dir;
   Index3 vox = grid_.voxel_of(start);
-  int step[3];
-  double s_max[3], s_delta[3];
-  for (int a = 0; a < 3; ++a) {
-    if (back[a] > 0) {
-      step[a] = 1;
-      s_max[a] = ((vox[a] + 1) * v - start[a]) / back[a];
-      s_delta[a] = v / back[a];
-    } else if (back[a] < 0) {
-      step[a] = -1;
-      s_max[a] = (vox[a] * v - start[a]) / back[a];
-      s_delta[a] = -v / back[a];
-    } else {
-      step[a] = 0;
-      s_max[a] = s_delta[a] = std::numeric_limits<double>::infinity();
-    }
-  }
+  VoxelWalk walk(start, back, vox, v);
+  const int (&step)[3] = walk.step;
+  double (&s_max)[3] = walk.s_max;
+  const double (&s_delta)[3] = walk.s_delta;
   Index3 block_key = grid_.block_of(vox);
   Block* block = block_for(nullptr, block_key, result);
   while (true) {
