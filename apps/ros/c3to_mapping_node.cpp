@@ -40,6 +40,10 @@ class MappingNode {
     source_ = create_field(config, registry);
     updater_ = source_->map_updater();
     if (!updater_) throw Error(config.source + ": field " + field_class_ + " takes no sensor data (a static field)");
+    // The map leaves this node as files, from which the planner builds its own distance field: a
+    // distance transform here after every cloud would be work nobody queries (for an OctoMap it
+    // covers the whole map and grows with it until the snapshots lag the sensor).
+    updater_->set_publishing(false);
     const std::string start_param = snapshot_param(priv, field_class_);
     const Params& params = config.field.params;
     starts_from_file_ = params.has(start_param) && std::holds_alternative<std::string>(params.values().at(start_param)) &&
@@ -87,8 +91,11 @@ class MappingNode {
   void write_snapshot(long integrated, double newest_stamp_s) {
     const FieldPtr field = source_->snapshot();
     // A new map holds nothing before its first cloud; one started from a file (a prior map) does.
-    if (!field || field->revision() == written_revision_ || (integrated == 0 && !starts_from_file_)) return;
-    const std::uint64_t revision = field->revision();
+    // A new snapshot when clouds were integrated since the last one, or when the field changed
+    // without them (a network trains on); numbered in the order written.
+    if (!field || (integrated == 0 && !starts_from_file_)) return;
+    if (snapshots_ > 0 && integrated == written_integrated_ && field->revision() == written_revision_) return;
+    const std::uint64_t revision = snapshots_ + 1;
     const std::filesystem::path file =
         std::filesystem::absolute(directory_) / (field_class_ + "_" + std::to_string(revision) + "." + extension_);
     // Written under a temporary name and renamed, so that a reader never sees half a file.
@@ -100,7 +107,9 @@ class MappingNode {
       ROS_ERROR_THROTTLE(10.0, "c3to mapping: cannot write the snapshot %s: %s", file.c_str(), e.what());
       return;
     }
-    written_revision_ = revision;
+    snapshots_ = revision;
+    written_integrated_ = integrated;
+    written_revision_ = field->revision();
     updated_pub_.publish(make_field_updated(file.string(), revision, field_class_, ros::Time(newest_stamp_s)));
     written_.push_back(file);
     while (static_cast<int>(written_.size()) > keep_) {
@@ -119,7 +128,9 @@ class MappingNode {
   double period_ = 1.0;
   int keep_ = 3;
   bool starts_from_file_ = false;
-  std::uint64_t written_revision_ = 0;
+  std::uint64_t snapshots_ = 0;         ///< snapshots written (the newest one's number)
+  long written_integrated_ = 0;         ///< clouds the newest snapshot reflects
+  std::uint64_t written_revision_ = 0;  ///< the field's revision when it was written
   std::unique_ptr<MapWorker> worker_;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;

@@ -14,14 +14,15 @@ foreach(mode flight malformed stale)
   add_test(NAME ros.graph_${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh ${mode} ${CMAKE_BINARY_DIR}/bin
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_${mode})
-  set_tests_properties(ros.graph_${mode} PROPERTIES TIMEOUT 240)
+  # A closed loop of four processes in real time: on two cores it shares them with no other test.
+  set_tests_properties(ros.graph_${mode} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
 endforeach()
 # The same flight on voxel ESDF snapshots (the planner rebuilds the ESDF from each map file).
 add_test(NAME ros.graph_flight_voxel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_voxel
                  ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_voxel.yaml)
-set_tests_properties(ros.graph_flight_voxel PROPERTIES TIMEOUT 240)
+set_tests_properties(ros.graph_flight_voxel PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
 if(NOT TARGET c3to_plugin_siren_field)
   return()
 endif()
@@ -31,5 +32,5 @@ add_test(NAME ros.graph_flight_siren
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_siren
                  ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml prior)
-set_tests_properties(ros.graph_flight_siren PROPERTIES TIMEOUT 480)
+set_tests_properties(ros.graph_flight_siren PROPERTIES TIMEOUT 480 RUN_SERIAL ON)
 add_dependencies(ros_convert_test c3to_plugin_siren_field)
