@@ -32,6 +32,14 @@ struct VoxelWalk {
       }
     }
   }
+  /// Steps `vox` into the next voxel along the ray; false when that lies beyond `length`.
+  bool advance(Index3& vox, double length) {
+    const int axis = s_max[0] < s_max[1] ? (s_max[0] < s_max[2] ? 0 : 2) : (s_max[1] < s_max[2] ? 1 : 2);
+    if (s_max[axis] > length) return false;
+    vox[axis] += step[axis];
+    s_max[axis] += s_delta[axis];
+    return true;
+  }
 };
 
 }  // namespace
@@ -129,9 +137,6 @@ bool TsdfIntegrator::cast_free(const Vec3& origin, const Vec3& dir, double range
   const Vec3 start = origin + (t0 + 1e-9) * dir;
   Index3 vox = grid_.voxel_of(start);
   VoxelWalk walk(start, dir, vox, v);
-  const int (&step)[3] = walk.step;
-  double (&s_max)[3] = walk.s_max;
-  const double (&s_delta)[3] = walk.s_delta;
   const double length = t1 - t0;
   Index3 block_key = grid_.block_of(vox);
   Block* block = block_for(nullptr, block_key, result);
@@ -154,10 +159,7 @@ bool TsdfIntegrator::cast_free(const Vec3& origin, const Vec3& dir, double range
         acc.sum_w += 1.0f;
       }
     }
-    const int axis = s_max[0] < s_max[1] ? (s_max[0] < s_max[2] ? 0 : 2) : (s_max[1] < s_max[2] ? 1 : 2);
-    if (s_max[axis] > length) break;
-    vox[axis] += step[axis];
-    s_max[axis] += s_delta[axis];
+    if (!walk.advance(vox, length)) break;
     const Index3 key = grid_.block_of(vox);
     if (key != block_key) {
       block = block_for(block, key, result);
@@ -271,9 +273,6 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
   const Vec3 start = origin + (t1 - 1e-9) * dir;
   Index3 vox = grid_.voxel_of(start);
   VoxelWalk walk(start, back, vox, v);
-  const int (&step)[3] = walk.step;
-  double (&s_max)[3] = walk.s_max;
-  const double (&s_delta)[3] = walk.s_delta;
   Index3 block_key = grid_.block_of(vox);
   Block* block = block_for(nullptr, block_key, result);
   while (true) {
@@ -322,11 +321,7 @@ bool TsdfIntegrator::cast(const Vec3& origin, const Vec3& dir, double range, con
         acc.sum_w += weight;
       }
     }
-    // Step to the next voxel.
-    const int axis = s_max[0] < s_max[1] ? (s_max[0] < s_max[2] ? 0 : 2) : (s_max[1] < s_max[2] ? 1 : 2);
-    if (s_max[axis] > length) break;
-    vox[axis] += step[axis];
-    s_max[axis] += s_delta[axis];
+    if (!walk.advance(vox, length)) break;
     const Index3 key = grid_.block_of(vox);
     if (key != block_key) {
       block = block_for(block, key, result);
