@@ -2,6 +2,7 @@
 // space between two poles in the open observed free, with the distance the truth has, mark no
 // occupied voxel and never clear one a return marked.
 
+#include "open_poles.hpp"
 #include "plugin_fixture.hpp"
 #include "temp_dir.hpp"
 
@@ -21,17 +22,7 @@ namespace {
 using test::make_field;
 using test::vec;
 
-Primitive pole(double x, double y, double radius) {
-  Primitive p;
-  p.type = Primitive::Type::kCylinder;
-  p.centre = Vec3(x, y, 1.5);
-  p.radius = radius;
-  p.height = 3.0;
-  return p;
-}
-
-/// Two poles in the open, no floor or walls: their surfaces 1.0 m apart across y = 0 at x = 3.
-World two_poles() { return World({pole(3.0, 0.9, 0.4), pole(3.0, -0.9, 0.4)}); }
+using test::two_open_poles;
 
 /// The flight pipeline's map settings (examples/pipelines/flight_octomap.yaml) in a fixed box.
 std::shared_ptr<FieldSource> flight_field(bool free_rays = true, double max_range = 10.0) {
@@ -70,7 +61,7 @@ std::map<std::tuple<int, int, int>, float> leaves(const FieldSource& source, con
 }
 
 TEST(OctomapFreeRays, TheGapBetweenTwoPolesInTheOpenBecomesObservedFreeAtItsTrueDistance) {
-  const World world = two_poles();
+  const World world = two_open_poles();
   const SensorScan s = scan_from(world, Vec3(0.0, 0.0, 1.5));
   ASSERT_GT(s.free_ray_ends.size(), s.cloud.size());
   auto returns_only = flight_field();
@@ -99,7 +90,7 @@ TEST(OctomapFreeRays, TheGapBetweenTwoPolesInTheOpenBecomesObservedFreeAtItsTrue
 
 TEST(OctomapFreeRays, MarkNoOccupiedVoxelAndNeverClearOneAReturnMarked) {
   test::TempDir dir;
-  const World world = two_poles();
+  const World world = two_open_poles();
   auto returns_only = flight_field();
   auto with_free = flight_field();
   // Three scans from along the path: the poles' voxels grow certain.

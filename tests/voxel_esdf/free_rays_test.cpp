@@ -2,6 +2,7 @@
 // space between two poles in the open observed free, with the distance the truth has, mark no
 // surface and never clear what a return marked.
 
+#include "open_poles.hpp"
 #include "scene.hpp"
 
 #include <c3to/distance_field.hpp>
@@ -17,17 +18,7 @@ using namespace c3to;
 using namespace c3to::voxel;
 using namespace c3to::voxel::test;
 
-Primitive pole(double x, double y, double radius) {
-  Primitive p;
-  p.type = Primitive::Type::kCylinder;
-  p.centre = Vec3(x, y, 1.5);
-  p.radius = radius;
-  p.height = 3.0;
-  return p;
-}
-
-/// Two poles in the open, no floor or walls: their surfaces 1.0 m apart across y = 0 at x = 3.
-World two_poles() { return World({pole(3.0, 0.9, 0.4), pole(3.0, -0.9, 0.4)}); }
+using c3to::test::two_open_poles;
 
 /// The flight pipelines' settings (examples/pipelines/flight_voxel.yaml).
 Config flight_config() {
@@ -76,7 +67,7 @@ std::map<std::tuple<int, int, int>, float> surface_band(VoxelEsdfMap& map) {
 }
 
 TEST(FreeRays, TheGapBetweenTwoPolesInTheOpenBecomesObservedFreeAtItsTrueDistance) {
-  const World world = two_poles();
+  const World world = two_open_poles();
   const SensorScan s = scan_from(world, Vec3(0.0, 0.0, 1.5));
   ASSERT_GT(s.free_ray_ends.size(), s.cloud.size());  // the open: most rays return nothing
 
@@ -110,7 +101,7 @@ TEST(FreeRays, TheGapBetweenTwoPolesInTheOpenBecomesObservedFreeAtItsTrueDistanc
 }
 
 TEST(FreeRays, MarkNoSurfaceAndLeaveTheReturnsSurfaceAsItIs) {
-  const World world = two_poles();
+  const World world = two_open_poles();
   const SensorScan s = scan_from(world, Vec3(0.0, 0.0, 1.5));
   VoxelEsdfMap returns_only(flight_config());
   returns_only.integrate(s.cloud, s.sensor);
@@ -131,7 +122,7 @@ TEST(FreeRays, MarkNoSurfaceAndLeaveTheReturnsSurfaceAsItIs) {
 TEST(FreeRays, NeverClearAnObstacleTheMapHolds) {
   // The poles are mapped first; then rays said to return nothing are cast straight through them
   // (a dark pole, or an obstacle that left): the poles' voxels stay as they were.
-  const World world = two_poles();
+  const World world = two_open_poles();
   const SensorScan s = scan_from(world, Vec3(0.0, 0.0, 1.5));
   VoxelEsdfMap map(flight_config());
   map.integrate(s.cloud, s.sensor);
