@@ -62,6 +62,15 @@ std::vector<double> extent(const std::vector<Row>& rows) {
   return e;
 }
 
+/// A 0.1 m slice's rows start at (x0, y0) and end within one step of (x1, y1).
+void expect_slice_extent(const std::vector<Row>& rows, double x0, double x1, double y0, double y1) {
+  const std::vector<double> e = extent(rows);
+  EXPECT_NEAR(e[0], x0, 1e-6);
+  EXPECT_NEAR(e[1], x1, 0.1 + 1e-6);
+  EXPECT_NEAR(e[2], y0, 1e-6);
+  EXPECT_NEAR(e[3], y1, 0.1 + 1e-6);
+}
+
 TEST(ProbeCli, NonFiniteAndOverflowingCoordinatesAreRefusedNamingTheOptionAndTheValue) {
   c3to::test::TempDir dir;
   const std::string csv = dir.file("out.csv");
@@ -178,32 +187,20 @@ TEST(ProbeCli, TheDefaultSliceFramesTheScenarioElseTheFieldsBounds) {
   const std::string csv = dir.file("poles.csv");
   auto out = run("probe --field analytic_field --scenario " + poles + " --slice z=1.5 --step 0.1 --no-plot -o " + csv);
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  std::vector<double> e = extent(read_rows(csv));
-  EXPECT_NEAR(e[0], -2.0, 1e-6);
-  EXPECT_NEAR(e[1], 12.0, 0.1 + 1e-6);
-  EXPECT_NEAR(e[2], -2.0, 1e-6);
-  EXPECT_NEAR(e[3], 2.0, 0.1 + 1e-6);
+  expect_slice_extent(read_rows(csv), -2.0, 12.0, -2.0, 2.0);
 
   // S1's floor plane (clipped to +-50 m) does not blow the slice up: the corridor fills it, its
   // walls (|y| 3.5 .. 4) with the robot radius beyond them.
   out = run("probe --pipeline " + kPipeline + " --scenario " + kS1 + " --slice z=1.5 --step 0.1 --no-plot -o " + csv);
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  e = extent(read_rows(csv));
-  EXPECT_NEAR(e[0], -2.3, 1e-6);
-  EXPECT_NEAR(e[1], 12.3, 0.1 + 1e-6);
-  EXPECT_NEAR(e[2], -4.3, 1e-6);
-  EXPECT_NEAR(e[3], 4.3, 0.1 + 1e-6);
+  expect_slice_extent(read_rows(csv), -2.3, 12.3, -4.3, 4.3);
 
   // Without a scenario, a bounded field's box.
   const std::string world = dir.write("world.yaml", "world:\n  - {type: sphere, centre: [1, 1, 1], radius: 0.5}\n");
   out = run("probe --field analytic_field --param world_file=" + world +
             " --param bounds_min=[-1,-2,0] --param bounds_max=[3,4,2] --slice z=1 --step 0.1 --no-plot -o " + csv);
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  e = extent(read_rows(csv));
-  EXPECT_NEAR(e[0], -1.0, 1e-6);
-  EXPECT_NEAR(e[1], 3.0, 0.1 + 1e-6);
-  EXPECT_NEAR(e[2], -2.0, 1e-6);
-  EXPECT_NEAR(e[3], 4.0, 0.1 + 1e-6);
+  expect_slice_extent(read_rows(csv), -1.0, 3.0, -2.0, 4.0);
 }
 
 }  // namespace
