@@ -1,8 +1,11 @@
-# c3to_api: the implementation behind include/c3to/ that plugins link (parameters, worlds).
+# c3to_api: the implementation behind include/c3to/ that plugins link (parameters, worlds, the
+# ground-truth interface and its analytic and union kinds).
 add_library(c3to_api SHARED
   api/params.cpp
   api/yaml_read.cpp
   api/world.cpp
+  api/world_rays.cpp
+  api/ground_truth.cpp
   api/distance_field.cpp
   api/trajectory.cpp
   api/goal_selector.cpp

@@ -3,6 +3,7 @@
 #include "api/yaml_read.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
+#include "c3to/scenario.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -233,9 +234,12 @@ PipelineConfig parse_pipeline(const std::string& yaml_text, const std::string& o
 
 namespace {
 // A constructor's error prefixed with the pipeline entry that configured it (file:line:column).
-std::unique_ptr<FieldSource> construct(const ComponentConfig& c, const PluginRegistry& registry) {
+std::unique_ptr<FieldSource> construct(const ComponentConfig& c, const PluginRegistry& registry,
+                                       const CreationContext& context) {
   try {
-    return registry.create<FieldSource>(c.plugin, c.params);
+    return registry.create<FieldSource>(c.plugin, c.params, context);
+  } catch (const ScenarioRequired& e) {
+    throw ScenarioRequired(c.where + ": field '" + c.plugin + "': " + e.what());
   } catch (const Error& e) {
     throw Error(c.where + ": field '" + c.plugin + "': " + e.what());
   } catch (const std::exception& e) {
@@ -246,11 +250,15 @@ std::unique_ptr<FieldSource> construct(const ComponentConfig& c, const PluginReg
 
 FieldAndTeacher create_field_and_teacher(const PipelineConfig& config, const PluginRegistry& registry) {
   FieldAndTeacher built;
-  built.field = construct(config.field, registry);
+  CreationContext context;
+  context.ground_truth = config.ground_truth;
+  built.field = construct(config.field, registry, context);
   if (config.field_teacher) {
     try {
-      built.teacher = construct(*config.field_teacher, registry);
+      built.teacher = construct(*config.field_teacher, registry, context);
       built.field->set_teacher(built.teacher);
+    } catch (const ScenarioRequired& e) {
+      throw ScenarioRequired(config.field_teacher->where + ": " + e.what());
     } catch (const Error& e) {
       throw Error(config.field_teacher->where + ": " + e.what());
     }
@@ -262,17 +270,46 @@ std::shared_ptr<FieldSource> create_field(const PipelineConfig& config, const Pl
   return create_field_and_teacher(config, registry).field;
 }
 
+namespace {
+/// Calls `visit(params, owner, where)` for every class entry of the pipeline.
+template <class Config, class Visit>
+void for_each_params(Config& config, Visit visit) {
+  for (auto* c : {&config.field, &config.trajectory, &config.goal_selector}) visit(c->params, c->plugin, c->where);
+  if (config.field_teacher) visit(config.field_teacher->params, config.field_teacher->plugin, config.field_teacher->where);
+  if (config.global_planner) visit(config.global_planner->params, config.global_planner->plugin, config.global_planner->where);
+  for (auto& stage : config.stages) {
+    visit(stage.solver.params, stage.solver.plugin, stage.solver.where);
+    for (auto& cost : stage.costs) visit(cost.params, cost.term, cost.where);
+  }
+}
+}  // namespace
+
 void substitute(PipelineConfig& config, const std::string& name, const std::string& value) {
   const std::string pattern = "${" + name + "}";
-  for (ComponentConfig* c : {&config.field, &config.trajectory, &config.goal_selector}) {
-    substitute_params(c->params, pattern, value);
+  for_each_params(config, [&](Params& params, const std::string&, const std::string&) {
+    substitute_params(params, pattern, value);
+  });
+}
+
+PipelineConfig for_scenario(PipelineConfig config, const Scenario& scenario) {
+  config = for_vehicle(std::move(config), scenario.robot_radius);
+  config.ground_truth = scenario.truth();
+  const std::string pattern = "${scenario}";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(scenario.source, ec)) {
+    substitute(config, "scenario", std::filesystem::absolute(scenario.source).string());
+    return config;
   }
-  if (config.field_teacher) substitute_params(config.field_teacher->params, pattern, value);
-  if (config.global_planner) substitute_params(config.global_planner->params, pattern, value);
-  for (auto& stage : config.stages) {
-    substitute_params(stage.solver.params, pattern, value);
-    for (auto& cost : stage.costs) substitute_params(cost.params, pattern, value);
-  }
+  for_each_params(config, [&](const Params& params, const std::string& owner, const std::string& where) {
+    for (const auto& [name, value] : params.values()) {
+      const auto* text = std::get_if<std::string>(&value);
+      if (!text || text->find(pattern) == std::string::npos) continue;
+      throw Error(where + ": parameter '" + name + "' of '" + owner + "' names ${scenario}, the scenario's file, but " +
+                  scenario.source + " is no file (analytic_field with no world_file or world serves the scenario's "
+                  "ground truth itself)");
+    }
+  });
+  return config;
 }
 
 PipelineConfig for_vehicle(PipelineConfig config, double vehicle_radius_m) {

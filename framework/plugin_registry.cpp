@@ -379,13 +379,14 @@ std::string PluginRegistry::unknown_class_message(const std::string& kind, const
   return message;
 }
 
-void* PluginRegistry::create_raw(const std::string& kind, const std::string& name, const Params& params) const {
+void* PluginRegistry::create_raw(const std::string& kind, const std::string& name, const Params& params,
+                                 const CreationContext& context) const {
   const ClassEntry* entry = find(name);
   if (entry == nullptr) throw Error(unknown_class_message(kind, name));
   if (kind != entry->info.kind) {
     throw Error("class '" + name + "' is a " + entry->info.kind + ", not a " + kind);
   }
-  return entry->info.create(params);
+  return entry->info.create(params, context);
 }
 
 std::string PluginRegistry::manifest_path(const std::string& plugin_file) {

@@ -91,10 +91,6 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   PipelineConfig config = o.pipeline.empty()
                               ? parse_pipeline(kEmbeddedFlightPipeline, kEmbeddedFlightPipelineName, registry)
                               : load_pipeline(o.pipeline, registry);
-  // Fields that read the world (analytic_field) get the whole ground truth, generated or not.
-  const std::filesystem::path world_file = out / "world.yaml";
-  save_world_file(scenario.world, world_file.string());
-  use_scenario_world(config, scenario, world_file.string());
 
   FlightOptions options;
   options.seed = o.seed;

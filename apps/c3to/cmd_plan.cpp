@@ -96,12 +96,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
                                          : load_scenario(o.scenario);
   PipelineConfig config = o.pipeline.empty() ? parse_pipeline(kEmbeddedPipeline, kEmbeddedPipelineName, registry)
                                              : load_pipeline(o.pipeline, registry);
-  // Fields that read the world (analytic_field) get the whole ground truth, generated or not, as
-  // in c3to fly.
-  const std::filesystem::path world_file = std::filesystem::absolute(out / "world.yaml");
-  save_world_file(scenario.world, world_file.string());
-  use_scenario_world(config, scenario, world_file.string());
-  config = for_vehicle(config, scenario.robot_radius);
+  config = for_scenario(config, scenario);
   // A goal-only scenario's path, as c3to fly plans its first one.
   if (scenario.goal_only) {
     scenario.path = plan_on_prior_map(config, registry, scenario);
@@ -123,15 +118,15 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
 
   const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
-  // Against the scenario's ground truth (a mesh or OctoMap file), else its primitives.
-  const auto truth = scenario_truth(scenario);
-  const TrajectoryMetrics metrics = measure(samples, goal, truth);
+  // Against the scenario's whole ground truth (its primitives, mesh or OctoMap).
+  const GroundTruthPtr truth = scenario.truth();
+  const TrajectoryMetrics metrics = measure(samples, goal, *truth);
   std::optional<AttemptedTrajectory> attempt;
   std::vector<TrajectorySample> attempt_samples;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
     attempt_samples = planner.sample(result, result.attempted_parameters, o.samples);
     attempt = AttemptedTrajectory{planner.trajectory().coefficients(result.attempted_parameters),
-                                  measure(attempt_samples, goal, truth), attempt_samples.front().velocity,
+                                  measure(attempt_samples, goal, *truth), attempt_samples.front().velocity,
                                   attempt_samples.front().acceleration};
   }
   const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};

@@ -154,33 +154,18 @@ const ClassEntry& field_class(const PluginRegistry& registry, const std::string&
 }
 
 /// `--field NAME` with `--param key=value` (a list as [x,y,z]), checked against the class's
-/// schema as a pipeline's params are. A class that reads a world file (analytic_field) reads
-/// the scenario's unless --param names another world.
+/// schema as a pipeline's params are.
 PipelineConfig field_from_options(const std::string& name, const std::vector<std::string>& assignments,
                                   const PluginRegistry& registry) {
   const ClassEntry& entry = field_class(registry, name, "--field: ");
   Params params = params_from_assignments(entry.schema, name, assignments, Params::defaults(entry.schema, "--field " + name),
                                           "--param");
-  if (entry.schema.find("world_file") != nullptr && !param_given(assignments, "world_file") &&
-      !param_given(assignments, "world")) {
-    params.set("world_file", std::string("${scenario}"));
-  }
   PipelineConfig config;
   config.source = "--field " + name;
   config.field.plugin = name;
   config.field.where = "--field " + name;
   config.field.params = params;
   return config;
-}
-
-/// A field parameter that still names ${scenario} cannot be built without one.
-void require_scenario_for(const ComponentConfig& field) {
-  for (const auto& [name, value] : field.params.values()) {
-    const auto* text = std::get_if<std::string>(&value);
-    if (text == nullptr || text->find("${scenario}") == std::string::npos) continue;
-    throw Error(field.where + ": field '" + field.plugin + "': parameter '" + name + "' is '" + *text +
-                "', the scenario's world: pass --scenario S.yaml (or give the parameter a file)");
-  }
 }
 
 /// Metres around the scenario's start, goal and path in the default slice: room to see the
@@ -209,7 +194,7 @@ Aabb default_extent(const Scenario* scenario, const DistanceField& field) {
   join(route, std::max(kFrameMargin, scenario->robot_radius));
   for (const Primitive& p : scenario->world.primitives())
     if (p.type != Primitive::Type::kPlane) join(p.bounds(), scenario->robot_radius);
-  if (scenario->ground_truth) join(scenario->ground_truth->bounds(), scenario->robot_radius);
+  if (scenario->file_truth) join(scenario->file_truth->bounds(), scenario->robot_radius);
   return box.empty() ? field.bounds() : box;
 }
 
@@ -243,15 +228,16 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
   PipelineConfig config = o.pipeline.empty() ? field_from_options(o.field, o.params, registry)
                                              : load_field_section(o.pipeline, registry);
   std::optional<Scenario> scenario;
-  std::optional<ScenarioWorldFile> world_file;
   if (!o.scenario.empty()) {
     scenario = load_scenario(o.scenario);
-    world_file.emplace(scenario->world);
-    use_scenario_world(config, *scenario, world_file->path());
+    config = for_scenario(config, *scenario);
   }
-  require_scenario_for(config.field);
-  if (config.field_teacher) require_scenario_for(*config.field_teacher);
-  const std::shared_ptr<FieldSource> source = create_field(config, registry);
+  std::shared_ptr<FieldSource> source;
+  try {
+    source = create_field(config, registry);
+  } catch (const ScenarioRequired& e) {
+    throw Error(std::string(e.what()) + ": pass --scenario S.yaml");
+  }
   const FieldPtr field = source->snapshot();
   if (!field) throw Error(config.field.where + ": the field '" + config.field.plugin + "' has no snapshot yet");
 
@@ -313,7 +299,7 @@ Command add_probe_command(CLI::App& app, const GlobalOptions& options) {
                   "--field parameter key=value (repeatable), e.g. voxel_size=0.1 or bounds_min=[0,0,0]; a world_file "
                   "not given is the scenario's");
   cmd->add_option("--scenario", o->scenario,
-                  "scenario YAML: its world is what ${scenario} names, and it frames the default slice");
+                  "scenario YAML: its ground truth for a field that serves it (and ${scenario}), and it frames the default slice");
   cmd->add_option("--points", o->points, "CSV of points x,y,z (one a line; a header line is skipped)");
   cmd->add_option("--line", o->line, "a segment X0 Y0 Z0 X1 Y1 Z1 sampled at --n points")->expected(6)->check(coordinate());
   cmd->add_option("--n", o->n, "points along --line, ends included")->check(CLI::Range(1, 10000000))->capture_default_str();

@@ -96,10 +96,10 @@ int run_scan(const ScanOptions& o) {
   check_output_file("-o", o.output);
   GroundTruthPtr truth;
   if (!o.scenario.empty()) {
-    // The whole ground truth, unmapped obstacles included: what a sensor in that world sees, and
-    // what a flight senses: the scenario's ground_truth_file when it names one.
+    // The whole ground truth (its primitives, unmapped ones included, and its ground_truth_file):
+    // what a sensor in that world sees, as a flight senses it.
     const Scenario scenario = load_scenario(o.scenario);
-    truth = scenario.ground_truth ? scenario.ground_truth : std::make_shared<AnalyticGroundTruth>(scenario.world);
+    truth = scenario.truth();
   } else {
     truth = load_ground_truth(o.world);
   }

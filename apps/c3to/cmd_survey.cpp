@@ -31,7 +31,7 @@ int run_survey(const GlobalOptions& global, const SurveyOptions& o) {
   open_plugins(registry, global.plugin_paths);
   const Scenario scenario = load_scenario(o.scenario);
   PipelineConfig config = load_pipeline(o.pipeline, registry);
-  substitute(config, "scenario", std::filesystem::absolute(o.scenario).string());  // as `c3to plan` does
+  config = for_scenario(config, scenario);  // as `c3to plan` does
   if (!o.teacher_output.empty() && !config.field_teacher) {
     throw Error("--teacher-output " + o.teacher_output + ": " + config.source + " gives its field no teacher");
   }

@@ -38,26 +38,24 @@ int run_validate(const GlobalOptions& global, const ValidateOptions& o) {
             << config.stages.size() << " stages)\n";
   if (o.schema_only) return kOk;
 
-  // The scenario as c3to plan sets it up: its world (generated or not) for ${scenario}, the
-  // vehicle's radius, a goal-only scenario's global path, the start state.
+  // The scenario as c3to plan sets it up: its ground truth for the field, the vehicle's radius,
+  // a goal-only scenario's global path, the start state.
   Scenario scenario;
-  std::optional<ScenarioWorldFile> world_file;
   if (!o.scenario.empty()) {
     scenario = load_scenario(o.scenario);
-    world_file.emplace(scenario.world);
-    use_scenario_world(config, scenario, world_file->path());
-    config = for_vehicle(config, scenario.robot_radius);
+    config = for_scenario(config, scenario);
     check_fixed_start(config, registry);
   }
   Planner planner(config, registry);
   std::cout << o.pipeline << ": trajectory, goal selector, cost terms and solvers built\n";
-  const bool needs_scenario = names_placeholder(config.field, "${scenario}") ||
-                              (config.field_teacher && names_placeholder(*config.field_teacher, "${scenario}"));
-  if (needs_scenario) {
-    std::cout << o.pipeline << ": the field names ${scenario}; pass --scenario to build it and plan once\n";
+  std::shared_ptr<FieldSource> source;
+  try {
+    source = create_field(config, registry);
+  } catch (const ScenarioRequired& e) {
+    if (!o.scenario.empty()) throw;
+    std::cout << o.pipeline << ": the field serves a scenario's ground truth; pass --scenario to build it and plan once\n";
     return kOk;
   }
-  const std::shared_ptr<FieldSource> source = create_field(config, registry);
   if (!o.scenario.empty()) source->set_region_of_interest(Aabb::from_centre(scenario.start, config.local_window_size));
   std::cout << o.pipeline << ": field built (" << (source->snapshot() ? source->snapshot()->describe() : "no snapshot yet")
             << ")\n";
@@ -83,7 +81,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
       "--scenario fails, 2 with the first error");
   auto o = std::make_shared<ValidateOptions>();
   cmd->add_option("pipeline", o->pipeline, "pipeline YAML file")->required();
-  cmd->add_option("--scenario", o->scenario, "scenario YAML: substitutes ${scenario}, builds the field and plans once");
+  cmd->add_option("--scenario", o->scenario, "scenario YAML: its ground truth for the field (and ${scenario}), builds the field and plans once");
   cmd->add_flag("--schema-only", o->schema_only, "only check names, keys and parameter types (no files are opened)");
   return [&options, o]() { return run_validate(options, *o); };
 }

@@ -131,27 +131,6 @@ inline constexpr const char* kOutputMarker = ".c3to-outputs";
 /// be writable and not be the root or a system folder (the home folder is fine for a named file).
 void check_output_file(const std::string& option, const std::string& file);
 
-/// The scenario's world written to a temporary file for a field that reads it as ${scenario}, so
-/// that generated worlds are read too (c3to plan and fly write DIR/world.yaml instead); removed
-/// when this goes out of scope.
-class ScenarioWorldFile {
- public:
-  explicit ScenarioWorldFile(const World& world);
-  ~ScenarioWorldFile();
-  ScenarioWorldFile(const ScenarioWorldFile&) = delete;
-  ScenarioWorldFile& operator=(const ScenarioWorldFile&) = delete;
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// True when a string parameter of the component holds `placeholder`, e.g. "${scenario}".
-bool names_placeholder(const ComponentConfig& c, const std::string& placeholder);
-/// Substitutes ${scenario} with `world_file`, the scenario's world written out. Refuses a field
-/// (or teacher) that reads it when the scenario lists no primitives (its obstacles are a
-/// ground_truth_file), naming the scenario, instead of the field failing on a temporary file.
-void use_scenario_world(PipelineConfig& config, const Scenario& scenario, const std::string& world_file);
 /// One plan from the scenario's start state (its start_velocity, rest by default, and zero
 /// acceleration): a vehicle must fly a plan from the state it is in. With `free_start`, the
 /// paper's free start, whose start velocity and acceleration the optimiser picks.

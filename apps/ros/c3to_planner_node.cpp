@@ -496,9 +496,13 @@ int main(int argc, char** argv) {
     c3to::PluginRegistry registry;
     c3to::PipelineConfig config;
     if (!c3to::ros1::load_node_pipeline(priv, registry, config)) return 2;
-    // ${scenario} in the pipeline (analytic_field's world) names a world file.
+    // A world file (primitives, mesh or OctoMap) that a field serving the exact world
+    // (analytic_field) reads from its CreationContext; ${scenario} names it too.
     const std::string world = c3to::ros1::param(priv, "world", std::string());
-    if (!world.empty()) c3to::substitute(config, "scenario", world);
+    if (!world.empty()) {
+      config.ground_truth = c3to::load_ground_truth(world);
+      c3to::substitute(config, "scenario", world);
+    }
     c3to::ros1::PlannerNode planner(node, priv, std::move(config), registry);
     planner.run();
     c3to::ros1::leave_now();  // it holds nothing to flush

@@ -58,6 +58,7 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
                 o.path + " (--cloud-topic, --odom-topic, --accel-topic, --path-topic)");
   }
   const auto wall_begin = Clock::now();
+  const GroundTruthPtr truth = ground_truth ? scenario.truth() : nullptr;
   const std::shared_ptr<FieldSource> source = create_field(config, registry);
   MapUpdater* updater = source->map_updater();
   FlightResult r;
@@ -161,7 +162,7 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
           plan.samples = planner.sample(pr, 41);
           double worst = std::numeric_limits<double>::infinity();
           for (const TrajectorySample& s : plan.samples) {
-            worst = std::min(worst, ground_truth ? scenario.world.distance(s.position)
+            worst = std::min(worst, ground_truth ? truth->distance(s.position)
                                                  : field->distance(s.position));
           }
           plan.ground_truth_min_clearance_m = worst;
@@ -177,10 +178,10 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
         FieldSamples at;
         field->evaluate(Points(sample.state.position), at, false);
         sample.field_status = at.status[0];
-        sample.clearance_m = ground_truth ? scenario.world.distance(sample.state.position) : at.distance[0];
+        sample.clearance_m = ground_truth ? truth->distance(sample.state.position) : at.distance[0];
       } else {
         sample.field_status = PointStatus::kUnknown;
-        sample.clearance_m = ground_truth ? scenario.world.distance(sample.state.position) : 0.0;
+        sample.clearance_m = ground_truth ? truth->distance(sample.state.position) : 0.0;
       }
       if (sample.field_status != PointStatus::kObserved) ++unknown_samples;
       if (!r.samples.empty()) r.distance_m += (sample.state.position - r.samples.back().state.position).norm();
@@ -239,9 +240,7 @@ int run(const ReplayOptions& o) {
   Scenario scenario;
   if (ground_truth) {
     scenario = load_scenario(o.scenario);
-    const std::filesystem::path world_file = out / "world.yaml";
-    save_world_file(scenario.world, world_file.string());
-    substitute(config, "scenario", world_file.string());
+    config = for_scenario(config, scenario);
   } else {
     scenario.name = std::filesystem::path(o.bag).stem().string();
     scenario.source = o.bag;
@@ -265,7 +264,7 @@ int main(int argc, char** argv) {
                "outputs of c3to fly (flight.json, flight.csv, plans.jsonl, report.md)"};
   app.add_option("bag", o.bag, "the rosbag")->required()->check(CLI::ExistingFile);
   app.add_option("--pipeline", o.pipeline, "pipeline YAML")->required()->check(CLI::ExistingFile);
-  app.add_option("--scenario", o.scenario, "scenario YAML: its ground truth for the clearances (and ${scenario})")
+  app.add_option("--scenario", o.scenario, "scenario YAML: its ground truth for the clearances and for a field that serves it (and ${scenario})")
       ->check(CLI::ExistingFile);
   app.add_option("--out", o.out, "output directory")->capture_default_str();
   app.add_option("--frame", o.frame, "the world frame of the messages")->capture_default_str();

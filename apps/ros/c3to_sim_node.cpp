@@ -35,7 +35,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class SimNode {
  public:
   SimNode(ros::NodeHandle& node, ros::NodeHandle& priv, Scenario scenario)
-      : topics_(NodeTopics::from_params(priv)), scenario_(std::move(scenario)) {
+      : topics_(NodeTopics::from_params(priv)), scenario_(std::move(scenario)), truth_(scenario_.truth()) {
     summary_file_ = param(priv, "summary", std::string("c3to_sim_summary.json"));
     bag_file_ = param(priv, "bag", std::string());
     max_time_ = param(priv, "max_time_s", 60.0);
@@ -79,7 +79,7 @@ class SimNode {
       const ros::Time now = ros::Time::now();
       const double t = (now - begin).toSec();
       if (trajectory_) state_ = trajectory_->at((now - trajectory_->stamp).toSec());
-      const double clearance = scenario_.world.distance(state_.position);
+      const double clearance = truth_->distance(state_.position);
       min_vehicle_clearance_ = std::min(min_vehicle_clearance_, clearance);
       if (clearance < scenario_.robot_radius) ++collisions_;
       publish(odom_pub_, topics_.odometry, make_odometry(state_, topics_.frame, "base_link", now));
@@ -87,7 +87,7 @@ class SimNode {
       if (t >= next_scan) {
         Pose body;
         body.position = state_.position;
-        const SensorScan scan = lidar_->capture(scenario_.world, lidar_->sensor_pose(body));
+        const SensorScan scan = lidar_->capture(*truth_, lidar_->sensor_pose(body));
         publish(cloud_pub_, topics_.cloud, make_cloud(scan.cloud.points, topics_.frame, now));
         next_scan += lidar_period_;
       }
@@ -205,7 +205,7 @@ class SimNode {
     // The whole trajectory may cross an obstacle the map has not seen yet (it is replanned long
     // before); the part flown before the next plan (its first second) must never.
     for (std::size_t i = 0; i < next.states.size(); ++i) {
-      const double clearance = scenario_.world.distance(next.states[i].position);
+      const double clearance = truth_->distance(next.states[i].position);
       min_trajectory_clearance_ = std::min(min_trajectory_clearance_, clearance);
       if (next.t[i] <= 1.0) min_first_second_clearance_ = std::min(min_first_second_clearance_, clearance);
     }
@@ -222,6 +222,7 @@ class SimNode {
 
   NodeTopics topics_;
   Scenario scenario_;
+  GroundTruthPtr truth_;  // the scenario's whole ground truth: what the LiDAR sees and clearances are measured on
   std::string summary_file_, bag_file_;
   double max_time_ = 60.0, step_ = 0.02, lidar_period_ = 0.1;
   int subscribers_ = 1;

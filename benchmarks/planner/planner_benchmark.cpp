@@ -33,9 +33,8 @@ c3to::PluginRegistry& registry() {
 
 void plan_loop(benchmark::State& state, const std::string& pipeline_file, const std::string& scenario_file) {
   const std::string examples = C3TO_SOURCE_DIR "/examples/";
-  PipelineConfig config = load_pipeline(examples + "pipelines/" + pipeline_file, registry());
-  substitute(config, "scenario", examples + "scenarios/" + scenario_file);
   const Scenario scenario = load_scenario(examples + "scenarios/" + scenario_file);
+  const PipelineConfig config = for_scenario(load_pipeline(examples + "pipelines/" + pipeline_file, registry()), scenario);
   const auto source = create_field(config, registry());
   const FieldPtr field = source->snapshot();
   Planner planner(config, registry());
@@ -71,12 +70,11 @@ void BM_PlanningLoop_S1_CeresDynamic(benchmark::State& state) {
 
 void barrier_sampling(benchmark::State& state, const std::string& scenario_file, double spacing) {
   const std::string examples = C3TO_SOURCE_DIR "/examples/";
-  PipelineConfig config = load_pipeline(examples + "pipelines/ceres.yaml", registry());
-  substitute(config, "scenario", examples + "scenarios/" + scenario_file);
+  const Scenario scenario = load_scenario(examples + "scenarios/" + scenario_file);
+  PipelineConfig config = for_scenario(load_pipeline(examples + "pipelines/ceres.yaml", registry()), scenario);
   for (CostConfig& cost : config.stages.back().costs) {
     if (cost.term == "esdf_barrier") cost.params.set("spacing", spacing);
   }
-  const Scenario scenario = load_scenario(examples + "scenarios/" + scenario_file);
   const auto source = create_field(config, registry());
   const FieldPtr field = source->snapshot();
   Planner planner(config, registry());
@@ -94,7 +92,7 @@ void barrier_sampling(benchmark::State& state, const std::string& scenario_file,
   state.counters["planned_min_m"] = r.validation.min_clearance;
   const Eigen::VectorXd& flown = r.attempted_parameters.size() > 0 ? r.attempted_parameters : r.parameters;
   const Vec3 goal = r.goal.found ? r.goal.goal : r.start;
-  state.counters["truth_min_m"] = measure(planner.sample(r, flown, 401), goal, scenario.world).min_clearance_m;
+  state.counters["truth_min_m"] = measure(planner.sample(r, flown, 401), goal, *scenario.truth()).min_clearance_m;
   const FieldQueryStats& main = r.stages.empty() ? FieldQueryStats{} : r.stages.back().field;
   state.counters["barrier_points"] = main.calls > 0 ? static_cast<double>(main.points) / main.calls : 0.0;
   state.counters["main_iterations"] = r.stages.empty() ? 0 : r.stages.back().summary.iterations;

@@ -60,8 +60,7 @@ const S1Maps& s1_maps() {
     S1Maps m;
     m.scenario_file = C3TO_SOURCE_DIR "/examples/scenarios/s1_corridor_one_obstacle.yaml";
     m.scenario = load_scenario(m.scenario_file);
-    m.pipeline = load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", registry());
-    substitute(m.pipeline, "scenario", m.scenario_file);
+    m.pipeline = for_scenario(load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", registry()), m.scenario);
     m.map_box = Aabb{Vec3(-3.0, -4.5, -0.5), Vec3(13.0, 4.5, 4.5)};
     m.scans = simulate_scans(m.scenario.world);
     return m;

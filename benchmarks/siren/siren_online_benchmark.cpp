@@ -103,9 +103,8 @@ c3to::Points positions(const std::vector<c3to::TrajectorySample>& samples) {
 
 // The example Ceres pipeline (its field is not used: plans take a snapshot).
 c3to::Planner example_planner() {
-  c3to::PipelineConfig pipeline = c3to::load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", siren_test::registry());
-  c3to::substitute(pipeline, "scenario", C3TO_SOURCE_DIR "/examples/scenarios/s1_corridor_one_obstacle.yaml");
-  return c3to::Planner(pipeline, siren_test::registry());
+  return c3to::Planner(c3to::load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", siren_test::registry()),
+                       siren_test::registry());
 }
 
 // Arguments: layers, width, samples per step (~), recent_surface_fraction in percent, AdamW
@@ -214,8 +213,8 @@ BENCHMARK(BM_NewObstacle)
 void BM_PlanningWhileTraining(benchmark::State& state) {
   const std::string scenario_file = C3TO_SOURCE_DIR "/examples/scenarios/s1_corridor_one_obstacle.yaml";
   const c3to::Scenario scenario = c3to::load_scenario(scenario_file);
-  c3to::PipelineConfig pipeline = c3to::load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", siren_test::registry());
-  c3to::substitute(pipeline, "scenario", scenario_file);
+  const c3to::PipelineConfig pipeline =
+      c3to::for_scenario(c3to::load_pipeline(C3TO_SOURCE_DIR "/examples/pipelines/ceres.yaml", siren_test::registry()), scenario);
   const c3to::Aabb box{c3to::Vec3(-3.0, -4.5, -0.5), c3to::Vec3(13.0, 4.5, 4.5)};
   c3to::Lidar lidar(lidar_options());
   std::vector<c3to::SensorScan> scans;

@@ -3,9 +3,7 @@
 # (50 iterations, n_ESDF = 5). Plan with:  c3to plan --pipeline ceres.yaml --scenario S.yaml
 # The normal-equations Cholesky solve is 1.4x faster than Ceres's default QR on this 15-parameter
 # problem (measured with benchmarks/planner) and reaches the same results.
-field:
-  plugin: analytic_field
-  params: {world_file: "${scenario}"}
+field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -1,8 +1,6 @@
 # Beyond the paper: the Ceres pipeline plus dynamic feasibility for a 1 m/s time scale
 # (velocity and acceleration limits) and a jerk-integral smoothness term.
-field:
-  plugin: analytic_field
-  params: {world_file: "${scenario}"}
+field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -5,9 +5,7 @@
 # a slow start the paper's terms pick a trajectory that barely moves at first and sprints at the
 # end, which the time scale must stretch to keep within a_max, so the vehicle crept and stalled.
 # The jerk term spreads the acceleration over the plan and the vehicle makes way in every period.
-field:
-  plugin: analytic_field
-  params: {world_file: "${scenario}"}
+field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

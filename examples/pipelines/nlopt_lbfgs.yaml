@@ -1,7 +1,5 @@
 # The paper's planner with NLopt's L-BFGS on the same weighted costs as the Ceres pipeline.
-field:
-  plugin: analytic_field
-  params: {world_file: "${scenario}"}
+field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

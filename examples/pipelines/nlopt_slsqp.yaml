@@ -1,8 +1,6 @@
 # NLopt SLSQP: the goal is an equality constraint p(1) = goal instead of the 1e4 weight, so the
 # trajectory ends exactly at the local goal.
-field:
-  plugin: analytic_field
-  params: {world_file: "${scenario}"}
+field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
   plugin: furthest_safe_waypoint

@@ -28,12 +28,12 @@ class AccuracyMode final : public BenchMode {
   void run(const BenchSpec& spec, const BenchConfiguration& configuration, const BenchScenario& scenario,
            std::uint64_t seed, PluginRegistry& registry, RunRecord& record) override {
     const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
-    const GroundTruthPtr truth = bench::scenario_ground_truth(scenario.scenario);
+    const GroundTruthPtr truth = scenario.scenario.truth();
     const Aabb box = bench::evaluation_box(spec, *truth);
     const bench::BuiltField* built = nullptr;
     try {
       // The region of interest is the whole box, so that a rolling EDT box serves every point.
-      built = &fields_.get(pipeline, scenario, seed, box, registry, scenario.scenario.ground_truth.get());
+      built = &fields_.get(pipeline, scenario, seed, box, registry);
       bench::store(*built, record);
     } catch (const std::exception& e) {
       record.status = "setup_failed";
@@ -62,7 +62,7 @@ class AccuracyMode final : public BenchMode {
     const std::string key = scenario.label + "\n" + std::to_string(seed);
     auto found = swept_.find(key);
     if (found == swept_.end()) {
-      const auto scans = bench::mapping_scans(scenario, seed, scenario.scenario.ground_truth.get());
+      const auto scans = bench::mapping_scans(scenario, seed);
       found = swept_.emplace(key, bench::ray_swept_points(grid, scans)).first;
     }
     return found->second;

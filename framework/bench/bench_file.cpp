@@ -34,12 +34,6 @@ std::string resolve(const fs::path& base, const std::string& path) {
   return (p.is_absolute() ? p : base / p).lexically_normal().string();
 }
 
-std::string file_stem_of(const std::string& label) {
-  std::string stem;
-  for (char c : label) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
-  return stem;
-}
-
 // A value as written, for labels and provenance: scalars bare, the rest in flow style.
 std::string value_text(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
@@ -312,10 +306,9 @@ LidarOptions read_lidar(const YAML::Node& node, const std::string& file, const s
   return o;
 }
 
-// A generated scenario (`generator:`) with its seed replaced; its world is written to a file so
-// that fields reading `${scenario}` (the exact field) see the generated world.
+// A generated scenario (`generator:`) with its seed replaced.
 BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, const std::string& file,
-                                 const std::string& label, const std::string& bench_name) {
+                                 const std::string& label) {
   YAML::Node copy = YAML::Clone(root);
   copy["generator"]["seed"] = seed;
   YAML::Emitter out;
@@ -325,10 +318,7 @@ BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, con
                               fs::path(file).parent_path().string());
   s.label = label + " seed=" + std::to_string(seed);
   s.family = label;
-  const fs::path dir = fs::temp_directory_path() / "c3to_bench_worlds" / file_stem_of(bench_name);
-  fs::create_directories(dir);
-  s.file = (dir / (file_stem_of(s.label) + ".world.yaml")).string();
-  save_world_file(s.scenario.world, s.file);
+  s.file = file;
   return s;
 }
 
@@ -359,7 +349,7 @@ void read_scenarios(const YAML::Node& list, const std::string& file, const fs::p
           if (!seeds[k].IsScalar() || !YAML::convert<unsigned long long>::decode(seeds[k], seed)) {
             throw Error(yaml::where(file, seeds[k]) + ": '" + context + ".seeds[" + std::to_string(k) + "]' must be an integer >= 0");
           }
-          family.push_back(generated_scenario(root, seed, scenario_file, label, spec.name));
+          family.push_back(generated_scenario(root, seed, scenario_file, label));
         }
       } else {
         BenchScenario s;
@@ -429,7 +419,7 @@ void read_accuracy(const YAML::Node& node, const std::string& file, BenchSpec& s
 // one without a box an error now rather than a row without points.
 void check_accuracy_grids(const YAML::Node& where, const std::string& file, const BenchSpec& spec) {
   for (const BenchScenario& scenario : spec.scenarios) {
-    const Aabb box = bench::evaluation_box(spec, *bench::scenario_ground_truth(scenario.scenario));
+    const Aabb box = bench::evaluation_box(spec, *scenario.scenario.truth());
     if (box.empty()) {
       throw Error(yaml::where(file, where) + ": scenario '" + scenario.label +
                   "': its ground truth is empty (no bounds to measure in); give 'accuracy.box_min' and 'accuracy.box_max'");

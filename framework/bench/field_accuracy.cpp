@@ -91,10 +91,6 @@ std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector
   return swept;
 }
 
-GroundTruthPtr scenario_ground_truth(const Scenario& scenario) {
-  return scenario.ground_truth ? scenario.ground_truth : std::make_shared<AnalyticGroundTruth>(scenario.world);
-}
-
 Aabb evaluation_box(const BenchSpec& spec, const GroundTruth& truth) {
   return spec.accuracy_box.empty() ? truth.bounds() : spec.accuracy_box;
 }

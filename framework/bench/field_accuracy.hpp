@@ -41,9 +41,6 @@ EvaluationGrid evaluation_grid(const Aabb& box, double resolution);
 /// scan's cloud). Sampled every half voxel along each ray. The same for every field built from
 /// those scans, so errors over it compare fields on the same points.
 std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector<SensorScan>& scans);
-/// What the scans see and the field is measured against: the scenario's mesh or OctoMap when
-/// it names one, else its primitives.
-GroundTruthPtr scenario_ground_truth(const Scenario& scenario);
 /// spec.accuracy_box, else the ground truth's bounds.
 Aabb evaluation_box(const BenchSpec& spec, const GroundTruth& truth);
 

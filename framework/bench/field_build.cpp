@@ -43,21 +43,22 @@ void store(const BuiltField& built, RunRecord& record) {
   record.field_description = built.field->describe();
 }
 
-std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed, const GroundTruth* truth) {
+std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed) {
   LidarOptions lidar_options = scenario.lidar;
   lidar_options.seed = seed;
   Lidar lidar(lidar_options);
+  const GroundTruthPtr truth = scenario.scenario.truth();
   std::vector<SensorScan> scans;
   for (const Vec3& position : scenario.scans) {
     Pose pose;
     pose.position = position;
-    scans.push_back(truth ? lidar.capture(*truth, pose) : lidar.capture(scenario.scenario.world, pose));
+    scans.push_back(lidar.capture(*truth, pose));
   }
   return scans;
 }
 
 const BuiltField& FieldCache::get(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
-                                  const Aabb& region, PluginRegistry& registry, const GroundTruth* truth) {
+                                  const Aabb& region, PluginRegistry& registry) {
   std::string key = scenario.label + "\n" + std::to_string(seed) + "\n" + component_key(pipeline.field);
   if (pipeline.field_teacher) key += "\nteacher " + component_key(*pipeline.field_teacher);
   const auto cached = fields_.find(key);
@@ -69,7 +70,7 @@ const BuiltField& FieldCache::get(const PipelineConfig& pipeline, const BenchSce
   built.source->set_region_of_interest(region);
   built.setup_ms = ms_since(begin);
   if (MapUpdater* updater = built.source->map_updater()) {
-    const std::vector<SensorScan> scans = mapping_scans(scenario, seed, truth);
+    const std::vector<SensorScan> scans = mapping_scans(scenario, seed);
     begin = std::chrono::steady_clock::now();
     for (const SensorScan& scan : scans) {
       updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);

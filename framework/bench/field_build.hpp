@@ -24,10 +24,10 @@ struct BuiltField {
   double setup_ms = 0.0, map_update_ms = std::numeric_limits<double>::quiet_NaN(), memory_bytes = 0.0;
 };
 
-/// The scenario's mapping scans (scenario.scans, identity orientation) by its LiDAR with `seed`:
-/// of `truth` when it is non-null, else of the scenario's primitives. The scans every field of
-/// the (scenario, seed) is built from.
-std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed, const GroundTruth* truth);
+/// The scenario's mapping scans (scenario.scans, identity orientation) by its LiDAR with `seed`,
+/// of the scenario's whole ground truth (Scenario::truth). The scans every field of the
+/// (scenario, seed) is built from.
+std::vector<SensorScan> mapping_scans(const BenchScenario& scenario, std::uint64_t seed);
 
 /// Writes a field's build figures into record.metrics (field_setup_ms, map_update_ms,
 /// field_memory_bytes) and its describe() into record.field_description.
@@ -40,11 +40,11 @@ class FieldCache {
  public:
   /// The field of `pipeline` (${scenario} and ${seed} already substituted) for `scenario` and `seed`:
   /// created, told that queries will fall in `region` (FieldSource::set_region_of_interest), then
-  /// fed every scan of scenario.scans in lock-step when it has a MapUpdater. The LiDAR senses
-  /// `truth` when it is non-null, else the scenario's primitives. The region of the first
-  /// request of a key is the one the field was built for. Throws what building the field throws.
+  /// fed every scan of mapping_scans() in lock-step when it has a MapUpdater. The region of the
+  /// first request of a key is the one the field was built for. Throws what building the field
+  /// throws.
   const BuiltField& get(const PipelineConfig& pipeline, const BenchScenario& scenario, std::uint64_t seed,
-                        const Aabb& region, PluginRegistry& registry, const GroundTruth* truth = nullptr);
+                        const Aabb& region, PluginRegistry& registry);
 
  private:
   std::map<std::string, BuiltField> fields_;

@@ -3,13 +3,15 @@
 
 #include "bench/modes.hpp"
 
+#include "c3to/scenario.hpp"
+
 namespace c3to {
 
 PipelineConfig run_pipeline(const BenchConfiguration& configuration, const BenchScenario& scenario, std::uint64_t seed) {
   PipelineConfig pipeline = configuration.pipeline;
   substitute(pipeline, "scenario", scenario.file);
   substitute(pipeline, "seed", std::to_string(seed));
-  return for_vehicle(pipeline, scenario.scenario.robot_radius);
+  return for_scenario(pipeline, scenario.scenario);
 }
 
 std::map<std::string, BenchModeFactory>& bench_modes() {

@@ -5,7 +5,8 @@
 
 namespace c3to {
 
-/// The configuration's pipeline with ${scenario} (the scenario file) and ${seed} substituted.
+/// The configuration's pipeline for the scenario (for_scenario: its ground truth, the vehicle's
+/// radius, ${scenario} the scenario file) with ${seed} substituted.
 PipelineConfig run_pipeline(const BenchConfiguration& configuration, const BenchScenario& scenario, std::uint64_t seed);
 
 /// `plan`: repeated warm single plans on one field per run (plan_mode.cpp).

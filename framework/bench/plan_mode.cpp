@@ -33,7 +33,7 @@ class PlanMode final : public BenchMode {
   void run(const BenchSpec& spec, const BenchConfiguration& configuration, const BenchScenario& scenario,
            std::uint64_t seed, PluginRegistry& registry, RunRecord& record) override {
     const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
-    const auto truth = scenario_truth(scenario.scenario);
+    const GroundTruthPtr truth = scenario.scenario.truth();
 
     if (configuration.local_planner) {
       run_grid_planner(spec, pipeline, *configuration.local_planner, scenario, seed, registry, record);
@@ -86,7 +86,7 @@ class PlanMode final : public BenchMode {
     const Vec3 goal = last.goal.found ? last.goal.goal : last.start;
     const std::vector<TrajectorySample> samples = planner->sample(measured, spec.samples);
     bench::TrajectoryQuality quality =
-        bench::measure_trajectory(samples, goal, truth, scenario.scenario.robot_radius, *field, spec);
+        bench::measure_trajectory(samples, goal, *truth, scenario.scenario.robot_radius, *field, spec);
     bench::store(quality, record);
     const std::vector<TrajectorySample> view = planner->sample(measured, std::min(spec.samples, 101));
     for (const TrajectorySample& t : view) record.trajectory.push_back(t.position);
@@ -165,7 +165,7 @@ class PlanMode final : public BenchMode {
     record.metrics["planned_min_clearance_m"] = result.min_clearance_m;
 
     const std::vector<TrajectorySample> samples = polyline_samples(result.path.waypoints, spec.samples);
-    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal.goal, scenario_truth(s), s.robot_radius, *field, spec);
+    bench::TrajectoryQuality quality = bench::measure_trajectory(samples, goal.goal, *s.truth(), s.robot_radius, *field, spec);
     bench::store(quality, record);
     // A polyline has no time law: no velocity, acceleration or jerk to report.
     for (const char* name : {"jerk_integral", "max_velocity", "max_acceleration", "dynamic_violations"}) {

@@ -28,19 +28,20 @@ const std::vector<std::string>& bench_metric_names() {
 namespace bench {
 
 TrajectoryQuality measure_trajectory(const std::vector<TrajectorySample>& samples, const Vec3& goal,
-                                     const TruthDistance& truth, double robot_radius, const DistanceField& field,
+                                     const GroundTruth& truth, double robot_radius, const DistanceField& field,
                                      const BenchSpec& spec) {
   TrajectoryQuality q;
   q.metrics = measure(samples, goal, truth);
+  const Points points = sample_positions(samples);
+  Eigen::VectorXd clearance;
+  truth.distance(points, clearance);
   bool inside = false;
-  Points points(3, static_cast<Eigen::Index>(samples.size()));
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const TrajectorySample& s = samples[i];
-    const bool now_inside = !(truth(s.position) >= robot_radius);
+    const bool now_inside = !(clearance[static_cast<Eigen::Index>(i)] >= robot_radius);
     if (now_inside && !inside) ++q.collisions;
     inside = now_inside;
     if (s.velocity.norm() > spec.max_velocity || s.acceleration.norm() > spec.max_acceleration) ++q.dynamic_violations;
-    points.col(static_cast<Eigen::Index>(i)) = s.position;
   }
   FieldSamples values;
   field.evaluate(points, values, false);
@@ -51,7 +52,7 @@ TrajectoryQuality measure_trajectory(const std::vector<TrajectorySample>& sample
       ++q.field_unobserved;
       continue;
     }
-    const double error = std::abs(values.distance[static_cast<Eigen::Index>(i)] - truth(samples[i].position));
+    const double error = std::abs(values.distance[static_cast<Eigen::Index>(i)] - clearance[static_cast<Eigen::Index>(i)]);
     sum += error;
     q.field_error_max_m = std::max(q.field_error_max_m, error);
     ++observed;

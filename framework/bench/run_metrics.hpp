@@ -18,10 +18,10 @@ struct TrajectoryQuality {
   int field_unobserved = 0;        ///< samples the field reports as unknown or outside
 };
 
-/// Measures `samples` (world frame) against the exact `truth` (scenario_truth()) for a vehicle of
+/// Measures `samples` (world frame) against the exact `truth` (Scenario::truth()) for a vehicle of
 /// `robot_radius`, and `field` against it along them.
 TrajectoryQuality measure_trajectory(const std::vector<TrajectorySample>& samples, const Vec3& goal,
-                                     const TruthDistance& truth, double robot_radius, const DistanceField& field,
+                                     const GroundTruth& truth, double robot_radius, const DistanceField& field,
                                      const BenchSpec& spec);
 
 /// Writes the quality into record.metrics under the names of bench_metric_names().

@@ -99,7 +99,7 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
   check_options(options);
-  const PipelineConfig config = for_vehicle(pipeline, scenario.robot_radius);
+  const PipelineConfig config = for_scenario(pipeline, scenario);
   if (scenario.path.waypoints.empty() && !scenario.goal_only) {
     throw Error(scenario.source + ": the scenario has no global path to fly");
   }
@@ -157,10 +157,10 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   LidarOptions lidar_options = options.lidar;
   lidar_options.seed = options.seed;
   Lidar lidar(lidar_options);
-  // The ground truth: the scenario's mesh or OctoMap when it names one, else its primitives.
-  const World& world = scenario.world;
-  const GroundTruth* file_truth = scenario.ground_truth.get();
-  const auto clearance = scenario_truth(scenario);
+  // The ground truth: the scenario's primitives, mesh or OctoMap, what the sensor sees and every
+  // clearance is measured on.
+  const GroundTruthPtr truth = scenario.truth();
+  const auto clearance = [&truth](const Vec3& p) { return truth->distance(p); };
   // A start inside an obstacle, or a goal the robot cannot occupy, makes no flight (it would end
   // as no_progress or oscillation, far from the cause): said before anything is built. A start
   // closer than the robot radius is a flight: the planner escapes from it.
@@ -247,7 +247,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
       Pose sensor;
       sensor.position = body.transform(options.lidar_mount.position);
       sensor.orientation = body.orientation * options.lidar_mount.orientation;
-      SensorScan scan = file_truth ? lidar.capture(*file_truth, sensor) : lidar.capture(world, sensor);
+      SensorScan scan = lidar.capture(*truth, sensor);
       ++r.scans;
       if (mapping) {
         mapping->submit(std::move(scan), t);

@@ -118,7 +118,7 @@ json world_json(const World& world) {
 /// flown path's box plus `kSliceMargin`: how the plots draw a mesh or an OctoMap ground truth,
 /// which have no primitives to draw. Null without a ground truth file or flown samples.
 json ground_truth_slice(const Scenario& scenario, const FlightResult& f) {
-  if (!scenario.ground_truth || f.samples.empty()) return nullptr;
+  if (!scenario.file_truth || f.samples.empty()) return nullptr;
   constexpr double kSliceMargin = 4.5;   // metres: the top view's margin around the path
   constexpr double kMaxCells = 300.0;    // per axis, so that a long flight's slice stays small
   Eigen::Vector2d lo = f.samples.front().state.position.head<2>(), hi = lo;
@@ -138,12 +138,13 @@ json ground_truth_slice(const Scenario& scenario, const FlightResult& f) {
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) points.col(static_cast<Eigen::Index>(j) * nx + i) = Vec3(lo.x() + i * step, lo.y() + j * step, height);
   }
+  const GroundTruthPtr truth = scenario.truth();  // the file's solids with the primitives placed in it
   Eigen::VectorXd distance;
-  scenario.ground_truth->distance(points, distance);
+  truth->distance(points, distance);
   json values = json::array();
   for (Eigen::Index k = 0; k < distance.size(); ++k) values.push_back(std::round(distance[k] * 1000.0) / 1000.0);
   return {{"height", height}, {"min", {lo.x(), lo.y()}}, {"step", step}, {"nx", nx}, {"ny", ny},
-          {"distance", values}, {"source", scenario.ground_truth->describe()}};
+          {"distance", values}, {"source", truth->describe()}};
 }
 
 }  // namespace

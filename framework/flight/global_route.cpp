@@ -11,28 +11,6 @@
 namespace c3to::flight {
 namespace {
 
-/// The exact field of a world (the prior map), for the first global plan.
-class WorldField final : public DistanceField {
- public:
-  explicit WorldField(World world) : world_(std::move(world)) {}
-  Aabb bounds() const override { return world_.bounds(); }
-  std::uint64_t revision() const override { return 1; }
-  std::string describe() const override { return "the prior map (exact)"; }
-
- protected:
-  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
-    for (Eigen::Index k = 0; k < points.cols(); ++k) {
-      Vec3 gradient;
-      out.distance[k] = world_.distance(points.col(k), with_gradients ? &gradient : nullptr);
-      if (with_gradients) out.gradient.col(k) = gradient;
-      out.status[static_cast<std::size_t>(k)] = PointStatus::kObserved;
-    }
-  }
-
- private:
-  World world_;
-};
-
 /// What a replan searches: the flight's map where it is nearer an obstacle than the prior map
 /// (an unmapped obstacle it observed), else the prior map. The flight's LiDAR leaves floors,
 /// ceilings and the backs of walls unseen; alone, its map reads them as free (unknown_is_free),
@@ -146,11 +124,8 @@ bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {
 }
 
 bool GlobalRoute::plan_on_prior_map(const Scenario& scenario) {
-  if (scenario.ground_truth) {
-    prior_ = make_ground_truth_field(scenario.ground_truth);  // a file ground truth is its own prior map
-  } else {
-    prior_ = std::make_shared<WorldField>(scenario.world.prior_map());
-  }
+  // A map file knows its box and nothing beyond; primitives are known everywhere.
+  prior_ = make_ground_truth_field(scenario.prior_map(), {}, scenario.file_truth != nullptr);
   return !goal_only_ || plan(start_, *prior_);
 }
 

@@ -12,8 +12,7 @@ int survey_prior_map(MapUpdater& updater, const Scenario& scenario, const std::v
   if (!(spacing_m > 0.0)) throw Error("the prior survey's spacing must be > 0 m, got " + std::to_string(spacing_m));
   if (waypoints.empty()) throw Error(scenario.source + ": the prior survey needs a global path");
   Lidar survey_lidar(lidar);
-  const World prior = scenario.world.prior_map();  // a file ground truth is its own prior map
-  const GroundTruth* file_truth = scenario.ground_truth.get();
+  const GroundTruthPtr prior = scenario.prior_map();
   int scans = 0;
   double since = spacing_m;  // the first waypoint is surveyed
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
@@ -23,7 +22,7 @@ int survey_prior_map(MapUpdater& updater, const Scenario& scenario, const std::v
     Pose sensor;
     sensor.position = waypoints[i] + mount.position;
     sensor.orientation = mount.orientation;
-    const SensorScan scan = file_truth ? survey_lidar.capture(*file_truth, sensor) : survey_lidar.capture(prior, sensor);
+    const SensorScan scan = survey_lidar.capture(*prior, sensor);
     updater.integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
     updater.wait_until_current();
     ++scans;

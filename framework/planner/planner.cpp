@@ -810,31 +810,4 @@ TrajectorySample Planner::sample_at(const PlanResult& result, double t) const {
   return s;
 }
 
-TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world) {
-  return measure(samples, goal, [&world](const Vec3& p) { return world.distance(p); });
-}
-
-TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const TruthDistance& truth) {
-  if (samples.size() < 2) throw Error("measure: needs at least two trajectory samples");
-  TrajectoryMetrics m;
-  m.min_clearance_m = std::numeric_limits<double>::infinity();
-  double clearance_sum = 0.0;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const TrajectorySample& s = samples[k];
-    const double d = truth(s.position);
-    m.min_clearance_m = std::min(m.min_clearance_m, d);
-    clearance_sum += d;
-    m.max_velocity = std::max(m.max_velocity, s.velocity.norm());
-    m.max_acceleration = std::max(m.max_acceleration, s.acceleration.norm());
-    if (k > 0) {
-      const TrajectorySample& p = samples[k - 1];
-      m.path_length_m += (s.position - p.position).norm();
-      m.jerk_integral += 0.5 * (s.t - p.t) * (s.jerk.squaredNorm() + p.jerk.squaredNorm());
-    }
-  }
-  m.mean_clearance_m = clearance_sum / static_cast<double>(samples.size());
-  m.goal_error_m = (samples.back().position - goal).norm();
-  return m;
-}
-
 }  // namespace c3to

@@ -221,7 +221,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file, const st
   if (const YAML::Node g = root["ground_truth_file"]) {
     const std::string path = scenario_file_path(g, file, base, "ground_truth_file");
     try {
-      s.ground_truth = load_ground_truth(path);
+      s.file_truth = load_ground_truth(path);
     } catch (const Error& e) {
       throw Error(yaml::where(file, g) + ": ground_truth_file: " + e.what());
     }
@@ -249,9 +249,19 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
   return s;
 }
 
-std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario) {
-  if (const GroundTruth* truth = scenario.ground_truth.get()) return [truth](const Vec3& p) { return truth->distance(p); };
-  return [&world = scenario.world](const Vec3& p) { return world.distance(p); };
+namespace {
+
+GroundTruthPtr with_primitives(const GroundTruthPtr& file_truth, World primitives) {
+  if (primitives.primitives().empty() && file_truth) return file_truth;
+  auto analytic = std::make_shared<AnalyticGroundTruth>(std::move(primitives));
+  if (!file_truth) return analytic;
+  return std::make_shared<UnionGroundTruth>(std::vector<GroundTruthPtr>{file_truth, analytic});
 }
+
+}  // namespace
+
+GroundTruthPtr Scenario::truth() const { return with_primitives(file_truth, world); }
+
+GroundTruthPtr Scenario::prior_map() const { return with_primitives(file_truth, world.prior_map()); }
 
 }  // namespace c3to

@@ -1,7 +1,6 @@
 #include "c3to/ground_truth.hpp"
 
 #include "c3to/error.hpp"
-#include "c3to/sensor_sim.hpp"
 #include "sim/embree_scene.hpp"
 
 #include <cmath>
@@ -27,48 +26,6 @@ std::string box_text(const Aabb& b) {
 }
 
 }  // namespace
-
-double GroundTruth::distance(const Vec3& p) const {
-  Eigen::VectorXd d;
-  distance(Points(p), d);
-  return d[0];
-}
-
-void GroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
-  ranges.resize(directions.cols());
-  for (Eigen::Index i = 0; i < directions.cols(); ++i) {
-    double r = 0.0;
-    ranges[i] = cast_ray(origin, directions.col(i), max_range, &r) ? r : kInf;
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Analytic
-
-AnalyticGroundTruth::AnalyticGroundTruth(World world) : world_(std::move(world)) {}
-
-void AnalyticGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
-  size_outputs(points, distance, gradient);
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Vec3 p = points.col(i);
-    if (!p.allFinite()) {
-      distance[i] = kNaN;
-      if (gradient) gradient->col(i).setZero();
-      continue;
-    }
-    Vec3 g = Vec3::Zero();
-    distance[i] = world_.distance(p, gradient ? &g : nullptr);
-    if (gradient) gradient->col(i) = g;
-  }
-}
-
-bool AnalyticGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {
-  return c3to::cast_ray(world_, origin, direction, max_range, range);
-}
-
-std::string AnalyticGroundTruth::describe() const {
-  return "analytic world: " + std::to_string(world_.primitives().size()) + " primitives, " + box_text(bounds());
-}
 
 // ---------------------------------------------------------------------------------------------
 // Mesh

@@ -1,5 +1,5 @@
 #pragma once
-// The one exception type that c3to throws for bad input and failed set-up.
+// The exception c3to throws for bad input and failed set-up, and its one refinement.
 
 #include <stdexcept>
 #include <string>
@@ -12,6 +12,14 @@ namespace c3to {
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// A class that serves the scenario's ground truth (CreationContext::ground_truth) was created
+/// without a scenario: not a fault of the pipeline, which a host without a scenario (c3to
+/// validate P.yaml) reports as "needs a scenario" instead of failing.
+class ScenarioRequired final : public Error {
+ public:
+  using Error::Error;
 };
 
 }  // namespace c3to

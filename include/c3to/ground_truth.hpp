@@ -4,10 +4,12 @@
 // solids) and the first hit of rays. Simulated sensors cast into it; a flight's clearance and
 // collisions come from it, never from the planning field.
 //
-// Three implementations (all immutable after construction, every method const and safe to call
+// Four implementations (all immutable after construction, every method const and safe to call
 // from several threads at once):
 //
 //   AnalyticGroundTruth  a c3to::World of primitives: closed-form distance and ray hits.
+//   UnionGroundTruth     several ground truths' solids together, e.g. a building's OctoMap and
+//                        the obstacles a scenario places in it.
 //   MeshGroundTruth      a triangle mesh: rays through Embree; distance exact to the nearest
 //                        triangle (Embree's point query), signed by ray parity, so a closed mesh
 //                        has a negative inside and an open one is treated as a surface.
@@ -81,6 +83,26 @@ class AnalyticGroundTruth final : public GroundTruth {
   World world_;
 };
 
+/// The union of several ground truths' solids. The distance is the minimum over the parts: exact
+/// outside every solid and where solids do not overlap (inside overlapping parts it is the
+/// deepest part's, a bound on the depth); the gradient is the nearest part's; a ray hits the
+/// nearest part's surface.
+class UnionGroundTruth final : public GroundTruth {
+ public:
+  /// Throws c3to::Error for no part or a null one.
+  explicit UnionGroundTruth(std::vector<GroundTruthPtr> parts);
+  void distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient = nullptr) const override;
+  using GroundTruth::distance;
+  bool cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const override;
+  void cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const override;
+  Aabb bounds() const override;
+  std::string describe() const override;
+  const std::vector<GroundTruthPtr>& parts() const { return parts_; }
+
+ private:
+  std::vector<GroundTruthPtr> parts_;
+};
+
 /// Internal Embree scene shared by the mesh and box ground truths (defined in framework/sim/).
 class EmbreeScene;
 
@@ -144,9 +166,11 @@ GroundTruthPtr load_octomap_ground_truth(const std::string& path);
 GroundTruthPtr load_ground_truth(const std::string& path, const MeshPlacement& placement = {});
 
 /// The ground truth as a distance field snapshot, e.g. to plan or sample a grid on the exact
-/// world (the "precalculated ground-truth field" of a benchmark). Points inside `bounds` (empty:
-/// truth->bounds()) are kObserved; outside they are kOutside with the same exact distance;
-/// gradients are the ground truth's. Throws c3to::Error for a null truth.
-FieldPtr make_ground_truth_field(GroundTruthPtr truth, const Aabb& bounds = {});
+/// world (an oracle field, or the "precalculated ground-truth field" of a benchmark). bounds()
+/// reports `bounds` (empty: truth->bounds()). `bounded` true: points inside `bounds` are
+/// kObserved, outside they are kOutside with the same exact distance; false: every finite point
+/// is kObserved (exact geometry is known everywhere). Gradients are the ground truth's;
+/// non-finite points read kOutside with distance 0. Throws c3to::Error for a null truth.
+FieldPtr make_ground_truth_field(GroundTruthPtr truth, const Aabb& bounds = {}, bool bounded = true);
 
 }  // namespace c3to

@@ -21,14 +21,16 @@
 // `constraint` are reserved: no cost term may declare a parameter of those names (the loader
 // refuses one that does). The term's own parameters are written inline in the same entry.
 // String parameters may contain ${scenario}, replaced by the scenario file's path when a
-// scenario is planned, and ${pipeline_dir}, replaced by the pipeline file's directory when it is
-// read. A relative value of a path parameter (ParamSchema::path: world_file, mesh_file,
+// scenario is planned, flown or benchmarked (for_scenario), and ${pipeline_dir}, replaced by the
+// pipeline file's directory when it is read. A field that serves the exact world (analytic_field
+// without a world of its own) gets the scenario's ground truth in memory, not through a file. A relative value of a path parameter (ParamSchema::path: world_file, mesh_file,
 // map_file, model, ...) is resolved against the pipeline file's directory. A key given twice in
 // one map is an error naming both lines, and so are two stages of one name and a term listed
 // twice in one stage in the same role (a term may appear once as a cost and once as a constraint).
 // Every name is checked against the loaded plugins and every parameter against its class's
 // schema; errors give file:line:column, the key, what was expected and the closest known name.
 
+#include "c3to/ground_truth.hpp"
 #include "c3to/params.hpp"
 #include "c3to/plugin_registry.hpp"
 #include "c3to/types.hpp"
@@ -98,12 +100,22 @@ struct PipelineConfig {
   /// use such points with the distance the field reads (the field's own unknown-space setting).
   bool unknown_is_free = false;
   std::vector<StageConfig> stages;
+  /// Not read from the file: the ground truth of the scenario the pipeline runs on (set by
+  /// for_scenario), handed to the field and its teacher in their CreationContext; null: none.
+  GroundTruthPtr ground_truth;
 };
 
 /// The pipeline for a vehicle of radius `vehicle_radius_m` (metres): with robot_radius_margin,
 /// robot_radius becomes the vehicle's radius plus the margin; without it the pipeline is
 /// returned unchanged (its robot_radius is absolute).
 PipelineConfig for_vehicle(PipelineConfig config, double vehicle_radius_m);
+
+struct Scenario;
+/// The pipeline for one scenario, as c3to plan, fly, bench and replay run it: for_vehicle() with
+/// the scenario's robot_radius, the scenario's whole ground truth (Scenario::truth) for the
+/// CreationContext, and ${scenario} replaced by the scenario's file. Throws c3to::Error naming
+/// the parameter when ${scenario} is used but the scenario comes from no file (an embedded one).
+PipelineConfig for_scenario(PipelineConfig config, const Scenario& scenario);
 
 /// Reads and validates a pipeline file. Loads the file's plugin_paths into `registry` first, so
 /// that its classes are known. Throws c3to::Error with the location of the first problem.

@@ -20,6 +20,7 @@
 #include "c3to/pipeline.hpp"
 #include "c3to/stage_problem.hpp"
 #include "c3to/trajectory.hpp"
+#include "c3to/trajectory_metrics.hpp"
 #include "c3to/world.hpp"
 
 #include <limits>
@@ -237,35 +238,6 @@ struct PlanResult {
   /// A multi-line human summary in the manner of ceres::Solver::Summary::FullReport().
   std::string report() const;
 };
-
-/// One sample of a trajectory in time units (t in seconds, derivatives per second).
-struct TrajectorySample {
-  double tau = 0.0;
-  double t = 0.0;
-  Vec3 position = Vec3::Zero();  ///< world frame
-  Vec3 velocity = Vec3::Zero();
-  Vec3 acceleration = Vec3::Zero();
-  Vec3 jerk = Vec3::Zero();
-};
-
-/// Quality of a trajectory measured against exact geometry.
-struct TrajectoryMetrics {
-  double min_clearance_m = 0.0;
-  double mean_clearance_m = 0.0;
-  double path_length_m = 0.0;    ///< polyline through the samples
-  double goal_error_m = 0.0;     ///< |last sample - goal|
-  double max_velocity = 0.0;     ///< m/s
-  double max_acceleration = 0.0; ///< m/s^2
-  double jerk_integral = 0.0;    ///< integral of |jerk|^2 dt, m^2/s^5 (trapezoid over the samples)
-};
-
-/// The exact signed distance of a point to the obstacles a trajectory is measured against.
-using TruthDistance = std::function<double(const Vec3&)>;
-
-/// Metrics of `samples` (at least two, as from Planner::sample) against `world`.
-TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const World& world);
-/// The same against any exact distance (a mesh or OctoMap ground truth: scenario_truth()).
-TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const TruthDistance& truth);
 
 class Planner {
  public:

@@ -13,14 +13,17 @@
 //   C3TO_PLUGIN("my_fields",
 //               c3to::make_class<c3to::FieldSource, MyField>("my_field", "One line of doc."));
 //
-// where MyField has a constructor MyField(const c3to::Params&) and a static
-// `void declare(c3to::ParamSchema&)` listing its parameters.
+// where MyField has a constructor MyField(const c3to::Params&) — or MyField(const c3to::Params&,
+// const c3to::CreationContext&) when it needs what the host knows beside its parameters (the
+// scenario's ground truth) — and a static `void declare(c3to::ParamSchema&)` listing its
+// parameters.
 
 #include "c3to/cost_term.hpp"
 #include "c3to/distance_field.hpp"
 #include "c3to/file_inspector.hpp"
 #include "c3to/global_planner.hpp"
 #include "c3to/goal_selector.hpp"
+#include "c3to/ground_truth.hpp"
 #include "c3to/optimizer.hpp"
 #include "c3to/params.hpp"
 #include "c3to/trajectory.hpp"
@@ -28,6 +31,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #define C3TO_DETAIL_STR2(x) #x
 #define C3TO_DETAIL_STR(x) C3TO_DETAIL_STR2(x)
@@ -59,15 +63,24 @@ template <> struct InterfaceKind<GoalSelector> { static constexpr const char* va
 template <> struct InterfaceKind<GlobalPlanner> { static constexpr const char* value = "global_planner"; };
 template <> struct InterfaceKind<FileInspector> { static constexpr const char* value = "file_inspector"; };
 
+/// What the host hands a class beside its parameters when it creates an object.
+struct CreationContext {
+  /// The exact world of the scenario being planned, flown or benchmarked (its primitives, mesh or
+  /// OctoMap, with the obstacles the prior map lacks), or null where there is none (a vehicle's
+  /// ROS node without a world, `c3to probe` on a field alone). What an oracle field
+  /// (analytic_field) serves; a field that maps from sensors must not read it.
+  GroundTruthPtr ground_truth;
+};
+
 /// One class a plugin offers.
 struct ClassInfo {
   const char* kind;                      ///< InterfaceKind<...>::value of the interface
   const char* name;                      ///< unique across all loaded plugins, e.g. "ceres"
   const char* summary;                   ///< one line for `c3to plugins`
   void (*declare)(ParamSchema& schema);  ///< lists the accepted parameters
-  /// Constructs the class from validated parameters; returns a new object of the kind's
-  /// interface type, owned by the caller. May throw c3to::Error.
-  void* (*create)(const Params& params);
+  /// Constructs the class from validated parameters and the host's context; returns a new object
+  /// of the kind's interface type, owned by the caller. May throw c3to::Error.
+  void* (*create)(const Params& params, const CreationContext& context);
 };
 
 /// Returned by c3to_plugin_descriptor(). The first two members never move, so that the loader
@@ -76,19 +89,24 @@ struct PluginDescriptor {
   std::uint32_t abi_version;      ///< kPluginAbiVersion the plugin was built with
   std::uint32_t descriptor_size;  ///< sizeof(PluginDescriptor) in the plugin's build
   const char* build_tag;          ///< C3TO_BUILD_TAG of the plugin's build
-  const char* c3to_version;       ///< kVersion the plugin was built against
   const char* plugin_name;
   const ClassInfo* classes;
   std::size_t num_classes;
 };
 
-/// The ClassInfo of `Impl`, an implementation of `Interface` with a constructor from Params and
-/// a static `declare(ParamSchema&)`.
+/// The ClassInfo of `Impl`, an implementation of `Interface` with a constructor from Params (and
+/// optionally a CreationContext) and a static `declare(ParamSchema&)`.
 template <class Interface, class Impl>
 ClassInfo make_class(const char* name, const char* summary) {
-  return ClassInfo{
-      InterfaceKind<Interface>::value, name, summary, &Impl::declare,
-      [](const Params& params) -> void* { return static_cast<Interface*>(new Impl(params)); }};
+  return ClassInfo{InterfaceKind<Interface>::value, name, summary, &Impl::declare,
+                   [](const Params& params, const CreationContext& context) -> void* {
+                     if constexpr (std::is_constructible_v<Impl, const Params&, const CreationContext&>) {
+                       return static_cast<Interface*>(new Impl(params, context));
+                     } else {
+                       (void)context;
+                       return static_cast<Interface*>(new Impl(params));
+                     }
+                   }};
 }
 
 }  // namespace c3to
@@ -101,8 +119,7 @@ ClassInfo make_class(const char* name, const char* summary) {
   c3to_plugin_descriptor() {                                                                 \
     static const ::c3to::ClassInfo classes[] = {__VA_ARGS__};                                \
     static const ::c3to::PluginDescriptor descriptor{                                        \
-        ::c3to::kPluginAbiVersion, sizeof(::c3to::PluginDescriptor), C3TO_BUILD_TAG,          \
-        ::c3to::kVersion,          plugin_name,                      classes,                 \
-        sizeof(classes) / sizeof(classes[0])};                                               \
+        ::c3to::kPluginAbiVersion, sizeof(::c3to::PluginDescriptor), C3TO_BUILD_TAG, plugin_name, \
+        classes, sizeof(classes) / sizeof(classes[0])};                                        \
     return &descriptor;                                                                      \
   }

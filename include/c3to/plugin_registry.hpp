@@ -72,12 +72,14 @@ class PluginRegistry {
   std::vector<std::string> files() const;
 
   /// Creates an object of class `name`, which must be of Interface's kind. `params` must have
-  /// been validated against the class's schema. Throws c3to::Error for an unknown name (with a
-  /// suggestion), a class of another kind, or a failing constructor.
+  /// been validated against the class's schema; `context` is what the class may read beside them
+  /// (CreationContext). Throws c3to::Error for an unknown name (with a suggestion), a class of
+  /// another kind, or a failing constructor.
   template <class Interface>
-  std::unique_ptr<Interface> create(const std::string& name, const Params& params) const {
+  std::unique_ptr<Interface> create(const std::string& name, const Params& params,
+                                    const CreationContext& context = {}) const {
     return std::unique_ptr<Interface>(
-        static_cast<Interface*>(create_raw(InterfaceKind<Interface>::value, name, params)));
+        static_cast<Interface*>(create_raw(InterfaceKind<Interface>::value, name, params, context)));
   }
 
   /// The error text for an unknown class of `kind`, e.g. "unknown solver 'cerse'; did you mean
@@ -98,7 +100,8 @@ class PluginRegistry {
 
  private:
   struct Impl;
-  void* create_raw(const std::string& kind, const std::string& name, const Params& params) const;
+  void* create_raw(const std::string& kind, const std::string& name, const Params& params,
+                   const CreationContext& context) const;
 
   std::unique_ptr<Impl> impl_;
 };

@@ -15,8 +15,9 @@
 //                                         #   one out of the prior map (an unmapped obstacle)
 //   ground_truth_file: building.obj       # optional: a mesh (any io::read_mesh format) or an
 //                                         #   OctoMap .bt/.ot (occupied leaves as boxes), relative
-//                                         #   to this file: a flight's ground truth (sensing and
-//                                         #   clearance) instead of `world`, and its prior map
+//                                         #   to this file: solids of the ground truth beside
+//                                         #   `world`'s, and part of the prior map (a building's
+//                                         #   map with `mapped: false` obstacles placed in it)
 //   start_velocity: [vx, vy, vz]          # optional (default rest), m/s: the vehicle's velocity
 //                                         #   at the start of a flight and of `c3to plan`
 //   robot_radius: 0.3                     # optional (default 0.3 m): a flight whose ground-truth
@@ -51,7 +52,6 @@
 #include "c3to/world.hpp"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,9 +69,18 @@ struct Scenario {
   /// pipeline's global_planner). `goal` is the scenario's goal whenever one was given.
   bool goal_only = false;
   Vec3 goal = Vec3::Zero();
-  World world;             ///< the ground truth (World::prior_map() is what the prior map knows)
-  /// From `ground_truth_file`: when set, a flight's ground truth instead of `world` (null: none).
-  GroundTruthPtr ground_truth;
+  /// The primitives of the ground truth (`world:` or the generator's); World::prior_map() holds
+  /// those the prior map knows.
+  World world;
+  /// The solids of `ground_truth_file` (a mesh or an OctoMap), null when none is given: ground
+  /// truth and prior map alike.
+  GroundTruthPtr file_truth;
+
+  /// The whole ground truth: file_truth and world's primitives together. Everything measured of
+  /// a plan or a flight (clearance, collisions) and every simulated sensor reads this.
+  GroundTruthPtr truth() const;
+  /// What the vehicle knows before it flies: file_truth and world's mapped primitives.
+  GroundTruthPtr prior_map() const;
 };
 
 /// A seeded random forest: vertical poles (cylinders) on a floor plane at z = 0.
@@ -94,10 +103,6 @@ struct ForestOptions {
   /// A floor plane at z = 0 (default true); false: poles in the open, nothing else.
   bool floor = true;
 };
-
-/// The exact distance to the scenario's obstacles: its ground_truth (a mesh or an OctoMap) when it
-/// has one, else its world's primitives. The scenario must outlive the function.
-std::function<double(const Vec3&)> scenario_truth(const Scenario& scenario);
 
 /// The forest scenario: floor + poles, the straight path start -> goal. Throws c3to::Error
 /// naming the option for a value out of range (at most 10 000 poles).

@@ -1,12 +1,12 @@
 #pragma once
 // Simulated range sensors: a depth camera and a rotating LiDAR that cast rays into a ground truth
 // (any c3to::GroundTruth: analytic world, triangle mesh, OctoMap boxes; or a c3to::World
-// directly) and return what a real sensor driver would hand to MapUpdater::integrate: a point
+// directly, as an AnalyticGroundTruth) and return what a real sensor driver would hand to MapUpdater::integrate: a point
 // cloud in the world frame plus the sensor pose.
 //
 // Ray casting is exact on analytic worlds: each primitive (sphere, box, cylinder, plane) is
 // intersected in closed form and the first entry into the union of solids is the hit (see
-// cast_ray). Meshes and boxes are cast through Embree (single precision: hits agree with the
+// cast_ray in c3to/world.hpp). Meshes and boxes are cast through Embree (single precision: hits agree with the
 // exact ones to about 1e-6 of the range). Misses produce no point; they are counted in
 // SensorScan::misses, and a ray with nothing within max_range (no return) adds its point at
 // max_range to SensorScan::free_ray_ends: the space along it is free, with no surface at its end
@@ -40,11 +40,6 @@
 #include <vector>
 
 namespace c3to {
-
-/// Exact first intersection of the ray origin + t * direction, t in [0, max_range], with the
-/// union of the world's solids. `direction` must be unit length. Returns true and writes the
-/// range t of the first point inside a solid; a ray starting inside a solid hits at t = 0.
-bool cast_ray(const World& world, const Vec3& origin, const Vec3& direction, double max_range, double* range);
 
 /// One simulated measurement.
 struct SensorScan {

@@ -58,6 +58,11 @@ class World {
   std::vector<Primitive> primitives_;
 };
 
+/// Exact first intersection of the ray origin + t * direction, t in [0, max_range], with the
+/// union of the world's solids. `direction` must be unit length. Returns true and writes the
+/// range t of the first point inside a solid; a ray starting inside a solid hits at t = 0.
+bool cast_ray(const World& world, const Vec3& origin, const Vec3& direction, double max_range, double* range);
+
 /// Reads the `world:` list of a YAML file (a scenario or a world file). Throws c3to::Error naming
 /// the file, line and column, and the key, for anything malformed.
 World load_world_file(const std::string& path);

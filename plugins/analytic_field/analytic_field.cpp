@@ -1,69 +1,25 @@
-// analytic_field: exact signed distance to spheres, boxes, cylinders and planes (c3to/world.hpp).
-// The ground truth of tests and scenarios. Exact geometry is known everywhere, so by default the
-// field is unbounded: every finite point reads kObserved (a start beside the obstacles, outside
-// their box, is known space). Explicit bounds_min/bounds_max restore a bounded field whose points
-// outside read kOutside (still with the exact distance).
+// analytic_field: the exact signed distance of a world: the scenario's ground truth (primitives,
+// mesh or OctoMap, handed over in the CreationContext) or a world of primitives given as a
+// parameter (c3to/world.hpp). The oracle of tests, scenarios and benchmarks. Exact geometry is
+// known everywhere, so by default the field is unbounded: every finite point reads kObserved (a
+// start beside the obstacles, outside their box, is known space). Explicit bounds_min/bounds_max
+// restore a bounded field whose points outside read kOutside (still with the exact distance).
 
 #include <c3to/error.hpp>
+#include <c3to/ground_truth.hpp>
 #include <c3to/plugin.hpp>
 #include <c3to/world.hpp>
-
-#include <cmath>
-#include <sstream>
 
 namespace {
 
 using c3to::Aabb;
-using c3to::FieldSamples;
-using c3to::Points;
-using c3to::PointStatus;
-
-class AnalyticField final : public c3to::DistanceField {
- public:
-  /// `bounded` false: every finite point is kObserved and `bounds` (the primitives' box) is only
-  /// what bounds() reports, for callers that size grids or slices from it.
-  AnalyticField(c3to::World world, Aabb bounds, bool bounded)
-      : world_(std::move(world)), bounds_(bounds), bounded_(bounded) {}
-
-  Aabb bounds() const override { return bounds_; }
-  std::uint64_t revision() const override { return 1; }
-  std::string describe() const override {
-    std::ostringstream s;
-    s << "analytic_field: " << world_.primitives().size() << " primitives, "
-      << (bounded_ ? "bounds [" : "unbounded (primitives' box [") << bounds_.min.transpose() << "] .. ["
-      << bounds_.max.transpose() << (bounded_ ? "]" : "])");
-    return s.str();
-  }
-
- protected:
-  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
-    for (Eigen::Index i = 0; i < points.cols(); ++i) {
-      const c3to::Vec3 p = points.col(i);
-      if (!p.allFinite()) {
-        out.distance[i] = 0.0;
-        out.status[i] = PointStatus::kOutside;
-        if (with_gradients) out.gradient.col(i).setZero();
-        continue;
-      }
-      c3to::Vec3 g;
-      out.distance[i] = world_.distance(p, with_gradients ? &g : nullptr);
-      if (with_gradients) out.gradient.col(i) = g;
-      // Exact geometry is known everywhere; outside explicit bounds the value is still exact.
-      out.status[i] = !bounded_ || bounds_.contains(p) ? PointStatus::kObserved : PointStatus::kOutside;
-    }
-  }
-
- private:
-  c3to::World world_;
-  Aabb bounds_;
-  bool bounded_;
-};
 
 class AnalyticFieldSource final : public c3to::FieldSource {
  public:
   static void declare(c3to::ParamSchema& s) {
     s.path("world_file", "",
-           "YAML file with a 'world:' list of primitives (a scenario file works); use ${scenario} for the planned scenario");
+           "YAML file with a 'world:' list of primitives (a scenario file listing them works); empty (the default) "
+           "with `world` empty too: the ground truth of the scenario planned, flown or benchmarked");
     s.text("world", "", "the same list as inline YAML text, used when world_file is empty");
     s.vec3("bounds_min", c3to::Vec3::Zero(),
            "lower corner of the field's bounds, outside which points read status outside (with the exact distance); "
@@ -72,41 +28,46 @@ class AnalyticFieldSource final : public c3to::FieldSource {
     s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the field's bounds (see bounds_min)");
   }
 
-  explicit AnalyticFieldSource(const c3to::Params& p) {
-    c3to::World world;
-    if (!p.text("world_file").empty()) {
-      world = c3to::load_world_file(p.text("world_file"));
-    } else if (!p.text("world").empty()) {
-      world = c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
-    } else {
-      throw c3to::Error(p.origin() + ": analytic_field needs 'world_file' or 'world'");
+  AnalyticFieldSource(const c3to::Params& p, const c3to::CreationContext& context) {
+    c3to::GroundTruthPtr truth = context.ground_truth;
+    if (!p.text("world_file").empty() || !p.text("world").empty()) {
+      const bool from_file = !p.text("world_file").empty();
+      c3to::World world = from_file ? c3to::load_world_file(p.text("world_file"))
+                                    : c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
+      if (world.primitives().empty()) {
+        // Its distance would be +inf everywhere, which no cost term can use.
+        throw c3to::Error(p.origin() + ": analytic_field: the world " +
+                          (from_file ? "file " + p.text("world_file") : std::string("parameter")) +
+                          " has no primitives (an analytic field needs at least one, e.g. the floor plane); leave "
+                          "world_file and world empty to serve the scenario's ground truth, whatever its kind");
+      }
+      truth = std::make_shared<c3to::AnalyticGroundTruth>(std::move(world));
+    } else if (!truth) {
+      throw c3to::ScenarioRequired(p.origin() + ": analytic_field has no world: give 'world_file' or 'world', or run it on a "
+                        "scenario (c3to plan, fly, bench and replay hand it the scenario's ground truth)");
     }
-    if (world.primitives().empty()) {
-      // Its distance would be +inf everywhere, which no cost term can use.
-      throw c3to::Error(p.origin() + ": analytic_field: the world " +
-                        (p.text("world_file").empty() ? std::string("parameter") : "file " + p.text("world_file")) +
-                        " has no primitives (an analytic field needs at least one, e.g. the floor plane); a scenario "
-                        "whose obstacles are a ground_truth_file needs a field that maps them (voxel_esdf_field, "
-                        "octomap_field)");
+    if (truth->bounds().empty()) {
+      throw c3to::Error(p.origin() + ": analytic_field: the scenario's ground truth (" + truth->describe() +
+                        ") has no solid, whose distance no cost term could use");
     }
     Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
     const bool bounded = bounds.min != bounds.max;
     if (!bounded) {
-      bounds = world.bounds();
+      bounds = truth->bounds();
     } else if (bounds.empty()) {
       throw c3to::Error(p.origin() + ": bounds_min must be <= bounds_max on every axis");
     }
-    field_ = std::make_shared<AnalyticField>(std::move(world), bounds, bounded);
+    field_ = c3to::make_ground_truth_field(std::move(truth), bounds, bounded);
   }
 
   c3to::FieldPtr snapshot() const override { return field_; }
 
  private:
-  std::shared_ptr<const AnalyticField> field_;
+  c3to::FieldPtr field_;
 };
 
 }  // namespace
 
 C3TO_PLUGIN("analytic_field",
             c3to::make_class<c3to::FieldSource, AnalyticFieldSource>(
-                "analytic_field", "Exact signed distance to spheres, boxes, cylinders and planes (ground truth)"))
+                "analytic_field", "Exact signed distance of the scenario's ground truth, or of given primitives (the oracle)"))

@@ -19,7 +19,7 @@ TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
   const c3to_cli::Outcome o = c3to_cli::run("fly --no-plots --pipeline " + kExamples + "pipelines/flight_analytic.yaml --scenario " +
                                             kExamples + "scenarios/s1_corridor_one_obstacle.yaml --out " + out);
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "report.md", "world.json", "world.yaml"}) {
+  for (const char* file : {"flight.json", "flight.csv", "plans.jsonl", "report.md", "world.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
   }
   nlohmann::json j;

@@ -111,7 +111,7 @@ check "a directory as --pipeline" 2 "a_folder.yaml is a directory, expected a YA
 check "a directory as --scenario" 2 "a_folder.yaml is a directory, expected a YAML file" -- \
   plan --scenario a_folder.yaml --out out/plan
 check "a directory to validate" 2 "a_folder.yaml is a directory, expected a YAML file" -- validate a_folder.yaml
-sed "s#\"\${scenario}\"#\"$work/a_folder.yaml\"#" "$pipeline" >world_folder.yaml
+sed "s#^field: {plugin: analytic_field}#field: {plugin: analytic_field, params: {world_file: $work/a_folder.yaml}}#" "$pipeline" >world_folder.yaml
 check "a directory as a pipeline's world_file" 2 "world_folder.yaml:" "a_folder.yaml is a directory, expected a YAML file" -- \
   validate world_folder.yaml
 
@@ -224,29 +224,29 @@ check "a truncated .so on --plugin-path" 0 "warning" "truncated.so" "truncated" 
 # Numbers far past any real use are refused where they are written (file:line:column, key,
 # range), by validate --schema-only and by plan alike; a trial plan that fails is a failed job.
 sed 's/max_iterations: 50/max_iterations: 0/' "$pipeline" >maxit0.yaml
-check "ceres max_iterations 0" 2 "maxit0.yaml:19:" "'max_iterations'" "[1, 1e+06]" "got '0'" -- \
+check "ceres max_iterations 0" 2 "maxit0.yaml:17:" "'max_iterations'" "[1, 1e+06]" "got '0'" -- \
   validate maxit0.yaml --schema-only
 sed 's/^robot_radius: 0.3 /robot_radius: 1e308 /' "$pipeline" >radius.yaml
-check "robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100], got 1e308" -- \
+check "robot_radius 1e308" 2 "radius.yaml:12:15: 'robot_radius'" "in [0, 100], got 1e308" -- \
   validate radius.yaml --schema-only
-check "plan with robot_radius 1e308" 2 "radius.yaml:14:15: 'robot_radius'" "in [0, 100]" -- \
+check "plan with robot_radius 1e308" 2 "radius.yaml:12:15: 'robot_radius'" "in [0, 100]" -- \
   plan --pipeline radius.yaml --scenario "$scenario" --out out/radius
 sed 's/^start: .*/&\nrobot_radius: 1e308/' "$scenario" >radius_scenario.yaml
 check "a scenario's robot_radius 1e308" 2 "radius_scenario.yaml:4:15: 'robot_radius'" "in (0, 100], got 1e308" -- \
   plan --scenario radius_scenario.yaml --out out/radius_scenario
 sed 's/size: \[6.0, 6.0, 3.2\]/size: [1e308, 6.0, 3.2]/' "$pipeline" >window.yaml
-check "local_window size 1e308" 2 "window.yaml:13:23: 'local_window.size[0]'" "in (0, 1000], got 1e308" -- \
+check "local_window size 1e308" 2 "window.yaml:11:23: 'local_window.size[0]'" "in (0, 1000], got 1e308" -- \
   validate window.yaml --schema-only
 sed 's/{term: goal, weight: 10000}/{term: goal, weight: 1e308}/' "$pipeline" >weight.yaml
-check "goal weight 1e308" 2 "weight.yaml:31:" "'stages[1].costs[3].weight'" "in (0, 1e+12], got 1e308" -- \
+check "goal weight 1e308" 2 "weight.yaml:29:" "'stages[1].costs[3].weight'" "in (0, 1e+12], got 1e308" -- \
   validate weight.yaml --schema-only
-check "plan with goal weight 1e308" 2 "weight.yaml:31:" "'stages[1].costs[3].weight'" -- \
+check "plan with goal weight 1e308" 2 "weight.yaml:29:" "'stages[1].costs[3].weight'" -- \
   plan --pipeline weight.yaml --scenario "$scenario" --out out/weight
 check "validate --scenario whose trial plan succeeds" 0 "planned once on" ": ok" -- \
   validate "$pipeline" --scenario "$scenario"
 # The field's box starts at x = 2, the scenario's start is x = 0: the pipeline is valid, its plan
 # fails, and the hint is the box, not unknown_is_free.
-sed 's|params: {world_file: "${scenario}"}|params: {world_file: "${scenario}", bounds_min: [2, -3, 0], bounds_max: [12, 3, 4]}|' \
+sed 's|^field: {plugin: analytic_field}|field: {plugin: analytic_field, params: {bounds_min: [2, -3, 0], bounds_max: [12, 3, 4]}}|' \
   "$pipeline" >bounded.yaml
 check "validate --scenario whose trial plan fails" 1 "start_unknown (FAILED)" "outside the field's bounds" -- \
   validate bounded.yaml --scenario "$scenario"
@@ -312,7 +312,7 @@ sed 's/^id OcTree$/id ColorOcTree/' wall4.bt >color.bt
 sed 's/^id OcTree$/id FooTree/' wall4.bt >foo.bt
 check "info of a ColorOcTree .bt" 2 "color.bt: tree id 'ColorOcTree': expected 'OcTree'" -- info color.bt
 check "info of a .bt with an unknown tree id" 2 "foo.bt: tree id 'FooTree': expected 'OcTree'" "not a tree type" -- info foo.bt
-sed "s#^  plugin: analytic_field#  plugin: octomap_field#; s#^  params: {world_file: .*#  params: {map_file: $work/color.bt}#" \
+sed "s#^field: {plugin: analytic_field}.*#field: {plugin: octomap_field, params: {map_file: $work/color.bt}}#" \
   "$pipeline" >pl_color.yaml
 check "a pipeline's map_file of a ColorOcTree .bt" 2 "color.bt: tree id 'ColorOcTree': expected 'OcTree'" -- \
   validate pl_color.yaml
@@ -340,14 +340,22 @@ check "validate on a generated forest" 0 "planned once on" ": ok" -- \
   validate "$source_dir/examples/pipelines/flight_analytic.yaml" --scenario "$source_dir/examples/scenarios/forest.yaml"
 check "validate on a goal-only scenario" 0 ": ok" -- \
   validate "$source_dir/examples/pipelines/flight_analytic.yaml" --scenario "$source_dir/examples/scenarios/s1_goal_only.yaml"
-# A scenario whose obstacles are a mesh file lists no primitives: a field that reads its world is
-# told so, naming the scenario, not a temporary world file.
-for command in "plan --out out_mesh_world" "validate $pipeline" "probe --pipeline $pipeline --line 0 0 1 1 0 1 -o p.csv"; do
-  # shellcheck disable=SC2086
-  check "${command%% *} with an analytic field on a mesh scenario" 2 "building_corridor.yaml lists no primitives" \
-    "ground_truth_file" -- $command --scenario "$source_dir/examples/scenarios/building_corridor.yaml"
-done
-[[ -e out_mesh_world ]] && { echo "FAIL: a refused plan left out_mesh_world"; failures=$((failures + 1)); }
+# A scenario whose obstacles are a mesh file: the analytic field serves that ground truth (in
+# memory, no world file), as it serves primitives.
+check "plan with the analytic field on a mesh scenario" 0 "ok (success)" -- \
+  plan --out out_mesh_world --scenario "$source_dir/examples/scenarios/building_corridor.yaml"
+check "validate with the analytic field on a mesh scenario" 0 "ground truth (mesh" "planned once on" -- \
+  validate "$pipeline" --scenario "$source_dir/examples/scenarios/building_corridor.yaml"
+# A scenario with no solid at all gives the analytic field nothing to serve.
+printf 'name: empty\nstart: [0, 0, 1.5]\nglobal_path: [[0, 0, 1.5], [3, 0, 1.5]]\nworld: []\n' >no_solid.yaml
+check "plan with the analytic field on a scenario without a solid" 2 "ground truth" "has no solid" -- \
+  plan --scenario no_solid.yaml --out out/no_solid
+# Without a scenario the analytic field has no world: validate says so and passes the pipeline,
+# probe asks for one.
+check "validate an analytic pipeline without a scenario" 0 "serves a scenario's ground truth; pass --scenario" -- \
+  validate "$pipeline"
+check "probe an analytic pipeline without a scenario" 2 "analytic_field has no world" "pass --scenario S.yaml" -- \
+  probe --pipeline "$pipeline" --line 0 0 1 1 0 1 -o p.csv
 
 echo "$((cases - failures)) of $cases cases passed"
 ((failures == 0))

@@ -470,10 +470,10 @@ TEST(ValidateCli, InvertedBoundsAreRefusedWithTheirLocation) {
   c3to::test::TempDir dir;
   std::ifstream in(kPipeline);
   std::string pipeline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string old_field = "params: {world_file: \"${scenario}\"}";
+  const std::string old_field = "field: {plugin: analytic_field}";
   ASSERT_NE(pipeline.find(old_field), std::string::npos);
   pipeline.replace(pipeline.find(old_field), old_field.size(),
-                   "params: {world_file: \"${scenario}\", bounds_min: [0, 5, 0], bounds_max: [10, -5, 3]}");
+                   "field: {plugin: analytic_field, params: {bounds_min: [0, 5, 0], bounds_max: [10, -5, 3]}}");
   const std::string file = dir.write("inverted.yaml", pipeline);
   const auto out = run("validate " + file + " --schema-only");
   EXPECT_EQ(out.exit_code, 2) << out.output;

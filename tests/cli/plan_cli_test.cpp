@@ -240,15 +240,15 @@ TEST(PlanCli, PlanWithFiles) {
   EXPECT_EQ(j["ground_truth_safe"], true);
 }
 
-// A generated scenario (a forest) is planned in the world its generator makes (written to
-// DIR/world.yaml for the analytic field), as c3to fly flies it.
+// A generated scenario (a forest) is planned in the world its generator makes (the analytic field
+// serves the scenario's ground truth), as c3to fly flies it.
 TEST(PlanCli, PlansAGeneratedScenarioInTheWorldItsGeneratorMakes) {
   const auto out = c3to_cli::fresh_folder("c3to_cli_plan_forest");
   std::string output;
   ASSERT_EQ(run("plan --scenario " + kExamples + "scenarios/forest.yaml --out " + out.string(), &output), 0) << output;
   const nlohmann::json j = read_json(out / "result.json");
   EXPECT_TRUE(j["success"].get<bool>()) << output;
-  EXPECT_TRUE(std::filesystem::exists(out / "world.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(out / "world.yaml")) << "the world reaches the field in memory";
   // The forest's poles are in the world file: the ground truth sees the trajectory's clearance.
   EXPECT_LT(j["min_clearance_m"].get<double>(), 5.0) << output;
   EXPECT_GE(j["min_clearance_m"].get<double>(), 0.3) << output;
@@ -295,11 +295,15 @@ TEST(PlanCli, ASuccessTheGroundTruthRefutesIsAFailure) {
   EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
 }
 
-// A scenario whose ground truth is a mesh file (a wall across the path) and whose world holds only
-// the floor: the analytic field of ceres.yaml knows the floor alone and plans straight through
-// the wall; the clearance comes from the mesh, so the ground truth refutes the plan.
-TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
-  const auto dir = c3to_cli::fresh_folder("c3to_cli_plan_mesh_truth");
+// A scenario whose ground truth is a file (a wall across the path, as a mesh or as an OctoMap)
+// beside a floor primitive; the pipeline's analytic field is given the floor alone and plans
+// straight through the wall. The clearance comes from the whole ground truth, so it refutes the
+// plan, whatever kind of file the wall is.
+class PlanCliFileTruth : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlanCliFileTruth, RefutesAPlanThroughItsWall) {
+  const std::string kind = GetParam();
+  const auto dir = c3to_cli::fresh_folder("c3to_cli_plan_" + kind + "_truth");
   std::filesystem::create_directories(dir);
   {
     std::ofstream obj(dir / "wall.obj");  // a box x 4.9..5.1, y -3..3, z 0..3
@@ -311,12 +315,25 @@ TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
                           "2 6 8", "2 8 4"})
       obj << "f " << f << "\n";
   }
-  std::ofstream(dir / "scenario.yaml") << "name: mesh_wall\nstart: [3.5, 0, 1.5]\n"
-                                          "global_path: [[3.5, 0, 1.5], [4.5, 0, 1.5], [5.5, 0, 1.5], [6.3, 0, 1.5]]\n"
-                                          "ground_truth_file: wall.obj\nrobot_radius: 0.3\n"
-                                          "world: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1]}]\n";
   std::string output;
-  ASSERT_EQ(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + (dir / "scenario.yaml").string() +
+  std::string truth_file = "wall.obj";
+  if (kind == "octomap") {
+    truth_file = "wall.bt";
+    ASSERT_EQ(run("map " + (dir / "wall.obj").string() + " --param resolution=0.1 -o " + (dir / truth_file).string(), &output), 0)
+        << output;
+  }
+  std::ofstream(dir / "scenario.yaml") << "name: file_wall\nstart: [3.5, 0, 1.5]\n"
+                                          "global_path: [[3.5, 0, 1.5], [4.5, 0, 1.5], [5.5, 0, 1.5], [6.3, 0, 1.5]]\n"
+                                          "ground_truth_file: " << truth_file << "\nrobot_radius: 0.3\n"
+                                          "world: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1]}]\n";
+  std::ifstream in(kExamples + "pipelines/ceres.yaml");
+  std::string pipeline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string field = "field: {plugin: analytic_field}";
+  ASSERT_NE(pipeline.find(field), std::string::npos);
+  pipeline.replace(pipeline.find(field), field.size(),
+                   "field: {plugin: analytic_field, params: {world: \"world: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1]}]\"}}");
+  std::ofstream(dir / "floor_only.yaml") << pipeline;
+  ASSERT_EQ(run("plan --pipeline " + (dir / "floor_only.yaml").string() + " --scenario " + (dir / "scenario.yaml").string() +
                     " --out " + (dir / "out").string(),
                 &output),
             1)
@@ -325,9 +342,21 @@ TEST(PlanCli, AMeshGroundTruthRefutesAPlanThroughItsWall) {
   EXPECT_EQ(j["planner_success"], true) << output;
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["ground_truth_safe"], false);
-  EXPECT_LT(j["min_clearance_m"].get<double>(), 0.0) << "the trajectory crosses the mesh's wall";
+  EXPECT_LE(j["min_clearance_m"].get<double>(), 0.0) << "the trajectory crosses the wall";
   EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
+
+  // The default analytic field serves the same whole ground truth: it sees the wall and no plan
+  // crosses it.
+  ASSERT_NE(run("plan --pipeline " + kExamples + "pipelines/ceres.yaml --scenario " + (dir / "scenario.yaml").string() +
+                    " --out " + (dir / "oracle").string(),
+                &output),
+            2)
+      << output;
+  const nlohmann::json oracle = read_json(dir / "oracle" / "result.json");
+  EXPECT_EQ(oracle["ground_truth_safe"], true) << output;
 }
+
+INSTANTIATE_TEST_SUITE_P(Kinds, PlanCliFileTruth, ::testing::Values("mesh", "octomap"));
 
 TEST(PlanCli, AFailedPlanKeepsTheAttemptedTrajectorysFigures) {
   // The pole field with the paper's five barrier samples and its free start passes 2 cm from a

@@ -120,11 +120,12 @@ TEST(ProbeCli, AFieldIsProbedAloneWithFieldAndParamOrAFileOfAFieldSection) {
     EXPECT_NEAR(rows[0].distance, 1.0, 1e-6) << arguments;   // 1.5 m above the centre
     EXPECT_NEAR(rows[1].distance, -0.5, 1e-6) << arguments;  // the centre
   };
-  // --field reads the scenario's world unless --param names one.
+  // --field serves the scenario's ground truth unless --param names a world.
   check("--field analytic_field --scenario " + scenario);
   check("--field analytic_field --param world_file=" + scenario);
   // A file that holds only a field (and one without stages) is enough.
-  check("--pipeline " + dir.write("field.yaml", "field:\n  plugin: analytic_field\n  params: {world_file: \"${scenario}\"}\n") +
+  check("--pipeline " + dir.write("field.yaml", "field:\n  plugin: analytic_field\n") + " --scenario " + scenario);
+  check("--pipeline " + dir.write("named.yaml", "field:\n  plugin: analytic_field\n  params: {world_file: \"${scenario}\"}\n") +
         " --scenario " + scenario);
   check("--pipeline " +
         dir.write("nostages.yaml", "field: {plugin: analytic_field, params: {world_file: sphere.yaml}}\n"
@@ -161,8 +162,10 @@ TEST(ProbeCli, AFieldThatReadsTheScenarioAsksForOneAndReadsAGeneratedWorld) {
   for (const std::string& field : {"--pipeline " + kPipeline, std::string("--field analytic_field")}) {
     const auto out = run("probe " + field + " --points " + points + " -o " + dir.file("out.csv"));
     EXPECT_EQ(out.exit_code, 2) << out.output;
-    EXPECT_NE(out.output.find("parameter 'world_file' is '${scenario}', the scenario's world: pass --scenario S.yaml"),
+    EXPECT_NE(out.output.find("analytic_field has no world: give 'world_file' or 'world', or run it on a scenario"),
               std::string::npos)
+        << out.output;
+    EXPECT_NE(out.output.find(": pass --scenario S.yaml"), std::string::npos)
         << out.output;
   }
   // A generated forest has no `world:` list in its file: the field reads the world it generates.

@@ -62,9 +62,7 @@ std::vector<std::string> policies(const conf::ConformanceSuite& suite) {
 /// The Ceres example pipeline (its own field entry is not used: plan() takes the field).
 const PipelineConfig& planner_config() {
   static const PipelineConfig config = [] {
-    PipelineConfig c = load_pipeline(kExamples + "pipelines/ceres.yaml", default_registry());
-    substitute(c, "scenario", kExamples + "scenarios/s1_corridor_one_obstacle.yaml");
-    return c;
+    return load_pipeline(kExamples + "pipelines/ceres.yaml", default_registry());
   }();
   return config;
 }
@@ -76,7 +74,7 @@ Planner& planner() {
 
 /// Exact clearance of the flown trajectory, densely sampled.
 double true_clearance(const PlanResult& r, const World& truth) {
-  return measure(planner().sample(r, 2000), r.goal.goal, truth).min_clearance_m;
+  return measure(planner().sample(r, 2000), r.goal.goal, AnalyticGroundTruth(truth)).min_clearance_m;
 }
 
 // The sphere of the standard world: centre (2, 0, 1), radius 0.45; its face towards the sensors

@@ -133,7 +133,8 @@ TEST(Flight, HittingAnObstacleIsACollisionNeverASuccess) {
   const Scenario scenario = load_scenario(test::kS1);
   const std::string prior = temp_file("prior.yaml");
   save_world_file(scenario.world.prior_map(), prior);
-  const PipelineConfig config = test::pipeline("ceres.yaml", prior);
+  PipelineConfig config = test::pipeline("ceres.yaml");
+  config.field.params.set("world_file", prior);  // instead of the scenario's ground truth
   const FlightResult f = fly(config, test::registry(), scenario, quick());
   EXPECT_FALSE(f.success);
   EXPECT_EQ(f.status, FlightStatus::kCollision) << f.summary();
@@ -428,7 +429,7 @@ TEST(Flight, ALoopMissionIsProgressAllTheWay) {
 TEST(Flight, VoxelFlightDiscoversThePoleAndIsDeterministic) {
   Scenario scenario = load_scenario(test::kS1);
   while (scenario.path.waypoints.back().x() > 3.5) scenario.path.waypoints.pop_back();
-  const PipelineConfig config = test::pipeline("flight_voxel.yaml", test::kS1);
+  const PipelineConfig config = test::pipeline("flight_voxel.yaml");
   FlightOptions o = quick();
   o.lidar.range_noise_stddev = 0.01;
   o.lidar_rate_hz = 5.0;
@@ -544,10 +545,10 @@ TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnTheMesh) {
   scenario.path.waypoints.clear();
   std::ifstream in(test::example("pipelines/flight_analytic.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string field = "  plugin: analytic_field\n  params: {world_file: \"${scenario}\"}";
+  const std::string field = "field: {plugin: analytic_field}";
   ASSERT_NE(text.find(field), std::string::npos);
   text.replace(text.find(field), field.size(),
-               "  plugin: mesh_field\n  params: {mesh_file: \"" + test::example("worlds/building.obj") + "\"}");
+               "field:\n  plugin: mesh_field\n  params: {mesh_file: \"" + test::example("worlds/building.obj") + "\"}");
   // The room's door is 1.1 m wide: a finer grid and less clearance than the pipeline's corridor settings.
   const std::string grid = "params: {resolution: 0.2, clearance: 0.2}";
   ASSERT_NE(text.find(grid), std::string::npos);
@@ -559,7 +560,7 @@ TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnTheMesh) {
   EXPECT_EQ(f.global_plans, 1) << f.summary();
   EXPECT_EQ(f.global_plan_failures, 0) << f.message;
   ASSERT_GE(f.global_path.waypoints.size(), 2u);
-  for (const Vec3& w : f.global_path.waypoints) EXPECT_GE(scenario.ground_truth->distance(w), 0.3) << w.transpose();
+  for (const Vec3& w : f.global_path.waypoints) EXPECT_GE(scenario.file_truth->distance(w), 0.3) << w.transpose();
   EXPECT_EQ(f.collisions, 0) << f.summary();
   EXPECT_TRUE(f.success) << f.summary();
 }
@@ -568,7 +569,7 @@ TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnTheMesh) {
 // level grid at the flight's height, which the top view draws (walls solid, doors open).
 TEST(Flight, TheOutputsHoldASliceOfAMeshGroundTruthForTheTopView) {
   Scenario scenario = load_scenario(test::example("scenarios/building_corridor.yaml"));
-  ASSERT_TRUE(scenario.ground_truth);
+  ASSERT_TRUE(scenario.file_truth);
   FlightResult f;
   for (int i = 0; i <= 10; ++i) {
     FlightSample s;
@@ -594,7 +595,7 @@ TEST(Flight, TheOutputsHoldASliceOfAMeshGroundTruthForTheTopView) {
   for (int j = 0; j < ny; j += 7) {
     for (int i = 0; i < nx; i += 7) {
       const double d = cut["distance"][static_cast<std::size_t>(j) * nx + i];
-      EXPECT_NEAR(d, scenario.ground_truth->distance(lo + Vec3(i * step, j * step, 0.0)), 1e-3) << i << ", " << j;
+      EXPECT_NEAR(d, scenario.file_truth->distance(lo + Vec3(i * step, j * step, 0.0)), 1e-3) << i << ", " << j;
       (d < 0.0 ? solid : open) += 1;
     }
   }

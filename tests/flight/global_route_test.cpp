@@ -47,7 +47,7 @@ TEST(GlobalRoute, AReplanKeepsToWhatThePriorMapKnowsWhereTheFlightsMapSawNothing
   scenario.world.add(box(Vec3(4.9, -7, 0), Vec3(5.1, 2, 2.8)));
   scenario.world.add(box(Vec3(4.9, 3.2, 0), Vec3(5.1, 7, 2.8)));
   // The flight pipelines' global planner: unseen space is free to it (at a cost).
-  const PipelineConfig config = test::pipeline("flight_voxel.yaml", scenario.source);
+  const PipelineConfig config = test::pipeline("flight_voxel.yaml");
   ASSERT_TRUE(config.global_planner);
   flight::GlobalRoute route(config, test::registry(), scenario, 3.0);
   ASSERT_TRUE(route.plan_on_prior_map(scenario)) << route.message();

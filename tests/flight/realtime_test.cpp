@@ -17,7 +17,7 @@ namespace {
 TEST(RealtimeFlight, PlansOnTheNewestSnapshotWithItsAge) {
   Scenario scenario = load_scenario(test::kS1);
   while (scenario.path.waypoints.back().x() > 3.5) scenario.path.waypoints.pop_back();  // past the pole
-  const PipelineConfig config = test::pipeline("flight_voxel.yaml", test::kS1);
+  const PipelineConfig config = test::pipeline("flight_voxel.yaml");
   FlightOptions o;
   o.realtime = true;
   o.max_time_s = 12.0;

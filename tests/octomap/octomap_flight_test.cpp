@@ -76,10 +76,10 @@ ground_truth_file: corridor.bt
 robot_radius: 0.25
 world: []
 )"));
-  ASSERT_NE(scenario.ground_truth, nullptr);
+  ASSERT_NE(scenario.file_truth, nullptr);
   // The global path passes the block 0.7 m away: the ground truth says so, the (empty) world
   // does not. Exact to OctoMap's float coordinates (1.2e-8 off under -O1, 0 at -O3).
-  EXPECT_NEAR(scenario.ground_truth->distance(Vec3(6.0, 0.5, 1.5)), 0.7, 1e-6);
+  EXPECT_NEAR(scenario.file_truth->distance(Vec3(6.0, 0.5, 1.5)), 0.7, 1e-6);
 
   PluginRegistry registry;
   registry.load_search_path();

@@ -49,8 +49,7 @@ PipelineBuilder ceres_example() {
 TEST(PipelineBuilder, PlansLikeTheSamePipelineReadFromYaml) {
   PluginRegistry& registry = default_registry();
   const Scenario scenario = load_scenario(kS1);
-  PipelineConfig from_yaml = load_pipeline(kExamples + "pipelines/ceres.yaml", registry);
-  substitute(from_yaml, "scenario", kS1);
+  const PipelineConfig from_yaml = for_scenario(load_pipeline(kExamples + "pipelines/ceres.yaml", registry), scenario);
   const PipelineConfig built = ceres_example().build();
 
   const auto field = create_field(built, registry)->snapshot();

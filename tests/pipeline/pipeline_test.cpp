@@ -313,7 +313,7 @@ struct TermWithWeight {
 
 TEST(Pipeline, ACostTermMayNotDeclareAReservedKey) {
   const ClassInfo info{"cost_term", "term_with_weight", "test", &TermWithWeight::declare,
-                       [](const Params&) -> void* { return nullptr; }};
+                       [](const Params&, const CreationContext&) -> void* { return nullptr; }};
   PluginRegistry registry;
   try {
     registry.add_builtin(&info, 1);

@@ -31,10 +31,11 @@ inline PluginRegistry& registry() {
   return default_registry();
 }
 
-/// An example pipeline planned on `scenario_file` (its analytic field reads the world from it).
-inline PipelineConfig pipeline(const std::string& name, const std::string& scenario_file) {
+/// An example pipeline; with `world_file` (a scenario or world file listing primitives) its
+/// analytic field serves that world.
+inline PipelineConfig pipeline(const std::string& name, const std::string& world_file = "") {
   PipelineConfig config = load_pipeline(example("pipelines/" + name), registry());
-  substitute(config, "scenario", scenario_file);
+  if (!world_file.empty()) config.ground_truth = load_ground_truth(world_file);
   return config;
 }
 

@@ -23,7 +23,7 @@ Plan plan_scenario(const PipelineConfig& config, const std::string& scenario_fil
   Planner planner(config, test::registry(), options);
   Plan p;
   p.result = planner.plan(scenario.start, scenario.path, *field->snapshot());
-  p.metrics = measure(planner.sample(p.result, 401), p.result.goal.goal, scenario.world);
+  p.metrics = measure(planner.sample(p.result, 401), p.result.goal.goal, *scenario.truth());
   return p;
 }
 

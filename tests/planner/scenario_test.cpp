@@ -129,6 +129,33 @@ TEST(Scenario, FlightKeysAndThePriorMap) {
   EXPECT_TRUE(s.world.prior_map().primitives().empty());
 }
 
+// A ground_truth_file and primitives make one ground truth: a building's map with an unmapped
+// obstacle placed in it. The truth holds both; the prior map the file and the mapped primitives.
+TEST(Scenario, AGroundTruthFileAndPrimitivesAreOneTruth) {
+  const std::string wall = write_temp("wall.yaml", "world: [{type: box, centre: [5, 0, 1.5], size: [0.2, 6, 3]}]\n");
+  const Scenario s = parse_scenario(
+      "name: t\nstart: [0, 0, 1.5]\nglobal_path: [[0, 0, 1.5], [3, 0, 1.5]]\nground_truth_file: " + wall +
+          "\nworld:\n  - {type: sphere, centre: [2, 0, 1.5], radius: 0.5, mapped: false}\n"
+          "  - {type: sphere, centre: [2, 3, 1.5], radius: 0.5}\n",
+      "s.yaml");
+  ASSERT_NE(s.file_truth, nullptr);
+  const GroundTruthPtr truth = s.truth();
+  const GroundTruthPtr prior = s.prior_map();
+  EXPECT_NEAR(truth->distance(Vec3(4.0, 0, 1.5)), 0.9, 1e-9) << "the file's wall";
+  EXPECT_NEAR(prior->distance(Vec3(4.0, 0, 1.5)), 0.9, 1e-9);
+  EXPECT_NEAR(truth->distance(Vec3(1.0, 0, 1.5)), 0.5, 1e-9) << "the unmapped sphere";
+  EXPECT_NEAR(prior->distance(Vec3(1.0, 0, 1.5)), std::sqrt(10.0) - 0.5, 1e-9) << "the prior map lacks the unmapped sphere";
+  EXPECT_NEAR(prior->distance(Vec3(2.0, 2.0, 1.5)), 0.5, 1e-9) << "the mapped sphere";
+  // Without a file the truth is the primitives; with a file and no primitives, the file.
+  const Scenario s1 = load_scenario(test::kS1);
+  EXPECT_EQ(s1.file_truth, nullptr);
+  EXPECT_NEAR(s1.truth()->distance(Vec3(0, 0, 1.5)), s1.world.distance(Vec3(0, 0, 1.5)), 1e-12);
+  const Scenario only_file = parse_scenario("name: f\nstart: [0, 0, 1.5]\nglobal_path: [[0, 0, 1.5], [3, 0, 1.5]]\n"
+                                            "ground_truth_file: " + wall + "\nworld: []\n",
+                                            "f.yaml");
+  EXPECT_EQ(only_file.truth(), only_file.file_truth);
+}
+
 // A world without primitives (a scenario whose obstacles are a ground_truth_file) is written as
 // the empty list, so that the file reads back; it used to read back as "not a list".
 TEST(Scenario, AnEmptyWorldFileReadsBack) {

@@ -299,5 +299,54 @@ TEST(MeshGroundTruth, BadMeshesAreClearErrors) {
   EXPECT_TRUE(std::isnan(ok.distance(Vec3(std::nan(""), 0, 0))));
 }
 
+// A box mesh and a sphere together: the nearer solid's distance and gradient, the nearer hit, the
+// joint box; the same as the analytic world of both.
+TEST(UnionGroundTruth, IsTheNearerPartsDistanceGradientAndHit) {
+  const Aabb box{Vec3(4, -1, 0), Vec3(5, 1, 2)};
+  Primitive ball;
+  ball.type = Primitive::Type::kSphere;
+  ball.centre = Vec3(0, 3, 1);
+  ball.radius = 0.5;
+  const auto mesh = std::make_shared<MeshGroundTruth>(box_mesh(box), "box.obj");
+  const auto sphere = std::make_shared<AnalyticGroundTruth>(World({ball}));
+  const UnionGroundTruth both({mesh, sphere});
+  Primitive solid_box;
+  solid_box.type = Primitive::Type::kBox;
+  solid_box.centre = box.centre();
+  solid_box.size = box.size();
+  const World exact({solid_box, ball});
+
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-2, 7), y(-2, 5), z(-1, 3);
+  Points points(3, 200);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) points.col(i) = Vec3(x(rng), y(rng), z(rng));
+  Eigen::VectorXd d;
+  Eigen::Matrix3Xd g;
+  both.distance(points, d, &g);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    Vec3 expected_gradient;
+    const double expected = exact.distance(points.col(i), &expected_gradient);
+    EXPECT_NEAR(d[i], expected, 1e-5) << points.col(i).transpose();
+    if (expected > 1e-3) EXPECT_LT((g.col(i) - expected_gradient).norm(), 1e-4) << points.col(i).transpose();
+  }
+  double range = 0.0;
+  ASSERT_TRUE(both.cast_ray(Vec3(0, 0, 1), Vec3::UnitX(), 10.0, &range));
+  EXPECT_NEAR(range, 4.0, 1e-5);  // the box
+  ASSERT_TRUE(both.cast_ray(Vec3(0, 0, 1), Vec3::UnitY(), 10.0, &range));
+  EXPECT_NEAR(range, 2.5, 1e-9);  // the sphere
+  EXPECT_FALSE(both.cast_ray(Vec3(0, 0, 1), -Vec3::UnitX(), 10.0, &range));
+  Points directions(3, 3);
+  directions << 1, 0, -1, 0, 1, 0, 0, 0, 0;
+  Eigen::VectorXd ranges;
+  both.cast_rays(Vec3(0, 0, 1), directions, 10.0, ranges);
+  EXPECT_NEAR(ranges[0], 4.0, 1e-5);
+  EXPECT_NEAR(ranges[1], 2.5, 1e-9);
+  EXPECT_TRUE(std::isinf(ranges[2]));
+  EXPECT_TRUE(both.bounds().contains(Vec3(0, 3.4, 1)) && both.bounds().contains(Vec3(4.9, -0.9, 1.9)));
+  EXPECT_NE(both.describe().find("box.obj"), std::string::npos) << both.describe();
+  EXPECT_THROW(UnionGroundTruth({}), Error);
+  EXPECT_THROW(UnionGroundTruth({mesh, nullptr}), Error);
+}
+
 }  // namespace
 }  // namespace c3to
