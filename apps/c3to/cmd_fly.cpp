@@ -81,6 +81,9 @@ void print_progress(const FlightProgress& p, Clock::time_point begin) {
 
 int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   const auto begin = Clock::now();
+  // Found before the flight: a c3to installed without its plot script says so at once, not
+  // after minutes of flying.
+  const std::filesystem::path plot_script = o.plots ? runtime_file("scripts/plot_flight.py") : std::filesystem::path();
   OutputDirectory out_directory("--out", o.out, o.force, "c3to fly");
   const std::filesystem::path& out = out_directory.path();
   PluginRegistry registry;
@@ -126,14 +129,14 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
             << flight.summary();
   bool plotted = false;
   if (o.plots) {
-    // Plots need matplotlib, which Debian installs for /usr/bin/python3 only.
-    const std::filesystem::path script = std::filesystem::path(C3TO_SOURCE_DIR) / "scripts" / "plot_flight.py";
-    if (std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
-      const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
+    // Plots need matplotlib, which Debian installs for /usr/bin/python3 only; without it the
+    // flight's outputs stand alone (a missing script, part of c3to, was refused above).
+    if (std::filesystem::exists("/usr/bin/python3")) {
+      const std::string command = "/usr/bin/python3 '" + plot_script.string() + "' '" + out.string() + "'";
       plotted = std::system(command.c_str()) == 0;
       if (!plotted) std::cerr << "warning: the plots failed (" << command << ")\n";
     } else {
-      std::cerr << "warning: no plots (" << script << " or /usr/bin/python3 missing)\n";
+      std::cerr << "warning: no plots (/usr/bin/python3 missing)\n";
     }
   }
   std::cout << "\nReport: " << (out / "report.md").string() << "\n";

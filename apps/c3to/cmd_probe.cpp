@@ -237,6 +237,9 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
     throw Error("--param: only with --field; a pipeline file sets its field's params itself");
   }
   check_output_file("-o", o.output);
+  // Found before probing: a c3to installed without its plot script says so before any work.
+  const bool plot = !o.slice.empty() && o.plot;
+  const std::filesystem::path plot_script = plot ? runtime_file("scripts/plot_slice.py") : std::filesystem::path();
 
   PluginRegistry registry;
   open_plugins(registry, global.plugin_paths);
@@ -280,16 +283,15 @@ int run_probe(const ProbeOptions& o, const GlobalOptions& global) {
             << counts[2] << " outside); distance " << samples.distance.minCoeff() << " .. "
             << samples.distance.maxCoeff() << " m\nwrote " << o.output << "\n";
 
-  if (!o.slice.empty() && o.plot) {
+  if (plot) {
     const std::filesystem::path png = std::filesystem::path(o.output).replace_extension(".png");
     // Plots need matplotlib, which Debian installs for /usr/bin/python3 only.
-    const std::filesystem::path script = std::filesystem::path(C3TO_SOURCE_DIR) / "scripts" / "plot_slice.py";
-    if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
-      std::cerr << "warning: no heat map (" << script << " or /usr/bin/python3 missing)\n";
+    if (!std::filesystem::exists("/usr/bin/python3")) {
+      std::cerr << "warning: no heat map (/usr/bin/python3 missing)\n";
       return kOk;
     }
     const std::string title = field->describe() + ", " + o.slice;
-    const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + o.output + "' '" + png.string() +
+    const std::string command = "/usr/bin/python3 '" + plot_script.string() + "' '" + o.output + "' '" + png.string() +
                                 "' " + std::string(1, char('x' + slice.axis)) + " " + std::to_string(columns) + " " +
                                 std::to_string(rows);
     if (std::system(command.c_str()) != 0) {

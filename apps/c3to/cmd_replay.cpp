@@ -23,10 +23,9 @@ Command add_replay_command(CLI::App& app, const GlobalOptions& options) {
   cmd->prefix_command();  // everything after `replay` is c3to_replay's
   cmd->set_help_flag();   // --help goes to c3to_replay too
   return [cmd]() -> int {
-    std::error_code error;
-    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-    const std::filesystem::path program = self.parent_path() / "c3to_replay";
-    if (error || !std::filesystem::exists(program)) {
+    const std::filesystem::path folder = executable_folder();
+    const std::filesystem::path program = folder / "c3to_replay";
+    if (folder.empty() || !std::filesystem::exists(program)) {
       throw Error("c3to replay needs " + program.string() +
                   ", which is built only with ROS 1 (cmake -DC3TO_WITH_ROS=ON; scripts/install-deps.sh installs ROS)");
     }

@@ -131,6 +131,15 @@ inline constexpr const char* kOutputMarker = ".c3to-outputs";
 /// be writable and not be the root or a system folder (the home folder is fine for a named file).
 void check_output_file(const std::string& option, const std::string& file);
 
+/// The folder of the running c3to (/proc/self/exe), empty when the link cannot be read.
+std::filesystem::path executable_folder();
+/// A file installed with c3to for it to read at run time, e.g. "scripts/plot_flight.py":
+/// <bin>/../share/c3to/RELATIVE beside the running binary (the install layout; CMake copies the
+/// same files into the build tree's share/c3to, so a built c3to runs without an install too).
+/// No source path is compiled in: an installed c3to does not need the checkout. Throws
+/// c3to::Error naming the file and the path looked at when it is missing.
+std::filesystem::path runtime_file(const std::string& relative);
+
 /// The scenario's world written to a temporary file for a field that reads it as ${scenario}, so
 /// that generated worlds are read too (c3to plan and fly write DIR/world.yaml instead); removed
 /// when this goes out of scope.
