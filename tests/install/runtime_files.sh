@@ -10,6 +10,7 @@ build_dir=$(cd "$1" && pwd) source_dir=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+is_png() { [ "$(head -c 8 "$1" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
 prefix=$work/prefix
 cmake --install "$build_dir" --prefix "$prefix" >/dev/null
 c3to=$prefix/bin/c3to
@@ -32,12 +33,12 @@ export C3TO_PLUGIN_PATH=
 grep -q "^Plots: " "$work/fly.txt" || { cat "$work/fly.txt"; fail "the installed c3to fly drew no plots"; }
 for plot in top_view side_view view_3d clearance loop_time; do
   png=$work/fly/$plot.png
-  [ "$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$png is not a PNG file"
+  is_png "$png" || fail "$png is not a PNG file"
 done
 
 "$c3to" probe --field analytic_field --param "world_file=$work/fly/world.yaml" --slice z=1.5 -o "$work/slice.csv" \
   >"$work/probe.txt" 2>&1 || { cat "$work/probe.txt"; fail "the installed c3to probe failed"; }
-[ "$(head -c 8 "$work/slice.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] ||
+is_png "$work/slice.png" ||
   { cat "$work/probe.txt"; fail "the installed c3to probe drew no heat map $work/slice.png"; }
 
 rm "$prefix/share/c3to/scripts/plot_flight.py"
