@@ -1,5 +1,6 @@
 # Closed-loop flights on real maps, each map the ground truth and the prior map, with the default
-# voxel and OctoMap pipelines unchanged: the geb079 corridor (Debian's liboctomap-dev), the
+# voxel and OctoMap pipelines unchanged: the geb079 corridor (Debian's liboctomap-dev; also with
+# two obstacles the map lacks, geb079_unmapped.yaml), the
 # generated building mesh (examples/worlds/building.obj), the maze.bt arena and a goal-only
 # mission in the Atlas building (Atlas_8_puertas_02.bt). maze.bt and the Atlas
 # map are not shipped: set C3TO_DATA to the folder that holds them.
@@ -17,6 +18,7 @@ pipelines:
   - {file: ../pipelines/flight_octomap.yaml, label: octomap}
 scenarios:
   - {file: ../scenarios/geb079_flight.yaml, label: geb079, lidar: {range_noise_stddev: 0.03}}
+  - {file: ../scenarios/geb079_unmapped.yaml, label: geb079 unmapped, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/building_corridor.yaml, label: building, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/real_maps/maze_goal_only.yaml, label: maze, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/real_maps/atlas_goal_only.yaml, label: atlas, lidar: {range_noise_stddev: 0.03}}

@@ -58,6 +58,18 @@ double GroundTruth::distance(const Vec3& p) const {
   return d[0];
 }
 
+void GroundTruth::distance_per_point(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient,
+                                     const std::function<double(const Vec3& p, Vec3* g)>& exact) {
+  distance.resize(points.cols());
+  if (gradient) gradient->resize(3, points.cols());
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 p = points.col(i);
+    Vec3 g = Vec3::Zero();
+    distance[i] = p.allFinite() ? exact(p, gradient ? &g : nullptr) : kNaN;
+    if (gradient) gradient->col(i) = p.allFinite() ? g : Vec3::Zero();
+  }
+}
+
 void GroundTruth::cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const {
   ranges.resize(directions.cols());
   for (Eigen::Index i = 0; i < directions.cols(); ++i) {
@@ -72,19 +84,7 @@ void GroundTruth::cast_rays(const Vec3& origin, const Points& directions, double
 AnalyticGroundTruth::AnalyticGroundTruth(World world) : world_(std::move(world)) {}
 
 void AnalyticGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
-  distance.resize(points.cols());
-  if (gradient) gradient->resize(3, points.cols());
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Vec3 p = points.col(i);
-    if (!p.allFinite()) {
-      distance[i] = kNaN;
-      if (gradient) gradient->col(i).setZero();
-      continue;
-    }
-    Vec3 g = Vec3::Zero();
-    distance[i] = world_.distance(p, gradient ? &g : nullptr);
-    if (gradient) gradient->col(i) = g;
-  }
+  distance_per_point(points, distance, gradient, [this](const Vec3& p, Vec3* g) { return world_.distance(p, g); });
 }
 
 bool AnalyticGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {

@@ -10,13 +10,6 @@
 namespace c3to {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-void size_outputs(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) {
-  distance.resize(points.cols());
-  if (gradient) gradient->resize(3, points.cols());
-}
 
 std::string box_text(const Aabb& b) {
   std::ostringstream s;
@@ -36,22 +29,15 @@ MeshGroundTruth::MeshGroundTruth(const io::TriangleMesh& mesh, const std::string
 MeshGroundTruth::~MeshGroundTruth() = default;
 
 void MeshGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
-  size_outputs(points, distance, gradient);
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Vec3 p = points.col(i);
-    if (!p.allFinite()) {
-      distance[i] = kNaN;
-      if (gradient) gradient->col(i).setZero();
-      continue;
-    }
+  distance_per_point(points, distance, gradient, [this](const Vec3& p, Vec3* g) {
     Vec3 closest;
     const double unsigned_d = scene_->nearest(p, &closest);
     const double sign = scene_->inside(p) ? -1.0 : 1.0;
-    distance[i] = sign * unsigned_d;
     // The gradient of the signed distance points away from the nearest surface point outside
     // and towards it inside; undefined on the surface.
-    if (gradient) gradient->col(i) = unsigned_d > 0.0 ? Vec3(sign * (p - closest) / unsigned_d) : Vec3::Zero();
-  }
+    if (g) *g = unsigned_d > 0.0 ? Vec3(sign * (p - closest) / unsigned_d) : Vec3::Zero();
+    return sign * unsigned_d;
+  });
 }
 
 namespace {
@@ -104,18 +90,10 @@ BoxesGroundTruth::BoxesGroundTruth(const std::vector<Aabb>& boxes, const std::st
 BoxesGroundTruth::~BoxesGroundTruth() = default;
 
 void BoxesGroundTruth::distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient) const {
-  size_outputs(points, distance, gradient);
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Vec3 p = points.col(i);
-    if (!p.allFinite()) {
-      distance[i] = kNaN;
-      if (gradient) gradient->col(i).setZero();
-      continue;
-    }
-    Vec3 g;
-    distance[i] = scene_->nearest(p, &g);
-    if (gradient) gradient->col(i) = g;
-  }
+  distance_per_point(points, distance, gradient, [this](const Vec3& p, Vec3* g) {
+    Vec3 unused;
+    return scene_->nearest(p, g ? g : &unused);
+  });
 }
 
 bool BoxesGroundTruth::cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const {

@@ -34,6 +34,7 @@
 #include "c3to/types.hpp"
 #include "c3to/world.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,13 @@ class GroundTruth {
   virtual Aabb bounds() const = 0;
   /// One line for logs: kind, size, source file.
   virtual std::string describe() const = 0;
+
+ protected:
+  /// distance() point by point: `exact(p, g)` returns the distance of a finite point and writes
+  /// its gradient to g (non-null only when a gradient is wanted); non-finite points get NaN and a
+  /// zero gradient.
+  static void distance_per_point(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient,
+                                 const std::function<double(const Vec3& p, Vec3* g)>& exact);
 };
 
 using GroundTruthPtr = std::shared_ptr<const GroundTruth>;
