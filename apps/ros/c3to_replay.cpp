@@ -13,6 +13,7 @@
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
+#include "c3to/flight_record.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
 #include "c3to/scenario.hpp"
@@ -79,15 +80,13 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
   DropLog drops;
   GlobalPath path = scenario.path;
   bool have_path = !path.waypoints.empty();  // the scenario's, until the bag gives one
-  std::vector<double> map_ms, train_ms, loop_ms, ages;
+  flight::FlightRecord record(r);
   ros::Time begin, last_scan;
-  double next_plan = 0.0, clearance_sum = 0.0;
-  int unknown_samples = 0;
+  double next_plan = 0.0;
   PlanResult previous;  // the last successful plan, for the warm start (a copy: plan_log grows)
   bool have_previous = false;
   double previous_t = 0.0;
   FieldPtr field = source->snapshot();
-  r.min_clearance_m = std::numeric_limits<double>::infinity();
 
   for (const rosbag::MessageInstance& m : view) {
     std::string error;
@@ -119,10 +118,10 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
       if (!updater) continue;
       const auto t0 = Clock::now();
       updater->integrate(cloud, sensor);
-      map_ms.push_back(ms_since(t0));
+      record.map_update_ms.push_back(ms_since(t0));
       const auto t1 = Clock::now();
       updater->wait_until_current();
-      train_ms.push_back(ms_since(t1));
+      record.training_ms.push_back(ms_since(t1));
       last_scan = msg->header.stamp;
       ++r.scans;
     } else if (m.getTopic() == o.odometry) {
@@ -152,8 +151,8 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
         }
         const PlanResult& pr = plan.result;
         ++r.plans;
-        loop_ms.push_back(pr.loop_time_ms);
-        ages.push_back(plan.snapshot_age_s);
+        record.loop_ms.push_back(pr.loop_time_ms);
+        record.snapshot_age_s.push_back(plan.snapshot_age_s);
         if (!pr.success) {
           ++r.plans_failed;
           plan.braking = true;
@@ -183,24 +182,14 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
         sample.field_status = PointStatus::kUnknown;
         sample.clearance_m = ground_truth ? truth->distance(sample.state.position) : 0.0;
       }
-      if (sample.field_status != PointStatus::kObserved) ++unknown_samples;
       if (!r.samples.empty()) r.distance_m += (sample.state.position - r.samples.back().state.position).norm();
-      clearance_sum += sample.clearance_m;
-      r.min_clearance_m = std::min(r.min_clearance_m, sample.clearance_m);
-      r.max_velocity = std::max(r.max_velocity, sample.state.velocity.norm());
-      r.max_acceleration = std::max(r.max_acceleration, sample.state.acceleration.norm());
-      if (sample.state.velocity.norm() > r.v_max * (1.0 + 1e-6) ||
-          sample.state.acceleration.norm() > r.a_max * (1.0 + 1e-6)) {
-        ++r.dynamic_limit_violations;
-      }
       if (sample.clearance_m < r.robot_radius_m && ++r.collisions == 1) {
         char text[200];
         std::snprintf(text, sizeof(text), "clearance %.3f m < robot radius %.3f m at t = %.2f s", sample.clearance_m,
                       r.robot_radius_m, sample.t);
         r.message = text;
       }
-      r.time_s = sample.t;
-      r.samples.push_back(sample);
+      record.add(sample);
     }
   }
   for (const auto& [what, count] : drops.counts()) {
@@ -219,14 +208,7 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
     r.message = "the recording ended " + std::to_string(to_goal) + " m from the goal";
   }
   r.success = r.status == FlightStatus::kReachedGoal;
-  const double n = static_cast<double>(r.samples.size());
-  r.mean_clearance_m = clearance_sum / n;
-  r.unknown_share = unknown_samples / n;
-  r.loop_time_ms = SeriesStats::of(loop_ms);
-  r.map_update_ms = SeriesStats::of(map_ms);
-  r.training_ms = SeriesStats::of(train_ms);
-  r.snapshot_age_s = SeriesStats::of(ages);
-  r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
+  record.finish(wall_begin);
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include "mapping_thread.hpp"
 #include "path_progress.hpp"
 #include "c3to/flight_motion.hpp"
+#include "c3to/flight_record.hpp"
 #include "c3to/flight_replanner.hpp"
 
 #include <algorithm>
@@ -209,12 +210,12 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
 
   std::unique_ptr<flight::MappingThread> mapping;
   if (updater && options.realtime) mapping = std::make_unique<flight::MappingThread>(*updater);
-  std::vector<double> map_ms, train_ms, loop_ms, ages, region_ms;
+  flight::FlightRecord record(r);
   // The field serves the local window around the vehicle (a rolling EDT box moves with it).
   auto update_region = [&](const Vec3& position) {
     const auto begin = Clock::now();
     source->set_region_of_interest(Aabb::from_centre(position, config.local_window_size));
-    region_ms.push_back(ms_since(begin));
+    record.region_update_ms.push_back(ms_since(begin));
   };
   update_region(state.position);
   double last_scan_t = -std::numeric_limits<double>::infinity();
@@ -228,11 +229,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   Vec3 progress_position = state.position;
   double best_remaining = progress.remaining();
   double improved_at = 0.0, flown_at_improvement = 0.0;
-  double clearance_sum = 0.0;
-  int unknown_samples = 0;
   bool finished = false;
   r.status = FlightStatus::kTimeLimit;
-  r.min_clearance_m = std::numeric_limits<double>::infinity();
 
   auto pace_begin = wall_begin;  // real time: the simulated clock's wall origin
   for (long k = 0; !finished; ++k) {
@@ -260,10 +258,10 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
       } else {
         const auto begin = Clock::now();
         updater->integrate_with_free_rays(scan.cloud, scan.free_ray_ends, scan.sensor);
-        map_ms.push_back(ms_since(begin));
+        record.map_update_ms.push_back(ms_since(begin));
         const auto wait_begin = Clock::now();
         updater->wait_until_current();
-        train_ms.push_back(ms_since(wait_begin));
+        record.training_ms.push_back(ms_since(wait_begin));
         last_scan_t = t;
       }
     }
@@ -298,8 +296,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         plan.result.message = "the field has no snapshot yet";
       }
       ++r.plans;
-      loop_ms.push_back(plan.result.loop_time_ms);
-      ages.push_back(plan.snapshot_age_s);
+      record.loop_ms.push_back(plan.result.loop_time_ms);
+      record.snapshot_age_s.push_back(plan.snapshot_age_s);
       const PlanResult& pr = plan.result;
       if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
         auto next = std::make_unique<flight::PlannedMotion>(replanner.planner(), pr);
@@ -385,16 +383,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
     } else {
       sample.field_status = PointStatus::kUnknown;
     }
-    if (sample.field_status != PointStatus::kObserved) ++unknown_samples;
-    r.samples.push_back(sample);
-    clearance_sum += sample.clearance_m;
-    r.min_clearance_m = std::min(r.min_clearance_m, sample.clearance_m);
-    r.max_velocity = std::max(r.max_velocity, state.velocity.norm());
-    r.max_acceleration = std::max(r.max_acceleration, state.acceleration.norm());
-    if (state.velocity.norm() > r.v_max * (1.0 + 1e-6) || state.acceleration.norm() > r.a_max * (1.0 + 1e-6)) {
-      ++r.dynamic_limit_violations;
-    }
-    r.time_s = t;
+    record.add(sample);
     const double to_goal = (state.position - goal).norm();
     if (!(sample.clearance_m >= scenario.robot_radius)) {
       ++r.collisions;
@@ -456,8 +445,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   if (mapping) {
     mapping->stop();
     r.scans_dropped = mapping->dropped();
-    map_ms = mapping->integrate_ms();
-    train_ms = mapping->wait_ms();
+    record.map_update_ms = mapping->integrate_ms();
+    record.training_ms = mapping->wait_ms();
   }
   if (r.status == FlightStatus::kReachedGoal && r.dynamic_limit_violations > 0) {
     char text[240];
@@ -473,15 +462,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   r.global_plan_failures = route.failures();
   r.global_path = route.path();
   r.global_plan_message = route.message();
-  r.mean_clearance_m = clearance_sum / static_cast<double>(r.samples.size());
-  r.unknown_share = static_cast<double>(unknown_samples) / static_cast<double>(r.samples.size());
-  r.loop_time_ms = SeriesStats::of(loop_ms);
-  r.map_update_ms = SeriesStats::of(map_ms);
   r.field_memory_bytes = static_cast<double>(source->memory_bytes());
-  r.training_ms = SeriesStats::of(train_ms);
-  r.snapshot_age_s = SeriesStats::of(ages);
-  r.region_update_ms = SeriesStats::of(region_ms);
-  r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_begin).count();
+  record.finish(wall_begin);
   return r;
 }
 
