@@ -125,7 +125,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   std::vector<TrajectorySample> attempt_samples;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
     attempt_samples = planner.sample(result, result.attempted_parameters, o.samples);
-    attempt = AttemptedTrajectory{planner.trajectory().coefficients(result.attempted_parameters),
+    attempt = AttemptedTrajectory{planner.coefficients(result, result.attempted_parameters),
                                   measure(attempt_samples, goal, *truth), attempt_samples.front().velocity,
                                   attempt_samples.front().acceleration};
   }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 
 namespace c3to {
 
@@ -121,6 +122,22 @@ struct Planner::Impl {
   PipelineConfig config;
   PlannerOptions options;
   std::unique_ptr<Trajectory> trajectory;
+  // A second instance of the parameterisation for sample() and sample_at(), which set its start
+  // to each result's: sampling never changes the planning trajectory, and may run beside plan()
+  // on another thread.
+  std::unique_ptr<Trajectory> sampler;
+  std::mutex sampler_mutex;
+  /// The sampler with the start constraint `parameters` belong to: the result's, or its
+  /// attempted trajectory's (throws c3to::Error when neither fits). Call with sampler_mutex held.
+  const Trajectory& sampler_for(const PlanResult& result, const Eigen::VectorXd& parameters) {
+    sampler->set_start(result.trajectory_start);
+    if (parameters.size() != sampler->num_parameters()) sampler->set_start(result.attempted_start);
+    if (parameters.size() != sampler->num_parameters()) {
+      throw Error("planner: " + std::to_string(parameters.size()) + " parameters to sample, the trajectory has " +
+                  std::to_string(sampler->num_parameters()));
+    }
+    return *sampler;
+  }
   std::unique_ptr<GoalSelector> selector;
   std::vector<Stage> stages;
 
@@ -692,6 +709,7 @@ Planner::Planner(const PipelineConfig& config, const PluginRegistry& registry, P
   m.config = config;
   m.options = options;
   m.trajectory = create<Trajectory>(registry, config.trajectory.plugin, config.trajectory.params, config.trajectory.where);
+  m.sampler = create<Trajectory>(registry, config.trajectory.plugin, config.trajectory.params, config.trajectory.where);
   m.selector = create<GoalSelector>(registry, config.goal_selector.plugin, config.goal_selector.params,
                                     config.goal_selector.where);
   for (const StageConfig& stage : config.stages) {
@@ -774,20 +792,15 @@ std::vector<TrajectorySample> Planner::sample(const PlanResult& result, int coun
 std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Eigen::VectorXd& parameters,
                                               int count) const {
   if (count < 2) throw Error("planner: sample count must be >= 2");
-  // The start constraint `parameters` belong to: the result's, or the attempted trajectory's.
-  impl_->trajectory->set_start(result.trajectory_start);
-  if (parameters.size() != impl_->trajectory->num_parameters()) impl_->trajectory->set_start(result.attempted_start);
-  if (parameters.size() != impl_->trajectory->num_parameters()) {
-    throw Error("planner: " + std::to_string(parameters.size()) + " parameters to sample, the trajectory has " +
-                std::to_string(impl_->trajectory->num_parameters()));
-  }
+  const std::lock_guard<std::mutex> lock(impl_->sampler_mutex);
+  const Trajectory& trajectory = impl_->sampler_for(result, parameters);
   const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
   std::vector<TrajectorySample> samples(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     TrajectorySample& s = samples[static_cast<std::size_t>(k)];
     s.tau = static_cast<double>(k) / (count - 1);
     s.t = s.tau * T;
-    const TrajectoryPoint p = impl_->trajectory->point(parameters, s.tau);
+    const TrajectoryPoint p = trajectory.point(parameters, s.tau);
     s.position = result.start + p.position;
     s.velocity = p.velocity / T;
     s.acceleration = p.acceleration / (T * T);
@@ -796,13 +809,19 @@ std::vector<TrajectorySample> Planner::sample(const PlanResult& result, const Ei
   return samples;
 }
 
+std::vector<std::vector<double>> Planner::coefficients(const PlanResult& result, const Eigen::VectorXd& parameters) const {
+  const std::lock_guard<std::mutex> lock(impl_->sampler_mutex);
+  return impl_->sampler_for(result, parameters).coefficients(parameters);
+}
+
 TrajectorySample Planner::sample_at(const PlanResult& result, double t) const {
   const double T = result.duration_s > 0.0 ? result.duration_s : 1.0;
-  impl_->trajectory->set_start(result.trajectory_start);
+  const std::lock_guard<std::mutex> lock(impl_->sampler_mutex);
+  impl_->sampler->set_start(result.trajectory_start);
   TrajectorySample s;
   s.t = std::clamp(t, 0.0, T);
   s.tau = s.t / T;
-  const TrajectoryPoint p = impl_->trajectory->point(result.parameters, s.tau);
+  const TrajectoryPoint p = impl_->sampler->point(result.parameters, s.tau);
   s.position = result.start + p.position;
   s.velocity = p.velocity / T;
   s.acceleration = p.acceleration / (T * T);

@@ -277,14 +277,20 @@ class Planner {
                   const WarmStart& warm = {}, const DistanceField* validation_field = nullptr);
 
   /// `count` (>= 2) samples of result.parameters (with result.trajectory_start), evenly spaced
-  /// in tau over [0, 1]; velocities per second for the time scale result.duration_s.
+  /// in tau over [0, 1]; velocities per second for the time scale result.duration_s. Sampling
+  /// (here and in sample_at) runs on an instance of the parameterisation of its own: it never
+  /// changes the planning trajectory and is safe beside plan() on another thread.
   std::vector<TrajectorySample> sample(const PlanResult& result, int count) const;
   /// One sample of result.parameters at time t (seconds, clamped to [0, duration_s]).
   TrajectorySample sample_at(const PlanResult& result, double t) const;
   /// The same for other parameters on result's time scale, e.g. result.attempted_parameters of a
   /// failed plan (throws c3to::Error for a wrong parameter count).
   std::vector<TrajectorySample> sample(const PlanResult& result, const Eigen::VectorXd& parameters, int count) const;
+  /// The polynomial coefficients of `parameters` of `result` (its own or its attempted ones), as
+  /// Trajectory::coefficients gives them with the start constraint they belong to.
+  std::vector<std::vector<double>> coefficients(const PlanResult& result, const Eigen::VectorXd& parameters) const;
 
+  /// The planning trajectory; its start constraint is that of the last plan().
   const Trajectory& trajectory() const;
   const PipelineConfig& config() const;
   const PlannerOptions& options() const;
