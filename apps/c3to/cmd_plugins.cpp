@@ -8,32 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
-#include <sstream>
 
 namespace c3to::app {
 
 namespace {
-
-std::string value_text(const ParamValue& value) {
-  std::ostringstream s;
-  std::visit(
-      [&s](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) {
-          s << (v ? "true" : "false");
-        } else if constexpr (std::is_same_v<T, std::string>) {
-          s << '"' << v << '"';
-        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-          s << '[';
-          for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-          s << ']';
-        } else {
-          s << v;
-        }
-      },
-      value);
-  return s.str();
-}
 
 nlohmann::json value_json(const ParamValue& value) {
   return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
@@ -51,7 +29,7 @@ void print_text(const PluginRegistry& registry) {
     std::cout << "  " << entry->info.name << "  (plugin " << entry->plugin_name << ", " << entry->file << ")\n"
               << "    " << (entry->info.summary ? entry->info.summary : "") << "\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
-      std::cout << "    - " << spec.name << ": " << type_name(spec) << " = " << value_text(spec.default_value)
+      std::cout << "    - " << spec.name << ": " << type_name(spec) << " = " << to_text(spec.default_value)
                 << "  (" << spec.expectation() << ")\n"
                 << "        " << spec.doc << "\n";
     }
@@ -113,7 +91,7 @@ void print_markdown(const PluginRegistry& registry) {
     }
     std::cout << "| parameter | type | default | accepted | meaning |\n|---|---|---|---|---|\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
-      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | `" << cell(value_text(spec.default_value))
+      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | `" << cell(to_text(spec.default_value))
                 << "` | " << cell(spec.expectation()) << " | " << cell(spec.doc) << " |\n";
     }
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace c3to {
 
@@ -36,6 +37,27 @@ bool in_range(const ParamSpec& spec, double v) {
 }
 
 }  // namespace
+
+std::string to_text(const ParamValue& value) {
+  std::ostringstream s;
+  std::visit(
+      [&s](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          s << (v ? "true" : "false");
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          s << '"' << v << '"';
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          s << '[';
+          for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+          s << ']';
+        } else {
+          s << v;
+        }
+      },
+      value);
+  return s.str();
+}
 
 std::string ParamSpec::expectation() const {
   std::string text;
@@ -96,17 +118,30 @@ ParamSpec& ParamSchema::add(ParamSpec spec) {
   return specs_.back();
 }
 
+namespace {
+
+ParamSpec make_spec(const std::string& name, ParamType type, ParamValue default_value, const std::string& doc) {
+  ParamSpec spec;
+  spec.name = name;
+  spec.type = type;
+  spec.default_value = std::move(default_value);
+  spec.doc = doc;
+  return spec;
+}
+
+}  // namespace
+
 ParamSpec& ParamSchema::flag(const std::string& name, bool default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kBool, default_value, doc, {}, {}, {}});
+  return add(make_spec(name, ParamType::kBool, default_value, doc));
 }
 ParamSpec& ParamSchema::integer(const std::string& name, std::int64_t default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kInt, default_value, doc, {}, {}, {}});
+  return add(make_spec(name, ParamType::kInt, default_value, doc));
 }
 ParamSpec& ParamSchema::real(const std::string& name, double default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kDouble, default_value, doc, {}, {}, {}});
+  return add(make_spec(name, ParamType::kDouble, default_value, doc));
 }
 ParamSpec& ParamSchema::text(const std::string& name, const std::string& default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kString, default_value, doc, {}, {}, {}});
+  return add(make_spec(name, ParamType::kString, default_value, doc));
 }
 ParamSpec& ParamSchema::path(const std::string& name, const std::string& default_value, const std::string& doc) {
   ParamSpec& spec = text(name, default_value, doc);
@@ -114,12 +149,11 @@ ParamSpec& ParamSchema::path(const std::string& name, const std::string& default
   return spec;
 }
 ParamSpec& ParamSchema::vec3(const std::string& name, const Vec3& default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kVec3,
-                       std::vector<double>{default_value.x(), default_value.y(), default_value.z()}, doc,
-                       {}, {}, {}});
+  return add(make_spec(name, ParamType::kVec3,
+                       std::vector<double>{default_value.x(), default_value.y(), default_value.z()}, doc));
 }
 ParamSpec& ParamSchema::reals(const std::string& name, std::vector<double> default_value, const std::string& doc) {
-  return add(ParamSpec{name, ParamType::kDoubleList, std::move(default_value), doc, {}, {}, {}});
+  return add(make_spec(name, ParamType::kDoubleList, std::move(default_value), doc));
 }
 
 const ParamSpec* ParamSchema::find(const std::string& name) const {

@@ -42,6 +42,9 @@ struct ParamSpec {
   /// against the directory of the file that names it (the pipeline); a value starting with
   /// `${` (a placeholder such as ${scenario} or ${pipeline_dir}) is left for substitution.
   bool is_path = false;
+  /// The unit of the value ("m", "deg", "s", "MiB", ...), shown by `c3to plugins`; empty: none
+  /// (a count, a factor, a choice).
+  std::string unit;
 
   ParamSpec& min(double v) { min_value = v; return *this; }
   ParamSpec& max(double v) { max_value = v; return *this; }
@@ -54,6 +57,9 @@ struct ParamSpec {
   /// The expectation in words, e.g. "an int in [2, 1000]" or "one of: occupied, free, fixed".
   std::string expectation() const;
 };
+
+/// A value as a pipeline would write it: true, 3, 0.25, "text", [1, 2, 3].
+std::string to_text(const ParamValue& value);
 
 /// The parameters one plugin class accepts, in declaration order.
 class ParamSchema {

@@ -11,3 +11,5 @@ c3to_add_test(params_test SOURCES params_test.cpp LIBRARIES c3to_framework)
 c3to_add_test(pipeline_builder_test SOURCES pipeline_builder_test.cpp LIBRARIES c3to_framework)
 add_dependencies(pipeline_builder_test c3to_plugin_analytic_field c3to_plugin_quintic_polynomial c3to_plugin_ceres_solver
                  c3to_plugin_goal_selectors)
+
+c3to_add_test(option_table_test SOURCES option_table_test.cpp LIBRARIES c3to_framework)
