@@ -30,7 +30,7 @@ void print_text(const PluginRegistry& registry) {
               << "    " << (entry->info.summary ? entry->info.summary : "") << "\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
       std::cout << "    - " << spec.name << ": " << type_name(spec) << " = " << to_text(spec.default_value)
-                << "  (" << spec.expectation() << ")\n"
+                << (spec.unit.empty() ? "" : " " + spec.unit) << "  (" << spec.expectation() << ")\n"
                 << "        " << spec.doc << "\n";
     }
   }
@@ -89,10 +89,11 @@ void print_markdown(const PluginRegistry& registry) {
       std::cout << "No parameters.\n";
       continue;
     }
-    std::cout << "| parameter | type | default | accepted | meaning |\n|---|---|---|---|---|\n";
+    std::cout << "| parameter | type | unit | default | accepted | meaning |\n|---|---|---|---|---|---|\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
-      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | `" << cell(to_text(spec.default_value))
-                << "` | " << cell(spec.expectation()) << " | " << cell(spec.doc) << " |\n";
+      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | " << cell(spec.unit) << " | `"
+                << cell(to_text(spec.default_value)) << "` | " << cell(spec.expectation()) << " | " << cell(spec.doc)
+                << " |\n";
     }
   }
 }
@@ -110,6 +111,7 @@ nlohmann::json to_json(const PluginRegistry& registry) {
       if (spec.min_value) p["min"] = *spec.min_value;
       if (spec.max_value) p["max"] = *spec.max_value;
       if (!spec.choices.empty()) p["choices"] = spec.choices;
+      if (!spec.unit.empty()) p["unit"] = spec.unit;
       params.push_back(p);
     }
     classes.push_back({{"kind", entry->info.kind},

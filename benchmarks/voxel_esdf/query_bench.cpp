@@ -19,7 +19,9 @@ voxel::VoxelEsdfMap& map() {
     const World world = bench::simulation_world();
     voxel::Config c;
     c.voxel_size = 0.1;
-    c.bounds = bench::simulation_bounds();
+    const Aabb bounds = bench::simulation_bounds();
+    c.bounds_min = bounds.min;
+    c.bounds_max = bounds.max;
     auto* result = new voxel::VoxelEsdfMap(c);
     DepthCamera camera(DepthCameraOptions{});
     std::mt19937_64 rng(1);

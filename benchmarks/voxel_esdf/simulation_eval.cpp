@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
   config.max_incidence_deg = max_incidence;
   config.max_range = 10.0;
   config.min_range = 0.0;
-  config.bounds = bounds;
+  config.bounds_min = bounds.min;
+  config.bounds_max = bounds.max;
   voxel::VoxelEsdfMap map(config, "simulation_eval");
 
   DepthCameraOptions camera_options;

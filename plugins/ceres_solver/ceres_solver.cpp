@@ -7,6 +7,8 @@
 // converts to c3to's convention (sum r^2). Constraint terms are rejected: Ceres solves
 // unconstrained least squares (use the nlopt solver for constraints).
 
+#include "ceres_options.hpp"
+
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
@@ -17,7 +19,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <mutex>
 
@@ -100,58 +101,23 @@ void quiet_glog() {
   });
 }
 
-template <class Enum>
-Enum choice(const std::map<std::string, Enum>& table, const std::string& value) {
-  return table.at(value);  // values were validated against the schema's choices
-}
-
 class CeresSolver final : public c3to::Optimizer {
  public:
-  static void declare(c3to::ParamSchema& s) {
-    s.text("minimizer", "trust_region", "trust_region or line_search").one_of({"trust_region", "line_search"});
-    s.text("trust_region_strategy", "levenberg_marquardt", "levenberg_marquardt or dogleg (trust_region only)")
-        .one_of({"levenberg_marquardt", "dogleg"});
-    s.text("linear_solver", "dense_qr", "linear solver of the trust-region step")
-        .one_of({"dense_qr", "dense_normal_cholesky", "sparse_normal_cholesky", "cgnr", "dense_schur", "iterative_schur"});
-    s.text("line_search_direction", "lbfgs", "search direction of the line_search minimizer")
-        .one_of({"lbfgs", "bfgs", "nonlinear_conjugate_gradient", "steepest_descent"});
-    // 0 iterations would leave every stage at its start point and still report success; the
-    // relative tolerances stop every solve at once above 1; a gradient tolerance or time limit
-    // beyond these bounds is a typo, not a setting.
-    s.integer("max_iterations", 50, "maximum minimizer iterations (the paper: 50 per stage)").range(1, 1000000);
-    s.real("function_tolerance", 1e-6, "stop when |cost change| / cost falls below this").range(0.0, 1.0);
-    s.real("gradient_tolerance", 1e-10, "stop when the max-norm of the projected gradient falls below this")
-        .range(0.0, 1e12);
-    s.real("parameter_tolerance", 1e-8, "stop when |step| / (|x| + tolerance) falls below this").range(0.0, 1.0);
-    s.real("max_time_s", 0.0, "wall-time limit of one solve in seconds (at most a day); 0: none").range(0.0, 86400.0);
-    s.integer("num_threads", 1, "threads Ceres uses to evaluate the blocks and Jacobians").range(1, 256);
-  }
+  static void declare(c3to::ParamSchema& s) { c3to_ceres::ceres_options().declare(s); }
 
   explicit CeresSolver(const c3to::Params& p) {
     using namespace ceres;
-    options_.minimizer_type = choice<MinimizerType>({{"trust_region", TRUST_REGION}, {"line_search", LINE_SEARCH}},
-                                                    p.text("minimizer"));
-    options_.trust_region_strategy_type = choice<TrustRegionStrategyType>(
-        {{"levenberg_marquardt", LEVENBERG_MARQUARDT}, {"dogleg", DOGLEG}}, p.text("trust_region_strategy"));
-    options_.linear_solver_type = choice<LinearSolverType>({{"dense_qr", DENSE_QR},
-                                                            {"dense_normal_cholesky", DENSE_NORMAL_CHOLESKY},
-                                                            {"sparse_normal_cholesky", SPARSE_NORMAL_CHOLESKY},
-                                                            {"cgnr", CGNR},
-                                                            {"dense_schur", DENSE_SCHUR},
-                                                            {"iterative_schur", ITERATIVE_SCHUR}},
-                                                           p.text("linear_solver"));
-    options_.line_search_direction_type =
-        choice<LineSearchDirectionType>({{"lbfgs", LBFGS},
-                                         {"bfgs", BFGS},
-                                         {"nonlinear_conjugate_gradient", NONLINEAR_CONJUGATE_GRADIENT},
-                                         {"steepest_descent", STEEPEST_DESCENT}},
-                                        p.text("line_search_direction"));
-    options_.max_num_iterations = static_cast<int>(p.integer("max_iterations"));
-    options_.function_tolerance = p.real("function_tolerance");
-    options_.gradient_tolerance = p.real("gradient_tolerance");
-    options_.parameter_tolerance = p.real("parameter_tolerance");
-    if (p.real("max_time_s") > 0.0) options_.max_solver_time_in_seconds = p.real("max_time_s");
-    options_.num_threads = static_cast<int>(p.integer("num_threads"));
+    const c3to_ceres::CeresOptions o = c3to_ceres::ceres_options().read(p);
+    options_.minimizer_type = o.minimizer;
+    options_.trust_region_strategy_type = o.trust_region_strategy;
+    options_.linear_solver_type = o.linear_solver;
+    options_.line_search_direction_type = o.line_search_direction;
+    options_.max_num_iterations = static_cast<int>(o.max_iterations);
+    options_.function_tolerance = o.function_tolerance;
+    options_.gradient_tolerance = o.gradient_tolerance;
+    options_.parameter_tolerance = o.parameter_tolerance;
+    if (o.max_time_s > 0.0) options_.max_solver_time_in_seconds = o.max_time_s;
+    options_.num_threads = static_cast<int>(o.num_threads);
     options_.logging_type = SILENT;
     options_.minimizer_progress_to_stdout = false;
     options_.callbacks.push_back(&abort_);

@@ -33,46 +33,42 @@ GlobalPlanResult failure(GlobalPlanStatus status, std::string message) {
 
 }  // namespace
 
-void declare_grid_options(ParamSchema& s) {
-  s.real("resolution", 0.2, "metres: edge of the grid cells the field is sampled on").min(0.01);
-  s.real("robot_radius", 0.3, "metres: the vehicle's radius; the path keeps at least robot_radius + clearance (a request's own robot_radius, GlobalPlanRequest, replaces it)").min(0.0);
-  s.real("clearance", 0.0, "metres: extra margin on top of robot_radius").min(0.0);
-  s.real("cost_weight", 1.0,
-         "weight of the clearance cost: a segment costs length * (1 + cost_weight * exp(-cost_decay * (d - r))), "
-         "r = robot_radius + clearance; 0 gives the shortest path")
-      .min(0.0);
-  s.real("cost_decay", 2.0, "1/metres: how fast the clearance cost falls off with distance beyond robot_radius + clearance")
-      .min(0.0);
-  s.real("unknown_cost", 0.0,
-         "with unknown_is_free: what a metre through unknown or outside space costs beyond a metre of open known "
-         "space (a segment costs length * (1 + cost_weight * c(d) + unknown_cost) in such cells), so that a path "
-         "the map has seen is taken over one through space no scan reached (over an unseen ceiling, through an unseen "
-         "wall) unless the known one is much longer; 0: unknown space costs as known space")
-      .min(0.0);
-  s.flag("unknown_is_free", false,
-         "space the field reports as unknown or outside its bounds is traversable, with the distance the field "
-         "reads there (default: only observed space is)");
-  s.integer("max_expansions", 0, "stop the search after this many expansions with status expansion_limit; 0: no limit")
-      .min(0);
-  s.real("check_spacing", 0.02,
-         "metres: finest spacing of the field queries along an edge or segment that the 1-Lipschitz bounds from the "
-         "grid do not prove safe; an accepted segment keeps robot_radius + clearance everywhere, and one that keeps "
-         "check_spacing / 2 more is never rejected")
-      .min(0.001);
-}
-
-GridOptions read_grid_options(const Params& p) {
-  GridOptions o;
-  o.resolution = p.real("resolution");
-  o.robot_radius = p.real("robot_radius");
-  o.clearance = p.real("clearance");
-  o.cost_weight = p.real("cost_weight");
-  o.cost_decay = p.real("cost_decay");
-  o.unknown_is_free = p.flag("unknown_is_free");
-  o.unknown_cost = p.real("unknown_cost");
-  o.max_expansions = p.integer("max_expansions");
-  o.check_spacing = p.real("check_spacing");
-  return o;
+const OptionTable<GridOptions>& grid_options() {
+  using O = GridOptions;
+  static const OptionTable<O> table = [] {
+    OptionTable<O> t;
+    t.add("resolution", &O::resolution, "m", "edge of the grid cells the field is sampled on").min(0.01);
+    t.add("robot_radius", &O::robot_radius, "m",
+          "the vehicle's radius; the path keeps at least robot_radius + clearance (a request's own robot_radius, GlobalPlanRequest, replaces it)")
+        .min(0.0);
+    t.add("clearance", &O::clearance, "m", "extra margin on top of robot_radius").min(0.0);
+    t.add("cost_weight", &O::cost_weight, "",
+          "weight of the clearance cost: a segment costs length * (1 + cost_weight * exp(-cost_decay * (d - r))), "
+          "r = robot_radius + clearance; 0 gives the shortest path")
+        .min(0.0);
+    t.add("cost_decay", &O::cost_decay, "1/m",
+          "how fast the clearance cost falls off with distance beyond robot_radius + clearance")
+        .min(0.0);
+    t.add("unknown_cost", &O::unknown_cost, "",
+          "with unknown_is_free: what a metre through unknown or outside space costs beyond a metre of open known "
+          "space (a segment costs length * (1 + cost_weight * c(d) + unknown_cost) in such cells), so that a path "
+          "the map has seen is taken over one through space no scan reached (over an unseen ceiling, through an unseen "
+          "wall) unless the known one is much longer; 0: unknown space costs as known space")
+        .min(0.0);
+    t.add("unknown_is_free", &O::unknown_is_free, "",
+          "space the field reports as unknown or outside its bounds is traversable, with the distance the field "
+          "reads there (default: only observed space is)");
+    t.add("max_expansions", &O::max_expansions, "",
+          "stop the search after this many expansions with status expansion_limit; 0: no limit")
+        .min(0);
+    t.add("check_spacing", &O::check_spacing, "m",
+          "finest spacing of the field queries along an edge or segment that the 1-Lipschitz bounds from the "
+          "grid do not prove safe; an accepted segment keeps robot_radius + clearance everywhere, and one that keeps "
+          "check_spacing / 2 more is never rejected")
+        .min(0.001);
+    return t;
+  }();
+  return table;
 }
 
 const std::vector<Neighbour>& neighbours() {

@@ -32,7 +32,7 @@
 #include "clearance.hpp"
 
 #include <c3to/global_planner.hpp>
-#include <c3to/params.hpp>
+#include <c3to/option_table.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -43,21 +43,21 @@
 
 namespace c3to::global_planners {
 
+/// The options both planners take, each bound once to its parameter in grid_options().
 struct GridOptions {
-  double resolution = 0.2;
-  double robot_radius = 0.3;
-  double clearance = 0.0;
-  double cost_weight = 1.0;
-  double cost_decay = 2.0;
-  bool unknown_is_free = false;
-  double unknown_cost = 0.0;
-  std::int64_t max_expansions = 0;
-  double check_spacing = 0.02;
+  double resolution = 0.2;         ///< metres, edge of the grid cells, >= 0.01
+  double robot_radius = 0.3;       ///< metres, >= 0 (a request's own robot_radius replaces it)
+  double clearance = 0.0;          ///< metres on top of robot_radius, >= 0
+  double cost_weight = 1.0;        ///< weight of the clearance cost, >= 0; 0: the shortest path
+  double cost_decay = 2.0;         ///< 1/metres, fall-off of the clearance cost, >= 0
+  bool unknown_is_free = false;    ///< unknown and outside space is traversable
+  double unknown_cost = 0.0;       ///< with unknown_is_free: extra cost of a metre through unknown space, >= 0
+  std::int64_t max_expansions = 0; ///< expansions before status expansion_limit, >= 0; 0: no limit
+  double check_spacing = 0.02;     ///< metres, finest spacing of the field checks along a segment, >= 0.001
 };
 
-/// Declares the parameters both planners take.
-void declare_grid_options(ParamSchema& schema);
-GridOptions read_grid_options(const Params& params);
+/// The parameters of both planners, bound to the members of GridOptions.
+const OptionTable<GridOptions>& grid_options();
 
 /// The grid of one plan: usable nodes, penalties, and the clearance checks of segments between
 /// cell centres. Belongs to one plan() call (its checks keep counters and scratch space).

@@ -7,8 +7,8 @@ namespace c3to::global_planners {
 
 class AStar final : public GridPlanner {
  public:
-  static void declare(ParamSchema& schema) { declare_grid_options(schema); }
-  explicit AStar(const Params& params) : GridPlanner(read_grid_options(params)) {}
+  static void declare(ParamSchema& schema) { grid_options().declare(schema); }
+  explicit AStar(const Params& params) : GridPlanner(grid_options().read(params)) {}
 
  protected:
   SearchOutcome search(const SearchGrid& grid, std::size_t start, std::size_t goal) const override;
@@ -18,8 +18,8 @@ class AStar final : public GridPlanner {
 
 class LazyThetaStar final : public GridPlanner {
  public:
-  static void declare(ParamSchema& schema) { declare_grid_options(schema); }
-  explicit LazyThetaStar(const Params& params) : GridPlanner(read_grid_options(params)) {}
+  static void declare(ParamSchema& schema) { grid_options().declare(schema); }
+  explicit LazyThetaStar(const Params& params) : GridPlanner(grid_options().read(params)) {}
 
  protected:
   SearchOutcome search(const SearchGrid& grid, std::size_t start, std::size_t goal) const override;

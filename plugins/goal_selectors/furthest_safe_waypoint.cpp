@@ -34,6 +34,8 @@
 // then the goal. A goal between w[i - 1] and w[i] (a sample, or the exit point with i = last + 1)
 // has index i.
 
+#include "furthest_safe_waypoint_options.hpp"
+
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
@@ -90,42 +92,10 @@ struct Candidate {
 
 class FurthestSafeWaypoint final : public c3to::GoalSelector {
  public:
-  static void declare(c3to::ParamSchema& s) {
-    s.real("min_clearance", 0.2,
-           "metres beyond the robot radius: a waypoint is a safe goal when its field distance is at least "
-           "robot_radius + min_clearance")
-        .min(0.0);
-    s.real("min_distance", 0.3, "metres: waypoints closer than this to the vehicle are never chosen").min(0.0);
-    s.real("sample_spacing", 0.1,
-           "metres between the path samples of the largest-clearance fallback and, with window_exit, of stepping back "
-           "along the path's segments")
-        .min(1e-3);
-    s.real("side_search", 0.0,
-           "metres: an unsafe furthest in-window waypoint is first replaced by the nearest safe point beside it "
-           "(across the path, at most this far; left or right before up or down); with window_exit the furthest "
-           "candidate may be the window exit point, which is looked beside the same way; 0 (default, the paper): "
-           "step back along the path")
-        .min(0.0);
-    s.flag("back_to_path", false,
-           "when the waypoint nearest the vehicle lies outside the local window, the goal is the point of the window "
-           "(0.2 m inside its faces) nearest that waypoint, or the next along the path, if safe (status back_to_path); "
-           "false (default, the paper): no_waypoint_in_window");
-    s.flag("window_exit", true,
-           "true (default): where the path leaves the local window after its last in-window waypoint, the furthest "
-           "candidate is the point where it crosses the window shrunk by 0.2 m (waypoint_index: the next waypoint), "
-           "and stepping back tries the path's points every sample_spacing, not only its waypoints; when the waypoint "
-           "nearest the vehicle is outside the window, the path starts at the point of a segment next to it nearest "
-           "the vehicle, if in the window; so a sparse path has goals; false: the paper's furthest in-window "
-           "waypoint, stepping back by waypoints");
-  }
+  static void declare(c3to::ParamSchema& s) { c3to_goal_selectors::furthest_safe_waypoint_options().declare(s); }
 
   explicit FurthestSafeWaypoint(const c3to::Params& p)
-      : min_clearance_(p.real("min_clearance")),
-        min_distance_(p.real("min_distance")),
-        spacing_(p.real("sample_spacing")),
-        side_search_(p.real("side_search")),
-        back_to_path_(p.flag("back_to_path")),
-        window_exit_(p.flag("window_exit")) {}
+      : options_(c3to_goal_selectors::furthest_safe_waypoint_options().read(p)) {}
 
   LocalGoal select(const c3to::GoalQuery& q) const override {
     if (q.path == nullptr || q.field == nullptr) throw c3to::Error("furthest_safe_waypoint: query without path or field");
@@ -144,13 +114,13 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
         if ((w[i] - q.position).squaredNorm() < (w[nearest] - q.position).squaredNorm()) nearest = i;
       }
     }
-    const double required = q.robot_radius + min_clearance_;
+    const double required = q.robot_radius + options_.min_clearance;
     Run run;
     if (!in_window_run(q, nearest, run)) {
-      if (back_to_path_) return back_to_path(q, nearest, required);
+      if (options_.back_to_path) return back_to_path(q, nearest, required);
       return failure(GoalStatus::kNoWaypointInWindow, "the waypoint nearest the vehicle (" + std::to_string(nearest) +
                                                           ") is outside the local window" +
-                                                          (window_exit_ ? ", and so is the path beside it" : ""));
+                                                          (options_.window_exit ? ", and so is the path beside it" : ""));
     }
 
     // The candidates in path order; the furthest safe one is the goal. One batched query for all.
@@ -165,7 +135,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     };
 
     const Candidate& furthest = candidates.back();
-    if (side_search_ > 0.0 && (furthest.point - q.position).norm() >= min_distance_ && !safe(candidates.size() - 1)) {
+    if (options_.side_search > 0.0 && (furthest.point - q.position).norm() >= options_.min_distance && !safe(candidates.size() - 1)) {
       // Along the path at the furthest candidate: its segment's direction (from the vehicle for
       // the path's first waypoint).
       const Vec3 along = furthest.index > 0 ? Vec3(w[furthest.index] - w[furthest.index - 1])
@@ -176,7 +146,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     bool any_ahead = false;
     for (std::size_t k = candidates.size(); k-- > 0;) {
       const Candidate& c = candidates[k];
-      if ((c.point - q.position).norm() < min_distance_) continue;
+      if ((c.point - q.position).norm() < options_.min_distance) continue;
       any_ahead = true;
       if (!safe(k)) continue;
       LocalGoal goal;
@@ -218,7 +188,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
       run.vertices.push_back({w[nearest], nearest, true, false});
       first = nearest + 1;
     } else {
-      if (!window_exit_) return false;
+      if (!options_.window_exit) return false;
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t end : {nearest, nearest + 1}) {  // the segments w[end - 1] .. w[end]
         if (end == 0 || end >= w.size()) continue;
@@ -248,14 +218,14 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     std::vector<Candidate> out;
     // The points of a..b after a, every sample_spacing (b itself not), preceding waypoint `index`.
     const auto add_segment = [&](const Vec3& a, const Vec3& b, std::size_t index) {
-      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_ - 1e-9)));
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / options_.sample_spacing - 1e-9)));
       for (int s = 1; s < steps; ++s) out.push_back({a + (b - a) * (static_cast<double>(s) / steps), index, false, false});
     };
     for (std::size_t k = 0; k < run.vertices.size(); ++k) {
-      if (window_exit_ && k > 0) add_segment(run.vertices[k - 1].point, run.vertices[k].point, run.vertices[k].index);
+      if (options_.window_exit && k > 0) add_segment(run.vertices[k - 1].point, run.vertices[k].point, run.vertices[k].index);
       out.push_back(run.vertices[k]);
     }
-    if (window_exit_ && run.leaves) {
+    if (options_.window_exit && run.leaves) {
       const Vec3 from = run.vertices.back().point;
       const double t = leaving_parameter(from, w[run.next], inset_window(q.window));
       if (t > 0.0) {
@@ -298,7 +268,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     q.field->evaluate(targets, s, false);
     for (Eigen::Index k = 0; k < targets.cols(); ++k) {
       const Vec3 target = targets.col(k);
-      if ((target - q.position).norm() < min_distance_ || !usable(s.status[static_cast<std::size_t>(k)], q) ||
+      if ((target - q.position).norm() < options_.min_distance || !usable(s.status[static_cast<std::size_t>(k)], q) ||
           !(s.distance[k] >= required)) {
         continue;
       }
@@ -328,7 +298,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     goal.goal = q.position;
     goal.clearance = here.distance[0];
     goal.status = GoalStatus::kAtGoal;
-    goal.message = "the global path ends within min_distance (" + std::to_string(min_distance_) +
+    goal.message = "the global path ends within min_distance (" + std::to_string(options_.min_distance) +
                    " m) of the vehicle: hold position";
     return goal;
   }
@@ -341,7 +311,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     Vec3 from = q.position;
     const auto add = [&](const Vec3& to) {
       const double length = (to - from).norm();
-      const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing_)));
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.sample_spacing)));
       for (int s = 1; s <= steps; ++s) samples.push_back(from + (to - from) * (static_cast<double>(s) / steps));
       from = to;
     };
@@ -355,7 +325,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     std::size_t best_k = 0;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const double d = field.distance[static_cast<Eigen::Index>(k)];
-      if ((samples[k] - q.position).norm() >= min_distance_ && usable(field.status[k], q) && d > best) {
+      if ((samples[k] - q.position).norm() >= options_.min_distance && usable(field.status[k], q) && d > best) {
         best = d;
         best_k = k;
       }
@@ -371,8 +341,8 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     goal.goal = samples[best_k];
     goal.clearance = best;
     goal.status = GoalStatus::kBestClearance;
-    goal.message = std::string("no in-window ") + (window_exit_ ? "path point" : "waypoint") + " has " +
-                   std::to_string(q.robot_radius + min_clearance_) + " m clearance; chose the path point of largest clearance";
+    goal.message = std::string("no in-window ") + (options_.window_exit ? "path point" : "waypoint") + " has " +
+                   std::to_string(q.robot_radius + options_.min_clearance) + " m clearance; chose the path point of largest clearance";
     for (const Candidate& vertex : run.vertices) {
       if (vertex.waypoint && vertex.point == goal.goal) goal.waypoint_index = static_cast<int>(vertex.index);
     }
@@ -392,9 +362,9 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     // beside the vehicle, and a way over an obstacle leads into space they have not seen.
     std::vector<Vec3> candidates;
     for (const Vec3& axis : {side, up}) {
-      for (double r = spacing_; r <= side_search_ + 1e-9; r += spacing_) {
+      for (double r = options_.sample_spacing; r <= options_.side_search + 1e-9; r += options_.sample_spacing) {
         for (const Vec3& c : {Vec3(centre + r * axis), Vec3(centre - r * axis)}) {
-          if (q.window.contains(c) && (c - q.position).norm() >= min_distance_) candidates.push_back(c);
+          if (q.window.contains(c) && (c - q.position).norm() >= options_.min_distance) candidates.push_back(c);
         }
       }
     }
@@ -419,8 +389,7 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     return goal;
   }
 
-  double min_clearance_, min_distance_, spacing_, side_search_;
-  bool back_to_path_, window_exit_;
+  c3to_goal_selectors::FurthestSafeWaypointOptions options_;
 };
 
 }  // namespace

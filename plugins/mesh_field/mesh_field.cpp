@@ -3,6 +3,7 @@
 // inside) when the mesh is closed and consistently oriented.
 
 #include "mesh_load.hpp"
+#include "mesh_options.hpp"
 #include "triangle_bvh.hpp"
 
 #include <c3to/error.hpp>
@@ -121,44 +122,34 @@ class MeshField final : public DistanceField {
 
 class MeshFieldSource final : public FieldSource {
  public:
-  static void declare(ParamSchema& s) {
-    s.path("mesh_file", "", "triangle mesh (OBJ, STL, PLY, DAE/COLLADA, OFF, or any format Assimp reads); required");
-    s.real("scale", 1.0, "multiplies the file's coordinates first (e.g. 0.0254 for inches; COLLADA <unit> is applied already)")
-        .min(1e-9);
-    s.vec3("rotation_rpy_deg", Vec3::Zero(), "roll, pitch, yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)), applied after scale");
-    s.vec3("translation", Vec3::Zero(), "metres, applied last");
-    s.text("sign", "auto", "auto (signed when the mesh is closed), signed (error unless closed) or unsigned")
-        .one_of({"auto", "signed", "unsigned"});
-    s.flag("drop_degenerate", false, "drop zero-area triangles instead of rejecting the mesh");
-    s.real("bounds_margin", 1.0, "the field's bounds are the mesh's box grown by this many metres").min(0.0);
-  }
+  static void declare(ParamSchema& s) { mesh_options().declare(s); }
 
   explicit MeshFieldSource(const Params& p) {
-    const std::string& file = p.text("mesh_file");
+    const MeshOptions o = mesh_options().read(p);
+    const std::string& file = o.mesh_file;
     if (file.empty()) throw Error(p.origin() + ": mesh_field needs 'mesh_file'");
     MeshLoadOptions options;
-    options.scale = p.real("scale");
-    const Vec3 rpy = p.vec3("rotation_rpy_deg") * (kPi / 180.0);
+    options.scale = o.scale;
+    const Vec3 rpy = o.rotation_rpy_deg * (kPi / 180.0);
     options.rotation = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
                         Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
                            .toRotationMatrix();
-    options.translation = p.vec3("translation");
-    options.drop_degenerate = p.flag("drop_degenerate");
+    options.translation = o.translation;
+    options.drop_degenerate = o.drop_degenerate;
     LoadedMesh mesh = load_mesh(file, options);
 
-    const std::string& sign = p.text("sign");
-    if (sign == "signed" && !mesh.closed) {
+    if (o.sign == Sign::kSigned && !mesh.closed) {
       throw Error(file + ": sign: signed needs a closed, consistently oriented mesh (every edge shared by exactly two "
                   "triangles in opposite directions); use sign: unsigned or auto");
     }
-    const bool is_signed = sign == "signed" || (sign == "auto" && mesh.closed);
+    const bool is_signed = o.sign == Sign::kSigned || (o.sign == Sign::kAuto && mesh.closed);
     if (is_signed && signed_volume(mesh) < 0.0) {
       for (auto& t : mesh.triangles) std::swap(t[1], t[2]);  // inward-facing: make the normals point out
     }
     Aabb bounds;
     for (const Vec3& v : mesh.vertices) bounds.extend(v);
-    bounds.min.array() -= p.real("bounds_margin");
-    bounds.max.array() += p.real("bounds_margin");
+    bounds.min.array() -= o.bounds_margin;
+    bounds.max.array() += o.bounds_margin;
     std::ostringstream s;
     s << "mesh_field: " << file << ", " << mesh.vertices.size() << " vertices, " << mesh.triangles.size() << " triangles"
       << (mesh.dropped_degenerate ? " (" + std::to_string(mesh.dropped_degenerate) + " degenerate dropped)" : "") << ", "

@@ -5,6 +5,7 @@
 
 #include "algorithms.hpp"
 #include "best_point.hpp"
+#include "nlopt_options.hpp"
 #include "termination.hpp"
 
 #include <c3to/error.hpp>
@@ -152,43 +153,10 @@ class Run {
 
 class NloptSolver final : public c3to::Optimizer {
  public:
-  static void declare(c3to::ParamSchema& s) {
-    s.text("algorithm", "LD_LBFGS",
-           "NLopt algorithm; LD_* use the analytic gradient, LN_* are derivative-free; only LD_SLSQP and "
-           "LN_COBYLA accept constraint terms")
-        .one_of(c3to_nlopt::algorithm_names());
-    s.integer("max_iterations", 50,
-              "NLopt maxeval: counts objective evaluations (one batched field query each), not iterations")
-        .range(1, 10000000);
-    s.real("ftol_rel", 1e-8, "stop when a step changes the cost by less than this fraction of it; 0 disables")
-        .range(0.0, 1.0);
-    s.real("xtol_rel", 1e-8, "stop when a step changes every parameter by less than this fraction; 0 disables")
-        .range(0.0, 1.0);
-    s.real("xtol_abs", 1e-12,
-           "stop when a step changes every parameter by less than this; > 0, as LN_COBYLA never ends without it")
-        .range(1e-15, 1.0);
-    s.real("max_time_s", 0.0, "wall-clock limit per solve in seconds; 0 means no limit").range(0.0, 86400.0);
-    s.real("constraint_tolerance", 1e-8,
-           "allowed |h_i(x)| of each equality constraint row; also the feasibility test of `converged`")
-        .range(0.0, 1.0);
-    s.integer("vector_storage", 0,
-              "gradients kept by LD_LBFGS and LD_TNEWTON_*; 0 lets NLopt choose (for 15 parameters: max_iterations)")
-        .range(0, 1000);
-    s.real("initial_step", 0.0,
-           "first step on every parameter for LN_* methods; 0 lets NLopt choose (|x_i|, or 1 where x_i = 0)")
-        .range(0.0, 1e6);
-  }
+  static void declare(c3to::ParamSchema& s) { c3to_nlopt::nlopt_options().declare(s); }
 
   explicit NloptSolver(const c3to::Params& p)
-      : algorithm_(c3to_nlopt::find_algorithm(p.text("algorithm"))),
-        max_evaluations_(static_cast<int>(p.integer("max_iterations"))),
-        ftol_rel_(p.real("ftol_rel")),
-        xtol_rel_(p.real("xtol_rel")),
-        xtol_abs_(p.real("xtol_abs")),
-        max_time_s_(p.real("max_time_s")),
-        constraint_tolerance_(p.real("constraint_tolerance")),
-        initial_step_(p.real("initial_step")),
-        vector_storage_(static_cast<unsigned>(p.integer("vector_storage"))) {}
+      : options_(c3to_nlopt::nlopt_options().read(p)), algorithm_(c3to_nlopt::find_algorithm(options_.algorithm)) {}
 
   c3to::SolveSummary solve(c3to::Problem& problem, Eigen::VectorXd& parameters) override {
     const auto start = std::chrono::steady_clock::now();
@@ -202,7 +170,7 @@ class NloptSolver final : public c3to::Optimizer {
     std::optional<nlopt::result> code;
     std::string nlopt_message;
     nlopt::opt opt(algorithm_.id, static_cast<unsigned>(n));
-    Run run(problem, opt, x0, max_evaluations_, constraint_tolerance_);
+    Run run(problem, opt, x0, max_evaluations(), options_.constraint_tolerance);
     std::vector<double> x(x0.data(), x0.data() + n);
     try {
       configure(opt, run, m);
@@ -224,8 +192,8 @@ class NloptSolver final : public c3to::Optimizer {
 
     // After a stop from a callback some algorithms report FAILURE rather than FORCED_STOP.
     if (run.budget_exhausted()) code = nlopt::MAXEVAL_REACHED;
-    const c3to_nlopt::Termination term = c3to_nlopt::describe(*code, max_evaluations_, max_time_s_);
-    if (m > 0 && term.converged && run.failure().empty()) run.adopt_converged(x.data(), constraint_tolerance_);
+    const c3to_nlopt::Termination term = c3to_nlopt::describe(*code, max_evaluations(), options_.max_time_s);
+    if (m > 0 && term.converged && run.failure().empty()) run.adopt_converged(x.data(), options_.constraint_tolerance);
     summary.iterations = summary.evaluations = run.evaluations();
     summary.cost_initial = run.cost_initial() ? *run.cost_initial() : cost_or_nan(problem, x0);
     const c3to_nlopt::BestPoint& best = run.best();
@@ -247,11 +215,11 @@ class NloptSolver final : public c3to::Optimizer {
       message << term.message;
       if (!nlopt_message.empty()) message << ": " << nlopt_message;
     }
-    const bool feasible = m == 0 || summary.constraint_violation <= constraint_tolerance_;
+    const bool feasible = m == 0 || summary.constraint_violation <= options_.constraint_tolerance;
     summary.converged = term.converged && run.failure().empty() && best.found() && feasible;
     if (term.converged && best.found() && !feasible) {
       message << "; but the constraint violation " << summary.constraint_violation
-              << " exceeds constraint_tolerance " << constraint_tolerance_;
+              << " exceeds constraint_tolerance " << options_.constraint_tolerance;
     }
     summary.message = message.str();
     summary.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -286,29 +254,24 @@ class NloptSolver final : public c3to::Optimizer {
     opt.set_min_objective(&Run::objective, &run);
     if (num_constraints > 0) {
       opt.add_equality_mconstraint(&Run::constraints, &run,
-                                   std::vector<double>(num_constraints, constraint_tolerance_));
+                                   std::vector<double>(num_constraints, options_.constraint_tolerance));
     }
-    opt.set_maxeval(max_evaluations_);
-    opt.set_ftol_rel(ftol_rel_);
-    opt.set_xtol_rel(xtol_rel_);
+    opt.set_maxeval(max_evaluations());
+    opt.set_ftol_rel(options_.ftol_rel);
+    opt.set_xtol_rel(options_.xtol_rel);
     // NLopt 2.7.1's COBYLA loops forever inside cobyla() once its trust radius shrinks below
     // what x can resolve, unless some tolerance ends it (stevengj/nlopt#370); a positive
     // absolute step tolerance always does, also at x = 0 where xtol_rel cannot.
-    opt.set_xtol_abs(xtol_abs_);
-    if (max_time_s_ > 0.0) opt.set_maxtime(max_time_s_);
-    opt.set_vector_storage(vector_storage_);
-    if (!algorithm_.uses_gradient && initial_step_ > 0.0) opt.set_initial_step(initial_step_);
+    opt.set_xtol_abs(options_.xtol_abs);
+    if (options_.max_time_s > 0.0) opt.set_maxtime(options_.max_time_s);
+    opt.set_vector_storage(static_cast<unsigned>(options_.vector_storage));
+    if (!algorithm_.uses_gradient && options_.initial_step > 0.0) opt.set_initial_step(options_.initial_step);
   }
 
+  int max_evaluations() const { return static_cast<int>(options_.max_iterations); }
+
+  c3to_nlopt::NloptOptions options_;
   const Algorithm& algorithm_;
-  int max_evaluations_;
-  double ftol_rel_;
-  double xtol_rel_;
-  double xtol_abs_;
-  double max_time_s_;
-  double constraint_tolerance_;
-  double initial_step_;
-  unsigned vector_storage_;
 };
 
 }  // namespace

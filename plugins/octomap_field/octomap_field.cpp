@@ -27,6 +27,7 @@
 #include "edt_grid.hpp"
 #include "free_rays.hpp"
 #include "inside_distance.hpp"
+#include "octomap_options.hpp"
 #include "octree_io/octree_file.hpp"
 #include "octree_inspector.hpp"
 #include "octree_level.hpp"
@@ -55,12 +56,6 @@ double ms_since(Clock::time_point start) {
 }
 
 octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
-
-UnknownPolicy parse_policy(const std::string& s) {
-  if (s == "free") return UnknownPolicy::kFree;
-  if (s == "fixed") return UnknownPolicy::kFixed;
-  return UnknownPolicy::kOccupied;
-}
 
 /// Bytes DynamicEDT3D allocates for a grid: one cell record (distance, closest obstacle,
 /// squared distance, queue state) and one occupancy flag per cell, plus its row pointers.
@@ -121,110 +116,46 @@ class CellEdt : private DynamicEDT3D {
 
 class OctomapFieldSource final : public FieldSource, public MapUpdater {
  public:
-  static void declare(ParamSchema& s) {
-    s.path("map_file", "", "OctoMap to load (.bt or .ot); empty starts an empty map at 'resolution'");
-    s.real("resolution", 0.1, "voxel size in metres of a new map (a loaded map keeps its own)").range(0.005, 10.0);
-    s.vec3("bounds_min", Vec3::Zero(),
-           "lower corner of the EDT box; with bounds_max = bounds_min the box follows the map, grown by max_distance");
-    s.vec3("bounds_max", Vec3::Zero(), "upper corner of the EDT box");
-    s.real("max_distance", 2.0,
-           "distances saturate at this minus half a voxel (metres), inside and outside obstacles; a box that follows the "
-           "map is grown by this on every side; larger costs more update time")
-        .range(0.01, 100.0);
-    s.text("unknown_space", "occupied",
-           "unobserved voxels: occupied (obstacles of the signed EDT; outside the box: minus half a voxel minus the "
-           "distance to the box), free (free in the EDT; outside: the saturation value) or fixed (unknown_distance, zero "
-           "gradient, also outside); status unknown or outside either way")
-        .one_of({"occupied", "free", "fixed"});
-    s.real("unknown_distance", 0.0, "distance reported in unknown space and outside the box when unknown_space is fixed");
-    s.real("unknown_margin", 0.0,
-           "under unknown_space: free, metres subtracted from unobserved voxels' distance (outside the box too): observed "
-           "obstacles are taken to reach this far into unseen space (a pole's top above the LiDAR's rings)")
-        .min(0.0);
-    s.real("unknown_max_distance", 0.0,
-           "under unknown_space: free, no unobserved voxel (nor a point outside the box) reads more than this (metres), "
-           "so that unseen space never reads clearer than seen space this close to an obstacle; 0: no ceiling")
-        .min(0.0);
-    s.real("max_range", -1.0, "sensor range in metres for integrate(); rays are cut there and their end not marked; < 0: unlimited");
-    s.real("min_range", 0.0, "integrate() drops returns closer than this to the sensor (metres), counted as out of range")
-        .range(0.0, 1e6);
-    s.real("prob_hit", 0.7, "occupancy probability of a ray end point (OctoMap's default)").range(0.5, 1.0);
-    s.real("prob_miss", 0.4, "occupancy probability of a voxel a ray passes (OctoMap's default)").range(0.0, 0.5);
-    s.real("clamping_min", 0.1192, "lower occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
-    s.real("clamping_max", 0.971, "upper occupancy clamping probability (OctoMap's default)").range(0.0, 1.0);
-    s.real("occupancy_threshold", 0.5, "voxels above this probability are occupied").range(0.0, 1.0);
-    s.flag("discretize", false, "merge rays ending in the same voxel before ray casting (faster for dense clouds)");
-    s.flag("free_rays", true,
-           "rays that returned nothing (a scan's free rays) clear the voxels they pass up to min(their length, "
-           "max_range), mark no end, and stop at the first voxel this scan or the map holds occupied; with max_range < 0 "
-           "they run their whole length (a simulated LiDAR's 100 m: give max_range); false: ignored (a LiDAR that "
-           "reports dark or specular surfaces as no return)");
-    s.real("rolling_margin", 0.0,
-           "metres; 0: off (the EDT box is bounds_min/bounds_max or the whole map). > 0: the EDT box serves the "
-           "region of interest a flight sets (the local window) grown by this on every side, and is rebuilt around "
-           "the new region when a region leaves it; until the first region it serves the whole map, brought up to date "
-           "when a snapshot is asked for; excludes bounds_min/bounds_max")
-        .range(0.0, 1000.0);
-    s.real("max_edt_memory_mb", 2048.0,
-           "MiB an EDT (with its snapshot copies) may use. One needing more at the map's resolution is served at "
-           "the finest coarser octree level that fits (cells of 2, 4, 8, ... voxels per side, at most 1024 and no "
-           "larger than max_distance; a warning and describe() say which): a cell is an obstacle when any occupied "
-           "voxel lies in it, free only when all of it was observed free, unknown otherwise (as unknown_space says); "
-           "free cells read their centre distance less half a cell diagonal, never more than the distance to the "
-           "occupied voxels. Refused when even the coarsest level needs more")
-        .min(1.0);
-  }
+  static void declare(ParamSchema& s) { octomap_options().declare(s); }
 
-  explicit OctomapFieldSource(const Params& p)
-      : origin_(p.origin()),
-        policy_(parse_policy(p.text("unknown_space"))),
-        unknown_distance_(p.real("unknown_distance")),
-        unknown_margin_(p.real("unknown_margin")),
-        unknown_max_distance_(p.real("unknown_max_distance") > 0.0 ? p.real("unknown_max_distance")
-                                                                  : std::numeric_limits<double>::infinity()),
-        max_distance_(p.real("max_distance")),
-        max_range_(p.real("max_range")),
-        min_range_(p.real("min_range")),
-        discretize_(p.flag("discretize")),
-        free_rays_(p.flag("free_rays")),
-        memory_limit_(p.real("max_edt_memory_mb") * 1024.0 * 1024.0),
-        rolling_margin_(p.real("rolling_margin")) {
+  explicit OctomapFieldSource(const Params& p) : OctomapFieldSource(read_octomap_options(p), p.origin()) {}
+
+  OctomapFieldSource(const OctomapOptions& o, std::string origin)
+      : origin_(std::move(origin)),
+        policy_(o.unknown_space),
+        unknown_distance_(o.unknown_distance),
+        unknown_margin_(o.unknown_margin),
+        unknown_max_distance_(o.unknown_max_distance),
+        max_distance_(o.max_distance),
+        max_range_(o.max_range),
+        min_range_(o.min_range),
+        discretize_(o.discretize),
+        free_rays_(o.free_rays),
+        memory_limit_(o.max_edt_memory_mb * 1024.0 * 1024.0),
+        rolling_margin_(o.rolling_margin) {
     const auto start = Clock::now();
-    if (!p.text("map_file").empty()) {
-      tree_ = octree_io::load_octree(p.text("map_file"));
-      source_ = p.text("map_file");
+    if (!o.map_file.empty()) {
+      tree_ = octree_io::load_octree(o.map_file);
+      source_ = o.map_file;
     } else {
-      tree_ = std::make_unique<octomap::OcTree>(p.real("resolution"));
+      tree_ = std::make_unique<octomap::OcTree>(o.resolution);
       source_ = "new map";
     }
     load_ms_ = ms_since(start);
-    if (p.real("clamping_min") >= p.real("clamping_max")) throw Error(origin_ + ": clamping_min must be < clamping_max");
-    if (!(unknown_margin_ < max_distance_)) {
-      throw Error(origin_ + ": 'unknown_margin' must be < max_distance (" + std::to_string(max_distance_) + " m); got " +
-                  std::to_string(unknown_margin_));
-    }
-    tree_->setProbHit(p.real("prob_hit"));
-    tree_->setProbMiss(p.real("prob_miss"));
-    tree_->setClampingThresMin(p.real("clamping_min"));
-    tree_->setClampingThresMax(p.real("clamping_max"));
-    tree_->setOccupancyThres(p.real("occupancy_threshold"));
-    fixed_bounds_ = Aabb{p.vec3("bounds_min"), p.vec3("bounds_max")};
-    if (rolling()) {
-      if (fixed_bounds_.min != fixed_bounds_.max) {
-        throw Error(origin_ + ": rolling_margin > 0 makes the EDT box follow the region of interest; remove "
-                              "bounds_min/bounds_max or set rolling_margin: 0");
-      }
-      fixed_bounds_ = Aabb{};
-      return;  // no EDT until the first region of interest or the first snapshot asked for
-    }
-    if (fixed_bounds_.min == fixed_bounds_.max) {
+    tree_->setProbHit(o.prob_hit);
+    tree_->setProbMiss(o.prob_miss);
+    tree_->setClampingThresMin(o.clamping_min);
+    tree_->setClampingThresMax(o.clamping_max);
+    tree_->setOccupancyThres(o.occupancy_threshold);
+    if (rolling()) return;  // no EDT until the first region of interest or the first snapshot asked for
+    if (o.bounds_min == o.bounds_max) {
       fixed_bounds_ = Aabb{};  // follow the map
       if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
       // The same margin as a map built from clouds: obstacles at the map's edge are seen from
       // max_distance away, and a point beyond the margin is truly farther than max_distance.
       rebuild_edt(map_bounds(max_distance_), false);
     } else {
-      if (fixed_bounds_.empty()) throw Error(origin_ + ": bounds_min must be <= bounds_max on every axis");
+      fixed_bounds_ = Aabb{o.bounds_min, o.bounds_max};
       rebuild_edt(fixed_bounds_, false);
     }
   }

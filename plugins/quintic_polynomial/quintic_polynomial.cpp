@@ -7,6 +7,8 @@
 // c4 = p'(0) and c3 = p''(0) / 2 come from the vehicle's state and the time scale, leaving
 // degree - 2 free coefficients per axis (9 for the quintic), ordered x (c0..c2), y, z.
 
+#include "quintic_options.hpp"
+
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 
@@ -18,11 +20,10 @@ constexpr int kAxes = 3;
 
 class QuinticPolynomial final : public c3to::Trajectory {
  public:
-  static void declare(c3to::ParamSchema& s) {
-    s.integer("degree", 5, "polynomial degree per axis (the paper: 5); the constant term is fixed").range(1, 9);
-  }
+  static void declare(c3to::ParamSchema& s) { c3to_quintic::quintic_options().declare(s); }
 
-  explicit QuinticPolynomial(const c3to::Params& p) : degree_(static_cast<int>(p.integer("degree"))) {}
+  explicit QuinticPolynomial(const c3to::Params& p)
+      : degree_(static_cast<int>(c3to_quintic::quintic_options().read(p).degree)) {}
 
   void set_start(const c3to::TrajectoryStart& start) override {
     if (start.fixed && degree_ < 3) {

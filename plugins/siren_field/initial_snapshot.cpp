@@ -6,12 +6,12 @@ namespace c3to::siren {
 
 SnapshotContent initial_snapshot(const SirenFieldConfig& config) {
   const std::string& origin = config.origin;
-  Aabb bounds = config.bounds;
+  Aabb bounds = config.bounds();
   SnapshotContent content;
   if (!config.model.empty()) {
     auto model = std::make_shared<const TorchModel>(TorchModel::load(config.model));
     if (auto w = model->as_siren()) content.siren = std::make_shared<const FusedSiren>(std::move(*w), config.kernel);
-    if (!config.bounds_given) {
+    if (!config.bounds_given()) {
       const auto stored = model->stored_bounds();
       if (!stored) {
         throw Error(origin + ": " + config.model +
@@ -32,7 +32,7 @@ SnapshotContent initial_snapshot(const SirenFieldConfig& config) {
     SirenWeights w = init_siren(config.hidden_layers, config.hidden_width, config.omega0_first, config.omega0, config.seed);
     // Without bounds the box is empty until the first round sets it from the observed space (every
     // query reads outside until then) and the normalisation stays the unit box's.
-    if (config.bounds_given) {
+    if (config.bounds_given()) {
       normalise_to_box(w, bounds.min, bounds.max);
     } else {
       bounds = Aabb{};

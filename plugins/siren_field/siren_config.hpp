@@ -1,12 +1,13 @@
 #pragma once
-// siren_field's parameters: the schema (names, defaults, documentation) and their parsing into
-// one plain settings struct. No behaviour beyond checking values.
+// siren_field's options: one plain settings struct and the table that binds each member to its
+// parameter (the schema, the copy from parameters and the range check). No behaviour beyond
+// checking values.
 
 #include "siren_snapshot.hpp"
 #include "siren_trainer.hpp"
 #include "training_samples.hpp"
 
-#include <c3to/params.hpp>
+#include <c3to/option_table.hpp>
 
 #include <cstdint>
 #include <string>
@@ -18,38 +19,51 @@ enum class TrainerKind {
   kLibtorch,  ///< SirenTrainer: libtorch autograd (the reference)
 };
 
+/// The options of siren_field (the defaults of the nested training, ray and teacher settings are
+/// those of their own structs). siren_options() binds every option once to its parameter.
 struct SirenFieldConfig {
-  std::string origin;          ///< where the values come from, for messages
+  std::string origin;          ///< where the values come from, for messages (not an option)
   std::string model;           ///< TorchScript file to load; empty: a new network
   FusedKernel kernel = FusedKernel::kAuto;
   std::string evaluator = "auto";  ///< auto, fused, autograd, autograd_pointwise
-  Aabb bounds;
-  bool bounds_given = false;   ///< bounds_min != bounds_max
-  /// Without bounds, a new network's box is the observed box grown by this (m), and grows with
-  /// it (network_box.hpp).
+  /// The map box, metres; bounds_min == bounds_max: none given (see bounds_given()).
+  Vec3 bounds_min = Vec3::Zero();
+  Vec3 bounds_max = Vec3::Zero();
+  /// Without bounds, a new network's box is the observed box grown by this (m, >= 0.01), and
+  /// grows with it (network_box.hpp).
   double bounds_margin = 1.0;
-  int hidden_layers = 4, hidden_width = 256;
-  float omega0_first = 30.0f, omega0 = 30.0f;
-  std::uint64_t seed = 1;
-  int threads = 1;
+  int hidden_layers = 4;       ///< sine layers of a new network, in [1, 16]
+  int hidden_width = 256;      ///< neurons per sine layer, in [1, 4096]
+  float omega0_first = 30.0f;  ///< frequency factor of the first sine layer, >= 1e-3
+  float omega0 = 30.0f;        ///< frequency factor of the later sine layers, >= 1e-3
+  std::uint64_t seed = 1;      ///< of the initialisation and every sample draw
+  int threads = 1;             ///< libtorch intra-op and BLAS threads, in [1, 256]
   TrainerKind trainer = TrainerKind::kFused;
   TrainingOptions training;
   RaySampleOptions rays;
   TeacherSampleOptions teacher_samples;
-  std::int64_t epochs_initial = 50, initial_updates = 5, epochs = 10;
-  double max_range = 100.0;
-  std::size_t surface_memory = 200000;
-  double recent_surface_fraction = 0.0;
-  std::string snapshot_file;
+  std::int64_t epochs_initial = 50;  ///< AdamW steps per update of the first initial_updates, in [1, 1e5]
+  std::int64_t initial_updates = 5;  ///< first updates trained with epochs_initial, >= 0
+  std::int64_t epochs = 10;          ///< AdamW steps per later update, in [1, 1e5]
+  double max_range = 100.0;          ///< metres, farther cloud points are rejected, >= 0
+  std::size_t surface_memory = 200000;  ///< cloud points kept for near-surface sampling, in [1, 1e8]
+  double recent_surface_fraction = 0.0;  ///< share of near-surface samples around the latest hits, in [0, 1]
+  std::string snapshot_file;         ///< TorchScript written after every round; empty: none
   UnknownSpace unknown_space = UnknownSpace::kFree;  ///< what unknown and outside points read
-  double unknown_distance = 0.0;                    ///< under UnknownSpace::kFixed
-  double teacher_observed_cell = 0.0;               ///< m; 0: the observed box alone gives the status
+  double unknown_distance = 0.0;                    ///< metres, under UnknownSpace::kFixed
+  double teacher_observed_cell = 0.0;               ///< m, >= 0; 0: the observed box alone gives the status
+
+  /// Whether bounds were given (bounds_min != bounds_max).
+  bool bounds_given() const { return bounds_min != bounds_max; }
+  /// The given map box (meaningful when bounds_given()).
+  Aabb bounds() const { return Aabb{bounds_min, bounds_max}; }
 };
 
-void declare_siren_params(ParamSchema& s);
+/// The parameters of siren_field, bound to the members of SirenFieldConfig.
+const OptionTable<SirenFieldConfig>& siren_options();
 
-/// Reads every parameter of `p` (checked against the schema already). Throws c3to::Error naming
-/// p.origin() for values the schema cannot check alone (bounds_min > bounds_max, bounds_margin 0).
+/// siren_options().read(p), checked against the schema's ranges and between options; throws
+/// c3to::Error naming p.origin() and the option (e.g. bounds_min > bounds_max).
 SirenFieldConfig parse_siren_params(const Params& p);
 
 /// "fused" -> kFused, ... ; "auto" is resolved by the caller.

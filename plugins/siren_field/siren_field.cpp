@@ -30,7 +30,7 @@ using namespace c3to::siren;
 
 class SirenFieldSource final : public FieldSource, public MapUpdater {
  public:
-  static void declare(ParamSchema& s) { declare_siren_params(s); }
+  static void declare(ParamSchema& s) { siren_options().declare(s); }
 
   explicit SirenFieldSource(const Params& p)
       : config_(parse_siren_params(p)),
@@ -42,7 +42,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     set_torch_threads(config_.threads);
     SnapshotContent content = initial_snapshot(config_);
     trainable_ = content.siren != nullptr;
-    grows_ = trainable_ && config_.model.empty() && !config_.bounds_given;
+    grows_ = trainable_ && config_.model.empty() && !config_.bounds_given();
     publisher_.publish_initial(std::move(content));
   }
 

@@ -60,9 +60,9 @@ TsdfIntegrator::TsdfIntegrator(const Config& config, VoxelGrid& grid)
       normals_(config.voxel_size) {
   const double limit = (kMaxVoxelCoord - 2 * config.block_size) * config.voxel_size;
   clip_box_ = Aabb{Vec3::Constant(-limit), Vec3::Constant(limit)};
-  if (!config.bounds.empty()) {
-    clip_box_.min = clip_box_.min.cwiseMax(config.bounds.min);
-    clip_box_.max = clip_box_.max.cwiseMin(config.bounds.max);
+  if (const Aabb bounds = config.bounds(); !bounds.empty()) {
+    clip_box_.min = clip_box_.min.cwiseMax(bounds.min);
+    clip_box_.max = clip_box_.max.cwiseMin(bounds.max);
   }
 }
 

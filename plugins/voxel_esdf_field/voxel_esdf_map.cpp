@@ -97,6 +97,7 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
   // jump up at its edge, a gradient into unseen space (over a pole's unseen top).
   const double reach = std::min(config_.esdf_max_distance, config_.unknown_max_distance + config_.unknown_margin);
   const int rings = std::max(1, static_cast<int>(std::ceil(reach / block_metres - 1e-9)));
+  const Aabb bounds = config_.bounds();
   for (Block* b : blocks) {
     if (!holds_surface(*b)) continue;
     for (int dx = -rings; dx <= rings; ++dx)
@@ -105,9 +106,9 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
           if (grid_.num_blocks() >= max_blocks) return;
           const Index3 key = b->key + Index3(dx, dy, dz);
           if (grid_.find(key)) continue;
-          if (!config_.bounds.empty()) {
+          if (!bounds.empty()) {
             const Vec3 lo = key.cast<double>() * block_metres, hi = lo + Vec3::Constant(block_metres);
-            if ((lo.array() > config_.bounds.max.array()).any() || (hi.array() < config_.bounds.min.array()).any()) continue;
+            if ((lo.array() > bounds.max.array()).any() || (hi.array() < bounds.min.array()).any()) continue;
           }
           created.push_back(grid_.get_or_create(key));
         }
@@ -115,7 +116,7 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
 }
 
 void VoxelEsdfMap::publish() {
-  Aabb box = config_.bounds;
+  Aabb box = config_.bounds();
   const bool bounded = !box.empty();
   grid_.for_each_block([&](Block* b) {
     if (b->dirty || !b->published) {

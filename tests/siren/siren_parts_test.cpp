@@ -22,7 +22,7 @@ using namespace c3to::siren;
 
 c3to::Params siren_params(const std::map<std::string, c3to::ParamValue>& values) {
   c3to::ParamSchema schema;
-  declare_siren_params(schema);
+  siren_options().declare(schema);
   c3to::Params p = c3to::Params::defaults(schema, "test.yaml:3:5 field");
   for (const auto& [k, v] : values) p.set(k, v);
   return p;
@@ -34,7 +34,7 @@ TEST(SirenConfig, DefaultsAreThePapersNetworkAndTheFusedTrainer) {
   EXPECT_EQ(c.hidden_width, 256);
   EXPECT_EQ(c.trainer, TrainerKind::kFused);
   EXPECT_EQ(c.training.chunk_samples, 0);
-  EXPECT_FALSE(c.bounds_given);
+  EXPECT_FALSE(c.bounds_given());
   EXPECT_DOUBLE_EQ(c.bounds_margin, 1.0);
   EXPECT_DOUBLE_EQ(c.training.learning_rate, 1e-4);
   EXPECT_EQ(c.rays.rays, 1000);
@@ -50,7 +50,7 @@ TEST(SirenConfig, ValuesAreReadAndInvertedBoundsNameTheOrigin) {
   EXPECT_EQ(c.trainer, TrainerKind::kLibtorch);
   EXPECT_EQ(c.training.chunk_samples, 2000);
   EXPECT_EQ(c.kernel, FusedKernel::kAvx2);
-  EXPECT_TRUE(c.bounds_given);
+  EXPECT_TRUE(c.bounds_given());
   try {
     parse_siren_params(siren_params({{"bounds_min", std::vector<double>{1, 0, 0}},
                                      {"bounds_max", std::vector<double>{0, 1, 1}}}));
@@ -59,13 +59,14 @@ TEST(SirenConfig, ValuesAreReadAndInvertedBoundsNameTheOrigin) {
     EXPECT_NE(std::string(e.what()).find("test.yaml:3:5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bounds_min must be <= bounds_max"), std::string::npos) << e.what();
   }
-  // A margin the schema's range would not let through (parsed from values set directly).
+  // A margin the schema's range would not let through (parsed from values set directly): the
+  // table's check() applies the same range.
   try {
     parse_siren_params(siren_params({{"bounds_margin", 0.0}}));
     FAIL() << "a zero bounds_margin accepted";
   } catch (const c3to::Error& e) {
     EXPECT_NE(std::string(e.what()).find("test.yaml:3:5"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("bounds_margin must be > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'bounds_margin' must be a finite double >= 0.01, got 0"), std::string::npos) << e.what();
   }
 }
 

@@ -154,6 +154,41 @@ TEST(VoxelEsdfPlugin, BadPosesAndParametersAreClearErrors) {
                Error);
 }
 
+// The schema and the core's validate() are one range: voxel_size in [0.005, 10] m (a smaller
+// voxel is below any depth sensor's noise) and max_incidence_deg in [1, 90] (a narrower cone
+// keeps no ray of a real scan), accepted at the edges and refused just beyond them, from the
+// parameters and from a Config built in code alike.
+TEST(VoxelEsdfPlugin, VoxelSizeAndIncidenceAreCheckedAtTheSameEdgesEverywhere) {
+  Plugin plugin;
+  const ParamSchema& schema = plugin.registry.find("voxel_esdf_field")->schema;
+  const auto accepted = [&](const std::string& name, double value) {
+    voxel::Config c;
+    c.voxel_size = name == "voxel_size" ? value : c.voxel_size;
+    c.max_incidence_deg = name == "max_incidence_deg" ? value : c.max_incidence_deg;
+    c.esdf_max_distance = std::max(c.esdf_max_distance, 2.0 * c.voxel_size);  // > voxel_size, for the large edge
+    bool core = true;
+    try {
+      c.validate("test");
+    } catch (const Error& e) {
+      core = false;
+      EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+    }
+    const bool in_schema = schema.find(name)->check(value).empty();
+    EXPECT_EQ(core, in_schema) << name << " = " << value;
+    return core;
+  };
+  EXPECT_TRUE(accepted("voxel_size", 0.005));
+  EXPECT_FALSE(accepted("voxel_size", 0.0049));
+  EXPECT_TRUE(accepted("voxel_size", 10.0));
+  EXPECT_FALSE(accepted("voxel_size", 10.01));
+  EXPECT_TRUE(accepted("max_incidence_deg", 1.0));
+  EXPECT_FALSE(accepted("max_incidence_deg", 0.5));
+  EXPECT_TRUE(accepted("max_incidence_deg", 90.0));
+  EXPECT_FALSE(accepted("max_incidence_deg", 90.5));
+  EXPECT_NO_THROW(plugin.make({{"max_incidence_deg", 1.0}}));
+  EXPECT_THROW(plugin.make({{"max_incidence_deg", 0.5}}), Error);
+}
+
 TEST(VoxelEsdfPlugin, AHugeMapStopsAtItsMemoryCapAndCounts) {
   Plugin plugin;
   auto field = plugin.make({{"voxel_size", 0.02}, {"max_memory_mb", std::int64_t{1}}});
