@@ -36,6 +36,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -144,8 +145,8 @@ class OptionTable {
                 });
   }
 
-  /// As add(), for a floating-point member whose value `member_none` (e.g. infinity: no limit)
-  /// is written as the parameter value `param_none` (e.g. 0), which the schema can check.
+  /// As add(), for a floating-point member whose value `none` (e.g. infinity: no limit) is
+  /// written as the parameter value `param_none` (e.g. 0), which the schema can check.
   template <class Member>
   ParamSpec& add_none(const std::string& name, Member member, const std::string& unit, const std::string& doc,
                       double param_none, option_detail::member_t<Options, Member> none) {
@@ -229,8 +230,8 @@ class OptionTable {
       bool ok = false;
       try {
         ok = b.set(o, value);
-      } catch (const std::bad_variant_access&) {
-        ok = false;  // a value of another type
+      } catch (const std::exception&) {
+        ok = false;  // a value of another type (bad_variant_access), a vec3 of another length
       }
       if (!ok) {
         throw Error(params.origin() + ": '" + b.spec.name + "' must be " + b.spec.expectation() + ", got " +
