@@ -8,32 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
-#include <sstream>
 
 namespace c3to::app {
 
 namespace {
-
-std::string value_text(const ParamValue& value) {
-  std::ostringstream s;
-  std::visit(
-      [&s](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) {
-          s << (v ? "true" : "false");
-        } else if constexpr (std::is_same_v<T, std::string>) {
-          s << '"' << v << '"';
-        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-          s << '[';
-          for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-          s << ']';
-        } else {
-          s << v;
-        }
-      },
-      value);
-  return s.str();
-}
 
 nlohmann::json value_json(const ParamValue& value) {
   return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
@@ -51,8 +29,8 @@ void print_text(const PluginRegistry& registry) {
     std::cout << "  " << entry->info.name << "  (plugin " << entry->plugin_name << ", " << entry->file << ")\n"
               << "    " << (entry->info.summary ? entry->info.summary : "") << "\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
-      std::cout << "    - " << spec.name << ": " << type_name(spec) << " = " << value_text(spec.default_value)
-                << "  (" << spec.expectation() << ")\n"
+      std::cout << "    - " << spec.name << ": " << type_name(spec) << " = " << to_text(spec.default_value)
+                << (spec.unit.empty() ? "" : " " + spec.unit) << "  (" << spec.expectation() << ")\n"
                 << "        " << spec.doc << "\n";
     }
   }
@@ -111,10 +89,11 @@ void print_markdown(const PluginRegistry& registry) {
       std::cout << "No parameters.\n";
       continue;
     }
-    std::cout << "| parameter | type | default | accepted | meaning |\n|---|---|---|---|---|\n";
+    std::cout << "| parameter | type | unit | default | accepted | meaning |\n|---|---|---|---|---|---|\n";
     for (const ParamSpec& spec : entry->schema.specs()) {
-      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | `" << cell(value_text(spec.default_value))
-                << "` | " << cell(spec.expectation()) << " | " << cell(spec.doc) << " |\n";
+      std::cout << "| `" << spec.name << "` | " << type_name(spec) << " | " << cell(spec.unit) << " | `"
+                << cell(to_text(spec.default_value)) << "` | " << cell(spec.expectation()) << " | " << cell(spec.doc)
+                << " |\n";
     }
   }
 }
@@ -132,6 +111,7 @@ nlohmann::json to_json(const PluginRegistry& registry) {
       if (spec.min_value) p["min"] = *spec.min_value;
       if (spec.max_value) p["max"] = *spec.max_value;
       if (!spec.choices.empty()) p["choices"] = spec.choices;
+      if (!spec.unit.empty()) p["unit"] = spec.unit;
       params.push_back(p);
     }
     classes.push_back({{"kind", entry->info.kind},
