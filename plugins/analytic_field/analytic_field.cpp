@@ -32,8 +32,16 @@ class AnalyticFieldSource final : public c3to::FieldSource {
     c3to::GroundTruthPtr truth = context.ground_truth;
     if (!p.text("world_file").empty() || !p.text("world").empty()) {
       const bool from_file = !p.text("world_file").empty();
-      c3to::World world = from_file ? c3to::load_world_file(p.text("world_file"))
-                                    : c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
+      c3to::World world;
+      try {
+        world = from_file ? c3to::load_world_file(p.text("world_file"))
+                          : c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
+      } catch (const c3to::Error& e) {
+        // A generated scenario's file, named by ${scenario}, lists no world: say what serves it.
+        throw c3to::Error(std::string(e.what()) + (from_file ? " (to fly the scenario's own ground truth, generated or "
+                                                               "not, leave world_file and world empty)"
+                                                             : ""));
+      }
       if (world.primitives().empty()) {
         // Its distance would be +inf everywhere, which no cost term can use.
         throw c3to::Error(p.origin() + ": analytic_field: the world " +

@@ -36,7 +36,8 @@ for plot in top_view side_view view_3d clearance loop_time; do
   is_png "$png" || fail "$png is not a PNG file"
 done
 
-"$c3to" probe --field analytic_field --param "world_file=$work/fly/world.yaml" --slice z=1.5 -o "$work/slice.csv" \
+printf 'world: [{type: sphere, centre: [0, 0, 1.5], radius: 1}]\n' >"$work/world.yaml"
+"$c3to" probe --field analytic_field --param "world_file=$work/world.yaml" --slice z=1.5 -o "$work/slice.csv" \
   >"$work/probe.txt" 2>&1 || { cat "$work/probe.txt"; fail "the installed c3to probe failed"; }
 is_png "$work/slice.png" ||
   { cat "$work/probe.txt"; fail "the installed c3to probe drew no heat map $work/slice.png"; }
