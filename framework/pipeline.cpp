@@ -305,8 +305,8 @@ PipelineConfig for_scenario(PipelineConfig config, const Scenario& scenario) {
       const auto* text = std::get_if<std::string>(&value);
       if (!text || text->find(pattern) == std::string::npos) continue;
       throw Error(where + ": parameter '" + name + "' of '" + owner + "' names ${scenario}, the scenario's file, but " +
-                  scenario.source + " is no file (analytic_field with no world_file or world serves the scenario's "
-                  "ground truth itself)");
+                  scenario.source + " is no file (an oracle field such as analytic_field, given no world, serves the "
+                  "scenario's ground truth itself)");
     }
   });
   return config;

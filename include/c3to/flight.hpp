@@ -159,7 +159,7 @@ struct FlightOptions {
   double stall_time_s = 8.0;
   double stall_progress_m = 0.25;
   /// Metres (default 0: off, the map starts empty). When > 0 the prior map
-  /// (World::prior_map(): the ground truth without its `mapped: false` primitives) is surveyed
+  /// (Scenario::prior_map(): the ground truth without its `mapped: false` primitives) is surveyed
   /// before take-off: LiDAR scans of it from poses this far apart along the global path go to
   /// the map updater, as a map built on an earlier flight would.
   double prior_survey_spacing_m = 0.0;
@@ -315,8 +315,8 @@ struct FlightResult {
 /// with FlightOptions' v_max / a_max).
 bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max);
 
-/// Flies `scenario` with `config` (whose classes `registry` holds). `${scenario}` in the
-/// pipeline's string parameters must already be substituted. Throws c3to::Error for bad
+/// Flies `scenario` with `config` (whose classes `registry` holds), wired to the scenario by
+/// for_scenario() (its ground truth, the vehicle's radius, ${scenario}). Throws c3to::Error for bad
 /// options, a component that cannot be created, a start or goal the robot cannot occupy, or a
 /// given global path whose nearest point to the start lies outside the local window around it
 /// (the vehicle joins its path inside that window); everything that happens in flight is a
@@ -325,7 +325,7 @@ FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, c
                  const FlightOptions& options = {});
 
 /// The global path of a goal-only scenario as fly() plans its first one: the pipeline's
-/// global_planner on the scenario's prior map (World::prior_map(), or its ground-truth file),
+/// global_planner on the scenario's prior map (Scenario::prior_map()),
 /// over the box around start and goal grown by `margin_m`, resampled to waypoints at most
 /// 0.5 m apart. `c3to plan` plans a goal-only scenario's local trajectory along it. Throws
 /// c3to::Error naming the pipeline when it has no global_planner, or the planner's message when
@@ -334,8 +334,8 @@ GlobalPath plan_on_prior_map(const PipelineConfig& config, const PluginRegistry&
                              double margin_m = FlightOptions{}.global_planning_margin_m);
 
 /// The prior survey of fly() (FlightOptions::prior_survey_spacing_m), on its own: scans of what
-/// the scenario's prior map knows (World::prior_map(), or its ground-truth file, which is its
-/// own prior map) with `lidar` mounted at `mount` on the waypoints, one every `spacing_m`
+/// the scenario's prior map knows (Scenario::prior_map(): its ground-truth file and its mapped
+/// primitives) with `lidar` mounted at `mount` on the waypoints, one every `spacing_m`
 /// metres of path (the first and the last included), each integrated and waited for. Returns the
 /// number of scans. `c3to survey` saves the field it builds, so that a field can start from the
 /// prior map outside a flight (a ROS mapping node, `c3to replay`). Throws c3to::Error for

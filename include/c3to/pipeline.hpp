@@ -22,9 +22,11 @@
 // refuses one that does). The term's own parameters are written inline in the same entry.
 // String parameters may contain ${scenario}, replaced by the scenario file's path when a
 // scenario is planned, flown or benchmarked (for_scenario), and ${pipeline_dir}, replaced by the
-// pipeline file's directory when it is read. A field that serves the exact world (analytic_field
-// without a world of its own) gets the scenario's ground truth in memory, not through a file. A relative value of a path parameter (ParamSchema::path: world_file, mesh_file,
-// map_file, model, ...) is resolved against the pipeline file's directory. A key given twice in
+// pipeline file's directory when it is read. A field that serves the exact world (an oracle such
+// as analytic_field without a world of its own) gets the scenario's ground truth in memory
+// (CreationContext), not through a file. A relative value of a path parameter
+// (ParamSchema::path: world_file, mesh_file, map_file, model, ...) is resolved against the
+// pipeline file's directory. A key given twice in
 // one map is an error naming both lines, and so are two stages of one name and a term listed
 // twice in one stage in the same role (a term may appear once as a cost and once as a constraint).
 // Every name is checked against the loaded plugins and every parameter against its class's
