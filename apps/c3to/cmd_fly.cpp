@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "embedded_examples.hpp"
 
+#include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
@@ -38,15 +39,6 @@ struct FlyOptions {
   int nearer_goals = FlightOptions{}.nearer_goal_attempts;
   int global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
 };
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
-}
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -115,7 +107,7 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
   std::fprintf(stderr, "\n");
   flight.command_wall_time_s = std::chrono::duration<double>(Clock::now() - begin).count();
 
-  const std::string extra = "{\"c3to_version\": " + json_string(kVersion) + ", \"cpu\": " + json_string(cpu_model()) +
+  const std::string extra = "{\"c3to_version\": " + json_string(kVersion) + ", \"cpu\": " + json_string(current_provenance("c3to fly").cpu_model) +
                             ", \"hardware_threads\": " + std::to_string(std::thread::hardware_concurrency()) +
                             ", \"mode\": " + json_string(o.realtime ? "realtime" : "lock-step") + "}";
   write_flight_outputs(flight, scenario, out.string(), extra);

@@ -9,6 +9,7 @@
 // planning field's distance. A separate program so that the c3to tool does not link rosbag.
 
 #include "ros_convert.hpp"
+#include "c3to/timing.hpp"
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
@@ -41,10 +42,6 @@ struct ReplayOptions {
 };
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-}
-
 FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const PluginRegistry& registry,
                     Scenario& scenario, bool ground_truth) {
   rosbag::Bag bag;

@@ -1,4 +1,5 @@
 #include "bench/field_build.hpp"
+#include "c3to/timing.hpp"
 
 #include "c3to/error.hpp"
 #include "c3to/pipeline.hpp"
@@ -31,10 +32,6 @@ std::string component_key(const ComponentConfig& c) {
 }
 
 }  // namespace
-
-double ms_since(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-}
 
 void store(const BuiltField& built, RunRecord& record) {
   record.metrics["field_setup_ms"] = built.setup_ms;

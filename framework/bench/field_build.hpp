@@ -16,8 +16,6 @@
 
 namespace c3to::bench {
 
-double ms_since(std::chrono::steady_clock::time_point begin);
-
 struct BuiltField {
   std::shared_ptr<FieldSource> source;
   FieldPtr field;

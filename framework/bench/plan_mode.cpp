@@ -5,6 +5,7 @@
 
 #include "bench/field_build.hpp"
 #include "bench/modes.hpp"
+#include "c3to/timing.hpp"
 #include "bench/run_metrics.hpp"
 #include "c3to/bench.hpp"
 #include "c3to/error.hpp"
@@ -142,7 +143,7 @@ class PlanMode final : public BenchMode {
         result = planner->plan(request);
       }
       if (i < 0) continue;
-      record.loop_times_ms.push_back(bench::ms_since(begin));
+      record.loop_times_ms.push_back(ms_since(begin));
       record.cpu_times_ms.push_back(thread_cpu_ms() - cpu_begin);
       expansions += static_cast<double>(result.expansions);
       cells += static_cast<double>(result.grid_cells);

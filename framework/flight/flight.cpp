@@ -1,6 +1,7 @@
 // fly(): the closed loop of sensing, mapping (and training), planning and following.
 
 #include "c3to/flight.hpp"
+#include "c3to/timing.hpp"
 
 #include "c3to/error.hpp"
 #include "global_route.hpp"
@@ -57,10 +58,6 @@ SeriesStats SeriesStats::of(std::vector<double> values) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-}
 
 void check_options(const FlightOptions& o) {
   auto require = [](bool ok, const char* what) {

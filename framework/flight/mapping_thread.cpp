@@ -1,4 +1,5 @@
 #include "mapping_thread.hpp"
+#include "c3to/timing.hpp"
 
 #include "c3to/error.hpp"
 
@@ -7,11 +8,6 @@
 
 namespace c3to::flight {
 
-namespace {
-double ms_since(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-}
-}  // namespace
 
 MappingThread::MappingThread(MapUpdater& updater)
     : updater_(updater), completed_t_(-std::numeric_limits<double>::infinity()), thread_([this] { run(); }) {}

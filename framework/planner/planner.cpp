@@ -1,4 +1,5 @@
 #include "c3to/planner.hpp"
+#include "c3to/timing.hpp"
 
 #include "c3to/error.hpp"
 #include "planner/arc_length.hpp"
@@ -17,10 +18,6 @@ namespace c3to {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point begin) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-}
 
 /// Forwards to a field and counts every batched query, so that a plan reports all of them
 /// (goal selection, stages, validation) in one place.

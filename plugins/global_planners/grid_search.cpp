@@ -1,4 +1,5 @@
 #include "grid_search.hpp"
+#include <c3to/timing.hpp>
 
 #include <c3to/error.hpp>
 
@@ -13,10 +14,6 @@ namespace c3to::global_planners {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::string text(const Vec3& p) {
   std::ostringstream s;

@@ -25,6 +25,7 @@
 // observed free, unknown otherwise; its free distances are lower bounds (see publish()).
 
 #include "edt_grid.hpp"
+#include <c3to/timing.hpp>
 #include "free_rays.hpp"
 #include "inside_distance.hpp"
 #include "octomap_options.hpp"
@@ -50,10 +51,6 @@ namespace c3to::octomap_field {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
 

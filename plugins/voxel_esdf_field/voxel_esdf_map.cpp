@@ -1,4 +1,5 @@
 #include "voxel_esdf_map.hpp"
+#include <c3to/timing.hpp>
 
 #include "map_file.hpp"
 
@@ -13,10 +14,6 @@
 namespace c3to::voxel {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 double thread_cpu_ms() {
   timespec t{};
