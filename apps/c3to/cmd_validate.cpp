@@ -18,7 +18,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <optional>
 
 namespace c3to::app {
 

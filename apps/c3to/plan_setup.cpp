@@ -9,8 +9,6 @@
 #include "c3to/trajectory.hpp"
 
 #include <memory>
-#include <variant>
-#include <system_error>
 
 namespace c3to::app {
 

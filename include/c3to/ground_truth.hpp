@@ -105,7 +105,6 @@ class UnionGroundTruth final : public GroundTruth {
   void cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const override;
   Aabb bounds() const override;
   std::string describe() const override;
-  const std::vector<GroundTruthPtr>& parts() const { return parts_; }
 
  private:
   std::vector<GroundTruthPtr> parts_;
