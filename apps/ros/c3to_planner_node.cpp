@@ -1,20 +1,21 @@
 // c3to_planner_node: the local planner on a ROS 1 graph. It plans at ~rate_hz from the newest
 // odometry (position, velocity; acceleration from ~accel_topic) along the newest global path,
-// with the pipeline's planner, warm-started from the unflown part of its previous plan, and
-// publishes each plan as a MultiDOFJointTrajectory that starts at the odometry's stamp. It replans
-// with `c3to fly`'s local recovery rules (flight::Replanner: nearer local goals, ~nearer_goal_attempts;
-// via points for a vehicle stuck at rest, ~detour_to_via_when_stuck). A failed plan publishes a
-// braking trajectory along the rest of the last safe one (the same braking as `c3to fly`). The field is either the pipeline's own, fed by the clouds (~field: in_process),
-// or the snapshots a c3to_mapping_node writes, reloaded on each "field updated" message
-// (~field: snapshots). docs/ros.md.
+// and publishes each plan as a MultiDOFJointTrajectory that starts at the odometry's stamp. It
+// runs `c3to fly`'s loop core (flight::LocalLoop): the same replanning rules (nearer local goals,
+// ~nearer_goal_attempts; via points for a vehicle stuck at rest, ~detour_to_via_when_stuck; a new
+// global path for a stuck vehicle when the pipeline has a global_planner,
+// ~global_replan_when_stuck), the same warm start, progress and stall rule along the path, and
+// the same braking along the rest of the last safe trajectory after a failed plan. The field is
+// either the pipeline's own, fed by the clouds (~field: in_process), or the snapshots a
+// c3to_mapping_node writes, reloaded on each "field updated" message (~field: snapshots).
+// docs/ros.md.
 
 #include "ros_convert.hpp"
 
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
-#include "c3to/flight_motion.hpp"
-#include "c3to/flight_replanner.hpp"
+#include "c3to/flight_loop.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/plugin_registry.hpp"
@@ -31,6 +32,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -165,22 +167,18 @@ class PlannerNode {
         registry_(registry),
         input_(topics_.frame) {
     FlightOptions flight;
-    braking_jerk_ = param(priv, "braking_jerk", flight.braking_jerk);
+    flight.braking_jerk = param(priv, "braking_jerk", flight.braking_jerk);
     flight.nearer_goal_attempts = count_param(priv, "nearer_goal_attempts", flight.nearer_goal_attempts, 8);
     flight.detour_to_via_when_stuck = count_param(priv, "detour_to_via_when_stuck", flight.detour_to_via_when_stuck, 1000);
-    if (!(braking_jerk_ > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
+    flight.global_replan_when_stuck = count_param(priv, "global_replan_when_stuck", flight.global_replan_when_stuck, 1000);
+    if (!(flight.braking_jerk > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     // As in c3to fly: the plans' time scale keeps the pipeline's dynamic_limits (else 2 m/s and
     // 3 m/s^2) on what is flown before the next plan, and braking decelerates at that a_max.
-    double v_max = flight.v_max;
-    braking_ = flight.a_max;
-    pipeline_dynamic_limits(config_, v_max, braking_);
-    PlannerOptions options;
-    options.nominal_speed = param(priv, "nominal_speed", 1.0);
-    options.v_max = v_max;
-    options.a_max = braking_;
-    options.limits_horizon_s = 2.0 * period_;
-    replanner_ = std::make_unique<flight::Replanner>(config_, registry_, options, flight);
+    flight.replanning_period_s = period_;
+    flight.nominal_speed = param(priv, "nominal_speed", 1.0);
+    if (!(flight.nominal_speed > 0.0)) throw Error("parameter ~nominal_speed must be > 0 m/s");
+    loop_ = std::make_unique<flight::LocalLoop>(config_, registry_, GlobalPath(), flight);
     sample_dt_ = std::max(1e-3, param(priv, "sample_dt", 0.05));
     tracking_tolerance_ = std::max(0.0, param(priv, "tracking_tolerance_m", 0.2));
     max_snapshot_age_ = param(priv, "max_snapshot_age_s", 3.0);
@@ -255,7 +253,11 @@ class PlannerNode {
     std::string error;
     GlobalPath path;
     if (!read_path(*msg, topics_.frame, path, error)) return drops_.drop("global path", error);
-    path_ = std::move(path);
+    // A path published again unchanged keeps the vehicle's progress along it (and its stall count).
+    if (have_path_ && path.waypoints == loop_->path().waypoints) return;
+    VehicleState state;
+    ros::Time stamp;
+    loop_->set_path(path, input_.state(state, stamp) ? state.position : path.waypoints.front());
     have_path_ = true;
   }
   void on_field_updated(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
@@ -279,52 +281,54 @@ class PlannerNode {
       source_->set_region_of_interest(Aabb::from_centre(state.position, config_.local_window_size));
     }
     const FieldPtr field = source_ ? source_->snapshot() : nullptr;
-    replanner_->set_guard(teacher_ ? teacher_->snapshot() : nullptr);
     if (!field) {
       ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the first field snapshot");
       return;
     }
-    if (motion_) {
+    const double t = stamp.toSec();
+    if (const flight::Motion* motion = loop_->motion()) {
       // While the vehicle tracks the trajectory it was sent (a plan or a braking manoeuvre), the
       // next one starts from that trajectory's state at the odometry's stamp, so consecutive
       // trajectories join in position, velocity and acceleration whatever the latency of the
       // odometry and of the acceleration topic; a vehicle that has left it is replanned from its
       // odometry.
-      const VehicleState expected = motion_->at((stamp - motion_stamp_).toSec());
+      const VehicleState expected = motion->at(t - loop_->motion_begin());
       if ((expected.position - state.position).norm() <= tracking_tolerance_) state = expected;
     }
+    if (flown_from_) flown_m_ += (state.position - *flown_from_).norm();
+    flown_from_ = state.position;
+    if (const auto stall = loop_->track(state.position, t, flown_m_)) {
+      ROS_WARN_THROTTLE(5.0, "c3to planner: %s", stall->message.c_str());
+    }
+    const int brakes = loop_->brakes();
     // A map that lags the sensor may lack what the vehicle is about to meet.
     const double age = snapshot_age(stamp);
     if (age > max_snapshot_age_) {
       last_status_ = "stale_field";
-      if (!motion_) {
+      if (!loop_->motion()) {
         ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for a field snapshot that reflects a scan of the last %g s",
                           max_snapshot_age_);
       } else {
         ++stale_;
         ROS_WARN_THROTTLE(2.0, "c3to planner: the field snapshot reflects no scan of the last %g s (~max_snapshot_age_s); braking",
                           max_snapshot_age_);
-        brake(state, stamp, PlanResult(), *field);
+        loop_->brake(state, t);
+        if (loop_->brakes() != brakes) publish_braking(PlanResult(), state, *field);
       }
       publish_diagnostics(field->revision());
       return;
     }
-    WarmStart warm;
-    if (const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get())) {
-      warm = WarmStart{&planned->result(), (stamp - motion_stamp_).toSec()};
-    }
-    const PlanResult result = replanner_->plan(state, path_, *field, warm).result;
+    const FlightPlan step = loop_->replan(state, t, field, teacher_ ? teacher_->snapshot() : nullptr, age);
+    const PlanResult& result = step.result;
     ++plans_;
     last_status_ = to_string(result.status);
     last_loop_ms_ = result.loop_time_ms;
     if (result.success && result.status == PlanStatus::kOk && result.duration_s > 0.0) {
-      motion_ = std::make_unique<flight::PlannedMotion>(replanner_->planner(), result);
-      motion_stamp_ = stamp;
       publish(result.duration_s, result, state, *field);
     } else if (!result.success) {
       ++failures_;
       ROS_WARN_THROTTLE(2.0, "c3to planner: plan failed (%s): %s; braking", last_status_.c_str(), result.message.c_str());
-      brake(state, stamp, result, *field);
+      if (loop_->brakes() != brakes) publish_braking(result, state, *field);
     }  // else at the local goal: the last plan stands
     publish_diagnostics(field->revision());
   }
@@ -336,29 +340,15 @@ class PlannerNode {
     return 0.0;
   }
 
-  /// Brakes along the rest of the last safe trajectory; one braking trajectory stands until a
-  /// plan succeeds.
-  void brake(const VehicleState& state, const ros::Time& stamp, const PlanResult& result, const DistanceField& field) {
-    if (motion_ && motion_->braking()) return;
-    std::vector<Vec3> rest;
-    if (const auto* planned = dynamic_cast<const flight::PlannedMotion*>(motion_.get())) {
-      rest = planned->remaining_path((stamp - motion_stamp_).toSec(), 0.05);
-    }
-    // The odometry is near, not exactly on, the planned curve: start the path at the vehicle,
-    // without a stub towards the curve whose direction would be arbitrary.
-    if (!rest.empty()) {
-      rest.front() = state.position;
-      while (rest.size() > 1 && (rest[1] - state.position).norm() < 0.01) rest.erase(rest.begin() + 1);
-    }
-    auto braking = std::make_unique<flight::BrakingMotion>(state, std::move(rest), braking_, braking_jerk_);
-    const double until = braking->stop_time() + 1.0;
-    motion_ = std::move(braking);
-    motion_stamp_ = stamp;
-    publish(until, result, state, field);
+  /// Publishes the braking manoeuvre just begun, up to a second past its stop.
+  void publish_braking(const PlanResult& result, const VehicleState& state, const DistanceField& field) {
+    const auto* braking = dynamic_cast<const flight::BrakingMotion*>(loop_->motion());
+    publish(braking ? braking->stop_time() + 1.0 : 1.0, result, state, field);
   }
 
   void publish(double until, const PlanResult& result, const VehicleState& state, const DistanceField& field) {
-    const auto trajectory = make_trajectory(*motion_, until, sample_dt_, topics_.frame, motion_stamp_);
+    const auto trajectory = make_trajectory(*loop_->motion(), until, sample_dt_, topics_.frame,
+                                            ros::Time(loop_->motion_begin()));
     trajectory_pub_.publish(trajectory);
     trajectory_path_pub_.publish(trajectory_path(trajectory));
     publish_markers(trajectory, result, state, field);
@@ -373,7 +363,7 @@ class PlannerNode {
     line.type = visualization_msgs::Marker::LINE_STRIP;
     line.pose.orientation.w = 1.0;
     line.scale.x = 0.05;
-    line.color = motion_->braking() ? colour(1, 0.3, 0) : colour(0, 0.6, 1);
+    line.color = loop_->motion()->braking() ? colour(1, 0.3, 0) : colour(0, 0.6, 1);
     for (const auto& p : trajectory.points) line.points.push_back(point({p.transforms[0].translation.x,
                                                                         p.transforms[0].translation.y,
                                                                         p.transforms[0].translation.z}));
@@ -460,9 +450,7 @@ class PlannerNode {
   PipelineConfig config_;
   PluginRegistry& registry_;
   StateInput input_;
-  double braking_ = 3.0;  // m/s^2
-  double braking_jerk_;
-  std::unique_ptr<flight::Replanner> replanner_;
+  std::unique_ptr<flight::LocalLoop> loop_;
   double period_ = 0.5, sample_dt_ = 0.05;
   bool snapshots_ = false;
   std::string snapshot_param_;
@@ -473,11 +461,11 @@ class PlannerNode {
   long plans_ = 0, failures_ = 0;
   GlobalPath path_;
   bool have_path_ = false;
-  std::unique_ptr<flight::Motion> motion_;
+  double flown_m_ = 0.0;  // along the odometry, for the stall rule
+  std::optional<Vec3> flown_from_;
   double tracking_tolerance_ = 0.2;
   double max_snapshot_age_ = 3.0;
   long stale_ = 0;  // plans not made on a stale field (braking instead)
-  ros::Time motion_stamp_;
   std::string last_status_ = "none";
   double last_loop_ms_ = 0.0;
   DropLog drops_;

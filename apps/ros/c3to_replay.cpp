@@ -14,6 +14,8 @@
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
+#include "c3to/flight_loop.hpp"
+#include "c3to/flight_mapper.hpp"
 #include "c3to/flight_record.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
@@ -42,6 +44,107 @@ struct ReplayOptions {
 };
 
 using Clock = std::chrono::steady_clock;
+
+// The replay's loop: the recording's states and clouds in, plans (and what the recording flew)
+// recorded. A replay cannot fly its own plans: the loop plans from each recorded state.
+class Replay {
+ public:
+  Replay(const ReplayOptions& o, const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
+         bool ground_truth, FlightResult& r)
+      : o_(o),
+        truth_(ground_truth ? scenario.truth() : nullptr),
+        source_(create_field(config, registry)),
+        options_(options_for(o)),
+        loop_(config, registry, scenario.path, options_),
+        mapper_(source_->map_updater(), false),
+        record_(init(r, config, ground_truth ? scenario.robot_radius : config.robot_radius, options_)),
+        have_path_(!scenario.path.waypoints.empty()),  // the scenario's, until the bag gives one
+        field_(source_->snapshot()) {}
+
+  void path(const GlobalPath& path) {
+    loop_.set_path(path, record_.result().samples.empty() ? path.waypoints.front()
+                                                          : record_.result().samples.back().state.position);
+    have_path_ = true;
+  }
+  void cloud(SensorScan scan, const ros::Time& stamp) { mapper_.submit(std::move(scan), stamp.toSec()); }
+
+  /// The recorded state at `stamp`: a plan at each replanning period of the recording's time.
+  void state(const VehicleState& state, const ros::Time& stamp) {
+    if (begin_.isZero()) begin_ = stamp;
+    const double t = (stamp - begin_).toSec();
+    if (have_path_ && t + 1e-9 >= next_plan_) {
+      next_plan_ += o_.replan * std::max(1.0, std::floor((t - next_plan_) / o_.replan) + 1.0);
+      field_ = source_->snapshot();
+      const double scan_t = mapper_.reflected_time();
+      const double age = std::isfinite(scan_t) ? stamp.toSec() - scan_t : 0.0;
+      record_.add_plan(loop_.replan(state, t, field_, nullptr, age), loop_.planner(), truth_.get(), field_.get());
+    }
+    FlightResult& r = record_.result();
+    const FlightSample sample = flight::observe(t, state, truth_.get(), field_.get());
+    if (!r.samples.empty()) r.distance_m += (sample.state.position - r.samples.back().state.position).norm();
+    if (sample.clearance_m < r.robot_radius_m && ++r.collisions == 1) {
+      char text[200];
+      std::snprintf(text, sizeof(text), "clearance %.3f m < robot radius %.3f m at t = %.2f s", sample.clearance_m,
+                    r.robot_radius_m, sample.t);
+      r.message = text;
+    }
+    record_.add(sample);
+    loop_.track(state.position, t, r.distance_m);  // the projection the next plan aims from
+  }
+
+  /// The recording's verdict: a collision, at the goal, or short of it.
+  void finish(Clock::time_point wall_begin) {
+    FlightResult& r = record_.result();
+    if (r.samples.empty()) throw Error(o_.bag + ": no usable odometry on " + o_.odometry + " in frame '" + o_.frame + "'");
+    if (!have_path_) throw Error(o_.bag + ": no usable global path on " + o_.path + " in frame '" + o_.frame + "'");
+    mapper_.finish(record_);
+    const double to_goal = (r.samples.back().state.position - loop_.path().waypoints.back()).norm();
+    if (r.collisions > 0) {
+      r.status = FlightStatus::kCollision;
+    } else if (to_goal <= o_.goal_tolerance) {
+      r.status = FlightStatus::kReachedGoal;
+      r.message = "the recording reached the goal";
+    } else {
+      r.status = FlightStatus::kTimeLimit;
+      r.message = "the recording ended " + std::to_string(to_goal) + " m from the goal";
+    }
+    r.success = r.status == FlightStatus::kReachedGoal;
+    r.brakes = loop_.brakes();
+    record_.finish(wall_begin);
+  }
+
+ private:
+  // The plans' time scale is bounded as in c3to fly: on what is flown before the next plan.
+  static FlightOptions options_for(const ReplayOptions& o) {
+    FlightOptions options;
+    options.nominal_speed = o.speed;
+    options.replanning_period_s = o.replan;
+    options.goal_tolerance_m = o.goal_tolerance;
+    return options;
+  }
+  static FlightResult& init(FlightResult& r, const PipelineConfig& config, double robot_radius,
+                            const FlightOptions& options) {
+    r.pipeline = config.source;
+    r.robot_radius_m = robot_radius;
+    const flight::LoopLimits limits = flight::LoopLimits::of(config, options);
+    r.v_max = limits.v_max;
+    r.a_max = limits.a_max;
+    return r;
+  }
+
+  const ReplayOptions& o_;
+  const GroundTruthPtr truth_;
+  const std::shared_ptr<FieldSource> source_;
+  const FlightOptions options_;
+  flight::LocalLoop loop_;
+  flight::Mapper mapper_;
+  flight::FlightRecord record_;
+  bool have_path_;
+  FieldPtr field_;
+  ros::Time begin_;
+  double next_plan_ = 0.0;
+};
+
 FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const PluginRegistry& registry,
                     Scenario& scenario, bool ground_truth) {
   rosbag::Bag bag;
@@ -56,35 +159,10 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
                 o.path + " (--cloud-topic, --odom-topic, --accel-topic, --path-topic)");
   }
   const auto wall_begin = Clock::now();
-  const GroundTruthPtr truth = ground_truth ? scenario.truth() : nullptr;
-  const std::shared_ptr<FieldSource> source = create_field(config, registry);
-  MapUpdater* updater = source->map_updater();
   FlightResult r;
-  r.pipeline = config.source;
-  r.robot_radius_m = ground_truth ? scenario.robot_radius : config.robot_radius;
-  const FlightOptions flight_defaults;
-  r.v_max = flight_defaults.v_max;
-  r.a_max = flight_defaults.a_max;
-  pipeline_dynamic_limits(config, r.v_max, r.a_max);
-  // The plans' time scale is bounded as in c3to fly: on what is flown before the next plan.
-  PlannerOptions planner_options;
-  planner_options.nominal_speed = o.speed;
-  planner_options.v_max = r.v_max;
-  planner_options.a_max = r.a_max;
-  planner_options.limits_horizon_s = 2.0 * o.replan;
-  Planner planner(config, registry, planner_options);
+  Replay replay(o, config, registry, scenario, ground_truth, r);
   StateInput input(o.frame);
   DropLog drops;
-  GlobalPath path = scenario.path;
-  bool have_path = !path.waypoints.empty();  // the scenario's, until the bag gives one
-  flight::FlightRecord record(r);
-  ros::Time begin, last_scan;
-  double next_plan = 0.0;
-  PlanResult previous;  // the last successful plan, for the warm start (a copy: plan_log grows)
-  bool have_previous = false;
-  double previous_t = 0.0;
-  FieldPtr field = source->snapshot();
-
   for (const rosbag::MessageInstance& m : view) {
     std::string error;
     if (m.getTopic() == o.path) {
@@ -94,8 +172,7 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
         drops.drop("global path", msg ? error : "not a nav_msgs/Path");
         continue;
       }
-      path = read;
-      have_path = true;
+      replay.path(read);
       if (!ground_truth) {
         scenario.path = read;
         scenario.start = read.waypoints.front();
@@ -105,107 +182,29 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
       if (!msg || !input.add_acceleration(*msg, error)) drops.drop("acceleration", msg ? error : "not an AccelStamped");
     } else if (m.getTopic() == o.cloud) {
       const auto msg = m.instantiate<sensor_msgs::PointCloud2>();
-      PointCloud cloud;
-      Pose sensor;
+      SensorScan scan;
       std::size_t non_finite = 0;
-      if (!msg || !input.cloud(*msg, cloud, sensor, non_finite, error)) {
+      if (!msg || !input.cloud(*msg, scan.cloud, scan.sensor, non_finite, error)) {
         drops.drop("cloud", msg ? error : "not a sensor_msgs/PointCloud2");
         continue;
       }
-      if (!updater) continue;
-      const auto t0 = Clock::now();
-      updater->integrate(cloud, sensor);
-      record.map_update_ms.push_back(ms_since(t0));
-      const auto t1 = Clock::now();
-      updater->wait_until_current();
-      record.training_ms.push_back(ms_since(t1));
-      last_scan = msg->header.stamp;
-      ++r.scans;
+      replay.cloud(std::move(scan), msg->header.stamp);
     } else if (m.getTopic() == o.odometry) {
       const auto msg = m.instantiate<nav_msgs::Odometry>();
       if (!msg || !input.add_odometry(*msg, error)) {
         drops.drop("odometry", msg ? error : "not a nav_msgs/Odometry");
         continue;
       }
-      FlightSample sample;
+      VehicleState state;
       ros::Time stamp;
-      input.state(sample.state, stamp);
-      if (begin.isZero()) begin = stamp;
-      sample.t = (stamp - begin).toSec();
-      // Plan at the replanning period of the recording's time.
-      if (have_path && sample.t + 1e-9 >= next_plan) {
-        next_plan += o.replan * std::max(1.0, std::floor((sample.t - next_plan) / o.replan) + 1.0);
-        field = source->snapshot();
-        FlightPlan plan;
-        plan.t = sample.t;
-        plan.window = Aabb::from_centre(sample.state.position, config.local_window_size);
-        plan.snapshot_age_s = last_scan.isZero() ? 0.0 : (stamp - last_scan).toSec();
-        if (field) {
-          plan.field_revision = field->revision();
-          plan.result = planner.plan(sample.state, path, *field, WarmStart{have_previous ? &previous : nullptr, sample.t - previous_t});
-        } else {
-          plan.result.message = "the field has no snapshot yet";
-        }
-        const PlanResult& pr = plan.result;
-        ++r.plans;
-        record.loop_ms.push_back(pr.loop_time_ms);
-        record.snapshot_age_s.push_back(plan.snapshot_age_s);
-        if (!pr.success) {
-          ++r.plans_failed;
-          plan.braking = true;
-        }
-        if (pr.duration_s > 0.0 || pr.success) {
-          plan.samples = planner.sample(pr, 41);
-          double worst = std::numeric_limits<double>::infinity();
-          for (const TrajectorySample& s : plan.samples) {
-            worst = std::min(worst, ground_truth ? truth->distance(s.position)
-                                                 : field->distance(s.position));
-          }
-          plan.ground_truth_min_clearance_m = worst;
-        }
-        if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
-          previous = pr;
-          have_previous = true;
-          previous_t = sample.t;
-        }
-        r.plan_log.push_back(std::move(plan));
-      }
-      if (field) {
-        FieldSamples at;
-        field->evaluate(Points(sample.state.position), at, false);
-        sample.field_status = at.status[0];
-        sample.clearance_m = ground_truth ? truth->distance(sample.state.position) : at.distance[0];
-      } else {
-        sample.field_status = PointStatus::kUnknown;
-        sample.clearance_m = ground_truth ? truth->distance(sample.state.position) : 0.0;
-      }
-      if (!r.samples.empty()) r.distance_m += (sample.state.position - r.samples.back().state.position).norm();
-      if (sample.clearance_m < r.robot_radius_m && ++r.collisions == 1) {
-        char text[200];
-        std::snprintf(text, sizeof(text), "clearance %.3f m < robot radius %.3f m at t = %.2f s", sample.clearance_m,
-                      r.robot_radius_m, sample.t);
-        r.message = text;
-      }
-      record.add(sample);
+      input.state(state, stamp);
+      replay.state(state, stamp);
     }
   }
   for (const auto& [what, count] : drops.counts()) {
     std::cerr << "replay: " << count << " " << what << " message(s) dropped (see the warnings above)\n";
   }
-  if (r.samples.empty()) throw Error(o.bag + ": no usable odometry on " + o.odometry + " in frame '" + o.frame + "'");
-  if (!have_path) throw Error(o.bag + ": no usable global path on " + o.path + " in frame '" + o.frame + "'");
-  const double to_goal = (r.samples.back().state.position - path.waypoints.back()).norm();
-  if (r.collisions > 0) {
-    r.status = FlightStatus::kCollision;
-  } else if (to_goal <= o.goal_tolerance) {
-    r.status = FlightStatus::kReachedGoal;
-    r.message = "the recording reached the goal";
-  } else {
-    r.status = FlightStatus::kTimeLimit;
-    r.message = "the recording ended " + std::to_string(to_goal) + " m from the goal";
-  }
-  r.success = r.status == FlightStatus::kReachedGoal;
-  record.finish(wall_begin);
+  replay.finish(wall_begin);
   return r;
 }
 

@@ -76,22 +76,51 @@ GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& reg
     path_ = scenario.path;
     if (!path_.waypoints.empty()) goal_ = path_.waypoints.back();
   }
-  if (!config.global_planner) {
-    if (!scenario.goal_only) return;
+  if (!config.global_planner && scenario.goal_only) {
     throw Error(scenario.source + ": the scenario gives only a goal; the pipeline " + config.source +
                 " needs a 'global_planner' (e.g. {plugin: lazy_theta_star}) to plan the global path");
   }
+  create_planner(config, registry, margin_m);
+}
+
+GlobalRoute::GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const GlobalPath& path,
+                         double margin_m)
+    : path_(path), robot_radius_(config.robot_radius_margin ? config.robot_radius : -1.0) {
+  if (!path_.waypoints.empty()) {
+    start_ = path_.waypoints.front();
+    goal_ = path_.waypoints.back();
+  }
+  create_planner(config, registry, margin_m);
+}
+
+void GlobalRoute::create_planner(const PipelineConfig& config, const PluginRegistry& registry, double margin_m) {
+  if (!config.global_planner) return;
   try {
     planner_ = registry.create<GlobalPlanner>(config.global_planner->plugin, config.global_planner->params);
   } catch (const Error& e) {
     throw Error(config.global_planner->where + ": " + e.what());
   }
+  margin_m_ = margin_m;
+  set_bounds();
+}
+
+void GlobalRoute::set_bounds() {
+  bounds_ = Aabb();
   bounds_.extend(start_);
   bounds_.extend(goal_);
   for (const Vec3& w : path_.waypoints) bounds_.extend(w);
-  bounds_.min -= Vec3::Constant(margin_m);
-  bounds_.max += Vec3::Constant(margin_m);
-  margin_m_ = margin_m;
+  bounds_.min -= Vec3::Constant(margin_m_);
+  bounds_.max += Vec3::Constant(margin_m_);
+}
+
+void GlobalRoute::set_path(const GlobalPath& path) {
+  path_ = path;
+  if (!path_.waypoints.empty()) {
+    start_ = path_.waypoints.front();
+    goal_ = path_.waypoints.back();
+  }
+  if (planner_) set_bounds();
+  ++revision_;
 }
 
 bool GlobalRoute::plan(const Vec3& start, const DistanceField& field) {

@@ -22,6 +22,12 @@ class GlobalRoute {
   /// global_planner. `margin_m` grows the box around start, goal (and the given path) the
   /// planner searches.
   GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario, double margin_m);
+  /// A route along a given path (a robot's path topic, a recording's), replaceable by
+  /// set_path(); the pipeline's global_planner, when it has one, replans it on request.
+  GlobalRoute(const PipelineConfig& config, const PluginRegistry& registry, const GlobalPath& path, double margin_m);
+
+  /// Replaces the path (a new revision) and the search box round it.
+  void set_path(const GlobalPath& path);
 
   const GlobalPath& path() const { return path_; }
   /// Whether replan_from can plan: the pipeline has a global_planner.
@@ -51,6 +57,9 @@ class GlobalRoute {
   bool replan_from(const Vec3& position, const DistanceField& field);
 
  private:
+  void create_planner(const PipelineConfig& config, const PluginRegistry& registry, double margin_m);
+  /// The search box: start, goal and the path, grown by margin_m_.
+  void set_bounds();
   bool plan(const Vec3& start, const DistanceField& field);
   /// plan() on `field` and the prior map, when there is one.
   bool replan(const Vec3& start, const DistanceField& field);

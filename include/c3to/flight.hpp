@@ -43,7 +43,6 @@ struct FlightProgress {
   /// The vehicle's distance to its projection on the global path plus the path's length left
   /// from the projection (a vehicle beside the path's end still has the way to it to fly).
   double path_left_m = 0.0;
-  double path_length_m = 0.0;      ///< the current global path's whole length
   double nominal_speed = 1.0;      ///< m/s, the flight's (FlightOptions::nominal_speed)
   int plans = 0;
   double wall_s = 0.0;             ///< wall-clock seconds since fly() began
@@ -187,8 +186,8 @@ enum class FlightStatus {
   kReachedGoal,       ///< within goal_tolerance_m of the last waypoint, no collision (success)
   kCollision,         ///< the ground-truth clearance fell below the robot radius
   kTimeLimit,         ///< max_time_s passed
-  kNoProgress,        ///< the distance to the goal stalled while the vehicle hovered
-  kOscillation,       ///< the distance to the goal stalled while the vehicle kept moving
+  kNoProgress,        ///< the path length left stalled while the vehicle hovered (FlightOptions::stall_time_s)
+  kOscillation,       ///< the path length left stalled while the vehicle kept moving
   kStartInCollision,  ///< the start's ground-truth clearance is below the robot radius
   kDynamicLimits,     ///< reached the goal, but flown samples broke v_max or a_max (no success)
   kNoGlobalPath,      ///< a goal-only scenario: the global planner found no path on the prior map
@@ -219,12 +218,17 @@ struct FlightPlan {
   std::uint64_t field_revision = 0;
   double velocity_jump = 0.0;     ///< |v(0) of this plan - the vehicle's v| (successful plans)
   double acceleration_jump = 0.0; ///< the same for the acceleration
+  /// The jumps relative to max(|v|, 1e-3) and max(|a|, 1e-3) of the vehicle.
+  double velocity_jump_relative = 0.0, acceleration_jump_relative = 0.0;
   Aabb window;                    ///< the local window, world frame
   bool braking = false;           ///< the plan failed and the vehicle brakes
   /// Plans made towards nearer local goals after this step's first failed
   /// (FlightOptions::nearer_goal_attempts); `result` is the one that succeeded, or the first.
   int nearer_goal_attempts = 0;
   bool global_replan = false;     ///< the global path was planned again for a vehicle stuck at rest
+  bool stuck = false;             ///< planned for a vehicle stuck at rest (via points allowed)
+  /// Trajectories of this step whose verdict the guard field changed (flight::GuardCounts).
+  int guard_vetoes = 0, guard_passes = 0;
   /// Ground truth along the planned trajectory: the smallest clearance and its figures.
   double ground_truth_min_clearance_m = std::numeric_limits<double>::quiet_NaN();
   /// The planning field against the ground truth at the same samples: the largest

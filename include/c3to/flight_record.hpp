@@ -4,11 +4,16 @@
 // replayed recording report their clearance, speed and timings alike.
 
 #include "c3to/flight.hpp"
+#include "c3to/ground_truth.hpp"
 
 #include <chrono>
 #include <vector>
 
 namespace c3to::flight {
+
+/// The vehicle's sample at `t`: its clearance on `truth` (without one: the distance `field`
+/// reads, 0 without either) and its status in `field` (kUnknown without one).
+FlightSample observe(double t, const VehicleState& state, const GroundTruth* truth, const DistanceField* field);
 
 class FlightRecord {
  public:
@@ -20,6 +25,14 @@ class FlightRecord {
   /// mean), its planning-field status (the unknown share), its speed and acceleration (maxima and
   /// samples above v_max or a_max, with a relative tolerance of 1e-6), and result.time_s.
   void add(const FlightSample& sample);
+  /// Appends `plan` to result.plan_log and counts it (plans, failures, the recovery rules'
+  /// figures, the largest jumps, loop time and snapshot age). A plan with a trajectory (its own,
+  /// or the fallback of a failed one with a time scale) is sampled 41 times with `planner` and
+  /// measured: its smallest clearance on `truth` (without one: on `field`, the planning field),
+  /// and with both, the planning field's largest error and overestimate against the truth there.
+  void add_plan(FlightPlan plan, const Planner& planner, const GroundTruth* truth, const DistanceField* field);
+
+  FlightResult& result() { return result_; }
 
   /// Wall times and ages, one value per event, summarised by finish().
   std::vector<double> loop_ms;          ///< per plan: Planner::plan (FlightResult::loop_time_ms)

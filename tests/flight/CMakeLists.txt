@@ -1,5 +1,6 @@
 c3to_add_test(flight_test SOURCES flight_test.cpp motion_test.cpp continuity_test.cpp mapping_thread_test.cpp path_progress_test.cpp
               realtime_test.cpp global_route_test.cpp open_poles_test.cpp
+              local_loop_test.cpp
               LIBRARIES c3to_framework)
 target_include_directories(flight_test PRIVATE ${PROJECT_SOURCE_DIR}/framework ${PROJECT_SOURCE_DIR}/tests/planner)
 add_dependencies(flight_test c3to_framework c3to_plugin_ceres_solver c3to_plugin_goal_selectors c3to_plugin_analytic_field
