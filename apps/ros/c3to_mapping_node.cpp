@@ -64,7 +64,7 @@ class MappingNode {
   /// SIGINT is answered at once whatever the map is doing.
   void run() {
     // The worker's thread calls write_snapshot: it must not read worker_, which this thread sets.
-    worker_ = std::make_unique<MapWorker>(*updater_, period_, [this](long integrated, double newest_stamp_s) {
+    worker_ = start_node_mapping(*updater_, period_, [this](long integrated, double newest_stamp_s) {
       write_snapshot(integrated, newest_stamp_s);
     });
     while (ros::ok()) {
@@ -78,7 +78,7 @@ class MappingNode {
  private:
   void integrate_clouds() {
     clouds_.read_all(input_, drops_, [this](const ros::Time& stamp, PointCloud&& cloud, const Pose& sensor) {
-      worker_->submit(std::move(cloud), sensor, stamp.toSec());
+      worker_->submit(node_scan(std::move(cloud), sensor), stamp.toSec());
     });
   }
 
@@ -131,7 +131,7 @@ class MappingNode {
   std::uint64_t snapshots_ = 0;         ///< snapshots written (the newest one's number)
   long written_integrated_ = 0;         ///< clouds the newest snapshot reflects
   std::uint64_t written_revision_ = 0;  ///< the field's revision when it was written
-  std::unique_ptr<MapWorker> worker_;
+  std::unique_ptr<flight::MappingThread> worker_;
   std::deque<std::filesystem::path> written_;
   DropLog drops_;
   CloudQueue clouds_;

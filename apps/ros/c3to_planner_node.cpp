@@ -199,7 +199,7 @@ class PlannerNode {
       bool guard = flight.teacher_guard;
       priv.param("teacher_guard", guard, guard);
       if (guard) teacher_ = built.teacher;
-      if (MapUpdater* updater = source_->map_updater()) worker_ = std::make_unique<MapWorker>(*updater);
+      if (MapUpdater* updater = source_->map_updater()) worker_ = start_node_mapping(*updater);
       cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
     } else {
       loader_ = std::make_unique<SnapshotLoader>([this](const std::string& file) {
@@ -240,7 +240,7 @@ class PlannerNode {
  private:
   void integrate_clouds() {
     clouds_.read_all(input_, drops_, [this](const ros::Time& stamp, PointCloud&& cloud, const Pose& sensor) {
-      if (worker_) worker_->submit(std::move(cloud), sensor, stamp.toSec());
+      if (worker_) worker_->submit(node_scan(std::move(cloud), sensor), stamp.toSec());
     });
   }
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -332,7 +332,7 @@ class PlannerNode {
   /// Seconds from the newest scan the field reflects to `now` (0 for a field that takes no scans).
   double snapshot_age(const ros::Time& now) const {
     if (loader_) return now.toSec() - loader_->loaded_stamp();
-    if (worker_) return now.toSec() - worker_->reflected_stamp();
+    if (worker_) return now.toSec() - reflected_stamp(*worker_);
     return 0.0;
   }
 
@@ -469,7 +469,7 @@ class PlannerNode {
   std::shared_ptr<FieldSource> source_;
   std::shared_ptr<FieldSource> teacher_;  // null: no guard (no teacher, or ~teacher_guard false)
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
-  std::unique_ptr<MapWorker> worker_;       // ~field: in_process, a field that maps
+  std::unique_ptr<flight::MappingThread> worker_;  // ~field: in_process, a field that maps
   long plans_ = 0, failures_ = 0;
   GlobalPath path_;
   bool have_path_ = false;

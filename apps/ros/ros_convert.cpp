@@ -6,7 +6,6 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cctype>
 #include <cstdio>
@@ -365,72 +364,31 @@ bool StateInput::state(VehicleState& state, ros::Time& stamp) const {
   return true;
 }
 
-MapWorker::MapWorker(MapUpdater& updater, double period_s, PeriodicWork every_period)
-    : updater_(updater), period_s_(period_s), every_period_(std::move(every_period)), thread_([this] { loop(); }) {}
-
-MapWorker::~MapWorker() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+std::unique_ptr<flight::MappingThread> start_node_mapping(
+    MapUpdater& updater, double period_s, std::function<void(long integrated, double newest_stamp_s)> every_period) {
+  flight::MappingThreadOptions options;
+  options.queue_length = 2;
+  options.record_times = false;
+  options.on_error = [](const std::string& what) {
+    ROS_ERROR_THROTTLE(10.0, "c3to: the map update failed: %s", what.c_str());
+  };
+  options.period_s = period_s;
+  if (every_period) {
+    options.every_period = [every_period = std::move(every_period)](long integrated, double newest_t) {
+      every_period(integrated, std::max(0.0, newest_t));
+    };
   }
-  wake_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  return std::make_unique<flight::MappingThread>(updater, std::move(options));
 }
 
-void MapWorker::detach() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  wake_.notify_all();
-  thread_.detach();
+SensorScan node_scan(PointCloud&& cloud, const Pose& sensor) {
+  SensorScan scan;
+  scan.cloud = std::move(cloud);
+  scan.sensor = sensor;
+  return scan;
 }
 
-void MapWorker::submit(PointCloud cloud, const Pose& sensor, double stamp_s) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    work_.push_back({std::move(cloud), sensor, stamp_s});
-    if (work_.size() > 2) work_.pop_front();  // the map is behind: the newest count
-  }
-  wake_.notify_all();
-}
-
-void MapWorker::loop() {
-  using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
-  auto next = Clock::now() + period;
-  std::unique_lock<std::mutex> lock(mutex_);
-  while (!stop_) {
-    const auto ready = [this] { return stop_ || !work_.empty(); };
-    if (every_period_ && period_s_ > 0.0) {
-      wake_.wait_until(lock, next, ready);
-    } else {
-      wake_.wait(lock, ready);
-    }
-    if (stop_) return;
-    if (!work_.empty()) {
-      Work w = std::move(work_.front());
-      work_.pop_front();
-      lock.unlock();
-      try {
-        updater_.integrate(w.cloud, w.sensor);
-        updater_.wait_until_current();
-        ++integrated_;
-        reflected_stamp_ = w.stamp_s;
-      } catch (const std::exception& e) {
-        // The field keeps its last good snapshot (a SIREN whose round failed marks it stale).
-        ROS_ERROR_THROTTLE(10.0, "c3to: the map update failed: %s", e.what());
-      }
-      lock.lock();
-    }
-    if (every_period_ && period_s_ > 0.0 && Clock::now() >= next) {
-      lock.unlock();
-      every_period_(integrated_, reflected_stamp_);
-      next = Clock::now() + period;
-      lock.lock();
-    }
-  }
-}
+double reflected_stamp(const flight::MappingThread& mapping) { return std::max(0.0, mapping.completed_scan_time()); }
 
 trajectory_msgs::MultiDOFJointTrajectory make_trajectory(const flight::Motion& motion, double until, double dt,
                                                          const std::string& frame, const ros::Time& stamp) {

@@ -5,6 +5,7 @@
 
 #include "c3to/distance_field.hpp"
 #include "c3to/flight_motion.hpp"
+#include "c3to/mapping_thread.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
 #include "c3to/planner.hpp"
@@ -19,13 +20,10 @@
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <atomic>
-#include <condition_variable>
 #include <deque>
 #include <functional>
-#include <mutex>
-#include <thread>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -169,42 +167,21 @@ class CloudQueue {
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;
 };
 
-/// Integrates clouds into a field's map updater on its own thread (the newest two wait, older
-/// ones are dropped when the map falls behind), each until the field reflects it
-/// (MapUpdater::wait_until_current: a SIREN's training round), and calls `every_period` on that
-/// thread every `period_s` seconds (0: never) with the number of clouds integrated so far and
-/// the stamp of the newest (0 before the first). A node's main thread only spins and so answers
-/// SIGINT at once; the destructor waits for the operation in progress, detach() does not.
-class MapWorker {
- public:
-  using PeriodicWork = std::function<void(long integrated, double newest_stamp_s)>;
-  MapWorker(MapUpdater& updater, double period_s = 0.0, PeriodicWork every_period = {});
-  ~MapWorker();
-  void submit(PointCloud cloud, const Pose& sensor, double stamp_s);
-  /// The stamp (seconds) of the newest cloud the field reflects; 0 before the first.
-  double reflected_stamp() const { return reflected_stamp_; }
-  /// Stops the thread after its current operation without waiting for it (for a process that
-  /// exits next).
-  void detach();
-
- private:
-  void loop();
-  struct Work {
-    PointCloud cloud;
-    Pose sensor;
-    double stamp_s;
-  };
-  MapUpdater& updater_;
-  double period_s_;
-  PeriodicWork every_period_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::deque<Work> work_;
-  bool stop_ = false;
-  long integrated_ = 0;  // the worker thread's own count (handed to every_period)
-  std::atomic<double> reflected_stamp_{0.0};
-  std::thread thread_;  // last: starts after the members it uses
-};
+/// The mapping thread of a node (flight::MappingThread): the newest two clouds wait (as
+/// CloudQueue's), each is integrated until the field reflects it, a failed update is logged
+/// (throttled) and mapping goes on (the field keeps its last good snapshot; a SIREN whose round
+/// failed marks it stale), no per-scan times are kept, and `every_period` (if any) is called on
+/// that thread every `period_s` seconds (MappingThreadOptions). A node's main thread only spins
+/// and so answers SIGINT at once; it calls detach() before it leaves.
+std::unique_ptr<flight::MappingThread> start_node_mapping(
+    MapUpdater& updater, double period_s = 0.0,
+    std::function<void(long integrated, double newest_stamp_s)> every_period = {});
+/// A cloud in the world frame and its sensor pose as a scan for the mapping thread (a ROS cloud
+/// says nothing of the rays that returned nothing: no free rays).
+SensorScan node_scan(PointCloud&& cloud, const Pose& sensor);
+/// The stamp (seconds) of the newest cloud `mapping` reflects; 0 before the first (a ROS time
+/// cannot be negative).
+double reflected_stamp(const flight::MappingThread& mapping);
 
 /// A trajectory message of `motion` sampled every `dt` seconds from 0 to `until` (both
 /// included): transforms, velocities and accelerations, time_from_start from `stamp`.

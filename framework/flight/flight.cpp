@@ -5,7 +5,7 @@
 
 #include "c3to/error.hpp"
 #include "global_route.hpp"
-#include "mapping_thread.hpp"
+#include "c3to/mapping_thread.hpp"
 #include "path_progress.hpp"
 #include "c3to/flight_motion.hpp"
 #include "c3to/flight_record.hpp"

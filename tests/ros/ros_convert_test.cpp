@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 
-#include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 namespace c3to::ros1 {
@@ -222,42 +222,69 @@ TEST(RosConvert, FieldUpdatedRoundTrip) {
   EXPECT_FALSE(read_field_updated(diagnostic_msgs::DiagnosticArray(), file, revision, error));
 }
 
-class CountingUpdater final : public MapUpdater {
+// The nodes' mapping thread (start_node_mapping): ROS stamps are never negative, so the
+// periodic snapshot hook and reflected_stamp() say 0 before the first cloud; the newest two
+// clouds wait. The thread itself is tested in tests/flight/mapping_thread_test.cpp.
+class GatedUpdater final : public MapUpdater {
  public:
   IntegrationReport integrate(const PointCloud& cloud, const Pose&) override {
-    points += static_cast<long>(cloud.size());
-    ++calls;
+    std::unique_lock<std::mutex> lock(mutex_);
+    sizes_.push_back(cloud.size());
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return open_; });
     return {};
   }
-  void wait_until_current() override { waits = calls.load(); }
-  std::atomic<long> calls{0}, points{0}, waits{0};
+  void wait_started() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !sizes_.empty(); });
+  }
+  void open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+  std::vector<std::size_t> sizes() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return sizes_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::size_t> sizes_;
+  bool open_ = false;
 };
 
-TEST(RosConvert, MapWorkerIntegratesOnItsThreadAndCallsThePeriodic) {
-  CountingUpdater updater;
-  std::atomic<int> periodic{0};
-  std::atomic<long> integrated_seen{0};
-  std::atomic<double> stamp_seen{0.0};
+TEST(RosConvert, NodeMappingKeepsTwoCloudsAndStampsFromZero) {
+  GatedUpdater updater;
+  std::mutex mutex;
+  std::condition_variable called;
+  std::vector<double> stamps;  // newest_stamp_s per periodic call
+  const auto mapping = start_node_mapping(updater, 0.001, [&](long, double newest_stamp_s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    stamps.push_back(newest_stamp_s);
+    called.notify_all();
+  });
   {
-    MapWorker worker(updater, 0.01, [&](long integrated, double newest_stamp_s) {
-      ++periodic;
-      integrated_seen = integrated;
-      stamp_seen = newest_stamp_s;
-    });
-    EXPECT_EQ(worker.reflected_stamp(), 0.0);
-    PointCloud cloud;
-    cloud.points.assign(3, Vec3::Zero());
-    worker.submit(cloud, Pose(), 12.5);
-    for (int i = 0; i < 500 && (integrated_seen < 1 || periodic < 2); ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }  // the destructor joins
-  EXPECT_EQ(updater.calls, 1);
-  EXPECT_EQ(updater.points, 3);
-  EXPECT_GE(periodic, 2);
-  EXPECT_EQ(integrated_seen, 1) << "the periodic work is told how many clouds were integrated";
-  EXPECT_EQ(stamp_seen, 12.5) << "and the stamp of the newest";
-  EXPECT_EQ(updater.waits, 1) << "each cloud is waited for until the field reflects it";
+    std::unique_lock<std::mutex> lock(mutex);
+    called.wait(lock, [&] { return !stamps.empty(); });
+  }
+  EXPECT_EQ(reflected_stamp(*mapping), 0.0);
+  SensorScan scan;
+  for (std::size_t n = 1; n <= 4; ++n) {
+    scan.cloud.points.assign(n, Vec3::Zero());
+    mapping->submit(scan, 10.0 + static_cast<double>(n));
+    if (n == 1) updater.wait_started();  // the others wait: 2 is pushed out by 4
+  }
+  updater.open();
+  mapping->wait_until_completed(14.0);
+  EXPECT_EQ(reflected_stamp(*mapping), 14.0);
+  mapping->stop();
+  EXPECT_EQ(updater.sizes(), (std::vector<std::size_t>{1, 3, 4}));
+  EXPECT_EQ(mapping->dropped(), 1);
+  EXPECT_TRUE(mapping->integrate_ms().empty()) << "a node keeps no per-cloud times";
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(stamps.front(), 0.0);
 }
 
 }  // namespace
