@@ -30,14 +30,13 @@ namespace {
 // every 2 m along the global path before take-off.
 constexpr double kEmbeddedSurveySpacing = 2.0;
 
+// The command line: the flight's options are set on `flight` directly (their defaults are
+// FlightOptions'), the rest is the command's own.
 struct FlyOptions {
   std::string pipeline, scenario, out = "out/fly";
-  std::uint64_t seed = 1;
-  bool realtime = false, plots = true, force = false;
-  double max_time = 60.0, replan = 0.5, speed = 1.0, lidar_rate = 10.0, lidar_noise = 0.0;
+  bool plots = true, force = false;
   double prior_survey = -1.0;  // < 0: kEmbeddedSurveySpacing with the embedded pipeline, else none
-  int nearer_goals = FlightOptions{}.nearer_goal_attempts;
-  int global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
+  FlightOptions flight;
 };
 
 std::string json_string(const std::string& s) {
@@ -87,29 +86,20 @@ int run_fly(const GlobalOptions& global, const FlyOptions& o) {
                               ? parse_pipeline(kEmbeddedFlightPipeline, kEmbeddedFlightPipelineName, registry)
                               : load_pipeline(o.pipeline, registry);
 
-  FlightOptions options;
-  options.seed = o.seed;
-  options.realtime = o.realtime;
-  options.max_time_s = o.max_time;
-  options.replanning_period_s = o.replan;
-  options.nominal_speed = o.speed;
-  options.lidar_rate_hz = o.lidar_rate;
-  options.lidar.range_noise_stddev = o.lidar_noise;
+  FlightOptions options = o.flight;
   options.prior_survey_spacing_m = o.prior_survey >= 0.0 ? o.prior_survey
                                    : o.pipeline.empty()  ? kEmbeddedSurveySpacing
                                                          : 0.0;
-  options.nearer_goal_attempts = o.nearer_goals;
-  options.global_replan_when_stuck = o.global_replan_when_stuck;
   options.progress = [begin](const FlightProgress& p) { print_progress(p, begin); };
   std::fprintf(stderr, "fly: %s with %s (seed %llu)\n", scenario.name.c_str(), config.source.c_str(),
-               static_cast<unsigned long long>(o.seed));
+               static_cast<unsigned long long>(options.seed));
   FlightResult flight = fly(config, registry, scenario, options);
   std::fprintf(stderr, "\n");
   flight.command_wall_time_s = std::chrono::duration<double>(Clock::now() - begin).count();
 
   const std::string extra = "{\"c3to_version\": " + json_string(kVersion) + ", \"cpu\": " + json_string(current_provenance("c3to fly").cpu_model) +
                             ", \"hardware_threads\": " + std::to_string(std::thread::hardware_concurrency()) +
-                            ", \"mode\": " + json_string(o.realtime ? "realtime" : "lock-step") + "}";
+                            ", \"mode\": " + json_string(options.realtime ? "realtime" : "lock-step") + "}";
   write_flight_outputs(flight, scenario, out.string(), extra);
   out_directory.keep();
 
@@ -153,27 +143,27 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                   "scenario YAML (default: the embedded examples/scenarios/s1_corridor_one_obstacle.yaml)");
   cmd->add_option("--out", o->out, "output directory (new or empty)")->capture_default_str();
   cmd->add_flag("--force", o->force, "replace the outputs of an earlier run in --out");
-  cmd->add_option("--seed", o->seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")
+  cmd->add_option("--seed", o->flight.seed, "seed of the LiDAR noise (--lidar-noise) and of the field's training")
       ->check(seed_number())
       ->capture_default_str();
-  cmd->add_flag("--realtime", o->realtime, "mapping and training on their own thread, paced to wall time");
-  cmd->add_option("--max-time", o->max_time, "simulated time limit in seconds")
+  cmd->add_flag("--realtime", o->flight.realtime, "mapping and training on their own thread, paced to wall time");
+  cmd->add_option("--max-time", o->flight.max_time_s, "simulated time limit in seconds")
       ->check(number_in(0.0, kMaxFlightTime, "s"))
       ->capture_default_str();
   // Plans and scans happen on whole follower steps: a period shorter than one step (a rate above
   // one per step) would silently become one step, so both are refused, naming the step.
   const double step = FlightOptions{}.step_s;
   const std::string per_step = "the simulation step is " + short_number(step) + " s";
-  cmd->add_option("--replan-period", o->replan, "seconds between plans (at least one simulation step)")
+  cmd->add_option("--replan-period", o->flight.replanning_period_s, "seconds between plans (at least one simulation step)")
       ->check(number_in(step, kMaxReplanningPeriod, "s", true, per_step + ", at most one plan per step"))
       ->capture_default_str();
-  cmd->add_option("--speed", o->speed, "nominal speed in m/s (the planner's time scale)")
+  cmd->add_option("--speed", o->flight.nominal_speed, "nominal speed in m/s (the planner's time scale)")
       ->check(number_in(0.0, kMaxSpeed, "m/s"))
       ->capture_default_str();
-  cmd->add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second (each is integrated into the field)")
+  cmd->add_option("--lidar-rate", o->flight.lidar_rate_hz, "LiDAR scans per second (each is integrated into the field)")
       ->check(number_in(0.0, 1.0 / step, "Hz", false, per_step + ", at most one scan per step"))
       ->capture_default_str();
-  cmd->add_option("--lidar-noise", o->lidar_noise,
+  cmd->add_option("--lidar-noise", o->flight.lidar.range_noise_stddev,
                   "metres, the standard deviation of the LiDAR's Gaussian range noise (a VLP-16: about 0.03)")
       ->check(number_in(0.0, kMaxRangeNoise, "m", true))
       ->capture_default_str();
@@ -182,12 +172,12 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                   "scanned into the field before take-off; 0: none (default: 2 with the embedded pipeline, 0 with "
                   "--pipeline)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--nearer-goals", o->nearer_goals,
+  cmd->add_option("--nearer-goals", o->flight.nearer_goal_attempts,
                   "plans towards nearer waypoints of the path, in the same step, when a plan's trajectory fails "
                   "(0: the paper's one plan per step)")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
-  cmd->add_option("--global-replan-when-stuck", o->global_replan_when_stuck,
+  cmd->add_option("--global-replan-when-stuck", o->flight.global_replan_when_stuck,
                   "failed plans in a row at rest after which the pipeline's global_planner plans the path again "
                   "from the vehicle (0: never)")
       ->check(CLI::Range(0, 1000))

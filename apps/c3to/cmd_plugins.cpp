@@ -109,6 +109,7 @@ nlohmann::json to_json(const PluginRegistry& registry) {
                           {"expected", spec.expectation()},
                           {"doc", spec.doc}};
       if (spec.min_value) p["min"] = *spec.min_value;
+      if (spec.min_exclusive) p["min_exclusive"] = true;
       if (spec.max_value) p["max"] = *spec.max_value;
       if (!spec.choices.empty()) p["choices"] = spec.choices;
       if (!spec.unit.empty()) p["unit"] = spec.unit;

@@ -31,7 +31,7 @@ std::string number_text(double v) {
 
 bool in_range(const ParamSpec& spec, double v) {
   if (!std::isfinite(v)) return false;
-  if (spec.min_value && v < *spec.min_value) return false;
+  if (spec.min_value && (spec.min_exclusive ? v <= *spec.min_value : v < *spec.min_value)) return false;
   if (spec.max_value && v > *spec.max_value) return false;
   return true;
 }
@@ -74,9 +74,10 @@ std::string ParamSpec::expectation() const {
     case ParamType::kDoubleList: text = "a list of doubles"; break;
   }
   if (min_value && max_value) {
-    text += " in [" + number_text(*min_value) + ", " + number_text(*max_value) + "]";
+    text += std::string(" in ") + (min_exclusive ? "(" : "[") + number_text(*min_value) + ", " +
+            number_text(*max_value) + "]";
   } else if (min_value) {
-    text += " >= " + number_text(*min_value);
+    text += (min_exclusive ? " > " : " >= ") + number_text(*min_value);
   } else if (max_value) {
     text += " <= " + number_text(*max_value);
   }

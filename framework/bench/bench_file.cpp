@@ -9,9 +9,9 @@
 #include "c3to/flight.hpp"
 #include "c3to/world.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <set>
 #include <sstream>
 
@@ -51,21 +51,32 @@ int read_int(const YAML::Node& node, const std::string& file, const std::string&
   return static_cast<int>(v);
 }
 
-// map[key] into `value` when the key is given; it must be in (0, hi] (or [lo, hi] for lo > 0).
+// map[key] into `value` when the key is given; it must be > 0 and finite.
 void read_positive(const YAML::Node& map, const char* key, const std::string& file, const std::string& context,
-                   double& value, double hi = std::numeric_limits<double>::max(), double lo = 0.0) {
+                   double& value) {
   if (!map[key]) return;
   const std::string name = context + "." + key;
   value = yaml::read_double(map[key], file, name);
-  if (!(lo > 0.0 ? value >= lo : value > 0.0) || !(value <= hi)) {
-    std::ostringstream range;
-    if (hi == std::numeric_limits<double>::max()) {
-      range << "> 0";
-    } else {
-      range << "in " << (lo > 0.0 ? "[" : "(") << lo << ", " << hi << "]";
-    }
-    throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be " + range.str() + ", got " + map[key].Scalar());
+  if (!(value > 0.0 && std::isfinite(value))) throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be > 0, got " + map[key].Scalar());
+}
+
+// The `flight:` block (fly mode): the keys c3to/flight.hpp lists, each read and checked against
+// FlightOptions' table, then the checks between them (check_flight_options).
+void read_flight(const YAML::Node& node, const std::string& file, FlightOptions& flight) {
+  if (!node) return;
+  yaml::require_map(node, file, "flight");
+  const std::vector<std::string> keys = {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz",
+                                         "prior_survey_m", "nearer_goal_attempts", "detour_to_via_when_stuck",
+                                         "global_replan_when_stuck", "teacher_guard"};
+  yaml::reject_unknown_keys(node, keys, file, "flight");
+  ParamSchema schema;
+  flight_option_table().declare(schema);
+  Params params = Params::defaults(schema, yaml::where(file, node) + " (flight)");
+  for (const std::string& key : keys) {
+    if (node[key]) params.set(key, yaml::read_param(node[key], *schema.find(key), file, "flight"));
   }
+  flight = flight_option_table().read(params);
+  check_flight_options(flight, yaml::where(file, node) + ": flight");
 }
 
 struct Override {
@@ -543,39 +554,7 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
     if (limits["max_velocity"]) spec.max_velocity = yaml::read_double(limits["max_velocity"], path, "dynamic_limits.max_velocity");
     if (limits["max_acceleration"]) spec.max_acceleration = yaml::read_double(limits["max_acceleration"], path, "dynamic_limits.max_acceleration");
   }
-  if (const YAML::Node flight = root["flight"]) {
-    yaml::require_map(flight, path, "flight");
-    yaml::reject_unknown_keys(flight,
-                              {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz", "prior_survey_m",
-                               "nearer_goal_attempts", "detour_to_via_when_stuck", "global_replan_when_stuck",
-                               "teacher_guard"},
-                              path, "flight");
-    if (flight["teacher_guard"]) spec.flight_teacher_guard = yaml::read_bool(flight["teacher_guard"], path, "flight.teacher_guard");
-    if (flight["nearer_goal_attempts"]) {
-      spec.flight_nearer_goal_attempts =
-          read_int(flight["nearer_goal_attempts"], path, "flight.nearer_goal_attempts", 0, 8);
-    }
-    if (flight["detour_to_via_when_stuck"]) {
-      spec.flight_detour_to_via_when_stuck =
-          read_int(flight["detour_to_via_when_stuck"], path, "flight.detour_to_via_when_stuck", 0, 1000);
-    }
-    if (flight["global_replan_when_stuck"]) {
-      spec.flight_global_replan_when_stuck =
-          read_int(flight["global_replan_when_stuck"], path, "flight.global_replan_when_stuck", 0, 1000);
-    }
-    // As c3to fly's options: plans and scans happen on whole steps, at most one per step.
-    read_positive(flight, "max_time_s", path, "flight", spec.flight_max_time_s, kMaxFlightTime);
-    read_positive(flight, "step_s", path, "flight", spec.flight_step_s, 1.0);
-    read_positive(flight, "replanning_period_s", path, "flight", spec.flight_replanning_period_s,
-                  kMaxReplanningPeriod, spec.flight_step_s);
-    read_positive(flight, "lidar_rate_hz", path, "flight", spec.flight_lidar_rate_hz, 1.0 / spec.flight_step_s);
-    if (flight["prior_survey_m"]) {
-      spec.flight_prior_survey_m = yaml::read_double(flight["prior_survey_m"], path, "flight.prior_survey_m");
-      if (spec.flight_prior_survey_m < 0.0) {
-        throw Error(yaml::where(path, flight["prior_survey_m"]) + ": 'flight.prior_survey_m' must be >= 0 (0: no survey)");
-      }
-    }
-  }
+  read_flight(root["flight"], path, spec.flight);
   read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
   read_accuracy(root["accuracy"], path, spec);
   read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);

@@ -23,18 +23,9 @@ class FlyMode final : public BenchMode {
       return;
     }
     const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
-    FlightOptions options;
+    FlightOptions options = spec.flight;
     options.seed = seed;
     options.nominal_speed = spec.nominal_speed;
-    options.max_time_s = spec.flight_max_time_s;
-    options.replanning_period_s = spec.flight_replanning_period_s;
-    options.step_s = spec.flight_step_s;
-    options.lidar_rate_hz = spec.flight_lidar_rate_hz;
-    options.prior_survey_spacing_m = spec.flight_prior_survey_m;
-    options.nearer_goal_attempts = spec.flight_nearer_goal_attempts;
-    options.detour_to_via_when_stuck = spec.flight_detour_to_via_when_stuck;
-    options.global_replan_when_stuck = spec.flight_global_replan_when_stuck;
-    options.teacher_guard = spec.flight_teacher_guard;
     options.v_max = spec.max_velocity;
     options.a_max = spec.max_acceleration;
     if (scenario.lidar_given) options.lidar = scenario.lidar;

@@ -59,26 +59,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void check_options(const FlightOptions& o) {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw Error(std::string("flight options: ") + what);
-  };
-  require(o.step_s > 0.0 && std::isfinite(o.step_s), "step_s must be > 0");
-  require(o.replanning_period_s > 0.0 && std::isfinite(o.replanning_period_s), "replanning_period_s must be > 0");
-  require(o.max_time_s > 0.0 && std::isfinite(o.max_time_s), "max_time_s must be > 0");
-  require(o.nominal_speed > 0.0, "nominal_speed must be > 0");
-  require(o.goal_tolerance_m > 0.0, "goal_tolerance_m must be > 0");
-  require(o.lidar_rate_hz > 0.0, "lidar_rate_hz must be > 0");
-  require(o.braking_deceleration > 0.0, "braking_deceleration must be > 0");
-  require(o.braking_jerk > 0.0, "braking_jerk must be > 0 (infinite: no jerk limit)");
-  require(o.v_max > 0.0 && o.a_max > 0.0, "v_max and a_max must be > 0");
-  require(o.stall_time_s > 0.0 && o.stall_progress_m > 0.0, "stall_time_s and stall_progress_m must be > 0");
-  require(o.global_planning_margin_m >= 0.0, "global_planning_margin_m must be >= 0");
-  require(o.detour_to_via_when_stuck >= 0, "detour_to_via_when_stuck must be >= 0 (0: never)");
-  require(o.nearer_goal_attempts >= 0 && o.nearer_goal_attempts <= 8, "nearer_goal_attempts must be 0 to 8 (0: never)");
-  require(o.global_replan_when_stuck >= 0, "global_replan_when_stuck must be >= 0 (0: never)");
-}
-
 }  // namespace
 
 bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max) {
@@ -96,7 +76,7 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 
 FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
-  check_options(options);
+  check_flight_options(options, "flight options");
   const PipelineConfig config = for_scenario(pipeline, scenario);
   if (scenario.path.waypoints.empty() && !scenario.goal_only) {
     throw Error(scenario.source + ": the scenario has no global path to fly");

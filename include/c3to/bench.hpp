@@ -14,7 +14,7 @@
 //   flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,  # fly
 //            prior_survey_m: 0,      # metres between prior-map survey poses (0: none; FlightOptions)
 //            nearer_goal_attempts: 3, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4,
-//            teacher_guard: true}
+//            teacher_guard: true}    # FlightOptions' defaults and ranges (flight_option_table())
 //   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
 //              box_min: [x, y, z], box_max: [x, y, z]}
 //                                       # the field is queried at the voxel centres of box_min..
@@ -157,20 +157,11 @@ struct BenchSpec {
   bool free_start = true;
   double max_velocity = 3.0;          ///< m/s: samples above count as dynamic violations
   double max_acceleration = 5.0;      ///< m/s^2
-  /// fly mode: `flight: {max_time_s: 60, replanning_period_s: 0.5, step_s: 0.02, lidar_rate_hz: 10,
-  /// prior_survey_m: 0}` (the last is FlightOptions::prior_survey_spacing_m, 0: no survey)
-  double flight_max_time_s = 60.0;
-  double flight_replanning_period_s = 0.5;
-  double flight_step_s = 0.02;
-  double flight_lidar_rate_hz = 10.0;
-  double flight_prior_survey_m = 0.0;
-  /// fly mode: the loop's recovery rules, `flight: {nearer_goal_attempts: 3,
-  /// detour_to_via_when_stuck: 2, global_replan_when_stuck: 4}` (FlightOptions' defaults; all 0:
-  /// the paper's single plan per step)
-  int flight_nearer_goal_attempts = FlightOptions{}.nearer_goal_attempts;
-  int flight_detour_to_via_when_stuck = FlightOptions{}.detour_to_via_when_stuck;
-  int flight_global_replan_when_stuck = FlightOptions{}.global_replan_when_stuck;
-  bool flight_teacher_guard = FlightOptions{}.teacher_guard;  ///< `flight: {teacher_guard: true}`
+  /// fly mode: the flight's options, the `flight:` block's keys set (flight_option_table()
+  /// names them; c3to/flight.hpp lists the keys the block takes), the others FlightOptions'
+  /// defaults. Each run sets seed, nominal_speed, v_max and a_max (from `dynamic_limits`) and
+  /// the LiDAR (a scenario's `lidar:`) on a copy.
+  FlightOptions flight;
   /// accuracy mode: `accuracy: {resolution: 0.05, range: 1.8, box_min: [...], box_max: [...]}`
   double accuracy_resolution = 0.05;  ///< metres between the evaluation grid's points
   double accuracy_range = 1.8;        ///< metres: points whose true distance is in [0, range) count

@@ -23,6 +23,7 @@
 // The flight builds the field once (create_field) and keeps it for the whole flight: a map is
 // built once per flight, not once per plan.
 
+#include "c3to/option_table.hpp"
 #include "c3to/pipeline.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
@@ -70,8 +71,9 @@ inline LidarOptions default_survey_lidar() {
   return o;
 }
 
-/// Physical bounds of the flight options, shared by `c3to fly`'s options and a bench file's
-/// `flight:` section, so that both accept and refuse the same values.
+/// Physical bounds of the flight options (flight_option_table()), shared by `c3to fly`'s
+/// options, a bench file's `flight:` section and fly(), so that all accept and refuse the same
+/// values.
 inline constexpr double kMaxFlightTime = 86400.0;      ///< s, max_time_s (a simulated day)
 inline constexpr double kMaxReplanningPeriod = 3600.0; ///< s, replanning_period_s
 inline constexpr double kMaxSpeed = 100.0;             ///< m/s, nominal_speed
@@ -79,13 +81,14 @@ inline constexpr double kMaxRangeNoise = 10.0;         ///< m, a LiDAR's range_n
 
 struct FlightOptions {
   /// Simulated seconds per follower step (default 0.02): the vehicle state and its ground-truth
-  /// clearance are recorded at this period. > 0.
+  /// clearance are recorded at this period. In (0, 1].
   double step_s = 0.02;
-  /// Seconds between plans (default 0.5). Rounded to whole steps. > 0.
+  /// Seconds between plans (default 0.5). Rounded to whole steps. In [step_s, 3600]: at most
+  /// one plan per step.
   double replanning_period_s = 0.5;
-  /// Simulated time limit in seconds (default 60). > 0.
+  /// Simulated time limit in seconds (default 60). In (0, 86400].
   double max_time_s = 60.0;
-  /// m/s (default 1.0): the planner's nominal speed (PlannerOptions::nominal_speed).
+  /// m/s (default 1.0, in (0, 100]): the planner's nominal speed (PlannerOptions::nominal_speed).
   double nominal_speed = 1.0;
   /// Metres (default 0.3): the flight reached its goal when the vehicle is this close to the
   /// global path's last waypoint.
@@ -95,7 +98,7 @@ struct FlightOptions {
   /// set lidar.horizontal_samples = 1800 for the real sensor's density). Its rate sets the
   /// sensing period: one scan every 1 / lidar_rate_hz seconds.
   LidarOptions lidar = default_flight_lidar();
-  double lidar_rate_hz = 10.0;   ///< scans per second (default 10), > 0
+  double lidar_rate_hz = 10.0;   ///< scans per second (default 10), in (0, 1 / step_s]: at most one per step
   Pose lidar_mount;              ///< the sensor in the body frame (default identity, level)
   /// Deceleration of a braking manoeuvre in m/s^2 when the pipeline has no `dynamic_limits`
   /// term (default 3); with one, its a_max is used.
@@ -112,7 +115,8 @@ struct FlightOptions {
   /// A vehicle stuck at rest before an obstacle plans with detour_to_via: when the last
   /// `detour_to_via_when_stuck` plans (default 2) failed and the vehicle is at rest (below
   /// 0.05 m/s), the next plan may end at a detour's via point beside the obstacle, from where
-  /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never.
+  /// the sensor sees past it; a failed plan at rest otherwise repeats identically. 0: never;
+  /// at most 1000.
   int detour_to_via_when_stuck = 2;
   /// The teacher judges its student's trajectories (default true): in a pipeline with a
   /// `field.teacher` (the voxel ESDF a SIREN learns from), every trajectory optimised on the
@@ -142,7 +146,7 @@ struct FlightOptions {
   /// `global_replan_when_stuck` plans (default 4) failed with the vehicle below 0.05 m/s, or the
   /// flight made no progress along the path for half of stall_time_s (a vehicle hovering before
   /// a stepped-back goal plans successfully, and is stuck all the same). Once per stop: the
-  /// vehicle must get going again before it asks again. 0: never.
+  /// vehicle must get going again before it asks again. 0: never; at most 1000.
   int global_replan_when_stuck = 4;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
@@ -158,7 +162,7 @@ struct FlightOptions {
   /// global path (a replan) progress is measured along it from there on, within the same time.
   double stall_time_s = 8.0;
   double stall_progress_m = 0.25;
-  /// Metres (default 0: off, the map starts empty). When > 0 the prior map
+  /// Metres (default 0: off, the map starts empty; >= 0). When > 0 the prior map
   /// (Scenario::prior_map(): the ground truth without its `mapped: false` primitives) is surveyed
   /// before take-off: LiDAR scans of it from poses this far apart along the global path go to
   /// the map updater, as a map built on an earlier flight would.
@@ -182,6 +186,29 @@ struct FlightOptions {
   /// Called once per plan, for a progress line (default: none).
   std::function<void(const FlightProgress&)> progress;
 };
+
+/// FlightOptions' table (c3to/option_table.hpp): each option's name, member, unit, default,
+/// range and doc, written once. Its ranges are the one validation of FlightOptions
+/// (check_flight_options), and a bench file's `flight:` block (c3to/bench.hpp) is read through
+/// it. The names are the members' but for prior_survey_m (prior_survey_spacing_m):
+///   step_s, replanning_period_s, max_time_s, nominal_speed, goal_tolerance_m, lidar_rate_hz,
+///   braking_deceleration, detour_to_via, detour_to_via_when_stuck, teacher_guard,
+///   nearer_goal_attempts, global_replan_when_stuck, v_max, a_max, stall_time_s,
+///   stall_progress_m, prior_survey_m, global_planning_margin_m, warm_start.
+/// Not in it: the LiDARs and their mount (LidarOptions, checked by the sensor), braking_jerk
+/// (infinity is a value: no jerk limit; check_flight_options checks it > 0), seed, realtime and
+/// progress (any value goes).
+/// A bench file's `flight:` block takes max_time_s, replanning_period_s, step_s, lidar_rate_hz,
+/// prior_survey_m, nearer_goal_attempts, detour_to_via_when_stuck, global_replan_when_stuck and
+/// teacher_guard; the bench sets nominal_speed, v_max, a_max (`dynamic_limits`), the LiDAR and
+/// the seed itself.
+const OptionTable<FlightOptions>& flight_option_table();
+
+/// Throws c3to::Error "<origin>: '<name>' must be <what the table accepts>, got <value>" for
+/// the first option out of its range, then for the checks between options: replanning_period_s
+/// >= step_s and lidar_rate_hz <= 1 / step_s (plans and scans happen on whole steps, at most one
+/// per step), and braking_jerk > 0. fly() calls it with origin "flight options".
+void check_flight_options(const FlightOptions& options, const std::string& origin);
 
 enum class FlightStatus {
   kReachedGoal,       ///< within goal_tolerance_m of the last waypoint, no collision (success)

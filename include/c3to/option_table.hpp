@@ -206,6 +206,7 @@ class OptionTable {
       ParamSpec& spec = add_to(schema, b.spec);
       spec.min_value = b.spec.min_value;
       spec.max_value = b.spec.max_value;
+      spec.min_exclusive = b.spec.min_exclusive;
       spec.choices = b.spec.choices;
       spec.is_path = b.spec.is_path;
       spec.unit = b.spec.unit;

@@ -28,8 +28,8 @@ const char* to_string(ParamType type);
 
 using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
 
-/// One declared parameter. Ranges are inclusive and apply to kInt, kDouble and to every element
-/// of kVec3 and kDoubleList.
+/// One declared parameter. Ranges are inclusive (the lower bound exclusive when set with
+/// above()) and apply to kInt, kDouble and to every element of kVec3 and kDoubleList.
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kDouble;
@@ -37,6 +37,7 @@ struct ParamSpec {
   std::string doc;                   ///< one line, shown by `c3to plugins`
   std::optional<double> min_value;   ///< no lower bound when empty
   std::optional<double> max_value;   ///< no upper bound when empty
+  bool min_exclusive = false;        ///< the value must be > min_value (above())
   std::vector<std::string> choices;  ///< kString only; empty means any text
   /// kString only (declared with ParamSchema::path): a file path. A relative value is resolved
   /// against the directory of the file that names it (the pipeline); a value starting with
@@ -46,9 +47,11 @@ struct ParamSpec {
   /// (a count, a factor, a choice).
   std::string unit;
 
-  ParamSpec& min(double v) { min_value = v; return *this; }
+  ParamSpec& min(double v) { min_value = v; min_exclusive = false; return *this; }
+  /// An exclusive lower bound: the value must be > v ("> 0", "in (0, 60]" with max()).
+  ParamSpec& above(double v) { min_value = v; min_exclusive = true; return *this; }
   ParamSpec& max(double v) { max_value = v; return *this; }
-  ParamSpec& range(double lo, double hi) { min_value = lo; max_value = hi; return *this; }
+  ParamSpec& range(double lo, double hi) { min_value = lo; min_exclusive = false; max_value = hi; return *this; }
   ParamSpec& one_of(std::vector<std::string> allowed) { choices = std::move(allowed); return *this; }
 
   /// Empty when `value` satisfies type, range and choices; otherwise what was expected,

@@ -312,7 +312,8 @@ TEST(BenchCliFly, APriorSurveyIsScannedBeforeTakeOffAndANegativeSpacingIsAnError
   write("-1");
   const auto bad = c3to_cli::run("bench " + file.string() + " --no-plots --out " + (dir / "bad").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_NE(bad.output.find("'flight.prior_survey_m' must be >= 0"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("parameter 'prior_survey_m' in 'flight' must be a finite double >= 0"), std::string::npos)
+      << bad.output;
   EXPECT_NE(bad.output.find(file.string() + ":"), std::string::npos) << bad.output;
 }
 

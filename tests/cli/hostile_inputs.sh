@@ -157,13 +157,14 @@ bench_with() {
   printf 'name: b\nmode: fly\n%s\npipelines:\n  - {file: %s}\nscenarios:\n  - {file: %s}\n' "$1" "$pipeline" "$scenario"
 }
 bench_with 'flight: {max_time_s: 1e308}' >bench_time.yaml
-check "bench flight.max_time_s 1e308" 2 "bench_time.yaml:3:22: 'flight.max_time_s'" "(0, 86400], got 1e308" -- \
+check "bench flight.max_time_s 1e308" 2 "bench_time.yaml:3:22: parameter 'max_time_s' in 'flight'" "(0, 86400], got '1e308'" -- \
   bench bench_time.yaml --out out/bench_time
 bench_with 'flight: {replanning_period_s: 1e-9}' >bench_period.yaml
-check "bench flight.replanning_period_s below the step" 2 "'flight.replanning_period_s' must be in [0.02, 3600]" -- \
+check "bench flight.replanning_period_s below the step" 2 "bench_period.yaml:3:9: flight: 'replanning_period_s' must be" \
+  "in [0.02, 3600] (step_s is 0.02 s, at most one plan per step), got 1e-09" -- \
   bench bench_period.yaml --out out/bench_period
 bench_with 'flight: {lidar_rate_hz: 1000}' >bench_rate.yaml
-check "bench flight.lidar_rate_hz above one scan per step" 2 "'flight.lidar_rate_hz' must be in (0, 50]" -- \
+check "bench flight.lidar_rate_hz above one scan per step" 2 "flight: 'lidar_rate_hz' must be a finite double in (0, 50]" -- \
   bench bench_rate.yaml --out out/bench_rate
 bench_with 'nominal_speed: 1e308' >bench_speed.yaml
 check "bench nominal_speed 1e308" 2 "bench_speed.yaml:3:16: 'nominal_speed' must be in (0, 100]" -- \

@@ -1,4 +1,4 @@
-c3to_add_test(flight_test SOURCES flight_test.cpp motion_test.cpp continuity_test.cpp path_progress_test.cpp
+c3to_add_test(flight_test SOURCES flight_test.cpp motion_test.cpp continuity_test.cpp path_progress_test.cpp flight_options_test.cpp
               realtime_test.cpp global_route_test.cpp open_poles_test.cpp
               LIBRARIES c3to_framework)
 target_include_directories(flight_test PRIVATE ${PROJECT_SOURCE_DIR}/framework ${PROJECT_SOURCE_DIR}/tests/planner)
