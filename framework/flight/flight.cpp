@@ -196,6 +196,7 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 
 FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {
+  check_flight_options(options, "flight options");
   const PipelineConfig config = for_scenario(pipeline, scenario);
   check_path(config, scenario);
   // The ground truth: the scenario's primitives, mesh or OctoMap, what the sensor sees and every

@@ -2,7 +2,7 @@
 
 #include "c3to/flight_record.hpp"
 #include "c3to/timing.hpp"
-#include "mapping_thread.hpp"
+#include "c3to/mapping_thread.hpp"
 
 #include <chrono>
 #include <limits>

@@ -15,7 +15,7 @@
 namespace c3to::flight {
 
 class FlightRecord;
-class MappingThread;  // framework/flight/mapping_thread.hpp
+class MappingThread;  // c3to/mapping_thread.hpp
 
 class Mapper {
  public:
