@@ -81,158 +81,201 @@ void check_class_name(const YAML::Node& value, const std::string& kind, const st
 
 std::string join(const std::string& context, const std::string& key) { return context.empty() ? key : context + "." + key; }
 
+// The override being applied: where its path was written and the value it sets.
+struct Override {
+  const std::string& at;  // "file:line:column" of the key path, for messages
+  const std::string& file;
+  const YAML::Node& value;
+  const PluginRegistry& registry;
+};
+
+// One key of the path as the walk meets it.
+struct Key {
+  const Segment& seg;
+  bool last;         // the path ends at this key (or at its [index])
+  std::string here;  // the path up to and including the key, as written in messages
+};
+
+// Where the walk down the base pipeline stands. Its nodes move with reset(): assigning to a
+// YAML::Node would overwrite the node it refers to.
+struct Walk {
+  YAML::Node node;      // the node the walked path names
+  Holds holds = Holds::kRoot;
+  std::string kind;     // the class kind of the component being walked
+  YAML::Node owner;     // the component (or cost) whose class owns the parameters below
+  std::string context;  // the path walked so far, as written in messages
+};
+
+// What a key's value holds, and the class kind of the component it belongs to.
+struct Step {
+  Holds holds;
+  std::string kind;
+};
+
+void check_is_leaf(const Override& o, const Key& k) {
+  if (!k.last || k.seg.index) throw Error(o.at + ": '" + k.here + "' is a value; the path cannot go below it");
+}
+
+// The pipeline's top-level keys: its lengths and flag are checked as values, the rest are walked into.
+Step check_root_key(const Override& o, const Walk& walk, const Key& k) {
+  const std::string& key = k.seg.key;
+  check_key(key,
+            {"plugin_paths", "field", "trajectory", "goal_selector", "local_window", "robot_radius",
+             "robot_radius_margin", "unknown_is_free", "stages"},
+            o.at, walk.context);
+  if (key == "robot_radius" || key == "robot_radius_margin" || key == "unknown_is_free") {
+    check_is_leaf(o, k);
+    if (key != "unknown_is_free" && !(yaml::read_double(o.value, o.file, k.here) >= 0.0)) {
+      throw Error(yaml::where(o.file, o.value) + ": '" + k.here + "' must be a length >= 0 m");
+    }
+    if (key == "unknown_is_free") yaml::read_bool(o.value, o.file, k.here);
+    return {Holds::kValue, walk.kind};
+  }
+  if (key == "field" || key == "trajectory" || key == "goal_selector") return {Holds::kComponent, key};
+  if (key == "local_window") return {Holds::kWindow, walk.kind};
+  if (key == "stages") return {Holds::kStages, walk.kind};
+  return {Holds::kList, walk.kind};
+}
+
+// A component's plugin (a class name of its kind), its params, or the field's teacher.
+Step check_component_key(const Override& o, Walk& walk, const Key& k) {
+  std::vector<std::string> allowed = {"plugin", "params"};
+  if (walk.context == "field") allowed.push_back("teacher");
+  check_key(k.seg.key, allowed, o.at, walk.context);
+  if (k.seg.key == "params") {
+    walk.owner.reset(walk.node);
+    return {Holds::kParams, walk.kind};
+  }
+  if (k.seg.key == "teacher") return {Holds::kComponent, "field"};
+  if (k.last && !k.seg.index) check_class_name(o.value, walk.kind, o.file, k.here, o.registry);
+  return {Holds::kValue, walk.kind};
+}
+
+// A parameter of the owner's class, or (in a cost) the cost's term, weight or constraint flag.
+Step check_parameter_key(const Override& o, const Walk& walk, const Key& k) {
+  const ClassEntry& entry = class_of(walk.owner, walk.kind, o.at, walk.context, o.registry);
+  std::vector<std::string> allowed;
+  if (walk.holds == Holds::kCost) allowed = {"term", "weight", "constraint"};
+  for (const ParamSpec& spec : entry.schema.specs()) allowed.push_back(spec.name);
+  check_key(k.seg.key, allowed, o.at, walk.context);
+  check_is_leaf(o, k);
+  if (k.seg.key == "term") {
+    check_class_name(o.value, "cost_term", o.file, k.here, o.registry);
+  } else if (k.seg.key == "weight") {
+    if (yaml::read_double(o.value, o.file, k.here) <= 0.0) throw Error(yaml::where(o.file, o.value) + ": '" + k.here + "' must be > 0");
+  } else if (k.seg.key == "constraint") {
+    yaml::read_bool(o.value, o.file, k.here);
+  } else {
+    yaml::read_param(o.value, *entry.schema.find(k.seg.key), o.file, walk.context);
+  }
+  return {Holds::kValue, walk.kind};
+}
+
+Step check_window_key(const Override& o, const Walk& walk, const Key& k) {
+  check_key(k.seg.key, {"size"}, o.at, walk.context);
+  if (k.last && !k.seg.index) {
+    const Vec3 size = yaml::read_vec3(o.value, o.file, k.here);
+    if ((size.array() <= 0.0).any()) throw Error(yaml::where(o.file, o.value) + ": '" + k.here + "' must be three lengths > 0");
+  }
+  return {Holds::kValue, walk.kind};
+}
+
+Step check_stage_key(const Override& o, const Walk& walk, const Key& k) {
+  check_key(k.seg.key, {"name", "solver", "costs"}, o.at, walk.context);
+  if (k.seg.key == "solver") return {Holds::kComponent, "solver"};
+  if (k.seg.key == "costs") return {Holds::kCosts, walk.kind};
+  return {Holds::kValue, walk.kind};
+}
+
+// Checks the key against what the walk stands on (and, at the path's end, the value against the
+// key); returns what the key's value holds.
+Step check_segment(const Override& o, Walk& walk, const Key& k) {
+  switch (walk.holds) {
+    case Holds::kRoot: return check_root_key(o, walk, k);
+    case Holds::kComponent: return check_component_key(o, walk, k);
+    case Holds::kParams:
+    case Holds::kCost: return check_parameter_key(o, walk, k);
+    case Holds::kWindow: return check_window_key(o, walk, k);
+    case Holds::kStage: return check_stage_key(o, walk, k);
+    case Holds::kStages:
+    case Holds::kCosts:
+    case Holds::kList:
+    case Holds::kValue: break;
+  }
+  const bool value = walk.holds == Holds::kValue;
+  throw Error(o.at + ": '" + walk.context + "' is " + (value ? "a value" : "a list") +
+              "; the path cannot name a key '" + k.seg.key + "' below it" +
+              (value ? "" : " (give an index, e.g. " + walk.context + "[0])"));
+}
+
+// Moves the walk into the key, creating intermediate maps the base leaves out (e.g. params).
+// Returns true when the path ends there and the value is written.
+bool descend_into_key(const Override& o, Walk& walk, const Key& k, const Step& step) {
+  if (k.last && !k.seg.index) {
+    if (!walk.node.IsMap()) throw Error(o.at + ": '" + (walk.context.empty() ? std::string("the pipeline") : walk.context) + "' is not a map in the base pipeline");
+    walk.node[k.seg.key] = YAML::Clone(o.value);
+    return true;
+  }
+  if (!walk.node.IsMap()) throw Error(o.at + ": '" + walk.context + "' is not a map in the base pipeline");
+  if (!walk.node[k.seg.key]) {
+    if (k.seg.index) throw Error(o.at + ": '" + k.here + "' is not in the base pipeline, so it has no entry [" + std::to_string(*k.seg.index) + "]");
+    walk.node[k.seg.key] = YAML::Node(YAML::NodeType::Map);
+  }
+  YAML::Node child = walk.node[k.seg.key];
+  walk.node.reset(child);
+  walk.context = k.here;
+  walk.holds = step.holds;
+  walk.kind = step.kind;
+  return false;
+}
+
+// Moves the walk into entry [index] of the list it stands on (a stage, a cost, or a value).
+// Returns true when the path ends there and the value is written.
+bool descend_into_entry(const Override& o, Walk& walk, const Key& k) {
+  const std::size_t index = *k.seg.index;
+  if (walk.holds != Holds::kStages && walk.holds != Holds::kCosts && walk.holds != Holds::kList) {
+    throw Error(o.at + ": '" + k.here + "' is not a list; drop the [" + std::to_string(index) + "]");
+  }
+  if (!walk.node.IsSequence() || index >= walk.node.size()) {
+    throw Error(o.at + ": '" + k.here + "[" + std::to_string(index) + "]': the base pipeline's '" + k.here + "' has " +
+                std::to_string(walk.node.IsSequence() ? walk.node.size() : 0) + " entries (indices from 0)");
+  }
+  walk.context = k.here + "[" + std::to_string(index) + "]";
+  if (k.last) {
+    walk.node[index] = YAML::Clone(o.value);
+    return true;
+  }
+  YAML::Node element = walk.node[index];
+  walk.node.reset(element);
+  if (walk.holds == Holds::kStages) {
+    walk.holds = Holds::kStage;
+  } else if (walk.holds == Holds::kCosts) {
+    walk.holds = Holds::kCost;
+    walk.kind = "cost_term";
+    walk.owner.reset(walk.node);
+  } else {
+    walk.holds = Holds::kValue;
+  }
+  return false;
+}
+
 }  // namespace
 
 void apply_override(YAML::Node& root, const std::string& path, const YAML::Node& path_node, const YAML::Node& value,
                     const std::string& file, const PluginRegistry& registry) {
   const std::string at = yaml::where(file, path_node);
   const std::vector<Segment> segments = parse_path(path, at);
-
-  YAML::Node node;
-  node.reset(root);
-  Holds holds = Holds::kRoot;
-  std::string kind;        // the class kind of the component being walked
-  YAML::Node owner;        // the component (or cost) whose class owns the parameters below
-  std::string context;     // the path walked so far, as written in messages
-
+  const Override o{at, file, value, registry};
+  Walk walk;
+  walk.node.reset(root);
   for (std::size_t s = 0; s < segments.size(); ++s) {
-    const Segment& seg = segments[s];
-    const bool last = s + 1 == segments.size();
-    Holds next = Holds::kValue;
-    std::string next_kind = kind;
-    bool leaf_checked = false;
-    const std::string here = join(context, seg.key);
-
-    switch (holds) {
-      case Holds::kRoot:
-        check_key(seg.key,
-                  {"plugin_paths", "field", "trajectory", "goal_selector", "local_window", "robot_radius",
-                   "robot_radius_margin", "unknown_is_free", "stages"},
-                  at, context);
-        if (seg.key == "robot_radius" || seg.key == "robot_radius_margin" || seg.key == "unknown_is_free") {
-          if (!last || seg.index) throw Error(at + ": '" + here + "' is a value; the path cannot go below it");
-          if (seg.key != "unknown_is_free" && !(yaml::read_double(value, file, here) >= 0.0)) {
-            throw Error(yaml::where(file, value) + ": '" + here + "' must be a length >= 0 m");
-          }
-          if (seg.key == "unknown_is_free") yaml::read_bool(value, file, here);
-          leaf_checked = true;
-        } else if (seg.key == "field" || seg.key == "trajectory" || seg.key == "goal_selector") {
-          next = Holds::kComponent;
-          next_kind = seg.key;
-        } else if (seg.key == "local_window") {
-          next = Holds::kWindow;
-        } else if (seg.key == "stages") {
-          next = Holds::kStages;
-        } else {
-          next = Holds::kList;
-        }
-        break;
-      case Holds::kComponent: {
-        std::vector<std::string> allowed = {"plugin", "params"};
-        if (context == "field") allowed.push_back("teacher");
-        check_key(seg.key, allowed, at, context);
-        if (seg.key == "params") {
-          next = Holds::kParams;
-          owner.reset(node);
-        } else if (seg.key == "teacher") {
-          next = Holds::kComponent;
-          next_kind = "field";
-        } else if (last && !seg.index) {
-          check_class_name(value, kind, file, here, registry);
-          leaf_checked = true;
-        }
-        break;
-      }
-      case Holds::kParams:
-      case Holds::kCost: {
-        const ClassEntry& entry = class_of(owner, kind, at, context, registry);
-        std::vector<std::string> allowed;
-        if (holds == Holds::kCost) allowed = {"term", "weight", "constraint"};
-        for (const ParamSpec& spec : entry.schema.specs()) allowed.push_back(spec.name);
-        check_key(seg.key, allowed, at, context);
-        if (!last || seg.index) throw Error(at + ": '" + here + "' is a value; the path cannot go below it");
-        if (seg.key == "term") {
-          check_class_name(value, "cost_term", file, here, registry);
-        } else if (seg.key == "weight") {
-          if (yaml::read_double(value, file, here) <= 0.0) throw Error(yaml::where(file, value) + ": '" + here + "' must be > 0");
-        } else if (seg.key == "constraint") {
-          yaml::read_bool(value, file, here);
-        } else {
-          yaml::read_param(value, *entry.schema.find(seg.key), file, context);
-        }
-        leaf_checked = true;
-        break;
-      }
-      case Holds::kWindow:
-        check_key(seg.key, {"size"}, at, context);
-        if (last && !seg.index) {
-          const Vec3 size = yaml::read_vec3(value, file, here);
-          if ((size.array() <= 0.0).any()) throw Error(yaml::where(file, value) + ": '" + here + "' must be three lengths > 0");
-          leaf_checked = true;
-        }
-        break;
-      case Holds::kStage:
-        check_key(seg.key, {"name", "solver", "costs"}, at, context);
-        if (seg.key == "solver") {
-          next = Holds::kComponent;
-          next_kind = "solver";
-        } else if (seg.key == "costs") {
-          next = Holds::kCosts;
-        }
-        break;
-      case Holds::kStages:
-      case Holds::kCosts:
-      case Holds::kList:
-      case Holds::kValue:
-        throw Error(at + ": '" + context + "' is " + (holds == Holds::kValue ? "a value" : "a list") +
-                    "; the path cannot name a key '" + seg.key + "' below it" +
-                    (holds == Holds::kValue ? "" : " (give an index, e.g. " + context + "[0])"));
-    }
-    (void)leaf_checked;
-
-    // Descend into the key (creating intermediate maps the base leaves out, e.g. params).
-    if (last && !seg.index) {
-      if (!node.IsMap()) throw Error(at + ": '" + (context.empty() ? std::string("the pipeline") : context) + "' is not a map in the base pipeline");
-      node[seg.key] = YAML::Clone(value);
-      return;
-    }
-    if (!node.IsMap()) throw Error(at + ": '" + context + "' is not a map in the base pipeline");
-    if (!node[seg.key]) {
-      if (seg.index) throw Error(at + ": '" + here + "' is not in the base pipeline, so it has no entry [" + std::to_string(*seg.index) + "]");
-      node[seg.key] = YAML::Node(YAML::NodeType::Map);
-    }
-    YAML::Node child = node[seg.key];
-    node.reset(child);
-    context = here;
-    holds = next;
-    kind = next_kind;
-
-    if (seg.index) {
-      if (holds != Holds::kStages && holds != Holds::kCosts && holds != Holds::kList) {
-        throw Error(at + ": '" + here + "' is not a list; drop the [" + std::to_string(*seg.index) + "]");
-      }
-      if (!node.IsSequence() || *seg.index >= node.size()) {
-        throw Error(at + ": '" + here + "[" + std::to_string(*seg.index) + "]': the base pipeline's '" + here + "' has " +
-                    std::to_string(node.IsSequence() ? node.size() : 0) + " entries (indices from 0)");
-      }
-      context = here + "[" + std::to_string(*seg.index) + "]";
-      if (last) {
-        node[*seg.index] = YAML::Clone(value);
-        return;
-      }
-      YAML::Node element = node[*seg.index];
-      node.reset(element);
-      if (holds == Holds::kStages) {
-        holds = Holds::kStage;
-      } else if (holds == Holds::kCosts) {
-        holds = Holds::kCost;
-        kind = "cost_term";
-        owner.reset(node);
-      } else {
-        holds = Holds::kValue;
-      }
-    } else if (!last && (holds == Holds::kStages || holds == Holds::kCosts)) {
-      throw Error(at + ": '" + here + "' is a list: name an entry, e.g. " + here + "[0]");
+    const Key k{segments[s], s + 1 == segments.size(), join(walk.context, segments[s].key)};
+    const Step step = check_segment(o, walk, k);
+    if (descend_into_key(o, walk, k, step)) return;
+    if (k.seg.index) {
+      if (descend_into_entry(o, walk, k)) return;
+    } else if (!k.last && (walk.holds == Holds::kStages || walk.holds == Holds::kCosts)) {
+      throw Error(at + ": '" + k.here + "' is a list: name an entry, e.g. " + k.here + "[0]");
     }
   }
 }
