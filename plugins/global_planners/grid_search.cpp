@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <queue>
 #include <sstream>
 #include <tuple>
@@ -323,6 +324,130 @@ double sampled_min_distance(const DistanceField& field, const std::vector<Vec3>&
   return best;
 }
 
+/// The grid a request is planned on: the request's own, or one sampled from its field.
+struct PlanningGrid {
+  DistanceGrid sampled;
+  const DistanceGrid* grid = nullptr;  // the request's grid or &sampled
+  double grid_ms = 0.0;                // time spent sampling
+};
+
+/// Sets out->grid to the request's grid after checking it against the options, or samples one
+/// from the request's field. Returns nothing, or why neither is usable.
+std::optional<std::string> prepare_grid(const GlobalPlanRequest& request, const GridOptions& o, PlanningGrid* out) {
+  const DistanceGrid* grid = request.grid;
+  if (grid != nullptr) {
+    if (std::abs(grid->resolution - o.resolution) > 1e-9 * o.resolution || grid->cell_count() == 0 ||
+        grid->status.size() != grid->cell_count()) {
+      return "the given grid has resolution " + std::to_string(grid->resolution) + " m and " +
+             std::to_string(grid->cell_count()) + " cells; expected the planner's resolution " +
+             std::to_string(o.resolution) + " m and matching distance and status arrays";
+    }
+    out->grid = grid;
+    return std::nullopt;
+  }
+  if (request.field == nullptr) return "the request has no field and no grid";
+  const Aabb bounds = request.bounds.empty() ? request.field->bounds() : request.bounds;
+  const auto tg = Clock::now();
+  try {
+    out->sampled = sample_distance_grid(*request.field, bounds, o.resolution);
+  } catch (const Error& e) {
+    return std::string(e.what());
+  }
+  out->grid_ms = ms_since(tg);
+  out->grid = &out->sampled;
+  return std::nullopt;
+}
+
+/// The start or goal: in the grid, its nearest cell usable, the segment to it clear. Sets
+/// *index to the cell; returns status kFound, or `status` with the reason.
+GlobalPlanResult check_end(const SearchGrid& sg, const Vec3& p, const char* what, GlobalPlanStatus status,
+                           const std::string& who, std::size_t* index) {
+  const DistanceGrid& grid = *sg.grid;
+  const std::string needs = "robot_radius + clearance " + fixed(sg.required) + " m";
+  const Eigen::Vector3i c = grid.nearest_cell(p);
+  if (!grid.contains(c)) {
+    return failure(status, who + ": the " + what + " " + text(p) + " is outside the planning grid");
+  }
+  *index = grid.index(c);
+  if (!sg.usable[*index]) {
+    return failure(status, who + ": the " + what + " " + text(p) + " is blocked: its nearest cell centre " +
+                               at(grid.centre(c)) + " has grid distance " + fixed(grid.distance[*index]) + " m (" +
+                               to_string(grid.status[*index]) + "), usable from " + needs);
+  }
+  double d = 0.0;
+  Narrowest narrowest;
+  if (!sg.connect(p, *index, &d, &narrowest)) {
+    return failure(status, who + ": the " + what + " " + text(p) + " is blocked: field distance " + fixed(d) +
+                               " m there, and the way to its nearest cell centre " + at(grid.centre(c)) +
+                               " keeps at best " + fixed(narrowest.clearance) + " m, needs " + needs);
+  }
+  GlobalPlanResult ok;
+  ok.status = GlobalPlanStatus::kFound;
+  return ok;
+}
+
+/// The status and message of a search that found no path: the expansion limit, or no way
+/// through with the narrowest passage the search met.
+void describe_no_path(const SearchOutcome& outcome, const SearchGrid& sg, std::size_t start, std::size_t goal,
+                      const std::string& who, double check_spacing, GlobalPlanResult* r) {
+  r->status = outcome.hit_limit ? GlobalPlanStatus::kExpansionLimit : GlobalPlanStatus::kNoPath;
+  if (outcome.hit_limit) {
+    r->message = who + ": stopped after " + std::to_string(outcome.expansions) + " expansions (max_expansions)";
+    return;
+  }
+  r->message = who + ": no path: the goal is not reachable keeping robot_radius + clearance " + fixed(sg.required) +
+               " m (" + std::to_string(outcome.expansions) + " cells searched)";
+  Narrowest narrowest;
+  if (narrowest_passage(sg, outcome.reached, start, goal, &narrowest)) {
+    r->message += "; " + describe_narrowest(narrowest, sg, check_spacing);
+  }
+}
+
+/// The path's cells; with merge_collinear only its turning points (and its last cell).
+std::vector<Eigen::Vector3i> path_cells(const DistanceGrid& grid, const std::vector<std::size_t>& found,
+                                        bool merge_collinear) {
+  std::vector<Eigen::Vector3i> cells;
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    const Eigen::Vector3i c = grid.cell(found[k]);
+    if (merge_collinear && cells.size() >= 2 && k + 1 < found.size() &&
+        (c - cells.back()) == (cells.back() - cells[cells.size() - 2])) {
+      cells.back() = c;
+      continue;
+    }
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+/// Waypoints: the start, the cells' centres, the goal (no two consecutive ones equal).
+std::vector<Vec3> waypoints(const Vec3& start, const DistanceGrid& grid, const std::vector<Eigen::Vector3i>& cells,
+                            const Vec3& goal) {
+  std::vector<Vec3> w{start};
+  for (const Eigen::Vector3i& c : cells) {
+    const Vec3 p = grid.centre(c);
+    if ((p - w.back()).norm() > 1e-9) w.push_back(p);
+  }
+  if ((goal - w.back()).norm() > 1e-9) w.push_back(goal);
+  return w;
+}
+
+/// The path's smallest clearance: the field's, sampled along it, or with only the grid the
+/// smallest at its cell centres (the segments between them are proven to keep
+/// robot_radius + clearance).
+double min_clearance(const DistanceField* field, const DistanceGrid& grid, const std::vector<Eigen::Vector3i>& cells,
+                     const std::vector<Vec3>& w, double check_spacing) {
+  if (field != nullptr) return sampled_min_distance(*field, w, check_spacing);
+  double least = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3i& c : cells) least = std::min(least, double{grid.distance[grid.index(c)]});
+  return least;
+}
+
+double polyline_length(const std::vector<Vec3>& w) {
+  double length = 0.0;
+  for (std::size_t k = 0; k + 1 < w.size(); ++k) length += (w[k + 1] - w[k]).norm();
+  return length;
+}
+
 }  // namespace
 
 GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
@@ -333,119 +458,43 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   if (!request.start.allFinite() || !request.goal.allFinite()) {
     return failure(GlobalPlanStatus::kInvalidInput, who + ": start and goal must be finite");
   }
-  DistanceGrid sampled;
-  const DistanceGrid* grid = request.grid;
-  double grid_ms = 0.0;
-  if (grid != nullptr) {
-    if (std::abs(grid->resolution - o.resolution) > 1e-9 * o.resolution || grid->cell_count() == 0 ||
-        grid->status.size() != grid->cell_count()) {
-      return failure(GlobalPlanStatus::kInvalidInput,
-                     who + ": the given grid has resolution " + std::to_string(grid->resolution) + " m and " +
-                         std::to_string(grid->cell_count()) + " cells; expected the planner's resolution " +
-                         std::to_string(o.resolution) + " m and matching distance and status arrays");
-    }
-  } else {
-    if (request.field == nullptr) return failure(GlobalPlanStatus::kInvalidInput, who + ": the request has no field and no grid");
-    const Aabb bounds = request.bounds.empty() ? request.field->bounds() : request.bounds;
-    const auto tg = Clock::now();
-    try {
-      sampled = sample_distance_grid(*request.field, bounds, o.resolution);
-    } catch (const Error& e) {
-      return failure(GlobalPlanStatus::kInvalidInput, who + ": " + e.what());
-    }
-    grid_ms = ms_since(tg);
-    grid = &sampled;
+  PlanningGrid planning;
+  if (const auto unusable = prepare_grid(request, o, &planning)) {
+    return failure(GlobalPlanStatus::kInvalidInput, who + ": " + *unusable);
   }
+  const DistanceGrid& grid = *planning.grid;
 
   const auto ts = Clock::now();
   // With a given grid the request's field, when set, still serves the exact segment checks.
-  const SearchGrid sg(*grid, request.field, o);
-  const std::string needs = "robot_radius + clearance " + fixed(sg.required) + " m";
-
-  // The start and goal: in the grid, their nearest cell usable, the segment to it clear.
-  const auto check_end = [&](const Vec3& p, const char* what, GlobalPlanStatus status, std::size_t* index) {
-    const Eigen::Vector3i c = grid->nearest_cell(p);
-    if (!grid->contains(c)) {
-      return failure(status, who + ": the " + what + " " + text(p) + " is outside the planning grid");
-    }
-    *index = grid->index(c);
-    if (!sg.usable[*index]) {
-      return failure(status, who + ": the " + what + " " + text(p) + " is blocked: its nearest cell centre " +
-                                 at(grid->centre(c)) + " has grid distance " + fixed(grid->distance[*index]) + " m (" +
-                                 to_string(grid->status[*index]) + "), usable from " + needs);
-    }
-    double d = 0.0;
-    Narrowest narrowest;
-    if (!sg.connect(p, *index, &d, &narrowest)) {
-      return failure(status, who + ": the " + what + " " + text(p) + " is blocked: field distance " + fixed(d) +
-                                 " m there, and the way to its nearest cell centre " + at(grid->centre(c)) +
-                                 " keeps at best " + fixed(narrowest.clearance) + " m, needs " + needs);
-    }
-    GlobalPlanResult ok;
-    ok.status = GlobalPlanStatus::kFound;
-    return ok;
-  };
+  const SearchGrid sg(grid, request.field, o);
   std::size_t start = 0, goal = 0;
-  GlobalPlanResult check = check_end(request.start, "start", GlobalPlanStatus::kStartBlocked, &start);
-  if (check.status == GlobalPlanStatus::kFound) check = check_end(request.goal, "goal", GlobalPlanStatus::kGoalBlocked, &goal);
+  GlobalPlanResult check = check_end(sg, request.start, "start", GlobalPlanStatus::kStartBlocked, who, &start);
+  if (check.status == GlobalPlanStatus::kFound) {
+    check = check_end(sg, request.goal, "goal", GlobalPlanStatus::kGoalBlocked, who, &goal);
+  }
   if (check.status != GlobalPlanStatus::kFound) {
-    check.grid_cells = grid->cell_count();
-    check.grid_ms = grid_ms;
+    check.grid_cells = grid.cell_count();
+    check.grid_ms = planning.grid_ms;
     check.total_ms = ms_since(t0);
     return check;
   }
 
   SearchOutcome outcome = search(sg, start, goal);
   GlobalPlanResult r;
-  r.grid_cells = grid->cell_count();
+  r.grid_cells = grid.cell_count();
   r.expansions = outcome.expansions;
-  r.grid_ms = grid_ms;
+  r.grid_ms = planning.grid_ms;
   if (outcome.cells.empty()) {
-    r.status = outcome.hit_limit ? GlobalPlanStatus::kExpansionLimit : GlobalPlanStatus::kNoPath;
-    if (outcome.hit_limit) {
-      r.message = who + ": stopped after " + std::to_string(outcome.expansions) + " expansions (max_expansions)";
-    } else {
-      r.message = who + ": no path: the goal is not reachable keeping " + needs + " (" +
-                  std::to_string(outcome.expansions) + " cells searched)";
-      Narrowest narrowest;
-      if (narrowest_passage(sg, outcome.reached, start, goal, &narrowest)) {
-        r.message += "; " + describe_narrowest(narrowest, sg, o.check_spacing);
-      }
-    }
+    describe_no_path(outcome, sg, start, goal, who, o.check_spacing, &r);
     r.search_ms = ms_since(ts);
     r.total_ms = ms_since(t0);
     return r;
   }
 
-  // Waypoints: start, the cells (turning points only for lattice paths), goal.
-  std::vector<Eigen::Vector3i> cells;
-  for (std::size_t k = 0; k < outcome.cells.size(); ++k) {
-    const Eigen::Vector3i c = grid->cell(outcome.cells[k]);
-    if (merge_collinear() && cells.size() >= 2 && k + 1 < outcome.cells.size() &&
-        (c - cells.back()) == (cells.back() - cells[cells.size() - 2])) {
-      cells.back() = c;
-      continue;
-    }
-    cells.push_back(c);
-  }
-  r.path.waypoints.push_back(request.start);
-  for (const Eigen::Vector3i& c : cells) {
-    const Vec3 p = grid->centre(c);
-    if ((p - r.path.waypoints.back()).norm() > 1e-9) r.path.waypoints.push_back(p);
-  }
-  if ((request.goal - r.path.waypoints.back()).norm() > 1e-9) r.path.waypoints.push_back(request.goal);
-
-  if (request.field != nullptr) {
-    r.min_clearance_m = sampled_min_distance(*request.field, r.path.waypoints, o.check_spacing);
-  } else {
-    // Only the grid: the path's cell centres (the segments between them are proven to keep
-    // robot_radius + clearance).
-    r.min_clearance_m = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3i& c : cells) r.min_clearance_m = std::min(r.min_clearance_m, double{grid->distance[grid->index(c)]});
-  }
-  for (std::size_t k = 0; k + 1 < r.path.waypoints.size(); ++k) {
-    r.length_m += (r.path.waypoints[k + 1] - r.path.waypoints[k]).norm();
-  }
+  const std::vector<Eigen::Vector3i> cells = path_cells(grid, outcome.cells, merge_collinear());
+  r.path.waypoints = waypoints(request.start, grid, cells, request.goal);
+  r.min_clearance_m = min_clearance(request.field, grid, cells, r.path.waypoints, o.check_spacing);
+  r.length_m = polyline_length(r.path.waypoints);
   r.status = GlobalPlanStatus::kFound;
   r.cost = outcome.cost;
   r.search_ms = ms_since(ts);
