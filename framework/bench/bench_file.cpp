@@ -1,8 +1,9 @@
 // load_bench: the bench file reader (format at the top of c3to/bench.hpp).
 
 #include "api/yaml_read.hpp"
+#include "bench/bench_pipelines.hpp"
+#include "bench/bench_read.hpp"
 #include "bench/field_accuracy.hpp"
-#include "bench/overrides.hpp"
 #include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
@@ -10,7 +11,6 @@
 #include "c3to/world.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -20,27 +20,9 @@ namespace c3to {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::string resolve(const fs::path& base, const std::string& path) {
-  const fs::path p(path);
-  return (p.is_absolute() ? p : base / p).lexically_normal().string();
-}
-
-// A value as written, for labels and provenance: scalars bare, the rest in flow style.
-std::string value_text(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
+using bench::read_text;
+using bench::resolve;
+using bench::value_text;
 
 int read_int(const YAML::Node& node, const std::string& file, const std::string& key, int lo, int hi) {
   long long v = 0;
@@ -65,206 +47,6 @@ void read_positive(const YAML::Node& map, const char* key, const std::string& fi
       range << "in " << (lo > 0.0 ? "[" : "(") << lo << ", " << hi << "]";
     }
     throw Error(yaml::where(file, map[key]) + ": '" + name + "' must be " + range.str() + ", got " + map[key].Scalar());
-  }
-}
-
-struct Override {
-  std::string path;
-  YAML::Node key;    // the bench file's node of the path (for its mark)
-  YAML::Node value;
-};
-
-std::vector<Override> read_set(const YAML::Node& set, const std::string& file, const std::string& context) {
-  std::vector<Override> overrides;
-  if (!set) return overrides;
-  yaml::require_map(set, file, context);
-  for (const auto& entry : set) overrides.push_back({entry.first.as<std::string>(), entry.first, entry.second});
-  return overrides;
-}
-
-struct Axis {
-  std::string name;
-  std::vector<std::string> paths;  // one value sets every path (e.g. both stages' solver)
-  YAML::Node key;
-  std::vector<YAML::Node> values;
-};
-
-std::vector<Axis> read_grid(const YAML::Node& grid, const std::string& file, const std::string& context) {
-  std::vector<Axis> axes;
-  if (!grid) return axes;
-  yaml::require_map(grid, file, context);
-  for (const auto& entry : grid) {
-    Axis axis;
-    axis.name = entry.first.as<std::string>();
-    axis.key.reset(entry.first);
-    // reset(), not assignment: assigning to a YAML::Node overwrites the node it refers to (here
-    // the bench file's own tree, which an alias may share with another grid).
-    YAML::Node values;
-    values.reset(entry.second);
-    if (values.IsMap()) {
-      yaml::reject_unknown_keys(values, {"key", "values"}, file, context + "." + axis.name);
-      const YAML::Node key = yaml::child(values, "key", file, context + "." + axis.name, true);
-      if (key.IsSequence()) {
-        for (std::size_t k = 0; k < key.size(); ++k) {
-          axis.paths.push_back(yaml::read_string(key[k], file, context + "." + axis.name + ".key[" + std::to_string(k) + "]"));
-        }
-        if (axis.paths.empty()) throw Error(yaml::where(file, key) + ": '" + context + "." + axis.name + ".key' lists no key path");
-      } else {
-        axis.paths.push_back(yaml::read_string(key, file, context + "." + axis.name + ".key"));
-      }
-      axis.key.reset(key);
-      values.reset(yaml::child(values, "values", file, context + "." + axis.name, true));
-    } else {
-      axis.paths.push_back(axis.name);
-    }
-    if (!values.IsSequence() || values.size() == 0) {
-      throw Error(yaml::where(file, values) + ": '" + context + "." + axis.name + "' must be a non-empty list of values");
-    }
-    for (std::size_t i = 0; i < values.size(); ++i) axis.values.push_back(values[i]);
-    axes.push_back(axis);
-  }
-  return axes;
-}
-
-// Makes the base's plugin_paths absolute, since the edited pipeline is parsed from text.
-void absolute_plugin_paths(YAML::Node& root, const fs::path& base_dir) {
-  YAML::Node paths = root["plugin_paths"];
-  if (!paths || !paths.IsSequence()) return;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (paths[i].IsScalar()) paths[i] = resolve(base_dir, paths[i].Scalar());
-  }
-}
-
-void read_pipelines(const YAML::Node& list, const std::string& file, const fs::path& dir, PluginRegistry& registry,
-                    BenchSpec& spec) {
-  if (!list.IsSequence() || list.size() == 0) {
-    throw Error(yaml::where(file, list) + ": 'pipelines' must be a non-empty list of pipeline entries");
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node entry = list[i];
-    const std::string context = "pipelines[" + std::to_string(i) + "]";
-    yaml::require_map(entry, file, context);
-    yaml::reject_unknown_keys(entry, {"file", "base", "label", "set", "variants", "grid", "local_planner"}, file, context);
-    std::optional<ComponentConfig> local_planner;
-    std::string local_planner_text;
-    if (const YAML::Node lp = entry["local_planner"]) {
-      const std::string lc = context + ".local_planner";
-      yaml::require_map(lp, file, lc);
-      yaml::reject_unknown_keys(lp, {"plugin", "params"}, file, lc);
-      const YAML::Node plugin = yaml::child(lp, "plugin", file, lc, true);
-      ComponentConfig c;
-      c.plugin = yaml::read_string(plugin, file, lc + ".plugin");
-      c.where = yaml::where(file, lp);
-      const ClassEntry* found = registry.find(c.plugin);
-      if (found == nullptr || std::string(found->info.kind) != "global_planner") {
-        throw Error(yaml::where(file, plugin) + ": " + lc + ".plugin: " +
-                    (found == nullptr ? registry.unknown_class_message("global_planner", c.plugin)
-                                      : "'" + c.plugin + "' is a " + found->info.kind + ", not a global_planner"));
-      }
-      c.params = yaml::read_params(lp["params"], found->schema, file, lc + ".params");
-      local_planner = c;
-      local_planner_text = "# local_planner (replaces the stages): " + value_text(lp) + "\n";
-    }
-    const YAML::Node file_node = entry["file"] ? entry["file"] : entry["base"];
-    if (!file_node || (entry["file"] && entry["base"])) {
-      throw Error(yaml::where(file, entry) + ": '" + context + "' needs exactly one of 'file' or 'base'");
-    }
-    const std::string pipeline_file = resolve(dir, yaml::read_string(file_node, file, context + ".file"));
-    if (!fs::exists(pipeline_file)) throw Error(yaml::where(file, file_node) + ": " + context + ": no pipeline file " + pipeline_file);
-    const std::string label = entry["label"] ? yaml::read_string(entry["label"], file, context + ".label")
-                                             : fs::path(pipeline_file).stem().string();
-    const std::vector<Override> common = read_set(entry["set"], file, context + ".set");
-    const std::vector<Axis> axes = read_grid(entry["grid"], file, context + ".grid");
-    if (entry["file"] && (entry["set"] || entry["grid"] || entry["variants"])) {
-      throw Error(yaml::where(file, entry) + ": '" + context + "': overrides need 'base:' (a 'file:' entry runs the file as it is)");
-    }
-
-    struct Variant {
-      std::string label;
-      std::vector<Override> set;
-    };
-    std::vector<Variant> variants;
-    if (const YAML::Node v = entry["variants"]) {
-      if (!v.IsSequence() || v.size() == 0) throw Error(yaml::where(file, v) + ": '" + context + ".variants' must be a non-empty list");
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        const std::string vc = context + ".variants[" + std::to_string(k) + "]";
-        yaml::require_map(v[k], file, vc);
-        yaml::reject_unknown_keys(v[k], {"label", "set"}, file, vc);
-        variants.push_back({yaml::read_string(yaml::child(v[k], "label", file, vc, true), file, vc + ".label"),
-                            read_set(v[k]["set"], file, vc + ".set")});
-      }
-    } else {
-      variants.push_back({"", {}});
-    }
-
-    const std::string base_text = read_text(pipeline_file);
-    const YAML::Node base_root = yaml::load_text(base_text, pipeline_file);
-    std::size_t combinations = 1;
-    for (const Axis& a : axes) combinations *= a.values.size();
-
-    for (const Variant& variant : variants) {
-      for (std::size_t c = 0; c < combinations; ++c) {
-        BenchConfiguration config;
-        config.label = label + (variant.label.empty() ? "" : " " + variant.label);
-        config.group = config.label;
-        config.local_planner = local_planner;
-        std::vector<Override> overrides = common;
-        overrides.insert(overrides.end(), variant.set.begin(), variant.set.end());
-        std::size_t rest = c;
-        // The last axis varies fastest (as nested loops written in the order of the grid).
-        std::vector<std::size_t> pick(axes.size());
-        for (std::size_t a = axes.size(); a-- > 0;) {
-          pick[a] = rest % axes[a].values.size();
-          rest /= axes[a].values.size();
-        }
-        for (std::size_t a = 0; a < axes.size(); ++a) {
-          const YAML::Node value = axes[a].values[pick[a]];
-          for (const std::string& path : axes[a].paths) overrides.push_back({path, axes[a].key, value});
-          config.axes.emplace_back(axes[a].name, value_text(value));
-          config.label += " " + axes[a].name + "=" + value_text(value);
-        }
-        config.origin = yaml::where(file, entry) + " (" + pipeline_file + (overrides.empty() ? ")" : " + overrides)");
-        if (overrides.empty()) {
-          config.pipeline_text = base_text;
-          config.pipeline = load_pipeline(pipeline_file, registry);
-        } else {
-          YAML::Node root = YAML::Clone(base_root);
-          absolute_plugin_paths(root, fs::path(pipeline_file).parent_path());
-          for (const Override& o : overrides) {
-            // The classes a base names must be known before paths below them are checked.
-            if (root["plugin_paths"]) {
-              std::vector<std::string> paths;
-              for (const auto& p : root["plugin_paths"]) paths.push_back(p.Scalar());
-              registry.index_search_path(paths);
-            }
-            bench::apply_override(root, o.path, o.key, o.value, file, registry);
-            config.overrides[o.path] = value_text(o.value);
-          }
-          YAML::Emitter out;
-          out << root;
-          config.pipeline_text = std::string("# ") + pipeline_file + " with the overrides of " + config.origin + "\n" +
-                                 out.c_str() + "\n";
-          try {
-            config.pipeline = parse_pipeline(config.pipeline_text, "configuration '" + config.label + "'", registry);
-          } catch (const Error& e) {
-            throw Error(config.origin + ": configuration '" + config.label + "' is not a valid pipeline: " + e.what());
-          }
-          config.pipeline.source = pipeline_file;
-        }
-        config.pipeline_text += local_planner_text;
-        for (const auto& [name, value] : config.axes) {
-          if (std::find(spec.axis_names.begin(), spec.axis_names.end(), name) == spec.axis_names.end()) {
-            spec.axis_names.push_back(name);
-          }
-        }
-        for (const BenchConfiguration& other : spec.configurations) {
-          if (other.label == config.label) {
-            throw Error(yaml::where(file, entry) + ": configuration label '" + config.label + "' is used twice; give the entries distinct 'label's");
-          }
-        }
-        spec.configurations.push_back(std::move(config));
-      }
-    }
   }
 }
 
@@ -576,7 +358,7 @@ BenchSpec load_bench(const std::string& path, PluginRegistry& registry) {
       }
     }
   }
-  read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
+  bench::read_pipelines(yaml::child(root, "pipelines", path, "", true), path, dir, registry, spec);
   read_accuracy(root["accuracy"], path, spec);
   read_scenarios(yaml::child(root, "scenarios", path, "", true), path, dir, spec);
   if (spec.mode == "accuracy") check_accuracy_grids(root["accuracy"] ? root["accuracy"] : root["mode"], path, spec);
