@@ -61,109 +61,147 @@ class PcdParser {
     return v;
   }
 
-  void read_header() {
-    std::vector<std::string_view> t;
-    std::vector<std::string_view> sizes, types, counts;
+  // The header's lines as written, before their values are checked against each other.
+  struct HeaderLines {
     std::vector<std::string> names;
+    std::vector<std::string_view> sizes, types, counts;
     bool have_width = false, have_points = false;
     std::uint64_t width = 0, height = 1, points = 0;
+  };
+
+  void read_header() {
+    const HeaderLines h = read_header_lines();
+    check_field_lists(h);
+    read_fields(h);
+    header_.points = point_count(h);
+  }
+
+  // The lines up to and including DATA (which sets header_.data).
+  HeaderLines read_header_lines() {
+    HeaderLines h;
+    std::vector<std::string_view> t;
     std::string_view line;
     while (true) {
       if (!lines_.next(line)) fail("PCD header ends before its DATA line");
       detail::split(line, false, t);
       if (t.empty() || t[0].front() == '#') continue;
-      const std::string_view key = t[0];
-      const auto values = [&] { return std::vector<std::string_view>(t.begin() + 1, t.end()); };
-      if (key == "VERSION") {
-        continue;
-      } else if (key == "FIELDS" || key == "COLUMNS") {
-        names.clear();
-        for (std::size_t i = 1; i < t.size(); ++i) names.emplace_back(t[i]);
-      } else if (key == "SIZE") {
-        sizes = values();
-      } else if (key == "TYPE") {
-        types = values();
-      } else if (key == "COUNT") {
-        counts = values();
-      } else if (key == "WIDTH") {
-        if (t.size() != 2) fail_line("WIDTH needs one value");
-        width = read_count(t[1], "WIDTH");
-        have_width = true;
-      } else if (key == "HEIGHT") {
-        if (t.size() != 2) fail_line("HEIGHT needs one value");
-        height = read_count(t[1], "HEIGHT");
-      } else if (key == "VIEWPOINT") {
-        // The pose the cloud was taken from: c3to takes the points as already in the world
-        // frame and the translation as the sensor position rays are cast from.
-        if (t.size() != 8) fail_line("VIEWPOINT needs 7 numbers tx ty tz qw qx qy qz, found " + std::to_string(t.size() - 1));
-        double v[7];
-        for (int i = 0; i < 7; ++i) {
-          if (!detail::parse_double(t[i + 1], v[i]) || !std::isfinite(v[i])) {
-            fail_line("VIEWPOINT value " + std::to_string(i + 1) + " must be a finite number, found " + quoted(t[i + 1]));
-          }
-        }
-        Pose pose;
-        pose.position = Vec3(v[0], v[1], v[2]);
-        pose.orientation = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
-        if (std::abs(pose.orientation.norm() - 1.0) > 1e-3) {
-          fail_line("VIEWPOINT's quaternion qw qx qy qz must have unit length, found norm " +
-                    std::to_string(pose.orientation.norm()));
-        }
-        pose.orientation.normalize();
-        viewpoint_ = pose;
-      } else if (key == "POINTS") {
-        if (t.size() != 2) fail_line("POINTS needs one value");
-        points = read_count(t[1], "POINTS");
-        have_points = true;
-      } else if (key == "DATA") {
+      if (t[0] == "DATA") {
         if (t.size() != 2 || (t[1] != "ascii" && t[1] != "binary" && t[1] != "binary_compressed")) {
           fail_line("DATA must be ascii, binary or binary_compressed");
         }
         header_.data = std::string(t[1]);
-        break;
-      } else {
-        fail_line("unknown PCD header key " + quoted(key) +
-                  " (expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
+        return h;
+      }
+      read_header_line(t, h);
+    }
+  }
+
+  // One header line other than DATA, split into its key t[0] and values.
+  void read_header_line(const std::vector<std::string_view>& t, HeaderLines& h) {
+    const std::string_view key = t[0];
+    const auto values = [&] { return std::vector<std::string_view>(t.begin() + 1, t.end()); };
+    if (key == "VERSION") {
+      return;
+    } else if (key == "FIELDS" || key == "COLUMNS") {
+      h.names.clear();
+      for (std::size_t i = 1; i < t.size(); ++i) h.names.emplace_back(t[i]);
+    } else if (key == "SIZE") {
+      h.sizes = values();
+    } else if (key == "TYPE") {
+      h.types = values();
+    } else if (key == "COUNT") {
+      h.counts = values();
+    } else if (key == "WIDTH") {
+      if (t.size() != 2) fail_line("WIDTH needs one value");
+      h.width = read_count(t[1], "WIDTH");
+      h.have_width = true;
+    } else if (key == "HEIGHT") {
+      if (t.size() != 2) fail_line("HEIGHT needs one value");
+      h.height = read_count(t[1], "HEIGHT");
+    } else if (key == "VIEWPOINT") {
+      read_viewpoint(t);
+    } else if (key == "POINTS") {
+      if (t.size() != 2) fail_line("POINTS needs one value");
+      h.points = read_count(t[1], "POINTS");
+      h.have_points = true;
+    } else {
+      fail_line("unknown PCD header key " + quoted(key) +
+                " (expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA)");
+    }
+  }
+
+  // The pose the cloud was taken from: c3to takes the points as already in the world frame and
+  // the translation as the sensor position rays are cast from.
+  void read_viewpoint(const std::vector<std::string_view>& t) {
+    if (t.size() != 8) fail_line("VIEWPOINT needs 7 numbers tx ty tz qw qx qy qz, found " + std::to_string(t.size() - 1));
+    double v[7];
+    for (int i = 0; i < 7; ++i) {
+      if (!detail::parse_double(t[i + 1], v[i]) || !std::isfinite(v[i])) {
+        fail_line("VIEWPOINT value " + std::to_string(i + 1) + " must be a finite number, found " + quoted(t[i + 1]));
       }
     }
-    if (names.empty()) fail("PCD header has no FIELDS line");
-    if (sizes.size() != names.size()) {
-      fail("PCD header: FIELDS names " + std::to_string(names.size()) + " fields but SIZE gives " +
-           std::to_string(sizes.size()) + " sizes");
+    Pose pose;
+    pose.position = Vec3(v[0], v[1], v[2]);
+    pose.orientation = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+    if (std::abs(pose.orientation.norm() - 1.0) > 1e-3) {
+      fail_line("VIEWPOINT's quaternion qw qx qy qz must have unit length, found norm " +
+                std::to_string(pose.orientation.norm()));
     }
-    if (types.size() != names.size()) {
-      fail("PCD header: FIELDS names " + std::to_string(names.size()) + " fields but TYPE gives " +
-           std::to_string(types.size()) + " types");
+    pose.orientation.normalize();
+    viewpoint_ = pose;
+  }
+
+  // SIZE, TYPE and COUNT (when given) have one value per FIELDS name.
+  void check_field_lists(const HeaderLines& h) const {
+    if (h.names.empty()) fail("PCD header has no FIELDS line");
+    if (h.sizes.size() != h.names.size()) {
+      fail("PCD header: FIELDS names " + std::to_string(h.names.size()) + " fields but SIZE gives " +
+           std::to_string(h.sizes.size()) + " sizes");
     }
-    if (!counts.empty() && counts.size() != names.size()) {
-      fail("PCD header: FIELDS names " + std::to_string(names.size()) + " fields but COUNT gives " +
-           std::to_string(counts.size()) + " counts");
+    if (h.types.size() != h.names.size()) {
+      fail("PCD header: FIELDS names " + std::to_string(h.names.size()) + " fields but TYPE gives " +
+           std::to_string(h.types.size()) + " types");
     }
+    if (!h.counts.empty() && h.counts.size() != h.names.size()) {
+      fail("PCD header: FIELDS names " + std::to_string(h.names.size()) + " fields but COUNT gives " +
+           std::to_string(h.counts.size()) + " counts");
+    }
+  }
+
+  // Field i's name, SIZE, TYPE and COUNT (its offset is set by read_fields).
+  PcdField read_field(const HeaderLines& h, std::size_t i) const {
+    PcdField f;
+    f.name = h.names[i];
+    std::uint64_t size = 0;
+    if (!detail::parse_uint64(h.sizes[i], size) || (size != 1 && size != 2 && size != 4 && size != 8)) {
+      fail("PCD header: SIZE of field '" + f.name + "' must be 1, 2, 4 or 8, found " + quoted(h.sizes[i]));
+    }
+    f.size = static_cast<int>(size);
+    if (h.types[i] == "F") {
+      if (size != 4 && size != 8) fail("PCD header: float field '" + f.name + "' must have SIZE 4 or 8");
+      f.kind = detail::ScalarKind::kFloat;
+    } else if (h.types[i] == "I") {
+      f.kind = detail::ScalarKind::kSigned;
+    } else if (h.types[i] == "U") {
+      f.kind = detail::ScalarKind::kUnsigned;
+    } else {
+      fail("PCD header: TYPE of field '" + f.name + "' must be F, I or U, found " + quoted(h.types[i]));
+    }
+    if (!h.counts.empty()) {
+      f.count = 0;
+      if (!detail::parse_uint64(h.counts[i], f.count) || f.count == 0 || f.count > (1u << 20)) {
+        fail("PCD header: COUNT of field '" + f.name + "' must be an integer in [1, 1048576], found " + quoted(h.counts[i]));
+      }
+    }
+    return f;
+  }
+
+  // header_'s fields, their offsets in a record, the record size and the indices of x, y, z and
+  // intensity (x, y and z required, each of the four a single value).
+  void read_fields(const HeaderLines& h) {
     std::size_t offset = 0;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      PcdField f;
-      f.name = names[i];
-      std::uint64_t size = 0;
-      if (!detail::parse_uint64(sizes[i], size) || (size != 1 && size != 2 && size != 4 && size != 8)) {
-        fail("PCD header: SIZE of field '" + f.name + "' must be 1, 2, 4 or 8, found " + quoted(sizes[i]));
-      }
-      f.size = static_cast<int>(size);
-      if (types[i] == "F") {
-        if (size != 4 && size != 8) fail("PCD header: float field '" + f.name + "' must have SIZE 4 or 8");
-        f.kind = detail::ScalarKind::kFloat;
-      } else if (types[i] == "I") {
-        f.kind = detail::ScalarKind::kSigned;
-      } else if (types[i] == "U") {
-        f.kind = detail::ScalarKind::kUnsigned;
-      } else {
-        fail("PCD header: TYPE of field '" + f.name + "' must be F, I or U, found " + quoted(types[i]));
-      }
-      if (!counts.empty()) {
-        f.count = 0;
-        if (!detail::parse_uint64(counts[i], f.count) || f.count == 0 || f.count > (1u << 20)) {
-          fail("PCD header: COUNT of field '" + f.name + "' must be an integer in [1, 1048576], found " + quoted(counts[i]));
-        }
-      }
+    for (std::size_t i = 0; i < h.names.size(); ++i) {
+      PcdField f = read_field(h, i);
       f.offset = offset;
       offset += static_cast<std::size_t>(f.size) * f.count;
       const int index = static_cast<int>(i);
@@ -178,16 +216,17 @@ class PcdParser {
     for (int i : {header_.x, header_.y, header_.z, header_.intensity}) {
       if (i >= 0 && header_.fields[i].count != 1) fail("PCD header: field '" + header_.fields[i].name + "' must have COUNT 1");
     }
-    if (!have_width && !have_points) fail("PCD header has neither WIDTH nor POINTS");
-    if (have_width) {
-      if (height != 0 && width > std::numeric_limits<std::uint64_t>::max() / height) fail("PCD header: WIDTH * HEIGHT overflows");
-      if (have_points && points != width * height) {
-        fail("PCD header: POINTS " + std::to_string(points) + " but WIDTH * HEIGHT = " + std::to_string(width * height));
-      }
-      header_.points = width * height;
-    } else {
-      header_.points = points;
+  }
+
+  // WIDTH * HEIGHT, which POINTS must equal when both are given; POINTS alone otherwise.
+  std::uint64_t point_count(const HeaderLines& h) const {
+    if (!h.have_width && !h.have_points) fail("PCD header has neither WIDTH nor POINTS");
+    if (!h.have_width) return h.points;
+    if (h.height != 0 && h.width > std::numeric_limits<std::uint64_t>::max() / h.height) fail("PCD header: WIDTH * HEIGHT overflows");
+    if (h.have_points && h.points != h.width * h.height) {
+      fail("PCD header: POINTS " + std::to_string(h.points) + " but WIDTH * HEIGHT = " + std::to_string(h.width * h.height));
     }
+    return h.width * h.height;
   }
 
   void add_point(PointCloud& cloud, const char* record, bool soa, std::size_t index) const {
