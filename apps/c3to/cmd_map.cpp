@@ -175,18 +175,9 @@ std::shared_ptr<FieldSource> make_teacher(const PluginRegistry& registry, const 
   return registry.create<FieldSource>(name, params);
 }
 
-int run_map(const MapOptions& o, const GlobalOptions& global) {
-  PluginRegistry registry;
-  open_plugins(registry, global.plugin_paths);
-  const ClassEntry* entry = registry.find(o.field);
-  if (entry == nullptr || std::string(entry->info.kind) != "field") {
-    throw Error(registry.unknown_class_message("field", o.field));
-  }
-  Params params = Params::defaults(entry->schema, "c3to map --param");
-  params = params_from_assignments(entry->schema, o.field, o.params, params, "--param");
-  if (!param_given(o.params, "max_range")) apply_max_range(params, entry->schema, o.max_range, o.field);
-  // A wrong output name is refused before any work, not after integrating.
-  const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry);
+/// The output's extension must be one the field's own reader takes, and the ranges consistent:
+/// a wrong name is refused before any work, not after integrating.
+void check_output(const MapOptions& o, const FileInspector* inspector) {
   if (const std::vector<std::string> extensions = inspector ? inspector->extensions() : std::vector<std::string>{};
       !extensions.empty()) {
     const std::string ext = io::format_extension(o.output);
@@ -200,51 +191,145 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   if (o.max_range > 0.0 && o.max_range <= o.min_range) {
     throw Error("--max-range " + number_text(o.max_range) + " must be greater than --min-range " + number_text(o.min_range));
   }
+}
 
-  PointCloud cloud;
-  Aabb extent;
-  std::optional<Pose> viewpoint;
-  const bool scan = !is_mesh(o.input) && !is_octomap(o.input);
-  if (is_octomap(o.input)) {
-    double resolution = 0.0;
-    cloud = octomap_points(o.input, resolution);
-    std::cerr << o.input << ": " << cloud.size() << " occupied voxels of " << resolution
-              << " m taken as points (its free space is not carried over)\n";
-    for (const char* key : {"resolution", "voxel_size"}) {
-      const ParamSpec* spec = entry->schema.find(key);
-      if (spec != nullptr && spec->type == ParamType::kDouble && params.real(key) < resolution * (1.0 - 1e-6)) {
-        std::cerr << "note: the field's " << key << " " << params.real(key) << " m is finer than the map's voxels: a "
-                  << "surface comes out with gaps between their centres; --param " << key << "=" << resolution
-                  << " matches them\n";
-      }
+/// An OctoMap's occupied voxels as points, with a note when the field's resolution is finer.
+PointCloud octomap_input(const MapOptions& o, const ClassEntry& entry, const Params& params) {
+  double resolution = 0.0;
+  PointCloud cloud = octomap_points(o.input, resolution);
+  std::cerr << o.input << ": " << cloud.size() << " occupied voxels of " << resolution
+            << " m taken as points (its free space is not carried over)\n";
+  for (const char* key : {"resolution", "voxel_size"}) {
+    const ParamSpec* spec = entry.schema.find(key);
+    if (spec != nullptr && spec->type == ParamType::kDouble && params.real(key) < resolution * (1.0 - 1e-6)) {
+      std::cerr << "note: the field's " << key << " " << params.real(key) << " m is finer than the map's voxels: a "
+                << "surface comes out with gaps between their centres; --param " << key << "=" << resolution
+                << " matches them\n";
     }
-  } else if (is_mesh(o.input)) {
-    const io::TriangleMesh mesh = io::read_mesh(o.input);
-    const double spacing = o.mesh_spacing > 0 ? o.mesh_spacing
-                           : params.has("resolution") && entry->schema.find("resolution")->type == ParamType::kDouble
-                               ? 0.5 * params.real("resolution")
-                               : 0.05;
-    cloud = io::sample_mesh_surface(mesh, spacing);
-    std::cerr << o.input << ": " << mesh.triangles.size() << " triangles sampled into " << cloud.size()
-              << " points at " << spacing << " m\n";
-  } else {
-    cloud = io::read_point_cloud(o.input, &viewpoint);
   }
-  for (const Vec3& p : cloud.points)
+  return cloud;
+}
+
+/// A mesh's surface sampled at --mesh-spacing (default: half the field's resolution, else 0.05 m).
+PointCloud mesh_input(const MapOptions& o, const ClassEntry& entry, const Params& params) {
+  const io::TriangleMesh mesh = io::read_mesh(o.input);
+  const double spacing = o.mesh_spacing > 0 ? o.mesh_spacing
+                         : params.has("resolution") && entry.schema.find("resolution")->type == ParamType::kDouble
+                             ? 0.5 * params.real("resolution")
+                             : 0.05;
+  PointCloud cloud = io::sample_mesh_surface(mesh, spacing);
+  std::cerr << o.input << ": " << mesh.triangles.size() << " triangles sampled into " << cloud.size()
+            << " points at " << spacing << " m\n";
+  return cloud;
+}
+
+/// The points to map, read from the input by its kind.
+struct MapInput {
+  PointCloud cloud;
+  std::optional<Pose> viewpoint;  ///< a PCD's VIEWPOINT
+  bool scan = false;              ///< a sensor's cloud (not a mesh's or an OctoMap's points)
+};
+
+MapInput read_input(const MapOptions& o, const ClassEntry& entry, const Params& params) {
+  MapInput in;
+  in.scan = !is_mesh(o.input) && !is_octomap(o.input);
+  if (is_octomap(o.input)) {
+    in.cloud = octomap_input(o, entry, params);
+  } else if (is_mesh(o.input)) {
+    in.cloud = mesh_input(o, entry, params);
+  } else {
+    in.cloud = io::read_point_cloud(o.input, &in.viewpoint);
+  }
+  return in;
+}
+
+/// Where rays are cast from: --sensor, else a PCD's VIEWPOINT, else the centre of the cloud's
+/// measured points.
+std::vector<Vec3> sensor_positions(const MapOptions& o, const MapInput& in) {
+  Aabb extent;
+  for (const Vec3& p : in.cloud.points)
     if (p.allFinite() && p.cwiseAbs().maxCoeff() <= kAbsurdCoordinate) extent.extend(p);
   if (extent.empty()) throw Error(o.input + ": no finite points to map");
 
   std::vector<Vec3> sensors;
   if (o.sensor.size() % 3 != 0) throw Error("--sensor takes x y z (three numbers per sensor position)");
   for (std::size_t i = 0; i < o.sensor.size(); i += 3) sensors.emplace_back(o.sensor[i], o.sensor[i + 1], o.sensor[i + 2]);
-  if (sensors.empty() && viewpoint) {
-    sensors.push_back(viewpoint->position);
-    std::cerr << o.input << ": rays cast from the PCD VIEWPOINT [" << viewpoint->position.transpose() << "]\n";
+  if (sensors.empty() && in.viewpoint) {
+    sensors.push_back(in.viewpoint->position);
+    std::cerr << o.input << ": rays cast from the PCD VIEWPOINT [" << in.viewpoint->position.transpose() << "]\n";
   } else if (sensors.empty()) {
     sensors.push_back(extent.centre());
     std::cerr << o.input << ": no --sensor and no PCD VIEWPOINT: rays cast from the cloud's centre ["
               << extent.centre().transpose() << "]\n";
   }
+  return sensors;
+}
+
+/// One line per sensor position: what the input check and the field dropped.
+void report_integration(const MapOptions& o, const Params& params, const Vec3& sensor, std::size_t points,
+                        const CloudCheck& c, const IntegrationReport& r) {
+  std::cerr << "integrated " << r.points_used << " of " << points << " points from [" << sensor.transpose()
+            << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
+            << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0) (a LiDAR driver's no-return; clouds only), " << c.too_close << " closer than --min-range "
+            << o.min_range << " m, " << c.too_far << " farther than --max-range"
+            << (o.max_range > 0 ? " " + number_text(o.max_range) + " m" : " (none)") << "; the field dropped "
+            << r.points_rejected_too_close << " closer than its minimum range, " << r.points_rejected_too_far
+            << " beyond its maximum range, " << r.points_rejected_outside_bounds << " outside its bounds, "
+            << r.points_rejected_non_finite << " non-finite and " << r.points_rejected_capacity
+            << " over its memory cap\n";
+  if (r.points_rejected_too_far > 0 && o.max_range <= 0.0 && !param_given(o.params, "max_range") &&
+      params.has("max_range")) {
+    std::cerr << "note: " << o.field << "'s own max_range is " << params.real("max_range")
+              << " m; --max-range M (or --param max_range=M) keeps points up to M m\n";
+  }
+}
+
+/// Integrates the checked cloud once from each sensor position; returns the points the field used.
+std::size_t integrate(MapUpdater& updater, const MapOptions& o, const Params& params, const MapInput& in,
+                      const std::vector<Vec3>& sensors) {
+  std::size_t used = 0;
+  for (const Vec3& s : sensors) {
+    Pose pose;
+    pose.position = s;
+    CloudCheck c;
+    const PointCloud checked = check_cloud(in.cloud, s, o.min_range, o.max_range, in.scan, c);
+    const IntegrationReport r = updater.integrate(checked, pose);
+    used += r.points_used;
+    report_integration(o, params, s, in.cloud.size(), c, r);
+  }
+  updater.wait_until_current();
+  return used;
+}
+
+/// Saves the map; what was written must read back with the plugin's own reader, as `c3to info`
+/// and the field would read it: a file that does not is removed.
+void save_map(FieldSource& source, const std::string& output, const FileInspector* inspector) {
+  source.save(output);
+  if (!inspector) return;
+  try {
+    inspector->inspect(output);
+  } catch (const Error& e) {
+    std::error_code ignored;
+    std::filesystem::remove(output, ignored);
+    throw Error(output + ": the saved map does not read back (" + e.what() + "); removed");
+  }
+}
+
+int run_map(const MapOptions& o, const GlobalOptions& global) {
+  PluginRegistry registry;
+  open_plugins(registry, global.plugin_paths);
+  const ClassEntry* entry = registry.find(o.field);
+  if (entry == nullptr || std::string(entry->info.kind) != "field") {
+    throw Error(registry.unknown_class_message("field", o.field));
+  }
+  Params params = Params::defaults(entry->schema, "c3to map --param");
+  params = params_from_assignments(entry->schema, o.field, o.params, params, "--param");
+  if (!param_given(o.params, "max_range")) apply_max_range(params, entry->schema, o.max_range, o.field);
+  const std::unique_ptr<FileInspector> inspector = map_inspector(registry, *entry);
+  check_output(o, inspector.get());
+
+  const MapInput in = read_input(o, *entry, params);
+  const std::vector<Vec3> sensors = sensor_positions(o, in);
 
   std::shared_ptr<FieldSource> source = registry.create<FieldSource>(o.field, params);
   MapUpdater* updater = source->map_updater();
@@ -252,48 +337,14 @@ int run_map(const MapOptions& o, const GlobalOptions& global) {
   if (!o.teacher.empty()) source->set_teacher(make_teacher(registry, o.teacher, params, o.max_range));
   updater->set_publishing(false);  // the map is saved, not queried: no distance transform for it
   const FieldPtr before = source->snapshot();
-  std::size_t used = 0;
-  for (const Vec3& s : sensors) {
-    Pose pose;
-    pose.position = s;
-    CloudCheck c;
-    const PointCloud checked = check_cloud(cloud, s, o.min_range, o.max_range, scan, c);
-    const IntegrationReport r = updater->integrate(checked, pose);
-    used += r.points_used;
-    std::cerr << "integrated " << r.points_used << " of " << cloud.size() << " points from [" << s.transpose()
-              << "] in " << r.time_ms << " ms; dropped " << c.non_finite << " non-finite, " << c.absurd
-              << " beyond +-1e6 m, " << c.at_origin << " at (0,0,0) (a LiDAR driver's no-return; clouds only), " << c.too_close << " closer than --min-range "
-              << o.min_range << " m, " << c.too_far << " farther than --max-range"
-              << (o.max_range > 0 ? " " + number_text(o.max_range) + " m" : " (none)") << "; the field dropped "
-              << r.points_rejected_too_close << " closer than its minimum range, " << r.points_rejected_too_far
-              << " beyond its maximum range, " << r.points_rejected_outside_bounds << " outside its bounds, "
-              << r.points_rejected_non_finite << " non-finite and " << r.points_rejected_capacity
-              << " over its memory cap\n";
-    if (r.points_rejected_too_far > 0 && o.max_range <= 0.0 && !param_given(o.params, "max_range") &&
-        params.has("max_range")) {
-      std::cerr << "note: " << o.field << "'s own max_range is " << params.real("max_range")
-                << " m; --max-range M (or --param max_range=M) keeps points up to M m\n";
-    }
-  }
-  updater->wait_until_current();
+  const std::size_t used = integrate(*updater, o, params, in, sensors);
   // A map of no point would be saved as a file that its own reader calls corrupt (an empty
   // octree): said here instead, and nothing is written.
   if (used == 0) {
-    throw Error(o.input + ": none of its " + std::to_string(cloud.size()) +
+    throw Error(o.input + ": none of its " + std::to_string(in.cloud.size()) +
                 " points was integrated (see the counts above): no map to save to " + o.output);
   }
-  source->save(o.output);
-  // What was written must read back with the plugin's own reader, as `c3to info` and the field
-  // would read it; a file that does not is removed.
-  if (inspector) {
-    try {
-      inspector->inspect(o.output);
-    } catch (const Error& e) {
-      std::error_code ignored;
-      std::filesystem::remove(o.output, ignored);
-      throw Error(o.output + ": the saved map does not read back (" + e.what() + "); removed");
-    }
-  }
+  save_map(*source, o.output, inspector.get());
   // A field that publishes anyway (the SIREN's training rounds) describes what it saved.
   if (const FieldPtr after = source->snapshot(); after && (!before || after->revision() != before->revision())) {
     std::cout << after->describe() << "\n";
