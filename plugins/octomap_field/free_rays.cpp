@@ -1,13 +1,13 @@
 #include "free_rays.hpp"
 
+#include "octomap_point.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 
 namespace c3to::octomap_field {
 namespace {
-
-octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
 
 /// Per-voxel state of one scan's free rays over the key box they span: a dense array when the
 /// box is small enough (a flight's scan at 10 m range: a few million voxels), else a hash map.

@@ -24,25 +24,26 @@
 // a cell is an obstacle when any occupied voxel lies in it, free only when all of it was
 // observed free, unknown otherwise; its free distances are lower bounds (see publish()).
 
+#include "cell_edt.hpp"
 #include "edt_grid.hpp"
-#include <c3to/timing.hpp>
+#include "edt_plan.hpp"
 #include "free_rays.hpp"
 #include "inside_distance.hpp"
 #include "octomap_options.hpp"
 #include "octree_io/octree_file.hpp"
 #include "octree_inspector.hpp"
+#include "octomap_point.hpp"
 #include "octree_level.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
+#include <c3to/timing.hpp>
 
-#include <dynamicEDT3D/dynamicEDT3D.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -52,65 +53,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-octomap::point3d to_octomap(const Vec3& v) { return octomap::point3d(float(v.x()), float(v.y()), float(v.z())); }
-
-/// Bytes DynamicEDT3D allocates for a grid: one cell record (distance, closest obstacle,
-/// squared distance, queue state) and one occupancy flag per cell, plus its row pointers.
-std::size_t edt_library_bytes(const Eigen::Vector3i& n) {
-  constexpr std::size_t kCellRecord = sizeof(float) + 4 * sizeof(int) + sizeof(char) + sizeof(bool);
-  const std::size_t cells = std::size_t(n.x()) * n.y() * n.z();
-  const std::size_t rows = std::size_t(n.x()) * n.y();
-  return cells * (((kCellRecord + 3) / 4) * 4 + sizeof(bool)) + rows * 2 * sizeof(void*) + n.x() * 2 * sizeof(void*);
-}
-
-/// DynamicEDT3D over a grid whose obstacle cells the plugin sets: the octree's voxels, or the
-/// cells of a coarser level (octree_level.hpp). Distances are in cells, between cell centres.
-class CellEdt : private DynamicEDT3D {
- public:
-  /// `obstacle(i)` says whether cell i (x fastest) is an obstacle; distances saturate near
-  /// `max_distance_cells` (DynamicEDTOctomap's rounding of its maximum distance).
-  template <class IsObstacle>
-  CellEdt(double max_distance_cells, const EdtGridLayout& layout, IsObstacle obstacle)
-      : DynamicEDT3D(int(max_distance_cells + 1) * int(max_distance_cells + 1)) {
-    const Eigen::Vector3i& n = layout.size;
-    initializeEmpty(n.x(), n.y(), n.z(), false);
-    for (int z = 0; z < n.z(); ++z)
-      for (int y = 0; y < n.y(); ++y)
-        for (int x = 0; x < n.x(); ++x) {
-          if (!obstacle(layout.index(x, y, z))) continue;
-          // As DynamicEDTOctomap initialises: an obstacle whose 26 neighbours are all obstacles
-          // is its own nearest obstacle and needs no queueing (most of an unknown-as-occupied
-          // margin). A cell on the grid's faces is always queued.
-          bool surrounded = x > 0 && y > 0 && z > 0 && x < n.x() - 1 && y < n.y() - 1 && z < n.z() - 1;
-          for (int dz = -1; surrounded && dz <= 1; ++dz)
-            for (int dy = -1; surrounded && dy <= 1; ++dy)
-              for (int dx = -1; surrounded && dx <= 1; ++dx)
-                if (!obstacle(layout.index(x + dx, y + dy, z + dz))) surrounded = false;
-          if (surrounded) {
-            dataCell& c = data[x][y][z];
-            c.obstX = x;
-            c.obstY = y;
-            c.obstZ = z;
-            c.sqdist = 0;
-            c.dist = 0.0f;
-            c.queueing = fwProcessed;
-            c.needsRaise = false;
-          } else {
-            setObstacle(x, y, z);
-          }
-        }
-  }
-
-  /// Makes the cell an obstacle or free (it must be the other now).
-  void set(int x, int y, int z, bool obstacle) {
-    if (obstacle) setObstacle(x, y, z);
-    else removeObstacle(x, y, z);
-  }
-  void update() { DynamicEDT3D::update(true); }
-  /// Distance in cells from cell (x, y, z)'s centre to the nearest obstacle cell's centre.
-  float distance(int x, int y, int z) const { return data[x][y][z].dist; }
-};
-
 class OctomapFieldSource final : public FieldSource, public MapUpdater {
  public:
   static void declare(ParamSchema& s) { octomap_options().declare(s); }
@@ -118,25 +60,22 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   explicit OctomapFieldSource(const Params& p) : OctomapFieldSource(read_octomap_options(p), p.origin()) {}
 
   OctomapFieldSource(const OctomapOptions& o, std::string origin)
-      : origin_(std::move(origin)),
+      : limits_{o.max_distance, o.rolling_margin, o.max_edt_memory_mb * 1024.0 * 1024.0, std::move(origin), ""},
         policy_(o.unknown_space),
         unknown_distance_(o.unknown_distance),
         unknown_margin_(o.unknown_margin),
         unknown_max_distance_(o.unknown_max_distance),
-        max_distance_(o.max_distance),
         max_range_(o.max_range),
         min_range_(o.min_range),
         discretize_(o.discretize),
-        free_rays_(o.free_rays),
-        memory_limit_(o.max_edt_memory_mb * 1024.0 * 1024.0),
-        rolling_margin_(o.rolling_margin) {
+        free_rays_(o.free_rays) {
     const auto start = Clock::now();
     if (!o.map_file.empty()) {
       tree_ = octree_io::load_octree(o.map_file);
-      source_ = o.map_file;
+      limits_.source = o.map_file;
     } else {
       tree_ = std::make_unique<octomap::OcTree>(o.resolution);
-      source_ = "new map";
+      limits_.source = "new map";
     }
     load_ms_ = ms_since(start);
     tree_->setProbHit(o.prob_hit);
@@ -150,7 +89,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       if (tree_->size() == 0) return;  // no EDT until the first cloud arrives
       // The same margin as a map built from clouds: obstacles at the map's edge are seen from
       // max_distance away, and a point beyond the margin is truly farther than max_distance.
-      rebuild_edt(map_bounds(max_distance_), false);
+      rebuild_edt(map_bounds(limits_.max_distance), false);
     } else {
       fixed_bounds_ = Aabb{o.bounds_min, o.bounds_max};
       rebuild_edt(fixed_bounds_, false);
@@ -258,7 +197,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   void set_region_of_interest(const Aabb& region) override {
     if (!region.min.allFinite() || !region.max.allFinite() || region.empty()) {
       std::ostringstream s;
-      s << origin_ << ": region of interest [" << region.min.transpose() << "] .. [" << region.max.transpose()
+      s << limits_.origin << ": region of interest [" << region.min.transpose() << "] .. [" << region.max.transpose()
         << "] must be a finite box with min <= max";
       throw Error(s.str());
     }
@@ -282,37 +221,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
  private:
-  /// The cells an EDT would compute: `layout` (served cells and pad), at `level` of the octree.
-  struct EdtPlan {
-    int level = 0;
-    EdtGridLayout layout;
-    int pad = 0;            ///< cells computed beyond the served box on every side
-    std::size_t bytes = 0;  ///< edt_bytes(layout, level)
-  };
-
   /// The box of the map's known voxels, grown by `pad` on every side.
   Aabb map_bounds(double pad = 0.0) const {
     double x0, y0, z0, x1, y1, z1;
     tree_->getMetricMin(x0, y0, z0);
     tree_->getMetricMax(x1, y1, z1);
     return Aabb{Vec3(x0, y0, z0) - Vec3::Constant(pad), Vec3(x1, y1, z1) + Vec3::Constant(pad)};
-  }
-
-  /// The library's grid, the cell states, the inside transform's obstacle flags and squared
-  /// distances while a snapshot is built, two snapshot copies (the published one, and the next)
-  /// and, above level 0, the observed volume per cell while the cells are classified.
-  static std::size_t edt_bytes(const EdtGridLayout& layout, int level) {
-    const std::size_t cells = layout.cells();
-    return edt_library_bytes(layout.size) + cells * sizeof(CellState) + cells * (1 + sizeof(float)) +
-           2 * cells * (sizeof(float) + 1) + (level > 0 ? cells * sizeof(std::uint32_t) : 0);
-  }
-
-  static double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
-  /// Bytes in MiB for messages: whole MiB, one decimal below 10 (every message rounds alike).
-  static std::string mib_text(std::size_t bytes) {
-    char text[32];
-    std::snprintf(text, sizeof(text), mib(double(bytes)) < 10.0 ? "%.1f" : "%.0f", mib(double(bytes)));
-    return text;
   }
 
   /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
@@ -336,7 +250,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     } else {
       // The map grew past the box that follows it (or there was none yet): a new EDT, with room
       // to grow by max_distance before the next rebuild.
-      rebuild_edt(fixed_bounds_.empty() ? map_bounds(max_distance_) : fixed_bounds_, false);
+      rebuild_edt(fixed_bounds_.empty() ? map_bounds(limits_.max_distance) : fixed_bounds_, false);
     }
   }
 
@@ -346,16 +260,6 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     grid.min.array() -= 0.25 * layout_.resolution;
     grid.max.array() += 0.25 * layout_.resolution;
     return grid.contains(box.min) && grid.contains(box.max);
-  }
-
-  octomap::OcTreeKey key_of(const Vec3& p, const char* which) const {
-    octomap::OcTreeKey key;
-    if (!tree_->coordToKeyChecked(to_octomap(p), key)) {
-      std::ostringstream s;
-      s << origin_ << ": EDT " << which << " corner [" << p.transpose() << "] lies outside the octree's range";
-      throw Error(s.str());
-    }
-    return key;
   }
 
   /// Half the edge of the cube, centred on the origin, that the octree's 16-bit keys address
@@ -369,91 +273,22 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     return tree_->coordToKeyChecked(to_octomap(p), key);
   }
 
-  bool rolling() const { return rolling_margin_ > 0.0; }
-
-  /// The coarsest level an EDT may use: cells no larger than max_distance (a coarser cell would
-  /// saturate every free distance) and at most kMaxCellLevel.
-  int coarsest_level() const {
-    int level = 0;
-    while (level < kMaxCellLevel && tree_->getResolution() * double(2 << level) <= max_distance_ * (1.0 + 1e-9)) ++level;
-    return level;
-  }
-
-  /// The cells of an EDT at `level`. A fixed box (bounds or the map's box) is served as given;
-  /// around a region of interest the served box is the region grown by rolling_margin plus a
-  /// cell, computed with a pad of max_distance plus a cell (a served cell's nearest obstacle, or
-  /// free cell inside, closer than the saturation distance lies in the computed box).
-  EdtPlan plan_edt(const Aabb& box, int level, bool around_region) const {
-    EdtPlan plan;
-    plan.level = level;
-    const int cell = 1 << level;  // voxels per cell and axis
-    const double res = tree_->getResolution() * cell;
-    Aabb served = box;
-    if (around_region) {
-      served.min.array() -= rolling_margin_ + res;
-      served.max.array() += rolling_margin_ + res;
-      plan.pad = static_cast<int>(std::ceil(max_distance_ / res)) + 1;
-    }
-    // The grid holds every cell that overlaps the box by more than a quarter of its size, so
-    // that a box on cell faces (as a map's own bounds are, at level 0) gets no extra layer.
-    const Vec3 quarter = Vec3::Constant(0.25 * res);
-    const octomap::OcTreeKey lo = key_of(served.min + quarter, "lower"), hi = key_of(served.max - quarter, "upper");
-    const int offset = key_offset(*tree_);
-    plan.layout.resolution = res;
-    for (int a = 0; a < 3; ++a) {
-      // Floor division of lattice indices (negative below the origin) by the cell size.
-      auto cell_of = [&](int key) { return int(std::floor(double(key - offset) / cell)); };
-      const int first = cell_of(lo[a]) - plan.pad, last = std::max(cell_of(hi[a]), cell_of(lo[a])) + plan.pad;
-      if (first * cell + offset < 0 || (last + 1) * cell - 1 + offset > 0xFFFF) {
-        throw Error(origin_ + ": the EDT box (with its pad) reaches beyond the octree's range");
-      }
-      plan.layout.first_voxel[a] = first;
-      plan.layout.size[a] = last - first + 1;
-    }
-    plan.bytes = edt_bytes(plan.layout, level);
-    return plan;
-  }
-
-  /// The finest level whose EDT fits max_edt_memory_mb; a clear error when even the coarsest
-  /// does not.
-  EdtPlan choose_plan(const Aabb& box, bool around_region) const {
-    const EdtPlan fine = plan_edt(box, 0, around_region);
-    if (double(fine.bytes) <= memory_limit_) return fine;
-    const int coarsest = coarsest_level();
-    for (int level = 1; level <= coarsest; ++level) {
-      EdtPlan plan = plan_edt(box, level, around_region);
-      if (double(plan.bytes) <= memory_limit_) return plan;
-    }
-    const EdtPlan last = plan_edt(box, coarsest, around_region);
-    std::ostringstream s;
-    s << origin_ << ": map " << source_ << ": the EDT over [" << box.min.transpose() << "] .. [" << box.max.transpose()
-      << "] at " << fine.layout.resolution << " m needs " << fine.layout.size.x() << " x " << fine.layout.size.y()
-      << " x " << fine.layout.size.z() << " cells, about " << mib_text(fine.bytes)
-      << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_);
-    if (coarsest > 0) {
-      s << ", and so does its coarsest level, " << last.layout.resolution << " m cells (" << (1 << coarsest)
-        << " voxels; cells may not exceed max_distance = " << max_distance_ << " m): " << last.layout.size.x() << " x "
-        << last.layout.size.y() << " x " << last.layout.size.z() << " cells, about "
-        << mib_text(last.bytes) << " MiB";
-    }
-    s << "; shrink " << (around_region ? "rolling_margin" : "bounds_min/bounds_max") << " or raise max_edt_memory_mb";
-    throw Error(s.str());
-  }
+  bool rolling() const { return limits_.rolling_margin > 0.0; }
 
   /// Computes the EDT over `box` (around_region: the rolling box around a region of interest,
   /// see plan_edt) at the finest level that fits the memory limit, and publishes it.
   void rebuild_edt(const Aabb& box, bool around_region) {
     const auto start = Clock::now();
-    const EdtPlan plan = choose_plan(box, around_region);
-    fine_bytes_ = plan_edt(box, 0, around_region).bytes;
+    const EdtPlan plan = choose_plan(*tree_, limits_, box, around_region);
+    fine_bytes_ = plan_edt(*tree_, limits_, box, 0, around_region).bytes;
     if (plan.level > 0 && (plan.level != level_ || edt_builds_ == 0)) {
       spdlog::warn("{}: map {}: the EDT at the map's {} m would need {} MiB, more than max_edt_memory_mb = {}; "
                    "serving it at {} m ({} voxels per cell side, {} MiB): a cell holding any occupied voxel "
                    "is an obstacle, one not observed entirely free is unknown",
-                   origin_, source_, tree_->getResolution(), mib_text(fine_bytes_), mib(memory_limit_),
+                   limits_.origin, limits_.source, tree_->getResolution(), mib_text(fine_bytes_), mib(limits_.memory_limit),
                    plan.layout.resolution, 1 << plan.level, mib_text(plan.bytes));
     } else if (plan.level == 0 && level_ > 0) {
-      spdlog::info("{}: map {}: the EDT is back at the map's {} m", origin_, source_, tree_->getResolution());
+      spdlog::info("{}: map {}: the EDT is back at the map's {} m", limits_.origin, limits_.source, tree_->getResolution());
     }
     edt_.reset();  // free the old grid before allocating the new one
     state_.clear();
@@ -465,7 +300,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     served_.first_voxel.array() += pad_;
     served_.size.array() -= 2 * pad_;
     state_ = classify_cells(*tree_, level_, layout_.first_voxel, layout_.size);
-    edt_ = std::make_unique<CellEdt>(max_distance_ / layout_.resolution, layout_,
+    edt_ = std::make_unique<CellEdt>(limits_.max_distance / layout_.resolution, layout_,
                                      [&](std::size_t i) { return is_obstacle(state_[i]); });
     // The grid was read from the whole tree: from now on only changes matter.
     tree_->enableChangeDetection(true);
@@ -514,7 +349,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
   void publish() {
     const Eigen::Vector3i& n = layout_.size;
-    const float res = float(layout_.resolution), half = 0.5f * res, cap = float(max_distance_);
+    const float res = float(layout_.resolution), half = 0.5f * res, cap = float(limits_.max_distance);
     // What a free cell reads: its centre's distance to the nearest obstacle cell centre less
     // free_offset. A voxel of the map is all obstacle, so half a voxel gives the distance to its
     // faces. A coarser cell may hold a single occupied voxel in its corner nearest to the query,
@@ -545,22 +380,22 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     if (pad_ > 0) crop_to_served(distance, known);
     ++revision_;
     std::ostringstream s;
-    s << "octomap_field: " << source_ << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
+    s << "octomap_field: " << limits_.source << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
       << " leaves; EDT " << n.x() << " x " << n.y() << " x " << n.z() << " cells";
     if (level_ > 0) {
       s << " of " << layout_.resolution << " m, coarser than the map (" << (1 << level_)
         << " voxels per cell side: the EDT at " << tree_->getResolution() << " m would need about "
-        << mib_text(fine_bytes_) << " MiB, more than max_edt_memory_mb = " << mib(memory_limit_)
+        << mib_text(fine_bytes_) << " MiB, more than max_edt_memory_mb = " << mib(limits_.memory_limit)
         << "; free distances less half a cell diagonal)";
     }
     if (following_region_) {
-      s << " (rolling, margin " << rolling_margin_ << " m) serving " << served_.size.x() << " x " << served_.size.y()
+      s << " (rolling, margin " << limits_.rolling_margin << " m) serving " << served_.size.x() << " x " << served_.size.y()
         << " x " << served_.size.z();
     } else if (rolling()) {
-      s << " (rolling, margin " << rolling_margin_ << " m, no region of interest yet: the whole map)";
+      s << " (rolling, margin " << limits_.rolling_margin << " m, no region of interest yet: the whole map)";
     }
     s << " over [" << served_.bounds().min.transpose() << "] .. [" << served_.bounds().max.transpose()
-      << "], max distance " << max_distance_ << " m, unknown space "
+      << "], max distance " << limits_.max_distance << " m, unknown space "
       << (policy_ == UnknownPolicy::kOccupied ? "occupied" : policy_ == UnknownPolicy::kFree ? "free" : "fixed");
     if (policy_ == UnknownPolicy::kFree && unknown_margin_ > 0.0) s << " less a " << unknown_margin_ << " m margin";
     if (policy_ == UnknownPolicy::kFree && std::isfinite(unknown_max_distance_))
@@ -589,19 +424,15 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     known = std::move(k);
   }
 
-  std::string origin_;
-  std::string source_;
+  EdtLimits limits_;  ///< the EDT's settings, its parameters' origin and the map's source
   UnknownPolicy policy_;
   double unknown_distance_;
   double unknown_margin_;
   double unknown_max_distance_;
-  double max_distance_;
   double max_range_;
   double min_range_;
   bool discretize_;
   bool free_rays_;
-  double memory_limit_;
-  double rolling_margin_;  ///< > 0: the EDT box follows the region of interest
   bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it
   bool whole_map_stale_ = true;    ///< rolling, before any region: the tree changed since the last EDT update
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
