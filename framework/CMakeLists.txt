@@ -51,7 +51,8 @@ install(TARGETS c3to_framework EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_IN
 
 # c3to_field_conformance: the DistanceField conformance checks (c3to/testing/), for our tests and
 # third-party field plugins (c3to_add_field_conformance_test() in C3toFieldConformance.cmake).
-add_library(c3to_field_conformance SHARED testing/field_conformance.cpp)
+add_library(c3to_field_conformance SHARED testing/field_conformance.cpp testing/field_checks.cpp testing/probes.cpp
+  testing/standard_world.cpp)
 target_link_libraries(c3to_field_conformance PUBLIC c3to_framework Threads::Threads)
 set_target_properties(c3to_field_conformance PROPERTIES EXPORT_NAME field_conformance VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(c3to::field_conformance ALIAS c3to_field_conformance)
