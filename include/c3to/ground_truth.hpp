@@ -16,6 +16,7 @@
 //   BoxesGroundTruth     axis-aligned boxes, e.g. the occupied leaves of an OctoMap: rays
 //                        through Embree; distance exact outside the union of boxes, and inside it
 //                        the most negative box distance (a lower bound on the depth).
+//                        The mesh and the boxes share one implementation, EmbreeGroundTruth.
 //
 // Files (load_ground_truth): a world YAML (`world:` list, see world.hpp), a mesh in any format
 // io::read_mesh reads (with scale and transform), or an OctoMap .bt/.ot (occupied leaves become
@@ -113,48 +114,49 @@ class UnionGroundTruth final : public GroundTruth {
 /// Internal Embree scene shared by the mesh and box ground truths (defined in framework/sim/).
 class EmbreeScene;
 
-/// A triangle mesh. Distances are exact to the nearest triangle; the sign is negative where a
-/// ray from the point crosses the surface an odd number of times (a majority over three skewed
-/// directions, so a ray through an edge does not flip it). A mesh may be several closed parts
-/// that touch face to face (walls meeting a floor); parts must not overlap, since a point inside
-/// two parts counts as outside. For an open mesh (a single wall, a terrain) the sign is
-/// meaningful only where the surface encloses space.
-class MeshGroundTruth final : public GroundTruth {
+/// Solids in an Embree scene, one implementation for both kinds: a triangle mesh
+/// (MeshGroundTruth) or a union of axis-aligned boxes (BoxesGroundTruth). A ray starting inside a
+/// solid hits at range 0.
+class EmbreeGroundTruth : public GroundTruth {
  public:
-  /// Throws c3to::Error for a mesh without triangles, a non-finite vertex or an index out of
-  /// range; `origin` (the file name) prefixes the message.
-  MeshGroundTruth(const io::TriangleMesh& mesh, const std::string& origin = "mesh");
-  ~MeshGroundTruth() override;
+  ~EmbreeGroundTruth() override;
   void distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient = nullptr) const override;
   using GroundTruth::distance;
   bool cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const override;
   void cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const override;
   Aabb bounds() const override;
+  /// "mesh ORIGIN: N triangles, X x Y x Z m" or "boxes ORIGIN: N boxes, X x Y x Z m".
   std::string describe() const override;
-  std::size_t triangle_count() const;
+  std::size_t triangle_count() const;  ///< a mesh's triangles (0 for boxes)
+  std::size_t box_count() const;       ///< the boxes (0 for a mesh)
+
+ protected:
+  EmbreeGroundTruth(std::unique_ptr<EmbreeScene> scene, std::string origin);
 
  private:
   std::unique_ptr<EmbreeScene> scene_;
   std::string origin_;
 };
 
-/// A union of axis-aligned boxes (an OctoMap's occupied leaves, a voxel model).
-class BoxesGroundTruth final : public GroundTruth {
+/// A triangle mesh. Distances are exact to the nearest triangle; the sign is negative where a
+/// ray from the point crosses the surface an odd number of times (a majority over three skewed
+/// directions, so a ray through an edge does not flip it). A mesh may be several closed parts
+/// that touch face to face (walls meeting a floor); parts must not overlap, since a point inside
+/// two parts counts as outside. For an open mesh (a single wall, a terrain) the sign is
+/// meaningful only where the surface encloses space.
+class MeshGroundTruth final : public EmbreeGroundTruth {
+ public:
+  /// Throws c3to::Error for a mesh without triangles, a non-finite vertex or an index out of
+  /// range; `origin` (the file name) prefixes the message.
+  MeshGroundTruth(const io::TriangleMesh& mesh, const std::string& origin = "mesh");
+};
+
+/// A union of axis-aligned boxes (an OctoMap's occupied leaves, a voxel model): distances exact
+/// outside the union, and inside it the most negative box distance.
+class BoxesGroundTruth final : public EmbreeGroundTruth {
  public:
   /// Throws c3to::Error for no box, a non-finite box or one with min > max; `origin` prefixes it.
   BoxesGroundTruth(const std::vector<Aabb>& boxes, const std::string& origin = "boxes");
-  ~BoxesGroundTruth() override;
-  void distance(const Points& points, Eigen::VectorXd& distance, Eigen::Matrix3Xd* gradient = nullptr) const override;
-  using GroundTruth::distance;
-  bool cast_ray(const Vec3& origin, const Vec3& direction, double max_range, double* range) const override;
-  void cast_rays(const Vec3& origin, const Points& directions, double max_range, Eigen::VectorXd& ranges) const override;
-  Aabb bounds() const override;
-  std::string describe() const override;
-  std::size_t box_count() const;
-
- private:
-  std::unique_ptr<EmbreeScene> scene_;
-  std::string origin_;
 };
 
 /// How a mesh file is placed in the world: p_world = transform * (scale * p_file).
