@@ -5,6 +5,8 @@
 // start beside the obstacles, outside their box, is known space). Explicit bounds_min/bounds_max
 // restore a bounded field whose points outside read kOutside (still with the exact distance).
 
+#include "analytic_options.hpp"
+
 #include <c3to/error.hpp>
 #include <c3to/ground_truth.hpp>
 #include <c3to/plugin.hpp>
@@ -16,26 +18,17 @@ using c3to::Aabb;
 
 class AnalyticFieldSource final : public c3to::FieldSource {
  public:
-  static void declare(c3to::ParamSchema& s) {
-    s.path("world_file", "",
-           "YAML file with a 'world:' list of primitives (a scenario file listing them works); empty (the default) "
-           "with `world` empty too: the ground truth of the scenario planned, flown or benchmarked");
-    s.text("world", "", "the same list as inline YAML text, used when world_file is empty");
-    s.vec3("bounds_min", c3to::Vec3::Zero(),
-           "lower corner of the field's bounds, outside which points read status outside (with the exact distance); "
-           "with bounds_max = bounds_min (the default) the field is unbounded: every finite point reads observed, and "
-           "bounds() reports the primitives' box (planes clipped to +-50 m) for sizing grids and slices");
-    s.vec3("bounds_max", c3to::Vec3::Zero(), "upper corner of the field's bounds (see bounds_min)");
-  }
+  static void declare(c3to::ParamSchema& s) { c3to::analytic_field::analytic_options().declare(s); }
 
   AnalyticFieldSource(const c3to::Params& p, const c3to::CreationContext& context) {
+    const c3to::analytic_field::AnalyticOptions o = c3to::analytic_field::analytic_options().read(p);
     c3to::GroundTruthPtr truth = context.ground_truth;
-    if (!p.text("world_file").empty() || !p.text("world").empty()) {
-      const bool from_file = !p.text("world_file").empty();
+    if (!o.world_file.empty() || !o.world.empty()) {
+      const bool from_file = !o.world_file.empty();
       c3to::World world;
       try {
-        world = from_file ? c3to::load_world_file(p.text("world_file"))
-                          : c3to::parse_world(p.text("world"), p.origin() + " parameter 'world'");
+        world = from_file ? c3to::load_world_file(o.world_file)
+                          : c3to::parse_world(o.world, p.origin() + " parameter 'world'");
       } catch (const c3to::Error& e) {
         // A generated scenario's file, named by ${scenario}, lists no world: say what serves it.
         throw c3to::Error(std::string(e.what()) + (from_file ? " (to fly the scenario's own ground truth, generated or "
@@ -45,7 +38,7 @@ class AnalyticFieldSource final : public c3to::FieldSource {
       if (world.primitives().empty()) {
         // Its distance would be +inf everywhere, which no cost term can use.
         throw c3to::Error(p.origin() + ": analytic_field: the world " +
-                          (from_file ? "file " + p.text("world_file") : std::string("parameter")) +
+                          (from_file ? "file " + o.world_file : std::string("parameter")) +
                           " has no primitives (an analytic field needs at least one, e.g. the floor plane); leave "
                           "world_file and world empty to serve the scenario's ground truth, whatever its kind");
       }
@@ -58,7 +51,7 @@ class AnalyticFieldSource final : public c3to::FieldSource {
       throw c3to::Error(p.origin() + ": analytic_field: the scenario's ground truth (" + truth->describe() +
                         ") has no solid, whose distance no cost term could use");
     }
-    Aabb bounds{p.vec3("bounds_min"), p.vec3("bounds_max")};
+    Aabb bounds{o.bounds_min, o.bounds_max};
     const bool bounded = bounds.min != bounds.max;
     if (!bounded) {
       bounds = truth->bounds();
