@@ -254,7 +254,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     }
   }
 
-  /// Whether the grid holds `box` (up to a quarter cell, as plan_edt() rounds).
+  /// Whether the grid holds `box` (up to a quarter cell, as plan_edt() in edt_plan.hpp rounds).
   bool grid_covers(const Aabb& box) const {
     Aabb grid = layout_.bounds();
     grid.min.array() -= 0.25 * layout_.resolution;
@@ -276,7 +276,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   bool rolling() const { return limits_.rolling_margin > 0.0; }
 
   /// Computes the EDT over `box` (around_region: the rolling box around a region of interest,
-  /// see plan_edt) at the finest level that fits the memory limit, and publishes it.
+  /// see plan_edt in edt_plan.hpp) at the finest level that fits the memory limit, and publishes it.
   void rebuild_edt(const Aabb& box, bool around_region) {
     const auto start = Clock::now();
     const EdtPlan plan = choose_plan(*tree_, limits_, box, around_region);
