@@ -116,7 +116,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   if (!o.free_start) check_fixed_start(config, registry);
   const PlanResult result = plan_from_start(planner, scenario, *field, o.free_start);
 
-  const std::vector<TrajectorySample> samples = planner.sample(result, o.samples);
+  const std::vector<TrajectorySample> samples = result.sample(o.samples);
   const Vec3 goal = result.goal.found ? result.goal.goal : result.start;
   // Against the scenario's whole ground truth (its primitives, mesh or OctoMap).
   const GroundTruthPtr truth = scenario.truth();
@@ -124,8 +124,8 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   std::optional<AttemptedTrajectory> attempt;
   std::vector<TrajectorySample> attempt_samples;
   if (!result.success && result.attempted_parameters.size() > 0 && result.attempted_parameters.allFinite()) {
-    attempt_samples = planner.sample(result, result.attempted_parameters, o.samples);
-    attempt = AttemptedTrajectory{planner.coefficients(result, result.attempted_parameters),
+    attempt_samples = result.sample(result.attempted_parameters, o.samples);
+    attempt = AttemptedTrajectory{result.coefficients_of(result.attempted_parameters),
                                   measure(attempt_samples, goal, *truth), attempt_samples.front().velocity,
                                   attempt_samples.front().acceleration};
   }

@@ -318,7 +318,7 @@ class PlannerNode {
     last_status_ = to_string(result.status);
     last_loop_ms_ = result.loop_time_ms;
     if (result.success && result.status == PlanStatus::kOk && result.duration_s > 0.0) {
-      motion_ = std::make_unique<flight::PlannedMotion>(replanner_->planner(), result);
+      motion_ = std::make_unique<flight::PlannedMotion>(result);
       motion_stamp_ = stamp;
       publish(result.duration_s, result, state, *field);
     } else if (!result.success) {

@@ -155,7 +155,7 @@ FlightResult replay(const ReplayOptions& o, const PipelineConfig& config, const 
           plan.braking = true;
         }
         if (pr.duration_s > 0.0 || pr.success) {
-          plan.samples = planner.sample(pr, 41);
+          plan.samples = pr.sample(41);
           double worst = std::numeric_limits<double>::infinity();
           for (const TrajectorySample& s : plan.samples) {
             worst = std::min(worst, ground_truth ? truth->distance(s.position)

@@ -92,7 +92,7 @@ void barrier_sampling(benchmark::State& state, const std::string& scenario_file,
   state.counters["planned_min_m"] = r.validation.min_clearance;
   const Eigen::VectorXd& flown = r.attempted_parameters.size() > 0 ? r.attempted_parameters : r.parameters;
   const Vec3 goal = r.goal.found ? r.goal.goal : r.start;
-  state.counters["truth_min_m"] = measure(planner.sample(r, flown, 401), goal, *scenario.truth()).min_clearance_m;
+  state.counters["truth_min_m"] = measure(r.sample(flown, 401), goal, *scenario.truth()).min_clearance_m;
   const FieldQueryStats& main = r.stages.empty() ? FieldQueryStats{} : r.stages.back().field;
   state.counters["barrier_points"] = main.calls > 0 ? static_cast<double>(main.points) / main.calls : 0.0;
   state.counters["main_iterations"] = r.stages.empty() ? 0 : r.stages.back().summary.iterations;

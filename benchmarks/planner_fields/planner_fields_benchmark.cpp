@@ -144,7 +144,7 @@ void plan_loop(benchmark::State& state, const std::string& field_name, const Set
   // even when it failed, so that a wrong plan shows as low ground-truth clearance.
   PlanResult attempted = last;
   if (attempted.attempted_parameters.size()) attempted.parameters = attempted.attempted_parameters;
-  const TrajectoryMetrics truth = measure(planner.sample(attempted, 401), last.goal.goal, *m.scenario.truth());
+  const TrajectoryMetrics truth = measure(attempted.sample(401), last.goal.goal, *m.scenario.truth());
   state.counters["loop_median_ms"] = median(loop_ms);
   state.counters["cpu_median_ms"] = median(cpu_ms);
   state.counters["success"] = successes / n;

@@ -159,7 +159,7 @@ void BM_NewObstacle(benchmark::State& state) {
     c3to::GlobalPath route;
     for (double y = 0.0; y >= -3.5; y -= 0.5) route.waypoints.emplace_back(0.0, y, 1.5);
     const c3to::PlanResult planned = planner.plan(start, route, *exact_before->snapshot());
-    const c3to::Points planned_path = positions(planner.sample(planned, 101));
+    const c3to::Points planned_path = positions(planned.sample(101));
     const double truth_min = min_along(after, planned_path);
     const double error_before = min_along(*field->snapshot(), planned_path) - truth_min;
     std::printf("# %dx%d, ~%lld samples/step, recent %.2f, %lld steps per round, learning rate %g: before the pillar, mean |f| on its "
@@ -180,7 +180,7 @@ void BM_NewObstacle(benchmark::State& state) {
       // What the vehicle would do with this snapshot: replan (ground-truth clearance of the
       // trajectory it would fly; the hold-position fallback when the plan fails).
       const c3to::PlanResult replan = planner.plan(start, route, *snapshot);
-      const double replan_clearance = min_along(after, positions(planner.sample(replan, 101)));
+      const double replan_clearance = min_along(after, positions(replan.sample(101)));
       std::printf("%d %.2f %.2f %.3f %.3f %s %.3f\n", round, cpu, wall, error, path_error,
                   c3to::to_string(replan.status), replan_clearance);
       if (error <= 0.10 && error_before - path_error >= 0.3 && seen_cpu < 0) {

@@ -85,11 +85,11 @@ class PlanMode final : public BenchMode {
     PlanResult measured = last;
     if (!last.success && measured.attempted_parameters.size()) measured.parameters = measured.attempted_parameters;
     const Vec3 goal = last.goal.found ? last.goal.goal : last.start;
-    const std::vector<TrajectorySample> samples = planner->sample(measured, spec.samples);
+    const std::vector<TrajectorySample> samples = measured.sample(spec.samples);
     bench::TrajectoryQuality quality =
         bench::measure_trajectory(samples, goal, *truth, scenario.scenario.robot_radius, *field, spec);
     bench::store(quality, record);
-    const std::vector<TrajectorySample> view = planner->sample(measured, std::min(spec.samples, 101));
+    const std::vector<TrajectorySample> view = measured.sample(std::min(spec.samples, 101));
     for (const TrajectorySample& t : view) record.trajectory.push_back(t.position);
 
     record.status = to_string(last.status);

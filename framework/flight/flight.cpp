@@ -297,7 +297,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
       record.snapshot_age_s.push_back(plan.snapshot_age_s);
       const PlanResult& pr = plan.result;
       if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
-        auto next = std::make_unique<flight::PlannedMotion>(replanner.planner(), pr);
+        auto next = std::make_unique<flight::PlannedMotion>(pr);
         const VehicleState start = next->at(0.0);
         plan.velocity_jump = (start.velocity - state.velocity).norm();
         plan.acceleration_jump = (start.acceleration - state.acceleration).norm();
@@ -323,7 +323,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         plan.braking = true;
       }
       if (pr.duration_s > 0.0 || pr.success) {
-        plan.samples = replanner.planner().sample(pr, 41);
+        plan.samples = pr.sample(41);
         double worst = std::numeric_limits<double>::infinity();
         Points at(3, static_cast<Eigen::Index>(plan.samples.size()));
         std::vector<double> true_distance(plan.samples.size());

@@ -7,7 +7,7 @@
 namespace c3to::flight {
 
 VehicleState PlannedMotion::at(double t) const {
-  const TrajectorySample s = planner_.sample_at(result_, std::min(t, result_.duration_s));
+  const TrajectorySample s = result_.sample_at(std::min(t, result_.duration_s));
   return {s.position, s.velocity, s.acceleration};
 }
 

@@ -10,11 +10,6 @@
 namespace c3to::flight {
 namespace {
 
-PlannerOptions with_detour_to_via(PlannerOptions options) {
-  options.detour_to_via = true;
-  return options;
-}
-
 constexpr double kAtRestSpeed = 0.05;  // m/s
 
 // The last waypoint of path[first..last] up to which every waypoint is in sight of `from`: the
@@ -50,8 +45,7 @@ Replanner::Replanner(const PipelineConfig& config, const PluginRegistry& registr
     : options_(options),
       robot_radius_(config.robot_radius),
       window_size_(config.local_window_size),
-      planner_(config, registry, planner_options),
-      stuck_planner_(config, registry, with_detour_to_via(planner_options)) {}
+      planner_(config, registry, planner_options) {}
 
 bool Replanner::trajectory_failed(const PlanResult& result) {
   switch (result.status) {
@@ -92,10 +86,11 @@ Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const 
   Replan out;
   out.stuck = options_.detour_to_via_when_stuck > 0 && failed_in_a_row_ >= options_.detour_to_via_when_stuck &&
               state.velocity.norm() < kAtRestSpeed;
-  Planner& planner = out.stuck ? stuck_planner_ : planner_;
-  out.result = guarded_plan(planner, state, path, field, warm, out.guard);
+  PlanRequest request;
+  if (out.stuck) request.detour_to_via = true;
+  out.result = guarded_plan(state, path, field, warm, request, out.guard);
   if (!out.result.success && options_.nearer_goal_attempts > 0 && trajectory_failed(out.result)) {
-    out.result = plan_nearer(planner, state, path, field, warm, std::move(out.result), out.nearer_goal_attempts,
+    out.result = plan_nearer(state, path, field, warm, request, std::move(out.result), out.nearer_goal_attempts,
                              out.guard);
   }
   failed_in_a_row_ = out.result.success ? 0 : failed_in_a_row_ + 1;
@@ -103,8 +98,8 @@ Replan Replanner::plan(const VehicleState& state, const GlobalPath& path, const 
   return out;
 }
 
-PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                                  const DistanceField& field, const WarmStart& warm, PlanResult failed,
+PlanResult Replanner::plan_nearer(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                                  const WarmStart& warm, const PlanRequest& request, PlanResult failed,
                                   int& attempts, GuardCounts& guard) {
   const std::vector<Vec3>& w = path.waypoints;
   const std::size_t nearest = nearest_waypoint(w, state.position);
@@ -135,7 +130,7 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
   for (std::size_t end : ends) {
     nearer.waypoints.assign(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(end) + 1);
     ++attempts;
-    PlanResult result = guarded_plan(planner, state, nearer, field, warm, guard);
+    PlanResult result = guarded_plan(state, nearer, field, warm, request, guard);
     failed.loop_time_ms += result.loop_time_ms;  // the step's cost is every attempt's
     // Only a trajectory wholly in observed space: a nearer goal turns the vehicle harder than the
     // plan it replaces, and where the field only guesses (unknown space read as free, e.g. the
@@ -150,9 +145,9 @@ PlanResult Replanner::plan_nearer(Planner& planner, const VehicleState& state, c
   return failed;
 }
 
-PlanResult Replanner::guarded_plan(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                                   const DistanceField& field, const WarmStart& warm, GuardCounts& counts) const {
-  PlanResult result = planner.plan(state, path, field, warm, guard_.get());
+PlanResult Replanner::guarded_plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                                   const WarmStart& warm, const PlanRequest& request, GuardCounts& counts) {
+  PlanResult result = planner_.plan(state, path, field, warm, guard_.get(), request);
   const Validation& v = result.validation;
   if (guard_ && v.samples > 0 && v.clearance_met != v.planning_field_clearance_met) {
     ++(v.clearance_met ? counts.passes : counts.vetoes);

@@ -28,6 +28,26 @@ std::string cost(double value) { return std::isfinite(value) ? format("%.6e", va
 
 }  // namespace
 
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kAtGoal: return "at_goal";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kStartUnknown: return "start_unknown";
+    case PlanStatus::kStartInCollision: return "start_in_collision";
+    case PlanStatus::kInvalidPath: return "invalid_path";
+    case PlanStatus::kNoWaypointInWindow: return "no_waypoint_in_window";
+    case PlanStatus::kNoSafeGoal: return "no_safe_goal";
+    case PlanStatus::kNonFinite: return "non_finite";
+    case PlanStatus::kSolverFailed: return "solver_failed";
+    case PlanStatus::kInCollision: return "in_collision";
+    case PlanStatus::kEntersUnknown: return "enters_unknown";
+    case PlanStatus::kGoalNotReached: return "goal_not_reached";
+    case PlanStatus::kDynamicLimits: return "dynamic_limits_exceeded";
+  }
+  return "?";
+}
+
 std::string PlanResult::report() const {
   std::ostringstream s;
   s << "\nc3to plan report\n----------------\n";

@@ -25,4 +25,19 @@ double stretch_factor(const SpeedProfile& profile, const TimeScaleLimits& limits
   return f;
 }
 
+double initial_time_scale(double chord_length, const TimeScaleLimits& limits) {
+  return std::max(chord_length, 1e-6) / std::min(limits.nominal_speed, limits.v_max);
+}
+
+bool search_time_scale(double T0, const std::function<bool(double T, int n, double& stretch)>& solve) {
+  double T = T0;
+  for (int n = 1; n <= kMaxTimeScaleSolves; ++n) {
+    double stretch = 1.0;
+    if (!solve(T, n, stretch)) return false;
+    if (stretch <= 1.0) break;
+    T *= 1.02 * stretch;
+  }
+  return true;
+}
+
 }  // namespace c3to::planner

@@ -1,9 +1,11 @@
 #pragma once
 // The plan's one time scale T (t = tau * T): how much longer T must be for a trajectory to fly
 // within the nominal speed and the dynamic limits. The planner starts from T = chord / nominal
-// speed and stretches T by this factor until the trajectory passes (Planner::Impl::fit).
+// speed and stretches T by this factor until the trajectory passes (search_time_scale).
 
 #include "c3to/trajectory.hpp"
+
+#include <functional>
 
 namespace c3to::planner {
 
@@ -30,5 +32,19 @@ SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& 
 /// f = max(1, mean / (1.1 nominal), max_speed / v_max, sqrt(max_acceleration / a_max)).
 /// 1 means the profile passes.
 double stretch_factor(const SpeedProfile& profile, const TimeScaleLimits& limits);
+
+/// Solves per plan while its time scale is stretched.
+constexpr int kMaxTimeScaleSolves = 4;
+
+/// T of a plan's first solve: the waypoint chord (at least 1e-6 m) at the nominal speed, or at
+/// v_max when that is lower.
+double initial_time_scale(double chord_length, const TimeScaleLimits& limits);
+
+/// The series of time scales of one plan: solve(T, n) for T = T0 (n = 1, the solve's number);
+/// while the stretch factor the solve returns through `stretch` exceeds 1, T grows by
+/// 1.02 * stretch (a little beyond: the samples between the profile's may be faster) and the
+/// plan is solved again, at most kMaxTimeScaleSolves times. `solve` returns false to end the
+/// series (a failed solve), and the search then returns false.
+bool search_time_scale(double T0, const std::function<bool(double T, int n, double& stretch)>& solve);
 
 }  // namespace c3to::planner

@@ -22,10 +22,10 @@ class Motion {
   virtual bool braking() const = 0;
 };
 
-/// A successful plan: p(t) = start + p_local(t / T).
+/// A successful plan: p(t) = start + p_local(t / T) (the result samples itself).
 class PlannedMotion final : public Motion {
  public:
-  PlannedMotion(const Planner& planner, PlanResult result) : planner_(planner), result_(std::move(result)) {}
+  explicit PlannedMotion(PlanResult result) : result_(std::move(result)) {}
   VehicleState at(double t) const override;
   double duration() const override { return result_.duration_s; }
   bool braking() const override { return false; }
@@ -34,7 +34,6 @@ class PlannedMotion final : public Motion {
   std::vector<Vec3> remaining_path(double t, double spacing) const;
 
  private:
-  const Planner& planner_;
   PlanResult result_;
 };
 

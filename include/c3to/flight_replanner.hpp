@@ -69,9 +69,6 @@ class Replanner {
   /// tried as for any failed trajectory.
   void set_guard(FieldPtr guard) { guard_ = std::move(guard); }
 
-  /// The main planner (a successful plan's motion samples it: every planner has the same
-  /// trajectory parameterisation).
-  const Planner& planner() const { return planner_; }
   int failed_in_a_row() const { return failed_in_a_row_; }
 
  private:
@@ -80,19 +77,18 @@ class Replanner {
   static bool trajectory_failed(const PlanResult& result);
   /// Plans towards nearer points of `path` than `failed`'s goal; returns the first that succeeds
   /// (or `failed` when none does) and counts the attempts.
-  PlanResult plan_nearer(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                         const DistanceField& field, const WarmStart& warm, PlanResult failed, int& attempts,
+  PlanResult plan_nearer(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                         const WarmStart& warm, const PlanRequest& request, PlanResult failed, int& attempts,
                          GuardCounts& guard);
-  /// planner.plan() validated by the guard field where it observed, the verdicts it changed
+  /// planner_.plan() validated by the guard field where it observed, the verdicts it changed
   /// counted in `counts`.
-  PlanResult guarded_plan(Planner& planner, const VehicleState& state, const GlobalPath& path,
-                          const DistanceField& field, const WarmStart& warm, GuardCounts& counts) const;
+  PlanResult guarded_plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
+                          const WarmStart& warm, const PlanRequest& request, GuardCounts& counts);
 
   FlightOptions options_;
   double robot_radius_;
   Vec3 window_size_;
-  Planner planner_;
-  Planner stuck_planner_;  // detour_to_via on
+  Planner planner_;  // a stuck vehicle's plans ask it for detours that end at their via point
   FieldPtr guard_;
   int failed_in_a_row_ = 0;
   bool replanned_while_stuck_ = false;

@@ -23,10 +23,11 @@
 #include "c3to/trajectory_metrics.hpp"
 #include "c3to/world.hpp"
 
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
-#include <functional>
 #include <vector>
 
 namespace c3to {
@@ -97,7 +98,8 @@ struct PlannerOptions {
   /// waypoints before it, then the via point as the goal). Such a plan is a success that stops
   /// short of the local goal (PlanResult::ends_at_via()): in a receding-horizon flight it can
   /// move the vehicle to where its sensor sees past the obstacle instead of hovering before it
-  /// (FlightOptions::detour_to_via, off by default: see there).
+  /// (FlightOptions::detour_to_via, off by default: see there). The default of the plans whose
+  /// PlanRequest does not say (Planner::plan).
   bool detour_to_via = false;
   /// Metres (default 0.3, >= 0): the clearance a detour's via point keeps beyond robot_radius.
   double detour_clearance = 0.3;
@@ -187,7 +189,7 @@ struct PlanResult {
   double robot_radius = 0.0;            ///< the pipeline's robot_radius used for this plan
   VehicleState start_state;             ///< the state planned from (position = start)
   /// The start constraint of `parameters` (tau units): fixed for plan(VehicleState), free for
-  /// the paper's plan(Vec3). Planner::sample() applies it.
+  /// the paper's plan(Vec3). sample() applies it.
   TrajectoryStart trajectory_start;
   bool warm_started = false;            ///< the first stage began from the previous plan
   /// 0: the trajectory fits the plan's own waypoints; k > 0: it came from the k-th detour
@@ -235,8 +237,35 @@ struct PlanResult {
   double validation_ms = 0.0;
   double loop_time_ms = 0.0; ///< the whole plan() call
 
+  /// The parameterisation with trajectory_start (for `parameters`) and with attempted_start (for
+  /// `attempted_parameters`; the same object when both starts agree): copies the planner made for
+  /// this result (Trajectory::clone), never changed, so that the result samples itself after the
+  /// planner is gone and from any thread. Null in a result no planner made (then sampling throws).
+  std::shared_ptr<const Trajectory> trajectory;
+  std::shared_ptr<const Trajectory> attempted_trajectory;
+
+  /// `count` (>= 2) samples of `parameters`, evenly spaced in tau over [0, 1]; velocities per
+  /// second for the time scale duration_s (1 s when it is not > 0).
+  std::vector<TrajectorySample> sample(int count) const;
+  /// One sample of `parameters` at time t (seconds, clamped to [0, duration_s]).
+  TrajectorySample sample_at(double t) const;
+  /// The same for other parameters on this result's time scale, e.g. attempted_parameters of a
+  /// failed plan: sampled with trajectory_start when their count fits it, else with
+  /// attempted_start (throws c3to::Error when neither fits).
+  std::vector<TrajectorySample> sample(const Eigen::VectorXd& parameters, int count) const;
+  /// The polynomial coefficients of `parameters` (as sample() picks their start constraint), as
+  /// Trajectory::coefficients gives them; coefficients_of(parameters) is `coefficients`.
+  std::vector<std::vector<double>> coefficients_of(const Eigen::VectorXd& parameters) const;
+
   /// A multi-line human summary in the manner of ceres::Solver::Summary::FullReport().
   std::string report() const;
+};
+
+/// What one plan() call asks beyond the planner's options (every member's default: the options').
+struct PlanRequest {
+  /// Whether detours may end at their via point in this plan (PlannerOptions::detour_to_via;
+  /// default: unset, the option). flight::Replanner asks for it while the vehicle is stuck at rest.
+  std::optional<bool> detour_to_via;
 };
 
 class Planner {
@@ -273,22 +302,12 @@ class Planner {
   /// neural field's teacher (FlightOptions::teacher_guard): the voxel map the network learns
   /// from knows its walls to a voxel, where the network's fit can read a door narrower or a
   /// floor further away than it is.
+  ///
+  /// `request` asks this call for what differs from the options (PlanRequest), e.g. detours
+  /// that end at their via point.
   PlanResult plan(const VehicleState& state, const GlobalPath& path, const DistanceField& field,
-                  const WarmStart& warm = {}, const DistanceField* validation_field = nullptr);
-
-  /// `count` (>= 2) samples of result.parameters (with result.trajectory_start), evenly spaced
-  /// in tau over [0, 1]; velocities per second for the time scale result.duration_s. Sampling
-  /// (here and in sample_at) runs on an instance of the parameterisation of its own: it never
-  /// changes the planning trajectory and is safe beside plan() on another thread.
-  std::vector<TrajectorySample> sample(const PlanResult& result, int count) const;
-  /// One sample of result.parameters at time t (seconds, clamped to [0, duration_s]).
-  TrajectorySample sample_at(const PlanResult& result, double t) const;
-  /// The same for other parameters on result's time scale, e.g. result.attempted_parameters of a
-  /// failed plan (throws c3to::Error for a wrong parameter count).
-  std::vector<TrajectorySample> sample(const PlanResult& result, const Eigen::VectorXd& parameters, int count) const;
-  /// The polynomial coefficients of `parameters` of `result` (its own or its attempted ones), as
-  /// Trajectory::coefficients gives them with the start constraint they belong to.
-  std::vector<std::vector<double>> coefficients(const PlanResult& result, const Eigen::VectorXd& parameters) const;
+                  const WarmStart& warm = {}, const DistanceField* validation_field = nullptr,
+                  const PlanRequest& request = {});
 
   /// The planning trajectory; its start constraint is that of the last plan().
   const Trajectory& trajectory() const;
@@ -297,7 +316,7 @@ class Planner {
 
  private:
   PlanResult plan_from(const VehicleState& state, bool fixed_start, const GlobalPath& path, const DistanceField& field,
-                       const WarmStart& warm, const DistanceField* validation_field);
+                       const WarmStart& warm, const DistanceField* validation_field, const PlanRequest& request);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

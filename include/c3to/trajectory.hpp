@@ -4,6 +4,7 @@
 
 #include "c3to/types.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ class Trajectory {
   /// Coefficients per axis, highest order first, ending with the fixed constant term; the form
   /// written to result files.
   virtual std::vector<std::vector<double>> coefficients(const Eigen::VectorXd& parameters) const = 0;
+
+  /// A copy of this object with its start constraint. A plan result keeps one, shared and never
+  /// changed, to sample itself after the planner has moved on (PlanResult::sample): the const
+  /// members of an object nobody changes must be safe to call from several threads at once.
+  virtual std::unique_ptr<Trajectory> clone() const = 0;
 
   /// Everything at once; the default calls derivative() four times.
   virtual TrajectoryPoint point(const Eigen::VectorXd& parameters, double tau) const {

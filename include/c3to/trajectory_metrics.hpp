@@ -29,7 +29,7 @@ struct TrajectoryMetrics {
   double jerk_integral = 0.0;    ///< integral of |jerk|^2 dt, m^2/s^5 (trapezoid over the samples)
 };
 
-/// Metrics of `samples` (at least two, as from Planner::sample; else c3to::Error) against
+/// Metrics of `samples` (at least two, as from PlanResult::sample; else c3to::Error) against
 /// `truth`, e.g. Scenario::truth(): primitives, mesh or OctoMap alike.
 TrajectoryMetrics measure(const std::vector<TrajectorySample>& samples, const Vec3& goal, const GroundTruth& truth);
 

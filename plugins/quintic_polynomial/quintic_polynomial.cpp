@@ -13,6 +13,7 @@
 #include <c3to/plugin.hpp>
 
 #include <cmath>
+#include <memory>
 
 namespace {
 
@@ -98,6 +99,8 @@ class QuinticPolynomial final : public c3to::Trajectory {
     }
     return indices;
   }
+
+  std::unique_ptr<c3to::Trajectory> clone() const override { return std::make_unique<QuinticPolynomial>(*this); }
 
   std::vector<std::vector<double>> coefficients(const Eigen::VectorXd& c) const override {
     check_size(c);

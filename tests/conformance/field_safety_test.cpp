@@ -74,7 +74,7 @@ Planner& planner() {
 
 /// Exact clearance of the flown trajectory, densely sampled.
 double true_clearance(const PlanResult& r, const World& truth) {
-  return measure(planner().sample(r, 2000), r.goal.goal, AnalyticGroundTruth(truth)).min_clearance_m;
+  return measure(r.sample(2000), r.goal.goal, AnalyticGroundTruth(truth)).min_clearance_m;
 }
 
 // The sphere of the standard world: centre (2, 0, 1), radius 0.45; its face towards the sensors

@@ -30,22 +30,22 @@ TEST(PlanFromState, HonoursVelocityAndAccelerationAndJoinsConsecutivePlans) {
   ASSERT_TRUE(first.success) << first.report();
   EXPECT_TRUE(first.trajectory_start.fixed);
   EXPECT_EQ(planner.trajectory().num_parameters(), 9);
-  const TrajectorySample at0 = planner.sample_at(first, 0.0);
+  const TrajectorySample at0 = first.sample_at(0.0);
   EXPECT_LE(relative(at0.velocity, state.velocity), 1e-12);
   EXPECT_LE(relative(at0.acceleration, state.acceleration), 1e-12);
   EXPECT_LT((at0.position - state.position).norm(), 1e-12);
 
   // Fly 0.5 s, replan from there with a warm start: velocity and acceleration are continuous.
-  const TrajectorySample flown = planner.sample_at(first, 0.5);
+  const TrajectorySample flown = first.sample_at(0.5);
   const VehicleState next{flown.position, flown.velocity, flown.acceleration};
   const PlanResult second = planner.plan(next, s.scenario.path, *s.source->snapshot(), WarmStart{&first, 0.5});
   ASSERT_TRUE(second.success) << second.report();
   EXPECT_TRUE(second.warm_started);
-  const TrajectorySample joined = planner.sample_at(second, 0.0);
+  const TrajectorySample joined = second.sample_at(0.0);
   EXPECT_LE(relative(joined.velocity, flown.velocity), 1e-6);
   EXPECT_LE(relative(joined.acceleration, flown.acceleration), 1e-6);
   // The first plan is still evaluated with its own start constraint after the second one.
-  EXPECT_LT((planner.sample_at(first, 0.5).position - flown.position).norm(), 1e-12);
+  EXPECT_LT((first.sample_at(0.5).position - flown.position).norm(), 1e-12);
 }
 
 // Velocities and accelerations of samples are the time derivatives of the positions.
@@ -59,7 +59,7 @@ TEST(PlanFromState, SampledDerivativesMatchFiniteDifferencesInTime) {
   ASSERT_TRUE(r.success) << r.report();
   const double h = 1e-5;
   for (double t : {0.1, 0.37 * r.duration_s, 0.8 * r.duration_s}) {
-    const TrajectorySample s0 = planner.sample_at(r, t), sp = planner.sample_at(r, t + h), sm = planner.sample_at(r, t - h);
+    const TrajectorySample s0 = r.sample_at(t), sp = r.sample_at(t + h), sm = r.sample_at(t - h);
     EXPECT_LT(((sp.position - sm.position) / (2 * h) - s0.velocity).norm(), 1e-6 * std::max(1.0, s0.velocity.norm()));
     EXPECT_LT(((sp.velocity - sm.velocity) / (2 * h) - s0.acceleration).norm(), 1e-5 * std::max(1.0, s0.acceleration.norm()));
   }
@@ -80,7 +80,7 @@ TEST(PlanFromState, ShortPlansAreNotFastOnes) {
   for (const VehicleState& state : states) {
     const PlanResult r = planner.plan(state, s.scenario.path, *s.source->snapshot());
     ASSERT_TRUE(r.success) << r.report();
-    const std::vector<TrajectorySample> samples = planner.sample(r, 401);
+    const std::vector<TrajectorySample> samples = r.sample(401);
     double length = 0.0;
     for (std::size_t k = 1; k < samples.size(); ++k) length += (samples[k].position - samples[k - 1].position).norm();
     std::printf("state [%.2f, %.2f, %.2f]: T %.3f s, mean speed %.3f m/s, max %.3f m/s, solves %d\n", state.position.x(),
@@ -115,7 +115,7 @@ TEST(PlanFromState, TheTimeScaleIsStretchedToKeepWithinTheLimits) {
   EXPECT_GT(r.duration_s, fast.duration_s);
   EXPECT_EQ(r.a_max, 3.0);
   double v = 0.0, a = 0.0;
-  for (const TrajectorySample& x : limited.sample(r, 401)) {
+  for (const TrajectorySample& x : r.sample(401)) {
     v = std::max(v, x.velocity.norm());
     a = std::max(a, x.acceleration.norm());
   }
@@ -146,7 +146,7 @@ TEST(PlanFromState, DynamicLimitsAreValidated) {
   ASSERT_TRUE(ok.success) << ok.report();
   EXPECT_LE(ok.max_speed, 2.0 + 1e-9);
   double sampled = 0.0;
-  for (const TrajectorySample& x : relaxed.sample(ok, 201)) sampled = std::max(sampled, x.velocity.norm());
+  for (const TrajectorySample& x : ok.sample(201)) sampled = std::max(sampled, x.velocity.norm());
   EXPECT_NEAR(sampled, ok.max_speed, 0.02 * ok.max_speed);
 }
 

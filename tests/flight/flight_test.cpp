@@ -301,7 +301,7 @@ TEST(Flight, TheGuardFieldRefusesATrajectoryThePlanningFieldReadsSafe) {
   ASSERT_TRUE(guarded.result.success) << guarded.result.message;
   EXPECT_GE(guarded.nearer_goal_attempts, 1);
   EXPECT_LT(guarded.result.goal.goal.x(), 2.0 - 0.3 - config.robot_radius);
-  for (const TrajectorySample& s : replanner.planner().sample(guarded.result, 101)) {
+  for (const TrajectorySample& s : guarded.result.sample(101)) {
     EXPECT_GE(pole_at_2->distance(s.position), config.robot_radius) << s.position.transpose();
   }
 

@@ -23,3 +23,10 @@ endif()
 
 # The generated indoor floor needs the framework alone.
 c3to_add_test(indoor_scenario_test SOURCES indoor_scenario_test.cpp LIBRARIES c3to_framework)
+
+# The planner's units on their own (framework/planner/: start check and goal selection, time
+# scale, detours, validation and verdict) on small analytic inputs, and a plan result's sampling.
+c3to_add_test(planner_units_test SOURCES start_goal_test.cpp time_scale_test.cpp detour_test.cpp validation_test.cpp
+              plan_sampling_test.cpp LIBRARIES c3to_framework Threads::Threads)
+target_include_directories(planner_units_test PRIVATE ${PROJECT_SOURCE_DIR}/framework)
+add_dependencies(planner_units_test ${planner_deps})

@@ -23,7 +23,7 @@ Plan plan_s1(const PipelineConfig& config) {
   Planner planner(config, test::registry());
   Plan p;
   p.result = planner.plan(scenario.start, scenario.path, *field->snapshot());
-  p.metrics = measure(planner.sample(p.result, 401), p.result.goal.goal, *scenario.truth());
+  p.metrics = measure(p.result.sample(401), p.result.goal.goal, *scenario.truth());
   return p;
 }
 

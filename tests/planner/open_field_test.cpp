@@ -51,7 +51,7 @@ class OpenField : public ::testing::TestWithParam<const char*> {
     Planner planner(config, test::registry());
     Plan p;
     p.result = planner.plan(from, sparse_path(), *field->snapshot());
-    if (p.result.success) p.metrics = measure(planner.sample(p.result, 401), p.result.goal.goal, AnalyticGroundTruth(four_poles()));
+    if (p.result.success) p.metrics = measure(p.result.sample(401), p.result.goal.goal, AnalyticGroundTruth(four_poles()));
     return p;
   }
 

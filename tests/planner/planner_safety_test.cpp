@@ -289,6 +289,37 @@ TEST(PlannerSafety, ADetourMayEndAtItsViaPointShortOfTheGoalWhenAsked) {
   EXPECT_NE(r.message.find("short of the local goal"), std::string::npos) << r.message;
 }
 
+TEST(PlannerSafety, APlanRequestAsksOneCallForDetoursToTheViaPoint) {
+  // One planner with the default options: a call that asks for detours to the via point plans
+  // what a planner with detour_to_via plans, bit for bit, and the calls around it keep the option.
+  const StatusField field(World({pole(1.5, -0.6, 0.25), pole(1.5, 0.0, 0.25), pole(1.5, 0.6, 0.25)}));
+  const PipelineConfig config = test::pipeline("ceres.yaml", test::kS1);
+  VehicleState rest;
+  rest.position = kStart;
+  PlannerOptions to_via;
+  to_via.detour_to_via = true;
+  const PlanResult expected = Planner(config, test::registry(), to_via).plan(rest, line_path(4.0), field);
+  ASSERT_TRUE(expected.ends_at_via()) << expected.report();
+
+  Planner planner(config, test::registry());
+  PlanRequest ask;
+  ask.detour_to_via = true;
+  const PlanResult before = planner.plan(rest, line_path(4.0), field);
+  const PlanResult asked = planner.plan(rest, line_path(4.0), field, {}, nullptr, ask);
+  const PlanResult after = planner.plan(rest, line_path(4.0), field);
+  EXPECT_EQ(before.status, PlanStatus::kInCollision) << before.report();
+  EXPECT_EQ(after.status, PlanStatus::kInCollision) << "the request is for one call only";
+  ASSERT_EQ(asked.status, PlanStatus::kOk) << asked.report();
+  EXPECT_TRUE(asked.ends_at_via());
+  EXPECT_EQ(asked.parameters, expected.parameters);
+  EXPECT_EQ(asked.end, expected.end);
+  // A request may also turn the option off for one call.
+  PlanRequest refuse;
+  refuse.detour_to_via = false;
+  EXPECT_EQ(Planner(config, test::registry(), to_via).plan(rest, line_path(4.0), field, {}, nullptr, refuse).status,
+            PlanStatus::kInCollision);
+}
+
 TEST(PlannerSafety, DetourOptionsAreChecked) {
   for (const auto& set : std::vector<void (*)(PlannerOptions&)>{
            [](PlannerOptions& o) { o.detours = 5; }, [](PlannerOptions& o) { o.detours = -1; },

@@ -23,7 +23,7 @@ Plan plan_scenario(const PipelineConfig& config, const std::string& scenario_fil
   Planner planner(config, test::registry(), options);
   Plan p;
   p.result = planner.plan(scenario.start, scenario.path, *field->snapshot());
-  p.metrics = measure(planner.sample(p.result, 401), p.result.goal.goal, *scenario.truth());
+  p.metrics = measure(p.result.sample(401), p.result.goal.goal, *scenario.truth());
   return p;
 }
 
@@ -138,7 +138,7 @@ TEST(Planner, TheLastPlanOfAFlightArrivesAtRest) {
     const PlanResult r = planner.plan(state, scenario.path, *field->snapshot());
     EXPECT_TRUE(r.success) << r.report();
     EXPECT_LT((r.end - goal).norm(), 1e-9) << "the local goal is the path's last waypoint";
-    return planner.sample(r, 2).back();
+    return r.sample(2).back();
   };
   PipelineConfig config = test::pipeline("flight_analytic.yaml", test::kS1);
   const TrajectorySample at_rest = end_state(config);
