@@ -77,7 +77,7 @@ class Replay {
       field_ = source_->snapshot();
       const double scan_t = mapper_.reflected_time();
       const double age = std::isfinite(scan_t) ? stamp.toSec() - scan_t : 0.0;
-      record_.add_plan(loop_.replan(state, t, field_, nullptr, age), loop_.planner(), truth_.get(), field_.get());
+      record_.add_plan(loop_.replan(state, t, field_, nullptr, age), truth_.get(), field_.get());
     }
     FlightResult& r = record_.result();
     const FlightSample sample = flight::observe(t, state, truth_.get(), field_.get());

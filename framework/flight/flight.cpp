@@ -279,7 +279,7 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
       field = source->snapshot();
       const double age = !mapper.maps() ? 0.0 : std::isfinite(scan_t) ? t - scan_t : t;
       FlightPlan plan = loop.replan(state, t, field, guard ? guard->snapshot() : nullptr, age);
-      record.add_plan(std::move(plan), loop.planner(), truth.get(), field.get());
+      record.add_plan(std::move(plan), truth.get(), field.get());
       if (options.progress) options.progress(progress_line(t, state, r, options, loop, wall_begin));
     }
     // 3. Record the vehicle against the ground truth; end on a collision, the goal, a stall.

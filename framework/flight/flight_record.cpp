@@ -42,8 +42,7 @@ FlightSample observe(double t, const VehicleState& state, const GroundTruth* tru
   return sample;
 }
 
-void FlightRecord::add_plan(FlightPlan plan, const Planner& planner, const GroundTruth* truth,
-                            const DistanceField* field) {
+void FlightRecord::add_plan(FlightPlan plan, const GroundTruth* truth, const DistanceField* field) {
   FlightResult& r = result_;
   const PlanResult& pr = plan.result;
   ++r.plans;
@@ -60,7 +59,7 @@ void FlightRecord::add_plan(FlightPlan plan, const Planner& planner, const Groun
   r.max_velocity_jump_relative = std::max(r.max_velocity_jump_relative, plan.velocity_jump_relative);
   r.max_acceleration_jump_relative = std::max(r.max_acceleration_jump_relative, plan.acceleration_jump_relative);
   if ((pr.duration_s > 0.0 || pr.success) && (truth || field)) {
-    plan.samples = planner.sample(pr, 41);
+    plan.samples = pr.sample(41);
     Points at(3, static_cast<Eigen::Index>(plan.samples.size()));
     std::vector<double> clearance(plan.samples.size());
     double worst = std::numeric_limits<double>::infinity();

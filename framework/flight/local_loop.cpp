@@ -142,7 +142,7 @@ FlightPlan LocalLoop::replan(const VehicleState& state, double t, const FieldPtr
   }
   const PlanResult& pr = plan.result;
   if (pr.success && pr.status == PlanStatus::kOk && pr.duration_s > 0.0) {
-    auto next = std::make_unique<PlannedMotion>(m.replanner.planner(), pr);
+    auto next = std::make_unique<PlannedMotion>(pr);
     const VehicleState start = next->at(0.0);
     plan.velocity_jump = (start.velocity - state.velocity).norm();
     plan.acceleration_jump = (start.acceleration - state.acceleration).norm();
@@ -226,7 +226,6 @@ double LocalLoop::path_left(const Vec3& position) const {
 
 const GlobalPath& LocalLoop::path() const { return impl_->route.path(); }
 const GlobalRoute& LocalLoop::route() const { return impl_->route; }
-const Planner& LocalLoop::planner() const { return impl_->replanner.planner(); }
 int LocalLoop::brakes() const { return impl_->brakes; }
 
 }  // namespace c3to::flight

@@ -95,8 +95,6 @@ class LocalLoop {
 
   const GlobalPath& path() const;
   const GlobalRoute& route() const;
-  /// The planner a successful plan's motion samples (every plan shares its parameterisation).
-  const Planner& planner() const;
   /// Braking manoeuvres begun: after failed plans, at brake(), and when a plan ran out.
   int brakes() const;
 

@@ -27,10 +27,11 @@ class FlightRecord {
   void add(const FlightSample& sample);
   /// Appends `plan` to result.plan_log and counts it (plans, failures, the recovery rules'
   /// figures, the largest jumps, loop time and snapshot age). A plan with a trajectory (its own,
-  /// or the fallback of a failed one with a time scale) is sampled 41 times with `planner` and
-  /// measured: its smallest clearance on `truth` (without one: on `field`, the planning field),
-  /// and with both, the planning field's largest error and overestimate against the truth there.
-  void add_plan(FlightPlan plan, const Planner& planner, const GroundTruth* truth, const DistanceField* field);
+  /// or the fallback of a failed one with a time scale) is sampled 41 times (PlanResult::sample)
+  /// and measured: its smallest clearance on `truth` (without one: on `field`, the planning
+  /// field), and with both, the planning field's largest error and overestimate against the
+  /// truth there.
+  void add_plan(FlightPlan plan, const GroundTruth* truth, const DistanceField* field);
 
   FlightResult& result() { return result_; }
 

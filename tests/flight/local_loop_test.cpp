@@ -48,7 +48,7 @@ TEST(LocalLoop, FollowsASuccessfulPlanBrakesOnceAfterFailedOnesAndWhenAPlanRunsO
   EXPECT_FALSE(first.braking);
   // The vehicle flies the plan: its state at 0.5 s is the plan's sample there.
   const VehicleState flown = loop.state_at(0.5);
-  const TrajectorySample planned = loop.planner().sample_at(first.result, 0.5);
+  const TrajectorySample planned = first.result.sample_at(0.5);
   EXPECT_LT((flown.position - planned.position).norm(), 1e-12);
   EXPECT_GT((flown.position - s.start.position).norm(), 0.01);
   EXPECT_EQ(loop.brakes(), 0);
