@@ -254,11 +254,10 @@ class PlannerNode {
     GlobalPath path;
     if (!read_path(*msg, topics_.frame, path, error)) return drops_.drop("global path", error);
     // A path published again unchanged keeps the vehicle's progress along it (and its stall count).
-    if (have_path_ && path.waypoints == loop_->path().waypoints) return;
+    if (path.waypoints == loop_->path().waypoints) return;
     VehicleState state;
     ros::Time stamp;
     loop_->set_path(path, input_.state(state, stamp) ? state.position : path.waypoints.front());
-    have_path_ = true;
   }
   void on_field_updated(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
     std::string file, error;
@@ -270,7 +269,7 @@ class PlannerNode {
   void plan() {
     VehicleState state;
     ros::Time stamp;
-    if (!input_.state(state, stamp) || !have_path_) return;
+    if (!input_.state(state, stamp) || loop_->path().waypoints.empty()) return;
     if (loader_) {
       source_ = loader_->current();
       if (const std::string error = loader_->take_error(); !error.empty()) drops_.drop("field updated", error);
@@ -459,7 +458,6 @@ class PlannerNode {
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
   std::unique_ptr<flight::MappingThread> worker_;  // ~field: in_process, a field that maps
   long plans_ = 0, failures_ = 0;
-  bool have_path_ = false;
   double flown_m_ = 0.0;  // along the odometry, for the stall rule
   std::optional<Vec3> flown_from_;
   double tracking_tolerance_ = 0.2;

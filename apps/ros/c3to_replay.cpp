@@ -57,14 +57,12 @@ class Replay {
         options_(options_for(o)),
         loop_(config, registry, scenario.path, options_),
         mapper_(source_->map_updater(), false),
-        record_(init(r, config, ground_truth ? scenario.robot_radius : config.robot_radius, options_)),
-        have_path_(!scenario.path.waypoints.empty()),  // the scenario's, until the bag gives one
+        record_(init(r, config, ground_truth ? scenario.robot_radius : config.robot_radius, loop_.limits())),
         field_(source_->snapshot()) {}
 
   void path(const GlobalPath& path) {
     loop_.set_path(path, record_.result().samples.empty() ? path.waypoints.front()
                                                           : record_.result().samples.back().state.position);
-    have_path_ = true;
   }
   void cloud(SensorScan scan, const ros::Time& stamp) { mapper_.submit(std::move(scan), stamp.toSec()); }
 
@@ -72,7 +70,8 @@ class Replay {
   void state(const VehicleState& state, const ros::Time& stamp) {
     if (begin_.isZero()) begin_ = stamp;
     const double t = (stamp - begin_).toSec();
-    if (have_path_ && t + 1e-9 >= next_plan_) {
+    // The scenario's path, until the bag gives one.
+    if (!loop_.path().waypoints.empty() && t + 1e-9 >= next_plan_) {
       next_plan_ += o_.replan * std::max(1.0, std::floor((t - next_plan_) / o_.replan) + 1.0);
       field_ = source_->snapshot();
       const double scan_t = mapper_.reflected_time();
@@ -96,7 +95,7 @@ class Replay {
   void finish(Clock::time_point wall_begin) {
     FlightResult& r = record_.result();
     if (r.samples.empty()) throw Error(o_.bag + ": no usable odometry on " + o_.odometry + " in frame '" + o_.frame + "'");
-    if (!have_path_) throw Error(o_.bag + ": no usable global path on " + o_.path + " in frame '" + o_.frame + "'");
+    if (loop_.path().waypoints.empty()) throw Error(o_.bag + ": no usable global path on " + o_.path + " in frame '" + o_.frame + "'");
     mapper_.finish(record_);
     const double to_goal = (r.samples.back().state.position - loop_.path().waypoints.back()).norm();
     if (r.collisions > 0) {
@@ -123,10 +122,9 @@ class Replay {
     return options;
   }
   static FlightResult& init(FlightResult& r, const PipelineConfig& config, double robot_radius,
-                            const FlightOptions& options) {
+                            const flight::LoopLimits& limits) {
     r.pipeline = config.source;
     r.robot_radius_m = robot_radius;
-    const flight::LoopLimits limits = flight::LoopLimits::of(config, options);
     r.v_max = limits.v_max;
     r.a_max = limits.a_max;
     return r;
@@ -139,7 +137,6 @@ class Replay {
   flight::LocalLoop loop_;
   flight::Mapper mapper_;
   flight::FlightRecord record_;
-  bool have_path_;
   FieldPtr field_;
   ros::Time begin_;
   double next_plan_ = 0.0;

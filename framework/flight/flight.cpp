@@ -211,9 +211,8 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
   r.pipeline = config.source;
   r.seed = options.seed;
   r.robot_radius_m = scenario.robot_radius;
-  const flight::LoopLimits limits = flight::LoopLimits::of(config, options);
-  r.v_max = limits.v_max;
-  r.a_max = limits.a_max;
+  r.v_max = loop.limits().v_max;
+  r.a_max = loop.limits().a_max;
   // The flight's persistent field: built once, fed by the LiDAR for the whole flight.
   const FieldAndTeacher built = create_field_and_teacher(seeded(config, options.seed), registry);
   const std::shared_ptr<FieldSource> source = built.field;

@@ -225,6 +225,7 @@ double LocalLoop::path_left(const Vec3& position) const {
 }
 
 const GlobalPath& LocalLoop::path() const { return impl_->route.path(); }
+const LoopLimits& LocalLoop::limits() const { return impl_->limits; }
 const GlobalRoute& LocalLoop::route() const { return impl_->route; }
 int LocalLoop::brakes() const { return impl_->brakes; }
 

@@ -94,6 +94,8 @@ class LocalLoop {
   double path_left(const Vec3& position) const;
 
   const GlobalPath& path() const;
+  /// The limits the loop flies with (LoopLimits::of its pipeline and options).
+  const LoopLimits& limits() const;
   const GlobalRoute& route() const;
   /// Braking manoeuvres begun: after failed plans, at brake(), and when a plan ran out.
   int brakes() const;
