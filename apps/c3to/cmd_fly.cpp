@@ -182,6 +182,8 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
                   "from the vehicle (0: never)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_flag("!--no-early-replan", o->flight.replan_when_invalidated,
+               "plan at the replanning period only, as the paper does, even when a scan shows the plan flown unsafe");
   cmd->add_flag("!--no-plots", o->plots, "skip the matplotlib plots");
   return [&options, o]() { return run_fly(options, *o); };
 }

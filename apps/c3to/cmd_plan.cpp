@@ -1,5 +1,6 @@
 // `c3to plan`: plans one local trajectory on a scenario and writes DIR/result.json and
-// DIR/trajectory.csv; the report goes to stdout. Without --pipeline / --scenario it uses the
+// DIR/trajectory.csv (and, for a goal-only scenario, the global path it planned first as
+// DIR/global_path.csv); the report goes to stdout. Without --pipeline / --scenario it uses the
 // embedded example Ceres pipeline and S1 scenario. The plan starts from the scenario's start
 // state (its start_velocity, at rest by default), as a flight's first plan does; --free-start
 // plans the paper's free start, whose start velocity and acceleration the optimiser picks.
@@ -10,6 +11,7 @@
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
+#include "c3to/io.hpp"
 #include "c3to/plan_output.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/scenario.hpp"
@@ -131,6 +133,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   }
   const PlanOutputs outputs{scenario.name, config.source, result, samples, metrics, attempt, scenario.robot_radius};
   write_plan_outputs(outputs, out.string());
+  if (scenario.goal_only) io::write_path_csv((out / "global_path.csv").string(), scenario.path);
   out_directory.keep();
 
   std::cout << "Scenario                    " << scenario.name << " (" << scenario.source << ")\n"
@@ -158,6 +161,7 @@ int run_plan(const GlobalOptions& global, const PlanOptions& o) {
   }
   if (o.repeat > 0) print_warm_timings(planner, scenario, *field, o.free_start, o.repeat);
   std::printf("\nWrote %s and %s\n", (out / "result.json").c_str(), (out / "trajectory.csv").c_str());
+  if (scenario.goal_only) std::printf("Wrote %s (the global path planned)\n", (out / "global_path.csv").c_str());
   return result.success && !outputs.refuted() ? kOk : kJobFailed;
 }
 

@@ -49,7 +49,7 @@ void read_flight(const YAML::Node& node, const std::string& file, FlightOptions&
   yaml::require_map(node, file, "flight");
   const std::vector<std::string> keys = {"max_time_s", "replanning_period_s", "step_s", "lidar_rate_hz",
                                          "prior_survey_m", "nearer_goal_attempts", "detour_to_via_when_stuck",
-                                         "global_replan_when_stuck", "teacher_guard"};
+                                         "global_replan_when_stuck", "replan_when_invalidated", "teacher_guard"};
   yaml::reject_unknown_keys(node, keys, file, "flight");
   ParamSchema schema;
   flight_option_table().declare(schema);

@@ -270,14 +270,18 @@ FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry,
         pace_begin = Clock::now();
       }
     }
-    // 2. Plan at the replanning period from the vehicle's state, on the newest snapshot.
-    if (k % plan_steps == 0) {
+    // 2. Plan at the replanning period from the vehicle's state, on the newest snapshot, and
+    // at once when a scan shows the plan flown unsafe (FlightOptions::replan_when_invalidated).
+    const bool brought_forward = k % plan_steps != 0 && mapper.maps() && k % sensor_steps == 0 &&
+                                 loop.plan_invalidated(*source->snapshot(), t);
+    if (k % plan_steps == 0 || brought_forward) {
       // The scan time first: the snapshot taken after it reflects at least that scan. Before the
       // field reflects any scan, its snapshot is the map at take-off.
       const double scan_t = mapper.reflected_time();
       field = source->snapshot();
       const double age = !mapper.maps() ? 0.0 : std::isfinite(scan_t) ? t - scan_t : t;
       FlightPlan plan = loop.replan(state, t, field, guard ? guard->snapshot() : nullptr, age);
+      plan.brought_forward = brought_forward;
       record.add_plan(std::move(plan), truth.get(), field.get());
       if (options.progress) options.progress(progress_line(t, state, r, options, loop, wall_begin));
     }

@@ -36,6 +36,8 @@ const OptionTable<FlightOptions>& flight_option_table() {
     t.add("global_replan_when_stuck", &O::global_replan_when_stuck, "",
           "failed plans at rest after which the global path is planned again (0: never)")
         .range(0, 1000);
+    t.add("replan_when_invalidated", &O::replan_when_invalidated, "",
+          "a scan that shows the plan being flown unsafe brings the next plan forward (false: plans at the period only)");
     t.add("v_max", &O::v_max, "m/s", "speed limit without a dynamic_limits term").above(0.0);
     t.add("a_max", &O::a_max, "m/s^2", "acceleration limit without a dynamic_limits term").above(0.0);
     t.add("stall_time_s", &O::stall_time_s, "s", "time within which the path left must shrink").above(0.0);

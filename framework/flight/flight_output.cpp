@@ -50,6 +50,7 @@ json flight_json(const FlightResult& f) {
   j["stuck_plans"] = f.stuck_plans;
   j["nearer_goal_plans"] = f.nearer_goal_plans;
   j["stuck_global_replans"] = f.stuck_global_replans;
+  j["plans_brought_forward"] = f.plans_brought_forward;
   j["teacher_vetoes"] = f.teacher_vetoes;
   j["teacher_passes"] = f.teacher_passes;
   j["min_clearance_m"] = finite_or_null(f.min_clearance_m);
@@ -87,6 +88,7 @@ json plan_json(const FlightPlan& p, int index) {
   j["braking"] = p.braking;
   j["nearer_goal_attempts"] = p.nearer_goal_attempts;
   j["global_replan"] = p.global_replan;
+  j["brought_forward"] = p.brought_forward;
   j["ground_truth_min_clearance_m"] = finite_or_null(p.ground_truth_min_clearance_m);
   j["field_error_max_m"] = finite_or_null(p.field_error_max_m);
   j["field_overestimate_max_m"] = finite_or_null(p.field_overestimate_max_m);
@@ -174,6 +176,9 @@ std::string FlightResult::summary() const {
   if (stuck_plans > 0) row("plans for a vehicle stuck at rest (via points allowed)", "%d", stuck_plans);
   if (nearer_goal_plans > 0) row("plans flown to a nearer local goal after a failed one", "%d", nearer_goal_plans);
   if (stuck_global_replans > 0) row("global paths planned again for a vehicle stuck at rest", "%d", stuck_global_replans);
+  if (plans_brought_forward > 0) {
+    row("plans brought forward (a scan showed the plan flown unsafe)", "%d", plans_brought_forward);
+  }
   if (teacher_vetoes > 0) row("trajectories the teacher refused (closer than the robot radius to what it observed)", "%d", teacher_vetoes);
   if (teacher_passes > 0) {
     row("trajectories the teacher passed (the network read them closer than the robot radius)", "%d", teacher_passes);

@@ -54,6 +54,7 @@ void FlightRecord::add_plan(FlightPlan plan, const GroundTruth* truth, const Dis
   if (plan.stuck) ++r.stuck_plans;
   if (plan.nearer_goal_attempts > 0 && pr.success) ++r.nearer_goal_plans;
   if (plan.global_replan) ++r.stuck_global_replans;
+  if (plan.brought_forward) ++r.plans_brought_forward;
   r.max_velocity_jump = std::max(r.max_velocity_jump, plan.velocity_jump);
   r.max_acceleration_jump = std::max(r.max_acceleration_jump, plan.acceleration_jump);
   r.max_velocity_jump_relative = std::max(r.max_velocity_jump_relative, plan.velocity_jump_relative);

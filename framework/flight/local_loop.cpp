@@ -4,6 +4,7 @@
 #include "c3to/flight_replanner.hpp"
 #include "global_route.hpp"
 #include "path_progress.hpp"
+#include "planner/validation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,8 @@ struct LocalLoop::Impl {
       : options(o),
         limits(LoopLimits::of(config, o)),
         window_size(config.local_window_size),
+        planning_radius(config.robot_radius),
+        unknown_is_free(config.unknown_is_free),
         route(std::move(route_)),
         replanner(config, registry, planner_options(o, limits), o) {}
 
@@ -72,6 +75,8 @@ struct LocalLoop::Impl {
   FlightOptions options;
   LoopLimits limits;
   Vec3 window_size;
+  double planning_radius;
+  bool unknown_is_free;
   GlobalRoute route;
   Replanner replanner;
   PathProgress progress;
@@ -82,6 +87,7 @@ struct LocalLoop::Impl {
   bool tracking = false;  // track() has been called: progress_position is the vehicle's
   std::unique_ptr<Motion> motion;
   double motion_begin = 0.0;
+  std::uint64_t motion_field_revision = 0;  ///< the snapshot the plan flown was made on
   int brakes = 0;
 };
 
@@ -150,6 +156,7 @@ FlightPlan LocalLoop::replan(const VehicleState& state, double t, const FieldPtr
     plan.acceleration_jump_relative = plan.acceleration_jump / std::max(state.acceleration.norm(), 1e-3);
     m.motion = std::move(next);
     m.motion_begin = t;
+    m.motion_field_revision = plan.field_revision;
   } else if (!pr.success) {
     if (!m.motion || !m.motion->braking()) m.begin_braking(state, t);
     plan.braking = true;
@@ -161,6 +168,32 @@ FlightPlan LocalLoop::replan(const VehicleState& state, double t, const FieldPtr
     m.motion_begin = t;
   }
   return plan;
+}
+
+bool LocalLoop::plan_invalidated(const DistanceField& field, double t) const {
+  const Impl& m = *impl_;
+  const auto* planned = dynamic_cast<const PlannedMotion*>(m.motion.get());
+  if (!m.options.replan_when_invalidated || !planned || field.revision() == m.motion_field_revision) return false;
+  const std::vector<Vec3> rest = planned->remaining_path(t - m.motion_begin, 0.05);
+  if (rest.empty()) return false;
+  Points points(3, static_cast<Eigen::Index>(rest.size()));
+  for (std::size_t i = 0; i < rest.size(); ++i) points.col(static_cast<Eigen::Index>(i)) = rest[i];
+  FieldSamples samples;
+  field.evaluate(points, samples, false);
+  if (!m.unknown_is_free) {
+    for (const PointStatus status : samples.status) {
+      if (status != PointStatus::kObserved) return true;
+    }
+  }
+  // As the planner validates: a vehicle already inside the radius may fly out of it, as long
+  // as it comes no closer than it is (the escape rule).
+  planner::ValidationRules rules;
+  rules.robot_radius = m.planning_radius;
+  rules.escape_tolerance = PlannerOptions{}.escape_tolerance;
+  const double here = samples.distance[0];
+  double first_short_tau = -1.0;
+  const std::vector<double> order(rest.size(), 0.0);  // clearance_met reports a tau; none is needed here
+  return !planner::clearance_met(samples.distance, order, rules, here < m.planning_radius, here, first_short_tau);
 }
 
 void LocalLoop::brake(const VehicleState& state, double t) {

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 namespace c3to::io {
 namespace {
@@ -95,6 +97,18 @@ GlobalPath parse_path_yaml(const std::string& text, const std::string& origin) {
   }
   require_waypoints(path, origin);
   return path;
+}
+
+void write_path_csv(const std::string& file, const GlobalPath& path) {
+  std::ofstream out(file);
+  out << "x,y,z\n";
+  char line[128];
+  for (const Vec3& w : path.waypoints) {
+    std::snprintf(line, sizeof line, "%.9f,%.9f,%.9f\n", w.x(), w.y(), w.z());
+    out << line;
+  }
+  out.flush();
+  if (!out) throw Error(file + ": cannot write the path");
 }
 
 GlobalPath read_global_path(const std::string& path) {

@@ -147,6 +147,13 @@ struct FlightOptions {
   /// a stepped-back goal plans successfully, and is stuck all the same). Once per stop: the
   /// vehicle must get going again before it asks again. 0: never; at most 1000.
   int global_replan_when_stuck = 4;
+  /// Replan at once when the newest snapshot shows the plan being flown unsafe (default true):
+  /// at every scan between two plans the rest of the trajectory followed is checked on the
+  /// field (LocalLoop::plan_invalidated), and a point observed closer to an obstacle than the
+  /// planning radius (or unknown, where the pipeline reads unknown space as occupied) brings
+  /// the next plan forward to this step, instead of flying on into what the scan showed until
+  /// the period ends (Fast-Planner's rule). false: plans at the period only, as in the paper.
+  bool replan_when_invalidated = true;
   /// Limits the flown samples are checked against when the pipeline has no `dynamic_limits`
   /// term (defaults 2 m/s and 3 m/s^2, those of dynamic_limits); with one, its own. They also
   /// bound every plan's time scale (PlannerOptions::v_max / a_max), and a flight whose flown
@@ -192,14 +199,14 @@ struct FlightOptions {
 /// it. The names are the members' but for prior_survey_m (prior_survey_spacing_m):
 ///   step_s, replanning_period_s, max_time_s, nominal_speed, goal_tolerance_m, lidar_rate_hz,
 ///   braking_deceleration, detour_to_via, detour_to_via_when_stuck, teacher_guard,
-///   nearer_goal_attempts, global_replan_when_stuck, v_max, a_max, stall_time_s,
-///   stall_progress_m, prior_survey_m, global_planning_margin_m, warm_start.
+///   nearer_goal_attempts, global_replan_when_stuck, replan_when_invalidated, v_max, a_max,
+///   stall_time_s, stall_progress_m, prior_survey_m, global_planning_margin_m, warm_start.
 /// Not in it: the LiDARs and their mount (LidarOptions, checked by the sensor), braking_jerk
 /// (infinity is a value: no jerk limit; check_flight_options checks it > 0), seed, realtime and
 /// progress (any value goes).
 /// A bench file's `flight:` block takes max_time_s, replanning_period_s, step_s, lidar_rate_hz,
-/// prior_survey_m, nearer_goal_attempts, detour_to_via_when_stuck, global_replan_when_stuck and
-/// teacher_guard; the bench sets nominal_speed, v_max, a_max (`dynamic_limits`), the LiDAR and
+/// prior_survey_m, nearer_goal_attempts, detour_to_via_when_stuck, global_replan_when_stuck,
+/// replan_when_invalidated and teacher_guard; the bench sets nominal_speed, v_max, a_max (`dynamic_limits`), the LiDAR and
 /// the seed itself.
 const OptionTable<FlightOptions>& flight_option_table();
 
@@ -253,6 +260,9 @@ struct FlightPlan {
   /// (FlightOptions::nearer_goal_attempts); `result` is the one that succeeded, or the first.
   int nearer_goal_attempts = 0;
   bool global_replan = false;     ///< the global path was planned again for a vehicle stuck at rest
+  /// Made before its period: the newest scan showed the plan flown unsafe
+  /// (FlightOptions::replan_when_invalidated).
+  bool brought_forward = false;
   bool stuck = false;             ///< planned for a vehicle stuck at rest (via points allowed)
   /// Trajectories of this step whose verdict the guard field changed (flight::GuardCounts).
   int guard_vetoes = 0, guard_passes = 0;
@@ -290,6 +300,8 @@ struct FlightResult {
                                    ///< (FlightOptions::detour_to_via_when_stuck)
   int nearer_goal_plans = 0;       ///< plans flown towards a nearer local goal (nearer_goal_attempts)
   int stuck_global_replans = 0;    ///< global paths planned again for a vehicle stuck at rest
+  int plans_brought_forward = 0;   ///< plans made before their period: a scan showed the plan
+                                   ///< flown unsafe (FlightOptions::replan_when_invalidated)
   int teacher_vetoes = 0;          ///< trajectories the teacher refused where the network read them clear
   int teacher_passes = 0;          ///< trajectories the teacher passed where the network read them too close
                                    ///< (both: FlightOptions::teacher_guard)

@@ -73,6 +73,15 @@ class LocalLoop {
   /// (FlightRecord::add_plan measures them).
   FlightPlan replan(const VehicleState& state, double t, const FieldPtr& field, const FieldPtr& guard,
                     double snapshot_age_s);
+  /// Whether the plan being flown has become unsafe on `field`, a snapshot newer than the one
+  /// it was planned on (FlightOptions::replan_when_invalidated): a point of the trajectory's rest
+  /// from `t` on, 5 cm apart, that the field reads closer to an obstacle than the planning
+  /// radius (the pipeline's robot_radius), or that is unknown where the pipeline reads unknown
+  /// space as occupied (PipelineConfig::unknown_is_free), as the planner's validation judges.
+  /// A driver that gets a new snapshot between plans asks this and, when true, replans at once.
+  /// False while braking, before the first plan, on the snapshot the plan was made on, and
+  /// when the option is off.
+  bool plan_invalidated(const DistanceField& field, double t) const;
   /// Brakes from `state` at `t` without planning (a driver's reason, e.g. a stale map), along the
   /// rest of the last safe trajectory; nothing while a braking manoeuvre stands.
   void brake(const VehicleState& state, double t);

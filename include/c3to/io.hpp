@@ -82,6 +82,9 @@ void write_xyz(const std::string& path, const PointCloud& cloud);
 GlobalPath read_global_path(const std::string& path);
 GlobalPath parse_path_csv(std::string_view text, const std::string& origin);
 GlobalPath parse_path_yaml(const std::string& text, const std::string& origin);
+/// Writes `path` as read_global_path() reads a .csv: a header line `x,y,z`, then one waypoint a
+/// line with 9 decimals (nanometres). Throws c3to::Error naming the file when it cannot.
+void write_path_csv(const std::string& file, const GlobalPath& path);
 
 // ----------------------------------------------------------------------------------------------
 // Triangle meshes

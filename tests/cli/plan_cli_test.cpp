@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -268,6 +270,22 @@ TEST(PlanCli, PlansAGoalOnlyScenarioAlongItsGlobalPlannersPath) {
   const nlohmann::json j = read_json(out / "result.json");
   EXPECT_TRUE(j["success"].get<bool>()) << output;
   EXPECT_GT(j["path_length_m"].get<double>(), 1.0) << output;
+  // The global path it planned, from the scenario's start to its goal (s1_goal_only.yaml).
+  std::ifstream csv(out / "global_path.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line)) << output;
+  EXPECT_EQ(line, "x,y,z");
+  std::vector<std::array<double, 3>> waypoints;
+  for (std::array<double, 3> w{}; std::getline(csv, line);) {
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &w[0], &w[1], &w[2]), 3) << line;
+    waypoints.push_back(w);
+  }
+  ASSERT_GE(waypoints.size(), 2u) << output;
+  const auto distance = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
+  EXPECT_LT(distance(waypoints.front(), {0.0, 0.0, 1.5}), 0.3) << output;
+  EXPECT_LT(distance(waypoints.back(), {10.0, 0.0, 1.5}), 0.3) << output;
 
   const auto no_planner = c3to_cli::fresh_folder("c3to_cli_plan_goal_only_without_planner");
   EXPECT_EQ(run("plan --scenario " + kExamples + "scenarios/s1_goal_only.yaml --out " + no_planner.string(), &output), 2)

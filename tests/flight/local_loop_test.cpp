@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
 namespace c3to {
 namespace {
 
@@ -25,6 +29,43 @@ class Blocked final : public DistanceField {
       out.status[static_cast<std::size_t>(k)] = PointStatus::kObserved;
     }
   }
+};
+
+/// A wall across the corridor at x = 1.5 m (S1's path runs along x from x = 0), newly seen.
+class WallAcross final : public DistanceField {
+ public:
+  Aabb bounds() const override { return Aabb{Vec3::Constant(-100), Vec3::Constant(100)}; }
+  std::uint64_t revision() const override { return 1000; }
+  std::string describe() const override { return "a wall at x = 1.5 m"; }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    for (Eigen::Index k = 0; k < points.cols(); ++k) {
+      out.distance[k] = std::abs(points(0, k) - 1.5);
+      if (with_gradients) out.gradient.col(k) = Vec3::UnitX() * (points(0, k) < 1.5 ? -1.0 : 1.0);
+      out.status[static_cast<std::size_t>(k)] = PointStatus::kObserved;
+    }
+  }
+};
+
+/// `field` read as it is, under another revision (a newer snapshot of the same map); or, with
+/// `unknown`, everywhere unknown at the distance it reads.
+class Revised final : public DistanceField {
+ public:
+  Revised(FieldPtr field, bool unknown) : field_(std::move(field)), unknown_(unknown) {}
+  Aabb bounds() const override { return field_->bounds(); }
+  std::uint64_t revision() const override { return field_->revision() + 1; }
+  std::string describe() const override { return "revised " + field_->describe(); }
+
+ protected:
+  void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override {
+    field_->evaluate(points, out, with_gradients);
+    if (unknown_) std::fill(out.status.begin(), out.status.end(), PointStatus::kUnknown);
+  }
+
+ private:
+  FieldPtr field_;
+  bool unknown_;
 };
 
 struct S1Loop {
@@ -79,6 +120,34 @@ TEST(LocalLoop, FollowsASuccessfulPlanBrakesOnceAfterFailedOnesAndWhenAPlanRunsO
   EXPECT_EQ(loop.brakes(), 2);
   EXPECT_TRUE(loop.motion()->braking());
   EXPECT_LT((loop.motion()->at(0.0).position - at_end.position).norm(), 1e-6);
+}
+
+// A scan between two plans that shows the plan flown unsafe brings the next plan forward; one
+// that shows it as safe as before, the snapshot it was planned on, a braking vehicle or the
+// option off do not.
+TEST(LocalLoop, APlanIsInvalidatedByANewerSnapshotThatShowsItUnsafe) {
+  S1Loop s;
+  ASSERT_FALSE(s.config.unknown_is_free);
+  const auto plan_once = [&](const FlightOptions& options) {
+    auto loop = std::make_unique<flight::LocalLoop>(s.config, test::registry(), s.scenario, options);
+    EXPECT_TRUE(loop->plan_on_prior_map(s.scenario));
+    EXPECT_TRUE(loop->replan(s.start, 0.0, s.field, nullptr, 0.0).result.success);
+    return loop;
+  };
+  const WallAcross wall;
+  const Revised same_map(s.field, false), unseen(s.field, true);
+
+  const auto loop = plan_once(FlightOptions{});
+  EXPECT_FALSE(loop->plan_invalidated(*s.field, 0.2));     // the snapshot it was planned on
+  EXPECT_FALSE(loop->plan_invalidated(same_map, 0.2));     // newer, and the plan as safe as before
+  EXPECT_TRUE(loop->plan_invalidated(wall, 0.2));          // newer, and a wall on the way
+  EXPECT_TRUE(loop->plan_invalidated(unseen, 0.2));        // unknown space, read as occupied
+  loop->brake(loop->state_at(0.3), 0.3);
+  EXPECT_FALSE(loop->plan_invalidated(wall, 0.4));         // braking is what it does already
+
+  FlightOptions paper;
+  paper.replan_when_invalidated = false;
+  EXPECT_FALSE(plan_once(paper)->plan_invalidated(wall, 0.2));
 }
 
 TEST(LocalLoop, WithoutASnapshotItHoldsAndSaysWhy) {

@@ -1,0 +1,14 @@
+# Written by scripts/atlas_missions.py --seed 1 (do not edit by hand).
+name: atlas_doors_09
+description: >-
+  Atlas building (Atlas_8_puertas_02.bt), ground floor: goal only from one room to another
+  through a door (0.50 m of map clearance at its narrowest on the way), a path of about
+  20 m, with 1 obstacle(s) the map does not hold standing in a corridor on the way. The
+  map and the obstacles are the ground truth; the prior map is the map alone. Set C3TO_DATA
+  to the folder that holds Atlas_8_puertas_02.bt.
+start: [192.90, 95.70, 1.0]
+goal: [203.90, 83.30, 1.0]
+ground_truth_file: ${C3TO_DATA}/Atlas_8_puertas_02.bt
+robot_radius: 0.2
+world:
+  - {type: cylinder, centre: [200.50, 86.03, 1.5], radius: 0.2, height: 3.0, mapped: false}
