@@ -15,10 +15,13 @@ goal_selector:
   params: {min_clearance: 0.2, side_search: 1.5, back_to_path: true}
 # Plans the global path of a goal-only scenario (s1_goal_only.yaml) on the prior map, and again
 # when the map shows it blocked; a scenario that gives its path keeps it, unless the vehicle is
-# stuck at rest on it (FlightOptions::global_replan_when_stuck).
+# stuck at rest on it (FlightOptions::global_replan_when_stuck). As in the other flight
+# pipelines it keeps the local planner's robot radius and no clearance beyond it (its clearance
+# cost keeps the path off the walls): with 0.2 m more, a 1.0 m door was closed to a 0.3 m
+# vehicle and a generated indoor floor had no global path at all.
 global_planner:
   plugin: lazy_theta_star
-  params: {resolution: 0.2, clearance: 0.2}
+  params: {resolution: 0.2, clearance: 0.0}
 local_window: {size: [6.0, 6.0, 3.2]}
 robot_radius_margin: 0.0        # the planning radius is the vehicle's (the scenario's robot_radius): the field is exact
 stages:
