@@ -183,8 +183,11 @@ TEST(SirenTraining, WithoutBoundsTheBoxFollowsTheObservedSpaceAndTrains) {
     }
     // The teacher without bounds grows by itself: its box holds every hit it integrated (20 m).
     const c3to::Aabb teacher_box = teacher->snapshot()->bounds();
-    for (const c3to::Vec3& p : cloud.points)
-      if ((p - origin).norm() <= 20.0) ASSERT_TRUE(teacher_box.contains(p)) << p.transpose();
+    for (const c3to::Vec3& p : cloud.points) {
+      if ((p - origin).norm() <= 20.0) {
+        ASSERT_TRUE(teacher_box.contains(p)) << p.transpose();
+      }
+    }
     const c3to::Aabb box = field->snapshot()->bounds();
     if (previous.empty()) {
       // The first round: the observed box grown by the default margin of 1 m.
