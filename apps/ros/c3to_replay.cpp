@@ -70,13 +70,23 @@ class Replay {
   void state(const VehicleState& state, const ros::Time& stamp) {
     if (begin_.isZero()) begin_ = stamp;
     const double t = (stamp - begin_).toSec();
-    // The scenario's path, until the bag gives one.
-    if (!loop_.path().waypoints.empty() && t + 1e-9 >= next_plan_) {
-      next_plan_ += o_.replan * std::max(1.0, std::floor((t - next_plan_) / o_.replan) + 1.0);
+    // The scenario's path, until the bag gives one. A new snapshot that shows the plan flown
+    // unsafe brings the next plan forward (FlightOptions::replan_when_invalidated).
+    const bool due = t + 1e-9 >= next_plan_;
+    bool brought_forward = false;
+    if (const FieldPtr newest = source_->snapshot(); !due && newest && newest->revision() != checked_revision_) {
+      checked_revision_ = newest->revision();
+      brought_forward = loop_.plan_invalidated(*newest, t);
+    }
+    if (!loop_.path().waypoints.empty() && (due || brought_forward)) {
+      if (due) next_plan_ += o_.replan * std::max(1.0, std::floor((t - next_plan_) / o_.replan) + 1.0);
       field_ = source_->snapshot();
       const double scan_t = mapper_.reflected_time();
       const double age = std::isfinite(scan_t) ? stamp.toSec() - scan_t : 0.0;
-      record_.add_plan(loop_.replan(state, t, field_, nullptr, age), truth_.get(), field_.get());
+      FlightPlan plan = loop_.replan(state, t, field_, nullptr, age);
+      plan.brought_forward = brought_forward;
+      checked_revision_ = field_ ? field_->revision() : 0;
+      record_.add_plan(std::move(plan), truth_.get(), field_.get());
     }
     FlightResult& r = record_.result();
     const FlightSample sample = flight::observe(t, state, truth_.get(), field_.get());
@@ -136,6 +146,7 @@ class Replay {
   const FlightOptions options_;
   flight::LocalLoop loop_;
   flight::Mapper mapper_;
+  std::uint64_t checked_revision_ = 0;  ///< the newest snapshot the plan flown was checked on
   flight::FlightRecord record_;
   FieldPtr field_;
   ros::Time begin_;
