@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 namespace c3to {
 
@@ -62,6 +63,12 @@ struct Planner::Impl {
   planner::FieldScratch scratch;
 
   /// One solve of the stages for one time scale, validated (fit()).
+  /// Rounds of detours (detour_round): a second round bends a detour that failed at another
+  /// obstacle; each round tries PlannerOptions::detours via points per failed detour.
+  static constexpr int kDetourRounds = 2;
+  /// Metres between two failures for the second to be at another obstacle.
+  static constexpr double kDetourElsewhere = 0.5;
+
   struct Solved {
     double T, stretch;
     bool safe;
@@ -164,11 +171,19 @@ struct Planner::Impl {
     const auto short_of_clearance = std::find_if(solved.begin(), solved.end(),
                                                  [](const Solved& s) { return !s.validation.clearance_met; });
     if (short_of_clearance == solved.end()) return current;
-    const Solved failed = *short_of_clearance;
+    return detour_round(p, solved, current, *short_of_clearance, context.goal_is_final, kDetourRounds);
+  }
+
+  /// One round of detours round `failed`, a solve of context.waypoints. A detour to the local
+  /// goal that clears this obstacle but comes short at another one (among a few poles) is bent
+  /// once more beside that one in the next round, `rounds` in all, before the plan gives up.
+  bool detour_round(PlanCall& p, std::vector<Solved>& solved, bool current, const Solved& failed, bool goal_is_final,
+                    int rounds) {
     const std::vector<Vec3> waypoints = context.waypoints;
-    const bool goal_is_final = context.goal_is_final;
     const std::size_t at = planner::via_index(context.waypoint_taus, failed.validation.min_clearance_tau);
     const std::vector<Vec3> vias = vias_beside(p, failed);
+    // A detour to the local goal short of the clearance somewhere else: its waypoints and solve.
+    std::vector<std::pair<std::vector<Vec3>, Solved>> short_elsewhere;
     for (int to_via = 0; to_via <= (p.detour_to_via ? 1 : 0); ++to_via) {
       for (std::size_t k = 0; k < vias.size() && none_safe(solved); ++k) {
         ++p.r.detours_tried;
@@ -176,8 +191,26 @@ struct Planner::Impl {
         context.goal = context.waypoints.back();
         context.goal_is_final = goal_is_final && !to_via;
         planner::set_waypoint_taus(context);
+        const std::size_t first = solved.size();
         current = solve_time_scales(p, {}, static_cast<int>(k) + 1, solved);
+        if (to_via || rounds <= 1) continue;
+        for (std::size_t i = first; i < solved.size(); ++i) {
+          const Validation& v = solved[i].validation;
+          if (!v.clearance_met && (v.min_clearance_position - failed.validation.min_clearance_position).norm() >
+                                      kDetourElsewhere) {
+            short_elsewhere.emplace_back(context.waypoints, solved[i]);
+            break;
+          }
+        }
       }
+    }
+    for (const auto& [detour_waypoints, detour_failed] : short_elsewhere) {
+      if (!none_safe(solved)) break;
+      context.waypoints = detour_waypoints;
+      context.goal = context.waypoints.back();
+      context.goal_is_final = goal_is_final;
+      planner::set_waypoint_taus(context);
+      current = detour_round(p, solved, current, detour_failed, goal_is_final, rounds - 1);
     }
     return current;
   }

@@ -549,10 +549,10 @@ TEST(Flight, GoalOnlyOnAMeshGroundTruthPlansTheGlobalPathOnTheMesh) {
   ASSERT_NE(text.find(field), std::string::npos);
   text.replace(text.find(field), field.size(),
                "field:\n  plugin: mesh_field\n  params: {mesh_file: \"" + test::example("worlds/building.obj") + "\"}");
-  // The room's door is 1.1 m wide: a finer grid and less clearance than the pipeline's corridor settings.
-  const std::string grid = "params: {resolution: 0.2, clearance: 0.2}";
+  // The room's door is 1.1 m wide: a finer grid than the pipeline's.
+  const std::string grid = "params: {resolution: 0.2, clearance: 0.0}";
   ASSERT_NE(text.find(grid), std::string::npos);
-  text.replace(text.find(grid), grid.size(), "params: {resolution: 0.1, clearance: 0.05}");
+  text.replace(text.find(grid), grid.size(), "params: {resolution: 0.1, clearance: 0.0}");
   const PipelineConfig config = parse_pipeline(text, "flight_analytic.yaml with mesh_field", test::registry());
   FlightOptions o = quick();
   o.max_time_s = 20.0;

@@ -6,6 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include <iterator>
+
+#include <fstream>
+
 #include <cmath>
 
 namespace c3to {
@@ -261,6 +267,29 @@ TEST(PlannerSafety, ADetourGetsRoundAPoleTheStraightStartRunsInto) {
   EXPECT_NE(r.report().find("Detours"), std::string::npos) << r.report();
 }
 
+TEST(PlannerSafety, ADetourThatMeetsAnotherPoleIsBentOnceMoreBesideIt) {
+  // Open pole field 10 (examples/scenarios/open_poles.yaml with generator seed 10), one plan over
+  // the whole field: the straight line meets a pole, both detours beside it meet another one,
+  // and a via point beside that one gets the plan through (the first round alone failed). The
+  // paper's free start, as the open_poles_plans bench plans it.
+  std::ifstream in(test::example("scenarios/open_poles.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string seed = "seed: 1,";
+  ASSERT_NE(text.find(seed), std::string::npos);
+  text.replace(text.find(seed), seed.size(), "seed: 10,");
+  const Scenario scenario = parse_scenario(text, "open_poles.yaml with seed 10");
+  PipelineConfig config = for_scenario(test::pipeline("flight_analytic.yaml"), scenario);
+  config.local_window_size = Vec3(14.0, 14.0, 4.0);
+  const FieldPtr field = create_field(config, test::registry())->snapshot();
+  const PlanResult r = Planner(config, test::registry()).plan(scenario.start, scenario.path, *field);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.report();
+  EXPECT_GT(r.detours_tried, 2) << "the first round's two detours did not pass";
+  const GroundTruthPtr truth = scenario.truth();
+  for (const TrajectorySample& s : r.sample(400)) {
+    EXPECT_GE(truth->distance(s.position), scenario.robot_radius - 1e-6) << s.position.transpose();
+  }
+}
+
 TEST(PlannerSafety, ADetourMayEndAtItsViaPointShortOfTheGoalWhenAsked) {
   // A wall of three poles across the line, planned from rest: no detour through a via point
   // reaches the goal with the clearance; with detour_to_via the plan ends at the via point.
@@ -270,7 +299,9 @@ TEST(PlannerSafety, ADetourMayEndAtItsViaPointShortOfTheGoalWhenAsked) {
   rest.position = kStart;
   const PlanResult through = Planner(config, test::registry()).plan(rest, line_path(4.0), field);
   ASSERT_EQ(through.status, PlanStatus::kInCollision) << through.report();
-  EXPECT_EQ(through.detours_tried, 2);
+  // Two via points beside the middle pole; a detour that clears it and meets an outer pole is
+  // bent once more beside that one (two more), and the wall still stands.
+  EXPECT_EQ(through.detours_tried, 4);
   EXPECT_EQ(through.detour, 0);
   EXPECT_TRUE(through.parameters.isZero()) << "a failed plan holds position";
 
