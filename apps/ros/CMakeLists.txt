@@ -41,13 +41,21 @@ set(C3TO_ROS_FOUND ON PARENT_SCOPE)
 # one file per program.
 add_library(c3to_ros STATIC ros_convert.cpp)
 target_include_directories(c3to_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${C3TO_ROSBAG_INCLUDE_DIR} ${C3TO_ROSBAG_INCLUDE_DIRS})
-target_link_libraries(c3to_ros PUBLIC c3to_framework PkgConfig::C3TO_ROSCPP nlohmann_json::nlohmann_json
+target_link_libraries(c3to_ros PUBLIC c3to_core c3to_flight PkgConfig::C3TO_ROSCPP nlohmann_json::nlohmann_json
                       ${C3TO_ROSBAG_STORAGE_LIBRARY} ${C3TO_CONSOLE_BRIDGE_LIBRARY} ${C3TO_ROSLZ4_LIBRARY})
 
 foreach(program c3to_planner_node c3to_mapping_node c3to_sim_node c3to_replay)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE c3to_ros)
   install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()
+# The nodes link the planner and the loop core (c3to_ros); c3to_sim only where the program reads a
+# ground truth from a file: the sim node (scenario files and the simulated LiDAR), the replay
+# (the scenario whose truth a flight is measured against) and the planner node (its ~world, a
+# world YAML, mesh or OctoMap served to analytic_field). The mapping node links neither c3to_sim
+# nor c3to_bench (tests/ros: ros_node_dependencies).
+foreach(program c3to_planner_node c3to_sim_node c3to_replay)
+  target_link_libraries(${program} PRIVATE c3to_sim)
 endforeach()
 install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/c3to)
 # roslaunch finds programs by package: bin/ is package "c3to" (ROS_PACKAGE_PATH=<build>/bin).

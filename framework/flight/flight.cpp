@@ -21,40 +21,6 @@
 
 namespace c3to {
 
-const char* to_string(FlightStatus status) {
-  switch (status) {
-    case FlightStatus::kReachedGoal: return "reached_goal";
-    case FlightStatus::kCollision: return "collision";
-    case FlightStatus::kTimeLimit: return "time_limit";
-    case FlightStatus::kNoProgress: return "no_progress";
-    case FlightStatus::kOscillation: return "oscillation";
-    case FlightStatus::kStartInCollision: return "start_in_collision";
-    case FlightStatus::kDynamicLimits: return "dynamic_limits_exceeded";
-    case FlightStatus::kNoGlobalPath: return "no_global_path";
-  }
-  return "?";
-}
-
-SeriesStats SeriesStats::of(std::vector<double> values) {
-  SeriesStats s;
-  s.count = static_cast<int>(values.size());
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  auto quantile = [&](double q) {
-    const double position = q * static_cast<double>(values.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(position));
-    const std::size_t above = std::min(below + 1, values.size() - 1);
-    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
-  };
-  s.median = quantile(0.5);
-  s.p95 = quantile(0.95);
-  s.max = values.back();
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / static_cast<double>(values.size());
-  return s;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -180,19 +146,6 @@ void finish(FlightResult& r, const flight::LocalLoop& loop) {
 }
 
 }  // namespace
-
-bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max) {
-  bool found = false;
-  for (const StageConfig& stage : config.stages) {
-    for (const CostConfig& cost : stage.costs) {
-      if (cost.term != "dynamic_limits") continue;
-      v_max = cost.params.real("v_max");
-      a_max = cost.params.real("a_max");
-      found = true;
-    }
-  }
-  return found;
-}
 
 FlightResult fly(const PipelineConfig& pipeline, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options) {

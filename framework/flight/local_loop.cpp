@@ -9,6 +9,23 @@
 #include <cmath>
 #include <cstdio>
 
+namespace c3to {
+
+bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double& a_max) {
+  bool found = false;
+  for (const StageConfig& stage : config.stages) {
+    for (const CostConfig& cost : stage.costs) {
+      if (cost.term != "dynamic_limits") continue;
+      v_max = cost.params.real("v_max");
+      a_max = cost.params.real("a_max");
+      found = true;
+    }
+  }
+  return found;
+}
+
+}  // namespace c3to
+
 namespace c3to::flight {
 namespace {
 

@@ -6,6 +6,21 @@ endif()
 # The conversions and checks of ROS messages, without a ROS graph.
 c3to_add_test(ros_convert_test SOURCES ros_convert_test.cpp LIBRARIES c3to_ros)
 
+# What the nodes need, read from the built programs (NEEDED entries and the libraries they pull
+# in): the mapping node neither the simulation (c3to_sim and through it Embree, Assimp, OctoMap)
+# nor the bench; the planner node not the bench nor the closed-loop simulator. The same check on
+# the sim node, which needs Embree, must report it: the check can fail.
+set(node_dependencies ${CMAKE_CURRENT_SOURCE_DIR}/node_dependencies.sh)
+add_test(NAME ros.mapping_node_dependencies
+         COMMAND bash ${node_dependencies} $<TARGET_FILE:c3to_mapping_node>
+                 libc3to_bench libc3to_flight_sim libc3to_sim libembree3 libassimp liboctomap liboctomath)
+add_test(NAME ros.planner_node_dependencies
+         COMMAND bash ${node_dependencies} $<TARGET_FILE:c3to_planner_node> libc3to_bench libc3to_flight_sim)
+add_test(NAME ros.node_dependencies_reports_a_needed_library
+         COMMAND bash ${node_dependencies} $<TARGET_FILE:c3to_sim_node> libembree3)
+set_tests_properties(ros.node_dependencies_reports_a_needed_library PROPERTIES
+                     PASS_REGULAR_EXPRESSION "FAIL: c3to_sim_node needs libembree3")
+
 # A real ROS graph: roscore on a free port, the nodes as processes, the simulated vehicle.
 set(ros_programs c3to c3to_planner_node c3to_mapping_node c3to_sim_node c3to_replay c3to_plugin_voxel_esdf_field
                  c3to_plugin_ceres_solver c3to_plugin_quintic_polynomial c3to_plugin_goal_selectors c3to_plugin_octomap_field)
