@@ -1,6 +1,7 @@
 #include "c3to/plugin_registry.hpp"
 
 #include "api/yaml_read.hpp"
+#include "c3to/cost_term.hpp"
 #include "c3to/error.hpp"
 #include "elf_check.hpp"
 

@@ -5,6 +5,7 @@
 
 #include "plugin_fixture.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/io.hpp>
 
 #include <benchmark/benchmark.h>

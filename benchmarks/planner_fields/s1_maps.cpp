@@ -1,6 +1,7 @@
 #include "s1_maps.hpp"
 
 #include <c3to/builtin.hpp>
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 
 #include <chrono>

@@ -1,6 +1,7 @@
 // A third-party cost term: keep the trajectory at height `height` above the start, sampled at
 // `samples` interior taus. Residual j is z(tau_j) - height (local frame), so the Jacobian row is
 // the z row of the trajectory's position Jacobian.
+#include <c3to/cost_term.hpp>
 #include <c3to/plugin.hpp>
 
 #include "example_classes.hpp"

@@ -1,6 +1,9 @@
 #pragma once
 // The classes of the example plugin besides the wall field (wall_field.cpp).
+#include <c3to/cost_term.hpp>
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
+#include <c3to/trajectory.hpp>
 
 namespace example {
 

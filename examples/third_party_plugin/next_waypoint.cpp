@@ -1,6 +1,7 @@
 // A third-party goal selector: the waypoint `lookahead` places after the one nearest the vehicle,
 // clipped to the last in-window waypoint. It does not look at the field's clearance, so it is a
 // teaching example, not a safe choice.
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 #include "example_classes.hpp"

@@ -3,6 +3,9 @@
 // The field keeps the DistanceField contract (docs/fields.md): signed (negative inside the solid),
 // exact gradient, status outside beyond its bounds and for non-finite points;
 // wall_field_conformance_test.cpp checks that.
+#include <c3to/cost_term.hpp>
+#include <c3to/distance_field.hpp>
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 #include "example_classes.hpp"

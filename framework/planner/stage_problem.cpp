@@ -1,4 +1,4 @@
-#include "c3to/stage_problem.hpp"
+#include "planner/stage_problem.hpp"
 
 #include "c3to/error.hpp"
 

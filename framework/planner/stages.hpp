@@ -5,6 +5,7 @@
 #include "c3to/error.hpp"
 #include "c3to/planner.hpp"
 #include "c3to/plugin_registry.hpp"
+#include "planner/stage_problem.hpp"
 
 #include <memory>
 #include <string>

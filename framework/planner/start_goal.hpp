@@ -2,6 +2,7 @@
 // The steps of a plan before any solve: the start check, goal selection and the waypoints the
 // trajectory should pass on its way to the local goal.
 
+#include "c3to/cost_term.hpp"
 #include "planner/plan_call.hpp"
 
 namespace c3to::planner {

@@ -6,6 +6,7 @@
 // DistanceField::evaluate call.
 
 #include "c3to/distance_field.hpp"
+#include "c3to/interface_kind.hpp"
 #include "c3to/trajectory.hpp"
 
 #include <string>
@@ -63,5 +64,7 @@ class CostTerm {
   virtual void evaluate(const Eigen::VectorXd& parameters, const FieldView& field,
                         Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian) const = 0;
 };
+
+template <> struct InterfaceKind<CostTerm> { static constexpr const char* value = "cost_term"; };
 
 }  // namespace c3to

@@ -5,6 +5,7 @@
 // itself against this contract with c3to/testing/field_conformance.hpp.
 
 #include "c3to/error.hpp"
+#include "c3to/interface_kind.hpp"
 #include "c3to/types.hpp"
 
 #include <cstdint>
@@ -171,5 +172,7 @@ class FieldSource {
   /// ignored (sources that serve their whole map).
   virtual void set_region_of_interest(const Aabb& /*region*/) {}
 };
+
+template <> struct InterfaceKind<FieldSource> { static constexpr const char* value = "field"; };
 
 }  // namespace c3to

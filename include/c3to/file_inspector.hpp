@@ -13,6 +13,7 @@
 //
 // where MyFileInspector takes no parameters (an empty `declare`).
 
+#include "c3to/interface_kind.hpp"
 #include "c3to/types.hpp"
 
 #include <string>
@@ -45,5 +46,7 @@ class FileInspector {
   /// one.
   virtual FileInfo inspect(const std::string& path) const = 0;
 };
+
+template <> struct InterfaceKind<FileInspector> { static constexpr const char* value = "file_inspector"; };
 
 }  // namespace c3to

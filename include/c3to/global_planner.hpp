@@ -24,6 +24,7 @@
 //   else log(result.message);                       // never throws for an unreachable goal
 
 #include "c3to/distance_field.hpp"
+#include "c3to/interface_kind.hpp"
 #include "c3to/types.hpp"
 
 #include <cstddef>
@@ -133,5 +134,7 @@ class GlobalPlanner {
   /// Cell edge of the grid this planner samples, metres (for callers that build a grid once).
   virtual double resolution() const = 0;
 };
+
+template <> struct InterfaceKind<GlobalPlanner> { static constexpr const char* value = "global_planner"; };
 
 }  // namespace c3to

@@ -2,6 +2,7 @@
 // Local goal selection: which point of the global path the local trajectory aims for.
 
 #include "c3to/distance_field.hpp"
+#include "c3to/interface_kind.hpp"
 
 #include <string>
 
@@ -65,5 +66,7 @@ class GoalSelector {
   /// without path or field.
   virtual LocalGoal select(const GoalQuery& query) const = 0;
 };
+
+template <> struct InterfaceKind<GoalSelector> { static constexpr const char* value = "goal_selector"; };
 
 }  // namespace c3to

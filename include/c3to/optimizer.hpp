@@ -1,6 +1,8 @@
 #pragma once
 // The optimisation problem as solvers see it, and the solver interface.
 
+#include "c3to/interface_kind.hpp"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -75,5 +77,7 @@ class Optimizer {
   /// something this solver cannot do (e.g. constraints on an unconstrained solver).
   virtual SolveSummary solve(Problem& problem, Eigen::VectorXd& parameters) = 0;
 };
+
+template <> struct InterfaceKind<Optimizer> { static constexpr const char* value = "solver"; };
 
 }  // namespace c3to

@@ -18,7 +18,6 @@
 #include "c3to/goal_selector.hpp"
 #include "c3to/optimizer.hpp"
 #include "c3to/pipeline.hpp"
-#include "c3to/stage_problem.hpp"
 #include "c3to/trajectory.hpp"
 #include "c3to/trajectory_metrics.hpp"
 #include "c3to/world.hpp"
@@ -31,6 +30,20 @@
 #include <vector>
 
 namespace c3to {
+
+/// Counters of the batched field queries made by a problem (or a whole plan).
+struct FieldQueryStats {
+  long calls = 0;       ///< DistanceField::evaluate calls
+  long points = 0;      ///< points queried over all calls
+  double time_ms = 0.0; ///< wall time inside those calls
+
+  FieldQueryStats& operator+=(const FieldQueryStats& o) {
+    calls += o.calls;
+    points += o.points;
+    time_ms += o.time_ms;
+    return *this;
+  }
+};
 
 /// The vehicle at the replanning instant (world frame; m, m/s, m/s^2).
 struct VehicleState {

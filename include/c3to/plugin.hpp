@@ -18,19 +18,16 @@
 // scenario's ground truth) — and a static `void declare(c3to::ParamSchema&)` listing its
 // parameters.
 
-#include "c3to/cost_term.hpp"
-#include "c3to/distance_field.hpp"
-#include "c3to/file_inspector.hpp"
-#include "c3to/global_planner.hpp"
-#include "c3to/goal_selector.hpp"
-#include "c3to/ground_truth.hpp"
-#include "c3to/optimizer.hpp"
+// Only the descriptor machinery: a plugin includes the interface headers of the classes it offers
+// (each declares its kind, c3to/interface_kind.hpp) and c3to/ground_truth.hpp when it reads the
+// CreationContext's ground truth.
+#include "c3to/interface_kind.hpp"
 #include "c3to/params.hpp"
-#include "c3to/trajectory.hpp"
 #include "c3to/version.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <type_traits>
 
 #define C3TO_DETAIL_STR2(x) #x
@@ -52,16 +49,7 @@
 
 namespace c3to {
 
-/// The interface a class kind implements.
-template <class Interface>
-struct InterfaceKind;
-template <> struct InterfaceKind<FieldSource> { static constexpr const char* value = "field"; };
-template <> struct InterfaceKind<Trajectory> { static constexpr const char* value = "trajectory"; };
-template <> struct InterfaceKind<Optimizer> { static constexpr const char* value = "solver"; };
-template <> struct InterfaceKind<CostTerm> { static constexpr const char* value = "cost_term"; };
-template <> struct InterfaceKind<GoalSelector> { static constexpr const char* value = "goal_selector"; };
-template <> struct InterfaceKind<GlobalPlanner> { static constexpr const char* value = "global_planner"; };
-template <> struct InterfaceKind<FileInspector> { static constexpr const char* value = "file_inspector"; };
+class GroundTruth;  // c3to/ground_truth.hpp (GroundTruthPtr is this shared_ptr)
 
 /// What the host hands a class beside its parameters when it creates an object.
 struct CreationContext {
@@ -69,7 +57,7 @@ struct CreationContext {
   /// OctoMap, with the obstacles the prior map lacks), or null where there is none (a vehicle's
   /// ROS node without a world, `c3to probe` on a field alone). What an oracle field
   /// (analytic_field) serves; a field that maps from sensors must not read it.
-  GroundTruthPtr ground_truth;
+  std::shared_ptr<const GroundTruth> ground_truth;
 };
 
 /// One class a plugin offers.

@@ -2,6 +2,7 @@
 // The trajectory parameterisation: a parameter vector that the optimiser moves, mapped to a
 // curve p(tau), tau in [0, 1], expressed in the local frame whose origin is the start.
 
+#include "c3to/interface_kind.hpp"
 #include "c3to/types.hpp"
 
 #include <memory>
@@ -39,9 +40,9 @@ class Trajectory {
  public:
   virtual ~Trajectory() = default;
 
-  /// Sets the start constraint for the following calls. Parameterisations that cannot fix
-  /// their start derivatives keep the default, which throws c3to::Error for `start.fixed`.
-  virtual void set_start(const TrajectoryStart& start);
+  /// Sets the start constraint for the following calls, once check_start() accepted it (a
+  /// refused constraint throws c3to::Error and leaves the last one set).
+  void set_start(const TrajectoryStart& start);
   /// The constraint last set (default: free).
   const TrajectoryStart& start() const { return start_; }
 
@@ -77,7 +78,14 @@ class Trajectory {
   }
 
  protected:
-  TrajectoryStart start_;
+  /// Throws c3to::Error when this parameterisation cannot honour `start`. The default, for
+  /// parameterisations that cannot fix their start derivatives, refuses `start.fixed`.
+  virtual void check_start(const TrajectoryStart& start) const;
+
+ private:
+  TrajectoryStart start_;  // set only through set_start(), so it is always a checked constraint
 };
+
+template <> struct InterfaceKind<Trajectory> { static constexpr const char* value = "trajectory"; };
 
 }  // namespace c3to

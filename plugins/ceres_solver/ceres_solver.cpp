@@ -10,6 +10,7 @@
 #include "ceres_options.hpp"
 
 #include <c3to/error.hpp>
+#include <c3to/optimizer.hpp>
 #include <c3to/plugin.hpp>
 
 #include <ceres/ceres.h>

@@ -3,6 +3,7 @@
 
 #include "planners.hpp"
 
+#include <c3to/global_planner.hpp>
 #include <c3to/plugin.hpp>
 
 C3TO_PLUGIN("global_planners",

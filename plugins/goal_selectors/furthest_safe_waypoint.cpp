@@ -36,7 +36,9 @@
 
 #include "furthest_safe_waypoint_options.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 #include <algorithm>

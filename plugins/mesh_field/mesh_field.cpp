@@ -6,6 +6,7 @@
 #include "mesh_options.hpp"
 #include "triangle_bvh.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 

@@ -9,6 +9,7 @@
 #include "termination.hpp"
 
 #include <c3to/error.hpp>
+#include <c3to/optimizer.hpp>
 #include <c3to/plugin.hpp>
 
 #include <nlopt.hpp>

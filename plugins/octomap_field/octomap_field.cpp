@@ -35,6 +35,7 @@
 #include "octomap_point.hpp"
 #include "octree_level.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 #include <c3to/timing.hpp>

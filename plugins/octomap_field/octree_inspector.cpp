@@ -1,5 +1,7 @@
 #include "octree_inspector.hpp"
 
+#include <c3to/file_inspector.hpp>
+
 #include "octree_io/octree_file.hpp"
 
 #include <cstdio>

@@ -11,6 +11,7 @@
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
+#include <c3to/trajectory.hpp>
 
 #include <cmath>
 #include <memory>
@@ -26,7 +27,7 @@ class QuinticPolynomial final : public c3to::Trajectory {
   explicit QuinticPolynomial(const c3to::Params& p)
       : degree_(static_cast<int>(c3to_quintic::quintic_options().read(p).degree)) {}
 
-  void set_start(const c3to::TrajectoryStart& start) override {
+  void check_start(const c3to::TrajectoryStart& start) const override {
     if (start.fixed && degree_ < 3) {
       throw c3to::Error("quintic_polynomial: a fixed start velocity and acceleration needs degree >= 3 (have " +
                         std::to_string(degree_) + ")");
@@ -34,7 +35,6 @@ class QuinticPolynomial final : public c3to::Trajectory {
     if (start.fixed && !(start.velocity.allFinite() && start.acceleration.allFinite())) {
       throw c3to::Error("quintic_polynomial: the start velocity or acceleration is not finite");
     }
-    start_ = start;
   }
 
   int num_parameters() const override { return kAxes * free_per_axis(); }
@@ -60,8 +60,8 @@ class QuinticPolynomial final : public c3to::Trajectory {
     c3to::Vec3 value;
     for (int axis = 0; axis < kAxes; ++axis) {
       value[axis] = basis.head(n).dot(c.segment(axis * n, n));
-      if (start_.fixed) {
-        value[axis] += basis[degree_ - 2] * 0.5 * start_.acceleration[axis] + basis[degree_ - 1] * start_.velocity[axis];
+      if (start().fixed) {
+        value[axis] += basis[degree_ - 2] * 0.5 * start().acceleration[axis] + basis[degree_ - 1] * start().velocity[axis];
       }
     }
     if (jacobian) {
@@ -76,12 +76,12 @@ class QuinticPolynomial final : public c3to::Trajectory {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(num_parameters());
     const int n = free_per_axis();
     for (int axis = 0; axis < kAxes; ++axis) {
-      if (!start_.fixed) {
+      if (!start().fixed) {
         c[axis * n + n - 1] = goal[axis] / tau_goal;
         continue;
       }
       // The lowest free power (tau^3) closes the gap the fixed terms leave at tau_goal.
-      const double fixed = start_.velocity[axis] * tau_goal + 0.5 * start_.acceleration[axis] * tau_goal * tau_goal;
+      const double fixed = start().velocity[axis] * tau_goal + 0.5 * start().acceleration[axis] * tau_goal * tau_goal;
       c[axis * n + n - 1] = (goal[axis] - fixed) / std::pow(tau_goal, 3);
     }
     return c;
@@ -108,9 +108,9 @@ class QuinticPolynomial final : public c3to::Trajectory {
     std::vector<std::vector<double>> axes(kAxes);
     for (int axis = 0; axis < kAxes; ++axis) {
       for (int k = 0; k < n; ++k) axes[axis].push_back(c[axis * n + k]);
-      if (start_.fixed) {
-        axes[axis].push_back(0.5 * start_.acceleration[axis]);
-        axes[axis].push_back(start_.velocity[axis]);
+      if (start().fixed) {
+        axes[axis].push_back(0.5 * start().acceleration[axis]);
+        axes[axis].push_back(start().velocity[axis]);
       }
       axes[axis].push_back(0.0);  // the fixed constant term: the local origin
     }
@@ -118,7 +118,7 @@ class QuinticPolynomial final : public c3to::Trajectory {
   }
 
  private:
-  int free_per_axis() const { return start_.fixed ? degree_ - 2 : degree_; }
+  int free_per_axis() const { return start().fixed ? degree_ - 2 : degree_; }
 
   void check_size(const Eigen::VectorXd& c) const {
     if (c.size() != num_parameters()) {

@@ -1,5 +1,7 @@
 #include "model_inspector.hpp"
 
+#include <c3to/file_inspector.hpp>
+
 #include "torch_model.hpp"
 
 #include <cstdio>

@@ -14,6 +14,7 @@
 #include "snapshot_publisher.hpp"
 #include "training_worker.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 

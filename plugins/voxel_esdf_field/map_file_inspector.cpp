@@ -1,5 +1,7 @@
 #include "map_file_inspector.hpp"
 
+#include <c3to/file_inspector.hpp>
+
 #include "map_file.hpp"
 
 #include <cmath>

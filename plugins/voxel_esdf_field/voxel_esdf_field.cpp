@@ -9,6 +9,7 @@
 #include "map_file_inspector.hpp"
 #include "voxel_esdf_map.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
 

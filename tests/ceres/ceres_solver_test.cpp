@@ -2,6 +2,8 @@
 // converges, one prepare per new point, constraints are rejected, limits are reported.
 
 #include "c3to/builtin.hpp"
+#include "c3to/error.hpp"
+#include "c3to/optimizer.hpp"
 #include "c3to/plugin_registry.hpp"
 
 #include <gtest/gtest.h>

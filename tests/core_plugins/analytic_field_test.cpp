@@ -1,3 +1,4 @@
+#include "c3to/distance_field.hpp"
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
 #include "c3to/world.hpp"

@@ -1,5 +1,6 @@
 #include "c3to/error.hpp"
 #include "c3to/plugin_registry.hpp"
+#include "c3to/trajectory.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,6 +9,7 @@
 #include "plugin_fixture.hpp"
 #include "temp_dir.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 
 #include <gmock/gmock.h>

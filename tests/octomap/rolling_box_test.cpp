@@ -6,6 +6,7 @@
 #include "plugin_fixture.hpp"
 #include "temp_dir.hpp"
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 
 #include <gtest/gtest.h>

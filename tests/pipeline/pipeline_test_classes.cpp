@@ -1,5 +1,8 @@
 // Stand-in solver, cost term and goal selector classes, so that the pipeline reader is tested on
 // its own, independent of the real planner plugins.
+#include <c3to/cost_term.hpp>
+#include <c3to/goal_selector.hpp>
+#include <c3to/optimizer.hpp>
 #include <c3to/plugin.hpp>
 
 namespace {

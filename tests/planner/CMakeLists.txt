@@ -11,6 +11,10 @@ foreach(name stage_problem_test goal_selector_test scenario_test planner_safety_
   c3to_add_test(${name} SOURCES ${name}.cpp LIBRARIES c3to_framework)
   add_dependencies(${name} ${planner_deps})
 endforeach()
+# The stage problem is the framework's own (framework/planner/stage_problem.hpp, term_support.hpp).
+foreach(name cost_terms_test stage_problem_test goal_selector_test)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework)
+endforeach()
 
 # Enabled once the nlopt solver plugin is in the tree.
 if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/nlopt_solver)

@@ -3,7 +3,7 @@
 
 #include "planner_support.hpp"
 
-#include "c3to/stage_problem.hpp"
+#include "planner/stage_problem.hpp"
 
 #include <vector>
 

@@ -1,5 +1,8 @@
+#include "c3to/distance_field.hpp"
 #include "c3to/error.hpp"
+#include "c3to/goal_selector.hpp"
 #include "c3to/plugin_registry.hpp"
+#include "c3to/trajectory.hpp"
 #include "log_capture.hpp"
 
 #include <elf.h>

@@ -1,6 +1,7 @@
 #pragma once
 // Creating a plugin class of the build tree with parameters given as a list of (name, value).
 
+#include <c3to/distance_field.hpp>
 #include <c3to/error.hpp>
 #include <c3to/plugin_registry.hpp>
 

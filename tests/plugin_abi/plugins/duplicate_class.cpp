@@ -1,4 +1,5 @@
 // Claims the class name of good_plugin: the loader must refuse the second one.
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 namespace {

@@ -1,4 +1,5 @@
 // A minimal well-formed plugin: one goal selector that always answers the last waypoint.
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 namespace {

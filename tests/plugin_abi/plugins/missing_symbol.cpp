@@ -1,4 +1,5 @@
 // References a function that no library defines.
+#include <c3to/goal_selector.hpp>
 #include <c3to/plugin.hpp>
 
 extern "C" double c3to_test_function_that_does_not_exist(double);

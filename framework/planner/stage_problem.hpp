@@ -1,5 +1,6 @@
 #pragma once
-// The framework's Problem: one optimisation stage built from weighted cost terms.
+// The framework's Problem: one optimisation stage built from weighted cost terms. Private to
+// c3to_core (the planner builds one per stage); solvers see it as a c3to::Problem (optimizer.hpp).
 //
 //   cost(x) = sum over objective terms t of  weight_t * || r_t(x) ||^2     (no factor 1/2)
 //   h(x)    = the stacked residuals of the constraint terms (weight ignored), to be = 0
@@ -15,26 +16,13 @@
 
 #include "c3to/cost_term.hpp"
 #include "c3to/optimizer.hpp"
+#include "c3to/planner.hpp"
 
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace c3to {
-
-/// Counters of the batched field queries made by a problem (or a whole plan).
-struct FieldQueryStats {
-  long calls = 0;       ///< DistanceField::evaluate calls
-  long points = 0;      ///< points queried over all calls
-  double time_ms = 0.0; ///< wall time inside those calls
-
-  FieldQueryStats& operator+=(const FieldQueryStats& o) {
-    calls += o.calls;
-    points += o.points;
-    time_ms += o.time_ms;
-    return *this;
-  }
-};
 
 /// One term of a stage as the pipeline configures it.
 struct WeightedTerm {
