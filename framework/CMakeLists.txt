@@ -25,10 +25,11 @@ install(TARGETS c3to_api EXPORT c3toTargets LIBRARY DESTINATION ${CMAKE_INSTALL_
 # The host: libraries along their jobs, each an explicit source list, linked in one direction
 # (OMPL-like layering; -Wl,--no-undefined makes a call against it a link error):
 #
-#   c3to_api <- c3to_core <- c3to_sim                 ground truths from files, sensors (Embree, Assimp, OctoMap)
-#                         <- c3to_flight              the loop core (what the ROS planner node flies)
-#                         <- c3to_flight_sim          fly(): c3to_flight + c3to_sim
-#                         <- c3to_bench               c3to bench: modes, results.json, provenance
+#   c3to_api <- c3to_core <- c3to_sim ----+    ground truths from files, sensors (Embree, Assimp, OctoMap)
+#                         <- c3to_flight -+    the loop core (what the ROS planner and mapping nodes fly)
+#                                         |
+#                                         +- c3to_flight_sim    fly(): the loop core with the simulated LiDAR
+#                                              <- c3to_bench    c3to bench: modes, results.json, provenance
 #
 # A host library: shared, public headers in include/c3to/, private ones beside its sources
 # (framework/), exported as c3to::<export name>.

@@ -352,6 +352,7 @@ bool pipeline_dynamic_limits(const PipelineConfig& config, double& v_max, double
 /// given global path whose nearest point to the start lies outside the local window around it
 /// (the vehicle joins its path inside that window); everything that happens in flight is a
 /// status.
+/// Library: c3to::flight_sim (with survey_prior_map; the rest of this header is c3to::flight).
 FlightResult fly(const PipelineConfig& config, const PluginRegistry& registry, const Scenario& scenario,
                  const FlightOptions& options = {});
 

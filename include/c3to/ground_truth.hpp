@@ -22,6 +22,9 @@
 // io::read_mesh reads (with scale and transform), or an OctoMap .bt/.ot (occupied leaves become
 // boxes). Every loader throws c3to::Error naming the file and what was wrong.
 //
+// Libraries: the interface, the analytic and union kinds and make_ground_truth_field are in
+// c3to::api (plugins may use them); the Embree kinds and the file loaders in c3to::sim.
+//
 // Example:
 //
 //   auto truth = c3to::load_ground_truth("building.obj");

@@ -1,6 +1,7 @@
 #pragma once
 // Readers and writers for the files users bring: point clouds (PCD, PLY, XYZ text, each
 // optionally bzip2-compressed), global paths (CSV, YAML) and triangle meshes (through Assimp).
+// Library: c3to::core, except read_mesh in c3to::sim (Assimp).
 //
 // Every reader throws c3to::Error naming the file (and the line, where text has lines), the
 // header field or value that is wrong and what was expected. Readers never crash, hang or

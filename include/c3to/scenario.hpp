@@ -180,7 +180,8 @@ Scenario generate_indoor(const IndoorOptions& options);
 /// The same with the floor's doors and the mission's facts.
 IndoorLayout generate_indoor_layout(const IndoorOptions& options);
 
-/// Reads a scenario file. Throws c3to::Error naming the file, line, column and key.
+/// Reads a scenario file. Throws c3to::Error naming the file, line, column and key. In c3to::sim
+/// (a ground_truth_file is loaded as it is read); the rest of this header is c3to::core.
 Scenario load_scenario(const std::string& path);
 /// The same from text; `origin` names it in messages; a global_path_file resolves against
 /// `base_directory` (default: the current directory).

@@ -2,7 +2,7 @@
 // Simulated range sensors: a depth camera and a rotating LiDAR that cast rays into a ground truth
 // (any c3to::GroundTruth: analytic world, triangle mesh, OctoMap boxes; or a c3to::World
 // directly, as an AnalyticGroundTruth) and return what a real sensor driver would hand to MapUpdater::integrate: a point
-// cloud in the world frame plus the sensor pose.
+// cloud in the world frame plus the sensor pose. Library: c3to::sim.
 //
 // Ray casting is exact on analytic worlds: each primitive (sphere, box, cylinder, plane) is
 // intersected in closed form and the first entry into the union of solids is the hit (see

@@ -3,7 +3,8 @@
 # Installs c3to into a scratch (non-default) prefix, builds examples/third_party_plugin and its
 # field conformance test against the installed package with find_package(c3to), installs it,
 # plans with its classes through the installed c3to without any --plugin-path, and runs the
-# conformance test. Also builds a program against c3to::framework.
+# conformance test (c3to::field_conformance, over c3to::framework). Also builds a program against
+# c3to::sim alone.
 set -euo pipefail
 build_dir=$1 example=$2 generator=$3 source_dir=$4 sanitizers=${5:-}
 # A sanitizer build's libraries need the sanitizer runtime in whatever links them: the example
@@ -76,10 +77,10 @@ C3TO_PLUGIN_PATH= "$prefix/bin/c3to" plan --pipeline "$work/pipeline.yaml" \
   || { cat "$work/plan.txt"; fail "planning with the example's classes failed"; }
 grep -q '"goal_status": "ok"' "$work/plan/result.json" || fail "next_waypoint did not choose the goal"
 
-# A program embedding c3to links c3to::framework for the installed io.hpp and sensor_sim.hpp.
+# A program embedding c3to links c3to::sim for the installed io.hpp and sensor_sim.hpp.
 cmake -S "$source_dir/tests/install/embedding" -B "$work/embedding" -G "$generator" -DCMAKE_PREFIX_PATH="$prefix" \
       -DCMAKE_BUILD_TYPE=Release ${san_cxx:+"-DCMAKE_CXX_FLAGS=$san_cxx"} "${san_flags[@]}" >/dev/null
-cmake --build "$work/embedding" >/dev/null || fail "a program using c3to::framework does not build"
+cmake --build "$work/embedding" >/dev/null || fail "a program using c3to::sim does not build"
 "$work/embedding/scan_to_ply" "$work/scan.ply" || fail "the embedding program failed"
 
 # The installed conformance checks, built into the example's own test (c3to_add_field_conformance_test).
