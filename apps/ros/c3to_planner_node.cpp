@@ -171,6 +171,7 @@ class PlannerNode {
     flight.nearer_goal_attempts = count_param(priv, "nearer_goal_attempts", flight.nearer_goal_attempts, 8);
     flight.detour_to_via_when_stuck = count_param(priv, "detour_to_via_when_stuck", flight.detour_to_via_when_stuck, 1000);
     flight.global_replan_when_stuck = count_param(priv, "global_replan_when_stuck", flight.global_replan_when_stuck, 1000);
+    priv.param("replan_when_invalidated", flight.replan_when_invalidated, flight.replan_when_invalidated);
     if (!(flight.braking_jerk > 0.0)) throw Error("parameter ~braking_jerk must be > 0 m/s^3");
     period_ = 1.0 / std::max(1e-3, param(priv, "rate_hz", 2.0));
     // As in c3to fly: the plans' time scale keeps the pipeline's dynamic_limits (else 2 m/s and
@@ -225,9 +226,11 @@ class PlannerNode {
     while (ros::ok()) {
       ros::spinOnce();
       integrate_clouds();
-      if (ros::WallTime::now() >= next) {
+      // At the period, and at once when a new snapshot shows the plan flown unsafe.
+      const bool due = ros::WallTime::now() >= next;
+      if (due || newest_snapshot_invalidates()) {
         plan();
-        next += ros::WallDuration(period_);
+        if (due) next += ros::WallDuration(period_);
         if (ros::WallTime::now() > next) next = ros::WallTime::now();  // a slow plan: no burst
       }
       ros::WallDuration(0.002).sleep();
@@ -264,6 +267,19 @@ class PlannerNode {
     std::uint64_t revision = 0;
     if (!read_field_updated(*msg, file, revision, error)) return drops_.drop("field updated", error);
     loader_->request(file, revision, msg->header.stamp.toSec());
+  }
+
+  /// Whether a snapshot not checked yet shows the plan flown unsafe (LocalLoop::plan_invalidated,
+  /// FlightOptions::replan_when_invalidated), as c3to fly and c3to replay ask at every new map.
+  bool newest_snapshot_invalidates() {
+    VehicleState state;
+    ros::Time stamp;
+    if (!input_.state(state, stamp)) return false;
+    const std::shared_ptr<FieldSource> source = loader_ ? loader_->current() : source_;
+    const FieldPtr field = source ? source->snapshot() : nullptr;
+    if (!field || field->revision() == checked_revision_) return false;
+    checked_revision_ = field->revision();
+    return loop_->plan_invalidated(*field, stamp.toSec());
   }
 
   void plan() {
@@ -454,6 +470,7 @@ class PlannerNode {
   bool snapshots_ = false;
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
+  std::uint64_t checked_revision_ = 0;  // the newest snapshot newest_snapshot_invalidates() checked
   std::shared_ptr<FieldSource> teacher_;  // null: no guard (no teacher, or ~teacher_guard false)
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
   std::unique_ptr<flight::MappingThread> worker_;  // ~field: in_process, a field that maps
