@@ -269,17 +269,16 @@ class PlannerNode {
     loader_->request(file, revision, msg->header.stamp.toSec());
   }
 
-  /// Whether a snapshot not checked yet shows the plan flown unsafe (LocalLoop::plan_invalidated,
-  /// FlightOptions::replan_when_invalidated), as c3to fly and c3to replay ask at every new map.
+  /// Whether the newest snapshot shows the plan flown unsafe (LocalLoop::plan_invalidated, which
+  /// checks each snapshot once; FlightOptions::replan_when_invalidated), as c3to fly and c3to
+  /// replay ask at every new map.
   bool newest_snapshot_invalidates() {
     VehicleState state;
     ros::Time stamp;
     if (!input_.state(state, stamp)) return false;
     const std::shared_ptr<FieldSource> source = loader_ ? loader_->current() : source_;
     const FieldPtr field = source ? source->snapshot() : nullptr;
-    if (!field || field->revision() == checked_revision_) return false;
-    checked_revision_ = field->revision();
-    return loop_->plan_invalidated(*field, stamp.toSec());
+    return field && loop_->plan_invalidated(*field, stamp.toSec());
   }
 
   void plan() {
@@ -470,7 +469,6 @@ class PlannerNode {
   bool snapshots_ = false;
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
-  std::uint64_t checked_revision_ = 0;  // the newest snapshot newest_snapshot_invalidates() checked
   std::shared_ptr<FieldSource> teacher_;  // null: no guard (no teacher, or ~teacher_guard false)
   std::unique_ptr<SnapshotLoader> loader_;  // ~field: snapshots
   std::unique_ptr<flight::MappingThread> worker_;  // ~field: in_process, a field that maps

@@ -73,11 +73,8 @@ class Replay {
     // The scenario's path, until the bag gives one. A new snapshot that shows the plan flown
     // unsafe brings the next plan forward (FlightOptions::replan_when_invalidated).
     const bool due = t + 1e-9 >= next_plan_;
-    bool brought_forward = false;
-    if (const FieldPtr newest = source_->snapshot(); !due && newest && newest->revision() != checked_revision_) {
-      checked_revision_ = newest->revision();
-      brought_forward = loop_.plan_invalidated(*newest, t);
-    }
+    const FieldPtr newest = due ? nullptr : source_->snapshot();
+    const bool brought_forward = newest && loop_.plan_invalidated(*newest, t);
     if (!loop_.path().waypoints.empty() && (due || brought_forward)) {
       if (due) next_plan_ += o_.replan * std::max(1.0, std::floor((t - next_plan_) / o_.replan) + 1.0);
       field_ = source_->snapshot();
@@ -85,7 +82,6 @@ class Replay {
       const double age = std::isfinite(scan_t) ? stamp.toSec() - scan_t : 0.0;
       FlightPlan plan = loop_.replan(state, t, field_, nullptr, age);
       plan.brought_forward = brought_forward;
-      checked_revision_ = field_ ? field_->revision() : 0;
       record_.add_plan(std::move(plan), truth_.get(), field_.get());
     }
     FlightResult& r = record_.result();
@@ -146,7 +142,6 @@ class Replay {
   const FlightOptions options_;
   flight::LocalLoop loop_;
   flight::Mapper mapper_;
-  std::uint64_t checked_revision_ = 0;  ///< the newest snapshot the plan flown was checked on
   flight::FlightRecord record_;
   FieldPtr field_;
   ros::Time begin_;

@@ -104,7 +104,9 @@ struct LocalLoop::Impl {
   bool tracking = false;  // track() has been called: progress_position is the vehicle's
   std::unique_ptr<Motion> motion;
   double motion_begin = 0.0;
-  std::uint64_t motion_field_revision = 0;  ///< the snapshot the plan flown was made on
+  /// The newest snapshot the plan flown was judged on: the one it was made on, or one
+  /// plan_invalidated() checked it against (a snapshot's content never changes).
+  std::uint64_t judged_revision = 0;
   int brakes = 0;
 };
 
@@ -173,7 +175,7 @@ FlightPlan LocalLoop::replan(const VehicleState& state, double t, const FieldPtr
     plan.acceleration_jump_relative = plan.acceleration_jump / std::max(state.acceleration.norm(), 1e-3);
     m.motion = std::move(next);
     m.motion_begin = t;
-    m.motion_field_revision = plan.field_revision;
+    m.judged_revision = plan.field_revision;
   } else if (!pr.success) {
     if (!m.motion || !m.motion->braking()) m.begin_braking(state, t);
     plan.braking = true;
@@ -187,10 +189,11 @@ FlightPlan LocalLoop::replan(const VehicleState& state, double t, const FieldPtr
   return plan;
 }
 
-bool LocalLoop::plan_invalidated(const DistanceField& field, double t) const {
-  const Impl& m = *impl_;
+bool LocalLoop::plan_invalidated(const DistanceField& field, double t) {
+  Impl& m = *impl_;
   const auto* planned = dynamic_cast<const PlannedMotion*>(m.motion.get());
-  if (!m.options.replan_when_invalidated || !planned || field.revision() == m.motion_field_revision) return false;
+  if (!m.options.replan_when_invalidated || !planned || field.revision() == m.judged_revision) return false;
+  m.judged_revision = field.revision();
   const std::vector<Vec3> rest = planned->remaining_path(t - m.motion_begin, 0.05);
   if (rest.empty()) return false;
   Points points(3, static_cast<Eigen::Index>(rest.size()));

@@ -79,9 +79,10 @@ class LocalLoop {
   /// radius (the pipeline's robot_radius), or that is unknown where the pipeline reads unknown
   /// space as occupied (PipelineConfig::unknown_is_free), as the planner's validation judges.
   /// A driver that gets a new snapshot between plans asks this and, when true, replans at once.
-  /// False while braking, before the first plan, on the snapshot the plan was made on, and
-  /// when the option is off.
-  bool plan_invalidated(const DistanceField& field, double t) const;
+  /// False while braking, before the first plan, when the option is off, and on a snapshot the
+  /// plan was already judged on (made on it, or checked against it before: a driver may ask at
+  /// every step, and each snapshot is checked once).
+  bool plan_invalidated(const DistanceField& field, double t);
   /// Brakes from `state` at `t` without planning (a driver's reason, e.g. a stale map), along the
   /// rest of the last safe trajectory; nothing while a braking manoeuvre stands.
   void brake(const VehicleState& state, double t);

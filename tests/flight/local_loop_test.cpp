@@ -48,13 +48,14 @@ class WallAcross final : public DistanceField {
   }
 };
 
-/// `field` read as it is, under another revision (a newer snapshot of the same map); or, with
-/// `unknown`, everywhere unknown at the distance it reads.
+/// `field` read as it is, under a newer revision (`newer` more: a newer snapshot of the same
+/// map); or, with `unknown`, everywhere unknown at the distance it reads.
 class Revised final : public DistanceField {
  public:
-  Revised(FieldPtr field, bool unknown) : field_(std::move(field)), unknown_(unknown) {}
+  Revised(FieldPtr field, std::uint64_t newer, bool unknown)
+      : field_(std::move(field)), newer_(newer), unknown_(unknown) {}
   Aabb bounds() const override { return field_->bounds(); }
-  std::uint64_t revision() const override { return field_->revision() + 1; }
+  std::uint64_t revision() const override { return field_->revision() + newer_; }
   std::string describe() const override { return "revised " + field_->describe(); }
 
  protected:
@@ -65,6 +66,7 @@ class Revised final : public DistanceField {
 
  private:
   FieldPtr field_;
+  std::uint64_t newer_;
   bool unknown_;
 };
 
@@ -135,12 +137,13 @@ TEST(LocalLoop, APlanIsInvalidatedByANewerSnapshotThatShowsItUnsafe) {
     return loop;
   };
   const WallAcross wall;
-  const Revised same_map(s.field, false), unseen(s.field, true);
+  const Revised same_map(s.field, 1, false), unseen(s.field, 2, true);
 
   const auto loop = plan_once(FlightOptions{});
   EXPECT_FALSE(loop->plan_invalidated(*s.field, 0.2));     // the snapshot it was planned on
   EXPECT_FALSE(loop->plan_invalidated(same_map, 0.2));     // newer, and the plan as safe as before
   EXPECT_TRUE(loop->plan_invalidated(wall, 0.2));          // newer, and a wall on the way
+  EXPECT_FALSE(loop->plan_invalidated(wall, 0.25));        // each snapshot is checked once
   EXPECT_TRUE(loop->plan_invalidated(unseen, 0.2));        // unknown space, read as occupied
   loop->brake(loop->state_at(0.3), 0.3);
   EXPECT_FALSE(loop->plan_invalidated(wall, 0.4));         // braking is what it does already
