@@ -37,8 +37,11 @@ Z = 1.0                 # m: the ground floor's flight height (floor at z ~ 0, c
 
 
 def probe(c3to, data):
-    out = tempfile.mkdtemp(prefix="atlas_probe_")
-    csv = os.path.join(out, "slice.csv")
+    with tempfile.TemporaryDirectory(prefix="atlas_probe_") as out:
+        return read_slice(c3to, data, os.path.join(out, "slice.csv"))
+
+
+def read_slice(c3to, data, csv):
     subprocess.run([c3to, "probe", "--field", "octomap_field",
                     "--param", "map_file=" + os.path.join(data, "Atlas_8_puertas_02.bt"),
                     "--param", "max_edt_memory_mb=4000", "--slice", "z=%g" % Z, "--step", str(STEP),
@@ -86,7 +89,11 @@ def trace(parent, goal):
 def planned_path(c3to, pipeline, data, start, goal):
     """The global path c3to's own global planner finds on the map (as a flight's first plan
     does), from `c3to plan` on the goal-only mission without its obstacles; None when none."""
-    out = tempfile.mkdtemp(prefix="atlas_plan_")
+    with tempfile.TemporaryDirectory(prefix="atlas_plan_") as out:
+        return plan_in(c3to, pipeline, data, start, goal, out)
+
+
+def plan_in(c3to, pipeline, data, start, goal, out):
     scenario = os.path.join(out, "mission.yaml")
     with open(scenario, "w") as f:
         f.write("name: candidate\nstart: [%.2f, %.2f, %.1f]\ngoal: [%.2f, %.2f, %.1f]\n" % (*start, Z, *goal, Z))

@@ -17,8 +17,8 @@ pipelines:
     variants:
       - label: nlopt_lbfgs
         set:
-          "stages[0].solver": {plugin: nlopt, params: {algorithm: LD_LBFGS, max_iterations: 50}}
-          "stages[1].solver": {plugin: nlopt, params: {algorithm: LD_LBFGS, max_iterations: 50}}
+          "stages[0].solver": {plugin: nlopt, params: {algorithm: LD_LBFGS, max_iterations: 200}}
+          "stages[1].solver": {plugin: nlopt, params: {algorithm: LD_LBFGS, max_iterations: 200}}
       - label: nlopt_slsqp
         set:
           "stages[0].solver": {plugin: nlopt, params: {algorithm: LD_SLSQP, max_iterations: 50}}

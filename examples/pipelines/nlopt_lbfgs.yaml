@@ -1,4 +1,8 @@
 # The paper's planner with NLopt's L-BFGS on the same weighted costs as the Ceres pipeline.
+# max_iterations is NLopt's maxeval, a budget of objective evaluations, not of Ceres's
+# Levenberg-Marquardt steps: L-BFGS ends on its own tolerances after 80-190 evaluations of the
+# main stage (S1, S2, 20 open pole fields), so 50 stopped it short nearly always and once left a
+# plan 0.14 m from a pole (open pole field 18); 200 is above what it needed there.
 field: {plugin: analytic_field}   # the exact field of the scenario's ground truth
 trajectory: {plugin: quintic_polynomial}
 goal_selector:
@@ -10,14 +14,14 @@ stages:
   - name: initial
     solver:
       plugin: nlopt
-      params: {algorithm: LD_LBFGS, max_iterations: 50}
+      params: {algorithm: LD_LBFGS, max_iterations: 200}
     costs:
       - {term: waypoint_fit, weight: 10}
       - {term: coefficient_smoothness, weight: 1}
   - name: main
     solver:
       plugin: nlopt
-      params: {algorithm: LD_LBFGS, max_iterations: 50}
+      params: {algorithm: LD_LBFGS, max_iterations: 200}
     costs:
       - {term: path_length, weight: 1, samples: 5}
       - {term: esdf_barrier, weight: 3, alpha: 4, sigma: 1.5, samples: 5}

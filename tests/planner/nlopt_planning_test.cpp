@@ -59,6 +59,7 @@ TEST(NloptPlanning, AtSigma2point5TheFiftyEvaluationResultIsJudgedByTheRobotRadi
   // At sigma 2.5 the 50-evaluation L-BFGS result brushes the pole (about 3 cm from it, ended by
   // max_iterations): with a 0.3 m robot that is no success, and the plan holds position.
   PipelineConfig config = test::pipeline("nlopt_lbfgs.yaml", test::kS1);
+  for (StageConfig& stage : config.stages) stage.solver.params.set("max_iterations", std::int64_t{50});
   test::set_term_param(config, 1, "esdf_barrier", "sigma", 2.5);
   const Plan p = plan_s1(config);
   if (p.result.success) {
