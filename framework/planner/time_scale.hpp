@@ -6,6 +6,7 @@
 #include "c3to/trajectory.hpp"
 
 #include <functional>
+#include <vector>
 
 namespace c3to::planner {
 
@@ -21,9 +22,16 @@ struct TimeScaleLimits {
   double a_max = 0.0;
 };
 
-/// Speed and acceleration of `parameters` on time scale T at `samples` evenly spaced taus over
-/// [0, min(1, horizon_s / T)] (both ends included): the part of the plan flown before the next
-/// one; `arc_length` in metres gives the mean speed of the whole plan.
+/// The largest |d^order p / dtau^order| of `parameters` over the ascending `taus`, each local
+/// maximum of the samples within 10 % of the largest refined by a golden-section search between
+/// its neighbouring samples: the vehicle flies the peak between two samples, and a limit met
+/// only at the samples is broken there.
+double peak_derivative_norm(const Trajectory& trajectory, const Eigen::VectorXd& parameters, int order,
+                            const std::vector<double>& taus);
+
+/// Speed and acceleration of `parameters` on time scale T, the peaks between `samples` evenly
+/// spaced taus over [0, min(1, horizon_s / T)] (both ends included): the part of the plan flown
+/// before the next one; `arc_length` in metres gives the mean speed of the whole plan.
 SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
                            double horizon_s, int samples = 65);
 

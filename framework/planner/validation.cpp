@@ -1,5 +1,7 @@
 #include "planner/validation.hpp"
 
+#include "planner/time_scale.hpp"
+
 #include "c3to/timing.hpp"
 
 #include <algorithm>
@@ -72,15 +74,10 @@ void Validator::judge(const DistanceField& validation_field, Validation& v) {
 
 void Validator::dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) const {
   const double T = r.duration_s;
-  r.max_speed = 0.0;
-  r.max_acceleration = 0.0;
   const double tau_end = std::min(1.0, rules_.limits_horizon_s / T);
-  for (double tau : taus_) {
-    if (tau > tau_end) break;
-    const TrajectoryPoint point = trajectory.point(x, tau);
-    r.max_speed = std::max(r.max_speed, point.velocity.norm() / T);
-    r.max_acceleration = std::max(r.max_acceleration, point.acceleration.norm() / (T * T));
-  }
+  const std::vector<double> flown(taus_.begin(), std::upper_bound(taus_.begin(), taus_.end(), tau_end));
+  r.max_speed = peak_derivative_norm(trajectory, x, 1, flown) / T;
+  r.max_acceleration = peak_derivative_norm(trajectory, x, 2, flown) / (T * T);
 }
 
 void Validator::validate(const Trajectory& trajectory, const Eigen::VectorXd& x, const Vec3& goal,

@@ -48,7 +48,7 @@ class Validator {
   void place_samples(const Trajectory& trajectory, const Eigen::VectorXd& x, const Vec3& start, double& largest_gap);
   /// The validation field's verdict where it observed replaces the planning field's in samples_.
   void judge(const DistanceField& validation_field, Validation& v);
-  /// r.max_speed and r.max_acceleration over the samples up to the limits horizon.
+  /// r.max_speed and r.max_acceleration up to the limits horizon, between the samples too.
   void dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) const;
 
   ValidationRules rules_;

@@ -35,6 +35,40 @@ TEST(TimeScale, ASpeedProfileOfAStraightLineIsItsConstantSpeed) {
   EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, kInf).max_acceleration, 0.5);
 }
 
+/// p(tau) = (x0 sin(pi tau), 0, 0): its acceleration peaks at tau = 0.5, |a| = x0 pi^2.
+class SineTrajectory final : public Trajectory {
+ public:
+  int num_parameters() const override { return 1; }
+  Vec3 derivative(const Eigen::VectorXd& x, double tau, int order, Eigen::Matrix3Xd* jacobian) const override {
+    const double c = std::pow(M_PI, order) * (order % 4 == 0   ? std::sin(M_PI * tau)
+                                              : order % 4 == 1 ? std::cos(M_PI * tau)
+                                              : order % 4 == 2 ? -std::sin(M_PI * tau)
+                                                               : -std::cos(M_PI * tau));
+    if (jacobian) {
+      jacobian->setZero(3, 1);
+      (*jacobian)(0, 0) = c;
+    }
+    return Vec3(c * x[0], 0.0, 0.0);
+  }
+  Eigen::VectorXd straight_line(const Vec3& goal, double) const override { return Eigen::VectorXd::Constant(1, goal.x()); }
+  std::vector<int> regularised_parameters() const override { return {}; }
+  std::vector<std::vector<double>> coefficients(const Eigen::VectorXd&) const override { return {}; }
+  std::unique_ptr<Trajectory> clone() const override { return std::make_unique<SineTrajectory>(*this); }
+};
+
+TEST(TimeScale, APeakBetweenTwoSamplesIsFound) {
+  // Samples at 0.4 and 0.6 see 95 % of the acceleration's peak at 0.5; the vehicle flies all of it.
+  const SineTrajectory sine;
+  const Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0);
+  const double peak = M_PI * M_PI;
+  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 2, {0.0, 0.4, 0.6, 1.0}), peak, 1e-6 * peak);
+  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 1, {0.0, 0.4, 0.6, 1.0}), M_PI, 1e-9) << "at the ends";
+  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 2, {0.0, 0.3}), peak * std::sin(0.3 * M_PI), 1e-9)
+      << "a rising end is the peak of what is sampled";
+  EXPECT_NEAR(planner::speed_profile(sine, x, 2.0, 1.0, kInf, 4).max_acceleration, peak, 1e-6 * peak)
+      << "4 samples at 0, 1/3, 2/3, 1";
+}
+
 TEST(TimeScale, TheStretchFixesTheWorstOfMeanSpeedSpeedAndAcceleration) {
   const planner::SpeedProfile p{2.2, 3.0, 8.0};
   EXPECT_DOUBLE_EQ(planner::stretch_factor(p, {1.0, kInf, kInf}), 2.0) << "mean 2.2 against 1.1";
