@@ -143,6 +143,19 @@ class MapUpdater {
   virtual void set_publishing(bool /*on*/) {}
 };
 
+/// What FieldSource::export_changes returns: bytes that bring a source of the same class from
+/// revision `base` to revision `revision`. The revisions count the exporting source's map
+/// changes (one per integrate() that changed it, or per training round); they are its own and
+/// need not equal its snapshots' DistanceField::revision() (a mapping node that publishes no
+/// snapshots still counts them).
+struct FieldChanges {
+  /// The envelope (c3to/field_changes.hpp: magic, class name, the class's format version, base
+  /// and new revision, payload length and checksum) and the class's payload.
+  std::vector<std::uint8_t> bytes;
+  std::uint64_t base = 0;      ///< what the receiver must hold; 0: a full export, which any source of the class applies
+  std::uint64_t revision = 0;  ///< what the receiver holds after applying them (> base; == base when `bytes` is empty)
+};
+
 /// What a `field` plugin class creates: the source of the newest field snapshot.
 class FieldSource {
  public:
@@ -170,6 +183,40 @@ class FieldSource {
   /// stays inside the served box. Throws c3to::Error for a non-finite or empty box. Default:
   /// ignored (sources that serve their whole map).
   virtual void set_region_of_interest(const Aabb& /*region*/) {}
+
+  /// The change stream between two processes (a ROS mapping node and its planners, docs/ros.md):
+  /// the map's changes since revision `since` of this source, which a source of the same class
+  /// applies to itself (apply_changes) to hold the same distances and the same observed/unknown
+  /// status. `since` 0 (or a revision older than the source still knows the changes of) gives
+  /// a full export (base 0), so a receiver that joined late or missed some changes catches up
+  /// from one; `since` equal to the current revision gives empty `bytes` (base and revision both
+  /// `since`: nothing changed, nothing to send). A class may answer with a full export whenever
+  /// it no longer knows the changes since `since` (siren_field always does: its network is
+  /// small). What a class sends: voxel_esdf_field the TSDF and surface sites of the blocks
+  /// created, or whose observed or inside voxels or sites changed, since; octomap_field the
+  /// leaves that appeared or whose occupancy changed since (a full export is the whole octree);
+  /// siren_field the network's weights and boxes. The bytes grow with what changed, not with
+  /// the map. Thread safety: may be called while another thread integrates (it takes the map's
+  /// lock for the copy). Throws c3to::Error when `since` is newer than this source's revision,
+  /// or (default) when the class cannot export its changes.
+  virtual FieldChanges export_changes(std::uint64_t since) const {
+    (void)since;
+    throw Error("this field cannot export its changes");
+  }
+  /// Applies bytes from export_changes of a source of the same class (and parameters: the same
+  /// resolution) to this source, updates its distances as integrate() does (incrementally for
+  /// changes, from scratch for a full export, which replaces the whole map) and publishes a new
+  /// snapshot. Returns the exporter's revision this source now holds. The bytes are checked
+  /// before anything changes: another class, another format version, a base revision other
+  /// than the one this source holds (unless a full export), truncated or corrupted bytes, or
+  /// another resolution throw c3to::Error saying which, and leave the source as it was. Thread
+  /// safety: as integrate(); snapshots already handed out stay valid. Default: throws
+  /// c3to::Error (the class cannot apply changes).
+  virtual std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size) {
+    (void)data;
+    (void)size;
+    throw Error("this field cannot apply changes");
+  }
 };
 
 }  // namespace c3to

@@ -9,6 +9,6 @@ inline constexpr const char* kVersion = "0.1.0";
 /// Version of the plugin binary interface (the layout of PluginDescriptor and of every
 /// interface class in include/c3to/). Bumped on any incompatible change; the loader refuses a
 /// plugin whose number differs from the host's.
-inline constexpr unsigned kPluginAbiVersion = 7;
+inline constexpr unsigned kPluginAbiVersion = 8;
 
 }  // namespace c3to

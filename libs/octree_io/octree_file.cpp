@@ -27,8 +27,7 @@ std::string extension(const std::string& path) {
 }
 
 /// The value of the header line "<key> <value>" before the data starts, or "".
-std::string header_value(const std::string& path, const std::string& key) {
-  std::ifstream in(path, std::ios::binary);
+std::string header_value(std::istream& in, const std::string& key) {
   std::string line;
   for (int i = 0; i < 32 && std::getline(in, line); ++i) {
     if (line.rfind("data", 0) == 0) break;
@@ -39,6 +38,11 @@ std::string header_value(const std::string& path, const std::string& key) {
     }
   }
   return "";
+}
+
+std::string header_value(const std::string& path, const std::string& key) {
+  std::ifstream in(path, std::ios::binary);
+  return header_value(in, key);
 }
 
 /// After a read: the file must have been read to its end without running out.
@@ -92,16 +96,20 @@ bool walk_full_node(const std::string& b, std::size_t& pos, int depth, std::stri
   return true;
 }
 
-/// Throws unless the node data after the header is exactly one well-formed tree.
-void check_node_data(const std::string& path, bool binary) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+/// Throws unless the node data after the header of `bytes` is exactly one well-formed tree
+/// (`path` names them in messages).
+void check_node_bytes(const std::string& bytes, const std::string& path, bool binary) {
   const char* what = binary ? ".bt file" : ".ot file";
   std::size_t pos = data_offset(bytes);
   if (pos == std::string::npos) throw Error(path + ": corrupt " + what + " (no 'data' line ends the header)");
   std::string problem;
   if (!(binary ? walk_binary_node : walk_full_node)(bytes, pos, 0, problem)) throw Error(path + ": " + problem);
   if (pos != bytes.size()) throw Error(path + ": corrupt " + what + " (bytes left after the tree's data)");
+}
+
+void check_node_data(const std::string& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  check_node_bytes(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path, binary);
 }
 
 /// While alive, what is written to the process's stderr goes to a temporary file that is
@@ -140,8 +148,7 @@ class QuietStderr {
 /// OctoMap's binary reader fills an OcTree from a file of any tree id (a ColorOcTree's, or a
 /// misspelt one) without a word, and its full reader makes another tree type: either would be
 /// misread as occupancy, so the header's id is checked first.
-void check_tree_id(const std::string& path) {
-  const std::string id = header_value(path, "id");
+void check_tree_id(const std::string& path, const std::string& id) {
   if (id == "OcTree" || id == "1") return;  // "1": OctoMap's deprecated id of an OcTree
   if (id.empty()) throw Error(path + ": the header has no 'id' line: expected 'id OcTree'");
   bool known = false;
@@ -167,7 +174,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree binary file", 0) != 0) {
       throw Error(path + ": not an OctoMap binary file (the first line must be '# Octomap OcTree binary file')");
     }
-    check_tree_id(path);
+    check_tree_id(path, header_value(path, "id"));
     check_node_data(path, true);
     in.seekg(0);
     auto tree = std::make_unique<octomap::OcTree>(0.1);
@@ -190,7 +197,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     if (first.rfind("# Octomap OcTree file", 0) != 0) {
       throw Error(path + ": not an OctoMap file (the first line must be '# Octomap OcTree file')");
     }
-    check_tree_id(path);
+    check_tree_id(path, header_value(path, "id"));
     check_node_data(path, false);
     in.seekg(0);
     std::unique_ptr<octomap::AbstractOcTree> tree;
@@ -205,6 +212,39 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     return std::unique_ptr<octomap::OcTree>(octree);
   }
   throw Error(path + ": unknown OctoMap extension '" + ext + "' (expected .bt or .ot)");
+}
+
+std::string octree_bytes(const octomap::OcTree& tree) {
+  std::ostringstream out(std::ios::binary);
+  bool ok = false;
+  {
+    QuietStderr quiet;
+    ok = tree.write(out);
+  }
+  if (!ok || !out) throw Error("writing the OctoMap to memory failed");
+  return out.str();
+}
+
+std::unique_ptr<octomap::OcTree> octree_from_bytes(const std::string& bytes, const std::string& what) {
+  if (bytes.rfind("# Octomap OcTree file", 0) != 0) {
+    throw Error(what + ": not an OctoMap (the first line must be '# Octomap OcTree file')");
+  }
+  {
+    std::istringstream header(bytes, std::ios::binary);
+    check_tree_id(what, header_value(header, "id"));
+  }
+  check_node_bytes(bytes, what, false);
+  std::istringstream in(bytes, std::ios::binary);
+  std::unique_ptr<octomap::AbstractOcTree> tree;
+  {
+    QuietStderr quiet;
+    tree.reset(octomap::AbstractOcTree::read(in));
+  }
+  auto* octree = dynamic_cast<octomap::OcTree*>(tree.get());
+  if (octree == nullptr) throw Error(what + ": corrupt OctoMap (OctoMap could not read its header)");
+  check_complete(in, what, "OctoMap");
+  tree.release();
+  return std::unique_ptr<octomap::OcTree>(octree);
 }
 
 void save_octree(const octomap::OcTree& tree, const std::string& path) {

@@ -23,8 +23,14 @@
 // finest coarser octree level that fits (cells of 2^level voxels per side, octree_level.hpp):
 // a cell is an obstacle when any occupied voxel lies in it, free only when all of it was
 // observed free, unknown otherwise; its free distances are lower bounds (see publish()).
+//
+// Every change of the tree (leaves that appeared or flipped, OctoMap's change detection) is
+// taken once after the update that made it: into the keys the EDT classifies again, and into a
+// change log per map revision, for another process's copy of the map (export_changes and
+// apply_changes, octree_changes.hpp for the payload).
 
 #include "cell_edt.hpp"
+#include "change_log.hpp"
 #include "edt_grid.hpp"
 #include "edt_plan.hpp"
 #include "free_rays.hpp"
@@ -34,6 +40,7 @@
 #include "octree_inspector.hpp"
 #include "octomap_point.hpp"
 #include "octree_level.hpp"
+#include "octree_changes.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -83,6 +90,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     tree_->setClampingThresMin(o.clamping_min);
     tree_->setClampingThresMax(o.clamping_max);
     tree_->setOccupancyThres(o.occupancy_threshold);
+    tree_->enableChangeDetection(true);
+    change_log_.reset(map_revision_);
     if (rolling()) return;  // no EDT until the first region of interest or the first snapshot asked for
     if (o.bounds_min == o.bounds_max) {
       fixed_bounds_ = Aabb{};  // follow the map
@@ -178,6 +187,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       for (const octomap::OcTreeKey& key : free_cells) tree_->updateNode(key, false, false);
       for (const octomap::OcTreeKey& key : occupied_cells) tree_->updateNode(key, true, false);
     }
+    note_changes();
     if (publishing_ && tree_->size() > 0) refresh_edt();  // an empty map has no box to follow
     report.time_ms = ms_since(start);
     return report;
@@ -212,7 +222,42 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       if (served.contains(region.min) && served.contains(region.max)) return;
     }
     following_region_ = true;  // from now on the box follows the regions (a whole-map EDT is dropped)
+    last_region_ = region;
     rebuild_edt(region, true);
+  }
+
+  FieldChanges export_changes(std::uint64_t since) const override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    if (since > map_revision_) {
+      throw Error(limits_.origin + ": changes since revision " + std::to_string(since) + " asked for, the map is at revision " +
+                  std::to_string(map_revision_));
+    }
+    FieldChanges out;
+    out.revision = map_revision_;
+    out.base = since;
+    if (since == map_revision_) return out;  // nothing changed
+    // A receiver further behind than the log reaches gets the whole tree.
+    if (!change_log_.covers(since)) out.base = 0;
+    const std::vector<std::uint8_t> payload =
+        out.base == 0 ? full_payload(*tree_) : leaves_payload(*tree_, change_log_.keys_since(since));
+    out.bytes = wrap_changes(ChangeHeader{kChangesClass, kChangesFormatVersion, out.base, out.revision}, payload);
+    return out;
+  }
+
+  std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size) override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    UnwrappedChanges in = unwrap_changes(data, size, kChangesClass, kChangesFormatVersion);
+    check_change_base(in.header, held_revision_);
+    IncomingOctree incoming = read_payload(in.payload, in.header.base == 0, tree_->getResolution());
+    if (incoming.tree) {
+      replace_tree(std::move(incoming.tree));
+    } else {
+      for (const LeafValue& leaf : incoming.leaves) tree_->setNodeValue(leaf.key, leaf.log_odds, false);
+      note_changes();
+      if (publishing_ && tree_->size() > 0) refresh_edt();  // as integrate() does
+    }
+    held_revision_ = in.header.revision;
+    return held_revision_;
   }
 
   std::size_t memory_bytes() const override {
@@ -227,6 +272,45 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     tree_->getMetricMin(x0, y0, z0);
     tree_->getMetricMax(x1, y1, z1);
     return Aabb{Vec3(x0, y0, z0) - Vec3::Constant(pad), Vec3(x1, y1, z1) + Vec3::Constant(pad)};
+  }
+
+  /// Takes the tree's changes since the last call (map_mutex_ held): the EDT's cells to
+  /// classify again (when there is an EDT: a new one reads the whole tree) and a new map
+  /// revision in the change log.
+  void note_changes() {
+    std::vector<octomap::OcTreeKey> keys;
+    keys.reserve(tree_->numChangesDetected());
+    for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it) {
+      keys.push_back(it->first);
+      if (edt_) edt_pending_.insert(it->first);
+    }
+    tree_->resetChangeDetection();
+    if (keys.empty()) return;
+    ++map_revision_;
+    change_log_.record(map_revision_, std::move(keys));
+  }
+
+  /// A full export applied (map_mutex_ held): `tree` replaces the map, with this source's
+  /// occupancy settings, and the EDT is computed from it again.
+  void replace_tree(std::unique_ptr<octomap::OcTree> tree) {
+    tree->setProbHit(tree_->getProbHit());
+    tree->setProbMiss(tree_->getProbMiss());
+    tree->setClampingThresMin(tree_->getClampingThresMin());
+    tree->setClampingThresMax(tree_->getClampingThresMax());
+    tree->setOccupancyThres(tree_->getOccupancyThres());
+    tree->enableChangeDetection(true);
+    tree_ = std::move(tree);
+    limits_.source = "a full export";
+    ++map_revision_;
+    change_log_.reset(map_revision_);  // this source's own changes start again from here
+    edt_.reset();
+    edt_pending_.clear();
+    whole_map_stale_ = true;
+    if (following_region_) {
+      rebuild_edt(last_region_, true);
+    } else if (publishing_ && tree_->size() > 0) {
+      refresh_edt();
+    }
   }
 
   /// Brings the EDT up to date with the tree (map_mutex_ held, tree not empty) and publishes.
@@ -303,8 +387,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     edt_ = std::make_unique<CellEdt>(limits_.max_distance / layout_.resolution, layout_,
                                      [&](std::size_t i) { return is_obstacle(state_[i]); });
     // The grid was read from the whole tree: from now on only changes matter.
-    tree_->enableChangeDetection(true);
-    tree_->resetChangeDetection();
+    edt_pending_.clear();
     edt_->update();
     edt_build_ms_ = ms_since(start);
     ++edt_builds_;
@@ -322,16 +405,16 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     // again; voxels never become unknown again.
     const int cell = 1 << level_, offset = key_offset(*tree_);
     std::vector<std::size_t> changed;
-    for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it) {
+    for (const octomap::OcTreeKey& key : edt_pending_) {
       int c[3];
       bool inside = true;
       for (int a = 0; a < 3; ++a) {
-        c[a] = int(std::floor(double(int(it->first[a]) - offset) / cell)) - layout_.first_voxel[a];
+        c[a] = int(std::floor(double(int(key[a]) - offset) / cell)) - layout_.first_voxel[a];
         inside = inside && c[a] >= 0 && c[a] < layout_.size[a];
       }
       if (inside) changed.push_back(layout_.index(c[0], c[1], c[2]));
     }
-    tree_->resetChangeDetection();
+    edt_pending_.clear();
     std::sort(changed.begin(), changed.end());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
     const Eigen::Vector3i& n = layout_.size;
@@ -435,12 +518,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   bool free_rays_;
   bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it
   bool whole_map_stale_ = true;    ///< rolling, before any region: the tree changed since the last EDT update
+  Aabb last_region_;               ///< the region of interest the rolling box was last built around
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
 
   mutable std::mutex map_mutex_;  ///< guards the tree, the EDT and publishing_
   bool publishing_ = true;  ///< off: integrate() updates the tree only (MapUpdater::set_publishing)
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<CellEdt> edt_;  ///< distance of every cell to the nearest obstacle cell
+  octomap::KeySet edt_pending_;   ///< leaves changed since the EDT's last update (note_changes)
+  std::uint64_t map_revision_ = 1;   ///< counts the tree's changes (1: as created or loaded)
+  std::uint64_t held_revision_ = 0;  ///< the exporter's revision the applied changes brought it to
+  ChangeLog change_log_;             ///< the keys each revision changed, for export_changes
   EdtGridLayout layout_;
   int level_ = 0;  ///< the EDT's cells are 2^level_ voxels per side (0: the map's voxels)
   std::size_t fine_bytes_ = 0;  ///< what the EDT would need at level 0, when level_ > 0

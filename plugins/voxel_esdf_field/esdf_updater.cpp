@@ -251,6 +251,7 @@ EsdfStats EsdfUpdater::update(const std::vector<Block*>& touched, const std::vec
         if (was) {
           e.own[0] = kNotSite;
           clear_seeds_.emplace_back(b, i);
+          b->map_changed = true;
           ++stats_.sites_removed;
         }
         continue;
@@ -265,6 +266,7 @@ EsdfStats EsdfUpdater::update(const std::vector<Block*>& touched, const std::vec
         ++stats_.sites_added;
       }
       assign_own(b, i, q, was);
+      b->map_changed = true;
     }
   };
   for (Block* b : touched) {
@@ -275,6 +277,11 @@ EsdfStats EsdfUpdater::update(const std::vector<Block*>& touched, const std::vec
       }
     }
   }
+  seed_created(created);
+  return propagate();
+}
+
+void EsdfUpdater::seed_created(const std::vector<Block*>& created) {
   // New blocks start unreached: seed them from every reached voxel of their older neighbours.
   ++pass_;
   for (Block* b : created) b->stamp = pass_;
@@ -287,6 +294,20 @@ EsdfStats EsdfUpdater::update(const std::vector<Block*>& touched, const std::vec
       }
     }
   }
+}
+
+void EsdfUpdater::set_own(Block* b, int i, const std::int8_t own[3]) {
+  const EsdfVoxel& e = b->esdf[i];
+  if (own[0] == kNotSite) {
+    clear_site(b, i);
+    return;
+  }
+  if (e.is_site() && e.own[0] == own[0] && e.own[1] == own[1] && e.own[2] == own[2]) return;
+  assign_own(b, i, own, e.is_site());
+}
+
+EsdfStats EsdfUpdater::update_mirrored(const std::vector<Block*>& created) {
+  seed_created(created);
   return propagate();
 }
 

@@ -36,6 +36,12 @@ class EsdfUpdater {
   EsdfStats update(const std::vector<Block*>& touched, const std::vector<Block*>& created);
   /// Re-evaluates every site and recomputes the whole ESDF (after loading a map).
   EsdfStats rebuild();
+  /// Mirrors another map's site: voxel i of b gets the quantised surface offset `own` (own[0]
+  /// kNotSite: no site). Takes effect at update_mirrored().
+  void set_own(Block* b, int i, const std::int8_t own[3]);
+  /// After the sites of changed blocks were mirrored (set_own): seeds the new `created` blocks
+  /// from their neighbours and propagates, as update() does after evaluating the sites itself.
+  EsdfStats update_mirrored(const std::vector<Block*>& created);
 
   /// Low-level access for tests: makes voxel i of b a site with surface point `point` (within
   /// one voxel of its centre), or no site; the change takes effect at propagate().
@@ -57,6 +63,8 @@ class EsdfUpdater {
   void push(Block* b, int i, float d);
   void assign_own(Block* b, int i, const std::int8_t q[3], bool was_site);
   bool reference_valid(const EsdfVoxel& e);
+  /// Seeds the new `created` blocks from every reached voxel of their older neighbours.
+  void seed_created(const std::vector<Block*>& created);
   void clear_wave();
   void insert_wave();
 

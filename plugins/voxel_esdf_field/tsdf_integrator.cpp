@@ -342,6 +342,7 @@ void TsdfIntegrator::merge(TsdfFrameResult& result) {
       if (a.sum_w > 0.0f) {
         const float m = std::clamp(a.sum_wd / a.sum_w, -trunc, trunc);
         TsdfVoxel& t = b->tsdf[i];
+        const bool was_observed = t.weight > 0.0f, was_inside = t.distance <= 0.0f;
         // The newest frame wins where it contradicts the map: a sign flip by more than half
         // the truncation (an obstacle left, or appeared behind free space), or free space at the
         // plateau that now lies close in front of a surface (the front of a new obstacle). The
@@ -359,6 +360,8 @@ void TsdfIntegrator::merge(TsdfFrameResult& result) {
           t.weight = std::min(w, max_weight);
         }
         changed = true;
+        // What a snapshot reads of the TSDF (observed, inside) changed: a mirror needs the block.
+        if (!was_observed || (t.distance <= 0.0f) != was_inside) b->map_changed = true;
       }
       a = Accumulator{};
     }

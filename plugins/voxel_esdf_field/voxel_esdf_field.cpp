@@ -4,7 +4,9 @@
 //   field: {plugin: voxel_esdf_field, params: {voxel_size: 0.1, unknown_space: occupied}}
 //
 // Snapshots are copy-on-write per block: after each integrate() the blocks that changed are
-// copied into new immutable arrays, the others are shared with the previous snapshot.
+// copied into new immutable arrays, the others are shared with the previous snapshot. The
+// changed blocks' TSDF and surface sites are also what another process's copy of the map
+// receives (export_changes / apply_changes, map_changes.cpp).
 
 #include "map_file_inspector.hpp"
 #include "voxel_esdf_map.hpp"
@@ -52,6 +54,18 @@ class VoxelEsdfFieldSource final : public c3to::FieldSource, public c3to::MapUpd
     std::lock_guard<std::mutex> lock(map_mutex_);
     map_.save(path);
   }
+  c3to::FieldChanges export_changes(std::uint64_t since) const override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    return map_.export_changes(since);
+  }
+  std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size) override {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    const std::uint64_t held = map_.apply_changes(data, size);
+    std::lock_guard<std::mutex> publish(snapshot_mutex_);
+    current_ = map_.snapshot();
+    return held;
+  }
+
   std::size_t memory_bytes() const override {
     std::lock_guard<std::mutex> lock(map_mutex_);
     return map_.memory_bytes();

@@ -63,6 +63,7 @@ FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const PointCloud& f
   report.grazing_updates = frame.grazing_updates;
   allocate_around_surfaces(frame.touched, frame.created);
   report.blocks_created = frame.created.size();
+  for (Block* b : frame.created) b->map_changed = true;  // a mirror needs every block (unknown space reads its ESDF)
 
   const auto t_esdf = std::chrono::steady_clock::now();
   if (!frame.touched.empty() || !frame.created.empty()) report.esdf = esdf_->update(frame.touched, frame.created);
@@ -115,7 +116,12 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
 void VoxelEsdfMap::publish() {
   Aabb box = config_.bounds();
   const bool bounded = !box.empty();
+  const std::uint64_t revision = revision_ + 1;
   grid_.for_each_block([&](Block* b) {
+    if (b->map_changed) {
+      b->changed_revision = revision;
+      b->map_changed = false;
+    }
     if (b->dirty || !b->published) {
       b->published = make_snapshot_block(*b, config_.esdf_max_distance);
       b->dirty = false;
@@ -127,7 +133,7 @@ void VoxelEsdfMap::publish() {
       box.extend(lo + Vec3::Constant(grid_.block_size() * grid_.voxel_size()));
     }
   });
-  ++revision_;
+  revision_ = revision;
   std::ostringstream d;
   d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << grid_.num_blocks() << " blocks of "
     << grid_.block_size() << "^3, " << (config_.non_projective ? "non-projective" : "projective")

@@ -51,6 +51,17 @@ class VoxelEsdfMap {
   /// over the configured ones. Throws c3to::Error for a missing, truncated or foreign file.
   void load(const std::string& path);
 
+  /// The TSDF and surface sites of every block changed since map revision `since` (the
+  /// revision of the snapshot that was current then; 0: every block, a full export), for a
+  /// mirror of this map (FieldSource::export_changes; map_changes.cpp for the payload). Throws
+  /// c3to::Error when `since` is newer than the current revision.
+  FieldChanges export_changes(std::uint64_t since) const;
+  /// Replaces the blocks in `data` (from export_changes of a map with the same voxel size,
+  /// block size and truncation; a full export first clears the map), mirrors their sites,
+  /// updates the ESDF incrementally from them and publishes. Returns the exporter's revision
+  /// now held. Checks everything before it changes anything (c3to::Error otherwise).
+  std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size);
+
   std::size_t memory_bytes() const;
   const Config& config() const { return config_; }
   VoxelGrid& grid() { return grid_; }
@@ -73,6 +84,7 @@ class VoxelEsdfMap {
   SnapshotBlocks published_;
   std::shared_ptr<const EsdfSnapshot> snapshot_;
   std::uint64_t revision_ = 0;
+  std::uint64_t held_revision_ = 0;  ///< the exporter's revision the applied changes brought it to
 };
 
 }  // namespace c3to::voxel

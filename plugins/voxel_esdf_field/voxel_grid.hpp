@@ -57,6 +57,11 @@ struct Block {
   int scratch = -1;                     ///< frame accumulator slot of the TSDF integrator
   std::uint32_t stamp = 0;              ///< frame in which the block was last visited by a pass
   bool dirty = true;                    ///< changed since the last published snapshot
+  /// Since the last published snapshot it was created, or what a snapshot reads of its TSDF
+  /// (observed, inside) or one of its surface sites changed: what a mirror of the map receives
+  /// (VoxelEsdfMap::export_changes); the ESDF it recomputes from the sites.
+  bool map_changed = true;
+  std::uint64_t changed_revision = 0;  ///< the map revision that last changed it (map_changed)
   std::shared_ptr<const SnapshotBlock> published;
 };
 
