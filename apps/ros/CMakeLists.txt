@@ -20,7 +20,8 @@ foreach(header pluginlib/class_loader.hpp class_loader/class_loader.hpp ament_in
 endforeach()
 find_path(C3TO_ROS_MSGS_INCLUDE_DIR sensor_msgs/PointCloud2.h)
 foreach(header nav_msgs/Odometry.h nav_msgs/Path.h geometry_msgs/AccelStamped.h trajectory_msgs/MultiDOFJointTrajectory.h
-               visualization_msgs/MarkerArray.h diagnostic_msgs/DiagnosticArray.h)
+               visualization_msgs/MarkerArray.h diagnostic_msgs/DiagnosticArray.h std_msgs/UInt8MultiArray.h
+               std_msgs/Empty.h)
   if(C3TO_ROS_MSGS_INCLUDE_DIR AND NOT EXISTS ${C3TO_ROS_MSGS_INCLUDE_DIR}/${header})
     set(C3TO_ROS_MSGS_INCLUDE_DIR C3TO_ROS_MSGS_INCLUDE_DIR-NOTFOUND)
   endif()
@@ -39,7 +40,7 @@ set(C3TO_ROS_FOUND ON PARENT_SCOPE)
 
 # Few translation units include ROS headers (they are heavy): the shared conversions once, then
 # one file per program.
-add_library(c3to_ros STATIC ros_convert.cpp)
+add_library(c3to_ros STATIC ros_convert.cpp field_change_applier.cpp)
 target_include_directories(c3to_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${C3TO_ROSBAG_INCLUDE_DIR} ${C3TO_ROSBAG_INCLUDE_DIRS})
 target_link_libraries(c3to_ros PUBLIC c3to_framework PkgConfig::C3TO_ROSCPP nlohmann_json::nlohmann_json
                       ${C3TO_ROSBAG_STORAGE_LIBRARY} ${C3TO_CONSOLE_BRIDGE_LIBRARY} ${C3TO_ROSLZ4_LIBRARY})

@@ -1,10 +1,18 @@
 // c3to_mapping_node: the pipeline's field on a ROS 1 graph. Every cloud (with the sensor pose of
 // the odometry nearest its stamp) goes to the field's map updater — a SIREN forwards it to its
-// teacher and trains — and every ~snapshot_period_s, when the field has a new revision, the
-// snapshot is written in the field's own format (FieldSource::save: TorchScript for the SIREN,
-// the voxel map file, an OctoMap .bt), renamed into place, and announced on ~field_updated_topic
-// with its file and revision, for c3to_planner_node (~field: snapshots) to reload. The map
-// work runs on a worker thread; the main thread only spins. docs/ros.md.
+// teacher and trains — and every ~snapshot_period_s, when the field has a new revision, it
+// leaves the node one of two ways (~transport):
+//  - changes (default): what changed since the previous publication (FieldSource::
+//    export_changes: the voxel blocks, the OctoMap leaves, the SIREN's weights), published on
+//    ~field_changes_topic for c3to_planner_node (~field: changes) to apply to its own copy; every
+//    ~full_export_every-th publication, and the next one after a planner asks on
+//    ~field_resync_topic, is a full export, from which a planner that joined late or missed one
+//    catches up;
+//  - files: the snapshot written in the field's own format (FieldSource::save: TorchScript for
+//    the SIREN, the voxel map file, an OctoMap .bt), renamed into place and announced on
+//    ~field_updated_topic with its file and revision, for c3to_planner_node (~field: snapshots)
+//    to reload.
+// The map work runs on a worker thread; the main thread only spins. docs/ros.md.
 
 #include "ros_convert.hpp"
 
@@ -13,6 +21,8 @@
 #include "c3to/pipeline.hpp"
 #include "c3to/plugin_registry.hpp"
 
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <chrono>
@@ -48,16 +58,36 @@ class MappingNode {
     const Params& params = config.field.params;
     starts_from_file_ = params.has(start_param) && std::holds_alternative<std::string>(params.values().at(start_param)) &&
                         !params.text(start_param).empty();
-    directory_ = param(priv, "snapshot_dir", std::string("c3to_snapshots"));
-    extension_ = param(priv, "snapshot_extension", default_extension(field_class_));
     period_ = std::max(0.05, param(priv, "snapshot_period_s", 1.0));
-    keep_ = std::max(1, static_cast<int>(param(priv, "keep_snapshots", 3.0)));
-    std::filesystem::create_directories(directory_);
+    const std::string transport = param(priv, "transport", std::string("changes"));
+    if (transport != "changes" && transport != "files") {
+      throw Error("parameter ~transport is '" + transport + "', expected 'changes' or 'files'");
+    }
+    changes_ = transport == "changes";
     cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
     odom_sub_ = node.subscribe(topics_.odometry, 50, &MappingNode::on_odometry, this);
-    updated_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>(topics_.field_updated, 10, /*latch=*/true);
-    ROS_INFO("c3to mapping: field %s, snapshots every %.2f s into %s", field_class_.c_str(), period_,
-             std::filesystem::absolute(directory_).c_str());
+    if (changes_) {
+      const double every = param(priv, "full_export_every", 10.0);
+      if (!(every >= 1.0 && every == std::floor(every))) throw Error("parameter ~full_export_every must be a whole number >= 1");
+      full_every_ = static_cast<long>(every);
+      try {
+        source_->export_changes(0);  // the class can export its changes (the map is small yet)
+      } catch (const Error& e) {
+        throw Error(config.source + ": field " + field_class_ + ": " + e.what() + "; use ~transport: files");
+      }
+      changes_pub_ = node.advertise<std_msgs::UInt8MultiArray>(topics_.field_changes, 10);
+      resync_sub_ = node.subscribe(topics_.field_resync, 10, &MappingNode::on_resync, this);
+      ROS_INFO("c3to mapping: field %s, changes every %.2f s on %s (a full export every %ld)", field_class_.c_str(),
+               period_, changes_pub_.getTopic().c_str(), full_every_);
+    } else {
+      directory_ = param(priv, "snapshot_dir", std::string("c3to_snapshots"));
+      extension_ = param(priv, "snapshot_extension", default_extension(field_class_));
+      keep_ = std::max(1, static_cast<int>(param(priv, "keep_snapshots", 3.0)));
+      std::filesystem::create_directories(directory_);
+      updated_pub_ = node.advertise<diagnostic_msgs::DiagnosticArray>(topics_.field_updated, 10, /*latch=*/true);
+      ROS_INFO("c3to mapping: field %s, snapshots every %.2f s into %s", field_class_.c_str(), period_,
+               std::filesystem::absolute(directory_).c_str());
+    }
   }
 
   /// Spins on this thread; the map work (integration, snapshots) runs on the worker's, so that
@@ -65,7 +95,11 @@ class MappingNode {
   void run() {
     // The worker's thread calls write_snapshot: it must not read worker_, which this thread sets.
     worker_ = start_node_mapping(*updater_, period_, [this](long integrated, double newest_stamp_s) {
-      write_snapshot(integrated, newest_stamp_s);
+      if (changes_) {
+        publish_changes(integrated, newest_stamp_s);
+      } else {
+        write_snapshot(integrated, newest_stamp_s);
+      }
     });
     while (ros::ok()) {
       ros::spinOnce();
@@ -85,6 +119,37 @@ class MappingNode {
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     std::string error;
     if (!input_.add_odometry(*msg, error)) drops_.drop("odometry", error);
+  }
+
+  // A planner holds no revision the changes apply to: the next publication is a full export.
+  void on_resync(const std_msgs::Empty::ConstPtr&) { resync_ = true; }
+
+  // On the worker's thread, between map updates: the changes since the previous publication (a
+  // full export every full_every_-th time or when asked for), stamped with the newest scan.
+  void publish_changes(long integrated, double newest_stamp_s) {
+    // As write_snapshot: nothing before the first cloud, unless the map started from a file.
+    if (integrated == 0 && !starts_from_file_) return;
+    const bool asked = resync_.exchange(false);
+    const bool full = asked || publications_ % full_every_ == 0;
+    const auto begin = std::chrono::steady_clock::now();
+    FieldChanges changes;
+    try {
+      changes = source_->export_changes(full ? 0 : published_revision_);
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(10.0, "c3to mapping: cannot export the field's changes: %s", e.what());
+      return;
+    }
+    // Unchanged: a message without bytes all the same when scans came, so that the planner
+    // knows its copy reflects them (its ~max_snapshot_age_s).
+    if (changes.bytes.empty() && integrated == published_integrated_) return;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    ROS_DEBUG("c3to mapping: %s r%llu -> r%llu, %zu bytes, exported in %.1f ms", changes.base == 0 ? "full export" : "changes",
+              static_cast<unsigned long long>(changes.base), static_cast<unsigned long long>(changes.revision),
+              changes.bytes.size(), ms);
+    published_revision_ = changes.revision;
+    published_integrated_ = integrated;
+    if (!changes.bytes.empty()) ++publications_;
+    changes_pub_.publish(make_field_changes(std::move(changes), ros::Time(newest_stamp_s)));
   }
 
   // On the worker's thread, between map updates: the field reflects exactly the clouds integrated.
@@ -128,6 +193,12 @@ class MappingNode {
   double period_ = 1.0;
   int keep_ = 3;
   bool starts_from_file_ = false;
+  bool changes_ = true;                 ///< ~transport: changes (else files)
+  long full_every_ = 10;                ///< ~full_export_every
+  long publications_ = 0;               ///< change messages published
+  std::uint64_t published_revision_ = 0;  ///< the field's change revision the newest message brings a planner to
+  long published_integrated_ = -1;      ///< clouds the newest message reflects
+  std::atomic<bool> resync_{false};     ///< a planner asked for a full export
   std::uint64_t snapshots_ = 0;         ///< snapshots written (the newest one's number)
   long written_integrated_ = 0;         ///< clouds the newest snapshot reflects
   std::uint64_t written_revision_ = 0;  ///< the field's revision when it was written
@@ -135,8 +206,8 @@ class MappingNode {
   std::deque<std::filesystem::path> written_;
   DropLog drops_;
   CloudQueue clouds_;
-  ros::Subscriber cloud_sub_, odom_sub_;
-  ros::Publisher updated_pub_;
+  ros::Subscriber cloud_sub_, odom_sub_, resync_sub_;
+  ros::Publisher updated_pub_, changes_pub_;
 };
 
 }  // namespace
@@ -151,6 +222,6 @@ int main(int argc, char** argv) {
     if (!c3to::ros1::load_node_pipeline(priv, registry, config)) return 2;
     c3to::ros1::MappingNode mapping(node, priv, config, registry);
     mapping.run();
-    c3to::ros1::leave_now();  // every snapshot written is complete (renamed into place)
+    c3to::ros1::leave_now();  // every snapshot written is complete (renamed into place); a message is sent whole or not
   });
 }

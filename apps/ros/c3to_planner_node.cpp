@@ -6,10 +6,12 @@
 // global path for a stuck vehicle when the pipeline has a global_planner,
 // ~global_replan_when_stuck), the same warm start, progress and stall rule along the path, and
 // the same braking along the rest of the last safe trajectory after a failed plan. The field is
-// either the pipeline's own, fed by the clouds (~field: in_process), or the snapshots a
-// c3to_mapping_node writes, reloaded on each "field updated" message (~field: snapshots).
+// the pipeline's own, fed by the clouds (~field: in_process), or a copy of a c3to_mapping_node's
+// field kept up to date by the changes it publishes (~field: changes), or the snapshots a
+// mapping node writes, reloaded on each "field updated" message (~field: snapshots).
 // docs/ros.md.
 
+#include "field_change_applier.hpp"
 #include "ros_convert.hpp"
 
 #include "c3to/builtin.hpp"
@@ -184,12 +186,11 @@ class PlannerNode {
     max_snapshot_age_ = param(priv, "max_snapshot_age_s", 3.0);
     if (!(max_snapshot_age_ > 0.0)) throw Error("parameter ~max_snapshot_age_s must be > 0 s (.inf: no limit)");
     const std::string mode = param(priv, "field", std::string("in_process"));
-    if (mode != "in_process" && mode != "snapshots") {
-      throw Error("parameter ~field is '" + mode + "', expected 'in_process' or 'snapshots'");
+    if (mode != "in_process" && mode != "changes" && mode != "snapshots") {
+      throw Error("parameter ~field is '" + mode + "', expected 'in_process', 'changes' or 'snapshots'");
     }
-    snapshots_ = mode == "snapshots";
     snapshot_param_ = snapshot_param(priv, config_.field.plugin);
-    if (!snapshots_) {
+    if (mode == "in_process") {
       FieldAndTeacher built = create_field_and_teacher(config_, registry_);
       source_ = built.field;
       // As in c3to fly: the teacher (the voxel ESDF a SIREN learns from) validates every
@@ -199,6 +200,15 @@ class PlannerNode {
       if (guard) teacher_ = built.teacher;
       if (MapUpdater* updater = source_->map_updater()) worker_ = start_node_mapping(*updater);
       cloud_sub_ = node.subscribe(topics_.cloud, 2, &CloudQueue::push, &clouds_);
+    } else if (mode == "changes") {
+      // One source from the pipeline (its prior map too, so that its resolution is the mapping
+      // node's), without the teacher: the mapping node's changes replace and update its map.
+      PipelineConfig config = config_;
+      config.field_teacher.reset();
+      source_ = create_field(config, registry_);
+      resync_pub_ = node.advertise<std_msgs::Empty>(topics_.field_resync, 1);
+      applier_ = std::make_unique<FieldChangeApplier>(source_, [this] { resync_pub_.publish(std_msgs::Empty()); });
+      changes_sub_ = node.subscribe(topics_.field_changes, 10, &PlannerNode::on_field_changes, this);
     } else {
       loader_ = std::make_unique<SnapshotLoader>([this](const std::string& file) {
         PipelineConfig config = config_;
@@ -266,6 +276,14 @@ class PlannerNode {
     loader_->request(file, revision, msg->header.stamp.toSec());
   }
 
+  void on_field_changes(const std_msgs::UInt8MultiArray::ConstPtr& msg) {
+    ChangeHeader header;
+    ros::Time stamp;
+    std::string error;
+    if (!read_field_changes(*msg, header, stamp, error)) return drops_.drop("field changes", error);
+    applier_->push(msg, header, stamp);
+  }
+
   void plan() {
     VehicleState state;
     ros::Time stamp;
@@ -273,6 +291,15 @@ class PlannerNode {
     if (loader_) {
       source_ = loader_->current();
       if (const std::string error = loader_->take_error(); !error.empty()) drops_.drop("field updated", error);
+    }
+    if (applier_) {
+      if (const std::string error = applier_->take_error(); !error.empty()) drops_.drop("field changes", error);
+      // Before the first change its own source holds no scan of the mapping node's.
+      if (applier_->counters().applied == 0) {
+        ROS_INFO_THROTTLE(5.0, "c3to planner: waiting for the mapping node's field (a full export on %s)",
+                          topics_.field_changes.c_str());
+        return;
+      }
     }
     // As c3to fly does: a field whose distances cover a box (a rolling EDT) serves the local
     // window round the vehicle, not the whole map it loaded.
@@ -335,6 +362,7 @@ class PlannerNode {
   /// Seconds from the newest scan the field reflects to `now` (0 for a field that takes no scans).
   double snapshot_age(const ros::Time& now) const {
     if (loader_) return now.toSec() - loader_->loaded_stamp();
+    if (applier_) return now.toSec() - applier_->counters().stamp_s;
     if (worker_) return now.toSec() - reflected_stamp(*worker_);
     return 0.0;
   }
@@ -439,6 +467,13 @@ class PlannerNode {
     add("field_revision", std::to_string(revision));
     add("snapshot_reloads", std::to_string(loader_ ? loader_->loads() : 0));
     if (loader_) add("snapshot_revision", std::to_string(loader_->loaded_revision()));
+    if (applier_) {
+      const FieldChangeApplier::Counters c = applier_->counters();
+      add("field_changes_applied", std::to_string(c.applied));
+      add("field_changes_full", std::to_string(c.full));
+      add("field_changes_skipped", std::to_string(c.skipped));
+      add("field_changes_revision", std::to_string(c.revision));
+    }
     add("dropped_messages", std::to_string(drops_.total()));
     for (const auto& [what, count] : drops_.counts()) add("dropped " + what, std::to_string(count));
     msg.status.push_back(status);
@@ -451,7 +486,6 @@ class PlannerNode {
   StateInput input_;
   std::unique_ptr<flight::LocalLoop> loop_;
   double period_ = 0.5, sample_dt_ = 0.05;
-  bool snapshots_ = false;
   std::string snapshot_param_;
   std::shared_ptr<FieldSource> source_;
   std::shared_ptr<FieldSource> teacher_;  // null: no guard (no teacher, or ~teacher_guard false)
@@ -467,8 +501,9 @@ class PlannerNode {
   double last_loop_ms_ = 0.0;
   DropLog drops_;
   CloudQueue clouds_;
-  ros::Subscriber cloud_sub_, odom_sub_, accel_sub_, path_sub_, updated_sub_;
-  ros::Publisher trajectory_pub_, trajectory_path_pub_, markers_pub_, diagnostics_pub_;
+  ros::Subscriber cloud_sub_, odom_sub_, accel_sub_, path_sub_, updated_sub_, changes_sub_;
+  ros::Publisher trajectory_pub_, trajectory_path_pub_, markers_pub_, diagnostics_pub_, resync_pub_;
+  std::unique_ptr<FieldChangeApplier> applier_;  // ~field: changes; last: its thread publishes on resync_pub_
 };
 
 }  // namespace

@@ -103,6 +103,8 @@ NodeTopics NodeTopics::from_params(const ros::NodeHandle& n) {
   t.acceleration = param(n, "accel_topic", t.acceleration);
   t.path = param(n, "path_topic", t.path);
   t.field_updated = param(n, "field_updated_topic", t.field_updated);
+  t.field_changes = param(n, "field_changes_topic", t.field_changes);
+  t.field_resync = param(n, "field_resync_topic", t.field_resync);
   t.trajectory = param(n, "trajectory_topic", t.trajectory);
   return t;
 }
@@ -519,6 +521,69 @@ bool read_field_updated(const diagnostic_msgs::DiagnosticArray& msg, std::string
   }
   error = "no status named 'c3to field snapshot'";
   return false;
+}
+
+std_msgs::UInt8MultiArray make_field_changes(FieldChanges&& changes, const ros::Time& stamp) {
+  std_msgs::UInt8MultiArray msg;
+  auto dim = [&](const char* label, std::uint64_t size, std::uint32_t stride) {
+    std_msgs::MultiArrayDimension d;
+    d.label = label;
+    d.size = static_cast<std::uint32_t>(size);
+    d.stride = stride;
+    msg.layout.dim.push_back(d);
+  };
+  const auto bytes = static_cast<std::uint32_t>(changes.bytes.size());
+  dim("field_changes", bytes, bytes);
+  dim("stamp_sec", stamp.sec, 0);
+  dim("stamp_nsec", stamp.nsec, 0);
+  dim("base_revision", changes.base, 0);
+  dim("revision", changes.revision, 0);
+  msg.data = std::move(changes.bytes);
+  return msg;
+}
+
+bool read_field_changes(const std_msgs::UInt8MultiArray& msg, ChangeHeader& header, ros::Time& stamp,
+                        std::string& error) {
+  const auto& d = msg.layout.dim;
+  const char* labels[] = {"field_changes", "stamp_sec", "stamp_nsec", "base_revision", "revision"};
+  bool layout = d.size() == 5;
+  for (std::size_t i = 0; layout && i < d.size(); ++i) layout = d[i].label == labels[i];
+  if (!layout) {
+    error = "the layout must have the dimensions field_changes, stamp_sec, stamp_nsec, base_revision and revision";
+    return false;
+  }
+  if (d[0].size != msg.data.size() || msg.layout.data_offset != 0) {
+    error = "the layout announces " + std::to_string(d[0].size) + " bytes at offset " +
+            std::to_string(msg.layout.data_offset) + ", the message holds " + std::to_string(msg.data.size());
+    return false;
+  }
+  if (d[2].size >= 1000000000u) {
+    error = "stamp_nsec is " + std::to_string(d[2].size) + ", not below 1e9";
+    return false;
+  }
+  if (msg.data.empty()) {
+    if (d[3].size != d[4].size) {
+      error = "no bytes, but revision " + std::to_string(d[4].size) + " differs from the base revision " +
+              std::to_string(d[3].size);
+      return false;
+    }
+    header = ChangeHeader{};
+    header.base = header.revision = d[4].size;
+  } else {
+    try {
+      header = read_change_header(msg.data.data(), msg.data.size());
+    } catch (const std::exception& e) {
+      error = e.what();
+      return false;
+    }
+    if (header.base != d[3].size || header.revision != d[4].size) {
+      error = "the bytes bring revision " + std::to_string(header.base) + " to " + std::to_string(header.revision) +
+              ", the layout says " + std::to_string(d[3].size) + " to " + std::to_string(d[4].size);
+      return false;
+    }
+  }
+  stamp = ros::Time(d[1].size, d[2].size);
+  return true;
 }
 
 }  // namespace c3to::ros1

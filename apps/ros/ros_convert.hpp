@@ -4,6 +4,7 @@
 // throttled, and drops the message); nothing here throws for a bad message.
 
 #include "c3to/distance_field.hpp"
+#include "c3to/field_changes.hpp"
 #include "c3to/flight_motion.hpp"
 #include "c3to/mapping_thread.hpp"
 #include "c3to/pipeline.hpp"
@@ -17,6 +18,8 @@
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/UInt8MultiArray.h>
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -38,6 +41,8 @@ struct NodeTopics {
   std::string acceleration = "acceleration";///< ~accel_topic: geometry_msgs/AccelStamped (optional)
   std::string path = "global_path";         ///< ~path_topic: nav_msgs/Path, the global path
   std::string field_updated = "field_updated";  ///< ~field_updated_topic: diagnostic_msgs/DiagnosticArray
+  std::string field_changes = "field_changes";  ///< ~field_changes_topic: std_msgs/UInt8MultiArray
+  std::string field_resync = "field_changes_resync";  ///< ~field_resync_topic: std_msgs/Empty, a full export asked for
   std::string trajectory = "trajectory";    ///< ~trajectory_topic: trajectory_msgs/MultiDOFJointTrajectory
   static NodeTopics from_params(const ros::NodeHandle& private_node);
 };
@@ -208,6 +213,21 @@ bool read_trajectory(const trajectory_msgs::MultiDOFJointTrajectory& msg, const 
 diagnostic_msgs::DiagnosticArray make_field_updated(const std::string& file, std::uint64_t revision,
                                                     const std::string& field_class, const ros::Time& stamp);
 bool read_field_updated(const diagnostic_msgs::DiagnosticArray& msg, std::string& file, std::uint64_t& revision,
+                        std::string& error);
+
+/// The "field changes" message: a UInt8MultiArray whose data are the bytes of
+/// FieldSource::export_changes (their envelope names the class, base and new revision) and
+/// whose layout has five dimensions, each carrying a number in its size (the message type has no
+/// header of its own): {"field_changes": the byte count (stride: the same)}, {"stamp_sec"},
+/// {"stamp_nsec"}: the stamp of the newest scan the field reflects (0 for a prior map that
+/// reflects none), {"base_revision"}, {"revision"}. No bytes (base == revision): the field is
+/// unchanged at that revision and reflects the scans up to the stamp.
+std_msgs::UInt8MultiArray make_field_changes(FieldChanges&& changes, const ros::Time& stamp);
+/// Fails for another layout, a byte count that does not match it, bytes whose envelope does not
+/// read (c3to::read_change_header) or names other revisions than the layout. `header` gets the
+/// envelope's header (no bytes: an empty class and base == revision from the layout); the
+/// payload is checked by the field that applies it.
+bool read_field_changes(const std_msgs::UInt8MultiArray& msg, ChangeHeader& header, ros::Time& stamp,
                         std::string& error);
 
 }  // namespace c3to::ros1

@@ -49,6 +49,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -106,7 +107,9 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   FieldPtr snapshot() const override {
-    if (rolling()) {
+    // Following a region, the snapshot is up to date: no wait behind an update holding the map
+    // (a planner's copy applies changes on another thread, docs/ros.md).
+    if (rolling() && !following_region_) {
       // Before any region of interest a rolling source serves the whole map, updated here (see
       // the file comment). The map mutex first, as integrate() takes them.
       std::lock_guard<std::mutex> map_lock(map_mutex_);
@@ -212,6 +215,12 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       throw Error(s.str());
     }
     if (!rolling()) return;
+    {
+      // The served box is also kept beside the snapshot: a region inside it costs no wait behind
+      // an update holding the map.
+      std::lock_guard<std::mutex> lock(snapshot_mutex_);
+      if (serves_region_ && served_inner_.contains(region.min) && served_inner_.contains(region.max)) return;
+    }
     std::lock_guard<std::mutex> lock(map_mutex_);
     if (edt_ && following_region_) {
       // The published grid has one cell beyond the served box: there the interpolation is held
@@ -490,6 +499,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
                                                 s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
+    serves_region_ = following_region_;
+    served_inner_ = served_.bounds();
+    served_inner_.min.array() += layout_.resolution;
+    served_inner_.max.array() -= layout_.resolution;
   }
 
   /// Keeps the served cells of full-grid arrays (x fastest, then y, then z).
@@ -516,7 +529,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double min_range_;
   bool discretize_;
   bool free_rays_;
-  bool following_region_ = false;  ///< a region of interest was set: the EDT box is built around it
+  std::atomic<bool> following_region_{false};  ///< a region of interest was set: the EDT box is built around it
   bool whole_map_stale_ = true;    ///< rolling, before any region: the tree changed since the last EDT update
   Aabb last_region_;               ///< the region of interest the rolling box was last built around
   Aabb fixed_bounds_;  ///< empty: the EDT box follows the map (or the region of interest)
@@ -539,8 +552,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   double load_ms_ = 0.0, edt_build_ms_ = 0.0, edt_update_ms_ = 0.0, inside_ms_ = 0.0;
   int edt_builds_ = 0;
 
-  mutable std::mutex snapshot_mutex_;
+  mutable std::mutex snapshot_mutex_;  ///< guards snapshot_, serves_region_ and served_inner_
   FieldPtr snapshot_;
+  bool serves_region_ = false;  ///< snapshot_ serves the box around a region of interest
+  Aabb served_inner_;           ///< then: the served box less a cell, where it interpolates exactly
 };
 
 }  // namespace

@@ -17,7 +17,7 @@ foreach(mode flight malformed stale)
   # A closed loop of four processes in real time: on two cores it shares them with no other test.
   set_tests_properties(ros.graph_${mode} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
 endforeach()
-# The same flight on voxel ESDF snapshots (the planner rebuilds the ESDF from each map file).
+# The same flight on voxel ESDF changes (the planner updates its ESDF from the changed blocks).
 add_test(NAME ros.graph_flight_voxel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_voxel
@@ -27,10 +27,11 @@ if(NOT TARGET c3to_plugin_siren_field)
   return()
 endif()
 # The paper's layout: the SIREN trained in the mapping node (from the surveyed prior map, with its
-# voxel teacher), reloaded from TorchScript by the planner.
+# voxel teacher), reloaded from TorchScript snapshot files by the planner (~transport: files:
+# the test of the file mode).
 add_test(NAME ros.graph_flight_siren
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.sh flight ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/graph_flight_siren
-                 ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml prior)
+                 ${PROJECT_SOURCE_DIR}/examples/pipelines/flight_siren_voxel.yaml prior files)
 set_tests_properties(ros.graph_flight_siren PROPERTIES TIMEOUT 480 RUN_SERIAL ON)
 add_dependencies(ros_convert_test c3to_plugin_siren_field)

@@ -222,6 +222,48 @@ TEST(RosConvert, FieldUpdatedRoundTrip) {
   EXPECT_FALSE(read_field_updated(diagnostic_msgs::DiagnosticArray(), file, revision, error));
 }
 
+TEST(RosConvert, FieldChangesRoundTripWithTheirStamp) {
+  FieldChanges changes;
+  changes.base = 4;
+  changes.revision = 7;
+  changes.bytes = wrap_changes(ChangeHeader{"octomap_field", 1, 4, 7}, std::vector<std::uint8_t>{1, 2, 3});
+  const std::size_t size = changes.bytes.size();
+  const std_msgs::UInt8MultiArray msg = make_field_changes(std::move(changes), ros::Time(12, 345));
+  EXPECT_EQ(msg.data.size(), size);
+  ChangeHeader header;
+  ros::Time stamp;
+  std::string error;
+  ASSERT_TRUE(read_field_changes(msg, header, stamp, error)) << error;
+  EXPECT_EQ(header.field_class, "octomap_field");
+  EXPECT_EQ(header.base, 4u);
+  EXPECT_EQ(header.revision, 7u);
+  EXPECT_EQ(stamp, ros::Time(12, 345));
+  // Another layout, a byte count that does not match it, bytes that are no changes.
+  auto bad = msg;
+  bad.layout.dim.pop_back();
+  EXPECT_FALSE(read_field_changes(bad, header, stamp, error));
+  bad = msg;
+  bad.data.pop_back();
+  EXPECT_FALSE(read_field_changes(bad, header, stamp, error));
+  EXPECT_NE(error.find("the layout announces"), std::string::npos) << error;
+  bad = msg;
+  bad.data[0] = 'X';
+  EXPECT_FALSE(read_field_changes(bad, header, stamp, error));
+  EXPECT_NE(error.find("not c3to field changes"), std::string::npos) << error;
+  EXPECT_FALSE(read_field_changes(std_msgs::UInt8MultiArray(), header, stamp, error));
+  bad = msg;
+  bad.layout.dim[4].size = 8;
+  EXPECT_FALSE(read_field_changes(bad, header, stamp, error));
+  EXPECT_NE(error.find("the layout says 4 to 8"), std::string::npos) << error;
+  // Unchanged at revision 7: no bytes, the newer stamp.
+  FieldChanges unchanged;
+  unchanged.base = unchanged.revision = 7;
+  ASSERT_TRUE(read_field_changes(make_field_changes(std::move(unchanged), ros::Time(13, 0)), header, stamp, error)) << error;
+  EXPECT_EQ(header.base, 7u);
+  EXPECT_EQ(header.revision, 7u);
+  EXPECT_EQ(stamp, ros::Time(13, 0));
+}
+
 // The nodes' mapping thread (start_node_mapping): ROS stamps are never negative, so the
 // periodic snapshot hook and reflected_stamp() say 0 before the first cloud; the newest two
 // clouds wait. The thread itself is tested in tests/flight/mapping_thread_test.cpp.

@@ -2,10 +2,12 @@
 # The ROS nodes on a real ROS graph: a roscore on a free local port, the nodes as separate
 # processes and the simulated vehicle (c3to_sim_node) flying a shipped scenario.
 #
-#   ros_graph_test.sh flight     BIN SOURCE WORK [PIPELINE [prior]]
-#                                                 two processes (mapping + planner on snapshots):
-#                                                 trajectories arrive, are continuous, collision-free
-#                                                 against the ground truth, a snapshot was reloaded;
+#   ros_graph_test.sh flight     BIN SOURCE WORK [PIPELINE [prior|none [changes|files]]]
+#                                                 two processes (mapping + planner on the mapping
+#                                                 node's field changes, or with `files` on snapshot
+#                                                 files): trajectories arrive, are continuous,
+#                                                 collision-free against the ground truth, changes
+#                                                 were applied (a snapshot reloaded);
 #                                                 the recorded bag replayed by `c3to replay` agrees
 #                                                 with `c3to fly`; SIGINT stops both nodes in 1 s.
 #                                                 With `prior` (a SIREN with a voxel teacher) the
@@ -22,6 +24,7 @@ set -euo pipefail
 mode=$1 bin=$2 source=$3 work=$4
 pipeline=${5:-$source/examples/pipelines/flight_octomap.yaml}
 prior=${6:-}
+transport=${7:-changes}
 rm -rf "$work" && mkdir -p "$work"
 cd "$work"
 py=/usr/bin/python3
@@ -78,11 +81,13 @@ yaml.safe_dump(p, open(f"{work}/prior_pipeline.yaml", "w"))
 EOF
     pipeline=$work/prior_pipeline.yaml fly_survey=$survey_spacing
   fi
-  "$bin/c3to_mapping_node" _pipeline:="$pipeline" _snapshot_dir:="$work/snapshots" _snapshot_period_s:=1.0 \
-    > mapping.log 2>&1 &
+  planner_field=changes
+  [ "$transport" = files ] && planner_field=snapshots
+  "$bin/c3to_mapping_node" _pipeline:="$pipeline" _transport:=$transport _snapshot_dir:="$work/snapshots" \
+    _snapshot_period_s:=1.0 > mapping.log 2>&1 &
   mapping=$!
   pids+=($mapping)
-  "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=snapshots _rate_hz:=2.0 > planner.log 2>&1 &
+  "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=$planner_field _rate_hz:=2.0 > planner.log 2>&1 &
   planner=$!
   pids+=($planner)
   # The simulated vehicle waits for one subscriber to its clouds: the mapping node.
@@ -93,9 +98,10 @@ EOF
   stop_within_a_second "$planner" c3to_planner_node
   stop_within_a_second "$mapping" c3to_mapping_node
   cat sim.json
-  $py - "$work/sim.json" <<'EOF' || fail "the closed loop's checks"
+  $py - "$work/sim.json" "$transport" <<'EOF' || fail "the closed loop's checks"
 import json, sys
 s = json.load(open(sys.argv[1]))
+transport = sys.argv[2]
 problems = []
 def check(ok, what):
     if not ok: problems.append(what)
@@ -113,7 +119,12 @@ r = s["robot_radius_m"]
 check(s["min_first_second_clearance_m"] >= r, f"a trajectory's first second comes {s['min_first_second_clearance_m']} m from the ground truth (robot radius {r})")
 check(s["collision_steps"] == 0 and s["min_vehicle_clearance_m"] >= r, f"the vehicle came {s['min_vehicle_clearance_m']} m close")
 check(s["reached_goal"], "the vehicle did not reach the goal")
-check(int(s["planner"].get("snapshot_reloads", "0")) >= 1, "the planner reloaded no snapshot")
+if transport == "changes":
+    applied, full = (int(s["planner"].get(k, "0")) for k in ("field_changes_applied", "field_changes_full"))
+    check(full >= 1, "the planner applied no full export")
+    check(applied > full, f"the planner applied {applied} messages, {full} of them full exports: no changes between")
+else:
+    check(int(s["planner"].get("snapshot_reloads", "0")) >= 1, "the planner reloaded no snapshot")
 stale = int(s["planner"].get("stale_field", "0"))
 if problems and stale:
     print(f"NOTE: the planner braked {stale} times on a map older than ~max_snapshot_age_s: the mapping "
@@ -145,6 +156,21 @@ check(abs(replay["min_clearance_m"] - fly["min_clearance_m"]) <= 0.3, "ground-tr
 for p in problems: print("FAIL:", p)
 sys.exit(1 if problems else 0)
 EOF
+  if [ "$transport" = changes ]; then
+    # Each applied message's size and time, for the record (docs/ros.md quotes them).
+    $py - planner.log <<'EOF' || true
+import re, statistics, sys
+rows = [(m.group(1), int(m.group(2)), float(m.group(3))) for m in
+        re.finditer(r"applied (a full export|changes) r\d+ -> r\d+ \((\d+) bytes\) in ([0-9.]+) ms", open(sys.argv[1]).read())]
+for kind in ("changes", "a full export"):
+    xs = [r for r in rows if r[0] == kind]
+    if not xs: continue
+    ms = sorted(r[2] for r in xs); size = sorted(r[1] for r in xs)
+    p95 = ms[min(len(ms) - 1, int(round(0.95 * (len(ms) - 1))))]
+    print(f"applied {kind}: {len(xs)} messages, median {statistics.median(ms):.1f} ms, p95 {p95:.1f} ms, "
+          f"median {statistics.median(size):.0f} bytes, largest {size[-1]} bytes")
+EOF
+  fi
   echo "PASS: flight"
 elif [ "$mode" = malformed ]; then
   "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=in_process _rate_hz:=2.0 > planner.log 2>&1 &
