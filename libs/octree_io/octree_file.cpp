@@ -192,24 +192,7 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::string& path) {
     return tree;
   }
   if (ext == ".ot") {
-    std::string first;
-    std::getline(in, first);
-    if (first.rfind("# Octomap OcTree file", 0) != 0) {
-      throw Error(path + ": not an OctoMap file (the first line must be '# Octomap OcTree file')");
-    }
-    check_tree_id(path, header_value(path, "id"));
-    check_node_data(path, false);
-    in.seekg(0);
-    std::unique_ptr<octomap::AbstractOcTree> tree;
-    {
-      QuietStderr quiet;
-      tree.reset(octomap::AbstractOcTree::read(in));
-    }
-    auto* octree = dynamic_cast<octomap::OcTree*>(tree.get());
-    if (octree == nullptr) throw Error(path + ": corrupt .ot file (OctoMap could not read its header)");
-    check_complete(in, path, ".ot file");
-    tree.release();
-    return std::unique_ptr<octomap::OcTree>(octree);
+    return octree_from_bytes(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
   }
   throw Error(path + ": unknown OctoMap extension '" + ext + "' (expected .bt or .ot)");
 }
@@ -227,7 +210,7 @@ std::string octree_bytes(const octomap::OcTree& tree) {
 
 std::unique_ptr<octomap::OcTree> octree_from_bytes(const std::string& bytes, const std::string& what) {
   if (bytes.rfind("# Octomap OcTree file", 0) != 0) {
-    throw Error(what + ": not an OctoMap (the first line must be '# Octomap OcTree file')");
+    throw Error(what + ": not an OctoMap file (the first line must be '# Octomap OcTree file')");
   }
   {
     std::istringstream header(bytes, std::ios::binary);
@@ -241,8 +224,8 @@ std::unique_ptr<octomap::OcTree> octree_from_bytes(const std::string& bytes, con
     tree.reset(octomap::AbstractOcTree::read(in));
   }
   auto* octree = dynamic_cast<octomap::OcTree*>(tree.get());
-  if (octree == nullptr) throw Error(what + ": corrupt OctoMap (OctoMap could not read its header)");
-  check_complete(in, what, "OctoMap");
+  if (octree == nullptr) throw Error(what + ": corrupt .ot file (OctoMap could not read its header)");
+  check_complete(in, what, ".ot file");
   tree.release();
   return std::unique_ptr<octomap::OcTree>(octree);
 }

@@ -23,8 +23,8 @@ void save_octree(const octomap::OcTree& tree, const std::string& path);
 /// The .ot form of `tree` (write: every probability) in memory. Throws c3to::Error on failure.
 std::string octree_bytes(const octomap::OcTree& tree);
 
-/// Reads an OcTree from .ot bytes (octree_bytes) with the checks of load_octree; `what` names
-/// the bytes in messages.
+/// Reads an OcTree from .ot bytes (octree_bytes, or a .ot file's) with the checks of
+/// load_octree; `what` names the bytes in messages.
 std::unique_ptr<octomap::OcTree> octree_from_bytes(const std::string& bytes, const std::string& what);
 
 }  // namespace c3to::octree_io

@@ -14,6 +14,7 @@ find_package(BLAS REQUIRED)
 # Only torch_model.cpp and siren_trainer.cpp include libtorch headers (they compile slowly).
 add_library(c3to_siren_core STATIC
   siren_weights.cpp
+  weight_changes.cpp
   avx2_kernels.cpp
   avx512_kernels.cpp
   siren_snapshot.cpp

@@ -13,6 +13,7 @@
 #include "siren_config.hpp"
 #include "snapshot_publisher.hpp"
 #include "training_worker.hpp"
+#include "weight_changes.hpp"
 
 #include <c3to/error.hpp>
 #include <c3to/plugin.hpp>
@@ -65,6 +66,49 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     } else {
       c.model->save(path);
     }
+  }
+
+  // The whole network is the change (it is small): every export is a full one.
+  FieldChanges export_changes(std::uint64_t since) const override {
+    const auto current = publisher_.current();
+    const SnapshotContent& c = current->content();
+    if (since > c.revision) {
+      throw Error(config_.origin + ": changes since revision " + std::to_string(since) + " asked for, the network is at revision " +
+                  std::to_string(c.revision));
+    }
+    FieldChanges out;
+    out.base = since;
+    out.revision = c.revision;
+    if (since == c.revision) return out;  // nothing changed
+    if (!c.siren) throw Error(config_.origin + ": the loaded model is not a recognised SIREN: its weights cannot be exported");
+    out.base = 0;
+    out.bytes = wrap_changes(ChangeHeader{kChangesClass, kChangesFormatVersion, 0, c.revision},
+                             network_payload(c.siren->weights(), c));
+    return out;
+  }
+
+  // The received network replaces this one (planners are not trained further here).
+  std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size) override {
+    UnwrappedChanges in = unwrap_changes(data, size, kChangesClass, kChangesFormatVersion);
+    check_change_base(in.header, held_revision_);
+    NetworkChange change = read_network_payload(in.payload);
+    const auto previous = publisher_.current();
+    SnapshotContent content;
+    content.siren = std::make_shared<const FusedSiren>(std::move(change.weights), config_.kernel);
+    content.evaluator = previous->content().evaluator;
+    if (content.evaluator != Evaluator::kFused) {
+      content.model = std::make_shared<const TorchModel>(TorchModel::from_siren(content.siren->weights(), change.bounds));
+    }
+    content.bounds = change.bounds;
+    content.observed = change.observed;
+    content.observed_everywhere = change.observed_everywhere;
+    content.unknown_space = config_.unknown_space;
+    content.unknown_distance = config_.unknown_distance;
+    content.revision = previous->revision() + 1;
+    content.label = "received revision " + std::to_string(in.header.revision);
+    publisher_.publish(std::move(content));
+    held_revision_ = in.header.revision;
+    return held_revision_;
   }
 
   std::size_t memory_bytes() const override {
@@ -220,6 +264,7 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
   bool trainable_ = false;
   bool grows_ = false;  // a new network without bounds: its box follows the observed space
   SnapshotPublisher publisher_;
+  std::uint64_t held_revision_ = 0;  // the exporter's revision the applied changes brought it to
   std::mutex teacher_mutex_;
   std::shared_ptr<FieldSource> teacher_;
 

@@ -31,13 +31,7 @@ TEST(OctomapChanges, BadChangesAreRefusedAndLeaveTheCopyAsItWas) {
 }
 
 TEST(OctomapChanges, AnotherResolutionIsRefused) {
-  const World world = test::changes_world();
-  auto mapping = octomap_source(0.1);
-  test::integrate(*mapping, test::changes_scan_a(world));
-  const FieldChanges full = mapping->export_changes(0);
-  auto coarse = octomap_source(0.2);
-  const std::string message = test::error_of([&] { coarse->apply_changes(full.bytes.data(), full.bytes.size()); });
-  EXPECT_NE(message.find("same resolution"), std::string::npos) << message;
+  test::check_other_resolution_refused(*octomap_source(0.1), *octomap_source(0.2), "same resolution");
 }
 
 TEST(OctomapChanges, ARollingCopyServesTheRegionItIsAskedFor) {

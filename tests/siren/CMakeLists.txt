@@ -2,7 +2,7 @@ if(NOT TARGET c3to_plugin_siren_field)
   return()
 endif()
 c3to_add_test(siren_field_test
-  SOURCES siren_evaluation_test.cpp siren_model_file_test.cpp siren_training_test.cpp
+  SOURCES siren_evaluation_test.cpp siren_model_file_test.cpp siren_training_test.cpp siren_changes_test.cpp
   LIBRARIES c3to_framework Threads::Threads)
 add_dependencies(siren_field_test c3to_plugin_siren_field c3to_plugin_analytic_field c3to_plugin_voxel_esdf_field)
 

@@ -177,6 +177,15 @@ inline void check_full_export_then_changes(const std::function<std::shared_ptr<F
   expect_same_readings(*mapping->snapshot(), *late->snapshot(), probes, tolerance);
 }
 
+/// A full export of `mapping` (after scan A) applied to `other` (another resolution) is refused
+/// with an error that says `expected`.
+inline void check_other_resolution_refused(FieldSource& mapping, FieldSource& other, const std::string& expected) {
+  integrate(mapping, changes_scan_a(changes_world()));
+  const FieldChanges full = mapping.export_changes(0);
+  const std::string message = error_of([&] { other.apply_changes(full.bytes.data(), full.bytes.size()); });
+  EXPECT_NE(message.find(expected), std::string::npos) << message;
+}
+
 /// Bad bytes are refused with an error naming what is wrong, and leave the copy as it was: it
 /// then still applies the right changes. `other_class` makes a mapping source of another class.
 inline void check_bad_changes_are_refused(const std::function<std::shared_ptr<FieldSource>()>& make,

@@ -34,13 +34,7 @@ TEST(VoxelEsdfChanges, BadChangesAreRefusedAndLeaveTheCopyAsItWas) {
 }
 
 TEST(VoxelEsdfChanges, AnotherVoxelSizeIsRefused) {
-  const World world = test::changes_world();
-  auto mapping = voxel_source(0.1);
-  test::integrate(*mapping, test::changes_scan_a(world));
-  const FieldChanges full = mapping->export_changes(0);
-  auto coarse = voxel_source(0.2);
-  const std::string message = test::error_of([&] { coarse->apply_changes(full.bytes.data(), full.bytes.size()); });
-  EXPECT_NE(message.find("same voxel_size"), std::string::npos) << message;
+  test::check_other_resolution_refused(*voxel_source(0.1), *voxel_source(0.2), "same voxel_size");
 }
 
 TEST(VoxelEsdfChanges, AStaticFieldCannotExport) {
