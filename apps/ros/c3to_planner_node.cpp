@@ -304,7 +304,14 @@ class PlannerNode {
     // As c3to fly does: a field whose distances cover a box (a rolling EDT) serves the local
     // window round the vehicle, not the whole map it loaded.
     if (source_ && state.position.allFinite()) {
-      source_->set_region_of_interest(Aabb::from_centre(state.position, config_.local_window_size));
+      const Aabb region = Aabb::from_centre(state.position, config_.local_window_size);
+      // A copy of the mapping node's field moves its box on the applier's thread, between two
+      // changes: planning does not wait behind a change being applied.
+      if (applier_) {
+        applier_->set_region_of_interest(region);
+      } else {
+        source_->set_region_of_interest(region);
+      }
     }
     const FieldPtr field = source_ ? source_->snapshot() : nullptr;
     if (!field) {

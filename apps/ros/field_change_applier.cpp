@@ -27,6 +27,14 @@ void FieldChangeApplier::push(std_msgs::UInt8MultiArray::ConstPtr msg, const Cha
   wake_.notify_all();
 }
 
+void FieldChangeApplier::set_region_of_interest(const Aabb& region) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    region_ = region;
+  }
+  wake_.notify_all();
+}
+
 FieldChangeApplier::Counters FieldChangeApplier::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counters_;
@@ -40,8 +48,19 @@ std::string FieldChangeApplier::take_error() {
 void FieldChangeApplier::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+    wake_.wait(lock, [this] { return stop_ || !queue_.empty() || region_; });
     if (stop_) return;
+    if (const std::optional<Aabb> region = std::exchange(region_, std::nullopt)) {
+      lock.unlock();
+      try {
+        source_->set_region_of_interest(*region);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> error_lock(mutex_);
+        error_ = std::string("cannot move the field's box: ") + e.what();
+      }
+      lock.lock();
+      continue;
+    }
     Pending p = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -30,6 +31,10 @@ class FieldChangeApplier {
   /// queued before it; a message without bytes at the revision the source holds only updates
   /// the stamp it reflects.
   void push(std_msgs::UInt8MultiArray::ConstPtr msg, const ChangeHeader& header, const ros::Time& stamp);
+
+  /// Asks for the source's region of interest (FieldSource::set_region_of_interest) to become
+  /// `region`: set on the applier's thread before the next change, or at once when none waits.
+  void set_region_of_interest(const Aabb& region);
 
   struct Counters {
     long applied = 0;            ///< messages applied (full exports included)
@@ -56,6 +61,7 @@ class FieldChangeApplier {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Pending> queue_;
+  std::optional<Aabb> region_;  // asked for and not yet set
   Counters counters_;
   std::string error_;
   double last_resync_s_ = -1e9;  // wall clock of the last resync request (the applier's thread)
