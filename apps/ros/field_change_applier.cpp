@@ -1,5 +1,9 @@
 #include "field_change_applier.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <utility>
 
@@ -46,6 +50,9 @@ std::string FieldChangeApplier::take_error() {
 }
 
 void FieldChangeApplier::loop() {
+  // Below the planning thread: on a loaded machine the plans (and the odometry they start from)
+  // must not wait for the CPU behind a change being applied, which may take a while longer.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     wake_.wait(lock, [this] { return stop_ || !queue_.empty() || region_; });
