@@ -32,6 +32,7 @@ VoxelEsdfMap::VoxelEsdfMap(const Config& config, const std::string& origin)
 }
 
 FrameReport VoxelEsdfMap::integrate(const PointCloud& cloud, const PointCloud& free_ray_ends, const Pose& sensor) {
+  refuse_on_mirror("integrating a scan");
   const auto t_start = std::chrono::steady_clock::now();
   const double qn = sensor.orientation.norm();
   if (!(std::abs(qn - 1.0) < 1e-6) || !sensor.position.allFinite()) {
@@ -113,29 +114,42 @@ void VoxelEsdfMap::allocate_around_surfaces(const std::vector<Block*>& blocks, s
 }
 
 void VoxelEsdfMap::publish() {
-  Aabb box = config_.bounds();
-  const bool bounded = !box.empty();
+  const std::uint64_t revision = revision_ + 1;
   grid_.for_each_block([&](Block* b) {
     if (b->dirty || !b->published) {
-      b->published = make_snapshot_block(*b, config_.esdf_max_distance);
       b->dirty = false;
+      std::shared_ptr<const SnapshotBlock> copy = make_snapshot_block(*b, config_.esdf_max_distance);
+      // A block the scan visited but whose reading did not change keeps its copy: the
+      // snapshot shares it, and a mirror is not sent it again.
+      if (b->published && copy->distance == b->published->distance && copy->observed == b->published->observed) return;
+      b->published = std::move(copy);
+      b->published_revision = revision;
       published_[pack_key(b->key)] = b->published;
-    }
-    if (!bounded) {
-      const Vec3 lo = b->key.cast<double>() * (grid_.block_size() * grid_.voxel_size());
-      box.extend(lo);
-      box.extend(lo + Vec3::Constant(grid_.block_size() * grid_.voxel_size()));
+      extend(b->key);
     }
   });
-  ++revision_;
+  make_snapshot(revision);
+}
+
+void VoxelEsdfMap::extend(const Index3& key) {
+  const double block_metres = grid_.block_size() * grid_.voxel_size();
+  const Vec3 lo = key.cast<double>() * block_metres;
+  extent_.extend(lo);
+  extent_.extend(lo + Vec3::Constant(block_metres));
+}
+
+void VoxelEsdfMap::make_snapshot(std::uint64_t revision) {
+  const Aabb box = config_.bounds().empty() ? extent_ : config_.bounds();
+  revision_ = revision;
   std::ostringstream d;
-  d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << grid_.num_blocks() << " blocks of "
+  d << "voxel_esdf_field: " << config_.voxel_size << " m voxels, " << published_.size() << " blocks of "
     << grid_.block_size() << "^3, " << (config_.non_projective ? "non-projective" : "projective")
     << " TSDF, ESDF max " << config_.esdf_max_distance << " m, unknown = " << to_string(config_.unknown_space);
   if (config_.unknown_space == UnknownPolicy::kFree && config_.unknown_margin > 0.0)
     d << " less a " << config_.unknown_margin << " m margin";
   if (config_.unknown_space == UnknownPolicy::kFree && std::isfinite(config_.unknown_max_distance))
     d << " and at most " << config_.unknown_max_distance << " m";
+  if (mirror_) d << ", a mirror of another map's revision " << held_revision_;
   d << ", revision " << revision_;
   const UnknownReading unknown{config_.unknown_value(), config_.unknown_space == UnknownPolicy::kFree,
                                config_.unknown_margin, config_.unknown_max_distance};
@@ -143,12 +157,25 @@ void VoxelEsdfMap::publish() {
                                              revision_, d.str());
 }
 
+void VoxelEsdfMap::refuse_on_mirror(const char* what) const {
+  if (mirror_) {
+    throw Error(std::string("voxel_esdf_field: ") + what +
+                " needs a map of its own, and this one mirrors another map's snapshots (apply_changes); load() a map "
+                "file to make it one");
+  }
+}
+
 std::size_t VoxelEsdfMap::memory_bytes() const {
-  // bytes_per_block() includes each block's share of the frame accumulators.
+  // A mirror holds the snapshot copies only; bytes_per_block() includes each block's share of
+  // the frame accumulators.
+  if (mirror_) return published_.size() * static_cast<std::size_t>(grid_.voxels_per_block()) * (sizeof(float) + 1);
   return grid_.num_blocks() * bytes_per_block(config_.block_size);
 }
 
-void VoxelEsdfMap::save(const std::string& path) const { write_map_file(path, config_, grid_); }
+void VoxelEsdfMap::save(const std::string& path) const {
+  refuse_on_mirror("saving");
+  write_map_file(path, config_, grid_);
+}
 
 void VoxelEsdfMap::load(const std::string& path) {
   // Read everything first: a bad file leaves the current map untouched.
@@ -160,6 +187,9 @@ void VoxelEsdfMap::load(const std::string& path) {
   tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
   esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
   published_.clear();
+  extent_ = Aabb{};
+  mirror_ = false;
+  held_revision_ = 0;
   std::vector<Block*> loaded_blocks, created;
   grid_.for_each_block([&](Block* b) { loaded_blocks.push_back(b); });
   allocate_around_surfaces(loaded_blocks, created);

@@ -51,12 +51,27 @@ class VoxelEsdfMap {
   /// over the configured ones. Throws c3to::Error for a missing, truncated or foreign file.
   void load(const std::string& path);
 
+  /// The snapshot copies of the blocks republished since map revision `since` (the revision of
+  /// the snapshot that was current then; 0: every block, a full export), for a mirror of this
+  /// map (FieldSource::export_changes; map_changes.cpp for the payload). Throws c3to::Error when
+  /// `since` is newer than the current revision, or for a mirror (it holds no TSDF to export).
+  FieldChanges export_changes(std::uint64_t since) const;
+  /// Makes this map a mirror of the exporter's: takes the blocks in `data` (from export_changes
+  /// of a map with the same voxel size, block size and ESDF cap; a full export first clears the
+  /// map) into its snapshot as they are, with no ESDF of its own to update, and publishes.
+  /// Returns the exporter's revision now held. Checks everything before it changes anything
+  /// (c3to::Error otherwise). A mirror serves snapshots only: integrate(), save() and
+  /// export_changes() throw until load() makes it a map of its own again.
+  std::uint64_t apply_changes(const std::uint8_t* data, std::size_t size);
+
   std::size_t memory_bytes() const;
   const Config& config() const { return config_; }
   VoxelGrid& grid() { return grid_; }
   EsdfUpdater& esdf() { return *esdf_; }
   /// Publishes a snapshot of the current state (integrate() does this itself).
   void publish();
+  /// Whether the map mirrors another's changes (apply_changes) rather than integrating scans.
+  bool is_mirror() const { return mirror_; }
 
  private:
   /// Under unknown_space: free, unobserved voxels read their ESDF distance, which exists only in
@@ -65,6 +80,12 @@ class VoxelEsdfMap {
   /// unknown_margin (at most esdf_max_distance) into unseen space, at least one (within the
   /// memory cap and the bounds). Appends the new blocks to `created`.
   void allocate_around_surfaces(const std::vector<Block*>& blocks, std::vector<Block*>& created);
+  /// Grows extent_ by the block with `key`.
+  void extend(const Index3& key);
+  /// The snapshot of published_ at revision `revision`.
+  void make_snapshot(std::uint64_t revision);
+  /// Throws c3to::Error naming `what` for a mirror (it has no TSDF or ESDF of its own).
+  void refuse_on_mirror(const char* what) const;
 
   Config config_;
   VoxelGrid grid_;
@@ -73,6 +94,9 @@ class VoxelEsdfMap {
   SnapshotBlocks published_;
   std::shared_ptr<const EsdfSnapshot> snapshot_;
   std::uint64_t revision_ = 0;
+  std::uint64_t held_revision_ = 0;  ///< the exporter's revision the applied changes brought it to
+  bool mirror_ = false;              ///< apply_changes() made it a copy of another map's snapshots
+  Aabb extent_;                      ///< the union of the published blocks (the box of an unbounded map)
 };
 
 }  // namespace c3to::voxel

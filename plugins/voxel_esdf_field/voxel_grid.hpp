@@ -57,6 +57,9 @@ struct Block {
   int scratch = -1;                     ///< frame accumulator slot of the TSDF integrator
   std::uint32_t stamp = 0;              ///< frame in which the block was last visited by a pass
   bool dirty = true;                    ///< changed since the last published snapshot
+  /// The map revision whose snapshot took the copy `published` (what a mirror of the map
+  /// receives: VoxelEsdfMap::export_changes).
+  std::uint64_t published_revision = 0;
   std::shared_ptr<const SnapshotBlock> published;
 };
 

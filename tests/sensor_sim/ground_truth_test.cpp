@@ -327,7 +327,9 @@ TEST(UnionGroundTruth, IsTheNearerPartsDistanceGradientAndHit) {
     Vec3 expected_gradient;
     const double expected = exact.distance(points.col(i), &expected_gradient);
     EXPECT_NEAR(d[i], expected, 1e-5) << points.col(i).transpose();
-    if (expected > 1e-3) EXPECT_LT((g.col(i) - expected_gradient).norm(), 1e-4) << points.col(i).transpose();
+    if (expected > 1e-3) {
+      EXPECT_LT((g.col(i) - expected_gradient).norm(), 1e-4) << points.col(i).transpose();
+    }
   }
   double range = 0.0;
   ASSERT_TRUE(both.cast_ray(Vec3(0, 0, 1), Vec3::UnitX(), 10.0, &range));
