@@ -50,9 +50,9 @@ class MappingNode {
     source_ = create_field(config, registry);
     updater_ = source_->map_updater();
     if (!updater_) throw Error(config.source + ": field " + field_class_ + " takes no sensor data (a static field)");
-    // The map leaves this node as files, from which the planner builds its own distance field: a
-    // distance transform here after every cloud would be work nobody queries (for an OctoMap it
-    // covers the whole map and grows with it until the snapshots lag the sensor).
+    // The map leaves this node as changes or files, from which the planner keeps its own distance
+    // field: a distance transform here after every cloud would be work nobody queries (for an
+    // OctoMap it covers the whole map and grows with it until the snapshots lag the sensor).
     updater_->set_publishing(false);
     const std::string start_param = snapshot_param(priv, field_class_);
     const Params& params = config.field.params;

@@ -1,9 +1,10 @@
 # Closed-loop flights through 20 seeded random forests at a moderate density (0.08 poles/m^2,
 # radii 0.15-0.3 m, examples/scenarios/forest.yaml), none of the poles in the prior map, on the
-# exact field, a voxel ESDF and an OctoMap EDT built online, with 3 cm LiDAR range noise. The table of docs/flight_results.md:
+# exact field, a voxel ESDF, an OctoMap EDT and the SIREN taught by the voxel ESDF, built online,
+# with 3 cm LiDAR range noise. The table of docs/flight_results.md:
 #   c3to bench examples/bench/flights_forests.yaml --out out/flights_forests
 name: flights_forests
-description: 20 random forests flown closed-loop on the exact, voxel and OctoMap fields.
+description: 20 random forests flown closed-loop on the exact, voxel, OctoMap and SIREN fields.
 mode: fly
 seeds: [1]
 flight: {max_time_s: 60}
@@ -12,6 +13,7 @@ pipelines:
   - {file: ../pipelines/flight_analytic.yaml, label: analytic}
   - {file: ../pipelines/flight_voxel.yaml, label: voxel_esdf}
   - {file: ../pipelines/flight_octomap.yaml, label: octomap}
+  - {file: ../pipelines/flight_siren_voxel.yaml, label: siren_voxel}
 scenarios:
   - file: ../scenarios/forest.yaml
     label: forest
