@@ -26,6 +26,8 @@ namespace c3to::app {
 
 namespace {
 
+constexpr double kGravity = 9.81;  // m/s^2: --max-acceleration stays below 100 g
+
 // The embedded pipeline's network starts from the prior map, as the paper's does: surveyed
 // every 2 m along the global path before take-off.
 constexpr double kEmbeddedSurveySpacing = 2.0;
@@ -159,6 +161,14 @@ Command add_fly_command(CLI::App& app, const GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--speed", o->flight.nominal_speed, "nominal speed in m/s (the planner's time scale)")
       ->check(number_in(0.0, kMaxSpeed, "m/s"))
+      ->capture_default_str();
+  cmd->add_option("--max-velocity", o->flight.v_max,
+                  "m/s: every plan's time scale keeps within it, and a flown sample above it fails the flight (a "
+                  "pipeline's dynamic_limits term sets its own)")
+      ->check(number_in(0.0, kMaxSpeed, "m/s"))
+      ->capture_default_str();
+  cmd->add_option("--max-acceleration", o->flight.a_max, "m/s^2: as --max-velocity, for the acceleration")
+      ->check(number_in(0.0, 100.0 * kGravity, "m/s^2"))
       ->capture_default_str();
   cmd->add_option("--lidar-rate", o->flight.lidar_rate_hz, "LiDAR scans per second (each is integrated into the field)")
       ->check(number_in(0.0, 1.0 / step, "Hz", false, per_step + ", at most one scan per step"))

@@ -49,7 +49,8 @@ const FlightOptions& checked(const FlightOptions& options) {
 }  // namespace
 
 LoopLimits LoopLimits::of(const PipelineConfig& config, const FlightOptions& options) {
-  LoopLimits limits{options.v_max, options.a_max, options.braking_deceleration};
+  // A brake is flown too: it keeps within the acceleration limit the flight is judged by.
+  LoopLimits limits{options.v_max, options.a_max, std::min(options.braking_deceleration, options.a_max)};
   if (pipeline_dynamic_limits(config, limits.v_max, limits.a_max)) limits.braking_deceleration = limits.a_max;
   return limits;
 }

@@ -100,7 +100,7 @@ struct FlightOptions {
   double lidar_rate_hz = 10.0;   ///< scans per second (default 10), in (0, 1 / step_s]: at most one per step
   Pose lidar_mount;              ///< the sensor in the body frame (default identity, level)
   /// Deceleration of a braking manoeuvre in m/s^2 when the pipeline has no `dynamic_limits`
-  /// term (default 3); with one, its a_max is used.
+  /// term (default 3), at most a_max; with one, its a_max is used.
   double braking_deceleration = 3.0;
   /// m/s^3 (default 30, > 0; infinite: the deceleration steps on at once): how fast a braking
   /// manoeuvre's acceleration changes from the vehicle's to -deceleration and back to 0 at rest

@@ -46,6 +46,28 @@ TEST(FlyCli, AnalyticFlightWritesItsFilesAndSucceeds) {
   EXPECT_EQ(lines, j["plans"].get<int>());
 }
 
+TEST(FlyCli, TheDynamicLimitsAreTheUsers) {
+  // Slower than the 2 m/s and 3 m/s^2 defaults: every plan keeps within them, and the flight
+  // checks its flown samples against them.
+  const std::string out = c3to_cli::fresh_folder("c3to_cli_fly_limits").string();
+  const c3to_cli::Outcome o =
+      c3to_cli::run("fly --no-plots --max-velocity 0.8 --max-acceleration 1.2 --pipeline " + kExamples +
+                    "pipelines/flight_analytic.yaml --scenario " + kExamples + "scenarios/s1_corridor_one_obstacle.yaml --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  nlohmann::json j;
+  std::ifstream(out + "/flight.json") >> j;
+  EXPECT_EQ(j["status"], "reached_goal");
+  EXPECT_DOUBLE_EQ(j["v_max"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(j["a_max"].get<double>(), 1.2);
+  EXPECT_LE(j["max_velocity"].get<double>(), 0.8 * (1.0 + 1e-6));
+  EXPECT_LE(j["max_acceleration"].get<double>(), 1.2 * (1.0 + 1e-6));
+  EXPECT_GT(j["max_velocity"].get<double>(), 0.5) << "the limit, not the nominal speed, was what held it back";
+  const c3to_cli::Outcome bad = c3to_cli::run("fly --no-plots --max-acceleration 0 --out " + out + "_bad");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--max-acceleration: expected a number of m/s^2 in (0, 981], got '0'"), std::string::npos)
+      << bad.output;
+}
+
 TEST(FlyCli, BadScenarioNamesFileLineAndKey) {
   const std::string bad = c3to_cli::write("bad_flight.yaml",
                                           "name: t\nstart: [0, 0, 1.5]\nstart_velocity: [1, x, 0]\n"
