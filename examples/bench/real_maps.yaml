@@ -1,5 +1,5 @@
 # Closed-loop flights on real maps, each map the ground truth and the prior map, with the default
-# voxel and OctoMap pipelines unchanged: the geb079 corridor (Debian's liboctomap-dev; also with
+# voxel, OctoMap and SIREN pipelines unchanged: the geb079 corridor (Debian's liboctomap-dev; also with
 # two obstacles the map lacks, geb079_unmapped.yaml), the
 # generated building mesh (examples/worlds/building.obj), the maze.bt arena and a goal-only
 # mission in the Atlas building (Atlas_8_puertas_02.bt). maze.bt and the Atlas
@@ -16,6 +16,7 @@ dynamic_limits: {max_velocity: 2.0, max_acceleration: 3.0}
 pipelines:
   - {file: ../pipelines/flight_voxel.yaml, label: voxel_esdf}
   - {file: ../pipelines/flight_octomap.yaml, label: octomap}
+  - {file: ../pipelines/flight_siren_voxel.yaml, label: siren_voxel}
 scenarios:
   - {file: ../scenarios/geb079_flight.yaml, label: geb079, lidar: {range_noise_stddev: 0.03}}
   - {file: ../scenarios/geb079_unmapped.yaml, label: geb079 unmapped, lidar: {range_noise_stddev: 0.03}}
