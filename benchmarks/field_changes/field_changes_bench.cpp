@@ -9,6 +9,7 @@
 //       --scenario examples/scenarios/s1_corridor_one_obstacle.yaml   (one command line)
 //   field_changes_bench --pipeline P.yaml --truth map.bt --prior map.bt --from 0,0,1 --to 20,0,1
 
+#include "c3to/bench.hpp"
 #include "c3to/builtin.hpp"
 #include "c3to/error.hpp"
 #include "c3to/flight.hpp"
@@ -19,12 +20,14 @@
 #include "c3to/sensor_sim.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -68,7 +71,7 @@ std::vector<Vec3> poses_along(const std::vector<Vec3>& path, double step) {
 
 int main(int argc, char** argv) {
   CLI::App app{"The cost of a planner's copy of a mapping field: changes against whole map files"};
-  std::string pipeline_file, scenario_file, truth_file, prior_file, from_text, to_text;
+  std::string pipeline_file, scenario_file, truth_file, prior_file, from_text, to_text, json_file, label;
   double step = 0.25;
   int scans_per_update = 2;
   app.add_option("--pipeline", pipeline_file, "pipeline YAML (its field)")->required();
@@ -79,7 +82,11 @@ int main(int argc, char** argv) {
   app.add_option("--to", to_text, "with --truth: the path's end x,y,z");
   app.add_option("--step", step, "metres between scans (a vehicle at 1 m/s and a 2 Hz LiDAR: 0.5)");
   app.add_option("--scans-per-update", scans_per_update, "scans between two updates of the copy");
+  app.add_option("--json", json_file, "also write the figures, the inputs and the provenance to this file");
+  app.add_option("--label", label, "the map's name in the JSON (default: the scenario or truth file)");
   CLI11_PARSE(app, argc, argv);
+  std::string command = "field_changes_bench";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   try {
     PluginRegistry registry;
     open_plugins(registry);
@@ -165,6 +172,29 @@ int main(int argc, char** argv) {
     std::printf("whole file (the old transport): %ju bytes, save %.1f ms, load %.1f ms\n", static_cast<std::uintmax_t>(file_bytes),
                 save_ms, load_ms);
     std::printf("%s\n", copy->snapshot() ? copy->snapshot()->describe().c_str() : "(no snapshot)");
+    if (!json_file.empty()) {
+      const Provenance p = current_provenance(command);
+      const nlohmann::json j = {
+          {"format", "c3to-field-changes/1"},
+          {"field", config.field.plugin},
+          {"map", label.empty() ? std::filesystem::path(scenario_file.empty() ? truth_file : scenario_file).stem().string() : label},
+          {"prior", !prior_file.empty()},
+          {"scans", poses.size()},
+          {"step_m", step},
+          {"scans_per_update", scans_per_update},
+          {"updates", apply_ms.size()},
+          {"apply_ms", {{"median", percentile(apply_ms, 0.5)}, {"p95", percentile(apply_ms, 0.95)}, {"max", percentile(apply_ms, 1.0)}}},
+          {"export_ms_median", percentile(export_ms, 0.5)},
+          {"bytes_median", percentile(bytes, 0.5)},
+          {"full_export", {{"bytes", full.bytes.size()}, {"export_ms", full_export_ms}, {"apply_ms", full_apply_ms}}},
+          {"whole_file", {{"bytes", file_bytes}, {"save_ms", save_ms}, {"load_ms", load_ms}}},
+          {"provenance",
+           {{"git_revision", p.git_revision}, {"build_type", p.build_type}, {"compiler", p.compiler}, {"cxx_flags", p.cxx_flags},
+            {"cpu_model", p.cpu_model}, {"cpu_isa", p.cpu_isa}, {"date_utc", p.date_utc}, {"command", p.command}}}};
+      std::ofstream out(json_file);
+      out << j.dump(1) << "\n";
+      if (!out) throw Error(json_file + ": cannot write the figures");
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "field_changes_bench: %s\n", e.what());
