@@ -8,7 +8,8 @@ namespace c3to::planner {
 namespace {
 
 // Golden-section search for the largest of norm over [a, b], where the samples say it peaks once.
-double refine_peak(const std::function<double(double)>& norm, double a, double b) {
+template <typename Norm>
+double refine_peak(const Norm& norm, double a, double b) {
   constexpr double kInverseGolden = 0.6180339887498949;
   constexpr int kIterations = 24;  // shrinks [a, b] to 1e-5 of its width
   double c = b - kInverseGolden * (b - a), d = a + kInverseGolden * (b - a);
