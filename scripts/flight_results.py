@@ -64,7 +64,9 @@ def load(dirs):
 
 
 def family(scenario):
-    return re.sub(r" seed=\d+$", "", scenario)
+    """The table a run is pooled into: a generated scenario's seeds ("indoor seed=3") and numbered
+    scenarios of one kind ("atlas doors 03") share one."""
+    return re.sub(r" (seed=)?\d+$", "", scenario)
 
 
 def fmt(v, spec="%.3f"):
