@@ -30,14 +30,15 @@ def main():
                 continue
             algorithm = algorithm.replace("_vector_storage_10", ", `vector_storage: 10`")
             goal = b["goal_err_m"]
-            goal_text = "%.2g mm" % (goal * 1e3) if goal >= 1e-6 else "%.0e m" % goal
+            goal_text = ("%.0f mm" % (goal * 1e3) if goal >= 0.01 else "%.2g mm" % (goal * 1e3) if goal >= 1e-6
+                         else "%.0e m" % goal)
             converged = "" if b["evals"] >= budget else " (converged)"
             print(f"| {kind.replace('_', ' ')}, {algorithm} | {b['real_time']:.0f} | {b['evals']:.0f}{converged} | "
                   f"{b['cost']:.5g} | {goal_text} | {100 * b['problem_share']:.0f} % |")
         print()
     reps = medians[0].get("repetitions", "?")
     print(f"Medians of {reps} repetitions; build `{context.get('c3to_revision', 'unknown')}` "
-          f"({context.get('library_build_type', '?')} Google Benchmark library), {context['num_cpus']} CPUs at "
+          f"({context.get('c3to_build_type', '?')}), {context['num_cpus']} CPUs at "
           f"{context['mhz_per_cpu']} MHz, {context['date']}, the machine's other work paused "
           f"(docs/data/solvers/nlopt.json).")
 
