@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The NLopt table of docs/solvers.md from the Google Benchmark JSON of bench_nlopt_solver
-(scripts/solver_bench.sh writes it):
+(`scripts/gbench_run.sh BUILD bench_nlopt_solver solvers/nlopt CONDITIONS` writes it):
 
     scripts/solver_table.py FILE.json
 
@@ -39,8 +39,8 @@ def main():
     reps = medians[0].get("repetitions", "?")
     print(f"Medians of {reps} repetitions; build `{context.get('c3to_revision', 'unknown')}` "
           f"({context.get('c3to_build_type', '?')}), {context['num_cpus']} CPUs at "
-          f"{context['mhz_per_cpu']} MHz, {context['date']}, the machine's other work paused "
-          f"(docs/data/solvers/nlopt.json).")
+          f"{context['mhz_per_cpu']} MHz, {context['date']}"
+          f"{', ' + context['c3to_conditions'] if context.get('c3to_conditions') else ''} ({sys.argv[1]}).")
 
 
 if __name__ == "__main__":
