@@ -42,7 +42,8 @@ struct Planner::Impl {
                                                config.goal_selector.where)),
         stages(config, registry),
         verdict(planner::verdict_rules(options, config)),
-        validator({options.validation_spacing, config.robot_radius, options.escape_tolerance, options.limits_horizon_s}) {
+        validator({options.validation_spacing, config.robot_radius, options.escape_tolerance, options.limits_horizon_s,
+                   verdict.v_max, verdict.a_max}) {
     hold = with_start(TrajectoryStart{});
     context.trajectory = trajectory.get();
   }
@@ -136,7 +137,7 @@ struct Planner::Impl {
       if (!stages.run(context, x, p.field, p.r)) return false;
       validator.validate(*trajectory, x, goal_local, p.field, p.validation_field, p.r);
       stretch = planner::stretch_factor(
-          planner::speed_profile(*trajectory, x, validator.arc().length(), T, options.limits_horizon_s), limits);
+          planner::speed_profile(*trajectory, x, validator.arc().length(), T, options.limits_horizon_s, limits), limits);
       solved.push_back(Solved{T, stretch, planner::geometry_passes(p.r, verdict), x, p.r.stages, p.r.warm_started, n,
                               detour, static_cast<int>(context.waypoints.size()), goal_local, p.r.validation});
       return true;

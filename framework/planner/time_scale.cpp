@@ -5,54 +5,22 @@
 
 namespace c3to::planner {
 
-namespace {
-
-// Golden-section search for the largest of norm over [a, b], where the samples say it peaks once.
-template <typename Norm>
-double refine_peak(const Norm& norm, double a, double b) {
-  constexpr double kInverseGolden = 0.6180339887498949;
-  constexpr int kIterations = 24;  // shrinks [a, b] to 1e-5 of its width
-  double c = b - kInverseGolden * (b - a), d = a + kInverseGolden * (b - a);
-  double fc = norm(c), fd = norm(d);
-  for (int i = 0; i < kIterations; ++i) {
-    if (fc > fd) {
-      b = d, d = c, fd = fc;
-      c = b - kInverseGolden * (b - a), fc = norm(c);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + kInverseGolden * (b - a), fd = norm(d);
-    }
-  }
-  return std::max(fc, fd);
-}
-
-}  // namespace
-
-double peak_derivative_norm(const Trajectory& trajectory, const Eigen::VectorXd& parameters, int order,
-                            const std::vector<double>& taus) {
-  const auto norm = [&](double tau) { return trajectory.derivative(parameters, tau, order).norm(); };
-  std::vector<double> values(taus.size());
-  for (std::size_t k = 0; k < taus.size(); ++k) values[k] = norm(taus[k]);
-  const double sampled = values.empty() ? 0.0 : *std::max_element(values.begin(), values.end());
-  double peak = sampled;
-  for (std::size_t k = 0; k < taus.size(); ++k) {
-    const std::size_t before = k == 0 ? k : k - 1, after = k + 1 == taus.size() ? k : k + 1;
-    if (values[k] < 0.9 * sampled || values[k] < values[before] || values[k] < values[after]) continue;
-    if (before == after) continue;
-    peak = std::max(peak, refine_peak(norm, taus[before], taus[after]));
-  }
-  return peak;
-}
-
 SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
-                           double horizon_s, int samples) {
+                           double horizon_s, const TimeScaleLimits& limits, int samples) {
   SpeedProfile p;
   p.mean_speed = arc_length / T;
   const double tau_end = std::min(1.0, horizon_s / T);
-  std::vector<double> taus(static_cast<std::size_t>(samples));
-  for (int k = 0; k < samples; ++k) taus[static_cast<std::size_t>(k)] = tau_end * static_cast<double>(k) / (samples - 1);
-  p.max_speed = peak_derivative_norm(trajectory, parameters, 1, taus) / T;
-  p.max_acceleration = peak_derivative_norm(trajectory, parameters, 2, taus) / (T * T);
+  std::vector<double> taus(static_cast<std::size_t>(samples)), speeds(taus.size()), accelerations(taus.size());
+  for (std::size_t k = 0; k < taus.size(); ++k) {
+    taus[k] = tau_end * static_cast<double>(k) / (samples - 1);
+    speeds[k] = trajectory.derivative(parameters, taus[k], 1).norm();
+    accelerations[k] = trajectory.derivative(parameters, taus[k], 2).norm();
+  }
+  const auto norm_of = [&](int order) {
+    return [&trajectory, &parameters, order](double tau) { return trajectory.derivative(parameters, tau, order).norm(); };
+  };
+  p.max_speed = refined_peak(taus, speeds, kRefineNearLimit * limits.v_max * T, norm_of(1)) / T;
+  p.max_acceleration = refined_peak(taus, accelerations, kRefineNearLimit * limits.a_max * T * T, norm_of(2)) / (T * T);
   return p;
 }
 

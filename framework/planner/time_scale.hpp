@@ -5,6 +5,7 @@
 
 #include "c3to/trajectory.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -22,18 +23,55 @@ struct TimeScaleLimits {
   double a_max = 0.0;
 };
 
-/// The largest |d^order p / dtau^order| of `parameters` over the ascending `taus`, each local
-/// maximum of the samples within 10 % of the largest refined by a golden-section search between
-/// its neighbouring samples: the vehicle flies the peak between two samples, and a limit met
-/// only at the samples is broken there.
-double peak_derivative_norm(const Trajectory& trajectory, const Eigen::VectorXd& parameters, int order,
-                            const std::vector<double>& taus);
+/// Golden-section search for the largest of norm(tau) over [a, b], where it peaks once.
+template <typename Norm>
+double refine_peak(const Norm& norm, double a, double b) {
+  constexpr double kInverseGolden = 0.6180339887498949;
+  constexpr int kIterations = 24;  // shrinks [a, b] to 1e-5 of its width
+  double c = b - kInverseGolden * (b - a), d = a + kInverseGolden * (b - a);
+  double fc = norm(c), fd = norm(d);
+  for (int i = 0; i < kIterations; ++i) {
+    if (fc > fd) {
+      b = d, d = c, fd = fc;
+      c = b - kInverseGolden * (b - a), fc = norm(c);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + kInverseGolden * (b - a), fd = norm(d);
+    }
+  }
+  return std::max(fc, fd);
+}
 
-/// Speed and acceleration of `parameters` on time scale T, the peaks between `samples` evenly
-/// spaced taus over [0, min(1, horizon_s / T)] (both ends included): the part of the plan flown
-/// before the next one; `arc_length` in metres gives the mean speed of the whole plan.
+/// The largest of `values` (a derivative's norm at the ascending `taus`), each local maximum of
+/// the samples at or above `refine_from` refined by a golden-section search between its
+/// neighbouring samples (`norm(tau)` evaluates the derivative there): the vehicle flies the peak
+/// between two samples, and a limit met only at the samples is broken there. Only peaks near a
+/// limit need it (refine_from 90 % of the limit; infinite: none), since between two samples the
+/// norm exceeds the samples' by far less.
+template <typename Norm>
+double refined_peak(const std::vector<double>& taus, const std::vector<double>& values, double refine_from,
+                    const Norm& norm) {
+  double peak = 0.0;
+  for (double v : values) peak = std::max(peak, v);
+  if (!(peak >= refine_from)) return peak;
+  for (std::size_t k = 0; k < taus.size(); ++k) {
+    const std::size_t before = k == 0 ? k : k - 1, after = k + 1 == taus.size() ? k : k + 1;
+    if (before == after || values[k] < refine_from || values[k] < values[before] || values[k] < values[after]) continue;
+    peak = std::max(peak, refine_peak(norm, taus[before], taus[after]));
+  }
+  return peak;
+}
+
+/// The sampled norm of the `order`-th derivative of `parameters` within this fraction of its
+/// limit is refined between samples (refined_peak).
+constexpr double kRefineNearLimit = 0.9;
+
+/// Speed and acceleration of `parameters` on time scale T at `samples` evenly spaced taus over
+/// [0, min(1, horizon_s / T)] (both ends included), peaks near `limits` refined between the
+/// samples (refined_peak): the part of the plan flown before the next one; `arc_length` in
+/// metres gives the mean speed of the whole plan.
 SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
-                           double horizon_s, int samples = 65);
+                           double horizon_s, const TimeScaleLimits& limits, int samples = 65);
 
 /// The factor f >= 1 by which T must grow for the profile to keep within the limits: speeds
 /// scale with 1 / T and accelerations with 1 / T^2 for a fixed shape, so

@@ -9,6 +9,7 @@
 
 #include "c3to/planner.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace c3to::planner {
@@ -18,6 +19,10 @@ struct ValidationRules {
   double robot_radius = 0.0;
   double escape_tolerance = 0.0;   ///< PlannerOptions::escape_tolerance
   double limits_horizon_s = 0.0;   ///< PlannerOptions::limits_horizon_s: speeds are taken up to it
+  /// The plan's dynamic limits (VerdictRules): speeds and accelerations near them are refined
+  /// between the samples.
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
 };
 
 /// Whether the samples' `distance` (at `taus`) keep robot_radius: every sample, or for an escape
@@ -49,11 +54,12 @@ class Validator {
   /// The validation field's verdict where it observed replaces the planning field's in samples_.
   void judge(const DistanceField& validation_field, Validation& v);
   /// r.max_speed and r.max_acceleration up to the limits horizon, between the samples too.
-  void dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) const;
+  void dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r);
 
   ValidationRules rules_;
   ArcLengthTable arc_;
   std::vector<double> taus_;
+  std::vector<double> flown_taus_, speeds_, accelerations_;  // dynamics(), reused
   Points points_;
   FieldSamples samples_;
   FieldSamples judged_;  // the validation field's reading of the samples

@@ -15,6 +15,7 @@ namespace c3to {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+const planner::TimeScaleLimits kNoLimits{1.0, kInf, kInf};
 
 TEST(TimeScale, StartsFromTheChordAtTheNominalSpeedOrVmax) {
   EXPECT_DOUBLE_EQ(planner::initial_time_scale(3.0, {1.5, kInf, kInf}), 2.0);
@@ -24,15 +25,15 @@ TEST(TimeScale, StartsFromTheChordAtTheNominalSpeedOrVmax) {
 
 TEST(TimeScale, ASpeedProfileOfAStraightLineIsItsConstantSpeed) {
   const unit::QuadraticTrajectory line;
-  const planner::SpeedProfile p = planner::speed_profile(line, unit::quadratic(Vec3(2, 0, 0)), 2.0, 2.0, kInf);
+  const planner::SpeedProfile p = planner::speed_profile(line, unit::quadratic(Vec3(2, 0, 0)), 2.0, 2.0, kInf, kNoLimits);
   EXPECT_DOUBLE_EQ(p.mean_speed, 1.0);
   EXPECT_DOUBLE_EQ(p.max_speed, 1.0);
   EXPECT_DOUBLE_EQ(p.max_acceleration, 0.0);
   // Speeding up: v = (2 + 2 tau) / T; the horizon (1 s of T = 2 s) sees only tau <= 0.5.
   const Eigen::VectorXd faster = unit::quadratic(Vec3(2, 0, 0), Vec3(1, 0, 0));
-  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, kInf).max_speed, 2.0);
-  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, 1.0).max_speed, 1.5);
-  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, kInf).max_acceleration, 0.5);
+  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, kInf, kNoLimits).max_speed, 2.0);
+  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, 1.0, kNoLimits).max_speed, 1.5);
+  EXPECT_DOUBLE_EQ(planner::speed_profile(line, faster, 3.0, 2.0, kInf, kNoLimits).max_acceleration, 0.5);
 }
 
 /// p(tau) = (x0 sin(pi tau), 0, 0): its acceleration peaks at tau = 0.5, |a| = x0 pi^2.
@@ -56,17 +57,25 @@ class SineTrajectory final : public Trajectory {
   std::unique_ptr<Trajectory> clone() const override { return std::make_unique<SineTrajectory>(*this); }
 };
 
-TEST(TimeScale, APeakBetweenTwoSamplesIsFound) {
-  // Samples at 0.4 and 0.6 see 95 % of the acceleration's peak at 0.5; the vehicle flies all of it.
+TEST(TimeScale, APeakBetweenTwoSamplesIsFoundNearALimit) {
+  // Samples at 0.4 and 0.6 see 95 % of the acceleration's peak at 0.5; the vehicle flies all of
+  // it. Near a limit the peak between them is found; far from every limit the samples' own
+  // largest is kept (the search would cost evaluations and decide nothing).
   const SineTrajectory sine;
   const Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0);
-  const double peak = M_PI * M_PI;
-  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 2, {0.0, 0.4, 0.6, 1.0}), peak, 1e-6 * peak);
-  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 1, {0.0, 0.4, 0.6, 1.0}), M_PI, 1e-9) << "at the ends";
-  EXPECT_NEAR(planner::peak_derivative_norm(sine, x, 2, {0.0, 0.3}), peak * std::sin(0.3 * M_PI), 1e-9)
-      << "a rising end is the peak of what is sampled";
-  EXPECT_NEAR(planner::speed_profile(sine, x, 2.0, 1.0, kInf, 4).max_acceleration, peak, 1e-6 * peak)
-      << "4 samples at 0, 1/3, 2/3, 1";
+  const auto acceleration = [&](double tau) { return sine.derivative(x, tau, 2, nullptr).norm(); };
+  const std::vector<double> taus{0.0, 0.4, 0.6, 1.0};
+  std::vector<double> values;
+  for (double tau : taus) values.push_back(acceleration(tau));
+  const double peak = M_PI * M_PI, sampled = peak * std::sin(0.4 * M_PI);
+  EXPECT_NEAR(planner::refined_peak(taus, values, 0.9 * peak, acceleration), peak, 1e-6 * peak);
+  EXPECT_DOUBLE_EQ(planner::refined_peak(taus, values, kInf, acceleration), sampled);
+  EXPECT_DOUBLE_EQ(planner::refined_peak(taus, values, 1.1 * peak, acceleration), sampled);
+  // Through the time scale's profile: 4 samples at 0, 1/3, 2/3, 1 (T = 1 s).
+  const planner::TimeScaleLimits near{1.0, kInf, 0.95 * peak};  // the samples read 87 % of the peak: within 90 % of it
+  EXPECT_NEAR(planner::speed_profile(sine, x, 2.0, 1.0, kInf, near, 4).max_acceleration, peak, 1e-6 * peak);
+  EXPECT_NEAR(planner::speed_profile(sine, x, 2.0, 1.0, kInf, kNoLimits, 4).max_acceleration,
+              peak * std::sin(M_PI / 3.0), 1e-9);
 }
 
 TEST(TimeScale, TheStretchFixesTheWorstOfMeanSpeedSpeedAndAcceleration) {
