@@ -41,6 +41,21 @@ def digest(r):
     return {"format": "c3to-flight-results-digest/1", "bench": bench, "provenance": provenance, "rows": rows}
 
 
+def grown_bench(a, b):
+    """The larger of two versions of a bench file when one only appends pipelines to the other (its
+    configurations begin with the other's and both cover the same scenarios and seeds, so the
+    runs they share keep their indices), else None."""
+    small, large = sorted((a, b), key=lambda x: len(x["configurations"]))
+    labels = [c["label"] for c in small["configurations"]]
+    if [c["label"] for c in large["configurations"]][:len(labels)] != labels or not labels:
+        return None
+    per_configuration = small["run_count"] // len(labels)
+    if per_configuration * len(labels) != small["run_count"] or \
+            per_configuration * len(large["configurations"]) != large["run_count"]:
+        return None
+    return large
+
+
 def load(dirs):
     benches = collections.OrderedDict()
     for d in dirs:
@@ -48,10 +63,19 @@ def load(dirs):
         name = r["bench"]["name"]
         b = benches.setdefault(name, {"bench": r["bench"], "slices": [], "rows": {}, "taken_from": {}})
         if b["bench"]["run_count"] != r["bench"]["run_count"]:
-            sys.exit(f"{d}: bench '{name}' has {r['bench']['run_count']} runs here and {b['bench']['run_count']} "
-                     "in an earlier folder: not the same bench file")
+            grown = grown_bench(b["bench"], r["bench"])
+            if grown is None:
+                sys.exit(f"{d}: bench '{name}' has {r['bench']['run_count']} runs here and {b['bench']['run_count']} "
+                         "in an earlier folder: not the same bench file (nor one with pipelines appended)")
+            b["bench"] = grown
         b["slices"].append({"provenance": r["provenance"]})
         for row in r["rows"]:
+            earlier = b["rows"].get(row["index"])
+            if earlier and (earlier["configuration"], earlier["scenario"], earlier["seed"]) != \
+                    (row["configuration"], row["scenario"], row["seed"]):
+                sys.exit(f"{d}: run {row['index']} of bench '{name}' is {row['configuration']} / {row['scenario']} / "
+                         f"seed {row['seed']} here and {earlier['configuration']} / {earlier['scenario']} / seed "
+                         f"{earlier['seed']} in an earlier folder: not the same bench file")
             b["rows"][row["index"]] = row
             b["taken_from"][row["index"]] = len(b["slices"]) - 1
     for b in benches.values():
