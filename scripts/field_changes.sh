@@ -13,7 +13,9 @@ cd "$root"
 bench() {  # NAME ARGS...
   local name=$1
   shift
-  "$build/bin/field_changes_bench" --step 0.5 --scans-per-update 2 --json "$data/$name.json" "$@"
+  "$build/bin/field_changes_bench" --step 0.5 --scans-per-update 2 --json "docs/data/field_changes/$name.json" "$@"
+  # The data folder is this machine's: the file names it as the variable.
+  if [[ -n "${C3TO_DATA:-}" ]]; then sed -i "s|$C3TO_DATA|\${C3TO_DATA}|g" "$data/$name.json"; fi
 }
 bench 1_voxel_s1 --pipeline examples/pipelines/flight_voxel.yaml --scenario examples/scenarios/s1_corridor_one_obstacle.yaml --label "S1 corridor"
 bench 2_voxel_building --pipeline examples/pipelines/flight_voxel.yaml --scenario examples/scenarios/building_corridor.yaml --label "building corridor"

@@ -16,4 +16,13 @@ mkdir -p "$(dirname "$root/docs/data/$name.json")"
   --benchmark_context=c3to_revision="$revision",c3to_build_type="$build_type",c3to_conditions="${conditions//,/;}" \
   --benchmark_out="$root/docs/data/$name.json" --benchmark_out_format=json "$@" > /dev/null
 cd "$root"
+# The machine's own names (its host name, the build folder) say nothing of the run.
+/usr/bin/python3 -c '
+import json, sys
+path, build = sys.argv[1], sys.argv[2]
+data = json.load(open(path))
+data["context"].pop("host_name", None)
+data["context"]["executable"] = data["context"]["executable"].replace(build.rstrip("/") + "/", "BUILD/")
+json.dump(data, open(path, "w"), indent=2)
+' "docs/data/$name.json" "$(cd "$build" && pwd)"
 /usr/bin/python3 scripts/docs_check.py --write
