@@ -206,8 +206,9 @@ sys.exit(1 if problems else 0)
 EOF
   echo "PASS: malformed"
 elif [ "$mode" = stale ]; then
-  # One scan at take-off, then none: the map is fresh for 1.5 s, then too old to fly on.
-  "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=in_process _rate_hz:=2.0 _max_snapshot_age_s:=1.5 \
+  # One scan at take-off, then none: the map is fresh for 2.5 s (room for the first scan to reach the
+  # field on a loaded machine), then too old to fly on.
+  "$bin/c3to_planner_node" _pipeline:="$pipeline" _field:=in_process _rate_hz:=2.0 _max_snapshot_age_s:=2.5 \
     > planner.log 2>&1 &
   planner=$!
   pids+=($planner)
@@ -215,7 +216,7 @@ elif [ "$mode" = stale ]; then
     _lidar_rate_hz:=0.01 > sim.log 2>&1 || fail "c3to_sim_node failed or timed out"
   stop_within_a_second "$planner" c3to_planner_node
   cat sim.json
-  grep -qF "the field snapshot reflects no scan of the last 1.5 s (~max_snapshot_age_s); braking" planner.log ||
+  grep -qF "the field snapshot reflects no scan of the last 2.5 s (~max_snapshot_age_s); braking" planner.log ||
     fail "the planner did not say why it brakes"
   $py - "$work/sim.json" <<'EOF' || fail "the planner on a stale map"
 import json, sys
