@@ -5,23 +5,29 @@
 
 namespace c3to::planner {
 
-SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
-                           double horizon_s, const TimeScaleLimits& limits, int samples) {
-  SpeedProfile p;
-  p.mean_speed = arc_length / T;
-  const double tau_end = std::min(1.0, horizon_s / T);
-  std::vector<double> taus(static_cast<std::size_t>(samples)), speeds(taus.size()), accelerations(taus.size());
+DynamicPeaks dynamic_peaks(const Trajectory& trajectory, const Eigen::VectorXd& parameters,
+                           const std::vector<double>& taus, double T, double v_max, double a_max) {
+  std::vector<double> speeds(taus.size()), accelerations(taus.size());
   for (std::size_t k = 0; k < taus.size(); ++k) {
-    taus[k] = tau_end * static_cast<double>(k) / (samples - 1);
     speeds[k] = trajectory.derivative(parameters, taus[k], 1).norm();
     accelerations[k] = trajectory.derivative(parameters, taus[k], 2).norm();
   }
   const auto norm_of = [&](int order) {
     return [&trajectory, &parameters, order](double tau) { return trajectory.derivative(parameters, tau, order).norm(); };
   };
-  p.max_speed = refined_peak(taus, speeds, kRefineNearLimit * limits.v_max * T, norm_of(1)) / T;
-  p.max_acceleration = refined_peak(taus, accelerations, kRefineNearLimit * limits.a_max * T * T, norm_of(2)) / (T * T);
-  return p;
+  DynamicPeaks peaks;
+  peaks.speed = refined_peak(taus, speeds, kRefineNearLimit * v_max * T, norm_of(1)) / T;
+  peaks.acceleration = refined_peak(taus, accelerations, kRefineNearLimit * a_max * T * T, norm_of(2)) / (T * T);
+  return peaks;
+}
+
+SpeedProfile speed_profile(const Trajectory& trajectory, const Eigen::VectorXd& parameters, double arc_length, double T,
+                           double horizon_s, const TimeScaleLimits& limits, int samples) {
+  const double tau_end = std::min(1.0, horizon_s / T);
+  std::vector<double> taus(static_cast<std::size_t>(samples));
+  for (std::size_t k = 0; k < taus.size(); ++k) taus[k] = tau_end * static_cast<double>(k) / (samples - 1);
+  const DynamicPeaks peaks = dynamic_peaks(trajectory, parameters, taus, T, limits.v_max, limits.a_max);
+  return SpeedProfile{arc_length / T, peaks.speed, peaks.acceleration};
 }
 
 double stretch_factor(const SpeedProfile& profile, const TimeScaleLimits& limits) {

@@ -13,7 +13,7 @@ namespace c3to::planner {
 
 struct SpeedProfile {
   double mean_speed = 0.0;        ///< arc length / T, m/s
-  double max_speed = 0.0;         ///< over the profile's samples, m/s
+  double max_speed = 0.0;         ///< over the profile, refined between samples near a limit, m/s
   double max_acceleration = 0.0;  ///< m/s^2
 };
 
@@ -65,6 +65,16 @@ double refined_peak(const std::vector<double>& taus, const std::vector<double>& 
 /// The sampled norm of the `order`-th derivative of `parameters` within this fraction of its
 /// limit is refined between samples (refined_peak).
 constexpr double kRefineNearLimit = 0.9;
+
+struct DynamicPeaks {
+  double speed = 0.0;         ///< m/s
+  double acceleration = 0.0;  ///< m/s^2
+};
+
+/// The largest speed and acceleration of `parameters` on time scale T at the ascending `taus`,
+/// those within kRefineNearLimit of v_max / a_max refined between the samples (refined_peak).
+DynamicPeaks dynamic_peaks(const Trajectory& trajectory, const Eigen::VectorXd& parameters,
+                           const std::vector<double>& taus, double T, double v_max, double a_max);
 
 /// Speed and acceleration of `parameters` on time scale T at `samples` evenly spaced taus over
 /// [0, min(1, horizon_s / T)] (both ends included), peaks near `limits` refined between the

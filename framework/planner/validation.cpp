@@ -72,25 +72,13 @@ void Validator::judge(const DistanceField& validation_field, Validation& v) {
   }
 }
 
-void Validator::dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) {
+void Validator::dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) const {
   const double T = r.duration_s;
   const double tau_end = std::min(1.0, rules_.limits_horizon_s / T);
-  flown_taus_.clear();
-  speeds_.clear();
-  accelerations_.clear();
-  for (double tau : taus_) {
-    if (tau > tau_end) break;
-    const TrajectoryPoint point = trajectory.point(x, tau);
-    flown_taus_.push_back(tau);
-    speeds_.push_back(point.velocity.norm());
-    accelerations_.push_back(point.acceleration.norm());
-  }
-  const auto norm_of = [&](int order) {
-    return [&trajectory, &x, order](double tau) { return trajectory.derivative(x, tau, order).norm(); };
-  };
-  r.max_speed = refined_peak(flown_taus_, speeds_, kRefineNearLimit * rules_.v_max * T, norm_of(1)) / T;
-  r.max_acceleration =
-      refined_peak(flown_taus_, accelerations_, kRefineNearLimit * rules_.a_max * T * T, norm_of(2)) / (T * T);
+  const std::vector<double> flown(taus_.begin(), std::upper_bound(taus_.begin(), taus_.end(), tau_end));
+  const DynamicPeaks peaks = dynamic_peaks(trajectory, x, flown, T, rules_.v_max, rules_.a_max);
+  r.max_speed = peaks.speed;
+  r.max_acceleration = peaks.acceleration;
 }
 
 void Validator::validate(const Trajectory& trajectory, const Eigen::VectorXd& x, const Vec3& goal,

@@ -54,12 +54,11 @@ class Validator {
   /// The validation field's verdict where it observed replaces the planning field's in samples_.
   void judge(const DistanceField& validation_field, Validation& v);
   /// r.max_speed and r.max_acceleration up to the limits horizon, between the samples too.
-  void dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r);
+  void dynamics(const Trajectory& trajectory, const Eigen::VectorXd& x, PlanResult& r) const;
 
   ValidationRules rules_;
   ArcLengthTable arc_;
   std::vector<double> taus_;
-  std::vector<double> flown_taus_, speeds_, accelerations_;  // dynamics(), reused
   Points points_;
   FieldSamples samples_;
   FieldSamples judged_;  // the validation field's reading of the samples
