@@ -113,11 +113,7 @@ std::uint64_t VoxelEsdfMap::apply_changes(const std::uint8_t* data, std::size_t 
 
   if (in.header.base == 0) {
     // A full export replaces the map; the map becomes a mirror.
-    grid_ = VoxelGrid(grid_.voxel_size(), grid_.block_size());
-    tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
-    esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
-    published_.clear();
-    extent_ = Aabb{};
+    replace_grid(VoxelGrid(grid_.voxel_size(), grid_.block_size()));
     mirror_ = true;
   }
   for (IncomingBlock& b : incoming) {

@@ -157,6 +157,14 @@ void VoxelEsdfMap::make_snapshot(std::uint64_t revision) {
                                              revision_, d.str());
 }
 
+void VoxelEsdfMap::replace_grid(VoxelGrid grid) {
+  grid_ = std::move(grid);
+  tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
+  esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
+  published_.clear();
+  extent_ = Aabb{};
+}
+
 void VoxelEsdfMap::refuse_on_mirror(const char* what) const {
   if (mirror_) {
     throw Error(std::string("voxel_esdf_field: ") + what +
@@ -183,11 +191,7 @@ void VoxelEsdfMap::load(const std::string& path) {
   VoxelGrid grid = read_map_file(path, &loaded);
   loaded.validate(path);
   config_ = loaded;
-  grid_ = std::move(grid);
-  tsdf_ = std::make_unique<TsdfIntegrator>(config_, grid_);
-  esdf_ = std::make_unique<EsdfUpdater>(config_, grid_);
-  published_.clear();
-  extent_ = Aabb{};
+  replace_grid(std::move(grid));
   mirror_ = false;
   held_revision_ = 0;
   std::vector<Block*> loaded_blocks, created;

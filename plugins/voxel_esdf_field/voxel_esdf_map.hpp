@@ -80,6 +80,8 @@ class VoxelEsdfMap {
   /// unknown_margin (at most esdf_max_distance) into unseen space, at least one (within the
   /// memory cap and the bounds). Appends the new blocks to `created`.
   void allocate_around_surfaces(const std::vector<Block*>& blocks, std::vector<Block*>& created);
+  /// Makes `grid` the map, with a fresh integrator and ESDF updater and nothing published yet.
+  void replace_grid(VoxelGrid grid);
   /// Grows extent_ by the block with `key`.
   void extend(const Index3& key);
   /// The snapshot of published_ at revision `revision`.
