@@ -17,6 +17,14 @@ import re
 import sys
 
 
+def provenance_line(data, median, path):
+    """What ran the medians: repetitions, the build (gbench_run.sh's context keys), CPUs, date."""
+    c = data["context"]
+    return (f"Medians of {median.get('repetitions', '?')} repetitions; build `{c.get('c3to_revision', 'unknown')}` "
+            f"({c.get('c3to_build_type', '?')}), {c['num_cpus']} CPUs at {c['mhz_per_cpu']} MHz, {c['date']}"
+            f"{', ' + c['c3to_conditions'] if c.get('c3to_conditions') else ''} ({path}).")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("file")
@@ -41,11 +49,8 @@ def main():
                 sys.exit(f"{args.file}: {b['run_name']} has no '{key}'")
             cells.append(fmt % b[key])
         print(f"| {names.get(b['run_name'], b['run_name'])} | " + " | ".join(cells) + " |")
-    c = data["context"]
     print()
-    print(f"Medians of {rows[0].get('repetitions', '?')} repetitions; build `{c.get('c3to_revision', 'unknown')}` "
-          f"({c.get('c3to_build_type', '?')}), {c['num_cpus']} CPUs at {c['mhz_per_cpu']} MHz, {c['date']}"
-          f"{', ' + c['c3to_conditions'] if c.get('c3to_conditions') else ''} ({args.file}).")
+    print(provenance_line(data, rows[0], args.file))
 
 
 if __name__ == "__main__":

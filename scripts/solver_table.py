@@ -11,6 +11,8 @@ problem (the counters are the same in every repetition: the solve is determinist
 import json
 import sys
 
+from gbench_table import provenance_line
+
 
 def main():
     if len(sys.argv) != 2:
@@ -36,11 +38,7 @@ def main():
             print(f"| {kind.replace('_', ' ')}, {algorithm} | {b['real_time']:.0f} | {b['evals']:.0f}{converged} | "
                   f"{b['cost']:.5g} | {goal_text} | {100 * b['problem_share']:.0f} % |")
         print()
-    reps = medians[0].get("repetitions", "?")
-    print(f"Medians of {reps} repetitions; build `{context.get('c3to_revision', 'unknown')}` "
-          f"({context.get('c3to_build_type', '?')}), {context['num_cpus']} CPUs at "
-          f"{context['mhz_per_cpu']} MHz, {context['date']}"
-          f"{', ' + context['c3to_conditions'] if context.get('c3to_conditions') else ''} ({sys.argv[1]}).")
+    print(provenance_line(data, medians[0], sys.argv[1]))
 
 
 if __name__ == "__main__":
