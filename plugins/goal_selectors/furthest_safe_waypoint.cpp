@@ -23,6 +23,11 @@
 // it finds the same unsafe waypoints ahead and hovers; the goal beside the obstacle leads
 // around it.
 //
+// With relax_path_end (the default, beyond the paper) the path's last waypoint, the mission's
+// goal, is safe with the robot radius of field distance: min_clearance keeps intermediate goals
+// away from obstacles, but no goal beside or behind the path's end can end the flight, and a
+// user's goal near a floor or a wall would be circled until the flight stalls.
+//
 // With back_to_path (beyond the paper) a vehicle whose nearest waypoint lies outside its local
 // window (carried off the path, e.g. up over an obstacle's unseen top) flies back to the path:
 // the goal is the point of the window, kWindowInset inside its faces, nearest that waypoint
@@ -133,7 +138,9 @@ class FurthestSafeWaypoint final : public c3to::GoalSelector {
     c3to::FieldSamples samples;
     q.field->evaluate(points, samples, false);
     const auto safe = [&](std::size_t k) {
-      return usable(samples.status[k], q) && samples.distance[static_cast<Eigen::Index>(k)] >= required;
+      const Candidate& c = candidates[k];
+      const bool path_end = options_.relax_path_end && c.waypoint && c.index + 1 == w.size();
+      return usable(samples.status[k], q) && samples.distance[static_cast<Eigen::Index>(k)] >= (path_end ? q.robot_radius : required);
     };
 
     const Candidate& furthest = candidates.back();

@@ -14,6 +14,7 @@ struct FurthestSafeWaypointOptions {
   double side_search = 0.0;     ///< metres looked beside an unsafe furthest candidate, >= 0; 0: step back (the paper)
   bool back_to_path = false;    ///< off the window: aim at the window point nearest the path (not the paper)
   bool window_exit = true;      ///< the path's exit from the window is a candidate (not the paper)
+  bool relax_path_end = true;   ///< the path's last waypoint needs robot_radius only, no min_clearance (not the paper)
 };
 
 inline const c3to::OptionTable<FurthestSafeWaypointOptions>& furthest_safe_waypoint_options() {
@@ -46,6 +47,11 @@ inline const c3to::OptionTable<FurthestSafeWaypointOptions>& furthest_safe_waypo
           "nearest the vehicle is outside the window, the path starts at the point of a segment next to it nearest "
           "the vehicle, if in the window; so a sparse path has goals; false: the paper's furthest in-window "
           "waypoint, stepping back by waypoints");
+    t.add("relax_path_end", &O::relax_path_end, "",
+          "true (default): the path's last waypoint, the mission's goal, is a safe goal with robot_radius of field "
+          "distance, without min_clearance: a goal placed beside it or behind it can never end the flight there "
+          "(a goal 0.5 m above a floor, for a 0.4 m planning radius and 0.2 m min_clearance, would be circled "
+          "until the flight stalls); false: the paper's rule for it too");
     return t;
   }();
   return table;

@@ -9,9 +9,16 @@ namespace {
 
 class GoalSelectorTest : public ::testing::Test {
  protected:
-  GoalSelectorTest() : field(world()) {
-    selector = test::registry().create<GoalSelector>(
-        "furthest_safe_waypoint", Params::defaults(test::registry().find("furthest_safe_waypoint")->schema));
+  GoalSelectorTest() : field(world()) { selector = create(params()); }
+  /// The defaults, but the path's end judged like any other waypoint: the tests' short paths end
+  /// at the point they test (PathEndNeedsOnlyTheRobotRadius turns relax_path_end back on).
+  static Params params() {
+    Params p = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
+    p.set("relax_path_end", false);
+    return p;
+  }
+  static std::unique_ptr<GoalSelector> create(const Params& p) {
+    return test::registry().create<GoalSelector>("furthest_safe_waypoint", p);
   }
   static World world() {
     Primitive pole;
@@ -33,19 +40,19 @@ class GoalSelectorTest : public ::testing::Test {
     return selector->select(q);
   }
   void use_side_search(double metres) {
-    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-    params.set("side_search", metres);
-    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+    Params p = params();
+    p.set("side_search", metres);
+    selector = create(p);
   }
   void use_window_exit(bool on) {
-    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-    params.set("window_exit", on);
-    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+    Params p = params();
+    p.set("window_exit", on);
+    selector = create(p);
   }
   void use_back_to_path() {
-    Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-    params.set("back_to_path", true);
-    selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+    Params p = params();
+    p.set("back_to_path", true);
+    selector = create(p);
   }
 
   test::RecordingField field;
@@ -142,9 +149,7 @@ TEST_F(GoalSelectorTest, AnUnsafeExitPointStepsBackAlongTheSegment) {
   EXPECT_LT(world().distance(g.goal + Vec3(0.1, 0, 0)), 0.5) << "the furthest safe sample";
   // With side_search the unsafe exit point is looked beside first: 0.8 m across the path
   // (sqrt(0.3^2 + 0.8^2) - 0.3 >= 0.5 m; 0.7 m is not).
-  Params params = Params::defaults(test::registry().find("furthest_safe_waypoint")->schema);
-  params.set("side_search", 1.5);
-  selector = test::registry().create<GoalSelector>("furthest_safe_waypoint", params);
+  use_side_search(1.5);
   const LocalGoal beside = select(Vec3(0, 0, 1), {{0, 0, 1}, {10, 0, 1}});
   ASSERT_TRUE(beside.found) << beside.message;
   EXPECT_EQ(beside.status, GoalStatus::kOk);
@@ -180,8 +185,7 @@ TEST_F(GoalSelectorTest, SideSearchLooksBesideAnUnsafeWaypointBeforeSteppingBack
   EXPECT_NEAR((g.goal - unsafe).norm(), 0.7, 1e-9);
   EXPECT_NEAR(g.goal.x(), unsafe.x(), 1e-9);
   // Off (the default): the paper's step back.
-  selector = test::registry().create<GoalSelector>(
-      "furthest_safe_waypoint", Params::defaults(test::registry().find("furthest_safe_waypoint")->schema));
+  selector = create(params());
   EXPECT_EQ(select(Vec3(0, 0, 1), {{0, 0, 1}, {1, 0, 1}, unsafe}).status, GoalStatus::kSteppedBack);
 }
 
@@ -294,6 +298,38 @@ TEST_F(GoalSelectorTest, TheRobotRadiusRaisesTheRequiredClearance) {
   EXPECT_LT((g.goal - path[2]).norm(), (path[2] - path[1]).norm());
   use_window_exit(false);
   EXPECT_EQ(select(Vec3(0, 0, 1), path).waypoint_index, 1);
+}
+
+// The mission's goal 0.45 m above a floor, for a 0.3 m robot: no goal beside it (side search)
+// or behind it (stepping back) can end a flight there, so the path's end needs only the robot
+// radius; min_clearance still keeps every other waypoint away from the floor.
+TEST_F(GoalSelectorTest, PathEndNeedsOnlyTheRobotRadius) {
+  Primitive floor;
+  floor.type = Primitive::Type::kBox;
+  floor.centre = Vec3(0, 0, -0.5);
+  floor.size = Vec3(20, 20, 1);
+  test::RecordingField floor_field(World({floor}));
+  const std::vector<Vec3> down_to_the_goal = {{0, 0, 1.5}, {1, 0, 1.0}, {2, 0, 0.45}};
+  Params p = params();
+  p.set("side_search", 2.0);
+  p.set("relax_path_end", true);
+  selector = create(p);
+  const LocalGoal g = select(Vec3(0, 0, 1.5), down_to_the_goal, &floor_field);
+  ASSERT_TRUE(g.found) << g.message;
+  EXPECT_EQ(g.status, GoalStatus::kOk) << g.message;
+  EXPECT_EQ(g.goal, down_to_the_goal.back());
+  EXPECT_NEAR(g.clearance, 0.45, 1e-9);
+  // A waypoint as low before the path's end is no goal: the one above the floor is.
+  const LocalGoal before = select(Vec3(0, 0, 1.5), {{0, 0, 1.5}, {1, 0, 0.45}, {2, 0, 1.5}}, &floor_field);
+  ASSERT_TRUE(before.found) << before.message;
+  EXPECT_GE(before.clearance, robot_radius + 0.2) << before.message;
+  // The paper's rule: the goal moves up off the floor, away from the mission's goal.
+  p.set("relax_path_end", false);
+  selector = create(p);
+  const LocalGoal paper = select(Vec3(0, 0, 1.5), down_to_the_goal, &floor_field);
+  ASSERT_TRUE(paper.found) << paper.message;
+  EXPECT_GE(paper.clearance, robot_radius + 0.2) << paper.message;
+  EXPECT_GT((paper.goal - down_to_the_goal.back()).norm(), 0.04) << paper.message;
 }
 
 TEST_F(GoalSelectorTest, UsesTheNearestWaypointItIsGiven) {
