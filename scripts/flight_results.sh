@@ -4,7 +4,8 @@
 #   scripts/flight_results.sh BUILD_DIR OUT_DIR [BENCH_NAME ...]
 # BENCH_NAME: a file of examples/bench/ without .yaml (default: flights_indoor
 # flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights, and
-# real_maps real_maps_scratch atlas_doors atlas_doors_scratch when C3TO_DATA is set).
+# real_maps real_maps_scratch atlas_doors atlas_doors_scratch mbzirc mbzirc_scratch when C3TO_DATA
+# is set).
 # Each bench writes OUT_DIR/NAME; a bench that fails stops the script (a table is never made from a partial run without saying so: see its "runs" row).
 # To run a bench in slices on several machines, run `c3to bench --shard K/N` there and give the
 # folders to scripts/flight_results.py yourself.
@@ -13,12 +14,12 @@ build=$1 out=$2
 shift 2
 defaults="flights_indoor flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights"
 # The real maps are not shipped: their benches run when C3TO_DATA names the folder that holds them.
-if [[ -n "${C3TO_DATA:-}" ]]; then defaults+=" real_maps real_maps_scratch atlas_doors atlas_doors_scratch"; fi
+if [[ -n "${C3TO_DATA:-}" ]]; then defaults+=" real_maps real_maps_scratch atlas_doors atlas_doors_scratch mbzirc mbzirc_scratch"; fi
 names=${*:-$defaults}
 root=$(cd "$(dirname "$0")/.." && pwd)
 data=docs/data/flight_results
 mkdir -p "$root/$data"
-all="flights_indoor flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights real_maps real_maps_scratch atlas_doors atlas_doors_scratch"
+all="flights_indoor flights_indoor_heldout flights_corridors flights_forests flights_siren open_poles_flights real_maps real_maps_scratch atlas_doors atlas_doors_scratch mbzirc mbzirc_scratch"
 for name in $names; do
   # A bench's digest is named by its place in the document (10_flights_indoor.json ...); this
   # run's replaces every earlier digest of the bench, so its tables come from one run.
