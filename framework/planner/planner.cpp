@@ -178,7 +178,8 @@ struct Planner::Impl {
   /// One round of detours round `failed`, a solve of context.waypoints. A detour to the local
   /// goal that clears this obstacle but comes short at another one (among a few poles) is bent
   /// once more beside that one in the next round, `rounds` in all, before the plan gives up.
-  bool detour_round(PlanCall& p, std::vector<Solved>& solved, bool current, const Solved& failed, bool goal_is_final,
+  /// `failed` is a copy: the detours' solves are appended to `solved`, which may hold it.
+  bool detour_round(PlanCall& p, std::vector<Solved>& solved, bool current, const Solved failed, bool goal_is_final,
                     int rounds) {
     const std::vector<Vec3> waypoints = context.waypoints;
     const std::size_t at = planner::via_index(context.waypoint_taus, failed.validation.min_clearance_tau);
