@@ -26,7 +26,9 @@
 // With relax_path_end (the default, beyond the paper) the path's last waypoint, the mission's
 // goal, is safe with the robot radius of field distance: min_clearance keeps intermediate goals
 // away from obstacles, but no goal beside or behind the path's end can end the flight, and a
-// user's goal near a floor or a wall would be circled until the flight stalls.
+// user's goal near a floor or a wall would be circled until the flight stalls. A flight's
+// nearer-goal attempt gives the path up to the waypoint it plans to, so that waypoint is judged
+// the same way: the attempt exists to get there.
 //
 // With back_to_path (beyond the paper) a vehicle whose nearest waypoint lies outside its local
 // window (carried off the path, e.g. up over an obstacle's unseen top) flies back to the path:

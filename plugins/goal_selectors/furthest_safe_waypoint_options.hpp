@@ -48,8 +48,9 @@ inline const c3to::OptionTable<FurthestSafeWaypointOptions>& furthest_safe_waypo
           "the vehicle, if in the window; so a sparse path has goals; false: the paper's furthest in-window "
           "waypoint, stepping back by waypoints");
     t.add("relax_path_end", &O::relax_path_end, "",
-          "true (default): the path's last waypoint, the mission's goal, is a safe goal with robot_radius of field "
-          "distance, without min_clearance: a goal placed beside it or behind it can never end the flight there "
+          "true (default): the path's last waypoint (the mission's goal; for a flight's nearer-goal attempt, the "
+          "waypoint the attempt plans to) is a safe goal with robot_radius of field distance, without min_clearance: "
+          "a goal placed beside it or behind it can never end the flight there "
           "(a goal 0.5 m above a floor, for a 0.4 m planning radius and 0.2 m min_clearance, would be circled "
           "until the flight stalls); false: the paper's rule for it too");
     return t;
