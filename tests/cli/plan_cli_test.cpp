@@ -360,7 +360,8 @@ TEST_P(PlanCliFileTruth, RefutesAPlanThroughItsWall) {
   EXPECT_EQ(j["planner_success"], true) << output;
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["ground_truth_safe"], false);
-  EXPECT_LE(j["min_clearance_m"].get<double>(), 0.0) << "the trajectory crosses the wall";
+  // Inside the wall's voxels the OctoMap truth reads 0 up to float rounding (7e-10 under ASan's -O1).
+  EXPECT_LE(j["min_clearance_m"].get<double>(), 1e-6) << "the trajectory crosses the wall";
   EXPECT_NE(output.find("REFUTED BY THE GROUND TRUTH"), std::string::npos) << output;
 
   // The default analytic field serves the same whole ground truth: it sees the wall and no plan
