@@ -299,9 +299,11 @@ TEST(PlannerSafety, ADetourMayEndAtItsViaPointShortOfTheGoalWhenAsked) {
   rest.position = kStart;
   const PlanResult through = Planner(config, test::registry()).plan(rest, line_path(4.0), field);
   ASSERT_EQ(through.status, PlanStatus::kInCollision) << through.report();
-  // Two via points beside the middle pole; a detour that clears it and meets an outer pole is
-  // bent once more beside that one (two more), and the wall still stands.
-  EXPECT_EQ(through.detours_tried, 4);
+  // Two via points beside the middle pole. The gaps between the poles are 0.1 m wide: each
+  // detour still comes closest to the middle pole (0.18 m from its axis, within kDetourElsewhere
+  // of the first solve's closest point), so no second round bends it beside an outer pole, and
+  // the wall still stands (ADetourThatMeetsAnotherPoleIsBentOnceMoreBesideIt has a second round).
+  EXPECT_EQ(through.detours_tried, 2);
   EXPECT_EQ(through.detour, 0);
   EXPECT_TRUE(through.parameters.isZero()) << "a failed plan holds position";
 
