@@ -21,8 +21,11 @@ done
 # The source and build folders compiled in as strings of their own (a path joined at run time
 # with a file's name), or any path to a file inside the checkout's scripts/ or the build's share/.
 # (Source file names in assertion and sanitizer messages are not runtime files and may stay.)
-hits=$(strings "$c3to" | grep -xF -e "$source_dir" -e "$source_dir/" -e "$build_dir" -e "$build_dir/" || true)
-hits+=$(strings "$c3to" | grep -F -e "$source_dir/scripts" -e "$build_dir/share" || true)
+# Only the strings a running c3to can read: a sanitizer build's debug sections name the build
+# folder as their compilation directory.
+objcopy -O binary --only-section=.rodata --only-section=.data.rel.ro --only-section=.data "$c3to" "$work/loaded_strings"
+hits=$(strings "$work/loaded_strings" | grep -xF -e "$source_dir" -e "$source_dir/" -e "$build_dir" -e "$build_dir/" || true)
+hits+=$(strings "$work/loaded_strings" | grep -F -e "$source_dir/scripts" -e "$build_dir/share" || true)
 [ -z "$hits" ] || fail "$c3to still names the source or build tree: $hits"
 
 # Run from an unrelated folder, with only the installed plugins.
