@@ -39,17 +39,16 @@ global_planner:
   plugin: lazy_theta_star
   params: {resolution: 0.2, clearance: 0.0, unknown_is_free: true, unknown_cost: 3.0}
 local_window: {size: [6.0, 6.0, 3.2]}
-# The planning radius: the vehicle's (the scenario's robot_radius) plus 2.5 cm. In what it
-# observed, the OctoMap reads no farther than the truth along the voxel axes: an occupied voxel
-# covers the whole voxel the surface lies in (the field reads its centre's distance less half a
-# voxel), and the LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads
-# 0.7-0.9 m wide. Across a voxel's diagonal in a plane its reading can exceed the distance to the
-# voxel's box by (sqrt(2) - 1) / 2 of a voxel, 2.1 cm at 0.1 m (walls and poles are vertical):
+# The planning radius: the vehicle's (the scenario's robot_radius) plus 3 cm. The field reads the
+# distance to the occupied voxels' boxes, and an occupied voxel covers the whole voxel the surface
+# lies in; the LiDAR's range noise marks the voxel in front of it too, so a 1.0 m door reads
+# 0.7-0.9 m wide. It reads farther than the truth only where a round surface clips a voxel's
+# corner and the voxel stays free (tests/octomap: at most 2.7 cm at 0.1 m, on a pole's diagonal):
 # the margin covers that, and no more, since every centimetre more narrows every door by two.
-# (Chosen on the indoor floors that stalled at doors with 5 cm, given path 5, 13, 18, 19, 36 and
-# goal-only 5, 12, 16, 29: 9 of 9 reached the goal with 2.5 cm, 8 of 9 with none, ground-truth
-# clearance at least 0.378 m; checked on every flight bench, docs/flight_results.md.)
-robot_radius_margin: 0.025
+# (Indoor floors stalled at doors with 5 cm; 2.5 cm, chosen on path 5, 13, 18, 19, 36 and
+# goal-only 5, 12, 16, 29, covered the reading between cell centres this field had before; every
+# flight bench checks the margin, docs/flight_results.md.)
+robot_radius_margin: 0.03
 unknown_is_free: true   # the LiDAR leaves space below and above the vehicle unobserved
 stages:
   - name: initial

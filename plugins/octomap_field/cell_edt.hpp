@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace c3to::octomap_field {
 
@@ -67,6 +68,13 @@ class CellEdt : private DynamicEDT3D {
   void update() { DynamicEDT3D::update(true); }
   /// Distance in cells from cell (x, y, z)'s centre to the nearest obstacle cell's centre.
   float distance(int x, int y, int z) const { return data[x][y][z].dist; }
+  /// The obstacle cell nearest to cell (x, y, z)'s centre, as an offset from it; none when no
+  /// obstacle lies within the maximum distance.
+  NearestObstacle nearest(int x, int y, int z) const {
+    const dataCell& c = data[x][y][z];
+    if (c.obstX == invalidObstData) return NearestObstacle{};
+    return NearestObstacle{std::int16_t(c.obstX - x), std::int16_t(c.obstY - y), std::int16_t(c.obstZ - z)};
+  }
 };
 
 }  // namespace c3to::octomap_field

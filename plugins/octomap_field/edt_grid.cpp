@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace c3to::octomap_field {
 
@@ -11,13 +12,14 @@ Aabb EdtGridLayout::bounds() const {
   return Aabb{first - half, first + (size.cast<double>().array() - 1.0).matrix() * resolution + half};
 }
 
-EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
-                 double unknown_distance, double unknown_margin, double unknown_max_distance,
+EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known,
+                 std::vector<NearestObstacle> nearest, UnknownPolicy policy, double unknown_distance, double unknown_margin, double unknown_max_distance,
                  double saturated_distance, std::uint64_t revision, std::string description)
     : layout_(layout),
       bounds_(layout.bounds()),
       distance_(std::move(distance)),
       known_(std::move(known)),
+      nearest_(std::move(nearest)),
       policy_(policy),
       unknown_distance_(unknown_distance),
       unknown_margin_(unknown_margin),
@@ -44,6 +46,32 @@ double EdtGrid::outside_distance(const Vec3& p, Vec3* gradient) const {
     case UnknownPolicy::kFixed: return unknown_distance_;
   }
   return -half;
+}
+
+double EdtGrid::distance_to_corner_obstacles(const Vec3& p, const std::size_t (&corner)[8],
+                                             const Eigen::Vector3i (&cell)[8], Vec3* gradient) const {
+  const double res = layout_.resolution;
+  double best = std::numeric_limits<double>::infinity();
+  gradient->setZero();
+  for (int k = 0; k < 8; ++k) {
+    const NearestObstacle& o = nearest_[corner[k]];
+    if (!o.valid()) {
+      if (distance_[corner[k]] < best) {
+        best = distance_[corner[k]];
+        gradient->setZero();
+      }
+      continue;
+    }
+    const Eigen::Vector3i voxel = layout_.first_voxel + cell[k] + Eigen::Vector3i(o.dx, o.dy, o.dz);
+    const Vec3 lo = voxel.cast<double>() * res;
+    const Vec3 away = p - p.cwiseMax(lo).cwiseMin((lo.array() + res).matrix());
+    const double d = away.norm();
+    if (d < best) {
+      best = d;
+      *gradient = d > 0.0 ? Vec3(away / d) : Vec3::Zero();
+    }
+  }
+  return best;
 }
 
 void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const {
@@ -81,19 +109,33 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
       out.distance[i] = unknown_distance_;
       continue;
     }
+    std::size_t corner[8];
+    Eigen::Vector3i corner_cell[8];
+    for (int k = 0; k < 8; ++k) {
+      corner_cell[k] = Eigen::Vector3i(k & 1 ? i1[0] : i0[0], k & 2 ? i1[1] : i0[1], k & 4 ? i1[2] : i0[2]);
+      corner[k] = layout_.index(corner_cell[k].x(), corner_cell[k].y(), corner_cell[k].z());
+    }
+    // Outside the obstacles every corner reads the point's own distance to the nearest obstacle
+    // box (see the header); inside one (distance 0) the corners' own distances.
+    Vec3 exact_gradient = Vec3::Zero();
+    const double exact = nearest_.empty() ? 0.0 : distance_to_corner_obstacles(p, corner, corner_cell, &exact_gradient);
+    const bool use_exact = exact > 0.0;
     // Under kFree unknown corners read less the margin and at most the ceiling, corner by corner:
     // continuous across the border between observed and unseen cells.
     const bool free_unknown = policy_ == UnknownPolicy::kFree;
     double v[2][2][2];
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b)
-        for (int c = 0; c < 2; ++c) {
-          const std::size_t k = layout_.index(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2]);
-          v[a][b][c] = known_[k] || !free_unknown ? double(distance_[k])
-                                                  : std::min(distance_[k] - unknown_margin_, unknown_max_distance_);
-        }
+    double exact_weight = 0.0;  // the interpolation weight of the corners whose value follows `exact`
+    for (int k = 0; k < 8; ++k) {
+      const int a = k & 1, b = (k >> 1) & 1, c = (k >> 2) & 1;
+      const double base = use_exact ? exact : double(distance_[corner[k]]);
+      const bool unknown_free = free_unknown && !known_[corner[k]];
+      const bool capped = unknown_free && base - unknown_margin_ > unknown_max_distance_;
+      v[a][b][c] = capped ? unknown_max_distance_ : unknown_free ? base - unknown_margin_ : base;
+      if (!capped) exact_weight += (a ? t[0] : 1.0 - t[0]) * (b ? t[1] : 1.0 - t[1]) * (c ? t[2] : 1.0 - t[2]);
+    }
     // Interpolate along x, then y, then z; the gradient is the exact derivative of this
-    // trilinear polynomial (zero along an axis where the position was held constant).
+    // trilinear polynomial (zero along an axis where the position was held constant), plus,
+    // where the corners follow the exact distance, its gradient in their share.
     double vx[2][2], dvx[2][2];
     for (int b = 0; b < 2; ++b)
       for (int c = 0; c < 2; ++c) {
@@ -113,6 +155,7 @@ void EdtGrid::evaluate_batch(const Points& points, FieldSamples& out, bool with_
       const double gz = vxy[1] - vxy[0];
       out.gradient.col(i) << (clamped[0] ? 0.0 : gx * inv_res), (clamped[1] ? 0.0 : gy * inv_res),
           (clamped[2] ? 0.0 : gz * inv_res);
+      if (use_exact) out.gradient.col(i) += exact_weight * exact_gradient;
     }
   }
 }

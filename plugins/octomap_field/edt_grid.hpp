@@ -1,12 +1,23 @@
 #pragma once
-// The published snapshot of octomap_field: a dense copy of the signed EDT's distances (one float per
-// cell, cell centres on the octree's voxel centres) with a known/unknown flag per cell, queried
-// by trilinear interpolation. A copy, so that the mapping thread can keep updating the EDT while
-// planners read the snapshot.
+// The published snapshot of octomap_field: a dense copy of the signed EDT (per cell, cell centres
+// on the octree's voxel centres: its distance, a known/unknown flag and its nearest obstacle
+// cell). A copy, so that the mapping thread can keep updating the EDT while planners read the
+// snapshot.
+//
+// Outside obstacles a query reads the distance from the point itself to the nearest of the boxes
+// of its eight surrounding cells' nearest obstacle cells: exact between the cell centres too.
+// Interpolating the centres' distances instead reads half a voxel short in the middle of a
+// passage an even number of voxels wide (both middle centres read the distance to their nearer
+// side: six free voxels of 0.1 m read 0.25 m where the boxes are 0.30 m away) and over-reads
+// diagonally past a corner. Unknown corners blend their margin and ceiling in trilinearly, so the
+// field stays continuous at the border of the observed region; a corner with no obstacle within
+// the maximum distance offers its saturated value; inside an obstacle voxel the cells' own values
+// are interpolated.
 
 #include <c3to/distance_field.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,19 +53,31 @@ struct EdtGridLayout {
   Aabb bounds() const;
 };
 
+/// The obstacle cell nearest to a cell's centre (DynamicEDT3D's closest obstacle), as an offset in
+/// cells from that cell; none where no obstacle lies within the EDT's maximum distance.
+struct NearestObstacle {
+  static constexpr std::int16_t kNone = std::numeric_limits<std::int16_t>::min();
+  std::int16_t dx = kNone, dy = 0, dz = 0;
+  bool valid() const { return dx != kNone; }
+};
+
 class EdtGrid final : public DistanceField {
  public:
   /// `saturated_distance`: what a free cell far from every obstacle reads (max_distance less the
   /// free cells' offset: half a voxel at the map's resolution). `unknown_max_distance`: under
-  /// kFree, the most an unknown cell reads (infinity: no ceiling).
-  EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known, UnknownPolicy policy,
+  /// kFree, the most an unknown cell reads (infinity: no ceiling). `nearest` has one entry per
+  /// cell (or none: queries then interpolate the cells' distances everywhere).
+  EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known,
+          std::vector<NearestObstacle> nearest, UnknownPolicy policy,
           double unknown_distance, double unknown_margin, double unknown_max_distance, double saturated_distance,
           std::uint64_t revision, std::string description);
 
   Aabb bounds() const override { return bounds_; }
   std::uint64_t revision() const override { return revision_; }
   std::string describe() const override { return description_; }
-  std::size_t memory_bytes() const { return distance_.size() * sizeof(float) + known_.size(); }
+  std::size_t memory_bytes() const {
+    return distance_.size() * sizeof(float) + known_.size() + nearest_.size() * sizeof(NearestObstacle);
+  }
 
  protected:
   void evaluate_batch(const Points& points, FieldSamples& out, bool with_gradients) const override;
@@ -62,11 +85,16 @@ class EdtGrid final : public DistanceField {
  private:
   /// The value (and gradient) of a point outside the grid or not finite, by the policy.
   double outside_distance(const Vec3& p, Vec3* gradient) const;
+  /// The distance from p to the nearest of the boxes of the corner cells' nearest obstacles (a
+  /// corner without one within the maximum distance offers its saturated value), and its gradient.
+  double distance_to_corner_obstacles(const Vec3& p, const std::size_t (&corner)[8], const Eigen::Vector3i (&cell)[8],
+                                      Vec3* gradient) const;
 
   EdtGridLayout layout_;
   Aabb bounds_;
   std::vector<float> distance_;
   std::vector<std::uint8_t> known_;
+  std::vector<NearestObstacle> nearest_;
   UnknownPolicy policy_;
   double unknown_distance_;
   double unknown_margin_;

@@ -1,9 +1,11 @@
 // octomap_field: the classic discrete baseline. An OctoMap OcTree (loaded from .bt / .ot or
 // built from clouds) with DynamicEDT3D's incrementally updated Euclidean distance transform;
-// queries interpolate the EDT trilinearly, with the exact gradient of the interpolant.
+// a query outside obstacles reads its distance to the box of the nearest of its eight surrounding
+// cells' nearest obstacle cells (edt_grid.hpp), with its gradient.
 //
 // Distances are signed, zero on the faces of obstacle voxels: a free voxel centre reads its EDT
-// distance to the nearest obstacle voxel centre minus half a voxel, an obstacle voxel centre
+// distance to the nearest obstacle voxel centre minus half a voxel (what a query reads inside an
+// obstacle voxel and beyond max_distance is interpolated from these), an obstacle voxel centre
 // minus (its distance to the nearest free voxel centre minus half a voxel). The inside distance
 // is an exact separable transform of the obstacle cells recomputed at each publish
 // (inside_distance.hpp). Both saturate at max_distance - resolution / 2. Unknown space and
@@ -452,6 +454,10 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     const float free_offset = level_ == 0 ? half : half * std::sqrt(3.0f);
     std::vector<float> distance(layout_.cells());
     std::vector<std::uint8_t> blocked(layout_.cells());
+    // Nearest obstacles as 16-bit cell offsets (a finer map than their range queries its
+    // interpolated distances everywhere).
+    const bool with_nearest = cap / res < float(std::numeric_limits<std::int16_t>::max());
+    std::vector<NearestObstacle> nearest(with_nearest ? layout_.cells() : 0);
     for (int z = 0; z < n.z(); ++z)
       for (int y = 0; y < n.y(); ++y)
         for (int x = 0; x < n.x(); ++x) {
@@ -459,6 +465,7 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
           // The library saturates near, not at, its maximum distance.
           const float d = std::min(edt_->distance(x, y, z) * res, cap);
           distance[i] = d - free_offset;
+          if (with_nearest && d < cap) nearest[i] = edt_->nearest(x, y, z);
           blocked[i] = d <= 0.0f ? 1 : 0;  // an obstacle cell of the EDT (occupied, or unknown as occupied)
         }
     const auto inside_start = Clock::now();
@@ -470,7 +477,11 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     inside_ms_ = ms_since(inside_start);
     std::vector<std::uint8_t> known(state_.size());
     for (std::size_t i = 0; i < known.size(); ++i) known[i] = state_[i] != CellState::kUnknown ? 1 : 0;
-    if (pad_ > 0) crop_to_served(distance, known);
+    if (pad_ > 0) {
+      distance = crop_to_served(distance);
+      known = crop_to_served(known);
+      if (with_nearest) nearest = crop_to_served(nearest);
+    }
     ++revision_;
     std::ostringstream s;
     s << "octomap_field: " << limits_.source << ", OcTree " << tree_->getResolution() << " m, " << tree_->getNumLeafNodes()
@@ -495,7 +506,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
       s << ", at most " << unknown_max_distance_ << " m";
     s << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
-    auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), policy_, unknown_distance_,
+    auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), std::move(nearest), policy_,
+                                                unknown_distance_,
                                                 unknown_margin_, unknown_max_distance_, cap - free_offset, revision_,
                                                 s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
@@ -507,18 +519,17 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
   }
 
   /// Keeps the served cells of full-grid arrays (x fastest, then y, then z).
-  void crop_to_served(std::vector<float>& distance, std::vector<std::uint8_t>& known) const {
-    std::vector<float> d(served_.cells());
-    std::vector<std::uint8_t> k(served_.cells());
+  /// The served cells of a per-cell array over the EDT grid (it has pad_ cells more on each side).
+  template <class T>
+  std::vector<T> crop_to_served(const std::vector<T>& cells) const {
+    std::vector<T> out(served_.cells());
     const Eigen::Vector3i& m = served_.size;
     for (int z = 0; z < m.z(); ++z)
       for (int y = 0; y < m.y(); ++y) {
         const std::size_t from = layout_.index(pad_, y + pad_, z + pad_), to = served_.index(0, y, z);
-        std::copy_n(distance.begin() + std::ptrdiff_t(from), m.x(), d.begin() + std::ptrdiff_t(to));
-        std::copy_n(known.begin() + std::ptrdiff_t(from), m.x(), k.begin() + std::ptrdiff_t(to));
+        std::copy_n(cells.begin() + std::ptrdiff_t(from), m.x(), out.begin() + std::ptrdiff_t(to));
       }
-    distance = std::move(d);
-    known = std::move(k);
+    return out;
   }
 
   EdtLimits limits_;  ///< the EDT's settings, its parameters' origin and the map's source
@@ -564,5 +575,5 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
 
 C3TO_PLUGIN("octomap_field",
             c3to::make_class<c3to::FieldSource, c3to::octomap_field::OctomapFieldSource>(
-                "octomap_field", "OctoMap OcTree with signed DynamicEDT3D distances, trilinearly interpolated (.bt/.ot, integrates clouds)"),
+                "octomap_field", "OctoMap OcTree with signed DynamicEDT3D distances to its voxel boxes (.bt/.ot, integrates clouds)"),
             c3to::octomap_field::octree_inspector_class())

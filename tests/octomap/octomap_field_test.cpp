@@ -67,7 +67,7 @@ Points random_points(int n, const Vec3& lo, const Vec3& hi, unsigned seed) {
   return p;
 }
 
-TEST(OctomapField, BoxMapSignedDistanceMatchesAnalyticWithinOneVoxel) {
+TEST(OctomapField, BoxMapReadsTheExactDistanceOutsideAndWithinOneVoxelInside) {
   test::TempDir dir;
   // Unknown space free: the unobserved margin around the map would otherwise be a wall.
   auto field = make_field("octomap_field", "octomap_field",
@@ -80,7 +80,8 @@ TEST(OctomapField, BoxMapSignedDistanceMatchesAnalyticWithinOneVoxel) {
     const double exact = box_distance(p.col(i), kBoxLo, kBoxHi);
     EXPECT_EQ(s.status[i], PointStatus::kObserved);
     if (exact > 0.0 && exact < 2.5) {
-      EXPECT_NEAR(s.distance[i], exact, kRes) << p.col(i).transpose();
+      // The box's faces are voxel faces: the distance to the occupied voxels is the box's.
+      EXPECT_NEAR(s.distance[i], exact, 1e-6) << p.col(i).transpose();
       ++outside_checked;
     } else if (exact < 0.0) {
       // Negative inside, as deep as the box is (the box's faces are voxel faces).
@@ -96,6 +97,27 @@ TEST(OctomapField, BoxMapSignedDistanceMatchesAnalyticWithinOneVoxel) {
   const Aabb b = field->snapshot()->bounds();
   EXPECT_NEAR(b.min.x(), -3.0, 1e-9);
   EXPECT_NEAR(b.max.x(), 7.0, 1e-9);
+}
+
+// Between two walls with six free voxels of 0.1 m between them, the middle of the passage is
+// 0.30 m from both walls' voxels. Interpolating the cell centres' distances read 0.25 m there
+// (both middle centres are 0.25 m from their nearer wall), too narrow for a 0.275 m planning
+// radius in a door the LiDAR mapped that wide.
+TEST(OctomapField, APassageEvenVoxelsWideReadsItsFullWidthBetweenTheCentres) {
+  test::TempDir dir;
+  octomap::OcTree tree(kRes);
+  for (double x = 0.05; x < 2.0; x += kRes)
+    for (double y = 0.05; y < 0.8; y += kRes)
+      for (double z = 0.05; z < 1.0; z += kRes) tree.updateNode(octomap::point3d(float(x), float(y), float(z)), y < 0.1 || y > 0.7);
+  const std::string path = dir.file("passage.bt");
+  ASSERT_TRUE(tree.writeBinary(path));
+  auto field = make_field("octomap_field", "octomap_field", {{"map_file", path}, {"unknown_space", std::string("free")}});
+  for (const double y : {0.4, 0.37, 0.43, 0.35, 0.2}) {
+    const Vec3 p(1.03, y, 0.53);
+    const FieldSamples s = query(*field, Points(p));
+    EXPECT_NEAR(s.distance[0], std::min(y - 0.1, 0.7 - y), 1e-6) << "y " << y;
+    if (std::abs(y - 0.4) > 1e-9) EXPECT_NEAR(std::abs(s.gradient(1, 0)), 1.0, 1e-9) << "y " << y;
+  }
 }
 
 TEST(OctomapField, InterpolatedGradientMatchesFiniteDifferences) {
@@ -320,11 +342,14 @@ TEST(OctomapField, PointsBeyondTheKeyRangeAreCountedOutsideTheBounds) {
   EXPECT_EQ(coarse->map_updater()->integrate(cloud, far).points_used, 3u);
 }
 
-// What flight_octomap.yaml's robot_radius_margin (2.5 cm) rests on: mapped from noisy LiDAR
-// scans (3 cm, as a VLP-16), the field reads no farther than the exact distance to vertical
-// poles and a wall off the voxel lattice by more than the in-plane diagonal bound, (sqrt(2) - 1)
-// / 2 of a voxel (2.1 cm at 0.1 m), plus the interpolation's few millimetres, in the observed
-// plane of the sensor, and nearer almost everywhere.
+// What flight_octomap.yaml's robot_radius_margin (3 cm) rests on: mapped from noisy LiDAR scans
+// (3 cm, as a VLP-16), the field reads no farther than the exact distance to vertical poles and a
+// wall off the voxel lattice by more than the margin, in the observed plane of the sensor, and
+// nearer almost everywhere. The field reads the distance to the occupied voxels' boxes, which
+// hold the surfaces except where a round surface only clips a voxel's corner: its few returns
+// lose against the rays through the voxel's free part, the voxel stays free, and the nearest
+// occupied box lies beyond the surface (measured with noise seeds 1-12: 2.7 cm at one voxel on a
+// pole's diagonal for 9 of them, at most 0.8 cm for the others).
 TEST(OctomapField, NoisyScansOfPolesAndAWallReadNoFartherThanTheTruthPlusTheFlightMargin) {
   std::vector<Primitive> solids;
   for (const auto& [x, y, r] :
@@ -373,9 +398,7 @@ TEST(OctomapField, NoisyScansOfPolesAndAWallReadNoFartherThanTheTruthPlusTheFlig
       }
     }
   EXPECT_GT(checked, 50000);
-  // The bound and the trilinear interpolation's few millimetres are within the flight margin
-  // (measured: 2.2 cm, at the diagonal of a pole; 99.98 % of the points read nearer).
-  constexpr double kFlightMargin = 0.025;  // flight_octomap.yaml's robot_radius_margin
+  constexpr double kFlightMargin = 0.03;  // flight_octomap.yaml's robot_radius_margin
   EXPECT_LE(worst, kFlightMargin)
       << "the field reads " << worst << " m farther than the truth at " << worst_at.transpose();
   EXPECT_GT(nearer, checked * 99 / 100) << nearer << " of " << checked;
