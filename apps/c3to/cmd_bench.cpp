@@ -92,8 +92,14 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
                  duration_text(eta).c_str(), tty && done < total ? "" : "\n");
     std::fflush(stderr);
   };
+  // The outputs are written after every run: a bench stopped part way (a session's or a job's
+  // time limit) keeps the runs it finished, and its tables say how many of the matrix's they are.
+  options.checkpoint = [&](const BenchResults& so_far) {
+    write_bench_outputs(so_far, o.out);
+    out_directory.keep();
+  };
   const BenchResults results = run_bench(spec, options, registry, current_provenance(command_line));
-  write_bench_outputs(results, o.out);
+  write_bench_outputs(results, o.out);  // also a slice without runs
   out_directory.keep();
   if (!o.no_plots) draw_plots(o.out);
   report(results, o.out);

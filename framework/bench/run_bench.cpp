@@ -60,6 +60,7 @@ BenchResults run_bench(const BenchSpec& spec, const BenchOptions& options, Plugi
       options.progress(static_cast<int>(n + 1), static_cast<int>(slice.size()), results.rows.back(),
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
     }
+    if (options.checkpoint) options.checkpoint(results);
   }
   return results;
 }

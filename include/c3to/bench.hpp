@@ -223,6 +223,8 @@ struct Provenance {
 };
 Provenance current_provenance(const std::string& command);
 
+struct BenchResults;
+
 struct BenchOptions {
   /// Run only the runs whose index % shard_count == shard_index (0-based; default: all).
   int shard_index = 0;
@@ -231,6 +233,10 @@ struct BenchOptions {
   std::vector<int> only;
   /// Called after every run with (runs done, runs in this slice, the record, seconds elapsed).
   std::function<void(int, int, const RunRecord&, double)> progress;
+  /// Called after every run with the results so far (the rows done, in run order), after
+  /// `progress`: `c3to bench` writes its outputs from them, so that a bench stopped part way
+  /// keeps the runs it finished.
+  std::function<void(const BenchResults&)> checkpoint;
 };
 
 struct BenchResults {

@@ -13,8 +13,9 @@ Aabb EdtGridLayout::bounds() const {
 }
 
 EdtGrid::EdtGrid(EdtGridLayout layout, std::vector<float> distance, std::vector<std::uint8_t> known,
-                 std::vector<NearestObstacle> nearest, UnknownPolicy policy, double unknown_distance, double unknown_margin, double unknown_max_distance,
-                 double saturated_distance, std::uint64_t revision, std::string description)
+                 std::vector<NearestObstacle> nearest, UnknownPolicy policy, double unknown_distance,
+                 double unknown_margin, double unknown_max_distance, double saturated_distance,
+                 std::uint64_t revision, std::string description)
     : layout_(layout),
       bounds_(layout.bounds()),
       distance_(std::move(distance)),

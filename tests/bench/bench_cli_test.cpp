@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -292,6 +293,37 @@ TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
     return row["scenario"].get<std::string>().rfind("forest", 0) == 0 && row["success"].get<bool>();
   });
   EXPECT_NE(summary.find("| " + std::to_string(forest_runs) + "/2 |"), std::string::npos) << summary;
+}
+
+// A bench killed part way (a job's time limit) keeps every run it finished: the outputs are
+// written after each run, each file replaced whole. The bench is stopped as soon as its first
+// summary.md (the last output a run writes) is there, with nine forests to go.
+TEST(BenchCliFly, ABenchStoppedPartWayKeepsTheRunsItFinished) {
+  const fs::path dir = fresh_dir("fly_stopped");
+  const std::string bench = bench_variant("stopped.yaml", "seeds: [1, 2]", "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]",
+                                          C3TO_SOURCE_DIR "/tests/bench/data/fly.yaml");
+  const std::string summary_file = (dir / "summary.md").string();
+  const std::string script = std::string(C3TO_EXE) + " bench " + bench + " --no-plots --out " + dir.string() +
+                             " > /dev/null 2>&1 & pid=$!; " +
+                             "while kill -0 $pid 2> /dev/null && ! [ -s " + summary_file + " ]; do sleep 0.01; done; " +
+                             "kill -9 $pid 2> /dev/null && echo stopped; wait $pid; true";
+  FILE* shell = popen(("bash -c '" + script + "' 2> /dev/null").c_str(), "r");
+  ASSERT_NE(shell, nullptr);
+  char said[64] = {};
+  const bool stopped = std::fgets(said, sizeof said, shell) != nullptr && std::string(said) == "stopped\n";
+  pclose(shell);
+  ASSERT_TRUE(stopped) << "the bench ended before it wrote a summary";
+  const json rows = read_json(dir / "results.json")["rows"];
+  ASSERT_GE(rows.size(), 1u);
+  EXPECT_LT(rows.size(), 11u);
+  EXPECT_EQ(rows[0]["index"], 0);
+  EXPECT_EQ(rows[0]["status"], "reached_goal") << rows[0]["message"];
+  // The summary is the one of the same run, or of the one before when the stop came while the
+  // next run's outputs were being written.
+  const std::string summary = read_text(dir / "summary.md");
+  const bool same = summary.find("from " + std::to_string(rows.size()) + " of the matrix's 11 runs") != std::string::npos;
+  const bool previous = summary.find("from " + std::to_string(rows.size() - 1) + " of the matrix's 11 runs") != std::string::npos;
+  EXPECT_TRUE(same || previous) << summary;
 }
 
 TEST(BenchCliFly, APriorSurveyIsScannedBeforeTakeOffAndANegativeSpacingIsAnError) {
