@@ -73,7 +73,9 @@ DistanceGrid sample_distance_grid(const DistanceField& field, const Aabb& bounds
 enum class GlobalPlanStatus : std::uint8_t {
   kFound = 0,           ///< `path` joins start to goal through traversable cells
   kNoPath = 1,          ///< the search exhausted every reachable cell: the goal is walled off
-  kStartBlocked = 2,    ///< the start is outside the grid or too close to an obstacle
+  kStartBlocked = 2,    ///< the start is outside the grid, in an obstacle, or too close to one with no
+                        ///< way out that keeps its distance (a path from a start closer than the
+                        ///< radius first leaves the obstacle so, docs/global_planners.md)
   kGoalBlocked = 3,     ///< the goal is outside the grid or too close to an obstacle
   kExpansionLimit = 4,  ///< the search stopped at the planner's max_expansions
   kInvalidInput = 5,    ///< no field and no grid, a non-finite start/goal, a grid of another

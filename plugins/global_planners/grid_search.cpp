@@ -89,6 +89,8 @@ SearchGrid::SearchGrid(const DistanceGrid& g, const DistanceField* field, const 
     : grid(&g),
       required(o.robot_radius + o.clearance),
       unknown_is_free(o.unknown_is_free),
+      field_(field),
+      check_spacing_(o.check_spacing),
       checker_(field, o.robot_radius + o.clearance, o.check_spacing, o.unknown_is_free) {
   penalty.resize(g.cell_count());
   usable.resize(g.cell_count());
@@ -199,6 +201,34 @@ bool SearchGrid::connect(const Vec3& p, std::size_t cell, double* distance, Narr
                   status);
   pieces_.assign(1, Piece{0.0, 1.0, *distance, dc, true, true});
   return ok && checker_.check(p, c, pieces_, narrowest);
+}
+
+bool SearchGrid::escape(const Vec3& p, double from_distance, std::size_t* cell) const {
+  if (field_ == nullptr) return false;
+  const DistanceGrid& g = *grid;
+  const Eigen::Vector3i c = g.nearest_cell(p);
+  const int reach = static_cast<int>(std::ceil(required / g.resolution)) + 1;
+  const double radius = required + std::sqrt(3.0) * g.resolution;
+  std::vector<std::pair<double, std::size_t>> candidates;
+  for (int dz = -reach; dz <= reach; ++dz)
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
+        if (!free(n)) continue;
+        const double away = (g.centre(n) - p).norm();
+        if (away <= radius) candidates.emplace_back(away, g.index(n));
+      }
+  std::sort(candidates.begin(), candidates.end());
+  const SegmentChecker keeps(field_, from_distance, check_spacing_, unknown_is_free);
+  for (const auto& [away, index] : candidates) {
+    Narrowest narrowest;
+    pieces_.assign(1, Piece{0.0, 1.0, from_distance, double(g.distance[index]), true, true});
+    if (keeps.check(p, g.centre(g.cell(index)), pieces_, &narrowest)) {
+      *cell = index;
+      return true;
+    }
+  }
+  return false;
 }
 
 namespace {
@@ -359,9 +389,11 @@ std::optional<std::string> prepare_grid(const GlobalPlanRequest& request, const 
 }
 
 /// The start or goal: in the grid, its nearest cell usable, the segment to it clear. Sets
-/// *index to the cell; returns status kFound, or `status` with the reason.
+/// *index to the cell; returns status kFound, or `status` with the reason. A start that fails
+/// so but is clear of the obstacles (`escape_start`) leaves by SearchGrid::escape; *escaped
+/// then says from what field distance.
 GlobalPlanResult check_end(const SearchGrid& sg, const Vec3& p, const char* what, GlobalPlanStatus status,
-                           const std::string& who, std::size_t* index) {
+                           const std::string& who, std::size_t* index, double* escaped = nullptr) {
   const DistanceGrid& grid = *sg.grid;
   const std::string needs = "robot_radius + clearance " + fixed(sg.required) + " m";
   const Eigen::Vector3i c = grid.nearest_cell(p);
@@ -369,21 +401,30 @@ GlobalPlanResult check_end(const SearchGrid& sg, const Vec3& p, const char* what
     return failure(status, who + ": the " + what + " " + text(p) + " is outside the planning grid");
   }
   *index = grid.index(c);
-  if (!sg.usable[*index]) {
-    return failure(status, who + ": the " + what + " " + text(p) + " is blocked: its nearest cell centre " +
-                               at(grid.centre(c)) + " has grid distance " + fixed(grid.distance[*index]) + " m (" +
-                               to_string(grid.status[*index]) + "), usable from " + needs);
-  }
-  double d = 0.0;
-  Narrowest narrowest;
-  if (!sg.connect(p, *index, &d, &narrowest)) {
-    return failure(status, who + ": the " + what + " " + text(p) + " is blocked: field distance " + fixed(d) +
-                               " m there, and the way to its nearest cell centre " + at(grid.centre(c)) +
-                               " keeps at best " + fixed(narrowest.clearance) + " m, needs " + needs);
-  }
   GlobalPlanResult ok;
   ok.status = GlobalPlanStatus::kFound;
-  return ok;
+  double d = std::numeric_limits<double>::quiet_NaN();
+  Narrowest narrowest;
+  const bool usable = sg.usable[*index] != 0;
+  if (usable && sg.connect(p, *index, &d, &narrowest)) return ok;
+  if (escaped != nullptr && sg.checker().has_field()) {
+    PointStatus at_p = PointStatus::kObserved;
+    double from = 0.0;
+    sg.checker().sample(p, &from, &at_p);
+    if (from > 0.0 && status_passable(at_p, sg.unknown_is_free) && sg.escape(p, from, index)) {
+      *escaped = from;
+      return ok;
+    }
+  }
+  if (!usable) {
+    return failure(status, who + ": the " + what + " " + text(p) + " is blocked: its nearest cell centre " +
+                               at(grid.centre(c)) + " has grid distance " + fixed(grid.distance[*index]) + " m (" +
+                               to_string(grid.status[*index]) + "), usable from " + needs +
+                               (escaped != nullptr ? ", and no usable cell nearby is reached without coming closer" : ""));
+  }
+  return failure(status, who + ": the " + what + " " + text(p) + " is blocked: field distance " + fixed(d) +
+                             " m there, and the way to its nearest cell centre " + at(grid.centre(c)) +
+                             " keeps at best " + fixed(narrowest.clearance) + " m, needs " + needs);
 }
 
 /// The status and message of a search that found no path: the expansion limit, or no way
@@ -468,7 +509,9 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   // With a given grid the request's field, when set, still serves the exact segment checks.
   const SearchGrid sg(grid, request.field, o);
   std::size_t start = 0, goal = 0;
-  GlobalPlanResult check = check_end(sg, request.start, "start", GlobalPlanStatus::kStartBlocked, who, &start);
+  double escaped_from = std::numeric_limits<double>::quiet_NaN();
+  GlobalPlanResult check =
+      check_end(sg, request.start, "start", GlobalPlanStatus::kStartBlocked, who, &start, &escaped_from);
   if (check.status == GlobalPlanStatus::kFound) {
     check = check_end(sg, request.goal, "goal", GlobalPlanStatus::kGoalBlocked, who, &goal);
   }
@@ -503,6 +546,11 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
   m << who << ": path of " << r.path.waypoints.size() << " waypoints, " << r.length_m << " m, min clearance "
     << r.min_clearance_m << " m, " << r.expansions << " expansions over " << r.grid_cells << " cells, "
     << sg.checker().field_points() << " field points for the clearance checks";
+  if (!std::isnan(escaped_from)) {
+    m << "; the start is " << fixed(escaped_from) << " m from an obstacle, closer than robot_radius + clearance "
+      << fixed(sg.required) << " m: the path leaves it to " << at(grid.centre(grid.cell(start)))
+      << " without coming closer";
+  }
   r.message = m.str();
   return r;
 }

@@ -88,6 +88,12 @@ struct SearchGrid {
   /// usable cell is valid; *distance is the field's distance at p (with only a grid: the bound
   /// from the cell). `narrowest` says where it fails.
   bool connect(const Vec3& p, std::size_t cell, double* distance, Narrowest* narrowest) const;
+  /// A start closer than `required` to an obstacle but clear of it (a vehicle that stopped
+  /// beside a wall): the usable cell nearest to p, at most `required` plus a cell diagonal away,
+  /// whose straight way from p keeps at least `from_distance` (p's own field distance) everywhere:
+  /// the path leaves the obstacle without coming closer to it. Needs a field; false when none is
+  /// found.
+  bool escape(const Vec3& p, double from_distance, std::size_t* cell) const;
 
   /// Lattice edges rejected so far, by edge_key, with the tightest place their check saw.
   const std::unordered_map<std::uint64_t, Narrowest>& rejected_edges() const { return rejected_; }
@@ -101,6 +107,8 @@ struct SearchGrid {
   /// length-weighted mean penalty of the crossed cells to *weighted.
   bool segment_clear(const Eigen::Vector3i& a, const Eigen::Vector3i& b, double* weighted, Narrowest* narrowest) const;
 
+  const DistanceField* field_;
+  double check_spacing_;
   SegmentChecker checker_;
   mutable std::vector<Piece> pieces_;
   mutable std::unordered_map<std::uint64_t, Narrowest> rejected_;

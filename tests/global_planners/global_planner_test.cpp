@@ -128,6 +128,39 @@ TEST_P(BothPlanners, ReportNoPathWhenTheGoalIsWalledOff) {
   EXPECT_GT(r.expansions, 1000u);  // the whole reachable part was searched
 }
 
+// A vehicle that stopped closer to a wall than the planning radius (but clear of it) gets a path
+// that first leaves the wall, never closer to it than the vehicle is, instead of "start blocked";
+// a goal as close stays blocked (it is the mission's, not the planner's to move).
+TEST_P(BothPlanners, AStartCloserThanTheRadiusLeavesTheWallWithoutComingCloser) {
+  const World world = maze();
+  WorldField field(world, kMazeBounds);
+  const auto planner = make_planner(GetParam(), {{"resolution", 0.1}, {"robot_radius", 0.3}});
+  GlobalPlanRequest request;
+  request.field = &field;
+  request.start = Vec3(1.78, 1.0, 1.0);  // 0.12 m from the first wall (its face at x = 1.9)
+  request.goal = Vec3(9, 9, 1);
+  const GlobalPlanResult r = planner->plan(request);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kFound) << r.message;
+  EXPECT_NE(r.message.find("the start is 0.12 m from an obstacle"), std::string::npos) << r.message;
+  ASSERT_GE(r.path.waypoints.size(), 3u);
+  EXPECT_EQ(r.path.waypoints.front(), request.start);
+  // The first leg leaves the wall: at every centimetre at least the start's 0.12 m, and its end
+  // keeps the robot radius; the rest of the path keeps the robot radius everywhere.
+  GlobalPath first_leg;
+  first_leg.waypoints = {r.path.waypoints[0], r.path.waypoints[1]};
+  EXPECT_GE(path_clearance(world, first_leg), 0.12 - 1e-9);
+  EXPECT_GE(world.distance(r.path.waypoints[1]), 0.3 - 1e-9);
+  GlobalPath rest = r.path;
+  rest.waypoints.erase(rest.waypoints.begin());
+  EXPECT_GE(path_clearance(world, rest), 0.3 - 1e-9);
+  // In the wall, or with the goal as close, no path.
+  request.start = Vec3(2.0, 1.0, 1.0);
+  EXPECT_EQ(planner->plan(request).status, GlobalPlanStatus::kStartBlocked);
+  request.start = Vec3(1, 1, 1);
+  request.goal = Vec3(9.88, 9, 1);
+  EXPECT_EQ(planner->plan(request).status, GlobalPlanStatus::kGoalBlocked);
+}
+
 TEST_P(BothPlanners, BlockedEndsAndBadRequestsAreStatuses) {
   const World world = maze();
   WorldField field(world, kMazeBounds);
