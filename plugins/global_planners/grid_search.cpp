@@ -411,6 +411,8 @@ GlobalPlanResult check_end(const SearchGrid& sg, const Vec3& p, const char* what
     PointStatus at_p = PointStatus::kObserved;
     double from = 0.0;
     sg.checker().sample(p, &from, &at_p);
+    // A start that keeps the radius itself (only its nearest cell centre does not) needs no more.
+    from = std::min(from, sg.required);
     if (from > 0.0 && status_passable(at_p, sg.unknown_is_free) && sg.escape(p, from, index)) {
       *escaped = from;
       return ok;
@@ -547,9 +549,9 @@ GlobalPlanResult GridPlanner::plan(const GlobalPlanRequest& request) const {
     << r.min_clearance_m << " m, " << r.expansions << " expansions over " << r.grid_cells << " cells, "
     << sg.checker().field_points() << " field points for the clearance checks";
   if (!std::isnan(escaped_from)) {
-    m << "; the start is " << fixed(escaped_from) << " m from an obstacle, closer than robot_radius + clearance "
-      << fixed(sg.required) << " m: the path leaves it to " << at(grid.centre(grid.cell(start)))
-      << " without coming closer";
+    m << "; the start is too close to an obstacle for its nearest cell (robot_radius + clearance " << fixed(sg.required)
+      << " m): the path joins the grid at " << at(grid.centre(grid.cell(start))) << " by a straight way keeping "
+      << fixed(escaped_from) << " m";
   }
   r.message = m.str();
   return r;

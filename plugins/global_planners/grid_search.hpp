@@ -90,7 +90,8 @@ struct SearchGrid {
   bool connect(const Vec3& p, std::size_t cell, double* distance, Narrowest* narrowest) const;
   /// A start closer than `required` to an obstacle but clear of it (a vehicle that stopped
   /// beside a wall): the usable cell nearest to p, at most `required` plus a cell diagonal away,
-  /// whose straight way from p keeps at least `from_distance` (p's own field distance) everywhere:
+  /// whose straight way from p keeps at least `from_distance` (p's own field distance, at most
+  /// `required`) everywhere:
   /// the path leaves the obstacle without coming closer to it. Needs a field; false when none is
   /// found.
   bool escape(const Vec3& p, double from_distance, std::size_t* cell) const;

@@ -141,7 +141,7 @@ TEST_P(BothPlanners, AStartCloserThanTheRadiusLeavesTheWallWithoutComingCloser) 
   request.goal = Vec3(9, 9, 1);
   const GlobalPlanResult r = planner->plan(request);
   ASSERT_EQ(r.status, GlobalPlanStatus::kFound) << r.message;
-  EXPECT_NE(r.message.find("the start is 0.12 m from an obstacle"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("by a straight way keeping 0.12 m"), std::string::npos) << r.message;
   ASSERT_GE(r.path.waypoints.size(), 3u);
   EXPECT_EQ(r.path.waypoints.front(), request.start);
   // The first leg leaves the wall: at every centimetre at least the start's 0.12 m, and its end
