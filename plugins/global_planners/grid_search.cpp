@@ -389,9 +389,9 @@ std::optional<std::string> prepare_grid(const GlobalPlanRequest& request, const 
 }
 
 /// The start or goal: in the grid, its nearest cell usable, the segment to it clear. Sets
-/// *index to the cell; returns status kFound, or `status` with the reason. A start that fails
-/// so but is clear of the obstacles (`escape_start`) leaves by SearchGrid::escape; *escaped
-/// then says from what field distance.
+/// *index to the cell; returns status kFound, or `status` with the reason. With `escaped` (the
+/// start), a point that fails so but is clear of the obstacles joins the grid by
+/// SearchGrid::escape instead; *escaped then says what distance the way there keeps.
 GlobalPlanResult check_end(const SearchGrid& sg, const Vec3& p, const char* what, GlobalPlanStatus status,
                            const std::string& who, std::size_t* index, double* escaped = nullptr) {
   const DistanceGrid& grid = *sg.grid;

@@ -507,9 +507,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     s << "; load " << load_ms_ << " ms, EDT build " << edt_build_ms_ << " ms (" << edt_builds_ << " builds), last update "
       << edt_update_ms_ << " ms, inside distances " << inside_ms_ << " ms";
     auto grid = std::make_shared<const EdtGrid>(served_, std::move(distance), std::move(known), std::move(nearest), policy_,
-                                                unknown_distance_,
-                                                unknown_margin_, unknown_max_distance_, cap - free_offset, revision_,
-                                                s.str());
+                                                unknown_distance_, unknown_margin_, unknown_max_distance_,
+                                                cap - free_offset, revision_, s.str());
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshot_ = std::move(grid);
     serves_region_ = following_region_;
@@ -518,8 +517,8 @@ class OctomapFieldSource final : public FieldSource, public MapUpdater {
     served_inner_.max.array() -= layout_.resolution;
   }
 
-  /// Keeps the served cells of full-grid arrays (x fastest, then y, then z).
-  /// The served cells of a per-cell array over the EDT grid (it has pad_ cells more on each side).
+  /// The served cells of a per-cell array over the EDT grid (x fastest, then y, then z; the EDT
+  /// grid has pad_ cells more on each side).
   template <class T>
   std::vector<T> crop_to_served(const std::vector<T>& cells) const {
     std::vector<T> out(served_.cells());
