@@ -99,7 +99,7 @@ int run(const GlobalOptions& global, const BenchCliOptions& o, const std::string
     out_directory.keep();
   };
   const BenchResults results = run_bench(spec, options, registry, current_provenance(command_line));
-  write_bench_outputs(results, o.out);  // also a slice without runs
+  if (results.rows.empty()) write_bench_outputs(results, o.out);  // no run, so no checkpoint wrote them
   out_directory.keep();
   if (!o.no_plots) draw_plots(o.out);
   report(results, o.out);
