@@ -5,6 +5,7 @@
 //   siren_fused    a 4 x 256 SIREN trained online on the same scans (analytic teacher), queried
 //                  by the fused float32 forward + backward pass (the widest SIMD kernels the CPU
 //                  runs: AVX-512 here); siren_fused_avx2 the same with the AVX2 kernels;
+//                  siren_fused_bf16 with the AVX512_BF16 products (bfloat16 factors, float sums);
 //   siren_autograd the same network, one batched libtorch forward + autograd per query;
 //   siren_pointwise the same network, libtorch one point at a time (the paper authors' way);
 //   siren_voxel_taught a 4 x 256 SIREN trained on the same scans with a 10 cm voxel_esdf_field
@@ -18,7 +19,8 @@
 // cpu_median_ms (median per-plan CPU time of the planning thread), success
 // (fraction of plans), gt_min_clearance_m / gt_mean_clearance_m (ground truth, 401 samples of the
 // plan), planned_min_m (the field's own minimum at validation), field_share, field_points and
-// main_iterations per plan. A summary with the speed-ups of the fused path follows the table.
+// main_iterations per plan; for siren_fused_bf16 also deviation_from_fp32_m, the largest distance
+// between its trajectory and siren_fused's at the same fractions of their durations (401 each). A summary with the speed-ups of the fused path follows the table.
 
 #include "s1_maps.hpp"
 
@@ -44,8 +46,9 @@ struct Setting {
   std::int64_t esdf_samples;
 };
 const Setting kSettings[] = {{"50_50_5", 50, 5}, {"30_30_5", 30, 5}, {"50_50_15", 50, 15}};
-const char* const kFields[] = {"analytic",       "voxel_esdf",      "siren_fused",       "siren_fused_avx2",
-                               "siren_autograd", "siren_pointwise", "siren_voxel_taught"};
+// siren_fused_bf16 after siren_fused: its trajectories are compared with the float ones.
+const char* const kFields[] = {"analytic",         "voxel_esdf",     "siren_fused",     "siren_fused_avx2",
+                               "siren_fused_bf16", "siren_autograd", "siren_pointwise", "siren_voxel_taught"};
 
 PipelineConfig with_setting(PipelineConfig config, const Setting& s) {
   for (StageConfig& stage : config.stages) {
@@ -63,7 +66,7 @@ std::shared_ptr<FieldSource> make_source(const std::string& name) {
   if (name == "voxel_esdf") return bench::voxel_map(0.1);
   const bool pointwise = name == "siren_pointwise";
   const std::string evaluator = name == "siren_autograd" ? "autograd" : pointwise ? "autograd_pointwise" : "fused";
-  const std::string kernel = name == "siren_fused_avx2" ? "avx2" : "auto";
+  const std::string kernel = name == "siren_fused_avx2" ? "avx2" : name == "siren_fused_bf16" ? "avx512_bf16" : "auto";
   const std::string model = bench::trained_siren_file(name == "siren_voxel_taught" ? bench::Teacher::kVoxel
                                                                                    : bench::Teacher::kAnalytic);
   return create_field(bench::with_field(m.pipeline, bench::component("siren_field", {{"model", model},
@@ -106,6 +109,13 @@ double window_mae(const DistanceField& field) {
 }
 
 std::map<std::string, double> g_loop_median_ms, g_cpu_median_ms;  // per benchmark name, for the summary
+std::map<std::string, std::vector<TrajectorySample>> g_trajectories;  // the last plan's, per benchmark name
+
+double largest_deviation(const std::vector<TrajectorySample>& a, const std::vector<TrajectorySample>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, (a[i].position - b[i].position).norm());
+  return d;
+}
 
 // CPU time of this thread: on a machine shared with other jobs the wall clock also counts time
 // the thread waited for a core.
@@ -144,7 +154,13 @@ void plan_loop(benchmark::State& state, const std::string& field_name, const Set
   // even when it failed, so that a wrong plan shows as low ground-truth clearance.
   PlanResult attempted = last;
   if (attempted.attempted_parameters.size()) attempted.parameters = attempted.attempted_parameters;
-  const TrajectoryMetrics truth = measure(attempted.sample(401), last.goal.goal, *m.scenario.truth());
+  const std::vector<TrajectorySample> samples = attempted.sample(401);
+  const TrajectoryMetrics truth = measure(samples, last.goal.goal, *m.scenario.truth());
+  g_trajectories[field_name + "/" + setting.name] = samples;
+  if (field_name == "siren_fused_bf16") {
+    const auto fp32 = g_trajectories.find(std::string("siren_fused/") + setting.name);
+    if (fp32 != g_trajectories.end()) state.counters["deviation_from_fp32_m"] = largest_deviation(samples, fp32->second);
+  }
   state.counters["loop_median_ms"] = median(loop_ms);
   state.counters["cpu_median_ms"] = median(cpu_ms);
   state.counters["success"] = successes / n;
@@ -170,8 +186,9 @@ void print_summary() {
       };
       const double fused = get("siren_fused");
       if (fused <= 0.0) continue;
-      std::printf("  %-9s fused %.3f (AVX2 %.3f) | autograd %.3f (x%.1f) | pointwise %.3f (x%.1f) | voxel %.3f | analytic %.3f\n",
-                  s.name, fused, get("siren_fused_avx2"), get("siren_autograd"), get("siren_autograd") / fused,
+      std::printf("  %-9s fused %.3f (AVX2 %.3f, bf16 %.3f) | autograd %.3f (x%.1f) | pointwise %.3f (x%.1f) | voxel %.3f | "
+                  "analytic %.3f\n",
+                  s.name, fused, get("siren_fused_avx2"), get("siren_fused_bf16"), get("siren_autograd"), get("siren_autograd") / fused,
                   get("siren_pointwise"), get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
     }
   }

@@ -21,7 +21,8 @@ using siren_test::vec;
 
 // evaluator, fused_kernel
 const char* const kEvaluators[][2] = {
-    {"fused", "avx512"}, {"fused", "avx2"}, {"fused", "portable"}, {"autograd", "auto"}, {"autograd_pointwise", "auto"}};
+    {"fused", "avx512"}, {"fused", "avx2"}, {"fused", "portable"}, {"autograd", "auto"}, {"autograd_pointwise", "auto"},
+    {"fused", "avx512_bf16"}};
 
 c3to::Points random_points(int n) {
   std::mt19937_64 rng(42);
@@ -51,7 +52,7 @@ void BM_Query(benchmark::State& state) {
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Query)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {5, 50, 1000}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {5, 50, 1000}})
     ->ArgNames({"evaluator", "points"})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)

@@ -17,6 +17,7 @@ add_library(c3to_siren_core STATIC
   weight_changes.cpp
   avx2_kernels.cpp
   avx512_kernels.cpp
+  avx512_bf16_kernels.cpp
   siren_snapshot.cpp
   observed_cells.cpp
   training_samples.cpp
@@ -33,11 +34,12 @@ add_library(c3to_siren_core STATIC
   snapshot_publisher.cpp)
 target_include_directories(c3to_siren_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c3to_siren_core PUBLIC c3to_api PRIVATE ${TORCH_LIBRARIES} PkgConfig::SLEEF ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
-# The only files built for AVX2 + FMA and for AVX-512F: intrinsics, SLEEF's C functions and
+# The only files built for AVX2 + FMA, for AVX-512F and for AVX-512F + AVX512_BF16: intrinsics, SLEEF's C functions and
 # internal templates (see simd_kernels.hpp); the rest of the plugin stays at the build's baseline
 # and picks a kernel table at run time.
 set_source_files_properties(avx2_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 set_source_files_properties(avx512_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+set_source_files_properties(avx512_bf16_kernels.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bf16")
 set_target_properties(c3to_siren_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 c3to_add_plugin(siren_field SOURCES siren_field.cpp model_inspector.cpp LIBRARIES c3to_siren_core spdlog::spdlog ${TORCH_LIBRARIES})

@@ -10,8 +10,10 @@ const OptionTable<SirenFieldConfig>& siren_options() {
     OptionTable<C> t;
     t.path("model", &C::model, "TorchScript .pt to load (any module mapping [N,3] -> [N] or [N,1]); empty: a new SIREN trained online");
     t.choice("fused_kernel", &C::kernel,
-             {{"auto", FusedKernel::kAuto}, {"avx512", FusedKernel::kAvx512}, {"avx2", FusedKernel::kAvx2}, {"portable", FusedKernel::kPortable}},
-             "kernels of the fused path (queries and the fused trainer's sines): auto (the widest the CPU runs), avx512, avx2 (+ FMA), portable (Eigen)");
+             {{"auto", FusedKernel::kAuto}, {"avx512_bf16", FusedKernel::kAvx512Bf16}, {"avx512", FusedKernel::kAvx512}, {"avx2", FusedKernel::kAvx2}, {"portable", FusedKernel::kPortable}},
+             "kernels of the fused path (queries and the fused trainer's sines): auto (the widest float kernel the CPU runs), "
+             "avx512_bf16 (AVX512_BF16 products: bfloat16 weights and layer inputs summed in float, about 3 significant "
+             "digits per product; float sines), avx512, avx2 (+ FMA), portable (Eigen)");
     t.add("evaluator", &C::evaluator, "", "query path: auto (fused for recognised SIRENs, else autograd), fused, autograd, autograd_pointwise")
         .one_of({"auto", "fused", "autograd", "autograd_pointwise"});
     t.add("bounds_min", &C::bounds_min, "m", "lower corner of the map box (input normalisation, bounds()); with bounds_max = bounds_min: a loaded model's stored bounds, and a new network's box follows the observed space (bounds_margin)");

@@ -90,8 +90,8 @@ FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(
   simd_ = select_kernels(kernel);
   auto packed = [this](const Eigen::MatrixXf& a) {
     std::vector<float> p;
-    if (simd_ && a.rows() % simd_->rows_multiple == 0) {
-      p.resize(static_cast<std::size_t>(a.size()));
+    if (simd_ && a.rows() % simd_->rows_multiple == 0 && a.cols() <= simd_->max_columns) {
+      p.resize(static_cast<std::size_t>(simd_->packed_floats(static_cast<int>(a.rows()), static_cast<int>(a.cols()))));
       simd_->pack(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
     }
     return p;
@@ -124,8 +124,16 @@ float* grow(std::vector<float>& v, Eigen::Index size) {
 
 bool avx2_available() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
 bool avx512_available() { return __builtin_cpu_supports("avx512f"); }
+bool avx512_bf16_available() { return avx512_available() && __builtin_cpu_supports("avx512bf16"); }
 
 const SimdKernels* select_kernels(FusedKernel kernel) {
+  if (kernel == FusedKernel::kAvx512Bf16) {
+    if (!avx512_bf16_available()) {
+      throw Error("siren_field: fused_kernel avx512_bf16 needs a CPU with AVX-512F and AVX512_BF16; use auto, avx512, "
+                  "avx2 or portable");
+    }
+    return &kAvx512Bf16Kernels;
+  }
   if (kernel == FusedKernel::kAvx512 && !avx512_available()) {
     throw Error("siren_field: fused_kernel avx512 needs a CPU with AVX-512F; use auto, avx2 or portable");
   }

@@ -56,8 +56,10 @@ InputRenormalisation renormalise_to_box(SirenWeights& w, const Eigen::Vector3d& 
 
 /// Which code runs the fused products and sines.
 enum class FusedKernel {
-  kAuto,      ///< the widest of AVX-512, AVX2 + FMA the CPU runs, else portable
-  kAvx512,    ///< hand-vectorised AVX-512F products and SLEEF sines (avx512_kernels.cpp)
+  kAuto,        ///< the widest of AVX-512, AVX2 + FMA the CPU runs, else portable (never bf16)
+  kAvx512Bf16,  ///< AVX-512F with AVX512_BF16 products (bfloat16 weights and inputs, float sums)
+                ///< and float SLEEF sines (avx512_bf16_kernels.cpp)
+  kAvx512,      ///< hand-vectorised AVX-512F products and SLEEF sines (avx512_kernels.cpp)
   kAvx2,      ///< hand-vectorised AVX2 + FMA products and SLEEF sines (avx2_kernels.cpp)
   kPortable,  ///< Eigen, for the build's baseline instruction set
 };
@@ -72,7 +74,7 @@ class FusedSiren {
   FusedSiren(SirenWeights weights, FusedKernel kernel);
 
   const SirenWeights& weights() const { return w_; }
-  /// "AVX-512", "AVX2" or "portable".
+  /// "AVX-512 bf16", "AVX-512", "AVX2" or "portable".
   const char* kernel_name() const;
   /// Bytes of the weights and of their packed copies.
   std::size_t memory_bytes() const;

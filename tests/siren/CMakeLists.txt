@@ -8,7 +8,7 @@ add_dependencies(siren_field_test c3to_plugin_siren_field c3to_plugin_analytic_f
 
 # The trainers' numerics, directly on the plugin's core.
 c3to_add_test(siren_trainer_test
-  SOURCES siren_trainer_test.cpp siren_parts_test.cpp siren_box_growth_test.cpp
+  SOURCES siren_trainer_test.cpp siren_parts_test.cpp siren_box_growth_test.cpp siren_bf16_test.cpp
   LIBRARIES c3to_siren_core c3to_framework Threads::Threads)
 
 # `c3to map --teacher` end to end.

@@ -91,6 +91,19 @@ INSTANTIATE_TEST_SUITE_P(RandomNetworks, FusedAgainstLibtorch,
                                            // 24 is no multiple of 16: Eigen for those products
                                            NetCase{2, 24, 30.0, 30.0, 6, "avx512"}));
 
+// fused_kernel avx512_bf16 selects the bfloat16 products (siren_bf16_test.cpp checks their
+// numerics) and says so; a CPU without them refuses it by name.
+TEST(SirenEvaluation, TheBf16KernelIsAskedForByName) {
+  auto params = network(2, 32, 30.0, 30.0, 3, "fused");
+  params["fused_kernel"] = std::string("avx512_bf16");
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bf16")) {
+    EXPECT_THROW(make_field("siren_field", params), c3to::Error);
+    GTEST_SKIP() << "this CPU lacks AVX512_BF16 (checked only that the field refuses it)";
+  }
+  const auto field = make_field("siren_field", params);
+  EXPECT_NE(field->snapshot()->describe().find("(AVX-512 bf16)"), std::string::npos) << field->snapshot()->describe();
+}
+
 TEST(SirenEvaluation, PointwiseAutogradEqualsBatched) {
   const auto batched = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd"));
   const auto pointwise = make_field("siren_field", network(2, 32, 30.0, 30.0, 11, "autograd_pointwise"));
