@@ -19,8 +19,10 @@
 // cpu_median_ms (median per-plan CPU time of the planning thread), success
 // (fraction of plans), gt_min_clearance_m / gt_mean_clearance_m (ground truth, 401 samples of the
 // plan), planned_min_m (the field's own minimum at validation), field_share, field_points and
-// main_iterations per plan; for siren_fused_bf16 also deviation_from_fp32_m, the largest distance
-// between its trajectory and siren_fused's at the same fractions of their durations (401 each). A summary with the speed-ups of the fused path follows the table.
+// main_iterations per plan; for the other evaluations of siren_fused's network (AVX2, bf16,
+// autograd, pointwise) also how far their plan lies from siren_fused's: deviation_from_fp32_m at
+// the same fractions of the two durations (401 samples each), path_distance_from_fp32_m as the
+// Hausdorff distance between the two sampled paths (each sample to the other's polyline). A summary with the speed-ups of the fused path follows the table.
 
 #include "s1_maps.hpp"
 
@@ -32,6 +34,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -46,7 +49,7 @@ struct Setting {
   std::int64_t esdf_samples;
 };
 const Setting kSettings[] = {{"50_50_5", 50, 5}, {"30_30_5", 30, 5}, {"50_50_15", 50, 15}};
-// siren_fused_bf16 after siren_fused: its trajectories are compared with the float ones.
+// siren_fused first of the SIRENs: the other evaluations' plans are compared with its own.
 const char* const kFields[] = {"analytic",         "voxel_esdf",     "siren_fused",     "siren_fused_avx2",
                                "siren_fused_bf16", "siren_autograd", "siren_pointwise", "siren_voxel_taught"};
 
@@ -117,6 +120,22 @@ double largest_deviation(const std::vector<TrajectorySample>& a, const std::vect
   return d;
 }
 
+// The largest distance from a sample of `a` to the polyline through `b`'s samples.
+double directed_path_distance(const std::vector<TrajectorySample>& a, const std::vector<TrajectorySample>& b) {
+  double worst = 0.0;
+  for (const TrajectorySample& s : a) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+      const Vec3 p = b[i].position, q = b[i + 1].position;
+      const double len2 = (q - p).squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((s.position - p).dot(q - p) / len2, 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, (s.position - (p + t * (q - p))).norm());
+    }
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
 // CPU time of this thread: on a machine shared with other jobs the wall clock also counts time
 // the thread waited for a core.
 double thread_cpu_ms() {
@@ -157,9 +176,12 @@ void plan_loop(benchmark::State& state, const std::string& field_name, const Set
   const std::vector<TrajectorySample> samples = attempted.sample(401);
   const TrajectoryMetrics truth = measure(samples, last.goal.goal, *m.scenario.truth());
   g_trajectories[field_name + "/" + setting.name] = samples;
-  if (field_name == "siren_fused_bf16") {
-    const auto fp32 = g_trajectories.find(std::string("siren_fused/") + setting.name);
-    if (fp32 != g_trajectories.end()) state.counters["deviation_from_fp32_m"] = largest_deviation(samples, fp32->second);
+  const auto fp32 = g_trajectories.find(std::string("siren_fused/") + setting.name);
+  if (field_name != "siren_fused" && field_name != "siren_voxel_taught" && field_name.rfind("siren", 0) == 0 &&
+      fp32 != g_trajectories.end()) {
+    state.counters["deviation_from_fp32_m"] = largest_deviation(samples, fp32->second);
+    state.counters["path_distance_from_fp32_m"] =
+        std::max(directed_path_distance(samples, fp32->second), directed_path_distance(fp32->second, samples));
   }
   state.counters["loop_median_ms"] = median(loop_ms);
   state.counters["cpu_median_ms"] = median(cpu_ms);

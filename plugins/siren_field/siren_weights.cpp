@@ -88,17 +88,21 @@ FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(
   const std::string shapes = w_.check_shapes();
   if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);
   simd_ = select_kernels(kernel);
-  auto packed = [this](const Eigen::MatrixXf& a) {
+  auto packed = [](const SimdKernels* simd, const Eigen::MatrixXf& a) {
     std::vector<float> p;
-    if (simd_ && a.rows() % simd_->rows_multiple == 0 && a.cols() <= simd_->max_columns) {
-      p.resize(static_cast<std::size_t>(simd_->packed_floats(static_cast<int>(a.rows()), static_cast<int>(a.cols()))));
-      simd_->pack(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
+    if (simd && a.rows() % simd->rows_multiple == 0 && a.cols() <= simd->max_columns) {
+      p.resize(static_cast<std::size_t>(simd->packed_floats(static_cast<int>(a.rows()), static_cast<int>(a.cols()))));
+      simd->pack(a.data(), static_cast<int>(a.rows()), static_cast<int>(a.cols()), p.data());
     }
     return p;
   };
   for (const auto& m : w_.weights) {
-    packed_.push_back(packed(m));
-    packed_transposed_.push_back(packed(m.transpose()));
+    // The first layer's inputs are the coordinates: in bfloat16 they would step by 2^-8 of the
+    // box's half size (3 cm in a 16 m box), so that layer keeps float products (3 columns: cheap).
+    const SimdKernels* simd = products_.empty() && simd_ == &kAvx512Bf16Kernels ? &kAvx512Kernels : simd_;
+    products_.push_back(simd);
+    packed_.push_back(packed(simd, m));
+    packed_transposed_.push_back(packed(simd, m.transpose()));
     max_width_ = std::max({max_width_, m.rows(), m.cols()});
   }
 }
@@ -172,7 +176,7 @@ void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points
     float* slope = slopes ? slopes + static_cast<Eigen::Index>(k) * max_width_ * n : nullptr;
     MapF z(out, rows, n);
     if (!packed_[k].empty()) {
-      simd_->product(packed_[k].data(), static_cast<int>(rows), static_cast<int>(wk.cols()), in, ni, out);
+      products_[k]->product(packed_[k].data(), static_cast<int>(rows), static_cast<int>(wk.cols()), in, ni, out);
       simd_->sine_layer(out, w_.biases[k].data(), omega, static_cast<int>(rows), ni, slope);
     } else {
       z.noalias() = wk * MapF(in, wk.cols(), n);
@@ -194,7 +198,7 @@ void FusedSiren::evaluate_block(const Eigen::Ref<const Eigen::Matrix3Xd>& points
     MapF g(in, wk.rows(), n);
     g.array() *= MapF(slopes + static_cast<Eigen::Index>(k) * max_width_ * n, wk.rows(), n).array();
     if (!packed_transposed_[k].empty()) {
-      simd_->product(packed_transposed_[k].data(), static_cast<int>(wk.cols()), static_cast<int>(wk.rows()), in, ni, out);
+      products_[k]->product(packed_transposed_[k].data(), static_cast<int>(wk.cols()), static_cast<int>(wk.rows()), in, ni, out);
     } else {
       MapF(out, wk.cols(), n).noalias() = wk.transpose() * g;
     }

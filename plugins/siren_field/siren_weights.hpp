@@ -89,6 +89,7 @@ class FusedSiren {
 
   SirenWeights w_;
   const SimdKernels* simd_ = nullptr;  // null: portable
+  std::vector<const SimdKernels*> products_;  // per layer: simd_, or float kernels for bf16's first layer
   // The SIMD kernels' packed copies of W_k and W_k^T, empty where they do not apply.
   std::vector<std::vector<float>> packed_, packed_transposed_;
   Eigen::Index max_width_ = 3;  // widest layer input or output

@@ -90,9 +90,10 @@ TEST_F(Bf16Kernels, ProductIsTheFloatSumOfRoundedFactors) {
 
 // A 4 x 256 SIREN (the paper's size) at initialisation, on points over its box: bf16 products
 // against the float AVX-512 kernels. SIREN's initialisation keeps each layer's pre-activations of
-// order one, so each layer adds a few 2^-9 of relative error (both factors rounded), compounded
-// over four layers: values and gradients within 5 % of the function's range (a wrong layout or
-// pairing of the factors gives errors of the order of the range itself).
+// order one, so each hidden layer adds a few 2^-9 of relative error (both factors rounded); the
+// first layer, on the coordinates, stays float. Measured: 0.5 % of the range for values, 0.6 %
+// for gradients; rounding the coordinates too gave 2.5 % and 3.6 %, and a wrong layout or pairing
+// of the factors gives errors of the order of the range itself.
 TEST_F(Bf16Kernels, ANetworkStaysWithinBfloat16RoundingOfTheFloatKernels) {
   c3to::siren::SirenWeights w = c3to::siren::init_siren(4, 256, 30.0f, 30.0f, 7);
   c3to::siren::normalise_to_box(w, Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(5, 5, 4));
@@ -111,8 +112,8 @@ TEST_F(Bf16Kernels, ANetworkStaysWithinBfloat16RoundingOfTheFloatKernels) {
   std::printf("values: range %.4g, bf16 error %.3g; gradients: range %.4g, bf16 error %.3g\n", value_range, value_error,
               gradient_range, gradient_error);
   EXPECT_GT(value_error, 0.0);  // bf16 ran
-  EXPECT_LT(value_error, 0.05 * value_range);
-  EXPECT_LT(gradient_error, 0.05 * gradient_range);
+  EXPECT_LT(value_error, 0.015 * value_range);
+  EXPECT_LT(gradient_error, 0.015 * gradient_range);
 }
 
 }  // namespace
