@@ -86,9 +86,16 @@ FieldPtr field_named(const std::string& name) {
   return source->snapshot();
 }
 
-// Mean absolute error against the ground truth at random observed points of the planning
-// window (the local window around the start) within 2 m of a surface.
-double window_mae(const DistanceField& field) {
+// Error against the ground truth at random points of the planning window (the local window
+// around the start) within 2 m of a surface, over those the field reports observed: the mean
+// absolute error, the mean signed error (> 0: the field reads farther from obstacles than they
+// are) and the MAE per band of true distance.
+struct WindowError {
+  double mae = 0.0, bias = 0.0, observed_share = 0.0;
+  double band_mae[4] = {};  // true distance [0, 0.25), [0.25, 0.5), [0.5, 1), [1, 2) m
+};
+
+WindowError window_error(const DistanceField& field, const DistanceField* also_observed_by = nullptr) {
   const auto& m = s1_maps();
   const Aabb window = Aabb::from_centre(m.scenario.start, m.pipeline.local_window_size);
   std::mt19937_64 rng(3);
@@ -99,16 +106,35 @@ double window_mae(const DistanceField& field) {
     const double d = m.scenario.world.distance(q);
     if (d > 0.0 && d < 2.0) p.col(i++) = q;
   }
-  FieldSamples s;
+  FieldSamples s, other;
   field.evaluate(p, s, false);
-  double sum = 0.0;
-  int n = 0;
+  if (also_observed_by) also_observed_by->evaluate(p, other, false);
+  WindowError e;
+  int n = 0, band_n[4] = {};
   for (int i = 0; i < p.cols(); ++i) {
     if (s.status[i] != PointStatus::kObserved) continue;
-    sum += std::abs(s.distance[i] - m.scenario.world.distance(p.col(i)));
+    if (also_observed_by && other.status[i] != PointStatus::kObserved) continue;
+    const double truth = m.scenario.world.distance(p.col(i)), error = s.distance[i] - truth;
+    const int band = truth < 0.25 ? 0 : truth < 0.5 ? 1 : truth < 1.0 ? 2 : 3;
+    e.mae += std::abs(error);
+    e.bias += error;
+    e.band_mae[band] += std::abs(error);
+    ++band_n[band];
     ++n;
   }
-  return n ? sum / n : 0.0;
+  if (n == 0) return e;
+  e.mae /= n;
+  e.bias /= n;
+  e.observed_share = static_cast<double>(n) / static_cast<double>(p.cols());
+  for (int b = 0; b < 4; ++b) e.band_mae[b] = band_n[b] ? e.band_mae[b] / band_n[b] : 0.0;
+  return e;
+}
+
+void print_window_error(const std::string& name, const DistanceField& field, const char* note = "",
+                        const DistanceField* also_observed_by = nullptr) {
+  const WindowError e = window_error(field, also_observed_by);
+  std::printf("  %-18s %.4f m  bias %+.4f  | %.4f %.4f %.4f %.4f | %3.0f %%%s\n", name.c_str(), e.mae, e.bias,
+              e.band_mae[0], e.band_mae[1], e.band_mae[2], e.band_mae[3], 100.0 * e.observed_share, note);
 }
 
 std::map<std::string, double> g_loop_median_ms, g_cpu_median_ms;  // per benchmark name, for the summary
@@ -214,8 +240,15 @@ void print_summary() {
                   get("siren_pointwise"), get("siren_pointwise") / fused, get("voxel_esdf"), get("analytic"));
     }
   }
-  std::printf("\nField MAE within 2 m of surfaces over the planning window (observed points):\n");
-  for (const auto& [name, source] : g_sources) std::printf("  %-16s %.4f m\n", name.c_str(), window_mae(*source->snapshot()));
+  std::printf("\nField error within 2 m of surfaces over the planning window, points the field observed: MAE, mean\n"
+              "signed error, MAE at true distances [0, 0.25) [0.25, 0.5) [0.5, 1) [1, 2) m, share of the points observed\n");
+  for (const auto& [name, source] : g_sources) print_window_error(name, *source->snapshot());
+  if (g_sources.count("siren_voxel_taught")) {
+    const FieldPtr teacher = bench::voxel_teacher()->snapshot();
+    print_window_error("voxel_teacher", *teacher, " (siren_voxel_taught's teacher: 10 cm, free_ray_radius_voxels 1)");
+    print_window_error("siren_voxel_taught", *g_sources["siren_voxel_taught"]->snapshot(), " of the points the teacher observed",
+                       teacher.get());
+  }
 }
 
 }  // namespace

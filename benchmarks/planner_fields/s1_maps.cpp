@@ -85,9 +85,19 @@ ComponentConfig voxel_component(double voxel_size, double free_ray_radius_voxels
                                         {"bounds_max", vec(m.map_box.max)}});
 }
 
-std::shared_ptr<FieldSource> voxel_map(double voxel_size) {
+namespace {
+
+// The voxel teacher carves free space from every ray passing a voxel: the 32-ring scans are too
+// sparse for the default 0.3-voxel radius to observe much free space.
+constexpr double kTeacherVoxel = 0.1, kTeacherFreeRayRadius = 1.0;
+
+}  // namespace
+
+std::shared_ptr<FieldSource> voxel_teacher() { return voxel_map(kTeacherVoxel, kTeacherFreeRayRadius); }
+
+std::shared_ptr<FieldSource> voxel_map(double voxel_size, double free_ray_radius_voxels) {
   const S1Maps& m = s1_maps();
-  const auto source = create_field(with_field(m.pipeline, voxel_component(voxel_size, 0.3)), registry());
+  const auto source = create_field(with_field(m.pipeline, voxel_component(voxel_size, free_ray_radius_voxels)), registry());
   for (const SensorScan& scan : m.scans) source->map_updater()->integrate(scan.cloud, scan.sensor);
   source->map_updater()->wait_until_current();
   return source;
@@ -109,14 +119,12 @@ std::string trained_siren_file(Teacher teacher) {
                                                           {"points_per_ray", std::int64_t{10}},
                                                           {"surface_samples", std::int64_t{800}},
                                                           {"free_samples", std::int64_t{2400}}});
-  // The voxel teacher carves free space from every ray passing a voxel: the 32-ring scans are
-  // too sparse for the default 0.3-voxel radius to observe much free space.
   const ComponentConfig teacher_config =
       teacher == Teacher::kAnalytic
           ? component("analytic_field", {{"world_file", m.scenario_file},
                                          {"bounds_min", vec(m.map_box.min)},
                                          {"bounds_max", vec(m.map_box.max)}})
-          : voxel_component(0.1, 1.0);
+          : voxel_component(kTeacherVoxel, kTeacherFreeRayRadius);
   const auto source = create_field(with_field(m.pipeline, siren, teacher_config), registry());
   const auto begin = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < m.scans.size(); ++i) {

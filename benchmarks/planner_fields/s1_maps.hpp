@@ -40,9 +40,11 @@ PipelineConfig with_field(const PipelineConfig& pipeline, ComponentConfig field,
 /// carved by every ray passing a voxel within `free_ray_radius_voxels`.
 ComponentConfig voxel_component(double voxel_size, double free_ray_radius_voxels);
 
-/// A voxel_esdf_field (`voxel_size` metres, other parameters at their defaults) that has
-/// integrated every scan.
-std::shared_ptr<FieldSource> voxel_map(double voxel_size);
+/// A voxel_esdf_field (voxel_component) that has integrated every scan.
+std::shared_ptr<FieldSource> voxel_map(double voxel_size, double free_ray_radius_voxels = 0.3);
+
+/// The voxel teacher of trained_siren_file(Teacher::kVoxel), on its own.
+std::shared_ptr<FieldSource> voxel_teacher();
 
 enum class Teacher { kAnalytic, kVoxel };
 
