@@ -29,7 +29,7 @@ class AccuracyMode final : public BenchMode {
            std::uint64_t seed, PluginRegistry& registry, RunRecord& record) override {
     const PipelineConfig pipeline = run_pipeline(configuration, scenario, seed);
     const GroundTruthPtr truth = scenario.scenario.truth();
-    const Aabb box = bench::evaluation_box(spec, *truth);
+    const Aabb box = bench::evaluation_box(spec, scenario.scenario);
     const bench::BuiltField* built = nullptr;
     try {
       // The region of interest is the whole box, so that a rolling EDT box serves every point.

@@ -59,7 +59,7 @@ std::string accuracy_tables(const BenchResults& r) {
     md += "## " + scenario.label + " (" + scenario.scenario.name + ")\n\n";
     // Results read back from results.json hold the primitives only: a mesh or OctoMap scenario
     // without a box given has no bounds to print then.
-    const Aabb box = evaluation_box(spec, *scenario.scenario.truth());
+    const Aabb box = evaluation_box(spec, scenario.scenario);
     double grid_points = kNan, in_range = kNan;
     for (const RunRecord& row : r.rows) {
       if (row.scenario != scenario.label || !std::isfinite(metric(row, "accuracy_grid_points"))) continue;

@@ -194,9 +194,19 @@ void read_accuracy(const YAML::Node& node, const std::string& file, BenchSpec& s
                 spec.mode + "'");
   }
   yaml::require_map(node, file, "accuracy");
-  yaml::reject_unknown_keys(node, {"resolution", "range", "box_min", "box_max"}, file, "accuracy");
+  yaml::reject_unknown_keys(node, {"resolution", "range", "box_min", "box_max", "window"}, file, "accuracy");
   read_positive(node, "resolution", file, "accuracy", spec.accuracy_resolution);
   read_positive(node, "range", file, "accuracy", spec.accuracy_range);
+  if (const YAML::Node window = node["window"]) {
+    if (node["box_min"] || node["box_max"]) {
+      throw Error(yaml::where(file, window) + ": 'accuracy' takes a 'window' round the start or a box ('box_min', 'box_max'), not both");
+    }
+    spec.accuracy_window = yaml::read_vec3(window, file, "accuracy.window");
+    if (!(spec.accuracy_window.array() > 0.0).all()) {
+      throw Error(yaml::where(file, window) + ": 'accuracy.window' must be positive on every axis (metres)");
+    }
+    return;
+  }
   if (!node["box_min"] != !node["box_max"]) {
     throw Error(yaml::where(file, node) + ": 'accuracy' needs both 'box_min' and 'box_max', or neither (the ground truth's bounds)");
   }
@@ -212,7 +222,7 @@ void read_accuracy(const YAML::Node& node, const std::string& file, BenchSpec& s
 // one without a box an error now rather than a row without points.
 void check_accuracy_grids(const YAML::Node& where, const std::string& file, const BenchSpec& spec) {
   for (const BenchScenario& scenario : spec.scenarios) {
-    const Aabb box = bench::evaluation_box(spec, *scenario.scenario.truth());
+    const Aabb box = bench::evaluation_box(spec, scenario.scenario);
     if (box.empty()) {
       throw Error(yaml::where(file, where) + ": scenario '" + scenario.label +
                   "': its ground truth is empty (no bounds to measure in); give 'accuracy.box_min' and 'accuracy.box_max'");

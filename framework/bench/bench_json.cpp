@@ -80,7 +80,8 @@ json results_to_json(const BenchResults& r) {
   }
   bench["accuracy"] = {{"resolution", s.accuracy_resolution}, {"range", s.accuracy_range},
                        {"box_min", s.accuracy_box.empty() ? json(nullptr) : vec(s.accuracy_box.min)},
-                       {"box_max", s.accuracy_box.empty() ? json(nullptr) : vec(s.accuracy_box.max)}};
+                       {"box_max", s.accuracy_box.empty() ? json(nullptr) : vec(s.accuracy_box.max)},
+                       {"window", s.accuracy_window.isZero() ? json(nullptr) : vec(s.accuracy_window)}};
   bench["configurations"] = configurations;
   json scenarios = json::array();
   for (const BenchScenario& sc : s.scenarios) {
@@ -149,6 +150,7 @@ BenchResults results_from_json(const json& j, const std::string& origin) {
       s.accuracy_resolution = a.at("resolution");
       s.accuracy_range = a.at("range");
       if (!a.at("box_min").is_null()) s.accuracy_box = {vec(a.at("box_min")), vec(a.at("box_max"))};
+      if (a.contains("window") && !a.at("window").is_null()) s.accuracy_window = vec(a.at("window"));
     }
     for (const json& c : b.at("configurations")) {
       BenchConfiguration config;

@@ -91,8 +91,9 @@ std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector
   return swept;
 }
 
-Aabb evaluation_box(const BenchSpec& spec, const GroundTruth& truth) {
-  return spec.accuracy_box.empty() ? truth.bounds() : spec.accuracy_box;
+Aabb evaluation_box(const BenchSpec& spec, const Scenario& scenario) {
+  if (!spec.accuracy_window.isZero()) return Aabb::from_centre(scenario.start, spec.accuracy_window);
+  return spec.accuracy_box.empty() ? scenario.truth()->bounds() : spec.accuracy_box;
 }
 
 FieldAccuracy measure_field_accuracy(const DistanceField& field, const GroundTruth& truth, const EvaluationGrid& grid,

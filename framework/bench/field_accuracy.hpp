@@ -41,8 +41,9 @@ EvaluationGrid evaluation_grid(const Aabb& box, double resolution);
 /// scan's cloud). Sampled every half voxel along each ray. The same for every field built from
 /// those scans, so errors over it compare fields on the same points.
 std::vector<bool> ray_swept_points(const EvaluationGrid& grid, const std::vector<SensorScan>& scans);
-/// spec.accuracy_box, else the ground truth's bounds.
-Aabb evaluation_box(const BenchSpec& spec, const GroundTruth& truth);
+/// The window of spec.accuracy_window centred on the scenario's start, else spec.accuracy_box,
+/// else the ground truth's bounds.
+Aabb evaluation_box(const BenchSpec& spec, const Scenario& scenario);
 
 /// Errors (field - truth) of one mask of grid points.
 struct ErrorStats {

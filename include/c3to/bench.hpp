@@ -16,9 +16,11 @@
 //            nearer_goal_attempts: 3, detour_to_via_when_stuck: 2, global_replan_when_stuck: 4,
 //            teacher_guard: true}    # FlightOptions' defaults and ranges (flight_option_table())
 //   accuracy: {resolution: 0.05, range: 1.8,                   # accuracy mode only
-//              box_min: [x, y, z], box_max: [x, y, z]}
+//              box_min: [x, y, z], box_max: [x, y, z]}  # or window: [x, y, z]
 //                                       # the field is queried at the voxel centres of box_min..
-//                                       # box_max (default: the ground truth's bounds) spaced by
+//                                       # box_max (default: the ground truth's bounds; window: a
+//                                       # box of that size centred on each scenario's start, the
+//                                       # local planner's window at the first plan) spaced by
 //                                       # resolution (metres, default 0.05); a point counts where
 //                                       # the field reports it observed and its true distance is
 //                                       # in [0, range) (metres, default 1.8; Voxblox's
@@ -166,6 +168,7 @@ struct BenchSpec {
   double accuracy_resolution = 0.05;  ///< metres between the evaluation grid's points
   double accuracy_range = 1.8;        ///< metres: points whose true distance is in [0, range) count
   Aabb accuracy_box;                  ///< the evaluation box; empty: the ground truth's bounds
+  Vec3 accuracy_window = Vec3::Zero();  ///< metres; non-zero: the box of this size centred on the start
   std::vector<std::string> axis_names;        ///< union of the grid axes, in first-seen order
   std::vector<BenchConfiguration> configurations;
   std::vector<BenchScenario> scenarios;

@@ -537,6 +537,20 @@ TEST(BenchAccuracyBox, AGivenBoxIsTheGrid) {
   EXPECT_LT(exact["accuracy_max_m"].get<double>(), 1e-6);
 }
 
+// A window is a box of its size centred on each scenario's start (the sim world's: -3, -1.5, 1.5).
+TEST(BenchAccuracyBox, AWindowIsCentredOnTheStart) {
+  const std::string file = bench_variant("accuracy_window.yaml", "accuracy: {resolution: 0.2, range: 1.8}",
+                                         "accuracy: {resolution: 0.25, range: 1.8, window: [2, 2, 3]}", kAccuracy);
+  const fs::path dir = fresh_dir("accuracy_window");
+  const auto outcome = c3to_cli::run("bench " + file + " --no-plots --run 0 --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json exact = read_json(dir / "results.json")["rows"][0]["metrics"];
+  EXPECT_EQ(exact["accuracy_grid_points"].get<double>(), (2.0 / 0.25) * (2.0 / 0.25) * (3.0 / 0.25));
+  EXPECT_GT(exact["accuracy_points"].get<double>(), 0.0);
+  EXPECT_LT(exact["accuracy_max_m"].get<double>(), 1e-6);
+  EXPECT_NE(read_text(dir / "summary.md").find("(-4, -2.5, 0) .. (-2, -0.5, 3) m"), std::string::npos) << "the window";
+}
+
 TEST(BenchAccuracyErrors, BadAccuracyKeysAndValuesNameFileLineAndKey) {
   const std::string block = "accuracy: {resolution: 0.2, range: 1.8}";
   const BadEdit cases[] = {
@@ -547,6 +561,8 @@ TEST(BenchAccuracyErrors, BadAccuracyKeysAndValuesNameFileLineAndKey) {
       {"range: 1.8", "range: 1.8, box_min: [0, 0, 0], box_max: [1, 1, 0]", "'accuracy.box_max' must exceed"},
       {"resolution: 0.2", "resolution: 0.001", "give 'accuracy.box_min' and 'accuracy.box_max' or a coarser"},
       {"mode: accuracy", "mode: plan", "'accuracy' configures mode: accuracy"},
+      {"range: 1.8", "range: 1.8, window: [2, 2, 2], box_min: [0, 0, 0], box_max: [1, 1, 1]", "a 'window' round the start or a box"},
+      {"range: 1.8", "range: 1.8, window: [2, 0, 2]", "'accuracy.window' must be positive on every axis"},
   };
   // Every error is reported in the accuracy block (in a plan bench, at the block it should not have).
   const std::string text = read_text(kAccuracy);
