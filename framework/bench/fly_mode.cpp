@@ -70,6 +70,8 @@ class FlyMode final : public BenchMode {
     m["teacher_vetoes"] = f.teacher_vetoes;
     m["teacher_passes"] = f.teacher_passes;
     m["survey_scans"] = f.survey_scans;
+    // The planning field's worst reading beyond the truth along any plan (> 0: the unsafe direction).
+    m["field_overestimate_max_m"] = f.field_overestimate_max_m;
     if (!f.samples.empty()) {
       const Vec3 goal = scenario.scenario.path.waypoints.empty() ? f.samples.back().state.position
                                                                  : scenario.scenario.path.waypoints.back();

@@ -21,7 +21,7 @@ const std::vector<std::string>& bench_metric_names() {
       "accuracy_strict_rmse_m", "accuracy_strict_bias_m", "accuracy_strict_p95_m", "accuracy_strict_max_m",
       "accuracy_swept_points", "accuracy_swept_mae_m", "accuracy_swept_rmse_m", "accuracy_swept_bias_m",
       "accuracy_swept_p95_m", "accuracy_swept_max_m", "nearer_goal_plans", "stuck_global_replans",
-      "teacher_vetoes", "teacher_passes"};
+      "teacher_vetoes", "teacher_passes", "field_overestimate_max_m"};
   return names;
 }
 

@@ -284,6 +284,8 @@ TEST(BenchCliFly, OneClosedLoopFlightPerRunOnFixedAndGeneratedScenarios) {
   EXPECT_GT(s1["metrics"]["path_length_m"].get<double>(), 9.0);
   EXPECT_LT(s1["metrics"]["goal_error_m"].get<double>(), 0.3);
   EXPECT_GT(s1["metrics"]["gt_min_clearance_m"].get<double>(), 0.3);
+  // The exact field plans on the truth: it never reads an obstacle farther than it is.
+  EXPECT_LT(s1["metrics"]["field_overestimate_max_m"].get<double>(), 1e-6);
   // The forest's two seeds are one table, their runs pooled, their statuses counted.
   const std::string summary = read_text(dir / "summary.md");
   EXPECT_NE(summary.find("## forest ("), std::string::npos) << summary;
