@@ -1,7 +1,9 @@
 # The SIREN taught by a voxel ESDF against its teacher and the exact distance, in the local
 # planner's window at the first plan (6 x 6 x 3.2 m round the start): S1 and S2 mapped from the
-# same 5 simulated LiDAR scans along the first metres (plan mode's 32-ring LiDAR), every field
-# queried at the voxel centres of a 5 cm grid of the window.
+# same 5 simulated LiDAR scans along the first metres, five generated indoor floors from scans
+# on their path's waypoints every metre up to 4 m (plan mode's 32-ring LiDAR), every field
+# queried at the voxel centres of a 5 cm grid of the window. No field is given bounds: each
+# takes its extent from what it observed, as in flight.
 #   c3to bench examples/bench/siren_window_accuracy.yaml --out out/siren_window_accuracy
 # Compare on the "swept" mask (the points a mapping ray passed, the same for every field): the
 # SIREN counts its whole box of hits and sensor positions as observed, the voxel map only the
@@ -10,7 +12,7 @@
 name: siren_window_accuracy
 description: >-
   The voxel-taught SIREN (the paper's 4 x 256 and the flight pipeline's 3 x 128) against its 10 cm
-  voxel teacher and the exact field in the planning window of S1 and S2.
+  voxel teacher and the exact field in the planning window of S1, S2 and five indoor floors.
 mode: accuracy
 accuracy: {resolution: 0.05, range: 2.0, window: [6.0, 6.0, 3.2]}
 pipelines:
@@ -21,8 +23,7 @@ pipelines:
     set:
       field:
         plugin: voxel_esdf_field
-        params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,
-                 bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
+        params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0}
   - base: ../pipelines/ceres.yaml
     label: siren 4 x 256 (voxel teacher)
     set:
@@ -30,12 +31,10 @@ pipelines:
       # samples per step.
       field:
         plugin: siren_field
-        params: {bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5], max_range: 15.0, rays: 150,
-                 points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1}
+        params: {max_range: 15.0, rays: 150, points_per_ray: 10, surface_samples: 800, free_samples: 2400, threads: 1}
         teacher:
           plugin: voxel_esdf_field
-          params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0,
-                   bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
+          params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0}
   - base: ../pipelines/ceres.yaml
     label: siren 3 x 128 (flight preset, voxel teacher)
     set:
@@ -44,11 +43,10 @@ pipelines:
         plugin: siren_field
         params: {hidden_layers: 3, hidden_width: 128, epochs_initial: 250, initial_updates: 6, learning_rate: 4.0e-4,
                  recent_surface_fraction: 0.5, rays: 150, points_per_ray: 10, surface_samples: 800, free_samples: 800,
-                 max_range: 10.0, threads: 1, bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
+                 max_range: 10.0, threads: 1}
         teacher:
           plugin: voxel_esdf_field
-          params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 10.0,
-                   bounds_min: [-3.0, -4.5, -0.5], bounds_max: [13.0, 4.5, 4.5]}
+          params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 10.0}
 scenarios:
   - file: ../scenarios/s1_corridor_one_obstacle.yaml
     label: S1
@@ -56,3 +54,7 @@ scenarios:
   - file: ../scenarios/s2_corridor_obstacles.yaml
     label: S2
     scans: [[-1.0, 0.0, 1.5], [0.0, 0.0, 1.5], [1.2, -1.0, 1.5], [2.5, -0.9, 1.5], [4.0, 0.0, 1.5]]
+  - file: ../scenarios/indoor.yaml
+    label: indoor
+    seeds: [1, 2, 3, 4, 5]
+    scans: {path_spacing: 1.0, path_length: 4.0}

@@ -115,6 +115,37 @@ BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, con
   return s;
 }
 
+// `scans: {path_spacing: s, path_length: L}`: the global path's waypoints within L metres of
+// path from its first, the first and then each one at least s metres of path after the last taken
+// (the prior survey's rule), so that a generated scenario is scanned along its own path.
+std::vector<Vec3> scans_along_path(const YAML::Node& node, const std::string& file, const std::string& context,
+                                   const BenchScenario& s) {
+  yaml::reject_unknown_keys(node, {"path_spacing", "path_length"}, file, context);
+  double spacing = 0.0, length = 0.0;
+  for (const auto& [key, value] : {std::pair<const char*, double*>{"path_spacing", &spacing}, {"path_length", &length}}) {
+    const YAML::Node v = yaml::child(node, key, file, context, true);
+    *value = yaml::read_double(v, file, context + "." + key);
+    if (!(*value > 0.0)) throw Error(yaml::where(file, v) + ": '" + context + "." + key + "' must be > 0 (metres)");
+  }
+  const std::vector<Vec3>& path = s.scenario.path.waypoints;
+  if (path.empty()) {
+    throw Error(yaml::where(file, node) + ": '" + context + "' scans along the global path, and scenario '" + s.label +
+                "' has none (goal only)");
+  }
+  std::vector<Vec3> scans = {path.front()};
+  double along = 0.0, since = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double step = (path[i] - path[i - 1]).norm();
+    along += step;
+    since += step;
+    if (along > length) break;
+    if (since < spacing) continue;
+    scans.push_back(path[i]);
+    since = 0.0;
+  }
+  return scans;
+}
+
 void read_scenarios(const YAML::Node& list, const std::string& file, const fs::path& dir, BenchSpec& spec) {
   if (!list.IsSequence() || list.size() == 0) {
     throw Error(yaml::where(file, list) + ": 'scenarios' must be a non-empty list of scenario entries");
@@ -158,8 +189,13 @@ void read_scenarios(const YAML::Node& list, const std::string& file, const fs::p
       throw Error(yaml::where(file, file_node) + ": " + context + ": " + what);
     }
     for (BenchScenario& s : family) {
-      if (const YAML::Node scans = entry["scans"]) {
-        if (!scans.IsSequence()) throw Error(yaml::where(file, scans) + ": '" + context + ".scans' must be a list of positions [x, y, z]");
+      if (const YAML::Node scans = entry["scans"]; scans && scans.IsMap()) {
+        s.scans = scans_along_path(scans, file, context + ".scans", s);
+      } else if (scans) {
+        if (!scans.IsSequence()) {
+          throw Error(yaml::where(file, scans) + ": '" + context +
+                      ".scans' must be a list of positions [x, y, z] or {path_spacing: m, path_length: m}");
+        }
         for (std::size_t k = 0; k < scans.size(); ++k) {
           s.scans.push_back(yaml::read_vec3(scans[k], file, context + ".scans[" + std::to_string(k) + "]"));
         }

@@ -63,7 +63,10 @@
 //                                       # generator seed, labelled "<label> seed=N"
 //       scans: [[x, y, z], ...]         # sensor positions whose simulated LiDAR scans build the
 //                                       # map of fields with a MapUpdater (default: the start;
-//                                       # plan and accuracy modes)
+//                                       # plan and accuracy modes), or
+//       scans: {path_spacing: 1.0, path_length: 4.0}  # the global path's waypoints within
+//                                       # path_length m of path, one every path_spacing m (the
+//                                       # first included): each generated seed along its own path
 //       lidar: {channels: 32, horizontal_samples: 720, vertical_fov_min_deg: -45,
 //               vertical_fov_max_deg: 30, max_range: 20, range_noise_stddev: 0}
 //                                       # the defaults shown are plan mode's; in fly mode the keys

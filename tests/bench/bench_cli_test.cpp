@@ -553,6 +553,18 @@ TEST(BenchAccuracyBox, AWindowIsCentredOnTheStart) {
   EXPECT_NE(read_text(dir / "summary.md").find("(-4, -2.5, 0) .. (-2, -0.5, 3) m"), std::string::npos) << "the window";
 }
 
+// Scans along the global path: its waypoints within path_length of path, one every path_spacing
+// (the sim world's path: 3.35 m to its second waypoint, 5.9 m to its third).
+TEST(BenchAccuracyBox, ScansAlongThePathTakeItsWaypointsEverySpacingUpToTheLength) {
+  const std::string file = bench_variant("accuracy_path_scans.yaml", "scans: [[-3.0, -1.5, 1.5], [2.5, -2.5, 1.0]]",
+                                         "scans: {path_spacing: 2.0, path_length: 4.0}", kAccuracy);
+  const fs::path dir = fresh_dir("accuracy_path_scans");
+  const auto outcome = c3to_cli::run("bench " + file + " --no-plots --run 0 --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const json scans = read_json(dir / "results.json")["bench"]["scenarios"][0]["scans"];
+  EXPECT_EQ(scans, json::parse("[[-3.0, -1.5, 1.5], [0.0, -3.0, 1.5]]")) << scans;
+}
+
 TEST(BenchAccuracyErrors, BadAccuracyKeysAndValuesNameFileLineAndKey) {
   const std::string block = "accuracy: {resolution: 0.2, range: 1.8}";
   const BadEdit cases[] = {
@@ -570,6 +582,13 @@ TEST(BenchAccuracyErrors, BadAccuracyKeysAndValuesNameFileLineAndKey) {
   const std::string text = read_text(kAccuracy);
   const std::string line = std::to_string(std::count(text.begin(), text.begin() + text.find(block), '\n') + 1);
   for (const BadEdit& edit : cases) expect_refused(edit, kAccuracy, line + ":");
+  const char* const scans = "scans: [[-3.0, -1.5, 1.5], [2.5, -2.5, 1.0]]";
+  const BadEdit scan_cases[] = {
+      {scans, "scans: {path_spacing: 0, path_length: 4}", "'scenarios[0].scans.path_spacing' must be > 0"},
+      {scans, "scans: {path_spacing: 1}", "path_length"},
+      {scans, "scans: {path_spacing: 1, path_length: 4, every: 2}", "every"},
+  };
+  for (const BadEdit& edit : scan_cases) expect_refused(edit, kAccuracy);
 }
 
 }  // namespace
