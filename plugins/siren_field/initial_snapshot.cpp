@@ -33,7 +33,8 @@ SnapshotContent initial_snapshot(const SirenFieldConfig& config) {
     // Without bounds the box is empty until the first round sets it from the observed space (every
     // query reads outside until then) and the normalisation stays the unit box's.
     if (config.bounds_given()) {
-      normalise_to_box(w, bounds.min, bounds.max);
+      const Aabb norm = config.normalisation_box(bounds);
+      normalise_to_box(w, norm.min, norm.max);
     } else {
       bounds = Aabb{};
     }

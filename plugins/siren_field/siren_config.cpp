@@ -23,6 +23,11 @@ const OptionTable<SirenFieldConfig>& siren_options() {
           "on every side; when later scans pass a face, that face moves this far beyond them, absorbed into the first "
           "layer so the network's function stays")
         .min(0.01);
+    t.add("input_half_size", &C::input_half_size, "m",
+          "input normalisation: 0, the box's half extent per axis maps to 1 (the box to [-1, 1]^3); > 0, this many "
+          "metres map to 1 on every axis (centred on the box), so that the network's spatial frequencies stay as the map "
+          "grows")
+        .min(0.0);
     t.add("hidden_layers", &C::hidden_layers, "", "sine layers of a new network").range(1, 16);
     t.add("hidden_width", &C::hidden_width, "", "neurons per sine layer of a new network").range(1, 4096);
     t.add("omega0_first", &C::omega0_first, "", "frequency factor of the first sine layer (on inputs normalised to [-1, 1])").min(1e-3);
@@ -64,6 +69,13 @@ const OptionTable<SirenFieldConfig>& siren_options() {
     t.add("surface_noise", nested(&C::teacher_samples, &TeacherSampleOptions::surface_noise), "m",
           "standard deviation of the jitter of near-surface samples")
         .min(0.0);
+    t.add("window_free_fraction", nested(&C::teacher_samples, &TeacherSampleOptions::window_free_fraction), "",
+          "share of the teacher's free-space samples drawn in the window round the round's sensor positions (their box "
+          "grown by window_half_size) rather than over the whole observed box: where the local planner queries")
+        .range(0.0, 1.0);
+    t.add("window_half_size", nested(&C::teacher_samples, &TeacherSampleOptions::window_half_size), "m",
+          "half size of that window beyond the sensor positions")
+        .min(0.01);
     t.add("max_range", &C::max_range, "m", "cloud points farther than this from the sensor are rejected").min(0.0);
     t.add("surface_memory", &C::surface_memory, "", "cloud points kept for near-surface sampling (reservoir)").range(1, 100000000);
     t.add("recent_surface_fraction", &C::recent_surface_fraction, "",

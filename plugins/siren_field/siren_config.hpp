@@ -32,6 +32,15 @@ struct SirenFieldConfig {
   /// Without bounds, a new network's box is the observed box grown by this (m, >= 0.01), and
   /// grows with it (network_box.hpp).
   double bounds_margin = 1.0;
+  /// The inputs' normalisation: 0, each axis's half extent of the box maps to 1 (the box to
+  /// [-1, 1]^3); > 0 (m), this many metres map to 1 on every axis, centred on the box, so that
+  /// the network's spatial frequencies do not change with the size of the map.
+  double input_half_size = 0.0;
+  /// The box whose normalisation the inputs take (normalise_to_box): `box` itself, or the cube of
+  /// half size input_half_size centred on it.
+  Aabb normalisation_box(const Aabb& box) const {
+    return input_half_size > 0.0 ? Aabb::from_centre(box.centre(), Vec3::Constant(2.0 * input_half_size)) : box;
+  }
   int hidden_layers = 4;       ///< sine layers of a new network, in [1, 16]
   int hidden_width = 256;      ///< neurons per sine layer, in [1, 4096]
   float omega0_first = 30.0f;  ///< frequency factor of the first sine layer, >= 1e-3

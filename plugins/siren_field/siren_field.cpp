@@ -168,7 +168,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
       // An untrained network without bounds: its initialisation's frequencies are meant for
       // inputs normalised to its box, so it takes the first box as its normalisation outright.
       if (grows_ && rounds_ == 0) {
-        normalise_to_box(start, box.min, box.max);
+        const Aabb norm = config_.normalisation_box(box);
+        normalise_to_box(start, norm.min, norm.max);
         trainer_box_ = box;
       }
       if (config_.trainer == TrainerKind::kFused) {
@@ -179,7 +180,8 @@ class SirenFieldSource final : public FieldSource, public MapUpdater {
     }
     // A trained network whose box grew: the same function, the normalisation of the new box.
     if (trainer_box_.min != box.min || trainer_box_.max != box.max) {
-      trainer_->renormalise_to_box(box.min, box.max);
+      const Aabb norm = config_.normalisation_box(box);
+      trainer_->renormalise_to_box(norm.min, norm.max);
       trainer_box_ = box;
     }
     return *trainer_;

@@ -47,6 +47,11 @@ struct TeacherSampleOptions {
   int surface_samples = 4000;   ///< cloud points jittered by surface_noise
   int free_samples = 12000;     ///< uniform over the observed region
   double surface_noise = 0.1;   ///< standard deviation (metres) of the jitter
+  /// Share of free_samples drawn in the window round the round's sensor positions (their box
+  /// grown by window_half_size on every side) instead of over the whole observed region: where
+  /// the planner's local window queries the field.
+  double window_free_fraction = 0.0;
+  double window_half_size = 3.0;  ///< metres
 };
 
 /// Appends exact samples from `teacher` (points it reports as observed): near-surface points

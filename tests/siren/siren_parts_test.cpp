@@ -135,6 +135,38 @@ TEST(SampleSource, RaySamplesAndTeacherSamplesInTheObservedRegion) {
   EXPECT_EQ(source.draw(nullptr).size(), 100);
 }
 
+// window_free_fraction draws that share of the free samples round the round's sensor positions:
+// an observed box 20 m long from an earlier scan, a round whose sensor stands at its one end.
+TEST(SampleSource, WindowFreeSamplesLieRoundTheRoundsSensors) {
+  RaySampleOptions rays;
+  rays.rays = 1;
+  rays.points_per_ray = 1;
+  const PlaneTeacher plane;
+  const Scan far = scan_of({{20.0, 3.0, 0.0}, {20.0, -3.0, 3.0}}, {19.0, 0.0, 1.5});
+  const Scan near = scan_of({{1.0, 1.0, 0.0}, {1.0, -1.0, 2.0}}, {0.0, 0.0, 1.5});
+  const c3to::Aabb window{c3to::Vec3(-1.0, -1.0, 0.5), c3to::Vec3(1.0, 1.0, 2.5)};  // the sensor +- 1 m
+  auto in_window = [&](double fraction) {
+    TeacherSampleOptions teacher;
+    teacher.surface_samples = 0;
+    teacher.free_samples = 300;
+    teacher.window_free_fraction = fraction;
+    teacher.window_half_size = 1.0;
+    SampleSource source(rays, teacher, 1000, 0.0, 3);
+    source.add_scan(far);
+    source.add_scan(near);
+    source.begin_round({near});
+    const TrainingSet set = source.draw(&plane);
+    EXPECT_GE(set.exact_points.cols(), 300);
+    int inside = 0;
+    for (Eigen::Index i = 0; i < set.exact_points.cols(); ++i) inside += window.contains(set.exact_points.col(i).cast<double>());
+    return inside;
+  };
+  EXPECT_GE(in_window(1.0), 300);
+  const int uniform = in_window(0.0);  // 2 x 2 x 2 m of a 21 x 6 x 3 m box: about 13 of 300
+  EXPECT_LT(uniform, 40);
+  EXPECT_GE(in_window(0.5), 150);
+}
+
 TEST(TrainingWorker, RoundsSeeEveryScanAndAFailureIsReportedOnceWithItsCause) {
   std::atomic<int> scans_seen{0}, rounds{0};
   std::string failure_seen;  // written on the worker thread, read after wait_until_current()
