@@ -8,7 +8,9 @@
 # Compare on the "swept" mask (the points a mapping ray passed, the same for every field): the
 # SIREN counts its whole box of hits and sensor positions as observed, the voxel map only the
 # voxels its rays reached, so the "observed" rows cover different points (docs/bench.md).
-# Training is deterministic (threads: 1, one seed).
+# Training is deterministic (threads: 1, one seed). The variants try what the defaults leave out:
+# teacher samples in the window round the latest sensor positions (window_free_fraction), inputs
+# normalised by a fixed 8 m (input_half_size) and a larger budget per scan.
 name: siren_window_accuracy
 description: >-
   The voxel-taught SIREN (the paper's 4 x 256 and the flight pipeline's 3 x 128) against its 10 cm
@@ -35,6 +37,15 @@ pipelines:
         teacher:
           plugin: voxel_esdf_field
           params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 20.0}
+    variants:
+      - {label: "defaults"}
+      # Half the free samples in the window round the round's sensors (where the planner queries).
+      - {label: "window samples", set: {field.params.window_free_fraction: 0.5}}
+      # And the inputs normalised by 8 m, not by the box that the 15 m range makes ~35 m long.
+      - {label: "window samples, 8 m inputs", set: {field.params.window_free_fraction: 0.5, field.params.input_half_size: 8.0}}
+      # And three times the steps per scan.
+      - {label: "window samples, 8 m inputs, 150 steps", set: {field.params.window_free_fraction: 0.5,
+                                                              field.params.input_half_size: 8.0, field.params.epochs_initial: 150}}
   - base: ../pipelines/ceres.yaml
     label: siren 3 x 128 (flight preset, voxel teacher)
     set:
@@ -47,6 +58,9 @@ pipelines:
         teacher:
           plugin: voxel_esdf_field
           params: {voxel_size: 0.1, free_ray_radius_voxels: 1.0, max_range: 10.0}
+    variants:
+      - {label: "defaults"}
+      - {label: "window samples, 8 m inputs", set: {field.params.window_free_fraction: 0.5, field.params.input_half_size: 8.0}}
 scenarios:
   - file: ../scenarios/s1_corridor_one_obstacle.yaml
     label: S1
