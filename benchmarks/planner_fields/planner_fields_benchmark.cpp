@@ -22,7 +22,8 @@
 // main_iterations per plan; for the other evaluations of siren_fused's network (AVX2, bf16,
 // autograd, pointwise) also how far their plan lies from siren_fused's: deviation_from_fp32_m at
 // the same fractions of the two durations (401 samples each), path_distance_from_fp32_m as the
-// Hausdorff distance between the two sampled paths (each sample to the other's polyline). A summary with the speed-ups of the fused path follows the table.
+// Hausdorff distance between the two sampled paths (each sample to the other's polyline). A
+// summary with the speed-ups of the fused path follows the table.
 
 #include "s1_maps.hpp"
 

@@ -117,7 +117,8 @@ BenchScenario generated_scenario(const YAML::Node& root, std::uint64_t seed, con
 
 // `scans: {path_spacing: s, path_length: L}`: the global path's waypoints within L metres of
 // path from its first, the first and then each one at least s metres of path after the last taken
-// (the prior survey's rule), so that a generated scenario is scanned along its own path.
+// (as the prior survey picks them, except that the survey also takes the path's last waypoint),
+// so that a generated scenario is scanned along its own path.
 std::vector<Vec3> scans_along_path(const YAML::Node& node, const std::string& file, const std::string& context,
                                    const BenchScenario& s) {
   yaml::reject_unknown_keys(node, {"path_spacing", "path_length"}, file, context);

@@ -31,6 +31,6 @@ struct Avx2 {
 
 }  // namespace
 
-const SimdKernels kAvx2Kernels = kernel_table<Avx2>("AVX2");
+const SimdKernels kAvx2Kernels = kernel_table<Avx2>("AVX2", &kAvx2Kernels);
 
 }  // namespace c3to::siren

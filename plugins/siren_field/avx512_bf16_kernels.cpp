@@ -70,6 +70,6 @@ struct Bf16Pairs {
 
 }  // namespace
 
-const SimdKernels kAvx512Bf16Kernels = kernel_table<Avx512, Bf16Pairs>("AVX-512 bf16");
+const SimdKernels kAvx512Bf16Kernels = kernel_table<Avx512, Bf16Pairs>("AVX-512 bf16", &kAvx512Kernels);
 
 }  // namespace c3to::siren

@@ -6,6 +6,6 @@
 
 namespace c3to::siren {
 
-const SimdKernels kAvx512Kernels = kernel_table<Avx512>("AVX-512");
+const SimdKernels kAvx512Kernels = kernel_table<Avx512>("AVX-512", &kAvx512Kernels);
 
 }  // namespace c3to::siren

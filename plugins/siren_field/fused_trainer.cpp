@@ -35,8 +35,9 @@ FusedTrainer::FusedTrainer(const SirenWeights& initial, const TrainingOptions& o
   const std::string shapes = w_.check_shapes();
   if (!shapes.empty()) throw Error("siren_field: invalid SIREN weights: " + shapes);
   // The trainer takes only the sines from the table (its products are the BLAS's, in float):
-  // bf16 queries train with the float AVX-512 sines, and say so.
-  simd_ = select_kernels(kernel == FusedKernel::kAvx512Bf16 ? FusedKernel::kAvx512 : kernel);
+  // bf16 queries train with the float kernels' sines, and say so.
+  simd_ = select_kernels(kernel);
+  if (simd_) simd_ = simd_->float_kernels;
   chunk_ = options.chunk_samples > 0 ? options.chunk_samples : kDefaultChunk;
   dims_.push_back(3);
   for (std::size_t k = 0; k < w_.weights.size(); ++k) {

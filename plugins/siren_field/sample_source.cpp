@@ -45,29 +45,26 @@ TrainingSet SampleSource::draw(const DistanceField* teacher) {
   Aabb region = observed_;
   const Aabb tb = teacher->bounds();
   if (!tb.empty()) region = Aabb{region.min.cwiseMax(tb.min), region.max.cwiseMin(tb.max)};
+  // The focused draws take their samples from the whole region's share.
   TeacherSampleOptions all = teacher_;
+  auto focused = [&](const Aabb& where, const std::vector<Vec3>& around, int surface, int free) {
+    TeacherSampleOptions focus = teacher_;
+    focus.surface_samples = surface;
+    focus.free_samples = free;
+    add_teacher_samples(*teacher, where, around, focus, rng_, set);
+    all.surface_samples -= surface;
+    all.free_samples -= free;
+  };
   const int in_window = static_cast<int>(std::lround(teacher_.window_free_fraction * teacher_.free_samples));
   if (in_window > 0 && !round_origins_.empty()) {
     Aabb window;
     for (const Vec3& o : round_origins_) window.extend(o);
     const Vec3 grow = Vec3::Constant(teacher_.window_half_size);
     window = Aabb{(window.min - grow).cwiseMax(region.min), (window.max + grow).cwiseMin(region.max)};
-    if (!window.empty()) {
-      TeacherSampleOptions focus = teacher_;
-      focus.surface_samples = 0;
-      focus.free_samples = in_window;
-      add_teacher_samples(*teacher, window, {}, focus, rng_, set);
-      all.free_samples -= in_window;
-    }
+    if (!window.empty()) focused(window, {}, 0, in_window);
   }
   const int recent = static_cast<int>(std::lround(recent_fraction_ * teacher_.surface_samples));
-  if (recent > 0 && !round_hits_.empty()) {
-    TeacherSampleOptions focus = teacher_;
-    focus.surface_samples = recent;
-    focus.free_samples = 0;
-    add_teacher_samples(*teacher, region, round_hits_, focus, rng_, set);
-    all.surface_samples -= recent;
-  }
+  if (recent > 0 && !round_hits_.empty()) focused(region, round_hits_, recent, 0);
   add_teacher_samples(*teacher, region, surface_, all, rng_, set);
   return set;
 }

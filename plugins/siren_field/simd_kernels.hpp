@@ -29,6 +29,10 @@ struct SimdKernels {
   /// The sine layer of m x n pre-activations z (column-major): x = omega * (z + bias) per column,
   /// h = sin(x) written over z, and, when `slope` is non-null, slope = omega * cos(x).
   void (*sine_layer)(float* z, const float* bias, float omega, int m, int n, float* slope);
+
+  /// The float kernels of the same registers: this table itself, or AVX-512's for the bf16 one
+  /// (for the layer on the coordinates, and for the fused trainer, which takes only the sines).
+  const SimdKernels* float_kernels;
 };
 
 /// True when the CPU runs AVX2 and FMA (AVX-512F; AVX-512F and AVX512_BF16) instructions

@@ -130,9 +130,9 @@ void sine_layer(float* z, const float* bias, float omega, int m, int n, float* s
 }
 
 template <class V, class M = FloatProducts<V>>
-constexpr SimdKernels kernel_table(const char* name) {
-  return SimdKernels{name,           V::kWidth,          M::kMaxColumns, &packed_floats<M>,
-                     &pack<V, M>,    &product<V, M>,     &sine_layer<V>};
+constexpr SimdKernels kernel_table(const char* name, const SimdKernels* float_kernels) {
+  return SimdKernels{name,        V::kWidth,      M::kMaxColumns, &packed_floats<M>, &pack<V, M>,
+                     &product<V, M>, &sine_layer<V>, float_kernels};
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ FusedSiren::FusedSiren(SirenWeights weights, FusedKernel kernel) : w_(std::move(
   for (const auto& m : w_.weights) {
     // The first layer's inputs are the coordinates: in bfloat16 they would step by 2^-8 of the
     // box's half size (3 cm in a 16 m box), so that layer keeps float products (3 columns: cheap).
-    const SimdKernels* simd = products_.empty() && simd_ == &kAvx512Bf16Kernels ? &kAvx512Kernels : simd_;
+    const SimdKernels* simd = products_.empty() && simd_ ? simd_->float_kernels : simd_;
     products_.push_back(simd);
     packed_.push_back(packed(simd, m));
     packed_transposed_.push_back(packed(simd, m.transpose()));

@@ -60,8 +60,8 @@ enum class FusedKernel {
   kAvx512Bf16,  ///< AVX-512F with AVX512_BF16 products (bfloat16 weights and inputs, float sums)
                 ///< and float SLEEF sines (avx512_bf16_kernels.cpp)
   kAvx512,      ///< hand-vectorised AVX-512F products and SLEEF sines (avx512_kernels.cpp)
-  kAvx2,      ///< hand-vectorised AVX2 + FMA products and SLEEF sines (avx2_kernels.cpp)
-  kPortable,  ///< Eigen, for the build's baseline instruction set
+  kAvx2,        ///< hand-vectorised AVX2 + FMA products and SLEEF sines (avx2_kernels.cpp)
+  kPortable,    ///< Eigen, for the build's baseline instruction set
 };
 
 struct SimdKernels;
@@ -89,7 +89,7 @@ class FusedSiren {
 
   SirenWeights w_;
   const SimdKernels* simd_ = nullptr;  // null: portable
-  std::vector<const SimdKernels*> products_;  // per layer: simd_, or float kernels for bf16's first layer
+  std::vector<const SimdKernels*> products_;  // per layer: simd_, or its float kernels for the first
   // The SIMD kernels' packed copies of W_k and W_k^T, empty where they do not apply.
   std::vector<std::vector<float>> packed_, packed_transposed_;
   Eigen::Index max_width_ = 3;  // widest layer input or output

@@ -83,7 +83,9 @@ TEST_F(Bf16Kernels, ProductIsTheFloatSumOfRoundedFactors) {
       // Against the unrounded factors the error is bfloat16's (2^-8 relative per factor): this
       // says that the factors really were rounded, i.e. the bf16 instructions ran.
       EXPECT_LT(worst_float, 2.0 * std::ldexp(1.0, -8));
-      if (s.k > 3) EXPECT_GT(worst_float, 1e-5);
+      if (s.k > 3) {
+        EXPECT_GT(worst_float, 1e-5);
+      }
     }
   }
 }
